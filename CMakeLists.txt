@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.20)
+project(foon-toolchain LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(FOON_BUILD_TESTS "Build the tests" ON)
+option(FOON_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+# The public FOON data the dataset tests read; it is never copied into the project.
+set(FOON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared FOON data folder")
+
+find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+add_subdirectory(foon)
+add_subdirectory(merger)
+
+if(FOON_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(FOON_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,18 @@
+add_library(foon STATIC
+  atomic_file.cc
+  diagnostics.cc
+  dot_writer.cc
+  formats.cc
+  graph.cc
+  identity.cc
+  json_locator.cc
+  json_reader.cc
+  json_writer.cc
+  model.cc
+  text_reader.cc
+  text_util.cc
+  text_writer.cc
+  vocabulary.cc
+)
+target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foon PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,41 @@
+#include "foon/diagnostics.h"
+
+#include <algorithm>
+
+namespace foon {
+
+namespace {
+const char* severity_name(Severity severity) {
+  switch (severity) {
+    case Severity::note: return "note";
+    case Severity::warning: return "warning";
+    case Severity::error: return "error";
+  }
+  return "error";
+}
+}  // namespace
+
+std::string format_diagnostic(const std::string& tool, const Diagnostic& d) {
+  std::string text = tool + ": " + severity_name(d.severity) + ": ";
+  if (!d.file.empty()) {
+    text += d.file;
+    if (d.line > 0) {
+      text += ':' + std::to_string(d.line);
+      if (d.column > 0) text += ':' + std::to_string(d.column);
+    }
+    text += ": ";
+  }
+  return text + d.message;
+}
+
+std::size_t count_errors(const std::vector<Diagnostic>& diagnostics) {
+  return std::count_if(diagnostics.begin(), diagnostics.end(),
+                       [](const Diagnostic& d) { return d.severity == Severity::error; });
+}
+
+std::size_t count_warnings(const std::vector<Diagnostic>& diagnostics) {
+  return std::count_if(diagnostics.begin(), diagnostics.end(),
+                       [](const Diagnostic& d) { return d.severity == Severity::warning; });
+}
+
+}  // namespace foon

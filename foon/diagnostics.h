@@ -1,0 +1,58 @@
+#pragma once
+/// Diagnostics: the one shape every tool reports problems in, and the exit-code convention.
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace foon {
+
+enum class Severity { note, warning, error };
+
+/// A problem found in an input, located 1-based; line 0 means "the whole file",
+/// column 0 means "the whole line".
+struct Diagnostic {
+  std::string file;
+  std::size_t line = 0;
+  std::size_t column = 0;
+  Severity severity = Severity::error;
+  std::string message;
+
+  friend bool operator==(const Diagnostic&, const Diagnostic&) = default;
+};
+
+/// "tool: error: file:line:col: message" (the location shrinks to what is known).
+std::string format_diagnostic(const std::string& tool, const Diagnostic& diagnostic);
+
+std::size_t count_errors(const std::vector<Diagnostic>& diagnostics);
+std::size_t count_warnings(const std::vector<Diagnostic>& diagnostics);
+
+/// Exit codes shared by every tool.
+namespace exit_code {
+inline constexpr int success = 0;
+inline constexpr int no_result = 1;    ///< retriever: no task tree (not a failure of the tool)
+inline constexpr int usage = 2;        ///< bad command line
+inline constexpr int bad_input = 3;    ///< an input file is malformed; nothing was written
+inline constexpr int write_failed = 4; ///< the output could not be written; the old one is intact
+}  // namespace exit_code
+
+/// Thrown by library code for a problem that stops the whole operation; each main()
+/// catches it once and prints it as a diagnostic.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(Diagnostic diagnostic)
+      : std::runtime_error(diagnostic.message), diagnostic_(std::move(diagnostic)) {}
+  const Diagnostic& diagnostic() const { return diagnostic_; }
+
+ private:
+  Diagnostic diagnostic_;
+};
+
+/// Thrown when an output cannot be written (disk full, no permission).
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace foon

@@ -1,0 +1,78 @@
+#include <sstream>
+
+#include "foon/text_util.h"
+#include "foon/writers.h"
+
+namespace foon {
+
+namespace {
+
+std::string escape(const std::string& text) {
+  std::string escaped;
+  for (char c : text) {
+    if (c == '"' || c == '\\') escaped += '\\';
+    escaped += c;
+  }
+  return escaped;
+}
+
+bool is_assumed(std::string_view field) { return to_lower(trim(field)).rfind("assume", 0) == 0; }
+
+std::string state_text(const State& state) {
+  std::string text = state.label;
+  if (state.related_object) text += " [" + *state.related_object + "]";
+  if (state.ingredients) text += " {" + join(*state.ingredients, ", ") + "}";
+  return text;
+}
+
+}  // namespace
+
+std::string time_range_text(const MotionNode& motion) {
+  if (motion.time_fields.size() == 2) {
+    if (is_assumed(motion.time_fields[0]) && is_assumed(motion.time_fields[1])) return "";
+    return motion.time_fields[0] + "\u2013" + motion.time_fields[1];
+  }
+  if (motion.time_fields.size() == 1) {
+    std::string inside = motion.time_fields[0];
+    if (!inside.empty() && inside.front() == '<') inside.erase(0, 1);
+    if (!inside.empty() && inside.back() == '>') inside.pop_back();
+    if (is_assumed(inside)) return "";
+    const auto comma = inside.find(',');
+    if (comma != std::string::npos && inside.find(',', comma + 1) == std::string::npos &&
+        inside.find('-') == std::string::npos) {
+      inside.replace(comma, 1, "\u2013");
+    }
+    return inside;
+  }
+  return "";
+}
+
+std::string write_dot(const Foon& foon) {
+  std::ostringstream out;
+  out << "digraph foon {\n"
+         "  rankdir=LR;\n"
+         "  node [fontname=\"Helvetica\", fontsize=11];\n";
+  const Graph& graph = foon.graph();
+  for (auto [v, end] = boost::vertices(graph); v != end; ++v) {
+    const NodeProperties& node = graph[*v];
+    if (node.kind == NodeKind::object) {
+      const ObjectNode& object = foon.object(node.index);
+      std::string label = escape(object.label);
+      for (const auto& state : object.states) label += "\\n" + escape(state_text(state));
+      out << "  n" << *v << " [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"" << label << "\"];\n";
+    } else {
+      const MotionNode& motion = foon.units()[node.index].motion;
+      std::string label = escape(motion.label) + (motion.composite ? "*" : "");
+      const std::string time = time_range_text(motion);
+      if (!time.empty()) label += "\\n" + escape(time);
+      out << "  n" << *v << " [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"" << label << "\"];\n";
+    }
+  }
+  for (auto [e, end] = boost::edges(graph); e != end; ++e) {
+    out << "  n" << boost::source(*e, graph) << " -> n" << boost::target(*e, graph) << ";\n";
+  }
+  out << "}\n";
+  return out.str();
+}
+
+}  // namespace foon

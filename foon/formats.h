@@ -1,0 +1,45 @@
+#pragma once
+/// The FOON file formats this library reads and writes, and reading any of them.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foon/diagnostics.h"
+#include "foon/graph.h"
+
+namespace foon {
+
+enum class Format {
+  lab,         ///< text with ids: O<id>, S<id>, M<id>, flags, times (FOON_API's FOON-111)
+  idless,      ///< text without ids, with flags and times (the revised lab subgraphs)
+  assignment,  ///< text without ids, flags or times (the course's universal FOON.txt)
+  json,        ///< this library's lossless JSON: {"functional_units": [...]}, with provenance
+  json_lab,    ///< the lab's JSON list of units in the assignment's object model
+  dot,         ///< Graphviz drawing (write only)
+};
+
+/// "lab", "idless", "assignment", "json", "json-lab", "dot".
+std::optional<Format> parse_format(std::string_view name);
+std::string format_name(Format format);
+
+struct ReadResult {
+  Foon foon;
+  Format format = Format::idless;  ///< the dialect detected
+  std::vector<Diagnostic> diagnostics;
+};
+
+/// Reads FOON text in any dialect; the dialect is detected from the lines themselves.
+/// Never throws on malformed content: every problem is a diagnostic and reading goes on.
+ReadResult read_text(std::string_view content, const std::string& file_name,
+                     ObjectModel model = ObjectModel::level3);
+
+/// Reads either JSON shape. Never throws on malformed content.
+ReadResult read_json(std::string_view content, const std::string& file_name,
+                     ObjectModel model = ObjectModel::level3);
+
+/// Reads a file ("-" is standard input), JSON or text by its first character.
+ReadResult read_file(const std::string& path, ObjectModel model = ObjectModel::level3);
+
+}  // namespace foon

@@ -1,0 +1,77 @@
+#pragma once
+/// Foon: a functional object-oriented network on Boost.Graph.
+///
+/// Object vertices are distinct objects under the network's object model; every functional
+/// unit has one motion vertex, with edges input object → motion → output object. The
+/// units themselves are kept as read (see model.h); the graph indexes them.
+
+#include <boost/graph/adjacency_list.hpp>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "foon/identity.h"
+#include "foon/model.h"
+
+namespace foon {
+
+enum class NodeKind { object, motion };
+
+/// Bundled vertex property: what the vertex is and where its data lives.
+struct NodeProperties {
+  NodeKind kind = NodeKind::object;
+  std::size_t index = 0;  ///< into Foon::object(i) for objects, Foon::units() for motions
+};
+
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, NodeProperties>;
+using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
+
+class Foon {
+ public:
+  explicit Foon(ObjectModel model = ObjectModel::level3) : model_(model) {}
+
+  ObjectModel model() const { return model_; }
+
+  /// Adds a unit in O(its size): objects equal under model() share one vertex.
+  /// Duplicate units are not detected here (that is the merger's job). Returns its index.
+  std::size_t add_unit(FunctionalUnit unit);
+
+  const std::vector<FunctionalUnit>& units() const { return units_; }
+  std::size_t object_count() const { return objects_.size(); }
+  /// The first node seen of distinct object i.
+  const ObjectNode& object(std::size_t i) const { return objects_[i]; }
+  std::optional<std::size_t> find_object(const ObjectNode& object) const;
+  std::optional<std::size_t> find_object_by_key(const std::string& key) const;
+
+  /// Distinct objects a unit takes and makes, in the order written (repeats removed).
+  std::vector<std::size_t> unit_inputs(std::size_t unit) const;
+  std::vector<std::size_t> unit_outputs(std::size_t unit) const;
+  /// Units that output object i, in insertion order.
+  std::vector<std::size_t> producers(std::size_t object) const;
+  /// Units that take object i as an input, in insertion order.
+  std::vector<std::size_t> consumers(std::size_t object) const;
+
+  const Graph& graph() const { return graph_; }
+  Vertex object_vertex(std::size_t object) const { return object_vertices_[object]; }
+  Vertex motion_vertex(std::size_t unit) const { return motion_vertices_[unit]; }
+
+  /// Comment lines before the first unit ("# Source:\t<url>", "# Date created:\t...").
+  std::vector<std::string> header_comments;
+  /// Comment lines after the last unit.
+  std::vector<std::string> trailing_comments;
+
+ private:
+  std::size_t intern_object(const ObjectNode& object);
+
+  ObjectModel model_;
+  Graph graph_;
+  std::vector<FunctionalUnit> units_;
+  std::vector<ObjectNode> objects_;  // the first node seen of each distinct object
+  std::vector<Vertex> object_vertices_;
+  std::vector<Vertex> motion_vertices_;
+  std::unordered_map<std::string, std::size_t> object_index_;
+};
+
+}  // namespace foon

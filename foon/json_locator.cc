@@ -1,0 +1,100 @@
+#include "foon/json_locator.h"
+
+namespace foon {
+
+TextPosition position_of_offset(std::string_view text, std::size_t offset) {
+  TextPosition position;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++position.line;
+      position.column = 1;
+    } else {
+      ++position.column;
+    }
+  }
+  return position;
+}
+
+JsonLocator::JsonLocator(std::string_view text) : text_(text) {
+  skip_blanks();
+  if (at_ < text_.size()) scan_value("", 0);
+}
+
+TextPosition JsonLocator::find(const std::string& pointer) const {
+  const auto it = offsets_.find(pointer);
+  return position_of_offset(text_, it == offsets_.end() ? 0 : it->second);
+}
+
+void JsonLocator::skip_blanks() {
+  while (at_ < text_.size() && (text_[at_] == ' ' || text_[at_] == '\t' || text_[at_] == '\n' || text_[at_] == '\r')) {
+    ++at_;
+  }
+}
+
+std::string JsonLocator::scan_string() {
+  std::string value;
+  ++at_;  // the opening quote
+  while (at_ < text_.size() && text_[at_] != '"') {
+    if (text_[at_] == '\\') ++at_;  // keys with escapes are rare; the escaped char is kept raw
+    if (at_ < text_.size()) value += text_[at_++];
+  }
+  ++at_;  // the closing quote
+  return value;
+}
+
+void JsonLocator::skip_nested_value() {
+  // Deep documents are skipped by counting brackets, so the scan never recurses deeply.
+  std::size_t depth = 0;
+  do {
+    const char c = text_[at_];
+    if (c == '"') {
+      scan_string();
+      continue;
+    }
+    if (c == '{' || c == '[') ++depth;
+    if (c == '}' || c == ']') --depth;
+    ++at_;
+  } while (at_ < text_.size() && depth > 0);
+}
+
+void JsonLocator::scan_value(const std::string& pointer, std::size_t depth) {
+  offsets_.emplace(pointer, at_);
+  if (at_ >= text_.size()) return;
+  const char c = text_[at_];
+  if ((c == '{' || c == '[') && depth >= max_depth) {
+    skip_nested_value();
+  } else if (c == '{') {
+    ++at_;
+    skip_blanks();
+    while (at_ < text_.size() && text_[at_] != '}') {
+      const std::string key = scan_string();
+      skip_blanks();
+      ++at_;  // ':'
+      skip_blanks();
+      scan_value(pointer + "/" + key, depth + 1);
+      skip_blanks();
+      if (at_ < text_.size() && text_[at_] == ',') ++at_;
+      skip_blanks();
+    }
+    ++at_;
+  } else if (c == '[') {
+    ++at_;
+    skip_blanks();
+    for (std::size_t index = 0; at_ < text_.size() && text_[at_] != ']'; ++index) {
+      scan_value(pointer + "/" + std::to_string(index), depth + 1);
+      skip_blanks();
+      if (at_ < text_.size() && text_[at_] == ',') ++at_;
+      skip_blanks();
+    }
+    ++at_;
+  } else if (c == '"') {
+    scan_string();
+  } else {
+    while (at_ < text_.size() && text_[at_] != ',' && text_[at_] != '}' && text_[at_] != ']' &&
+           text_[at_] != ' ' && text_[at_] != '\n' && text_[at_] != '\r' && text_[at_] != '\t') {
+      ++at_;
+    }
+  }
+}
+
+}  // namespace foon

@@ -1,0 +1,321 @@
+// Reads the two JSON shapes: this library's {"functional_units": [...]} and the lab's list
+// of units in the assignment's object model.
+
+#include <nlohmann/json.hpp>
+
+#include "foon/formats.h"
+#include "foon/json_locator.h"
+
+namespace foon {
+
+namespace {
+
+using nlohmann::json;
+
+class JsonReader {
+ public:
+  JsonReader(std::string_view text, const std::string& file_name, ObjectModel model)
+      : text_(text), file_(file_name), video_(video_id_of(file_name)), result_{Foon(model), Format::json, {}} {}
+
+  ReadResult read() {
+    json document;
+    try {
+      document = json::parse(text_);
+    } catch (const json::parse_error& e) {
+      const auto position = position_of_offset(text_, e.byte == 0 ? 0 : e.byte - 1);
+      std::string message = e.what();
+      const auto colon = message.find(": ", message.find("column"));
+      if (colon != std::string::npos) message = message.substr(colon + 2);
+      result_.diagnostics.push_back({file_, position.line, position.column, Severity::error,
+                                     "invalid JSON: " + message});
+      return std::move(result_);
+    }
+    locator_.emplace(text_);
+    if (document.is_array()) {
+      result_.format = Format::json_lab;
+      read_lab_units(document);
+    } else if (document.is_object() && document.contains("functional_units")) {
+      result_.format = Format::json;
+      read_document(document);
+    } else {
+      error("", "expected a list of functional units or an object with \"functional_units\"");
+    }
+    return std::move(result_);
+  }
+
+ private:
+  void report(const std::string& pointer, Severity severity, std::string message) {
+    const auto position = locator_ ? locator_->find(pointer) : TextPosition{};
+    result_.diagnostics.push_back({file_, position.line, position.column, severity, std::move(message)});
+  }
+  void error(const std::string& pointer, std::string message) {
+    report(pointer, Severity::error, std::move(message));
+  }
+
+  /// Warns about keys other than the known ones.
+  void check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> known) {
+    for (const auto& [key, value] : object.items()) {
+      if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) == known.end()) {
+        report(pointer + "/" + key, Severity::warning, "unknown key \"" + key + "\" is ignored");
+      }
+    }
+  }
+
+  std::optional<std::string> string_at(const json& object, const char* key, const std::string& pointer, bool required) {
+    if (!object.contains(key) || object[key].is_null()) {
+      if (required) error(pointer, std::string("missing \"") + key + "\"");
+      return std::nullopt;
+    }
+    if (!object[key].is_string()) {
+      error(pointer + "/" + key, std::string("\"") + key + "\" must be a string");
+      return std::nullopt;
+    }
+    return object[key].get<std::string>();
+  }
+
+  std::vector<std::string> strings_at(const json& object, const char* key, const std::string& pointer) {
+    std::vector<std::string> values;
+    if (!object.contains(key)) return values;
+    const auto& list = object[key];
+    if (!list.is_array()) {
+      error(pointer + "/" + key, std::string("\"") + key + "\" must be a list of strings");
+      return values;
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_string()) {
+        error(pointer + "/" + key + "/" + std::to_string(i), std::string("each of \"") + key + "\" must be a string");
+        continue;
+      }
+      values.push_back(list[i].get<std::string>());
+    }
+    return values;
+  }
+
+  std::optional<long> id_at(const json& object, const char* key, const std::string& pointer) {
+    if (!object.contains(key) || object[key].is_null()) return std::nullopt;
+    if (!object[key].is_number_integer()) {
+      error(pointer + "/" + key, std::string("\"") + key + "\" must be a whole number");
+      return std::nullopt;
+    }
+    return object[key].get<long>();
+  }
+
+  bool require_object(const json& value, const std::string& pointer, const char* what) {
+    if (value.is_object()) return true;
+    error(pointer, std::string(what) + " must be a JSON object");
+    return false;
+  }
+
+  // --- the lab's list shape -------------------------------------------------------------
+
+  void read_lab_units(const json& units) {
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      const std::string pointer = "/" + std::to_string(i);
+      if (!require_object(units[i], pointer, "a functional unit")) continue;
+      const auto& entry = units[i];
+      check_keys(entry, pointer, {"input_nodes", "motion_node", "output_nodes"});
+      FunctionalUnit unit;
+      unit.sources.push_back({file_, locator_->find(pointer).line, video_});
+      bool ok = read_side(entry, "input_nodes", pointer, unit.inputs, &JsonReader::read_lab_object);
+      ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_lab_object) && ok;
+      if (auto motion = string_at(entry, "motion_node", pointer, true)) {
+        unit.motion.label = *motion;
+      } else {
+        ok = false;
+      }
+      if (ok) result_.foon.add_unit(std::move(unit));
+    }
+  }
+
+  std::optional<ObjectNode> read_lab_object(const json& value, const std::string& pointer) {
+    if (!require_object(value, pointer, "an object node")) return std::nullopt;
+    check_keys(value, pointer, {"label", "states", "ingredients", "container"});
+    const auto label = string_at(value, "label", pointer, true);
+    if (!label) return std::nullopt;
+    AssignmentObject object{*label, strings_at(value, "states", pointer),
+                            strings_at(value, "ingredients", pointer),
+                            string_at(value, "container", pointer, false)};
+    return from_assignment_object(object);
+  }
+
+  // --- this library's shape ---------------------------------------------------------------
+
+  void read_document(const json& document) {
+    check_keys(document, "", {"functional_units", "header_comments", "trailing_comments"});
+    result_.foon.header_comments = strings_at(document, "header_comments", "");
+    result_.foon.trailing_comments = strings_at(document, "trailing_comments", "");
+    const auto& units = document["functional_units"];
+    if (!units.is_array()) {
+      error("/functional_units", "\"functional_units\" must be a list");
+      return;
+    }
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      const std::string pointer = "/functional_units/" + std::to_string(i);
+      if (!require_object(units[i], pointer, "a functional unit")) continue;
+      read_unit(units[i], pointer);
+    }
+  }
+
+  void read_unit(const json& entry, const std::string& pointer) {
+    check_keys(entry, pointer, {"input_nodes", "motion_node", "output_nodes", "sources", "comments_before"});
+    FunctionalUnit unit;
+    bool ok = read_side(entry, "input_nodes", pointer, unit.inputs, &JsonReader::read_object);
+    ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_object) && ok;
+    if (!entry.contains("motion_node")) {
+      error(pointer, "missing \"motion_node\"");
+      ok = false;
+    } else if (auto motion = read_motion(entry["motion_node"], pointer + "/motion_node")) {
+      unit.motion = std::move(*motion);
+    } else {
+      ok = false;
+    }
+    unit.comments_before = strings_at(entry, "comments_before", pointer);
+    if (entry.contains("sources") && entry["sources"].is_array()) {
+      for (std::size_t i = 0; i < entry["sources"].size(); ++i) {
+        const auto& source = entry["sources"][i];
+        const std::string at = pointer + "/sources/" + std::to_string(i);
+        if (!require_object(source, at, "a source")) continue;
+        Provenance provenance;
+        provenance.file = string_at(source, "file", at, false).value_or("");
+        provenance.line = static_cast<std::size_t>(id_at(source, "line", at).value_or(0));
+        provenance.video = string_at(source, "video", at, false).value_or("");
+        unit.sources.push_back(std::move(provenance));
+      }
+    }
+    if (unit.sources.empty()) unit.sources.push_back({file_, locator_->find(pointer).line, video_});
+    if (ok) result_.foon.add_unit(std::move(unit));
+  }
+
+  std::optional<ObjectNode> read_object(const json& value, const std::string& pointer) {
+    if (!require_object(value, pointer, "an object node")) return std::nullopt;
+    check_keys(value, pointer, {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients"});
+    ObjectNode object;
+    const auto label = string_at(value, "object_label", pointer, true);
+    if (!label) return std::nullopt;
+    object.label = *label;
+    object.id = id_at(value, "object_id", pointer);
+    if (auto flag = id_at(value, "object_in_motion", pointer)) {
+      if (*flag != 0 && *flag != 1) {
+        error(pointer + "/object_in_motion", "\"object_in_motion\" must be 0 or 1");
+        return std::nullopt;
+      }
+      object.motion_flag = static_cast<int>(*flag);
+    }
+    object.marker = string_at(value, "marker", pointer, false).value_or("");
+    if (value.contains("object_states")) {
+      const auto& states = value["object_states"];
+      if (!states.is_array()) {
+        error(pointer + "/object_states", "\"object_states\" must be a list");
+        return std::nullopt;
+      }
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        const std::string at = pointer + "/object_states/" + std::to_string(i);
+        if (!require_object(states[i], at, "a state")) return std::nullopt;
+        check_keys(states[i], at, {"state_id", "state_label", "relative_object", "ingredients"});
+        State state;
+        const auto state_label = string_at(states[i], "state_label", at, true);
+        if (!state_label) return std::nullopt;
+        state.label = *state_label;
+        state.id = id_at(states[i], "state_id", at);
+        state.related_object = string_at(states[i], "relative_object", at, false);
+        if (states[i].contains("ingredients")) state.ingredients = strings_at(states[i], "ingredients", at);
+        object.states.push_back(std::move(state));
+      }
+    }
+    // FOON_API writes an object's ingredients beside its states: they belong to its
+    // "contains" state.
+    if (value.contains("ingredients")) {
+      auto ingredients = strings_at(value, "ingredients", pointer);
+      auto contains = std::find_if(object.states.begin(), object.states.end(),
+                                   [](const State& s) { return s.label == "contains" && !s.ingredients; });
+      if (contains != object.states.end()) {
+        contains->ingredients = std::move(ingredients);
+      } else if (!ingredients.empty()) {
+        object.states.push_back(State{.label = "contains", .ingredients = std::move(ingredients)});
+      }
+    }
+    return object;
+  }
+
+  std::optional<MotionNode> read_motion(const json& value, const std::string& pointer) {
+    if (!require_object(value, pointer, "\"motion_node\"")) return std::nullopt;
+    check_keys(value, pointer, {"motion_id", "motion_label", "composite", "time_fields", "start_time",
+                                "end_time", "actor", "success_rate"});
+    MotionNode motion;
+    const auto label = string_at(value, "motion_label", pointer, true);
+    if (!label) return std::nullopt;
+    motion.label = *label;
+    motion.id = id_at(value, "motion_id", pointer);
+    if (value.contains("composite")) {
+      if (!value["composite"].is_boolean()) {
+        error(pointer + "/composite", "\"composite\" must be true or false");
+        return std::nullopt;
+      }
+      motion.composite = value["composite"].get<bool>();
+    }
+    if (value.contains("time_fields")) {
+      motion.time_fields = strings_at(value, "time_fields", pointer);
+    } else {
+      const auto start = string_at(value, "start_time", pointer, false);
+      const auto end = string_at(value, "end_time", pointer, false);
+      if (start || end) motion.time_fields = {start.value_or("Assumed"), end.value_or("Assumed")};
+    }
+    motion.actor = string_at(value, "actor", pointer, false).value_or("");
+    if (value.contains("success_rate")) {
+      const auto& rate = value["success_rate"];
+      if (rate.is_number()) {
+        motion.success_rate = rate.dump();
+      } else if (rate.is_string()) {
+        motion.success_rate = rate.get<std::string>();
+      } else {
+        error(pointer + "/success_rate", "\"success_rate\" must be a number");
+        return std::nullopt;
+      }
+    }
+    return motion;
+  }
+
+  using ObjectReader = std::optional<ObjectNode> (JsonReader::*)(const json&, const std::string&);
+
+  bool read_side(const json& entry, const char* key, const std::string& pointer, std::vector<ObjectNode>& side,
+                 ObjectReader read_one) {
+    if (!entry.contains(key)) {
+      error(pointer, std::string("missing \"") + key + "\"");
+      return false;
+    }
+    const auto& list = entry[key];
+    if (!list.is_array()) {
+      error(pointer + "/" + key, std::string("\"") + key + "\" must be a list of objects");
+      return false;
+    }
+    if (list.empty()) {
+      report(pointer + "/" + key, Severity::warning,
+             std::string("functional unit has no ") +
+                 (std::string_view(key) == "input_nodes" ? "input" : "output") + " object");
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      auto object = (this->*read_one)(list[i], pointer + "/" + key + "/" + std::to_string(i));
+      if (object) {
+        side.push_back(std::move(*object));
+      } else {
+        ok = false;
+      }
+    }
+    return ok;
+  }
+
+  std::string_view text_;
+  std::string file_;
+  std::string video_;
+  ReadResult result_;
+  std::optional<JsonLocator> locator_;
+};
+
+}  // namespace
+
+ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model) {
+  return JsonReader(content, file_name, model).read();
+}
+
+}  // namespace foon

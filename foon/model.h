@@ -1,0 +1,81 @@
+#pragma once
+/// The FOON model: object nodes, motion nodes and the functional units that join them.
+///
+/// Everything is kept as written in the file it came from (labels with their blanks, the
+/// order of states, ids, times in whatever notation was used), so that a file read and
+/// written again in its own dialect gives back the same graph. Normalising is an explicit
+/// step of the merger, never of a reader.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace foon {
+
+/// One state line of an object: a plain state ("chopped"), a relation to another object
+/// ("in [bowl]"), or the ingredients it contains ("contains {salt,pepper}").
+struct State {
+  std::optional<long> id = {};  ///< lab dialect only; advisory
+  std::string label = {};
+  std::optional<std::string> related_object = {};           ///< the text between '[' and ']'
+  std::optional<std::vector<std::string>> ingredients = {};  ///< split on ',', nothing trimmed
+
+  bool is_plain() const { return !related_object && !ingredients; }
+  friend bool operator==(const State&, const State&) = default;
+};
+
+/// An object in a state, as one functional unit uses it.
+struct ObjectNode {
+  std::optional<long> id;  ///< lab dialect only; advisory
+  std::string label;
+  /// FOON's motion identifier: 1 = the object the hand moves in this motion. Absent in the
+  /// assignment dialect, which has no flags.
+  std::optional<int> motion_flag;
+  /// The optional 4th field of an object line, as written: "!" marks a goal object; the
+  /// lab also writes a small number there on the final product of a recipe.
+  std::string marker;
+  std::vector<State> states;
+
+  bool in_motion() const { return motion_flag.value_or(0) == 1; }
+  bool is_goal() const { return marker == "!"; }
+  friend bool operator==(const ObjectNode&, const ObjectNode&) = default;
+};
+
+/// The manipulation of a functional unit.
+struct MotionNode {
+  std::optional<long> id;  ///< lab dialect only; advisory
+  std::string label;       ///< without the composite marker
+  bool composite = false;  ///< written as a trailing '*' on the label ("pour*")
+  /// The time fields exactly as written: none, one ("<0:12,0:41>", "<Assumed>") or two
+  /// ("0:12", "0:41"). See times.h to read them as a start and an end.
+  std::vector<std::string> time_fields;
+  std::string actor;         ///< "robot" or "human" in weighted FOONs; empty otherwise
+  std::string success_rate;  ///< as written ("0.9"); empty when absent
+
+  friend bool operator==(const MotionNode&, const MotionNode&) = default;
+};
+
+/// Where a functional unit was read.
+struct Provenance {
+  std::string file;
+  std::size_t line = 0;  ///< line of the unit's first object
+  std::string video;     ///< the video id: the file name without folder and extension
+
+  friend bool operator==(const Provenance&, const Provenance&) = default;
+};
+
+/// Input objects → motion → output objects.
+struct FunctionalUnit {
+  std::vector<ObjectNode> inputs;
+  MotionNode motion;
+  std::vector<ObjectNode> outputs;
+  /// Every place this unit was read (several once duplicates are merged).
+  std::vector<Provenance> sources;
+  /// Comment lines ('#...') that stood between the previous unit and this one.
+  std::vector<std::string> comments_before;
+};
+
+/// The video id of a file: its name without folder and extension.
+std::string video_id_of(const std::string& path);
+
+}  // namespace foon

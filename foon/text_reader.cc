@@ -1,0 +1,317 @@
+// The FOON text reader: one pass over the lines, a small state machine per unit.
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+
+#include "foon/formats.h"
+#include "foon/text_util.h"
+
+namespace foon {
+
+namespace {
+
+/// The fields of a tab-separated line, with the 1-based column where each starts.
+struct Fields {
+  std::vector<std::string> text;
+  std::vector<std::size_t> column;
+
+  explicit Fields(std::string_view line) {
+    text = split(line, '\t');
+    std::size_t at = 1;
+    for (const auto& field : text) {
+      column.push_back(at);
+      at += field.size() + 1;
+    }
+    // Trailing tabs and blanks are not fields.
+    while (text.size() > 1 && trim(text.back()).empty()) {
+      text.pop_back();
+      column.pop_back();
+    }
+  }
+  std::size_t size() const { return text.size(); }
+};
+
+class TextReader {
+ public:
+  TextReader(const std::string& file_name, ObjectModel model)
+      : file_(file_name), video_(video_id_of(file_name)), result_{Foon(model), Format::idless, {}} {}
+
+  ReadResult read(std::string_view content) {
+    if (content.substr(0, 3) == "\xEF\xBB\xBF") content.remove_prefix(3);
+    std::size_t line_number = 0;
+    std::size_t start = 0;
+    while (start < content.size()) {
+      auto end = content.find('\n', start);
+      if (end == std::string_view::npos) end = content.size();
+      std::string_view line = content.substr(start, end - start);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      read_line(line, ++line_number);
+      start = end + 1;
+    }
+    finish_unit();
+    result_.foon.trailing_comments = std::move(pending_comments_);
+    if (saw_ids_) {
+      result_.format = Format::lab;
+    } else if (saw_flags_or_times_ || result_.foon.units().empty()) {
+      result_.format = Format::idless;
+    } else {
+      result_.format = Format::assignment;
+    }
+    if (result_.foon.units().empty() && count_errors(result_.diagnostics) == 0) {
+      warn(0, 0, "the file holds no functional unit");
+    }
+    return std::move(result_);
+  }
+
+ private:
+  void error(std::size_t line, std::size_t column, std::string message) {
+    result_.diagnostics.push_back({file_, line, column, Severity::error, std::move(message)});
+  }
+  void warn(std::size_t line, std::size_t column, std::string message) {
+    result_.diagnostics.push_back({file_, line, column, Severity::warning, std::move(message)});
+  }
+
+  void read_line(std::string_view line, std::size_t number) {
+    if (trim(line).empty()) return;
+    if (line.front() == '#') {
+      if (!started_any_unit_ && !in_unit()) {
+        result_.foon.header_comments.emplace_back(line);
+      } else {
+        pending_comments_.emplace_back(line);
+      }
+      return;
+    }
+    if (line.substr(0, 2) == "//") {
+      if (!trim(line.substr(2)).empty()) {
+        warn(number, 3, "text after '//' is not part of any unit: '" + std::string(trim(line.substr(2))) + "'");
+      }
+      finish_unit();
+      return;
+    }
+    const Fields fields(line);
+    switch (line.front()) {
+      case 'O': read_object(fields, number); return;
+      case 'S': read_state(fields, number); return;
+      case 'M': read_motion(fields, number); return;
+      default:
+        error(number, 1,
+              "a line must start with O (object), S (state), M (motion), '//' (end of unit) or "
+              "'#' (comment)");
+    }
+  }
+
+  bool in_unit() const { return unit_started_; }
+
+  void start_unit_if_needed(std::size_t number) {
+    if (unit_started_) return;
+    unit_started_ = true;
+    started_any_unit_ = true;
+    unit_ = FunctionalUnit{};
+    unit_.comments_before = std::move(pending_comments_);
+    pending_comments_.clear();
+    unit_.sources.push_back({file_, number, video_});
+    has_motion_ = false;
+    current_object_ = nullptr;
+  }
+
+  /// The id after the line's kind letter: none, or a number.
+  std::optional<long> read_id(const Fields& fields, std::size_t number, const char* kind) {
+    const std::string digits = fields.text[0].substr(1);
+    if (digits.empty()) return std::nullopt;
+    saw_ids_ = true;
+    const bool numeric = digits.size() < 12 &&
+        std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); });
+    if (!numeric) {
+      error(number, 2, std::string(kind) + " id '" + digits + "' is not a number");
+      return std::nullopt;
+    }
+    return std::stol(digits);
+  }
+
+  void read_object(const Fields& fields, std::size_t number) {
+    start_unit_if_needed(number);
+    ObjectNode object;
+    object.id = read_id(fields, number, "object");
+    if (fields.size() < 2 || trim(fields.text[1]).empty()) {
+      error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],
+            "object line has no label");
+    } else {
+      object.label = fields.text[1];
+    }
+    if (fields.size() >= 3) {
+      saw_flags_or_times_ = true;
+      const auto& flag = fields.text[2];
+      if (flag == "0" || flag == "1") {
+        object.motion_flag = flag[0] - '0';
+      } else if (flag.size() < 6 && flag.find_first_not_of("0123456789") == std::string::npos &&
+                 std::stoi(flag) <= 1) {
+        object.motion_flag = flag.back() - '0';
+        warn(number, fields.column[2],
+             "the motion identifier '" + flag + "' is read as " + std::string(1, flag.back()));
+      } else {
+        error(number, fields.column[2], "the motion identifier must be 0 or 1, not '" + flag + "'");
+      }
+    }
+    if (fields.size() >= 4) object.marker = fields.text[3];
+    if (fields.size() > 4) {
+      error(number, fields.column[4],
+            "object line has " + std::to_string(fields.size()) + " fields; expected at most 4 (O, label, flag, marker)");
+    }
+    auto& side = has_motion_ ? unit_.outputs : unit_.inputs;
+    side.push_back(std::move(object));
+    current_object_ = &side.back();
+  }
+
+  void read_state(const Fields& fields, std::size_t number) {
+    State state;
+    state.id = read_id(fields, number, "state");
+    if (current_object_ == nullptr) {
+      error(number, 1,
+            has_motion_ && unit_started_ ? "state line after the motion line belongs to no object"
+                                         : "state line before any object");
+      return;
+    }
+    if (fields.size() < 2 || trim(fields.text[1]).empty()) {
+      error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],
+            "state line has no label");
+      return;
+    }
+    state.label = fields.text[1];
+    if (fields.size() >= 3) {
+      const std::string& extra = fields.text[2];
+      const std::size_t column = fields.column[2];
+      if (extra.empty()) {
+        error(number, column, "a state's third field is empty");
+        return;
+      }
+      if (extra.front() == '[') {
+        if (extra.back() != ']' || extra.size() < 2) {
+          error(number, column, "unclosed '[' in related object '" + extra + "'");
+          return;
+        }
+        state.related_object = extra.substr(1, extra.size() - 2);
+      } else if (extra.front() == '{') {
+        if (extra.back() != '}' || extra.size() < 2) {
+          error(number, column, "unclosed '{' in ingredients '" + extra + "'");
+          return;
+        }
+        const std::string inside = extra.substr(1, extra.size() - 2);
+        state.ingredients = inside.empty() ? std::vector<std::string>{} : split(inside, ',');
+      } else {
+        error(number, column,
+              "a state's third field must be [related object] or {ingredients}, not '" + extra + "'");
+        return;
+      }
+    }
+    if (fields.size() > 3) {
+      error(number, fields.column[3],
+            "state line has " + std::to_string(fields.size()) + " fields; expected at most 3");
+    }
+    current_object_->states.push_back(std::move(state));
+  }
+
+  void read_motion(const Fields& fields, std::size_t number) {
+    start_unit_if_needed(number);
+    if (has_motion_) {
+      warn(number, 1,
+           "second motion line in one functional unit (the first is on line " + std::to_string(motion_line_) +
+               "); a '//' is probably missing: this line is not read and the objects after it are outputs "
+               "of the first motion");
+      current_object_ = nullptr;
+      return;
+    }
+    has_motion_ = true;
+    motion_line_ = number;
+    current_object_ = nullptr;
+    MotionNode& motion = unit_.motion;
+    motion.id = read_id(fields, number, "motion");
+    if (fields.size() < 2 || trim(fields.text[1]).empty()) {
+      error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],
+            "motion line has no label");
+    } else {
+      motion.label = fields.text[1];
+      if (motion.label.size() > 1 && motion.label.back() == '*') {
+        motion.composite = true;
+        motion.label.pop_back();
+      }
+    }
+    std::size_t next = 2;
+    if (fields.size() > 2) {
+      saw_flags_or_times_ = true;
+      const auto& first = fields.text[2];
+      if (!first.empty() && first.front() == '<') {
+        if (first.back() != '>') {
+          warn(number, fields.column[2], "motion time '" + first + "' has no closing '>'");
+        }
+        motion.time_fields = {first};
+        next = 3;
+      } else if (fields.size() == 3) {
+        motion.time_fields = {first};
+        next = 3;
+      } else {
+        motion.time_fields = {first, fields.text[3]};
+        next = 4;
+      }
+    }
+    if (fields.size() > next) read_actor_and_rate(fields, next, number, motion);
+  }
+
+  void read_actor_and_rate(const Fields& fields, std::size_t at, std::size_t number, MotionNode& motion) {
+    motion.actor = fields.text[at];
+    if (motion.actor != "robot" && motion.actor != "human") {
+      error(number, fields.column[at], "the actor must be 'robot' or 'human', not '" + motion.actor + "'");
+    }
+    if (fields.size() > at + 1) {
+      motion.success_rate = fields.text[at + 1];
+      char* end = nullptr;
+      const double rate = std::strtod(motion.success_rate.c_str(), &end);
+      if (end == motion.success_rate.c_str() || *end != '\0' || rate < 0 || rate > 1) {
+        error(number, fields.column[at + 1],
+              "the success rate must be a number from 0 to 1, not '" + motion.success_rate + "'");
+      }
+    }
+    if (fields.size() > at + 2) {
+      error(number, fields.column[at + 2], "motion line has more fields than times, actor and success rate");
+    }
+  }
+
+  // The public data holds a few units that lack a side or a motion; the lab's tools read
+  // them, so they are warnings here (errors with the merger's --strict), never dropped
+  // without a word.
+  void finish_unit() {
+    if (!unit_started_) return;
+    unit_started_ = false;
+    current_object_ = nullptr;
+    const std::size_t line = unit_.sources.front().line;
+    if (!has_motion_) {
+      warn(line, 0, "functional unit has no motion line; its " + std::to_string(unit_.inputs.size()) +
+                        " object(s) are not read");
+      return;
+    }
+    if (unit_.inputs.empty()) warn(line, 0, "functional unit has no input object");
+    if (unit_.outputs.empty()) warn(line, 0, "functional unit has no output object");
+    result_.foon.add_unit(std::move(unit_));
+  }
+
+  std::string file_;
+  std::string video_;
+  ReadResult result_;
+  FunctionalUnit unit_;
+  bool unit_started_ = false;
+  bool started_any_unit_ = false;
+  bool has_motion_ = false;
+  std::size_t motion_line_ = 0;
+  ObjectNode* current_object_ = nullptr;
+  std::vector<std::string> pending_comments_;
+  bool saw_ids_ = false;
+  bool saw_flags_or_times_ = false;
+};
+
+}  // namespace
+
+ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model) {
+  return TextReader(file_name, model).read(content);
+}
+
+}  // namespace foon

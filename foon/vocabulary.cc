@@ -1,0 +1,116 @@
+#include "foon/vocabulary.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "foon/atomic_file.h"
+#include "foon/text_util.h"
+
+namespace foon {
+
+namespace {
+constexpr VocabularyKind all_kinds[] = {VocabularyKind::object, VocabularyKind::state, VocabularyKind::motion};
+}
+
+std::string vocabulary_file_name(VocabularyKind kind) {
+  return "FOON-" + vocabulary_kind_name(kind) + "_index.txt";
+}
+
+std::string vocabulary_kind_name(VocabularyKind kind) {
+  switch (kind) {
+    case VocabularyKind::object: return "object";
+    case VocabularyKind::state: return "state";
+    case VocabularyKind::motion: return "motion";
+  }
+  return "object";
+}
+
+std::optional<long> Vocabulary::id_of(VocabularyKind kind, const std::string& label) const {
+  const auto& by_label = table(kind).by_label;
+  const auto it = by_label.find(label);
+  if (it == by_label.end()) return std::nullopt;
+  return it->second;
+}
+
+const Vocabulary::Entry* Vocabulary::entry_with_id(VocabularyKind kind, long id) const {
+  const auto& by_id = table(kind).by_id;
+  const auto it = by_id.find(id);
+  return it == by_id.end() ? nullptr : &it->second;
+}
+
+long Vocabulary::assign(VocabularyKind kind, const std::string& label) {
+  if (auto id = id_of(kind, label)) return *id;
+  Table& t = table(kind);
+  const long id = t.by_id.empty() ? 0 : t.by_id.rbegin()->first + 1;
+  t.by_id.emplace(id, Entry{id, label, ""});
+  t.by_label.emplace(label, id);
+  return id;
+}
+
+bool Vocabulary::add(VocabularyKind kind, Entry entry) {
+  Table& t = table(kind);
+  if (t.by_id.count(entry.id) || t.by_label.count(entry.label)) return false;
+  t.by_label.emplace(entry.label, entry.id);
+  t.by_id.emplace(entry.id, std::move(entry));
+  return true;
+}
+
+std::vector<Vocabulary::Entry> Vocabulary::entries(VocabularyKind kind) const {
+  std::vector<Entry> list;
+  for (const auto& [id, entry] : table(kind).by_id) list.push_back(entry);
+  return list;
+}
+
+Vocabulary Vocabulary::read_folder(const std::string& folder, std::vector<Diagnostic>& diagnostics) {
+  Vocabulary vocabulary;
+  for (const auto kind : all_kinds) {
+    const std::string path = folder + "/" + vocabulary_file_name(kind);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) continue;
+    std::string line;
+    std::size_t number = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (trim(line).empty() || line.rfind("//", 0) == 0) continue;
+      const auto fields = split(line, '\t');
+      const bool numeric = !fields[0].empty() && fields[0].size() < 12 &&
+          fields[0].find_first_not_of("0123456789") == std::string::npos;
+      if (!numeric || fields.size() < 2) {
+        diagnostics.push_back({path, number, 1, Severity::error,
+                               "expected 'id<TAB>label', with a whole number as the id"});
+        continue;
+      }
+      Entry entry{std::stol(fields[0]), fields[1], fields.size() > 2 ? join({fields.begin() + 2, fields.end()}, "\t") : ""};
+      if (const Entry* other = vocabulary.entry_with_id(kind, entry.id)) {
+        diagnostics.push_back({path, number, 1, Severity::warning,
+                               "id " + fields[0] + " is given to '" + other->label + "' already; '" +
+                                   entry.label + "' is ignored"});
+      } else if (vocabulary.id_of(kind, entry.label)) {
+        diagnostics.push_back({path, number, fields[0].size() + 2, Severity::warning,
+                               "'" + entry.label + "' has id " + std::to_string(*vocabulary.id_of(kind, entry.label)) +
+                                   " already; id " + fields[0] + " is ignored"});
+      } else {
+        vocabulary.add(kind, std::move(entry));
+      }
+    }
+  }
+  return vocabulary;
+}
+
+std::string Vocabulary::to_text(VocabularyKind kind) const {
+  std::ostringstream out;
+  for (const auto& [id, entry] : table(kind).by_id) {
+    out << id << '\t' << entry.label;
+    if (!entry.extra.empty()) out << '\t' << entry.extra;
+    out << '\n';
+  }
+  return out.str();
+}
+
+void Vocabulary::write_folder(const std::string& folder) const {
+  make_folders(folder);
+  for (const auto kind : all_kinds) write_file_atomically(folder + "/" + vocabulary_file_name(kind), to_text(kind));
+}
+
+}  // namespace foon

@@ -1,0 +1,58 @@
+#pragma once
+/// The lab's vocabulary index files: FOON-object_index.txt, FOON-state_index.txt and
+/// FOON-motion_index.txt, each line "id<TAB>label[<TAB>extra]" (extra: the WordNet sense
+/// of an object, the category of a motion); lines starting with "//" are comments.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "foon/diagnostics.h"
+
+namespace foon {
+
+enum class VocabularyKind { object, state, motion };
+
+/// "FOON-object_index.txt", "FOON-state_index.txt", "FOON-motion_index.txt".
+std::string vocabulary_file_name(VocabularyKind kind);
+std::string vocabulary_kind_name(VocabularyKind kind);  ///< "object", "state", "motion"
+
+class Vocabulary {
+ public:
+  struct Entry {
+    long id = 0;
+    std::string label;
+    std::string extra;
+  };
+
+  std::optional<long> id_of(VocabularyKind kind, const std::string& label) const;
+  const Entry* entry_with_id(VocabularyKind kind, long id) const;
+  /// The label's id; a label not yet known gets the next free id (largest + 1), so that
+  /// ids already given never change.
+  long assign(VocabularyKind kind, const std::string& label);
+  /// Adds an entry as read. Returns false (and adds nothing) when the id or the label is
+  /// already taken.
+  bool add(VocabularyKind kind, Entry entry);
+  /// Entries in id order.
+  std::vector<Entry> entries(VocabularyKind kind) const;
+
+  /// Reads the three files of a folder; a missing file is an empty table.
+  static Vocabulary read_folder(const std::string& folder, std::vector<Diagnostic>& diagnostics);
+  /// Writes the three files atomically. Throws WriteError.
+  void write_folder(const std::string& folder) const;
+  std::string to_text(VocabularyKind kind) const;
+
+ private:
+  struct Table {
+    std::map<long, Entry> by_id;
+    std::unordered_map<std::string, long> by_label;
+  };
+  Table& table(VocabularyKind kind) { return tables_[static_cast<int>(kind)]; }
+  const Table& table(VocabularyKind kind) const { return tables_[static_cast<int>(kind)]; }
+
+  Table tables_[3];
+};
+
+}  // namespace foon
