@@ -120,6 +120,7 @@ class JsonReader {
       ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_lab_object) && ok;
       if (auto motion = string_at(entry, "motion_node", pointer, true)) {
         unit.motion.label = *motion;
+        unit.motion.line = locator_->find(pointer + "/motion_node").line;
       } else {
         ok = false;
       }
@@ -135,7 +136,10 @@ class JsonReader {
     AssignmentObject object{*label, strings_at(value, "states", pointer),
                             strings_at(value, "ingredients", pointer),
                             string_at(value, "container", pointer, false)};
-    return from_assignment_object(object);
+    ObjectNode node = from_assignment_object(object);
+    node.line = locator_->find(pointer).line;
+    for (auto& state : node.states) state.line = node.line;
+    return node;
   }
 
   // --- this library's shape ---------------------------------------------------------------
@@ -190,6 +194,7 @@ class JsonReader {
     if (!require_object(value, pointer, "an object node")) return std::nullopt;
     check_keys(value, pointer, {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients"});
     ObjectNode object;
+    object.line = locator_->find(pointer).line;
     const auto label = string_at(value, "object_label", pointer, true);
     if (!label) return std::nullopt;
     object.label = *label;
@@ -213,6 +218,7 @@ class JsonReader {
         if (!require_object(states[i], at, "a state")) return std::nullopt;
         check_keys(states[i], at, {"state_id", "state_label", "relative_object", "ingredients"});
         State state;
+        state.line = locator_->find(at).line;
         const auto state_label = string_at(states[i], "state_label", at, true);
         if (!state_label) return std::nullopt;
         state.label = *state_label;
@@ -242,6 +248,7 @@ class JsonReader {
     check_keys(value, pointer, {"motion_id", "motion_label", "composite", "time_fields", "start_time",
                                 "end_time", "actor", "success_rate"});
     MotionNode motion;
+    motion.line = locator_->find(pointer).line;
     const auto label = string_at(value, "motion_label", pointer, true);
     if (!label) return std::nullopt;
     motion.label = *label;

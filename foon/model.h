@@ -6,6 +6,7 @@
 /// written again in its own dialect gives back the same graph. Normalising is an explicit
 /// step of the merger, never of a reader.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,9 +20,13 @@ struct State {
   std::string label = {};
   std::optional<std::string> related_object = {};           ///< the text between '[' and ']'
   std::optional<std::vector<std::string>> ingredients = {};  ///< split on ',', nothing trimmed
+  std::size_t line = 0;  ///< where it was read (0: not read from a file); not part of equality
 
   bool is_plain() const { return !related_object && !ingredients; }
-  friend bool operator==(const State&, const State&) = default;
+  bool operator==(const State& other) const {
+    return id == other.id && label == other.label && related_object == other.related_object &&
+           ingredients == other.ingredients;
+  }
 };
 
 /// An object in a state, as one functional unit uses it.
@@ -35,10 +40,14 @@ struct ObjectNode {
   /// lab also writes a small number there on the final product of a recipe.
   std::string marker;
   std::vector<State> states;
+  std::size_t line = 0;  ///< where it was read (0: not read from a file); not part of equality
 
   bool in_motion() const { return motion_flag.value_or(0) == 1; }
   bool is_goal() const { return marker == "!"; }
-  friend bool operator==(const ObjectNode&, const ObjectNode&) = default;
+  bool operator==(const ObjectNode& other) const {
+    return id == other.id && label == other.label && motion_flag == other.motion_flag &&
+           marker == other.marker && states == other.states;
+  }
 };
 
 /// The manipulation of a functional unit.
@@ -51,8 +60,12 @@ struct MotionNode {
   std::vector<std::string> time_fields;
   std::string actor;         ///< "robot" or "human" in weighted FOONs; empty otherwise
   std::string success_rate;  ///< as written ("0.9"); empty when absent
+  std::size_t line = 0;      ///< where it was read (0: not read from a file); not part of equality
 
-  friend bool operator==(const MotionNode&, const MotionNode&) = default;
+  bool operator==(const MotionNode& other) const {
+    return id == other.id && label == other.label && composite == other.composite &&
+           time_fields == other.time_fields && actor == other.actor && success_rate == other.success_rate;
+  }
 };
 
 /// Where a functional unit was read.
@@ -73,6 +86,12 @@ struct FunctionalUnit {
   std::vector<Provenance> sources;
   /// Comment lines ('#...') that stood between the previous unit and this one.
   std::vector<std::string> comments_before;
+
+  /// The same content (sources and lines aside).
+  bool same_content(const FunctionalUnit& other) const {
+    return inputs == other.inputs && motion == other.motion && outputs == other.outputs &&
+           comments_before == other.comments_before;
+  }
 };
 
 /// The video id of a file: its name without folder and extension.

@@ -132,6 +132,7 @@ class TextReader {
   void read_object(const Fields& fields, std::size_t number) {
     start_unit_if_needed(number);
     ObjectNode object;
+    object.line = number;
     object.id = read_id(fields, number, "object");
     if (fields.size() < 2 || trim(fields.text[1]).empty()) {
       error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],
@@ -165,6 +166,7 @@ class TextReader {
 
   void read_state(const Fields& fields, std::size_t number) {
     State state;
+    state.line = number;
     state.id = read_id(fields, number, "state");
     if (current_object_ == nullptr) {
       error(number, 1,
@@ -225,6 +227,7 @@ class TextReader {
     motion_line_ = number;
     current_object_ = nullptr;
     MotionNode& motion = unit_.motion;
+    motion.line = number;
     motion.id = read_id(fields, number, "motion");
     if (fields.size() < 2 || trim(fields.text[1]).empty()) {
       error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],

@@ -1,0 +1,11 @@
+# The merger's own code is a library so that the tests use exactly what the tool runs.
+add_library(foon_merge STATIC
+  id_check.cc
+  labels.cc
+  likely_duplicates.cc
+  merge.cc
+)
+target_link_libraries(foon_merge PUBLIC foon yaml-cpp)
+
+add_executable(foon-merge main.cc)
+target_link_libraries(foon-merge PRIVATE foon_merge nlohmann_json::nlohmann_json)

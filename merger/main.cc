@@ -1,0 +1,227 @@
+// foon-merge: merges FOON subgraphs into one universal FOON.
+//
+// The command line is parsed and checked first (nothing is opened), then the merge runs;
+// library errors are caught once here and turned into one diagnostic and an exit code.
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foon/atomic_file.h"
+#include "foon/diagnostics.h"
+#include "foon/writers.h"
+#include "merger/merge.h"
+
+namespace {
+
+constexpr const char* tool = "foon-merge";
+
+constexpr const char* usage_text = R"(Usage: foon-merge [options] FILE... [-o OUTPUT]
+
+Merges FOON subgraphs into one universal FOON: the union of their functional units,
+duplicates removed, labels normalised and reconciled, every change reported.
+Each FILE may be in any dialect (lab with ids, id-less, the assignment's, either JSON
+shape); "-" reads standard input. Units keep the order of their first appearance.
+
+Options:
+  -o, --output FILE      write the merged FOON to FILE (atomically) instead of stdout
+  -f, --format FORMAT    idless (default), lab, assignment, json, json-lab or dot;
+                         without it, an OUTPUT ending in .json gets json, .dot gets dot
+  -m, --model MODEL      what makes two units the same: level1 (labels), level2 (+ states),
+                         level3 (+ ingredients; the default) or assignment
+      --labels FILE      reconciliation file (YAML) with the maps objects, states and
+                         motions of variant label to canonical label, e.g. "tongs: tong"
+      --index DIR        vocabulary index (FOON-object_index.txt, FOON-state_index.txt,
+                         FOON-motion_index.txt) to check ids against; lab output takes
+                         its ids from it
+      --write-index DIR  write the merged FOON's vocabulary index files to DIR; a label
+                         that had an id keeps it
+      --no-normalise     keep labels exactly as written (no trimming, no lower-casing)
+      --stats[=json]     print counts to stderr, as text or as one JSON object
+      --strict           treat every warning as an error
+  -q, --quiet            do not print the notes on changed labels
+  -h, --help             print this help and exit
+      --version          print the version and exit
+
+Exit status:
+  0  merged and written (warnings allowed)
+  2  usage error
+  3  bad input: a file is unreadable or malformed (with --strict, any warning);
+     nothing is written
+  4  the output could not be written; an existing output is left as it was
+)";
+
+struct Arguments {
+  std::vector<std::string> files;
+  std::string output = "-";
+  std::optional<foon::Format> format;
+  foon::ObjectModel model = foon::ObjectModel::level3;
+  std::string labels_file;
+  std::string index_folder;
+  std::string write_index_folder;
+  bool normalise = true;
+  bool stats = false;
+  bool stats_json = false;
+  bool strict = false;
+  bool quiet = false;
+};
+
+struct UsageError {
+  std::string message;
+};
+
+bool ends_with(const std::string& text, const std::string& tail) {
+  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+/// Returns nullopt when the run is over already (--help, --version).
+std::optional<Arguments> parse_arguments(int argc, char** argv) {
+  Arguments arguments;
+  std::vector<std::string> words(argv + 1, argv + argc);
+  bool only_files = false;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& word = words[i];
+    auto value = [&](const std::string& option) -> std::string {
+      if (i + 1 >= words.size()) throw UsageError{"option " + option + " needs a value"};
+      return words[++i];
+    };
+    if (only_files || word == "-" || word.empty() || word[0] != '-') {
+      arguments.files.push_back(word);
+    } else if (word == "--") {
+      only_files = true;
+    } else if (word == "-h" || word == "--help") {
+      std::cout << usage_text;
+      return std::nullopt;
+    } else if (word == "--version") {
+      std::cout << "foon-merge 0.1.0\n";
+      return std::nullopt;
+    } else if (word == "-o" || word == "--output") {
+      arguments.output = value(word);
+    } else if (word == "-f" || word == "--format") {
+      const std::string name = value(word);
+      arguments.format = foon::parse_format(name);
+      if (!arguments.format) {
+        throw UsageError{"unknown format '" + name + "'; expected idless, lab, assignment, json, json-lab or dot"};
+      }
+    } else if (word == "-m" || word == "--model") {
+      const std::string name = value(word);
+      const auto model = foon::parse_object_model(name);
+      if (!model) throw UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
+      arguments.model = *model;
+    } else if (word == "--labels") {
+      arguments.labels_file = value(word);
+    } else if (word == "--index") {
+      arguments.index_folder = value(word);
+    } else if (word == "--write-index") {
+      arguments.write_index_folder = value(word);
+    } else if (word == "--no-normalise" || word == "--no-normalize") {
+      arguments.normalise = false;
+    } else if (word == "--stats") {
+      arguments.stats = true;
+    } else if (word == "--stats=json") {
+      arguments.stats = arguments.stats_json = true;
+    } else if (word == "--stats=text") {
+      arguments.stats = true;
+    } else if (word == "--strict") {
+      arguments.strict = true;
+    } else if (word == "-q" || word == "--quiet") {
+      arguments.quiet = true;
+    } else {
+      throw UsageError{"unknown option '" + word + "'"};
+    }
+  }
+  if (arguments.files.empty()) throw UsageError{"no input FILE given"};
+  if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
+    throw UsageError{"standard input ('-') can be read only once"};
+  }
+  if (!arguments.format) {
+    arguments.format = ends_with(arguments.output, ".json") ? foon::Format::json
+                       : ends_with(arguments.output, ".dot") ? foon::Format::dot
+                                                             : foon::Format::idless;
+  }
+  return arguments;
+}
+
+void print_stats(const foon::merge::MergeStats& stats, bool as_json) {
+  if (as_json) {
+    nlohmann::ordered_json counts = {{"files_read", stats.files_read},
+                                     {"units_read", stats.units_read},
+                                     {"units_written", stats.units_written},
+                                     {"duplicates_removed", stats.duplicates_removed},
+                                     {"labels_reconciled", stats.labels_reconciled},
+                                     {"warnings", stats.warnings},
+                                     {"errors", stats.errors}};
+    std::cerr << counts.dump() << "\n";
+    return;
+  }
+  std::cerr << "files read:             " << stats.files_read << "\n"
+            << "units read:             " << stats.units_read << "\n"
+            << "distinct units written: " << stats.units_written << "\n"
+            << "duplicates removed:     " << stats.duplicates_removed << "\n"
+            << "labels reconciled:      " << stats.labels_reconciled << "\n"
+            << "warnings:               " << stats.warnings << "\n"
+            << "errors:                 " << stats.errors << "\n";
+}
+
+int run(const Arguments& arguments) {
+  foon::merge::MergeOptions options;
+  options.model = arguments.model;
+  options.normalise = arguments.normalise;
+  std::vector<foon::Diagnostic> setup;
+  if (!arguments.labels_file.empty()) options.rules = foon::merge::read_label_rules(arguments.labels_file, setup);
+  if (!arguments.index_folder.empty()) {
+    options.index = foon::Vocabulary::read_folder(arguments.index_folder, setup);
+    options.index_folder = arguments.index_folder;
+  }
+  if (foon::count_errors(setup) > 0) {
+    for (const auto& d : setup) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+    return foon::exit_code::bad_input;
+  }
+
+  foon::merge::MergeResult merged = foon::merge::merge_files(arguments.files, options);
+  merged.diagnostics.insert(merged.diagnostics.begin(), setup.begin(), setup.end());
+  for (auto& d : merged.diagnostics) {
+    if (arguments.strict && d.severity == foon::Severity::warning) d.severity = foon::Severity::error;
+    if (arguments.quiet && d.severity == foon::Severity::note) continue;
+    std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  }
+  merged.stats.warnings = foon::count_warnings(merged.diagnostics);
+  merged.stats.errors = foon::count_errors(merged.diagnostics);
+  if (arguments.stats) print_stats(merged.stats, arguments.stats_json);
+  if (merged.stats.errors > 0) {
+    std::cerr << tool << ": error: nothing written: " << merged.stats.errors << " error(s)\n";
+    return foon::exit_code::bad_input;
+  }
+
+  foon::Vocabulary vocabulary = foon::merge::vocabulary_of(merged, options.index);
+  foon::WriteOptions write_options;
+  write_options.vocabulary = &vocabulary;
+  foon::write_file_atomically(arguments.output, foon::write_foon(merged.foon, *arguments.format, write_options));
+  if (!arguments.write_index_folder.empty()) vocabulary.write_folder(arguments.write_index_folder);
+  return foon::exit_code::success;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const auto arguments = parse_arguments(argc, argv);
+    if (!arguments) return foon::exit_code::success;
+    return run(*arguments);
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": error: " << e.message << "\n"
+              << "Try 'foon-merge --help'.\n";
+    return foon::exit_code::usage;
+  } catch (const foon::WriteError& e) {
+    std::cerr << tool << ": error: " << e.what() << "\n";
+    return foon::exit_code::write_failed;
+  } catch (const foon::InputError& e) {
+    std::cerr << foon::format_diagnostic(tool, e.diagnostic()) << "\n";
+    return foon::exit_code::bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": error: internal error: " << e.what() << "\n";
+    return foon::exit_code::bad_input;
+  }
+}

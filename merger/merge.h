@@ -1,0 +1,55 @@
+#pragma once
+/// Merging FOON subgraphs into one universal FOON: the union of their functional units,
+/// duplicates removed by unit identity, labels normalised and reconciled, everything
+/// reported. Hash-based, so linear in the size of the inputs.
+
+#include <string>
+#include <vector>
+
+#include "foon/diagnostics.h"
+#include "foon/formats.h"
+#include "foon/vocabulary.h"
+#include "merger/labels.h"
+
+namespace foon::merge {
+
+struct MergeOptions {
+  ObjectModel model = ObjectModel::level3;  ///< unit identity
+  bool normalise = true;                   ///< trim, collapse blanks, lower-case
+  LabelRules rules;                        ///< the reconciliation file's maps
+  Vocabulary index;                        ///< ids to check against (may be empty)
+  std::string index_folder;                ///< where index came from, for messages
+  bool find_likely_duplicates = true;
+};
+
+struct MergeStats {
+  std::size_t files_read = 0;
+  std::size_t units_read = 0;
+  std::size_t units_written = 0;
+  std::size_t duplicates_removed = 0;
+  std::size_t labels_reconciled = 0;  ///< label uses changed by normalising or the rules
+  std::size_t warnings = 0;
+  std::size_t errors = 0;
+};
+
+struct MergeResult {
+  Foon foon;
+  std::vector<Diagnostic> diagnostics;  ///< in the order found: input problems, changes, checks
+  MergeStats stats;
+  /// The ids the inputs carried, checked: a written index keeps them.
+  std::vector<std::pair<long, std::string>> ids_seen[3];
+};
+
+/// Merges the files in order ("-" is standard input). Files that cannot be read are
+/// reported and their units left out; the caller decides (by the errors) whether to write.
+MergeResult merge_files(const std::vector<std::string>& files, const MergeOptions& options);
+
+/// Merges networks already read; names[i] is where foons[i] came from.
+MergeResult merge_foons(const std::vector<const Foon*>& foons, const std::vector<std::string>& names,
+                        const MergeOptions& options);
+
+/// The vocabulary of a merged FOON: the index's entries, then the ids the inputs carried,
+/// then new ids for labels that had none, in order of first appearance.
+Vocabulary vocabulary_of(const MergeResult& merged, const Vocabulary& index);
+
+}  // namespace foon::merge
