@@ -14,7 +14,7 @@ namespace foon {
 enum class Format {
   lab,         ///< text with ids: O<id>, S<id>, M<id>, flags, times (FOON_API's FOON-111)
   idless,      ///< text without ids, with flags and times (the revised lab subgraphs)
-  assignment,  ///< text without ids, flags or times (the course's universal FOON.txt)
+  assignment,  ///< text without ids, flags, times or '*' (the course's universal FOON.txt)
   json,        ///< this library's lossless JSON: {"functional_units": [...]}, with provenance
   json_lab,    ///< the lab's JSON list of units in the assignment's object model
   dot,         ///< Graphviz drawing (write only)

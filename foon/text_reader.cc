@@ -237,6 +237,7 @@ class TextReader {
       if (motion.label.size() > 1 && motion.label.back() == '*') {
         motion.composite = true;
         motion.label.pop_back();
+        saw_flags_or_times_ = true;  // the assignment's files have no '*' either
       }
     }
     std::size_t next = 2;

@@ -42,8 +42,10 @@ class TextWriter {
       assignment_object(to_assignment_object(node));
       return;
     }
-    std::string text = "O" + id(VocabularyKind::object, node.id, node.label) + "\t" + node.label + "\t" +
-                       std::to_string(node.motion_flag.value_or(0));
+    // What was not written (no flag in the assignment's files) is not invented, so that
+    // every file writes back as it was read.
+    std::string text = "O" + id(VocabularyKind::object, node.id, node.label) + "\t" + node.label;
+    if (node.motion_flag || !node.marker.empty()) text += "\t" + std::to_string(node.motion_flag.value_or(0));
     if (!node.marker.empty()) text += "\t" + node.marker;
     line(text);
     for (const auto& state : node.states) {
@@ -68,12 +70,11 @@ class TextWriter {
     }
     std::string text = "M" + id(VocabularyKind::motion, node.id, node.label) + "\t" + node.label +
                        (node.composite ? "*" : "");
-    if (!node.time_fields.empty()) {
-      for (const auto& field : node.time_fields) text += "\t" + field;
-    } else {
-      text += format_ == Format::lab ? "\tAssumed\tAssumed" : "\t<Assumed>";
+    for (const auto& field : node.time_fields) text += "\t" + field;
+    if (!node.actor.empty() || !node.success_rate.empty()) {
+      if (node.time_fields.empty()) text += format_ == Format::lab ? "\tAssumed\tAssumed" : "\t<Assumed>";
+      text += "\t" + node.actor;
     }
-    if (!node.actor.empty() || !node.success_rate.empty()) text += "\t" + node.actor;
     if (!node.success_rate.empty()) text += "\t" + node.success_rate;
     line(text);
   }

@@ -1,0 +1,37 @@
+include(GoogleTest)
+
+add_executable(foon_unit_tests
+  unit/atomic_file_test.cc
+  unit/graph_test.cc
+  unit/identity_test.cc
+  unit/json_test.cc
+  unit/merge_test.cc
+  unit/text_reader_test.cc
+  unit/vocabulary_test.cc
+  unit/writer_test.cc
+)
+target_link_libraries(foon_unit_tests PRIVATE foon foon_merge GTest::gtest_main)
+gtest_discover_tests(foon_unit_tests)
+
+# Dataset tests read the public FOON data beside the checkout. Without it they skip, unless
+# FOON_REQUIRE_DATASET=1 is set (as CI does), when they fail.
+add_executable(foon_dataset_tests
+  dataset/dataset_support.cc
+  dataset/merge_dataset_test.cc
+  dataset/read_dataset_test.cc
+)
+target_link_libraries(foon_dataset_tests PRIVATE foon foon_merge GTest::gtest_main)
+target_compile_definitions(foon_dataset_tests PRIVATE
+  FOON_DATA_DIR="${FOON_DATA_DIR}"
+  FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(foon_dataset_tests)
+
+# Golden tests of the command line: each folder under golden/<tool>/ is one case.
+file(GLOB golden_cases LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/golden/merge/*")
+foreach(case ${golden_cases})
+  if(IS_DIRECTORY ${case})
+    get_filename_component(name ${case} NAME)
+    add_test(NAME golden.merge.${name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_case.sh ${case} $<TARGET_FILE:foon-merge>)
+  endif()
+endforeach()

@@ -1,0 +1,142 @@
+// Every FOON file of the public data reads without an error, and writes back as it was.
+
+#include <fstream>
+#include <sstream>
+
+#include "dataset_support.h"
+#include "foon/formats.h"
+#include "foon/writers.h"
+
+namespace foon {
+namespace {
+
+using testing::data_dir;
+using testing::files_in;
+
+std::vector<std::string> every_foon_file() {
+  std::vector<std::string> files;
+  auto add = [&](const std::string& folder, const std::string& extension) {
+    const auto more = files_in(folder, extension);
+    files.insert(files.end(), more.begin(), more.end());
+  };
+  add("foon-lab/foon_api-FOON-111", ".txt");
+  add("foon-lab/foon_to_pddl-examples", ".txt");
+  add("foon-lab/task-tree-generation/subgraphs/TXT", ".txt");
+  add("foon-lab/task-tree-generation/subgraphs/JSON", ".json");
+  add("foon-assignment/expected-bfs", ".txt");
+  for (const char* file : {"foon-lab/task-tree-generation/universal_FOON.txt", "foon-lab/task-tree-generation/FOON.txt",
+                           "foon-assignment/FOON.txt"}) {
+    files.push_back(data_dir() + "/" + file);
+  }
+  return files;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+TEST(PublicData, EveryFoonFileReadsWithoutAnError) {
+  REQUIRE_DATASET();
+  const auto files = every_foon_file();
+  EXPECT_EQ(files.size(), 343u);
+  std::size_t warnings = 0;
+  for (const auto& file : files) {
+    const ReadResult result = read_file(file);
+    for (const auto& d : result.diagnostics) {
+      EXPECT_NE(d.severity, Severity::error) << format_diagnostic("read", d);
+    }
+    warnings += count_warnings(result.diagnostics);
+    EXPECT_FALSE(result.foon.units().empty()) << file;
+  }
+  // The quirks of the data, each read and warned about: see ReadText.IncompleteUnitsAreWarnedAbout.
+  EXPECT_EQ(warnings, 14u);
+}
+
+TEST(PublicData, TheDialectOfEachFolderIsDetected) {
+  REQUIRE_DATASET();
+  EXPECT_EQ(read_file(files_in("foon-lab/foon_api-FOON-111", ".txt")[0]).format, Format::lab);
+  EXPECT_EQ(read_file(files_in("foon-lab/task-tree-generation/subgraphs/TXT", ".txt")[0]).format, Format::idless);
+  EXPECT_EQ(read_file(files_in("foon-lab/task-tree-generation/subgraphs/JSON", ".json")[0]).format, Format::json_lab);
+  EXPECT_EQ(read_file(data_dir() + "/foon-assignment/FOON.txt").format, Format::assignment);
+  EXPECT_EQ(read_file(data_dir() + "/foon-lab/task-tree-generation/universal_FOON.txt").format, Format::lab);
+  // The lab's later merge keeps the composite marker: not quite the assignment's layout.
+  EXPECT_EQ(read_file(data_dir() + "/foon-lab/task-tree-generation/FOON.txt").format, Format::idless);
+}
+
+TEST(PublicData, EveryFileWrittenInItsOwnDialectReadsBackAsTheSameGraph) {
+  REQUIRE_DATASET();
+  for (const auto& file : every_foon_file()) {
+    const ReadResult first = read_file(file);
+    const std::string written = write_foon(first.foon, first.format);
+    const ReadResult second = first.format == Format::json_lab ? read_json(written, file) : read_text(written, file);
+    ASSERT_EQ(second.foon.units().size(), first.foon.units().size()) << file;
+    EXPECT_EQ(second.format, first.format) << file;
+    EXPECT_EQ(second.foon.header_comments, first.foon.header_comments) << file;
+    EXPECT_EQ(second.foon.object_count(), first.foon.object_count()) << file;
+    for (std::size_t i = 0; i < first.foon.units().size(); ++i) {
+      ASSERT_TRUE(second.foon.units()[i].same_content(first.foon.units()[i])) << file << " unit " << i;
+    }
+  }
+}
+
+TEST(PublicData, TheAssignmentFoonWritesBackByteForByte) {
+  REQUIRE_DATASET();
+  const std::string path = data_dir() + "/foon-assignment/FOON.txt";
+  const ReadResult result = read_file(path);
+  EXPECT_EQ(result.foon.units().size(), 2376u);
+  EXPECT_EQ(result.foon.object_count(), 4305u);  // distinct under level 3 = the assignment's count here
+  EXPECT_TRUE(write_foon(result.foon, Format::assignment) == read_bytes(path));
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// FOON.txt is the lab's universal FOON with the placeholder ids and the '*' removed, and
+// one more edit that SOURCE.md does not mention: 16 object lines "highball glas" became
+// "highball glass".
+TEST(PublicData, TheLabsUniversalFoonWrittenInTheAssignmentDialectIsTheAssignmentFoon) {
+  REQUIRE_DATASET();
+  const ReadResult universal = read_file(data_dir() + "/foon-lab/task-tree-generation/universal_FOON.txt");
+  const auto written = lines_of(write_foon(universal.foon, Format::assignment));
+  const auto course = lines_of(read_bytes(data_dir() + "/foon-assignment/FOON.txt"));
+  ASSERT_EQ(written.size(), course.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    if (written[i] == course[i]) continue;
+    ++differing;
+    EXPECT_EQ(written[i], "O\thighball glas") << "line " << i + 1;
+    EXPECT_EQ(course[i], "O\thighball glass") << "line " << i + 1;
+  }
+  EXPECT_EQ(differing, 16u);
+}
+
+TEST(PublicData, TheAssignmentFoonHasTheCoursesObjectCount) {
+  REQUIRE_DATASET();
+  const ReadResult result = read_file(data_dir() + "/foon-assignment/FOON.txt", ObjectModel::assignment);
+  EXPECT_EQ(result.foon.object_count(), 4305u);
+}
+
+TEST(PublicData, TheLabFilesWithIdsHoldTheirCountedUnits) {
+  REQUIRE_DATASET();
+  std::size_t units = 0;
+  for (const auto& file : files_in("foon-lab/foon_api-FOON-111", ".txt")) units += read_file(file).foon.units().size();
+  EXPECT_EQ(units, 2337u);
+}
+
+TEST(PublicData, ALabFileWrittenWithCrlfIsByteIdentical) {
+  REQUIRE_DATASET();
+  const std::string path = data_dir() + "/foon-lab/foon_api-FOON-111/0001-whipped_cream.txt";
+  WriteOptions crlf;
+  crlf.crlf = true;
+  EXPECT_TRUE(write_foon(read_file(path).foon, Format::lab, crlf) == read_bytes(path));
+}
+
+}  // namespace
+}  // namespace foon

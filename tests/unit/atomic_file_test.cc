@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "foon/atomic_file.h"
+#include "foon/diagnostics.h"
+
+namespace foon {
+namespace {
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::filesystem::path fresh_folder() {
+  const auto folder = std::filesystem::temp_directory_path() / ("foon-atomic-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+TEST(WriteFileAtomically, ReplacesTheFileWhole) {
+  const auto path = (fresh_folder() / "out.txt").string();
+  write_file_atomically(path, "old\n");
+  write_file_atomically(path, "new\n");
+  EXPECT_EQ(read_all(path), "new\n");
+}
+
+// A full disk, simulated with a file size limit in a child process: the write fails, the
+// old output stays as it was, and no temporary file is left behind.
+TEST(WriteFileAtomically, AFailedWriteLeavesTheOldFileIntact) {
+  const auto folder = fresh_folder();
+  const auto path = (folder / "universal.txt").string();
+  write_file_atomically(path, "the good universal FOON\n");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit{100, 100};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    try {
+      write_file_atomically(path, std::string(10000, 'x'));
+    } catch (const WriteError&) {
+      ::_exit(42);
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 42) << "the write should have failed";
+  EXPECT_EQ(read_all(path), "the good universal FOON\n");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder)) ++files;
+  EXPECT_EQ(files, 1u);
+}
+
+TEST(WriteFileAtomically, AMissingFolderIsAWriteError) {
+  EXPECT_THROW(write_file_atomically("/nonexistent-folder/out.txt", "x"), WriteError);
+}
+
+}  // namespace
+}  // namespace foon

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "foon/formats.h"
+#include "foon/writers.h"
+
+namespace foon {
+namespace {
+
+std::vector<std::string> messages(const ReadResult& result) {
+  std::vector<std::string> lines;
+  for (const auto& d : result.diagnostics) lines.push_back(format_diagnostic("test", d));
+  return lines;
+}
+
+constexpr const char* lab_json = R"json([
+    {
+        "input_nodes": [
+            {"label": "mixer", "states": ["off (ready)"], "ingredients": [], "container": "mixing bowl"},
+            {"label": "bowl", "states": [], "ingredients": ["salt", "pepper"], "container": null}
+        ],
+        "motion_node": "turn on",
+        "output_nodes": [
+            {"label": "mixer", "states": ["on"], "ingredients": [], "container": "mixing bowl"}
+        ]
+    }
+]
+)json";
+
+TEST(ReadJson, ReadsTheLabListShapeInTheAssignmentModel) {
+  const ReadResult result = read_json(lab_json, "0001.json");
+  EXPECT_TRUE(result.diagnostics.empty());
+  EXPECT_EQ(result.format, Format::json_lab);
+  ASSERT_EQ(result.foon.units().size(), 1u);
+  const auto& unit = result.foon.units()[0];
+  EXPECT_EQ(unit.motion.label, "turn on");
+  EXPECT_EQ(unit.inputs[0].states[1], (State{.label = "in", .related_object = "mixing bowl"}));
+  EXPECT_EQ(unit.inputs[1].states[0], (State{.label = "contains", .ingredients = std::vector<std::string>{"salt", "pepper"}}));
+  EXPECT_EQ(unit.inputs[1].line, 5u);
+  EXPECT_EQ(write_json_lab(result.foon), write_json_lab(read_json(write_json_lab(result.foon), "again.json").foon));
+}
+
+TEST(ReadJson, ThisLibrarysShapeRoundTripsEverything) {
+  const std::string text =
+      "# Source:\thttp://x\n//\nO12\tonion\t1\t!\nS3\tin\t[bowl]\nS4\tcontains\t{a, b}\n"
+      "M7\tpour*\t0:01\t0:05\trobot\t0.5\nO12\tonion\t0\n//\n";
+  const ReadResult text_read = read_text(text, "v.txt");
+  const std::string json = write_json(text_read.foon);
+  const ReadResult json_read = read_json(json, "v.json");
+  EXPECT_TRUE(json_read.diagnostics.empty()) << messages(json_read)[0];
+  EXPECT_EQ(json_read.format, Format::json);
+  ASSERT_EQ(json_read.foon.units().size(), 1u);
+  EXPECT_TRUE(json_read.foon.units()[0].same_content(text_read.foon.units()[0]));
+  EXPECT_EQ(json_read.foon.units()[0].sources, text_read.foon.units()[0].sources);
+  EXPECT_EQ(write_text(json_read.foon, Format::lab, {}), text);
+}
+
+TEST(ReadJson, AcceptsFoonApiStyleStartAndEndTimesAndObjectIngredients) {
+  const char* text = R"({"functional_units": [{
+    "input_nodes": [{"object_label": "bowl", "object_in_motion": 0,
+                     "object_states": [{"state_label": "contains"}], "ingredients": ["salt"]}],
+    "motion_node": {"motion_label": "pour", "start_time": "0:01", "end_time": "0:04"},
+    "output_nodes": [{"object_label": "bowl"}]}]})";
+  const ReadResult result = read_json(text, "api.json");
+  EXPECT_TRUE(result.diagnostics.empty());
+  const auto& unit = result.foon.units()[0];
+  EXPECT_EQ(unit.motion.time_fields, (std::vector<std::string>{"0:01", "0:04"}));
+  EXPECT_EQ(unit.inputs[0].states[0].ingredients, std::vector<std::string>{"salt"});
+}
+
+TEST(ReadJson, SyntaxErrorsNameLineAndColumn) {
+  EXPECT_EQ(messages(read_json("[\n  {\"a\": 1,,}\n]", "s.json")),
+            std::vector<std::string>{"test: error: s.json:2:11: invalid JSON: syntax error while parsing object key - "
+                                     "unexpected ','; expected string literal"});
+}
+
+TEST(ReadJson, ShapeErrorsNameTheValuesPlace) {
+  const char* text = "[\n  {\"input_nodes\": [{\"states\": []}],\n   \"output_nodes\": [],\n   \"motion\": \"x\"}\n]\n";
+  EXPECT_EQ(messages(read_json(text, "shape.json")), (std::vector<std::string>{
+      "test: warning: shape.json:4:14: unknown key \"motion\" is ignored",
+      "test: error: shape.json:2:20: missing \"label\"",
+      "test: warning: shape.json:3:20: functional unit has no output object",
+      "test: error: shape.json:2:3: missing \"motion_node\"",
+  }));
+}
+
+TEST(ReadJson, ATopLevelOfAnotherShapeIsAnError) {
+  EXPECT_EQ(messages(read_json("{\"units\": []}", "o.json")),
+            std::vector<std::string>{"test: error: o.json:1:1: expected a list of functional units or an object with "
+                                     "\"functional_units\""});
+}
+
+}  // namespace
+}  // namespace foon

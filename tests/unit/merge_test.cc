@@ -1,0 +1,188 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "foon/writers.h"
+#include "merger/merge.h"
+
+namespace foon::merge {
+namespace {
+
+std::vector<std::string> messages(const std::vector<Diagnostic>& diagnostics, Severity severity) {
+  std::vector<std::string> lines;
+  for (const auto& d : diagnostics) {
+    if (d.severity == severity) lines.push_back(format_diagnostic("test", d));
+  }
+  return lines;
+}
+
+MergeResult merge_texts(const std::vector<std::pair<std::string, std::string>>& files, MergeOptions options = {}) {
+  std::vector<Foon> foons;
+  std::vector<std::string> names;
+  for (const auto& [name, text] : files) {
+    foons.push_back(read_text(text, name, options.model).foon);
+    names.push_back(name);
+  }
+  std::vector<const Foon*> pointers;
+  for (const auto& foon : foons) pointers.push_back(&foon);
+  return merge_foons(pointers, names, options);
+}
+
+std::set<std::string> unit_keys(const Foon& foon, ObjectModel model = ObjectModel::level3) {
+  std::set<std::string> keys;
+  for (const auto& unit : foon.units()) keys.insert(unit_key(unit, model));
+  return keys;
+}
+
+constexpr const char* chop = "O\tonion\t1\nS\twhole\nO\tknife\t0\nM\tchop\t<0:05,0:10>\nO\tonion\t1\nS\tchopped\n//\n";
+constexpr const char* chop_again = "O\tknife\t1\nO\tonion\t0\nS\twhole\nM\tchop\t<1:05,1:10>\nO\tonion\t0\nS\tchopped\n//\n";
+constexpr const char* fry = "O\tonion\t1\nS\tchopped\nO\tpan\t0\nM\tfry\t<Assumed>\nO\tonion\t0\nS\tfried\n//\n";
+
+TEST(MergeSubgraphs, DuplicateUnitsFromTwoVideosCollapseToOne) {
+  const MergeResult merged = merge_texts({{"a.txt", chop}, {"b.txt", chop_again}});
+  ASSERT_EQ(merged.foon.units().size(), 1u);
+  EXPECT_EQ(merged.stats.units_read, 2u);
+  EXPECT_EQ(merged.stats.duplicates_removed, 1u);
+  const auto& unit = merged.foon.units()[0];
+  EXPECT_EQ(unit.motion.time_fields, std::vector<std::string>{"<0:05,0:10>"});  // the first one's
+  EXPECT_EQ(unit.sources, (std::vector<Provenance>{{"a.txt", 1, "a"}, {"b.txt", 1, "b"}}));
+}
+
+TEST(MergeSubgraphs, UnitsKeepTheOrderOfTheirFirstAppearance) {
+  const MergeResult merged = merge_texts({{"a.txt", fry}, {"b.txt", std::string(chop) + fry}});
+  ASSERT_EQ(merged.foon.units().size(), 2u);
+  EXPECT_EQ(merged.foon.units()[0].motion.label, "fry");
+  EXPECT_EQ(merged.foon.units()[1].motion.label, "chop");
+}
+
+TEST(MergeSubgraphs, IsCommutativeAndAssociativeAsASet) {
+  const std::string c = "O\tpot\t0\nM\tboil\t<Assumed>\nO\tpot\t0\nS\thot\n//\n";
+  const auto flat = unit_keys(merge_texts({{"a", chop}, {"b", fry}, {"c", c}}).foon);
+  EXPECT_EQ(unit_keys(merge_texts({{"c", c}, {"b", fry}, {"a", chop_again}}).foon), flat);
+  const std::string left = write_text(merge_texts({{"a", chop}, {"b", fry}}).foon, Format::idless, {});
+  const std::string right = write_text(merge_texts({{"b", fry}, {"c", c}}).foon, Format::idless, {});
+  EXPECT_EQ(unit_keys(merge_texts({{"left", left}, {"right", right}}).foon), flat);
+}
+
+TEST(MergeSubgraphs, TheObjectModelDecidesWhatIsADuplicate) {
+  const std::string raw_chop = "O\tonion\t1\nS\traw\nO\tknife\t0\nM\tchop\t<Assumed>\nO\tonion\t1\nS\tchopped\n//\n";
+  MergeOptions by_label;
+  by_label.model = ObjectModel::level1;
+  EXPECT_EQ(merge_texts({{"a", chop}, {"b", raw_chop}}).foon.units().size(), 2u);
+  EXPECT_EQ(merge_texts({{"a", chop}, {"b", raw_chop}}, by_label).foon.units().size(), 1u);
+}
+
+TEST(MergeSubgraphs, NormalisesLabelsAndReportsEachChangeOnce) {
+  const std::string shouting = "O\tOnion \t1\nS\twhole\nO\tknife\t0\nM\tchop\t<Assumed>\nO\tOnion \t1\nS\tchopped\n//\n";
+  const MergeResult merged = merge_texts({{"a.txt", chop}, {"b.txt", shouting}});
+  EXPECT_EQ(merged.foon.units().size(), 1u);
+  EXPECT_EQ(messages(merged.diagnostics, Severity::note),
+            std::vector<std::string>{"test: note: b.txt:1: object label 'Onion ' normalised to 'onion' (2 times)"});
+  EXPECT_EQ(merged.stats.labels_reconciled, 2u);
+}
+
+TEST(MergeSubgraphs, ATrailingStarLeftAfterTrimmingBecomesTheCompositeFlag) {
+  const MergeResult merged = merge_texts({{"a.txt", "O\tpot\t0\nM\tpour *\t<Assumed>\nO\tpot\t0\n//\n"}});
+  EXPECT_EQ(merged.foon.units()[0].motion.label, "pour");
+  EXPECT_TRUE(merged.foon.units()[0].motion.composite);
+}
+
+TEST(MergeSubgraphs, AReconciliationFileMapsVariantsEverywhereAndDropsStaleIds) {
+  MergeOptions options;
+  options.rules.objects = {{"tongs", "tong"}};
+  options.rules.file = "labels.yaml";
+  const std::string a = "O1\ttongs\t1\nO2\tbowl\t0\nS3\tcontains\t{tongs}\nM4\tpick\tAssumed\tAssumed\nO1\ttongs\t1\n//\n";
+  const MergeResult merged = merge_texts({{"a.txt", a}}, options);
+  const auto& unit = merged.foon.units()[0];
+  EXPECT_EQ(unit.inputs[0].label, "tong");
+  EXPECT_FALSE(unit.inputs[0].id.has_value());
+  EXPECT_EQ(unit.inputs[1].states[0].ingredients, std::vector<std::string>{"tong"});
+  EXPECT_EQ(messages(merged.diagnostics, Severity::note),
+            std::vector<std::string>{"test: note: a.txt:1: object label 'tongs' reconciled (labels.yaml) to 'tong' (3 times)"});
+}
+
+TEST(MergeSubgraphs, OneIdWithTwoLabelsIsReportedWithBothPlaces) {
+  const std::string a = "O7\tbowl\t0\nM1\tpour\tAssumed\tAssumed\nO7\tbowl\t0\n//\n";
+  const std::string b = "O5\tcup\t0\nO7\tplate\t0\nM1\tpour\tAssumed\tAssumed\nO5\tcup\t0\n//\n";
+  const MergeResult merged = merge_texts({{"a.txt", a}, {"b.txt", b}});
+  EXPECT_EQ(messages(merged.diagnostics, Severity::warning),
+            std::vector<std::string>{"test: warning: b.txt:2:1: object id 7 is 'plate' here but 'bowl' at a.txt:1"});
+}
+
+TEST(MergeSubgraphs, OneLabelWithTwoIdsAndDisagreementsWithTheIndexAreReported) {
+  MergeOptions options;
+  options.index.add(VocabularyKind::motion, {9, "stir", ""});
+  options.index_folder = "index";
+  const std::string a = "O7\tbowl\t0\nM1\tpour\tAssumed\tAssumed\nO7\tbowl\t0\n//\n";
+  const std::string b = "O8\tbowl\t0\nM9\tpour*\tAssumed\tAssumed\nO8\tbowl\t0\n//\n";
+  const MergeResult merged = merge_texts({{"a.txt", a}, {"b.txt", b}}, options);
+  EXPECT_EQ(messages(merged.diagnostics, Severity::warning), (std::vector<std::string>{
+      "test: warning: b.txt:1:1: object 'bowl' has id 8 here but 7 at a.txt:1",
+      "test: warning: b.txt:2:1: motion 'pour' has id 9 here but 1 at a.txt:2",
+      "test: warning: b.txt:2:1: motion id 9 is 'pour' here but 'stir' in index/FOON-motion_index.txt",
+  }));
+}
+
+TEST(MergeSubgraphs, ReportsLabelsThatAreProbablyTheSameWord) {
+  std::string text;
+  for (int i = 0; i < 4; ++i) text += "O\tdrinking glass\t0\nM\tfill\t<Assumed>\nO\tdrinking glass\t0\nS\tfull\n//\n";
+  text += "O\tdrinking glas\t0\nO\ttongs\t1\nM\tfill\t<Assumed>\nO\tdrinking glas\t0\nS\tfull\nO\ttong\t1\n//\n";
+  const MergeResult merged = merge_texts({{"a.txt", text}});
+  EXPECT_EQ(messages(merged.diagnostics, Severity::warning), (std::vector<std::string>{
+      "test: warning: a.txt:21: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first at a.txt:1) "
+      "are probably the same; if so, map one to the other in a reconciliation file (--labels)",
+      "test: warning: a.txt:26: object labels 'tong' (1 use) and 'tongs' (1 use, first at a.txt:22) "
+      "are probably the same; if so, map one to the other in a reconciliation file (--labels)",
+  }));
+}
+
+TEST(MergeSubgraphs, TwoCommonWordsOneLetterApartAreNotReported) {
+  std::string text;
+  for (int i = 0; i < 3; ++i) text += "O\tbowl\t0\nS\tfried\nM\tfill\t<Assumed>\nO\tbowl\t0\nS\tdried\n//\n";
+  EXPECT_TRUE(messages(merge_texts({{"a.txt", text}}).diagnostics, Severity::warning).empty());
+}
+
+TEST(MergeSubgraphs, VocabularyOfKeepsTheIdsTheInputsCarried) {
+  const std::string a = "O7\tbowl\t0\nM3\tpour\tAssumed\tAssumed\nO7\tbowl\t0\nS2\tfull\n//\n";
+  const std::string b = "O\tcup\t0\nM\tpour\t<Assumed>\nO\tcup\t0\n//\n";
+  const MergeResult merged = merge_texts({{"a.txt", a}, {"b.txt", b}});
+  const Vocabulary vocabulary = vocabulary_of(merged, {});
+  EXPECT_EQ(vocabulary.id_of(VocabularyKind::object, "bowl"), 7);
+  EXPECT_EQ(vocabulary.id_of(VocabularyKind::object, "cup"), 8);
+  EXPECT_EQ(vocabulary.id_of(VocabularyKind::motion, "pour"), 3);
+  EXPECT_EQ(vocabulary.id_of(VocabularyKind::state, "full"), 2);
+}
+
+std::string write_temporary(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "-" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(ReadLabelRules, ReadsTheThreeMapsAsText) {
+  const auto path = write_temporary("rules.yaml", "objects:\n  Tongs: tong\nstates:\n  on: off\nmotions:\n  pick and place: pick-and-place\n");
+  std::vector<Diagnostic> diagnostics;
+  const LabelRules rules = read_label_rules(path, diagnostics);
+  EXPECT_TRUE(diagnostics.empty());
+  EXPECT_EQ(rules.objects.at("tongs"), "tong");
+  EXPECT_EQ(rules.states.at("on"), "off");  // not the booleans of YAML 1.1
+  EXPECT_EQ(rules.motions.at("pick and place"), "pick-and-place");
+}
+
+TEST(ReadLabelRules, ReportsProblemsWithLineAndColumn) {
+  const auto path = write_temporary("bad-rules.yaml", "objects:\n  tongs: tong\n  tongs: tongs2\n  tong: pincers\nstats:\n  x: y\n");
+  std::vector<Diagnostic> diagnostics;
+  read_label_rules(path, diagnostics);
+  std::vector<std::string> lines;
+  for (const auto& d : diagnostics) lines.push_back(format_diagnostic("test", d));
+  EXPECT_EQ(lines, (std::vector<std::string>{
+      "test: error: " + path + ":3:3: duplicate key 'tongs' in 'objects'",
+      "test: warning: " + path + ":2:10: 'tong' is itself mapped to 'pincers'; rules are applied once, not in chains",
+      "test: error: " + path + ":5:1: unknown key 'stats'; did you mean 'states'?",
+  }));
+}
+
+}  // namespace
+}  // namespace foon::merge

@@ -1,0 +1,167 @@
+#include <gtest/gtest.h>
+
+#include "foon/formats.h"
+
+namespace foon {
+namespace {
+
+std::vector<std::string> messages(const ReadResult& result) {
+  std::vector<std::string> lines;
+  for (const auto& d : result.diagnostics) lines.push_back(format_diagnostic("test", d));
+  return lines;
+}
+
+constexpr const char* lab_unit =
+    "# Source:\thttps://www.youtube.com/watch?v=x\r\n"
+    "//\r\n"
+    "O12\tonion\t1\r\n"
+    "S3\twhole\r\n"
+    "S7\ton\t[cutting board]\r\n"
+    "O9\tknife\t0\r\n"
+    "M4\tslice*\t0:12\t0:41\r\n"
+    "O12\tonion\t0\t!\r\n"
+    "S5\tsliced\r\n"
+    "S8\tcontains\t{salt, pepper}\r\n"
+    "//\r\n";
+
+TEST(ReadText, ReadsTheLabDialectWithIds) {
+  const ReadResult result = read_text(lab_unit, "a.txt");
+  EXPECT_TRUE(result.diagnostics.empty()) << messages(result)[0];
+  EXPECT_EQ(result.format, Format::lab);
+  ASSERT_EQ(result.foon.units().size(), 1u);
+  const FunctionalUnit& unit = result.foon.units()[0];
+  EXPECT_EQ(result.foon.header_comments, std::vector<std::string>{"# Source:\thttps://www.youtube.com/watch?v=x"});
+  ASSERT_EQ(unit.inputs.size(), 2u);
+  EXPECT_EQ(unit.inputs[0].id, 12);
+  EXPECT_EQ(unit.inputs[0].label, "onion");
+  EXPECT_TRUE(unit.inputs[0].in_motion());
+  EXPECT_EQ(unit.inputs[0].states[1].related_object, "cutting board");
+  EXPECT_EQ(unit.motion.label, "slice");
+  EXPECT_TRUE(unit.motion.composite);
+  EXPECT_EQ(unit.motion.id, 4);
+  EXPECT_EQ(unit.motion.time_fields, (std::vector<std::string>{"0:12", "0:41"}));
+  ASSERT_EQ(unit.outputs.size(), 1u);
+  EXPECT_TRUE(unit.outputs[0].is_goal());
+  EXPECT_EQ(unit.outputs[0].states[1].ingredients, (std::vector<std::string>{"salt", " pepper"}));
+  EXPECT_EQ(unit.sources, (std::vector<Provenance>{{"a.txt", 3, "a"}}));
+}
+
+TEST(ReadText, CrlfLfBomMissingFinalNewlineAndTrailingBlanksAllReadAlike) {
+  const std::string lf = "//\nO\tonion\t1\nS\twhole\nM\tslice\t<Assumed>\nO\tonion\t0\nS\tsliced\n//\n";
+  const std::string quirky = "\xEF\xBB\xBF//\r\nO\tonion\t1\t\r\nS\twhole\t \nM\tslice\t<Assumed>\nO\tonion\t0\nS\tsliced\n//";
+  const ReadResult plain = read_text(lf, "lf.txt");
+  const ReadResult odd = read_text(quirky, "odd.txt");
+  EXPECT_TRUE(odd.diagnostics.empty()) << messages(odd)[0];
+  ASSERT_EQ(odd.foon.units().size(), 1u);
+  EXPECT_TRUE(odd.foon.units()[0].same_content(plain.foon.units()[0]));
+  EXPECT_EQ(odd.format, Format::idless);
+}
+
+TEST(ReadText, EveryTimeNotationIsKeptAsWritten) {
+  for (const std::string times : {"<0:12,0:41>", "<1:06-1:10>", "<Assumed>", "<1:54-1:57,1:58-2:01>", "0:12\t1:02:03",
+                                  "Assumed\tAssumed", "assumed\tassumed", "1:16\t1:19:50"}) {
+    const ReadResult result = read_text("O\tpot\t0\nM\tstir\t" + times + "\nO\tpot\t0\n//\n", "t.txt");
+    EXPECT_TRUE(result.diagnostics.empty()) << times;
+    ASSERT_EQ(result.foon.units().size(), 1u);
+    std::string joined;
+    for (const auto& field : result.foon.units()[0].motion.time_fields) joined += (joined.empty() ? "" : "\t") + field;
+    EXPECT_EQ(joined, times);
+  }
+}
+
+TEST(ReadText, ReadsActorAndSuccessRateAfterEitherTimeNotation) {
+  const ReadResult a = read_text("O\tpot\t0\nM\tstir\t<Assumed>\trobot\t0.8\nO\tpot\t0\n//\n", "a.txt");
+  const ReadResult b = read_text("O1\tpot\t0\nM2\tstir\t0:01\t0:05\thuman\t0.25\nO1\tpot\t0\n//\n", "b.txt");
+  EXPECT_TRUE(a.diagnostics.empty());
+  EXPECT_TRUE(b.diagnostics.empty());
+  EXPECT_EQ(a.foon.units()[0].motion.actor, "robot");
+  EXPECT_EQ(a.foon.units()[0].motion.success_rate, "0.8");
+  EXPECT_EQ(b.foon.units()[0].motion.actor, "human");
+  EXPECT_EQ(b.foon.units()[0].motion.success_rate, "0.25");
+}
+
+TEST(ReadText, DetectsTheAssignmentDialectByItsMissingFlagsAndTimes) {
+  const ReadResult result = read_text("# Date created:\t21.10.2021\n//\nO\tonion\nS\twhole\nM\tchop\nO\tonion\nS\tchopped\n//\n", "FOON.txt");
+  EXPECT_EQ(result.format, Format::assignment);
+  EXPECT_FALSE(result.foon.units()[0].inputs[0].motion_flag.has_value());
+}
+
+TEST(ReadText, KeepsTextAsWritten) {
+  const ReadResult result = read_text("O\tBowl \t0\nS\tcontains\t{ peanut butter,jam}\nM\tspread\t<Assumed>\nO\tBowl \t0\n//\n", "k.txt");
+  const auto& input = result.foon.units()[0].inputs[0];
+  EXPECT_EQ(input.label, "Bowl ");
+  EXPECT_EQ(input.states[0].ingredients, (std::vector<std::string>{" peanut butter", "jam"}));
+}
+
+TEST(ReadText, ReportsEveryMalformedLineAndGoesOn) {
+  const std::string text =
+      "S\twhole\n"                 // 1: state before any object
+      "O\tonion\t2\n"              // 2: bad flag
+      "S\tin\t[bowl\n"             // 3: unclosed [
+      "S\tcontains\t{salt\n"       // 4: unclosed {
+      "S\tcut\tbowl\n"             // 5: third field of unknown shape
+      "Ox\tknife\t0\n"             // 6: non-numeric id
+      "X\twhat\n"                  // 7: unknown line kind
+      "M\tslice\t<0:01,0:02>\tcook\n"  // 8: bad actor
+      "O\tonion\t0\n"
+      "//\n"
+      "O\tpot\t0\n"
+      "M\tstir\t<Assumed>\trobot\t1.5\n"  // 12: bad rate
+      "O\tpot\t0\n"
+      "//\n";
+  const ReadResult result = read_text(text, "bad.txt");
+  EXPECT_EQ(messages(result), (std::vector<std::string>{
+      "test: error: bad.txt:1:1: state line before any object",
+      "test: error: bad.txt:2:9: the motion identifier must be 0 or 1, not '2'",
+      "test: error: bad.txt:3:6: unclosed '[' in related object '[bowl'",
+      "test: error: bad.txt:4:12: unclosed '{' in ingredients '{salt'",
+      "test: error: bad.txt:5:7: a state's third field must be [related object] or {ingredients}, not 'bowl'",
+      "test: error: bad.txt:6:2: object id 'x' is not a number",
+      "test: error: bad.txt:7:1: a line must start with O (object), S (state), M (motion), '//' (end of unit) or '#' (comment)",
+      "test: error: bad.txt:8:21: the actor must be 'robot' or 'human', not 'cook'",
+      "test: error: bad.txt:12:24: the success rate must be a number from 0 to 1, not '1.5'",
+  }));
+  EXPECT_EQ(result.foon.units().size(), 2u);
+}
+
+TEST(ReadText, IncompleteUnitsAreWarnedAbout) {
+  const std::string text =
+      "O\tonion\t0\n"
+      "//\n"                        // a unit without a motion
+      "O\tbowl\t0\n"
+      "M\tpour\t<Assumed>\n"
+      "//\n"                        // without outputs
+      "M\tstir\t<Assumed>\n"
+      "O\tpot\t0\n"
+      "//\n"                        // without inputs
+      "O\tpot\t0\n"
+      "M\tstir\t<Assumed>\n"
+      "O\tpot\t0\n"
+      "M\tserve\t<Assumed>\n"       // a '//' is missing
+      "O\tplate\t00\n"
+      "//\n";
+  const ReadResult result = read_text(text, "w.txt");
+  EXPECT_EQ(messages(result), (std::vector<std::string>{
+      "test: warning: w.txt:1: functional unit has no motion line; its 1 object(s) are not read",
+      "test: warning: w.txt:3: functional unit has no output object",
+      "test: warning: w.txt:6: functional unit has no input object",
+      "test: warning: w.txt:12:1: second motion line in one functional unit (the first is on line 10); a '//' is "
+      "probably missing: this line is not read and the objects after it are outputs of the first motion",
+      "test: warning: w.txt:13:9: the motion identifier '00' is read as 0",
+  }));
+  ASSERT_EQ(result.foon.units().size(), 3u);
+  EXPECT_EQ(result.foon.units()[2].outputs.size(), 2u);
+}
+
+TEST(ReadText, AnEmptyFileIsAWarning) {
+  EXPECT_EQ(messages(read_text("# nothing\n", "e.txt")),
+            std::vector<std::string>{"test: warning: e.txt: the file holds no functional unit"});
+}
+
+TEST(ReadFile, AMissingFileIsAnError) {
+  EXPECT_EQ(messages(read_file("/nonexistent/x.txt")),
+            std::vector<std::string>{"test: error: /nonexistent/x.txt: cannot open the file"});
+}
+
+}  // namespace
+}  // namespace foon

@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include "foon/formats.h"
+#include "foon/writers.h"
+
+namespace foon {
+namespace {
+
+constexpr const char* idless =
+    "# Source:\thttps://example.org/v\n"
+    "//\n"
+    "O\tonion\t1\n"
+    "S\twhole\n"
+    "S\ton\t[cutting board]\n"
+    "O\tknife\t0\n"
+    "M\tslice\t<0:12,0:41>\n"
+    "O\tonion\t1\n"
+    "S\tsliced\n"
+    "S\ton\t[cutting board]\n"
+    "//\n"
+    "O\tbowl\t0\n"
+    "S\tempty\n"
+    "O\tonion\t1\n"
+    "S\tsliced\n"
+    "S\ton\t[cutting board]\n"
+    "M\tpour*\t0:50\t1:02\n"
+    "O\tbowl\t0\n"
+    "S\tcontains\t{onion}\n"
+    "O\tonion\t1\n"
+    "S\tsliced\n"
+    "S\tin\t[bowl]\n"
+    "//\n";
+
+TEST(WriteText, TheIdlessDialectRoundTripsByteForByte) {
+  EXPECT_EQ(write_text(read_text(idless, "v.txt").foon, Format::idless, {}), idless);
+}
+
+TEST(WriteText, TheLabDialectTakesIdsFromTheVocabularyAndUsesCrlfWhenAsked) {
+  Vocabulary vocabulary;
+  vocabulary.add(VocabularyKind::object, {278, "onion", ""});
+  const Foon foon = read_text(idless, "v.txt").foon;
+  WriteOptions options;
+  options.crlf = true;
+  options.vocabulary = &vocabulary;
+  const std::string lab = write_text(foon, Format::lab, options);
+  const std::string start =
+      "# Source:\thttps://example.org/v\r\n//\r\nO278\tonion\t1\r\nS0\twhole\r\nS1\ton\t[cutting board]\r\n"
+      "O279\tknife\t0\r\nM0\tslice\t<0:12,0:41>\r\n";
+  EXPECT_EQ(lab.substr(0, start.size()), start);
+  EXPECT_EQ(vocabulary.id_of(VocabularyKind::object, "bowl"), 280);
+  EXPECT_EQ(vocabulary.id_of(VocabularyKind::motion, "pour"), 1);
+  const ReadResult again = read_text(lab, "v-lab.txt");
+  EXPECT_EQ(again.format, Format::lab);
+  EXPECT_EQ(write_text(again.foon, Format::idless, {}), idless);
+}
+
+TEST(WriteText, TheAssignmentDialectUsesTheCoursesLayout) {
+  const std::string expected =
+      "# Source:\thttps://example.org/v\n"
+      "//\n"
+      "O\tonion\nS\twhole\nS\tin\t[cutting board]\nO\tknife\nM\tslice\nO\tonion\nS\tsliced\nS\tin\t[cutting board]\n"
+      "//\n"
+      "O\tbowl\nS\tempty\nO\tonion\nS\tsliced\nS\tin\t[cutting board]\nM\tpour\nO\tbowl\nS\tcontains\t{onion}\n"
+      "O\tonion\nS\tsliced\nS\tin\t[bowl]\n"
+      "//\n";
+  EXPECT_EQ(write_text(read_text(idless, "v.txt").foon, Format::assignment, {}), expected);
+}
+
+TEST(WriteText, FlagsAndTimesThatWereNotWrittenAreNotInvented) {
+  const Foon foon = read_text("//\nO\tonion\nM\tchop\nO\tonion\t0\t!\nS\tchopped\n//\n", "a.txt").foon;
+  EXPECT_EQ(write_text(foon, Format::lab, {}), "//\nO0\tonion\nM0\tchop\nO0\tonion\t0\t!\nS0\tchopped\n//\n");
+}
+
+TEST(WriteDot, DrawsObjectsAsGreenCirclesAndMotionsAsRedBoxesLeftToRight) {
+  const Foon foon = read_text("O\tonion\t1\nS\twhole\nM\tslice\t<0:12,0:41>\nO\tonion\t1\nS\tsliced\n//\n", "d.txt").foon;
+  EXPECT_EQ(write_dot(foon),
+            "digraph foon {\n"
+            "  rankdir=LR;\n"
+            "  node [fontname=\"Helvetica\", fontsize=11];\n"
+            "  n0 [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"slice\\n0:12\u20130:41\"];\n"
+            "  n1 [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"onion\\nwhole\"];\n"
+            "  n2 [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"onion\\nsliced\"];\n"
+            "  n1 -> n0;\n"
+            "  n0 -> n2;\n"
+            "}\n");
+}
+
+TEST(TimeRangeText, ShowsStartAndEndOrNothingWhenAssumed) {
+  MotionNode motion;
+  motion.time_fields = {"0:12", "0:41"};
+  EXPECT_EQ(time_range_text(motion), "0:12\u20130:41");
+  motion.time_fields = {"<Assumed>"};
+  EXPECT_EQ(time_range_text(motion), "");
+  motion.time_fields = {"<1:06-1:10>"};
+  EXPECT_EQ(time_range_text(motion), "1:06-1:10");
+}
+
+}  // namespace
+}  // namespace foon
