@@ -4,13 +4,32 @@
 
 namespace foon {
 
+Foon::Foon(Foon&& other) noexcept { *this = std::move(other); }
+
+Foon& Foon::operator=(Foon&& other) noexcept {
+  model_ = other.model_;
+  graph_.swap(other.graph_);
+  units_ = std::move(other.units_);
+  objects_ = std::move(other.objects_);
+  object_vertices_ = std::move(other.object_vertices_);
+  motion_vertices_ = std::move(other.motion_vertices_);
+  object_index_ = std::move(other.object_index_);
+  key_buffer_ = std::move(other.key_buffer_);
+  header_comments = std::move(other.header_comments);
+  trailing_comments = std::move(other.trailing_comments);
+  leading_separator = other.leading_separator;
+  return *this;
+}
+
 std::size_t Foon::intern_object(const ObjectNode& object) {
-  auto [it, inserted] = object_index_.try_emplace(object_key(object, model_), objects_.size());
-  if (inserted) {
-    objects_.push_back(object);
-    object_vertices_.push_back(boost::add_vertex(NodeProperties{NodeKind::object, it->second}, graph_));
-  }
-  return it->second;
+  key_buffer_.clear();
+  append_object_key(object, model_, key_buffer_);
+  if (const auto found = object_index_.find(key_buffer_); found != object_index_.end()) return found->second;
+  const std::size_t index = objects_.size();
+  object_index_.emplace(key_buffer_, index);
+  objects_.push_back(object);
+  object_vertices_.push_back(boost::add_vertex(NodeProperties{NodeKind::object, index}, graph_));
+  return index;
 }
 
 std::size_t Foon::add_unit(FunctionalUnit unit) {

@@ -25,12 +25,20 @@ struct NodeProperties {
   std::size_t index = 0;  ///< into Foon::object(i) for objects, Foon::units() for motions
 };
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, NodeProperties>;
+// Edges in a vector rather than Boost's default list: one allocation per edge saved, and
+// edges are never removed.
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, NodeProperties,
+                                    boost::no_property, boost::no_property, boost::vecS>;
 using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
 
 class Foon {
  public:
   explicit Foon(ObjectModel model = ObjectModel::level3) : model_(model) {}
+  Foon(const Foon&) = default;
+  Foon& operator=(const Foon&) = default;
+  /// Boost 1.74's adjacency_list copies when moved; swapping it makes moves cheap.
+  Foon(Foon&& other) noexcept;
+  Foon& operator=(Foon&& other) noexcept;
 
   ObjectModel model() const { return model_; }
 
@@ -61,6 +69,8 @@ class Foon {
   std::vector<std::string> header_comments;
   /// Comment lines after the last unit.
   std::vector<std::string> trailing_comments;
+  /// Whether a '//' line opens the units (most files have one; some start with an object).
+  bool leading_separator = true;
 
  private:
   std::size_t intern_object(const ObjectNode& object);
@@ -72,6 +82,7 @@ class Foon {
   std::vector<Vertex> object_vertices_;
   std::vector<Vertex> motion_vertices_;
   std::unordered_map<std::string, std::size_t> object_index_;
+  std::string key_buffer_;  // reused by intern_object
 };
 
 }  // namespace foon

@@ -1,6 +1,7 @@
 #include "foon/identity.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "foon/text_util.h"
 
@@ -13,29 +14,109 @@ constexpr char field_separator = '\x1f';
 constexpr char item_separator = '\x1e';
 constexpr char group_separator = '\x1d';
 
-std::string join_sorted(std::vector<std::string> items) {
-  std::sort(items.begin(), items.end());
-  std::string joined;
-  for (const auto& item : items) {
-    joined += item;
-    joined += item_separator;
-  }
-  return joined;
+/// Buffers reused from key to key, so that building a key allocates only while they grow:
+/// keys are built for every object read, and this is the reader's hot path.
+struct Scratch {
+  std::vector<std::string> parts;
+  std::vector<std::size_t> order;
+  std::vector<std::string_view> words;
+};
+thread_local Scratch object_scratch;
+thread_local Scratch unit_scratch;
+
+std::string_view lower_rtrim_view(std::string_view text, std::string& buffer) {
+  buffer.assign(rtrim(text));
+  for (char& c : buffer) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return buffer;
 }
 
-std::string state_key(const State& state, bool with_ingredients) {
-  std::string key = state.label;
-  if (state.related_object) key += field_separator + ("[" + *state.related_object);
-  if (state.ingredients && with_ingredients) {
-    key += field_separator;
-    key += '{';
-    key += join_sorted(*state.ingredients);
+std::string lower_rtrim(std::string_view text) { return to_lower(rtrim(text)); }
+
+/// Appends the words sorted, each followed by item_separator.
+void append_sorted(std::string& out, std::vector<std::string_view>& words) {
+  std::sort(words.begin(), words.end());
+  for (const auto word : words) {
+    out += word;
+    out += item_separator;
   }
-  return key;
 }
 
-std::string lower_rtrim(std::string_view text) {
-  return to_lower(rtrim(text));
+void append_sorted_ingredients(std::string& out, const std::vector<std::string>& ingredients, Scratch& scratch) {
+  scratch.words.assign(ingredients.begin(), ingredients.end());
+  append_sorted(out, scratch.words);
+}
+
+/// Appends parts[0..count) in sorted order, each followed by item_separator.
+void append_sorted_parts(std::string& out, Scratch& scratch, std::size_t count) {
+  scratch.order.resize(count);
+  for (std::size_t i = 0; i < count; ++i) scratch.order[i] = i;
+  std::sort(scratch.order.begin(), scratch.order.end(),
+            [&](std::size_t a, std::size_t b) { return scratch.parts[a] < scratch.parts[b]; });
+  for (const auto i : scratch.order) {
+    out += scratch.parts[i];
+    out += item_separator;
+  }
+}
+
+/// Makes parts hold at least count strings (their buffers are kept for the next key).
+void reserve_parts(Scratch& scratch, std::size_t count) {
+  if (scratch.parts.size() < count) scratch.parts.resize(count);
+}
+
+void append_assignment_key(std::string& out, const ObjectNode& object) {
+  Scratch& scratch = object_scratch;
+  reserve_parts(scratch, object.states.size() + 1);
+  std::string& label = scratch.parts[object.states.size()];
+  out += lower_rtrim_view(object.label, label);
+  out += group_separator;
+  const std::vector<std::string>* ingredients = nullptr;
+  const std::string* container = nullptr;
+  std::size_t plain = 0;
+  for (const auto& state : object.states) {
+    if (state.ingredients) {
+      ingredients = &*state.ingredients;
+    } else if (state.related_object) {
+      container = &*state.related_object;
+    } else {
+      lower_rtrim_view(state.label, scratch.parts[plain++]);
+    }
+  }
+  append_sorted_parts(out, scratch, plain);
+  out += group_separator;
+  if (ingredients) append_sorted_ingredients(out, *ingredients, scratch);
+  out += group_separator;
+  if (container) {
+    out += '[';
+    out += *container;
+  }
+}
+
+void append_object_key(std::string& out, const ObjectNode& object, ObjectModel model) {
+  if (model == ObjectModel::assignment) {
+    append_assignment_key(out, object);
+    return;
+  }
+  out += object.label;
+  if (model == ObjectModel::level1) return;
+  Scratch& scratch = object_scratch;
+  reserve_parts(scratch, object.states.size());
+  for (std::size_t i = 0; i < object.states.size(); ++i) {
+    const State& state = object.states[i];
+    std::string& part = scratch.parts[i];
+    part.assign(state.label);
+    if (state.related_object) {
+      part += field_separator;
+      part += '[';
+      part += *state.related_object;
+    }
+    if (state.ingredients && model == ObjectModel::level3) {
+      part += field_separator;
+      part += '{';
+      append_sorted_ingredients(part, *state.ingredients, scratch);
+    }
+  }
+  out += group_separator;
+  append_sorted_parts(out, scratch, object.states.size());
 }
 
 }  // namespace
@@ -87,47 +168,50 @@ ObjectNode from_assignment_object(const AssignmentObject& object) {
 }
 
 std::string object_key(const AssignmentObject& object) {
-  std::string key = object.label;
-  key += group_separator;
-  key += join_sorted(object.states);
-  key += group_separator;
-  key += join_sorted(object.ingredients);
-  key += group_separator;
-  if (object.container) key += "[" + *object.container;
-  return key;
+  return object_key(from_assignment_object(object), ObjectModel::assignment);
+}
+
+void append_object_key(const ObjectNode& object, ObjectModel model, std::string& out) {
+  append_object_key(out, object, model);
 }
 
 std::string object_key(const ObjectNode& object, ObjectModel model) {
-  if (model == ObjectModel::assignment) return object_key(to_assignment_object(object));
-  std::string key = object.label;
-  if (model == ObjectModel::level1) return key;
-  std::vector<std::string> states;
-  states.reserve(object.states.size());
-  for (const auto& state : object.states) {
-    states.push_back(state_key(state, model == ObjectModel::level3));
-  }
-  key += group_separator;
-  key += join_sorted(std::move(states));
+  std::string key;
+  append_object_key(key, object, model);
   return key;
 }
 
-std::string unit_key(const FunctionalUnit& unit, ObjectModel model) {
-  auto side_key = [model](const std::vector<ObjectNode>& objects) {
-    std::vector<std::string> keys;
-    keys.reserve(objects.size());
-    for (const auto& object : objects) keys.push_back(object_key(object, model));
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    std::string joined;
-    for (const auto& key : keys) {
-      joined += key;
-      joined += '\n';  // objects never hold a newline
+void append_unit_key(const FunctionalUnit& unit, ObjectModel model, std::string& out) {
+  Scratch& scratch = unit_scratch;
+  std::string motion_buffer;
+  out += model == ObjectModel::assignment ? lower_rtrim_view(unit.motion.label, motion_buffer)
+                                          : std::string_view(unit.motion.label);
+  for (const auto* side : {&unit.inputs, &unit.outputs}) {
+    out += '\t';
+    reserve_parts(scratch, side->size());
+    for (std::size_t i = 0; i < side->size(); ++i) {
+      scratch.parts[i].clear();
+      append_object_key(scratch.parts[i], (*side)[i], model);
     }
-    return joined;
-  };
-  const std::string motion =
-      model == ObjectModel::assignment ? lower_rtrim(unit.motion.label) : unit.motion.label;
-  return motion + '\t' + side_key(unit.inputs) + '\t' + side_key(unit.outputs);
+    // Sorted, each distinct key once: order and repetition do not matter.
+    scratch.order.resize(side->size());
+    for (std::size_t i = 0; i < side->size(); ++i) scratch.order[i] = i;
+    std::sort(scratch.order.begin(), scratch.order.end(),
+              [&](std::size_t a, std::size_t b) { return scratch.parts[a] < scratch.parts[b]; });
+    const std::string* previous = nullptr;
+    for (const auto i : scratch.order) {
+      if (previous && *previous == scratch.parts[i]) continue;
+      previous = &scratch.parts[i];
+      out += scratch.parts[i];
+      out += '\n';  // objects never hold a newline
+    }
+  }
+}
+
+std::string unit_key(const FunctionalUnit& unit, ObjectModel model) {
+  std::string key;
+  append_unit_key(unit, model, key);
+  return key;
 }
 
 }  // namespace foon

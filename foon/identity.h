@@ -44,9 +44,12 @@ ObjectNode from_assignment_object(const AssignmentObject& object);
 
 std::string object_key(const ObjectNode& object, ObjectModel model);
 std::string object_key(const AssignmentObject& object);
+/// object_key appended to out: with a reused buffer, a key costs no allocation.
+void append_object_key(const ObjectNode& object, ObjectModel model, std::string& out);
 
 /// Same motion label, same set of input keys, same set of output keys (order and
 /// repetition ignored). The composite marker and the times are not part of it.
 std::string unit_key(const FunctionalUnit& unit, ObjectModel model);
+void append_unit_key(const FunctionalUnit& unit, ObjectModel model, std::string& out);
 
 }  // namespace foon

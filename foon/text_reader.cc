@@ -11,17 +11,22 @@ namespace foon {
 
 namespace {
 
-/// The fields of a tab-separated line, with the 1-based column where each starts.
+/// The fields of a tab-separated line, with the 1-based column where each starts. Views
+/// into the line: reading a line allocates nothing.
 struct Fields {
-  std::vector<std::string> text;
+  std::vector<std::string_view> text;
   std::vector<std::size_t> column;
 
-  explicit Fields(std::string_view line) {
-    text = split(line, '\t');
-    std::size_t at = 1;
-    for (const auto& field : text) {
-      column.push_back(at);
-      at += field.size() + 1;
+  void split_line(std::string_view line) {
+    text.clear();
+    column.clear();
+    std::size_t start = 0;
+    while (true) {
+      const auto tab = line.find('\t', start);
+      text.push_back(line.substr(start, tab == std::string_view::npos ? std::string_view::npos : tab - start));
+      column.push_back(start + 1);
+      if (tab == std::string_view::npos) break;
+      start = tab + 1;
     }
     // Trailing tabs and blanks are not fields.
     while (text.size() > 1 && trim(text.back()).empty()) {
@@ -51,6 +56,7 @@ class TextReader {
     }
     finish_unit();
     result_.foon.trailing_comments = std::move(pending_comments_);
+    result_.foon.leading_separator = saw_leading_separator_ || result_.foon.units().empty();
     if (saw_ids_) {
       result_.format = Format::lab;
     } else if (saw_flags_or_times_ || result_.foon.units().empty()) {
@@ -83,17 +89,18 @@ class TextReader {
       return;
     }
     if (line.substr(0, 2) == "//") {
+      if (!started_any_unit_ && !in_unit()) saw_leading_separator_ = true;
       if (!trim(line.substr(2)).empty()) {
         warn(number, 3, "text after '//' is not part of any unit: '" + std::string(trim(line.substr(2))) + "'");
       }
       finish_unit();
       return;
     }
-    const Fields fields(line);
+    fields_.split_line(line);
     switch (line.front()) {
-      case 'O': read_object(fields, number); return;
-      case 'S': read_state(fields, number); return;
-      case 'M': read_motion(fields, number); return;
+      case 'O': read_object(fields_, number); return;
+      case 'S': read_state(fields_, number); return;
+      case 'M': read_motion(fields_, number); return;
       default:
         error(number, 1,
               "a line must start with O (object), S (state), M (motion), '//' (end of unit) or "
@@ -117,7 +124,7 @@ class TextReader {
 
   /// The id after the line's kind letter: none, or a number.
   std::optional<long> read_id(const Fields& fields, std::size_t number, const char* kind) {
-    const std::string digits = fields.text[0].substr(1);
+    const std::string digits(fields.text[0].substr(1));
     if (digits.empty()) return std::nullopt;
     saw_ids_ = true;
     const bool numeric = digits.size() < 12 &&
@@ -142,7 +149,7 @@ class TextReader {
     }
     if (fields.size() >= 3) {
       saw_flags_or_times_ = true;
-      const auto& flag = fields.text[2];
+      const std::string flag(fields.text[2]);
       if (flag == "0" || flag == "1") {
         object.motion_flag = flag[0] - '0';
       } else if (flag.size() < 6 && flag.find_first_not_of("0123456789") == std::string::npos &&
@@ -154,7 +161,7 @@ class TextReader {
         error(number, fields.column[2], "the motion identifier must be 0 or 1, not '" + flag + "'");
       }
     }
-    if (fields.size() >= 4) object.marker = fields.text[3];
+    if (fields.size() >= 4) object.marker = std::string(fields.text[3]);
     if (fields.size() > 4) {
       error(number, fields.column[4],
             "object line has " + std::to_string(fields.size()) + " fields; expected at most 4 (O, label, flag, marker)");
@@ -181,7 +188,7 @@ class TextReader {
     }
     state.label = fields.text[1];
     if (fields.size() >= 3) {
-      const std::string& extra = fields.text[2];
+      const std::string extra(fields.text[2]);
       const std::size_t column = fields.column[2];
       if (extra.empty()) {
         error(number, column, "a state's third field is empty");
@@ -243,7 +250,7 @@ class TextReader {
     std::size_t next = 2;
     if (fields.size() > 2) {
       saw_flags_or_times_ = true;
-      const auto& first = fields.text[2];
+      const std::string first(fields.text[2]);
       if (!first.empty() && first.front() == '<') {
         if (first.back() != '>') {
           warn(number, fields.column[2], "motion time '" + first + "' has no closing '>'");
@@ -254,7 +261,7 @@ class TextReader {
         motion.time_fields = {first};
         next = 3;
       } else {
-        motion.time_fields = {first, fields.text[3]};
+        motion.time_fields = {first, std::string(fields.text[3])};
         next = 4;
       }
     }
@@ -262,12 +269,12 @@ class TextReader {
   }
 
   void read_actor_and_rate(const Fields& fields, std::size_t at, std::size_t number, MotionNode& motion) {
-    motion.actor = fields.text[at];
+    motion.actor = std::string(fields.text[at]);
     if (motion.actor != "robot" && motion.actor != "human") {
       error(number, fields.column[at], "the actor must be 'robot' or 'human', not '" + motion.actor + "'");
     }
     if (fields.size() > at + 1) {
-      motion.success_rate = fields.text[at + 1];
+      motion.success_rate = std::string(fields.text[at + 1]);
       char* end = nullptr;
       const double rate = std::strtod(motion.success_rate.c_str(), &end);
       if (end == motion.success_rate.c_str() || *end != '\0' || rate < 0 || rate > 1) {
@@ -300,6 +307,7 @@ class TextReader {
 
   std::string file_;
   std::string video_;
+  Fields fields_;  // reused from line to line
   ReadResult result_;
   FunctionalUnit unit_;
   bool unit_started_ = false;
@@ -309,6 +317,7 @@ class TextReader {
   ObjectNode* current_object_ = nullptr;
   std::vector<std::string> pending_comments_;
   bool saw_ids_ = false;
+  bool saw_leading_separator_ = false;
   bool saw_flags_or_times_ = false;
 };
 

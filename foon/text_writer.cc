@@ -17,7 +17,7 @@ class TextWriter {
 
   std::string write(const Foon& foon) {
     for (const auto& comment : foon.header_comments) line(comment);
-    line("//");
+    if (foon.leading_separator) line("//");
     for (const auto& unit : foon.units()) {
       for (const auto& comment : unit.comments_before) line(comment);
       for (const auto& input : unit.inputs) object(input);

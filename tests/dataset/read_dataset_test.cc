@@ -130,12 +130,30 @@ TEST(PublicData, TheLabFilesWithIdsHoldTheirCountedUnits) {
   EXPECT_EQ(units, 2337u);
 }
 
-TEST(PublicData, ALabFileWrittenWithCrlfIsByteIdentical) {
+/// The names of the files of a folder that do not write back byte for byte.
+std::vector<std::string> files_not_written_back(const std::string& folder, bool crlf) {
+  std::vector<std::string> differing;
+  WriteOptions options;
+  options.crlf = crlf;
+  for (const auto& path : files_in(folder, ".txt")) {
+    const ReadResult result = read_file(path);
+    if (write_foon(result.foon, result.format, options) != read_bytes(path)) {
+      differing.push_back(path.substr(path.find_last_of('/') + 1));
+    }
+  }
+  return differing;
+}
+
+// Only the files with a malformed unit (see EveryFoonFileReadsWithoutAnError), a doubled
+// "//" (0014) or a trailing tab (0064) differ.
+TEST(PublicData, TheSubgraphFilesWriteBackByteForByte) {
   REQUIRE_DATASET();
-  const std::string path = data_dir() + "/foon-lab/foon_api-FOON-111/0001-whipped_cream.txt";
-  WriteOptions crlf;
-  crlf.crlf = true;
-  EXPECT_TRUE(write_foon(read_file(path).foon, Format::lab, crlf) == read_bytes(path));
+  EXPECT_EQ(files_not_written_back("foon-lab/foon_api-FOON-111", /*crlf=*/true),
+            (std::vector<std::string>{"0014-grilled_shrimp.txt", "0083-pastel-fried_savory_pastry.txt",
+                                      "ACT-0054-lentil_kofta-2.txt"}));
+  EXPECT_EQ(files_not_written_back("foon-lab/task-tree-generation/subgraphs/TXT", /*crlf=*/false),
+            (std::vector<std::string>{"0032-cheeseburger.txt", "0064-goat_cheese_frittata-mahalo.txt",
+                                      "0083-pastel-fried_savory_pastry.txt", "ACT-0054-lentil_kofta-2.txt"}));
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+# The two commands of the README:
+#   make        builds the tools and runs the main job on the examples that ship here
+#   make test   builds and runs every test (unit, golden, and the dataset tests on ../shared/data)
+# Both install missing Debian packages first (see scripts/install-deps).
+
+BUILD      ?= build
+BUILD_TYPE ?= RelWithDebInfo
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+MERGE      := $(BUILD)/merger/foon-merge
+OUT        := $(BUILD)/examples
+
+.PHONY: all deps build test bench clean
+
+all: build $(OUT)/universal.txt
+	@echo
+	@echo "Merged $(words $(wildcard examples/subgraphs/*.txt)) example subgraphs into $(OUT)/universal.txt"
+	@echo "(also $(OUT)/universal.json with provenance, and $(OUT)/universal.dot to draw)."
+
+deps:
+	@scripts/install-deps
+
+$(BUILD)/build.ninja: CMakeLists.txt | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
+
+build: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS)
+
+# The main job: merge the example subgraphs, reconciling their labels.
+$(OUT)/universal.txt: build examples/labels.yaml $(wildcard examples/subgraphs/*.txt)
+	@mkdir -p $(OUT)
+	$(MERGE) --labels examples/labels.yaml --stats examples/subgraphs/*.txt -o $@
+	$(MERGE) -q --labels examples/labels.yaml examples/subgraphs/*.txt -o $(OUT)/universal.json
+	$(MERGE) -q --labels examples/labels.yaml examples/subgraphs/*.txt -o $(OUT)/universal.dot
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD)/bench/foon_bench
+
+clean:
+	rm -rf $(BUILD)

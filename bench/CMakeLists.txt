@@ -1,0 +1,3 @@
+add_executable(foon_bench foon_bench.cc synthetic_foon.cc)
+target_link_libraries(foon_bench PRIVATE foon foon_merge benchmark::benchmark)
+target_compile_definitions(foon_bench PRIVATE FOON_DATA_DIR="${FOON_DATA_DIR}")

@@ -1,0 +1,109 @@
+// Benchmarks of reading and merging: on the public data (when ../shared/data is there) and
+// on synthetic FOONs of growing size, whose fitted complexity shows how merging grows.
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "foon/formats.h"
+#include "merger/merge.h"
+#include "synthetic_foon.h"
+
+namespace {
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+const std::string data_dir = FOON_DATA_DIR;
+
+void BM_ReadAssignmentFoon(benchmark::State& state) {
+  const std::string text = read_bytes(data_dir + "/foon-assignment/FOON.txt");
+  if (text.empty()) {
+    state.SkipWithError("the FOON data folder is missing");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(foon::read_text(text, "FOON.txt"));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+}
+BENCHMARK(BM_ReadAssignmentFoon)->Unit(benchmark::kMillisecond);
+
+void BM_MergeRevisedSubgraphs(benchmark::State& state) {
+  const std::string folder = data_dir + "/foon-lab/task-tree-generation/subgraphs/TXT";
+  if (!std::filesystem::is_directory(folder)) {
+    state.SkipWithError("the FOON data folder is missing");
+    return;
+  }
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    files.emplace_back(entry.path().filename().string(), read_bytes(entry.path().string()));
+  }
+  for (auto _ : state) {
+    // Read and merge, as foon-merge does, from files already in memory.
+    std::vector<foon::Foon> foons;
+    std::vector<const foon::Foon*> pointers;
+    std::vector<std::string> names;
+    foons.reserve(files.size());
+    for (const auto& [name, text] : files) {
+      foons.push_back(foon::read_text(text, name).foon);
+      names.push_back(name);
+    }
+    for (const auto& f : foons) pointers.push_back(&f);
+    benchmark::DoNotOptimize(foon::merge::merge_foons(pointers, names, {}));
+  }
+  state.counters["units"] = 2487;
+}
+BENCHMARK(BM_MergeRevisedSubgraphs)->Unit(benchmark::kMillisecond);
+
+void BM_MergeSynthetic(benchmark::State& state) {
+  const auto videos = foon::bench::synthetic_videos(static_cast<std::size_t>(state.range(0)));
+  std::vector<foon::Foon> foons;
+  std::vector<std::string> names;
+  for (const auto& video : videos) {
+    foons.push_back(foon::read_text(video.text, video.name).foon);
+    names.push_back(video.name);
+  }
+  std::vector<const foon::Foon*> pointers;
+  for (const auto& f : foons) pointers.push_back(&f);
+  foon::merge::MergeOptions options;
+  options.find_likely_duplicates = state.range(1) != 0;
+  std::size_t written = 0;
+  for (auto _ : state) {
+    const auto merged = foon::merge::merge_foons(pointers, names, options);
+    written = merged.foon.units().size();
+  }
+  state.SetComplexityN(state.range(0));
+  state.counters["distinct"] = static_cast<double>(written);
+}
+BENCHMARK(BM_MergeSynthetic)
+    ->ArgsProduct({{10'000, 100'000, 1'000'000}, {1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
+
+void BM_ReadSynthetic(benchmark::State& state) {
+  const auto videos = foon::bench::synthetic_videos(static_cast<std::size_t>(state.range(0)));
+  std::size_t bytes = 0;
+  for (const auto& video : videos) bytes += video.text.size();
+  for (auto _ : state) {
+    for (const auto& video : videos) benchmark::DoNotOptimize(foon::read_text(video.text, video.name));
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_ReadSynthetic)
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,5 @@
+objects:
+  tongs: tong
+stats:
+  raw: uncooked
+motions: [pour]

@@ -1,0 +1,4 @@
+objects:
+  tongs: tong
+motions:
+  pick-and-place: pick and place
