@@ -11,6 +11,7 @@ export TOOL=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp -r "$case_dir"/. "$work"/
+rm -f "$work/expected"
 cd "$work" || exit 1
 bash ./cmd >stdout 2>stderr </dev/null
 status=$?
