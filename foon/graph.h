@@ -31,6 +31,10 @@ using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirection
                                     boost::no_property, boost::no_property, boost::vecS>;
 using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
 
+/// A FOON: its functional units as read, and the graph of them.
+///
+/// The graph and the object index are built when first asked for, and kept up to date
+/// from then on: a reader or a merger that only passes units along never pays for them.
 class Foon {
  public:
   explicit Foon(ObjectModel model = ObjectModel::level3) : model_(model) {}
@@ -42,14 +46,18 @@ class Foon {
 
   ObjectModel model() const { return model_; }
 
-  /// Adds a unit in O(its size): objects equal under model() share one vertex.
-  /// Duplicate units are not detected here (that is the merger's job). Returns its index.
+  /// Appends a unit. Once the graph exists, indexing it costs O(its size): objects equal
+  /// under model() share one vertex. Duplicate units are not detected here (that is the
+  /// merger's job). Returns its index.
   std::size_t add_unit(FunctionalUnit unit);
-
   const std::vector<FunctionalUnit>& units() const { return units_; }
-  std::size_t object_count() const { return objects_.size(); }
+  /// Hands the units over (for a merger that changes them), leaving no unit here; the
+  /// comments stay.
+  std::vector<FunctionalUnit> release_units();
+
+  std::size_t object_count() const { return index().objects.size(); }
   /// The first node seen of distinct object i.
-  const ObjectNode& object(std::size_t i) const { return objects_[i]; }
+  const ObjectNode& object(std::size_t i) const;
   std::optional<std::size_t> find_object(const ObjectNode& object) const;
   std::optional<std::size_t> find_object_by_key(const std::string& key) const;
 
@@ -61,9 +69,9 @@ class Foon {
   /// Units that take object i as an input, in insertion order.
   std::vector<std::size_t> consumers(std::size_t object) const;
 
-  const Graph& graph() const { return graph_; }
-  Vertex object_vertex(std::size_t object) const { return object_vertices_[object]; }
-  Vertex motion_vertex(std::size_t unit) const { return motion_vertices_[unit]; }
+  const Graph& graph() const { return index().graph; }
+  Vertex object_vertex(std::size_t object) const { return index().object_vertices[object]; }
+  Vertex motion_vertex(std::size_t unit) const { return index().motion_vertices[unit]; }
 
   /// Comment lines before the first unit ("# Source:\t<url>", "# Date created:\t...").
   std::vector<std::string> header_comments;
@@ -73,16 +81,30 @@ class Foon {
   bool leading_separator = true;
 
  private:
-  std::size_t intern_object(const ObjectNode& object);
+  /// Where the first node of a distinct object stands among the units.
+  struct ObjectPlace {
+    std::size_t unit;
+    bool output;
+    std::size_t position;
+  };
+  struct Index {
+    Graph graph;
+    std::vector<ObjectPlace> objects;
+    std::vector<Vertex> object_vertices;
+    std::vector<Vertex> motion_vertices;
+    std::unordered_map<std::string, std::size_t> by_key;
+    std::string key_buffer;  // reused from object to object
+  };
+
+  /// The index, extended first to the units added since it was last used.
+  const Index& index() const;
+  void index_unit(std::size_t unit) const;
+  std::size_t intern_object(std::size_t unit, bool output, std::size_t position) const;
 
   ObjectModel model_;
-  Graph graph_;
   std::vector<FunctionalUnit> units_;
-  std::vector<ObjectNode> objects_;  // the first node seen of each distinct object
-  std::vector<Vertex> object_vertices_;
-  std::vector<Vertex> motion_vertices_;
-  std::unordered_map<std::string, std::size_t> object_index_;
-  std::string key_buffer_;  // reused by intern_object
+  mutable Index index_;
+  mutable std::size_t indexed_units_ = 0;
 };
 
 }  // namespace foon

@@ -68,7 +68,10 @@ std::string join(const std::vector<std::string>& parts, std::string_view separat
 std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t limit) {
   const std::size_t length_gap = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
   if (length_gap > limit) return limit + 1;
-  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
+  // Rows reused from call to call: the merger compares many label pairs.
+  thread_local std::vector<std::size_t> previous, current;
+  previous.resize(b.size() + 1);
+  current.resize(b.size() + 1);
   std::iota(previous.begin(), previous.end(), 0);
   for (std::size_t i = 1; i <= a.size(); ++i) {
     current[0] = i;

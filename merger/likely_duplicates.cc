@@ -1,8 +1,7 @@
 #include "merger/likely_duplicates.h"
 
 #include <algorithm>
-#include <set>
-#include <unordered_map>
+#include <cctype>
 
 #include "foon/text_util.h"
 
@@ -15,17 +14,30 @@ std::size_t allowed_edits(std::size_t length) { return length >= 10 ? 2 : 1; }
 /// Labels shorter than this are too short to tell a typo from another word ("pan", "pot").
 constexpr std::size_t shortest_compared = 4;
 
-void add_deletions(const std::string& word, std::size_t edits, std::vector<std::string>& out) {
-  out.push_back(word);
-  if (edits == 0) return;
-  std::set<std::string> seen;
+using VariantIndex = std::vector<std::pair<std::size_t, std::size_t>>;  // (hash of a variant, label)
+
+/// Indexes the label under the hash of itself and of every string left by deleting up to
+/// `edits` of its letters. Two labels within `edits` edits share one of these. Hashes that
+/// collide only add candidates, which are all checked.
+void index_deletions(const std::string& word, std::size_t edits, std::size_t label, VariantIndex& index) {
+  const std::hash<std::string_view> hash;
+  index.emplace_back(hash(word), label);
+  std::string once, twice;
   for (std::size_t i = 0; i < word.size(); ++i) {
-    std::string shorter = word.substr(0, i) + word.substr(i + 1);
-    if (!seen.insert(shorter).second) continue;
-    std::vector<std::string> deeper;
-    add_deletions(shorter, edits - 1, deeper);
-    out.insert(out.end(), deeper.begin(), deeper.end());
+    if (i > 0 && word[i] == word[i - 1]) continue;  // deleting either of two equal letters gives one string
+    once.assign(word).erase(i, 1);
+    index.emplace_back(hash(once), label);
+    if (edits < 2) continue;
+    for (std::size_t j = 0; j < once.size(); ++j) {
+      if (j > 0 && once[j] == once[j - 1]) continue;
+      twice.assign(once).erase(j, 1);
+      index.emplace_back(hash(twice), label);
+    }
   }
+}
+
+bool has_digit(const std::string& word) {
+  return std::any_of(word.begin(), word.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 /// "tomatoes" → "tomato", "berries" → "berry", "tongs" → "tong"; "" when not plural-looking.
@@ -56,9 +68,8 @@ bool likely_same(const std::string& a, std::size_t a_uses, const std::string& b,
   const std::size_t shorter = std::min(a.size(), b.size());
   if (shorter < shortest_compared) return false;
   if (std::min(a_uses, b_uses) * typo_rarity > std::max(a_uses, b_uses)) return false;
-  // Labels that differ only in digits ("step 1", "step 2") are different things.
-  const auto digits = [](const std::string& s) { return std::count_if(s.begin(), s.end(), ::isdigit); };
-  if (digits(a) > 0 || digits(b) > 0) return false;
+  // Labels with digits ("step 1", "step 2") are numbered things, not misspellings.
+  if (has_digit(a) || has_digit(b)) return false;
   const std::size_t edits = allowed_edits(shorter);
   return edit_distance(a, b, edits) <= edits;
 }
@@ -80,27 +91,34 @@ std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates() const {
     const auto& uses = uses_[k];
     std::vector<const std::string*> labels;
     for (const auto& [label, use] : uses) labels.push_back(&label);
-    // Index each label by its deletion variants and by its singular form.
-    std::unordered_map<std::string, std::vector<std::size_t>> by_variant;
+    std::sort(labels.begin(), labels.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
+    // Index each label by its deletion variants, its singular form and its letters alone.
+    VariantIndex index;
+    const std::hash<std::string_view> hash;
     for (std::size_t i = 0; i < labels.size(); ++i) {
       const std::string& label = *labels[i];
-      std::vector<std::string> variants;
-      if (label.size() >= shortest_compared) add_deletions(label, allowed_edits(label.size()), variants);
-      std::sort(variants.begin(), variants.end());
-      variants.erase(std::unique(variants.begin(), variants.end()), variants.end());
-      for (const auto& variant : variants) by_variant[variant].push_back(i);
-      // Plural and blank-free forms meet under keys no deletion variant can take.
-      const std::string one = singular(label);
-      if (!one.empty()) by_variant["\x1f" + one].push_back(i);
-      by_variant["\x1f" + label].push_back(i);
-      by_variant["\x1e" + letters_only(label)].push_back(i);
-    }
-    std::set<std::pair<std::size_t, std::size_t>> candidates;
-    for (const auto& [variant, members] : by_variant) {
-      for (std::size_t a = 0; a < members.size(); ++a) {
-        for (std::size_t b = a + 1; b < members.size(); ++b) candidates.emplace(members[a], members[b]);
+      if (label.size() >= shortest_compared && !has_digit(label)) {
+        index_deletions(label, allowed_edits(label.size()), i, index);
       }
+      // Plural and blank-free forms meet under keys that no deletion variant can take.
+      const std::string one = singular(label);
+      if (!one.empty()) index.emplace_back(hash("\x1f" + one), i);
+      index.emplace_back(hash("\x1f" + label), i);
+      index.emplace_back(hash("\x1e" + letters_only(label)), i);
     }
+    std::sort(index.begin(), index.end());
+    index.erase(std::unique(index.begin(), index.end()), index.end());
+    std::vector<std::pair<std::size_t, std::size_t>> candidates;
+    for (std::size_t first = 0; first < index.size();) {
+      std::size_t last = first;
+      while (last < index.size() && index[last].first == index[first].first) ++last;
+      for (std::size_t a = first; a < last; ++a) {
+        for (std::size_t b = a + 1; b < last; ++b) candidates.emplace_back(index[a].second, index[b].second);
+      }
+      first = last;
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     for (const auto& [i, j] : candidates) {
       const std::string& a = *labels[i];
       const std::string& b = *labels[j];

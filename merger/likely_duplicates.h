@@ -4,7 +4,7 @@
 /// strings left after deleting one or two letters, and only labels that share one are
 /// compared. Linear in the number of distinct labels.
 
-#include <map>
+#include <unordered_map>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -40,7 +40,7 @@ class LabelCensus {
     std::string file;
     std::size_t line = 0;
   };
-  std::map<std::string, Use> uses_[3];
+  std::unordered_map<std::string, Use> uses_[3];
 };
 
 }  // namespace foon::merge

@@ -20,18 +20,20 @@ class Merger {
  public:
   explicit Merger(const MergeOptions& options) : options_(options), ids_(options.index, options.index_folder) {}
 
-  void add(const Foon& foon, const std::string& file) {
+  /// Takes the units of one input (changed in place: normalised, reconciled).
+  void add(std::vector<FunctionalUnit> units, const Foon& read, const std::string& file) {
     ++stats_.files_read;
-    add_missing_lines(header_, foon.header_comments);
-    add_missing_lines(trailing_, foon.trailing_comments);
-    for (const auto& read : foon.units()) {
+    add_missing_lines(header_, read.header_comments);
+    add_missing_lines(trailing_, read.trailing_comments);
+    for (auto& unit : units) {
       ++stats_.units_read;
-      FunctionalUnit unit = read;
       if (options_.normalise) normalise_unit(unit, file, changes_);
       check_ids(unit, file);
       apply_rules(unit, options_.rules, file, changes_);
       count_labels(unit, file);
-      const auto [it, inserted] = index_.try_emplace(unit_key(unit, options_.model), units_.size());
+      key_buffer_.clear();
+      append_unit_key(unit, options_.model, key_buffer_);
+      const auto [it, inserted] = index_.try_emplace(key_buffer_, units_.size());
       if (inserted) {
         units_.push_back(std::move(unit));
       } else {
@@ -82,6 +84,7 @@ class Merger {
   std::vector<std::string> header_, trailing_;
   std::vector<FunctionalUnit> units_;
   std::unordered_map<std::string, std::size_t> index_;
+  std::string key_buffer_;
 };
 
 }  // namespace
@@ -89,7 +92,7 @@ class Merger {
 MergeResult merge_foons(const std::vector<const Foon*>& foons, const std::vector<std::string>& names,
                         const MergeOptions& options) {
   Merger merger(options);
-  for (std::size_t i = 0; i < foons.size(); ++i) merger.add(*foons[i], names[i]);
+  for (std::size_t i = 0; i < foons.size(); ++i) merger.add(foons[i]->units(), *foons[i], names[i]);
   return merger.finish({});
 }
 
@@ -100,7 +103,8 @@ MergeResult merge_files(const std::vector<std::string>& files, const MergeOption
     // Objects are interned by the merge's own model; reading in it costs nothing extra.
     ReadResult read = read_file(file, options.model);
     diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
-    merger.add(read.foon, file == "-" ? "<stdin>" : file);
+    std::vector<FunctionalUnit> units = read.foon.release_units();
+    merger.add(std::move(units), read.foon, file == "-" ? "<stdin>" : file);
   }
   return merger.finish(std::move(diagnostics));
 }
