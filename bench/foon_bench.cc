@@ -33,6 +33,21 @@ void BM_ReadAssignmentFoon(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadAssignmentFoon)->Unit(benchmark::kMillisecond);
 
+// Reading and then building the graph and the object index (what a retriever needs).
+void BM_ReadAndIndexAssignmentFoon(benchmark::State& state) {
+  const std::string text = read_bytes(data_dir + "/foon-assignment/FOON.txt");
+  if (text.empty()) {
+    state.SkipWithError("the FOON data folder is missing");
+    return;
+  }
+  for (auto _ : state) {
+    const foon::ReadResult result = foon::read_text(text, "FOON.txt");
+    benchmark::DoNotOptimize(result.foon.object_count());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+}
+BENCHMARK(BM_ReadAndIndexAssignmentFoon)->Unit(benchmark::kMillisecond);
+
 void BM_MergeRevisedSubgraphs(benchmark::State& state) {
   const std::string folder = data_dir + "/foon-lab/task-tree-generation/subgraphs/TXT";
   if (!std::filesystem::is_directory(folder)) {
@@ -60,7 +75,9 @@ void BM_MergeRevisedSubgraphs(benchmark::State& state) {
 }
 BENCHMARK(BM_MergeRevisedSubgraphs)->Unit(benchmark::kMillisecond);
 
-void BM_MergeSynthetic(benchmark::State& state) {
+/// Merges synthetic subgraphs already read; with_census: also look for likely-duplicate
+/// labels (foon-merge does, by default).
+void merge_synthetic(benchmark::State& state, bool with_census) {
   const auto videos = foon::bench::synthetic_videos(static_cast<std::size_t>(state.range(0)));
   std::vector<foon::Foon> foons;
   std::vector<std::string> names;
@@ -71,7 +88,7 @@ void BM_MergeSynthetic(benchmark::State& state) {
   std::vector<const foon::Foon*> pointers;
   for (const auto& f : foons) pointers.push_back(&f);
   foon::merge::MergeOptions options;
-  options.find_likely_duplicates = state.range(1) != 0;
+  options.find_likely_duplicates = with_census;
   std::size_t written = 0;
   for (auto _ : state) {
     const auto merged = foon::merge::merge_foons(pointers, names, options);
@@ -80,11 +97,12 @@ void BM_MergeSynthetic(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
   state.counters["distinct"] = static_cast<double>(written);
 }
-BENCHMARK(BM_MergeSynthetic)
-    ->ArgsProduct({{10'000, 100'000, 1'000'000}, {1}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Complexity(benchmark::oN);
+void BM_MergeSynthetic(benchmark::State& state) { merge_synthetic(state, true); }
+void BM_MergeSyntheticWithoutLabelCensus(benchmark::State& state) { merge_synthetic(state, false); }
+BENCHMARK(BM_MergeSynthetic)->RangeMultiplier(10)->Range(10'000, 1'000'000)->Unit(benchmark::kMillisecond)
+    ->Iterations(1)->Complexity(benchmark::oN);
+BENCHMARK(BM_MergeSyntheticWithoutLabelCensus)->RangeMultiplier(10)->Range(10'000, 1'000'000)
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Complexity(benchmark::oN);
 
 void BM_ReadSynthetic(benchmark::State& state) {
   const auto videos = foon::bench::synthetic_videos(static_cast<std::size_t>(state.range(0)));
@@ -96,13 +114,8 @@ void BM_ReadSynthetic(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_ReadSynthetic)
-    ->Arg(10'000)
-    ->Arg(100'000)
-    ->Arg(1'000'000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Complexity(benchmark::oN);
+BENCHMARK(BM_ReadSynthetic)->RangeMultiplier(10)->Range(10'000, 1'000'000)->Unit(benchmark::kMillisecond)
+    ->Iterations(1)->Complexity(benchmark::oN);
 
 }  // namespace
 

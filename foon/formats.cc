@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -35,6 +36,10 @@ ReadResult read_file(const std::string& path, ObjectModel model) {
   const std::string shown = path == "-" ? "<stdin>" : path;
   if (path == "-") {
     content.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  } else if (std::filesystem::is_directory(path)) {
+    ReadResult failed{Foon(model), Format::idless, {}};
+    failed.diagnostics.push_back({shown, 0, 0, Severity::error, "is a folder; name the files in it (" + shown + "/*.txt)"});
+    return failed;
   } else {
     std::ifstream in(path, std::ios::binary);
     if (!in) {

@@ -89,40 +89,23 @@ std::optional<std::size_t> Foon::find_object_by_key(const std::string& key) cons
   return it->second;
 }
 
-std::vector<std::size_t> Foon::unit_inputs(std::size_t unit) const {
+std::vector<std::size_t> Foon::sources_of(Vertex vertex) const {
   const Graph& graph = index().graph;
-  std::vector<std::size_t> objects;
-  for (auto [e, end] = boost::in_edges(index_.motion_vertices[unit], graph); e != end; ++e) {
-    objects.push_back(graph[boost::source(*e, graph)].index);
-  }
-  return objects;
+  std::vector<std::size_t> sources;
+  for (auto [e, end] = boost::in_edges(vertex, graph); e != end; ++e) sources.push_back(graph[boost::source(*e, graph)].index);
+  return sources;
 }
 
-std::vector<std::size_t> Foon::unit_outputs(std::size_t unit) const {
+std::vector<std::size_t> Foon::targets_of(Vertex vertex) const {
   const Graph& graph = index().graph;
-  std::vector<std::size_t> objects;
-  for (auto [e, end] = boost::out_edges(index_.motion_vertices[unit], graph); e != end; ++e) {
-    objects.push_back(graph[boost::target(*e, graph)].index);
-  }
-  return objects;
+  std::vector<std::size_t> targets;
+  for (auto [e, end] = boost::out_edges(vertex, graph); e != end; ++e) targets.push_back(graph[boost::target(*e, graph)].index);
+  return targets;
 }
 
-std::vector<std::size_t> Foon::producers(std::size_t object) const {
-  const Graph& graph = index().graph;
-  std::vector<std::size_t> units;
-  for (auto [e, end] = boost::in_edges(index_.object_vertices[object], graph); e != end; ++e) {
-    units.push_back(graph[boost::source(*e, graph)].index);
-  }
-  return units;
-}
-
-std::vector<std::size_t> Foon::consumers(std::size_t object) const {
-  const Graph& graph = index().graph;
-  std::vector<std::size_t> units;
-  for (auto [e, end] = boost::out_edges(index_.object_vertices[object], graph); e != end; ++e) {
-    units.push_back(graph[boost::target(*e, graph)].index);
-  }
-  return units;
-}
+std::vector<std::size_t> Foon::unit_inputs(std::size_t unit) const { return sources_of(motion_vertex(unit)); }
+std::vector<std::size_t> Foon::unit_outputs(std::size_t unit) const { return targets_of(motion_vertex(unit)); }
+std::vector<std::size_t> Foon::producers(std::size_t object) const { return sources_of(object_vertex(object)); }
+std::vector<std::size_t> Foon::consumers(std::size_t object) const { return targets_of(object_vertex(object)); }
 
 }  // namespace foon

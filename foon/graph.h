@@ -96,6 +96,9 @@ class Foon {
     std::string key_buffer;  // reused from object to object
   };
 
+  /// The indices (into objects or units) at the other end of a vertex's in- or out-edges.
+  std::vector<std::size_t> sources_of(Vertex vertex) const;
+  std::vector<std::size_t> targets_of(Vertex vertex) const;
   /// The index, extended first to the units added since it was last used.
   const Index& index() const;
   void index_unit(std::size_t unit) const;

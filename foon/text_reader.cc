@@ -136,17 +136,20 @@ class TextReader {
     return std::stol(digits);
   }
 
+  /// The label field of an O, S or M line; nullopt (reported) when it is missing or blank.
+  std::optional<std::string_view> label_field(const Fields& fields, std::size_t number, const char* kind) {
+    if (fields.size() >= 2 && !trim(fields.text[1]).empty()) return fields.text[1];
+    error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],
+          std::string(kind) + " line has no label");
+    return std::nullopt;
+  }
+
   void read_object(const Fields& fields, std::size_t number) {
     start_unit_if_needed(number);
     ObjectNode object;
     object.line = number;
     object.id = read_id(fields, number, "object");
-    if (fields.size() < 2 || trim(fields.text[1]).empty()) {
-      error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],
-            "object line has no label");
-    } else {
-      object.label = fields.text[1];
-    }
+    if (const auto label = label_field(fields, number, "object")) object.label = *label;
     if (fields.size() >= 3) {
       saw_flags_or_times_ = true;
       const std::string flag(fields.text[2]);
@@ -181,12 +184,9 @@ class TextReader {
                                          : "state line before any object");
       return;
     }
-    if (fields.size() < 2 || trim(fields.text[1]).empty()) {
-      error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],
-            "state line has no label");
-      return;
-    }
-    state.label = fields.text[1];
+    const auto label = label_field(fields, number, "state");
+    if (!label) return;
+    state.label = *label;
     if (fields.size() >= 3) {
       const std::string extra(fields.text[2]);
       const std::size_t column = fields.column[2];
@@ -236,11 +236,8 @@ class TextReader {
     MotionNode& motion = unit_.motion;
     motion.line = number;
     motion.id = read_id(fields, number, "motion");
-    if (fields.size() < 2 || trim(fields.text[1]).empty()) {
-      error(number, fields.size() < 2 ? fields.column[0] + fields.text[0].size() : fields.column[1],
-            "motion line has no label");
-    } else {
-      motion.label = fields.text[1];
+    if (const auto label = label_field(fields, number, "motion")) {
+      motion.label = *label;
       if (motion.label.size() > 1 && motion.label.back() == '*') {
         motion.composite = true;
         motion.label.pop_back();

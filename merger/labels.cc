@@ -25,7 +25,25 @@ void for_each_label(FunctionalUnit& unit, const std::function<void(LabelUse)>& v
   for (auto& output : unit.outputs) visit_object(output);
 }
 
-std::string normalised_label(std::string_view label) { return to_lower(collapse_blanks(label)); }
+namespace {
+/// True when normalising would not change the label (most labels): no capital, no blank
+/// at either end, no blank but single spaces inside.
+bool is_normal(std::string_view label) {
+  if (label.empty()) return true;
+  if (label.front() == ' ' || label.back() == ' ') return false;
+  char previous = 'x';
+  for (const char c : label) {
+    if ((c >= 'A' && c <= 'Z') || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f') return false;
+    if (c == ' ' && previous == ' ') return false;
+    previous = c;
+  }
+  return true;
+}
+}  // namespace
+
+std::string normalised_label(std::string_view label) {
+  return is_normal(label) ? std::string(label) : to_lower(collapse_blanks(label));
+}
 
 void ChangeLog::record(LabelKind kind, const std::string& from, const std::string& to, const std::string& reason,
                        const std::string& file, std::size_t line) {
@@ -49,6 +67,8 @@ std::vector<Diagnostic> ChangeLog::notes() const {
 
 void normalise_unit(FunctionalUnit& unit, const std::string& file, ChangeLog& log) {
   for_each_label(unit, [&](LabelUse use) {
+    const bool starred = use.kind == LabelKind::motion && !use.label.empty() && use.label.back() == '*';
+    if (!starred && is_normal(use.label)) return;
     std::string fixed = normalised_label(use.label);
     if (use.kind == LabelKind::motion && fixed.size() > 1 && fixed.back() == '*') {
       fixed = std::string(rtrim(std::string_view(fixed).substr(0, fixed.size() - 1)));

@@ -195,7 +195,9 @@ int run(const Arguments& arguments) {
     return foon::exit_code::bad_input;
   }
 
-  foon::Vocabulary vocabulary = foon::merge::vocabulary_of(merged, options.index);
+  // Only lab output and --write-index need ids; computing them costs a pass over every label.
+  const bool needs_ids = *arguments.format == foon::Format::lab || !arguments.write_index_folder.empty();
+  foon::Vocabulary vocabulary = needs_ids ? foon::merge::vocabulary_of(merged, options.index) : foon::Vocabulary{};
   foon::WriteOptions write_options;
   write_options.vocabulary = &vocabulary;
   foon::write_file_atomically(arguments.output, foon::write_foon(merged.foon, *arguments.format, write_options));

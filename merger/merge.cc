@@ -1,6 +1,7 @@
 #include "merger/merge.h"
 
 #include <unordered_map>
+#include <unordered_set>
 
 #include "merger/id_check.h"
 #include "merger/likely_duplicates.h"
@@ -9,12 +10,21 @@ namespace foon::merge {
 
 namespace {
 
-/// Adds the lines of extra that lines does not hold yet, keeping their order.
-void add_missing_lines(std::vector<std::string>& lines, const std::vector<std::string>& extra) {
-  for (const auto& line : extra) {
-    if (std::find(lines.begin(), lines.end(), line) == lines.end()) lines.push_back(line);
+/// Lines in order of first appearance, each once (the "# Source:" lines of thousands of
+/// videos: a set, so that adding one costs O(1), not a scan).
+class DistinctLines {
+ public:
+  void add(const std::vector<std::string>& more) {
+    for (const auto& line : more) {
+      if (seen_.insert(line).second) lines_.push_back(line);
+    }
   }
-}
+  std::vector<std::string> release() { return std::move(lines_); }
+
+ private:
+  std::vector<std::string> lines_;
+  std::unordered_set<std::string> seen_;
+};
 
 class Merger {
  public:
@@ -23,8 +33,8 @@ class Merger {
   /// Takes the units of one input (changed in place: normalised, reconciled).
   void add(std::vector<FunctionalUnit> units, const Foon& read, const std::string& file) {
     ++stats_.files_read;
-    add_missing_lines(header_, read.header_comments);
-    add_missing_lines(trailing_, read.trailing_comments);
+    header_.add(read.header_comments);
+    trailing_.add(read.trailing_comments);
     for (auto& unit : units) {
       ++stats_.units_read;
       if (options_.normalise) normalise_unit(unit, file, changes_);
@@ -46,8 +56,8 @@ class Merger {
 
   MergeResult finish(std::vector<Diagnostic> input_diagnostics) {
     MergeResult result{Foon(options_.model), std::move(input_diagnostics), {}, {}};
-    result.foon.header_comments = std::move(header_);
-    result.foon.trailing_comments = std::move(trailing_);
+    result.foon.header_comments = header_.release();
+    result.foon.trailing_comments = trailing_.release();
     for (auto& unit : units_) result.foon.add_unit(std::move(unit));
     auto notes = changes_.notes();
     result.diagnostics.insert(result.diagnostics.end(), notes.begin(), notes.end());
@@ -81,7 +91,7 @@ class Merger {
   ChangeLog changes_;
   LabelCensus census_;
   MergeStats stats_;
-  std::vector<std::string> header_, trailing_;
+  DistinctLines header_, trailing_;
   std::vector<FunctionalUnit> units_;
   std::unordered_map<std::string, std::size_t> index_;
   std::string key_buffer_;

@@ -1,16 +1,13 @@
 #include <gtest/gtest.h>
 
 #include "foon/formats.h"
+#include "test_support.h"
 #include "foon/writers.h"
 
 namespace foon {
 namespace {
 
-std::vector<std::string> messages(const ReadResult& result) {
-  std::vector<std::string> lines;
-  for (const auto& d : result.diagnostics) lines.push_back(format_diagnostic("test", d));
-  return lines;
-}
+using testing::messages;
 
 constexpr const char* lab_json = R"json([
     {
