@@ -35,8 +35,10 @@ $(OUT)/universal.txt: build examples/labels.yaml $(wildcard examples/subgraphs/*
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Google Benchmark figures, then foon-merge timed on synthetic corpora up to 10^6 units.
 bench: build
 	$(BUILD)/bench/foon_bench
+	bench/scale.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD)
