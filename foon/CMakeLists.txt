@@ -8,7 +8,11 @@ add_library(foon STATIC
   json_locator.cc
   json_reader.cc
   json_writer.cc
+  kitchen.cc
   model.cc
+  search/problem.cc
+  search/search.cc
+  search/task_tree.cc
   text_reader.cc
   text_util.cc
   text_writer.cc

@@ -1,0 +1,26 @@
+#pragma once
+/// The inputs of retrieval besides the FOON: the kitchen and the goals (JSON lists of
+/// objects in the assignment's model), motion success rates (motion.txt) and utensils
+/// (utensils.txt). Problems are diagnostics with file, line and column.
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "foon/diagnostics.h"
+#include "foon/identity.h"
+
+namespace foon {
+
+/// A JSON list of {"label", "states", "ingredients", "container"} (kitchen.json,
+/// goal_nodes.json). "states" and "ingredients" may be left out; "container" may be null.
+std::vector<AssignmentObject> read_object_list(const std::string& path, std::vector<Diagnostic>& diagnostics);
+
+/// "motion<TAB>rate" lines, rates from 0 to 1.
+std::map<std::string, double> read_motion_rates(const std::string& path, std::vector<Diagnostic>& diagnostics);
+
+/// One utensil label a line.
+std::set<std::string> read_utensils(const std::string& path, std::vector<Diagnostic>& diagnostics);
+
+}  // namespace foon

@@ -1,0 +1,229 @@
+#include "foon/search/search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <queue>
+#include <unordered_set>
+
+namespace foon::search {
+
+namespace {
+
+/// Picks one unit among an object's producers (never empty).
+using Choice = std::function<std::size_t(const Problem&, const std::vector<std::size_t>&)>;
+
+std::size_t first_producer(const Problem&, const std::vector<std::size_t>& producers) { return producers.front(); }
+
+/// The paper's heuristic 1: the highest motion success rate; ties go to the first.
+std::size_t highest_success_rate(const Problem& problem, const std::vector<std::size_t>& producers) {
+  return *std::max_element(producers.begin(), producers.end(), [&](std::size_t a, std::size_t b) {
+    return problem.success_rate(a) < problem.success_rate(b);
+  });
+}
+
+/// The paper's heuristic 2: the fewest input nodes; ties go to the first.
+std::size_t fewest_inputs(const Problem& problem, const std::vector<std::size_t>& producers) {
+  return *std::min_element(producers.begin(), producers.end(), [&](std::size_t a, std::size_t b) {
+    return problem.input_count(a) < problem.input_count(b);
+  });
+}
+
+/// The course's breadth-first search, with the choice among producers left open: a FIFO
+/// queue of objects from the goal; an object popped before, or in the kitchen, is
+/// skipped; otherwise one producer is taken (unless it is in the tree already) and its
+/// explored inputs not already waiting are queued. The tree is the units in reverse
+/// discovery order.
+SearchResult breadth_first(const Problem& problem, std::size_t goal, const Choice& choose) {
+  SearchResult result;
+  std::deque<std::size_t> queue{goal};
+  std::unordered_set<std::size_t> waiting{goal}, popped, in_tree;
+  std::vector<std::size_t> discovered;
+  while (!queue.empty()) {
+    const std::size_t object = queue.front();
+    queue.pop_front();
+    waiting.erase(object);
+    if (!popped.insert(object).second || problem.in_kitchen(object)) continue;
+    const auto producers = problem.producers(object);
+    if (producers.empty()) continue;
+    ++result.expanded;
+    const std::size_t unit = choose(problem, producers);
+    if (!in_tree.insert(unit).second) continue;
+    discovered.push_back(unit);
+    for (const auto input : problem.explored_inputs(unit)) {
+      if (waiting.insert(input).second) queue.push_back(input);
+    }
+  }
+  result.units.assign(discovered.rbegin(), discovered.rend());
+  result.outcome = problem.in_kitchen(goal) || !result.units.empty() ? SearchResult::Outcome::found
+                                                                      : SearchResult::Outcome::no_tree;
+  return result;
+}
+
+/// One pass of iterative deepening at a depth limit (the paper's §IV.A).
+class DepthLimitedSearch {
+ public:
+  DepthLimitedSearch(const Problem& problem, SearchResult& result) : problem_(problem), result_(result) {}
+
+  bool solve(std::size_t object, std::size_t depth) {
+    // In the kitchen, on the current path, or solved already in this pass: done.
+    if (problem_.in_kitchen(object) || on_path_.count(object) || solved_.count(object)) return true;
+    if (depth == 0) return false;
+    const auto producers = problem_.producers(object);
+    if (producers.empty()) return false;
+    ++result_.expanded;
+    on_path_.insert(object);
+    for (const auto unit : producers) {
+      const std::size_t tree_size = tree_.size();
+      const auto solved_before = solved_;
+      bool all = true;
+      for (const auto input : problem_.explored_inputs(unit)) {
+        if (!solve(input, depth - 1)) {
+          all = false;
+          break;
+        }
+      }
+      if (all) {
+        if (std::find(tree_.begin(), tree_.end(), unit) == tree_.end()) tree_.push_back(unit);
+        solved_.insert(object);
+        on_path_.erase(object);
+        return true;
+      }
+      tree_.resize(tree_size);  // backtrack: what this producer's inputs made is not used
+      solved_ = solved_before;
+    }
+    on_path_.erase(object);
+    return false;
+  }
+
+  std::vector<std::size_t> tree() const { return tree_; }
+
+ private:
+  const Problem& problem_;
+  SearchResult& result_;
+  std::unordered_set<std::size_t> on_path_, solved_;
+  std::vector<std::size_t> tree_;  // post-order
+};
+
+SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const Limits& limits) {
+  SearchResult result;
+  if (problem.in_kitchen(goal)) {
+    result.outcome = SearchResult::Outcome::found;
+    return result;
+  }
+  for (std::size_t depth = 1; depth <= limits.max_depth; ++depth) {
+    DepthLimitedSearch pass(problem, result);
+    if (pass.solve(goal, depth)) {
+      result.outcome = SearchResult::Outcome::found;
+      result.units = pass.tree();
+      result.depth = depth;
+      return result;
+    }
+  }
+  result.outcome = SearchResult::Outcome::limit_reached;
+  return result;
+}
+
+/// Knuth's generalisation of Dijkstra's algorithm to AND-OR graphs: an object costs the
+/// least of its producers, a unit 1 plus what its explored inputs cost. Objects are settled
+/// in order of cost, and a unit counts only once every explored input is settled, so the
+/// tree never leans on a loop: its steps can be done in order from the kitchen.
+SearchResult cheapest_tree(const Problem& problem, std::size_t goal) {
+  SearchResult result;
+  const Foon& foon = problem.foon();
+  const std::size_t objects = foon.object_count();
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::vector<double> cost(objects, infinity);
+  std::vector<std::size_t> best_unit(objects, SIZE_MAX);
+  std::vector<bool> settled(objects, false);
+  std::vector<std::size_t> pending(foon.units().size());
+  std::vector<double> unit_cost(foon.units().size(), 1.0);
+  // Which units wait for each object, by the explored inputs only.
+  std::vector<std::vector<std::size_t>> waiting_units(objects);
+  for (std::size_t unit = 0; unit < foon.units().size(); ++unit) {
+    pending[unit] = problem.explored_inputs(unit).size();
+    for (const auto input : problem.explored_inputs(unit)) waiting_units[input].push_back(unit);
+  }
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
+  for (std::size_t object = 0; object < objects; ++object) {
+    if (problem.in_kitchen(object)) {
+      cost[object] = 0;
+      frontier.emplace(0.0, object);
+    }
+  }
+  while (!frontier.empty()) {
+    const auto [object_cost, object] = frontier.top();
+    frontier.pop();
+    if (settled[object] || object_cost > cost[object]) continue;
+    settled[object] = true;
+    ++result.expanded;
+    if (object == goal) break;
+    for (const auto unit : waiting_units[object]) {
+      unit_cost[unit] += object_cost;
+      if (--pending[unit] > 0) continue;
+      for (const auto output : foon.unit_outputs(unit)) {
+        if (settled[output] || problem.producers(output).empty()) continue;
+        if (unit_cost[unit] < cost[output]) {
+          cost[output] = unit_cost[unit];
+          best_unit[output] = unit;
+          frontier.emplace(cost[output], output);
+        }
+      }
+    }
+  }
+  if (!settled[goal]) return result;
+  // The tree: the best unit of each object needed, inputs before the units that use them.
+  std::vector<bool> done(objects, false);
+  std::function<void(std::size_t)> collect = [&](std::size_t object) {
+    if (done[object] || problem.in_kitchen(object)) return;
+    done[object] = true;
+    const std::size_t unit = best_unit[object];
+    for (const auto input : problem.explored_inputs(unit)) collect(input);
+    if (std::find(result.units.begin(), result.units.end(), unit) == result.units.end()) result.units.push_back(unit);
+  };
+  collect(goal);
+  result.outcome = SearchResult::Outcome::found;
+  return result;
+}
+
+}  // namespace
+
+const std::vector<MethodInfo>& methods() {
+  static const std::vector<MethodInfo> table = {
+      {Method::ids, "ids", "", "iterative deepening search (the paper's IV.A)"},
+      {Method::success_rate, "success-rate", "h1", "greedy: the producer whose motion succeeds most often"},
+      {Method::fewest_inputs, "fewest-inputs", "h2", "greedy: the producer with the fewest inputs"},
+      {Method::bfs, "bfs", "", "the course's reference breadth-first search (first producer)"},
+      {Method::optimal, "optimal", "", "the fewest steps, always executable in order (AND-OR Dijkstra)"},
+  };
+  return table;
+}
+
+std::optional<Method> parse_method(std::string_view name) {
+  for (const auto& info : methods()) {
+    if (name == info.name || (!info.alias.empty() && name == info.alias)) return info.method;
+  }
+  return std::nullopt;
+}
+
+const MethodInfo& method_info(Method method) {
+  for (const auto& info : methods()) {
+    if (info.method == method) return info;
+  }
+  return methods().front();
+}
+
+SearchResult find_task_tree(const Problem& problem, std::size_t goal, Method method, const Limits& limits) {
+  switch (method) {
+    case Method::bfs: return breadth_first(problem, goal, first_producer);
+    case Method::success_rate: return breadth_first(problem, goal, highest_success_rate);
+    case Method::fewest_inputs: return breadth_first(problem, goal, fewest_inputs);
+    case Method::ids: return iterative_deepening(problem, goal, limits);
+    case Method::optimal: return cheapest_tree(problem, goal);
+  }
+  return {};
+}
+
+}  // namespace foon::search

@@ -1,0 +1,47 @@
+#pragma once
+/// The task-tree searches, behind one table: a name, a line of help, and what it does.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foon/search/problem.h"
+
+namespace foon::search {
+
+enum class Method { bfs, ids, success_rate, fewest_inputs, optimal };
+
+struct MethodInfo {
+  Method method;
+  std::string name;   ///< for --method and for output file names
+  std::string alias;  ///< the paper's name, or ""
+  std::string help;
+};
+
+/// Every method, in the order of the paper's Table I then ours.
+const std::vector<MethodInfo>& methods();
+/// A name or an alias; nullopt when unknown.
+std::optional<Method> parse_method(std::string_view name);
+const MethodInfo& method_info(Method method);
+
+struct Limits {
+  std::size_t max_depth = 100;  ///< ids: the largest depth limit tried
+};
+
+/// What a search found.
+struct SearchResult {
+  enum class Outcome { found, no_tree, limit_reached };
+  Outcome outcome = Outcome::no_tree;
+  /// The units, in the method's own order (the course's reference order for bfs and the
+  /// greedy searches: reverse discovery; post-order for ids and optimal).
+  std::vector<std::size_t> units;
+  std::size_t expanded = 0;  ///< objects expanded
+  std::size_t depth = 0;     ///< ids: the depth limit that succeeded
+};
+
+/// Searches for a tree that makes object `goal`. An object already in the kitchen needs
+/// none: the tree is empty.
+SearchResult find_task_tree(const Problem& problem, std::size_t goal, Method method, const Limits& limits = {});
+
+}  // namespace foon::search

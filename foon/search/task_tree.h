@@ -1,0 +1,30 @@
+#pragma once
+/// Checking a task tree, and putting it in an order a robot can execute.
+
+#include <string>
+#include <vector>
+
+#include "foon/search/problem.h"
+
+namespace foon::search {
+
+struct TreeCheck {
+  /// Every explored input of every unit is in the kitchen or made by a unit of the tree,
+  /// and the goal is made (or in the kitchen).
+  bool complete = false;
+  /// A step can follow every step that makes its inputs (true implies complete).
+  bool executable = false;
+  /// complete && executable: the units, each after the steps that make its inputs.
+  std::vector<std::size_t> execution_order;
+  /// Inputs that nothing in the tree makes and the kitchen lacks.
+  std::vector<std::size_t> missing;
+  /// When not executable: the objects that wait on each other (the loop).
+  std::vector<std::size_t> loop;
+};
+
+TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units);
+
+/// The units in the course's task-tree layout ("//", then each unit and "//").
+std::string write_task_tree(const Problem& problem, const std::vector<std::size_t>& units);
+
+}  // namespace foon::search
