@@ -21,6 +21,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 
 add_subdirectory(foon)
 add_subdirectory(merger)
+add_subdirectory(retriever)
 
 if(FOON_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,8 @@
 #include "foon/search/search.h"
 
 #include <algorithm>
+#include <chrono>
+#include <limits>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -61,15 +63,38 @@ SearchResult breadth_first(const Problem& problem, std::size_t goal, const Choic
   return result;
 }
 
+/// A time limit, checked every so often.
+class Deadline {
+ public:
+  explicit Deadline(double seconds)
+      : unlimited_(seconds <= 0),
+        end_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                    std::chrono::duration<double>(unlimited_ ? 0 : seconds))) {}
+  bool passed() {
+    if (unlimited_ || ++calls_ % 1024 != 0) return passed_;
+    passed_ = std::chrono::steady_clock::now() > end_;
+    return passed_;
+  }
+
+ private:
+  bool unlimited_;
+  std::chrono::steady_clock::time_point end_;
+  std::size_t calls_ = 0;
+  bool passed_ = false;
+};
+
 /// One pass of iterative deepening at a depth limit (the paper's §IV.A).
 class DepthLimitedSearch {
  public:
-  DepthLimitedSearch(const Problem& problem, SearchResult& result) : problem_(problem), result_(result) {}
+  DepthLimitedSearch(const Problem& problem, SearchResult& result, bool grounded, Deadline& deadline)
+      : problem_(problem), result_(result), grounded_(grounded), deadline_(deadline) {}
 
   bool solve(std::size_t object, std::size_t depth) {
-    // In the kitchen, on the current path, or solved already in this pass: done.
-    if (problem_.in_kitchen(object) || on_path_.count(object) || solved_.count(object)) return true;
-    if (depth == 0) return false;
+    // In the kitchen or solved already in this pass: done. On the current path: done too
+    // (the reference's convention), unless grounded, where leaning on a loop is a dead end.
+    if (problem_.in_kitchen(object) || solved_.count(object)) return true;
+    if (on_path_.count(object)) return !grounded_;
+    if (depth == 0 || deadline_.passed()) return false;
     const auto producers = problem_.producers(object);
     if (producers.empty()) return false;
     ++result_.expanded;
@@ -102,26 +127,39 @@ class DepthLimitedSearch {
  private:
   const Problem& problem_;
   SearchResult& result_;
+  bool grounded_;
+  Deadline& deadline_;
   std::unordered_set<std::size_t> on_path_, solved_;
   std::vector<std::size_t> tree_;  // post-order
 };
 
-SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const Limits& limits) {
+SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const Options& options) {
   SearchResult result;
   if (problem.in_kitchen(goal)) {
     result.outcome = SearchResult::Outcome::found;
     return result;
   }
-  for (std::size_t depth = 1; depth <= limits.max_depth; ++depth) {
-    DepthLimitedSearch pass(problem, result);
+  Deadline deadline(options.time_limit);
+  std::size_t previous_expanded = SIZE_MAX;
+  for (std::size_t depth = 1; depth <= options.max_depth; ++depth) {
+    const std::size_t expanded_before = result.expanded;
+    DepthLimitedSearch pass(problem, result, options.grounded, deadline);
     if (pass.solve(goal, depth)) {
       result.outcome = SearchResult::Outcome::found;
       result.units = pass.tree();
       result.depth = depth;
       return result;
     }
+    if (deadline.passed()) {
+      result.outcome = SearchResult::Outcome::time_limit;
+      return result;
+    }
+    // A deeper limit that expands no more than this one finds nothing new: no tree at all.
+    const std::size_t expanded = result.expanded - expanded_before;
+    if (expanded == previous_expanded) return result;
+    previous_expanded = expanded;
   }
-  result.outcome = SearchResult::Outcome::limit_reached;
+  result.outcome = SearchResult::Outcome::depth_limit;
   return result;
 }
 
@@ -129,7 +167,7 @@ SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const
 /// least of its producers, a unit 1 plus what its explored inputs cost. Objects are settled
 /// in order of cost, and a unit counts only once every explored input is settled, so the
 /// tree never leans on a loop: its steps can be done in order from the kitchen.
-SearchResult cheapest_tree(const Problem& problem, std::size_t goal) {
+SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_kind) {
   SearchResult result;
   const Foon& foon = problem.foon();
   const std::size_t objects = foon.object_count();
@@ -138,7 +176,11 @@ SearchResult cheapest_tree(const Problem& problem, std::size_t goal) {
   std::vector<std::size_t> best_unit(objects, SIZE_MAX);
   std::vector<bool> settled(objects, false);
   std::vector<std::size_t> pending(foon.units().size());
-  std::vector<double> unit_cost(foon.units().size(), 1.0);
+  std::vector<double> unit_cost(foon.units().size());
+  for (std::size_t unit = 0; unit < foon.units().size(); ++unit) {
+    // A motion without a rate is taken as rarely succeeding (rate 0.01), not as impossible.
+    unit_cost[unit] = cost_kind == Cost::steps ? 1.0 : -std::log(std::max(problem.success_rate(unit), 0.01));
+  }
   // Which units wait for each object, by the explored inputs only.
   std::vector<std::vector<std::size_t>> waiting_units(objects);
   for (std::size_t unit = 0; unit < foon.units().size(); ++unit) {
@@ -215,13 +257,13 @@ const MethodInfo& method_info(Method method) {
   return methods().front();
 }
 
-SearchResult find_task_tree(const Problem& problem, std::size_t goal, Method method, const Limits& limits) {
+SearchResult find_task_tree(const Problem& problem, std::size_t goal, Method method, const Options& options) {
   switch (method) {
     case Method::bfs: return breadth_first(problem, goal, first_producer);
     case Method::success_rate: return breadth_first(problem, goal, highest_success_rate);
     case Method::fewest_inputs: return breadth_first(problem, goal, fewest_inputs);
-    case Method::ids: return iterative_deepening(problem, goal, limits);
-    case Method::optimal: return cheapest_tree(problem, goal);
+    case Method::ids: return iterative_deepening(problem, goal, options);
+    case Method::optimal: return cheapest_tree(problem, goal, options.cost);
   }
   return {};
 }

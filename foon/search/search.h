@@ -25,13 +25,22 @@ const std::vector<MethodInfo>& methods();
 std::optional<Method> parse_method(std::string_view name);
 const MethodInfo& method_info(Method method);
 
-struct Limits {
+/// How optimal counts a tree's cost.
+enum class Cost {
+  steps,    ///< each use of a step counts 1
+  success,  ///< -log of the motion's success rate: the most likely tree to succeed
+};
+
+struct Options {
   std::size_t max_depth = 100;  ///< ids: the largest depth limit tried
+  double time_limit = 0;        ///< seconds a goal may take; 0: no limit
+  bool grounded = false;        ///< ids: an object on the current path is a dead end, not done
+  Cost cost = Cost::steps;      ///< optimal
 };
 
 /// What a search found.
 struct SearchResult {
-  enum class Outcome { found, no_tree, limit_reached };
+  enum class Outcome { found, no_tree, depth_limit, time_limit };
   Outcome outcome = Outcome::no_tree;
   /// The units, in the method's own order (the course's reference order for bfs and the
   /// greedy searches: reverse discovery; post-order for ids and optimal).
@@ -42,6 +51,6 @@ struct SearchResult {
 
 /// Searches for a tree that makes object `goal`. An object already in the kitchen needs
 /// none: the tree is empty.
-SearchResult find_task_tree(const Problem& problem, std::size_t goal, Method method, const Limits& limits = {});
+SearchResult find_task_tree(const Problem& problem, std::size_t goal, Method method, const Options& options = {});
 
 }  // namespace foon::search

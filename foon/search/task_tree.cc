@@ -1,11 +1,68 @@
 #include "foon/search/task_tree.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "foon/writers.h"
 
 namespace foon::search {
+
+namespace {
+
+/// Among the steps that could not be scheduled, objects that wait on each other: each is
+/// an input of a step that waits for the next (the last for the first).
+std::vector<std::size_t> find_loop(const Problem& problem, const std::vector<std::size_t>& blocked,
+                                   const std::unordered_set<std::size_t>& available) {
+  // An object waits on the missing inputs of the blocked steps that make it.
+  std::unordered_map<std::size_t, std::vector<std::size_t>> waits_on;
+  std::vector<std::size_t> starts;
+  for (const auto unit : blocked) {
+    std::vector<std::size_t> missing;
+    for (const auto input : problem.explored_inputs(unit)) {
+      if (!problem.in_kitchen(input) && !available.count(input)) missing.push_back(input);
+    }
+    for (const auto output : problem.foon().unit_outputs(unit)) {
+      auto& edges = waits_on[output];
+      edges.insert(edges.end(), missing.begin(), missing.end());
+    }
+    starts.insert(starts.end(), missing.begin(), missing.end());
+  }
+  // Depth-first, iteratively: the first edge back to an object on the path closes a loop.
+  enum class Mark { unseen, on_path, done };
+  std::unordered_map<std::size_t, Mark> mark;
+  for (const auto start : starts) {
+    if (mark[start] != Mark::unseen) continue;
+    std::vector<std::pair<std::size_t, std::size_t>> path{{start, 0}};  // (object, next edge)
+    mark[start] = Mark::on_path;
+    while (!path.empty()) {
+      auto& [object, next] = path.back();
+      const auto& edges = waits_on[object];
+      if (next == edges.size()) {
+        mark[object] = Mark::done;
+        path.pop_back();
+        continue;
+      }
+      const std::size_t target = edges[next++];
+      if (mark[target] == Mark::on_path) {
+        std::vector<std::size_t> loop;
+        for (auto it = path.rbegin(); it != path.rend(); ++it) {
+          loop.push_back(it->first);
+          if (it->first == target) break;
+        }
+        std::reverse(loop.begin(), loop.end());
+        return loop;
+      }
+      if (mark[target] == Mark::unseen) {
+        mark[target] = Mark::on_path;
+        path.emplace_back(target, 0);
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
 
 TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units) {
   TreeCheck check;
@@ -44,14 +101,7 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
   }
   check.executable = remaining.empty();
   if (!check.executable) {
-    std::unordered_set<std::size_t> loop;
-    for (const auto unit : remaining) {
-      for (const auto input : problem.explored_inputs(unit)) {
-        if (!problem.in_kitchen(input) && !available.count(input)) loop.insert(input);
-      }
-    }
-    check.loop.assign(loop.begin(), loop.end());
-    std::sort(check.loop.begin(), check.loop.end());
+    check.loop = find_loop(problem, remaining, available);
     check.execution_order.clear();
   }
   return check;

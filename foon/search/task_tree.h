@@ -18,7 +18,8 @@ struct TreeCheck {
   std::vector<std::size_t> execution_order;
   /// Inputs that nothing in the tree makes and the kitchen lacks.
   std::vector<std::size_t> missing;
-  /// When not executable: the objects that wait on each other (the loop).
+  /// When not executable: objects that wait on each other, each needed to make the next
+  /// (the last, the first): the loop.
   std::vector<std::size_t> loop;
 };
 

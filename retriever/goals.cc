@@ -1,0 +1,97 @@
+#include "retriever/goals.h"
+
+#include <algorithm>
+#include <set>
+#include <unordered_set>
+
+#include "foon/text_util.h"
+
+namespace foon::retrieve {
+
+namespace {
+
+std::string object_text(const std::string& label, const std::vector<std::string>& parts) {
+  return parts.empty() ? label : label + " (" + join(parts, ", ") + ")";
+}
+
+}  // namespace
+
+std::string describe(const ObjectNode& object) {
+  std::vector<std::string> parts;
+  for (const auto& state : object.states) {
+    if (state.ingredients) {
+      parts.push_back(state.label + " " + join(*state.ingredients, ", "));
+    } else if (state.related_object) {
+      parts.push_back(state.label + " " + *state.related_object);
+    } else {
+      parts.push_back(state.label);
+    }
+  }
+  return object_text(object.label, parts);
+}
+
+std::string describe(const AssignmentObject& object) { return describe(from_assignment_object(object)); }
+
+ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
+  ResolvedGoal resolved{request, std::nullopt, ""};
+  if (!request.label_only) {
+    resolved.object = foon.find_object_by_key(object_key(request.object));
+    if (resolved.object) return resolved;
+  }
+  std::vector<std::size_t> same_label;
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < foon.object_count(); ++i) {
+    const AssignmentObject candidate = to_assignment_object(foon.object(i));
+    labels.insert(candidate.label);
+    if (candidate.label == request.object.label) same_label.push_back(i);
+  }
+  if (request.label_only && same_label.size() == 1) {
+    resolved.object = same_label.front();
+    return resolved;
+  }
+  if (same_label.empty()) {
+    // The nearest labels, for a typo or another word for the same dish.
+    std::vector<std::pair<std::size_t, std::string>> nearest;
+    for (const auto& label : labels) nearest.emplace_back(edit_distance(request.object.label, label, 64), label);
+    std::sort(nearest.begin(), nearest.end());
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");
+    resolved.problem = "the goal '" + request.object.label + "' is not in the FOON; the nearest labels are " +
+                       join(names, ", ");
+    return resolved;
+  }
+  std::vector<std::string> options;
+  for (std::size_t i = 0; i < same_label.size() && i < 10; ++i) options.push_back(describe(foon.object(same_label[i])));
+  resolved.problem = (request.label_only ? "the goal '" + request.object.label + "' matches " +
+                                               std::to_string(same_label.size()) + " object nodes"
+                                         : "no object node is " + describe(request.object) + "; the FOON has " +
+                                               std::to_string(same_label.size()) + " with that label") +
+                     "; say which with --state, --ingredient and --container: " + join(options, "; ") +
+                     (same_label.size() > 10 ? "; ..." : "");
+  return resolved;
+}
+
+std::vector<std::size_t> what_the_kitchen_lacks(const search::Problem& problem, std::size_t goal) {
+  std::vector<std::size_t> lacking;
+  std::unordered_set<std::size_t> seen{goal};
+  std::vector<std::size_t> stack{goal};
+  while (!stack.empty()) {
+    const std::size_t object = stack.back();
+    stack.pop_back();
+    if (problem.in_kitchen(object)) continue;
+    const auto producers = problem.producers(object);
+    if (producers.empty()) {
+      lacking.push_back(object);
+      continue;
+    }
+    for (const auto unit : producers) {
+      for (const auto input : problem.explored_inputs(unit)) {
+        if (seen.insert(input).second) stack.push_back(input);
+      }
+    }
+  }
+  std::sort(lacking.begin(), lacking.end());
+  return lacking;
+}
+
+}  // namespace foon::retrieve

@@ -1,0 +1,36 @@
+#pragma once
+/// Which object nodes the goals are, and why a goal has no tree.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foon/search/problem.h"
+
+namespace foon::retrieve {
+
+/// A goal as asked for: from a goals file, or from --goal with --state, --ingredient, --container.
+struct GoalRequest {
+  AssignmentObject object;
+  bool label_only = false;  ///< --goal without --state/--ingredient/--container
+  std::string place;        ///< "goal_nodes.json:12" or "--goal", for messages
+};
+
+struct ResolvedGoal {
+  GoalRequest request;
+  std::optional<std::size_t> object;  ///< the object node, when there is exactly one
+  std::string problem;                ///< why there is none: not in the FOON, or ambiguous
+};
+
+ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request);
+
+/// How an object is described to people: "sweet potato (sliced, in cutting board)".
+std::string describe(const ObjectNode& object);
+std::string describe(const AssignmentObject& object);
+
+/// Why no tree makes the goal: the objects on the way that the kitchen lacks and no unit
+/// makes. Empty when every object on the way can be had (the search was cut short, or only
+/// loops lead there).
+std::vector<std::size_t> what_the_kitchen_lacks(const search::Problem& problem, std::size_t goal);
+
+}  // namespace foon::retrieve

@@ -1,0 +1,329 @@
+// foon-retrieve: task trees for goals, from a FOON and what the kitchen holds.
+//
+// The command line is parsed and checked first (nothing is opened), then the inputs are
+// read, then every goal is searched with every method asked for; library errors are caught
+// once here and turned into one diagnostic and an exit code.
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foon/atomic_file.h"
+#include "foon/formats.h"
+#include "foon/kitchen.h"
+#include "foon/text_util.h"
+#include "retriever/report.h"
+
+namespace {
+
+constexpr const char* tool = "foon-retrieve";
+
+constexpr const char* usage_text = R"(Usage: foon-retrieve --foon FOON --kitchen KITCHEN (--goals GOALS | --goal LABEL [qualifiers]) [options]
+
+Finds task trees: the functional units that, done in order, make each goal from what the
+kitchen holds. Every tree is checked: complete (every input is in the kitchen or made by a
+step), and executable (the steps can be put in an order where each follows the steps that
+make its inputs).
+
+Inputs:
+  --foon FILE          the FOON, in any dialect foon-merge reads
+  --kitchen FILE       JSON list of objects {"label", "states", "ingredients", "container"}
+  --goals FILE         the goals, in the same shape
+  --goal LABEL         a goal by label; qualify it with --state S, --ingredient I (each
+                       repeatable) and --container C; may be given more than once
+  --motions FILE       success rates, "motion<TAB>rate" lines (success-rate, --cost success);
+                       without it every motion's rate is 0
+  --utensils FILE      utensil labels, one a line (the utensil rule); without it, none
+
+Searches:
+  --method M           one of the methods below (repeatable; default: all of them);
+                       --method list prints them
+  --max-depth N        ids: the largest depth limit (default 100)
+  --time-limit S       seconds each goal may take, per method (default: none)
+  --grounded           ids: an object already on the path is a dead end, not done, so only
+                       executable trees are found
+  --cost C             optimal: steps (default; each step counts 1) or success (the tree
+                       most likely to succeed, by the motions' success rates)
+
+Outputs:
+  -o, --output DIR     write output_<METHOD>_<goal>.<ext> files there (else: standard output)
+  --format F           text (the course's task-tree files; default), json, plan, dot
+  --order O            text: reference (default; as the course prints them) or execution
+  --render png|svg     with --format dot and -o: also run Graphviz's dot on each file
+  --summary            print the table of units per goal and method
+  --paper              with --summary: the paper's Table I beside it
+  -h, --help           print this help and exit
+      --version        print the version and exit
+
+Exit status:
+  0  an executable tree for every goal, by every method
+  1  some goal has no tree, or only one that is not executable
+  2  usage error (also: a goal that matches several object nodes)
+  3  bad input data: a file is unreadable or malformed
+)";
+
+struct Arguments {
+  std::string foon_file, kitchen_file, goals_file, motions_file, utensils_file, output_folder;
+  std::vector<foon::retrieve::GoalRequest> goals;
+  std::vector<foon::search::Method> methods;
+  foon::search::Options options;
+  std::string format = "text";
+  foon::retrieve::Order order = foon::retrieve::Order::reference;
+  std::string render;
+  bool summary = false;
+  bool paper = false;
+};
+
+struct UsageError {
+  std::string message;
+};
+
+std::string method_list() {
+  std::string text;
+  for (const auto& info : foon::search::methods()) {
+    std::string name = info.name + (info.alias.empty() ? "" : " (" + info.alias + ")");
+    text += "  " + name + std::string(name.size() < 22 ? 22 - name.size() : 1, ' ') + info.help + "\n";
+  }
+  return text;
+}
+
+std::optional<Arguments> parse_arguments(int argc, char** argv) {
+  Arguments arguments;
+  std::vector<std::string> words(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& word = words[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= words.size()) throw UsageError{"option " + word + " needs a value"};
+      return words[++i];
+    };
+    auto number = [&](double smallest) {
+      const std::string text = value();
+      char* end = nullptr;
+      const double parsed = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || parsed < smallest) {
+        throw UsageError{"option " + word + " needs a number of at least " + std::to_string(static_cast<int>(smallest)) +
+                         ", not '" + text + "'"};
+      }
+      return parsed;
+    };
+    auto current_goal = [&]() -> foon::retrieve::GoalRequest& {
+      if (arguments.goals.empty()) throw UsageError{word + " qualifies a --goal, which must come first"};
+      arguments.goals.back().label_only = false;
+      return arguments.goals.back();
+    };
+    if (word == "-h" || word == "--help") {
+      std::cout << usage_text << "\nMethods:\n" << method_list();
+      return std::nullopt;
+    } else if (word == "--version") {
+      std::cout << "foon-retrieve 0.1.0\n";
+      return std::nullopt;
+    } else if (word == "--foon") {
+      arguments.foon_file = value();
+    } else if (word == "--kitchen") {
+      arguments.kitchen_file = value();
+    } else if (word == "--goals") {
+      arguments.goals_file = value();
+    } else if (word == "--goal") {
+      foon::retrieve::GoalRequest goal;
+      goal.object.label = foon::to_lower(foon::rtrim(value()));
+      goal.label_only = true;
+      goal.place = "--goal";
+      arguments.goals.push_back(goal);
+    } else if (word == "--state") {
+      current_goal().object.states.push_back(foon::to_lower(foon::rtrim(value())));
+    } else if (word == "--ingredient") {
+      current_goal().object.ingredients.push_back(value());
+    } else if (word == "--container") {
+      current_goal().object.container = value();
+    } else if (word == "--motions") {
+      arguments.motions_file = value();
+    } else if (word == "--utensils") {
+      arguments.utensils_file = value();
+    } else if (word == "--method") {
+      const std::string name = value();
+      if (name == "list") {
+        std::cout << method_list();
+        return std::nullopt;
+      }
+      const auto method = foon::search::parse_method(name);
+      if (!method) {
+        std::vector<std::string> names;
+        for (const auto& info : foon::search::methods()) names.push_back(info.name);
+        const std::string guess = foon::closest_match(name, names);
+        throw UsageError{"unknown method '" + name + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                         " (--method list names them all)"};
+      }
+      arguments.methods.push_back(*method);
+    } else if (word == "--max-depth") {
+      arguments.options.max_depth = static_cast<std::size_t>(number(1));
+    } else if (word == "--time-limit") {
+      arguments.options.time_limit = number(0);
+    } else if (word == "--grounded") {
+      arguments.options.grounded = true;
+    } else if (word == "--cost") {
+      const std::string cost = value();
+      if (cost == "steps") {
+        arguments.options.cost = foon::search::Cost::steps;
+      } else if (cost == "success") {
+        arguments.options.cost = foon::search::Cost::success;
+      } else {
+        throw UsageError{"unknown cost '" + cost + "'; expected steps or success"};
+      }
+    } else if (word == "-o" || word == "--output") {
+      arguments.output_folder = value();
+    } else if (word == "--format") {
+      arguments.format = value();
+      if (arguments.format != "text" && arguments.format != "json" && arguments.format != "plan" &&
+          arguments.format != "dot") {
+        throw UsageError{"unknown format '" + arguments.format + "'; expected text, json, plan or dot"};
+      }
+    } else if (word == "--order") {
+      const std::string order = value();
+      if (order == "reference") {
+        arguments.order = foon::retrieve::Order::reference;
+      } else if (order == "execution") {
+        arguments.order = foon::retrieve::Order::execution;
+      } else {
+        throw UsageError{"unknown order '" + order + "'; expected reference or execution"};
+      }
+    } else if (word == "--render") {
+      arguments.render = value();
+      if (arguments.render != "png" && arguments.render != "svg") {
+        throw UsageError{"--render takes png or svg, not '" + arguments.render + "'"};
+      }
+    } else if (word == "--summary") {
+      arguments.summary = true;
+    } else if (word == "--paper") {
+      arguments.paper = true;
+    } else {
+      throw UsageError{"unknown option '" + word + "'"};
+    }
+  }
+  if (arguments.foon_file.empty()) throw UsageError{"--foon FILE is required"};
+  if (arguments.kitchen_file.empty()) throw UsageError{"--kitchen FILE is required"};
+  if (arguments.goals_file.empty() == arguments.goals.empty()) throw UsageError{"give either --goals FILE or --goal LABEL"};
+  if (!arguments.render.empty() && (arguments.format != "dot" || arguments.output_folder.empty())) {
+    throw UsageError{"--render needs --format dot and -o DIR"};
+  }
+  if (arguments.paper && !arguments.summary) throw UsageError{"--paper goes with --summary"};
+  if (arguments.methods.empty()) {
+    for (const auto& info : foon::search::methods()) arguments.methods.push_back(info.method);
+  }
+  return arguments;
+}
+
+std::string extension(const std::string& format) {
+  if (format == "json") return ".json";
+  if (format == "plan") return ".plan.txt";
+  if (format == "dot") return ".dot";
+  return ".txt";
+}
+
+std::string render(const foon::search::Problem& problem, const foon::retrieve::Answer& answer, const Arguments& arguments) {
+  if (arguments.format == "json") return foon::retrieve::json_text(problem, answer);
+  if (arguments.format == "plan") return foon::retrieve::plan_text(problem, answer);
+  if (arguments.format == "dot") return foon::retrieve::dot_text(problem, answer);
+  return foon::retrieve::course_text(problem, answer, arguments.order);
+}
+
+int run(const Arguments& arguments) {
+  std::vector<foon::Diagnostic> diagnostics;
+  foon::ReadResult read = foon::read_file(arguments.foon_file, foon::ObjectModel::assignment);
+  diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
+  const auto kitchen = foon::read_object_list(arguments.kitchen_file, diagnostics);
+  std::vector<foon::retrieve::GoalRequest> requests = arguments.goals;
+  if (!arguments.goals_file.empty()) {
+    for (const auto& object : foon::read_object_list(arguments.goals_file, diagnostics)) {
+      requests.push_back({object, false, arguments.goals_file});
+    }
+  }
+  const auto rates = arguments.motions_file.empty() ? std::map<std::string, double>{}
+                                                    : foon::read_motion_rates(arguments.motions_file, diagnostics);
+  const auto utensils =
+      arguments.utensils_file.empty() ? std::set<std::string>{} : foon::read_utensils(arguments.utensils_file, diagnostics);
+  for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  if (foon::count_errors(diagnostics) > 0) return foon::exit_code::bad_input;
+
+  const foon::search::Problem problem(read.foon, kitchen, utensils, rates);
+  std::vector<foon::retrieve::ResolvedGoal> goals;
+  for (const auto& request : requests) goals.push_back(foon::retrieve::resolve_goal(read.foon, request));
+  bool ambiguous = false;
+  for (const auto& goal : goals) {
+    if (!goal.object) {
+      std::cerr << tool << ": error: " << goal.request.place << ": " << goal.problem << "\n";
+      ambiguous = ambiguous || goal.problem.find("not in the FOON") == std::string::npos;
+    }
+  }
+  if (ambiguous) return foon::exit_code::usage;
+
+  std::vector<foon::retrieve::Answer> answers;
+  for (const auto& goal : goals) {
+    if (!goal.object) continue;
+    for (const auto method : arguments.methods) {
+      foon::retrieve::Answer answer;
+      answer.goal = &goal;
+      answer.method = method;
+      const auto start = std::chrono::steady_clock::now();
+      answer.result = foon::search::find_task_tree(problem, *goal.object, method, arguments.options);
+      answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      answer.check = foon::search::check_tree(problem, *goal.object, answer.result.units);
+      answers.push_back(std::move(answer));
+    }
+  }
+
+  bool all_executable = answers.size() == goals.size() * arguments.methods.size();
+  if (!arguments.output_folder.empty()) foon::make_folders(arguments.output_folder);
+  for (const auto& answer : answers) {
+    const std::string& name = foon::search::method_info(answer.method).name;
+    const std::string goal_label = answer.goal->request.object.label;
+    all_executable = all_executable && answer.executable();
+    std::cerr << tool << ": " << (answer.executable() ? "note" : "warning") << ": " << goal_label << " by " << name
+              << ": " << answer.verdict(problem) << "\n";
+    const std::string text = render(problem, answer, arguments);
+    if (arguments.output_folder.empty()) {
+      if (arguments.format == "text") std::cout << "# " << name << ": " << goal_label << "\n";
+      std::cout << text;
+      continue;
+    }
+    std::string upper = name;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    const std::string path = arguments.output_folder + "/output_" + upper + "_" + goal_label + extension(arguments.format);
+    foon::write_file_atomically(path, text);
+    if (!arguments.render.empty()) {
+      const std::string image = path.substr(0, path.size() - 4) + "." + arguments.render;
+      const std::string command = "dot -T" + arguments.render + " '" + path + "' -o '" + image + "'";
+      if (std::system("command -v dot >/dev/null 2>&1") != 0) {
+        throw foon::WriteError("--render needs Graphviz's dot (apt-get install graphviz)");
+      }
+      if (std::system(command.c_str()) != 0) throw foon::WriteError("dot could not draw " + path);
+    }
+  }
+  if (arguments.summary) {
+    std::cout << foon::retrieve::summary_table(answers, arguments.methods, goals, arguments.paper);
+  }
+  return all_executable ? foon::exit_code::success : foon::exit_code::no_result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const auto arguments = parse_arguments(argc, argv);
+    if (!arguments) return foon::exit_code::success;
+    return run(*arguments);
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": error: " << e.message << "\nTry 'foon-retrieve --help'.\n";
+    return foon::exit_code::usage;
+  } catch (const foon::WriteError& e) {
+    std::cerr << tool << ": error: " << e.what() << "\n";
+    return foon::exit_code::write_failed;
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": error: internal error: " << e.what() << "\n";
+    return foon::exit_code::bad_input;
+  }
+}

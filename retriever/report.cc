@@ -1,0 +1,180 @@
+#include "retriever/report.h"
+
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "foon/text_util.h"
+#include "foon/writers.h"
+
+namespace foon::retrieve {
+
+namespace {
+
+using search::Method;
+using Outcome = search::SearchResult::Outcome;
+
+std::vector<std::string> described(const search::Problem& problem, const std::vector<std::size_t>& objects) {
+  std::vector<std::string> names;
+  for (const auto object : objects) names.push_back(describe(problem.foon().object(object)));
+  return names;
+}
+
+nlohmann::ordered_json object_json(const AssignmentObject& object) {
+  return {{"label", object.label},
+          {"states", object.states},
+          {"ingredients", object.ingredients},
+          {"container", object.container ? nlohmann::ordered_json(*object.container) : nlohmann::ordered_json(nullptr)}};
+}
+
+const char* outcome_name(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::found: return "found";
+    case Outcome::no_tree: return "no tree";
+    case Outcome::depth_limit: return "depth limit reached";
+    case Outcome::time_limit: return "time limit reached";
+  }
+  return "no tree";
+}
+
+}  // namespace
+
+bool Answer::executable() const { return result.outcome == Outcome::found && check.executable; }
+
+std::string Answer::verdict(const search::Problem& problem) const {
+  const std::size_t steps = result.units.size();
+  if (result.outcome == Outcome::depth_limit) return "no tree within the depth limit (--max-depth)";
+  if (result.outcome == Outcome::time_limit) return "no tree within the time limit (--time-limit)";
+  if (result.outcome == Outcome::no_tree) {
+    const auto lacking = what_the_kitchen_lacks(problem, *goal->object);
+    if (lacking.empty()) return "no tree: every way to the goal leans on a loop";
+    auto names = described(problem, lacking);
+    const std::size_t count = names.size();
+    if (names.size() > 5) names.resize(5);
+    return "no tree: the kitchen lacks, and no unit makes, " + join(names, "; ") + (count > 5 ? "; ..." : "") +
+           " (" + std::to_string(count) + " in all)";
+  }
+  if (!check.complete) {
+    return "tree of " + std::to_string(steps) + " steps, not complete: nothing makes " +
+           join(described(problem, check.missing), "; ");
+  }
+  if (!check.executable) {
+    const std::string start = "tree of " + std::to_string(steps) + " steps, not executable: ";
+    const auto loop = described(problem, check.loop);
+    if (loop.size() == 1) return start + loop.front() + " is needed by the only step in the tree that makes it (a loop)";
+    return start + join(loop, " needs ") + " needs " + loop.front() + " (a loop)";
+  }
+  if (steps == 0) return "the goal is in the kitchen already";
+  return "executable, " + std::to_string(steps) + (steps == 1 ? " step" : " steps");
+}
+
+std::string course_text(const search::Problem& problem, const Answer& answer, Order order) {
+  const bool by_execution = order == Order::execution && answer.check.executable;
+  return search::write_task_tree(problem, by_execution ? answer.check.execution_order : answer.result.units);
+}
+
+std::string plan_text(const search::Problem& problem, const Answer& answer) {
+  std::ostringstream out;
+  out << "# " << describe(problem.foon().object(*answer.goal->object)) << " by "
+      << search::method_info(answer.method).name << ": " << answer.verdict(problem) << "\n";
+  const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
+  std::size_t number = 0;
+  for (const auto unit_index : steps) {
+    const FunctionalUnit& unit = problem.foon().units()[unit_index];
+    std::vector<std::string> things, tools, made;
+    for (const auto& input : unit.inputs) (input.states.empty() ? tools : things).push_back(describe(input));
+    for (const auto& output : unit.outputs) {
+      if (!output.states.empty()) made.push_back(describe(output));
+    }
+    out << ++number << ". " << unit.motion.label << ": " << join(things, ", ");
+    if (!tools.empty()) out << (things.empty() ? "" : " ") << "with " << join(tools, ", ");
+    out << " \u2192 " << (made.empty() ? std::string("done") : join(made, ", ")) << "\n";
+  }
+  return out.str();
+}
+
+std::string json_text(const search::Problem& problem, const Answer& answer) {
+  nlohmann::ordered_json tree;
+  tree["goal"] = object_json(to_assignment_object(problem.foon().object(*answer.goal->object)));
+  tree["method"] = search::method_info(answer.method).name;
+  tree["outcome"] = outcome_name(answer.result.outcome);
+  tree["complete"] = answer.check.complete;
+  tree["executable"] = answer.executable();
+  tree["verdict"] = answer.verdict(problem);
+  nlohmann::ordered_json units = nlohmann::ordered_json::array();
+  for (const auto unit_index : answer.result.units) {
+    const FunctionalUnit& unit = problem.foon().units()[unit_index];
+    nlohmann::ordered_json entry;
+    entry["input_nodes"] = nlohmann::ordered_json::array();
+    for (const auto& input : unit.inputs) entry["input_nodes"].push_back(object_json(to_assignment_object(input)));
+    entry["motion_node"] = unit.motion.label;
+    entry["output_nodes"] = nlohmann::ordered_json::array();
+    for (const auto& output : unit.outputs) entry["output_nodes"].push_back(object_json(to_assignment_object(output)));
+    units.push_back(std::move(entry));
+  }
+  tree["units"] = std::move(units);
+  std::vector<std::size_t> order;
+  for (const auto unit : answer.check.execution_order) {
+    order.push_back(static_cast<std::size_t>(
+        std::find(answer.result.units.begin(), answer.result.units.end(), unit) - answer.result.units.begin()));
+  }
+  tree["execution_order"] = order;
+  tree["loop"] = described(problem, answer.check.loop);
+  tree["missing"] = described(problem, answer.check.missing);
+  tree["statistics"] = {{"expanded", answer.result.expanded}, {"depth", answer.result.depth}, {"seconds", answer.seconds}};
+  return tree.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
+std::string dot_text(const search::Problem& problem, const Answer& answer) {
+  Foon tree(ObjectModel::assignment);
+  for (const auto unit : answer.result.units) tree.add_unit(problem.foon().units()[unit]);
+  return write_dot(tree);
+}
+
+std::string summary_table(const std::vector<Answer>& answers, const std::vector<Method>& methods,
+                          const std::vector<ResolvedGoal>& goals, bool paper) {
+  // The paper's Table I: units in the task tree of each goal, by method.
+  static const std::map<std::string, std::map<Method, std::size_t>> table_one = {
+      {"whipped cream", {{Method::ids, 10}, {Method::success_rate, 10}, {Method::fewest_inputs, 15}}},
+      {"greek salad", {{Method::ids, 31}, {Method::success_rate, 32}, {Method::fewest_inputs, 28}}},
+      {"macaroni", {{Method::ids, 7}, {Method::success_rate, 7}, {Method::fewest_inputs, 8}}},
+      {"sweet potato", {{Method::ids, 3}, {Method::success_rate, 3}, {Method::fewest_inputs, 3}}},
+      {"ice", {{Method::ids, 1}, {Method::success_rate, 1}, {Method::fewest_inputs, 1}}},
+  };
+  std::ostringstream out;
+  out << std::left << std::setw(16) << "goal";
+  for (const auto method : methods) {
+    out << std::setw(15) << search::method_info(method).name;
+    if (paper && table_one.begin()->second.count(method)) out << std::setw(8) << "paper";
+  }
+  out << "\n";
+  for (const auto& goal : goals) {
+    out << std::setw(16) << goal.request.object.label;
+    for (const auto method : methods) {
+      const auto answer = std::find_if(answers.begin(), answers.end(),
+                                       [&](const Answer& a) { return a.goal == &goal && a.method == method; });
+      std::string cell = "-";
+      std::size_t size = 0;
+      const bool found = answer != answers.end() && answer->result.outcome == Outcome::found;
+      if (found) {
+        size = answer->result.units.size();
+        cell = std::to_string(size) + (answer->executable() ? "" : "!");
+      }
+      out << std::setw(15) << cell;
+      if (paper && table_one.begin()->second.count(method)) {
+        const auto row = table_one.find(goal.request.object.label);
+        std::string theirs = row == table_one.end() ? "" : std::to_string(row->second.at(method));
+        if (found && row != table_one.end() && row->second.at(method) == size) theirs += " =";
+        out << std::setw(8) << theirs;
+      }
+    }
+    out << "\n";
+  }
+  out << "(units in each task tree; ! not executable in any order, - no tree";
+  if (paper) out << "; paper: Table I of the paper, = where it matches";
+  out << ")\n";
+  return out.str();
+}
+
+}  // namespace foon::retrieve

@@ -1,0 +1,176 @@
+#include <gtest/gtest.h>
+
+#include "foon/formats.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
+
+namespace foon::search {
+namespace {
+
+// Tea: boil water (two ways: by kettle, or by pot, whose motion succeeds more often and
+// which takes fewer inputs), then pour it into a cup holding a tea bag.
+constexpr const char* tea =
+    "O\twater\t0\nS\tcold\nS\tin\t[kettle]\nO\tstove\t0\nS\ton\nM\tboil\t<Assumed>\nO\twater\t0\nS\thot\nS\tin\t[kettle]\n//\n"
+    "O\twater\t0\nS\tcold\nS\tin\t[pot]\nM\theat\t<Assumed>\nO\twater\t0\nS\thot\nS\tin\t[kettle]\n//\n"
+    "O\twater\t0\nS\thot\nS\tin\t[kettle]\nO\tcup\t0\nS\tcontains\t{tea bag}\nM\tpour\t<Assumed>\n"
+    "O\ttea\t0\nS\tbrewed\nS\tin\t[cup]\n//\n";
+
+struct Fixture {
+  Foon foon;
+  std::vector<AssignmentObject> kitchen;
+  std::set<std::string> utensils;
+  std::map<std::string, double> rates;
+
+  explicit Fixture(const std::string& text) : foon(read_text(text, "t.txt", ObjectModel::assignment).foon) {}
+  Problem problem() const { return Problem(foon, kitchen, utensils, rates); }
+  std::size_t object(const AssignmentObject& o) const { return *foon.find_object_by_key(object_key(o)); }
+};
+
+const AssignmentObject tea_goal{"tea", {"brewed"}, {}, "cup"};
+
+Fixture tea_fixture() {
+  Fixture f(tea);
+  f.kitchen = {{"water", {"cold"}, {}, "kettle"}, {"water", {"cold"}, {}, "pot"}, {"stove", {"on"}, {}, {}},
+               {"cup", {}, {"tea bag"}, {}}};
+  f.rates = {{"boil", 0.5}, {"heat", 0.8}, {"pour", 0.9}};
+  return f;
+}
+
+std::vector<std::string> motions(const Problem& problem, const std::vector<std::size_t>& units) {
+  std::vector<std::string> names;
+  for (const auto unit : units) names.push_back(problem.foon().units()[unit].motion.label);
+  return names;
+}
+
+TEST(FindTaskTree, BreadthFirstTakesTheFirstProducerAndListsUnitsInReverseDiscoveryOrder) {
+  const Fixture f = tea_fixture();
+  const Problem problem = f.problem();
+  const auto result = find_task_tree(problem, f.object(tea_goal), Method::bfs);
+  EXPECT_EQ(motions(problem, result.units), (std::vector<std::string>{"boil", "pour"}));
+}
+
+TEST(FindTaskTree, TheGreedyHeuristicsChooseAmongProducers) {
+  const Fixture f = tea_fixture();
+  const Problem problem = f.problem();
+  EXPECT_EQ(motions(problem, find_task_tree(problem, f.object(tea_goal), Method::success_rate).units),
+            (std::vector<std::string>{"heat", "pour"}));
+  EXPECT_EQ(motions(problem, find_task_tree(problem, f.object(tea_goal), Method::fewest_inputs).units),
+            (std::vector<std::string>{"heat", "pour"}));
+}
+
+TEST(FindTaskTree, TiesGoToTheFirstInFoonOrder) {
+  Fixture f = tea_fixture();
+  f.rates["heat"] = 0.5;  // as likely as boil
+  const Problem problem = f.problem();
+  EXPECT_EQ(motions(problem, find_task_tree(problem, f.object(tea_goal), Method::success_rate).units),
+            (std::vector<std::string>{"boil", "pour"}));
+}
+
+TEST(FindTaskTree, IterativeDeepeningAndOptimalGiveTreesInPostOrder) {
+  const Fixture f = tea_fixture();
+  const Problem problem = f.problem();
+  for (const auto method : {Method::ids, Method::optimal}) {
+    const auto result = find_task_tree(problem, f.object(tea_goal), method);
+    EXPECT_EQ(result.outcome, SearchResult::Outcome::found);
+    EXPECT_EQ(motions(problem, result.units), (std::vector<std::string>{"boil", "pour"}));
+  }
+  EXPECT_EQ(find_task_tree(problem, f.object(tea_goal), Method::ids).depth, 2u);
+}
+
+TEST(FindTaskTree, AGoalInTheKitchenNeedsNoStep) {
+  Fixture f = tea_fixture();
+  f.kitchen.push_back(tea_goal);
+  const Problem problem = f.problem();
+  for (const auto& info : methods()) {
+    const auto result = find_task_tree(problem, f.object(tea_goal), info.method);
+    EXPECT_EQ(result.outcome, SearchResult::Outcome::found) << info.name;
+    EXPECT_TRUE(result.units.empty()) << info.name;
+    EXPECT_TRUE(check_tree(problem, f.object(tea_goal), result.units).executable) << info.name;
+  }
+}
+
+TEST(FindTaskTree, AnUnreachableGoalHasNoTree) {
+  Fixture f = tea_fixture();
+  f.kitchen.pop_back();  // no cup with a tea bag
+  const Problem problem = f.problem();
+  for (const auto method : {Method::ids, Method::optimal}) {
+    EXPECT_EQ(find_task_tree(problem, f.object(tea_goal), method).outcome, SearchResult::Outcome::no_tree);
+  }
+  // The breadth-first searches return what they found; the check says what is missing.
+  const auto bfs = find_task_tree(problem, f.object(tea_goal), Method::bfs);
+  const auto check = check_tree(problem, f.object(tea_goal), bfs.units);
+  EXPECT_FALSE(check.complete);
+  EXPECT_EQ(check.missing, std::vector<std::size_t>{f.object({"cup", {}, {"tea bag"}, {}})});
+}
+
+TEST(FindTaskTree, TheDepthLimitIsReportedAsSuch) {
+  const Fixture f = tea_fixture();
+  Options shallow;
+  shallow.max_depth = 1;
+  EXPECT_EQ(find_task_tree(f.problem(), f.object(tea_goal), Method::ids, shallow).outcome,
+            SearchResult::Outcome::depth_limit);
+}
+
+// Whisking cream needs whipped cream in the bowl: a unit that lists its own output among its
+// inputs. The reference's convention counts an object on the path as done, so ids finds a
+// tree that cannot be executed; grounded ids and optimal find none.
+constexpr const char* loop =
+    "O\tcream\t0\nS\twhipped\nS\tin\t[bowl]\nO\twhisk\t1\nM\twhisk\t<Assumed>\nO\tcream\t0\nS\twhipped\nS\tin\t[bowl]\n//\n";
+
+TEST(FindTaskTree, ALoopIsFoundByTheReferenceConventionAndRefusedWhenGrounded) {
+  Fixture f(loop);
+  f.kitchen = {{"whisk", {}, {}, {}}};
+  const Problem problem = f.problem();
+  const std::size_t goal = f.object({"cream", {"whipped"}, {}, "bowl"});
+  const auto ids = find_task_tree(problem, goal, Method::ids);
+  ASSERT_EQ(ids.outcome, SearchResult::Outcome::found);
+  const auto check = check_tree(problem, goal, ids.units);
+  EXPECT_TRUE(check.complete);
+  EXPECT_FALSE(check.executable);
+  EXPECT_EQ(check.loop, std::vector<std::size_t>{goal});
+  Options grounded;
+  grounded.grounded = true;
+  EXPECT_EQ(find_task_tree(problem, goal, Method::ids, grounded).outcome, SearchResult::Outcome::no_tree);
+  EXPECT_EQ(find_task_tree(problem, goal, Method::optimal).outcome, SearchResult::Outcome::no_tree);
+}
+
+// Onion chopped in a bowl: the bowl "contains {onion}" is skipped when "onion in [bowl]"
+// is an input of the same unit and the bowl is a utensil.
+TEST(Problem, TheUtensilRuleSkipsTheUtensilHoldingTheOtherInput) {
+  Fixture f("O\tbowl\t0\nS\tcontains\t{onion}\nO\tonion\t1\nS\twhole\nS\tin\t[bowl]\nO\tknife\t1\nM\tchop\t<Assumed>\n"
+            "O\tonion\t0\nS\tchopped\nS\tin\t[bowl]\n//\n");
+  f.utensils = {"bowl"};
+  const Problem problem = f.problem();
+  const auto inputs = problem.explored_inputs(0);
+  ASSERT_EQ(inputs.size(), 2u);
+  EXPECT_EQ(problem.foon().object(inputs[0]).label, "onion");
+  EXPECT_EQ(problem.foon().object(inputs[1]).label, "knife");
+  f.utensils.clear();
+  EXPECT_EQ(f.problem().explored_inputs(0).size(), 3u);
+}
+
+TEST(Problem, ABareObjectIsProducedByNothing) {
+  const Fixture f(loop);
+  const Problem problem = f.problem();
+  EXPECT_TRUE(problem.producers(f.object({"whisk", {}, {}, {}})).empty());
+  EXPECT_EQ(problem.producers(f.object({"cream", {"whipped"}, {}, "bowl"})).size(), 1u);
+}
+
+TEST(CheckTree, OrdersStepsSoThatEachFollowsTheStepsThatMakeItsInputs) {
+  const Fixture f = tea_fixture();
+  const Problem problem = f.problem();
+  const std::size_t goal = f.object(tea_goal);
+  const auto check = check_tree(problem, goal, {2, 0});  // pour listed before boil
+  EXPECT_TRUE(check.executable);
+  EXPECT_EQ(check.execution_order, (std::vector<std::size_t>{0, 2}));
+}
+
+TEST(Methods, AreFoundByNameAndByThePapersAlias) {
+  EXPECT_EQ(parse_method("h1"), Method::success_rate);
+  EXPECT_EQ(parse_method("fewest-inputs"), Method::fewest_inputs);
+  EXPECT_EQ(parse_method("optimal"), Method::optimal);
+  EXPECT_FALSE(parse_method("dfs"));
+}
+
+}  // namespace
+}  // namespace foon::search
