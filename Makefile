@@ -1,5 +1,6 @@
 # The two commands of the README:
-#   make        builds the tools and runs the main job on the examples that ship here
+#   make        builds the tools and runs the main job on the examples that ship here:
+#               merges examples/subgraphs, then retrieves task trees for examples/goals.json
 #   make test   builds and runs every test (unit, golden, and the dataset tests on ../shared/data)
 # Both install missing Debian packages first (see scripts/install-deps).
 
@@ -7,14 +8,19 @@ BUILD      ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 MERGE      := $(BUILD)/merger/foon-merge
+RETRIEVE   := $(BUILD)/retriever/foon-retrieve
 OUT        := $(BUILD)/examples
 
 .PHONY: all deps build test bench clean
 
 all: build $(OUT)/universal.txt
 	@echo
-	@echo "Merged $(words $(wildcard examples/subgraphs/*.txt)) example subgraphs into $(OUT)/universal.txt"
-	@echo "(also $(OUT)/universal.json with provenance, and $(OUT)/universal.dot to draw)."
+	@echo "Task trees for examples/goals.json from the kitchen examples/kitchen.json, by every method:"
+	$(RETRIEVE) --foon $(OUT)/universal.txt --kitchen examples/kitchen.json --goals examples/goals.json -o $(OUT)/trees --format plan -q
+	$(RETRIEVE) --foon $(OUT)/universal.txt --kitchen examples/kitchen.json --goals examples/goals.json -o $(OUT)/trees -q --summary
+	@echo
+	@echo "Merged FOON: $(OUT)/universal.txt (also .json with provenance, .dot to draw)."
+	@echo "Task trees: $(OUT)/trees/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)."
 
 deps:
 	@scripts/install-deps

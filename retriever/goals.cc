@@ -1,6 +1,7 @@
 #include "retriever/goals.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <unordered_set>
 
@@ -33,7 +34,7 @@ std::string describe(const ObjectNode& object) {
 std::string describe(const AssignmentObject& object) { return describe(from_assignment_object(object)); }
 
 ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
-  ResolvedGoal resolved{request, std::nullopt, ""};
+  ResolvedGoal resolved{request, std::nullopt, "", request.object.label};
   if (!request.label_only) {
     resolved.object = foon.find_object_by_key(object_key(request.object));
     if (resolved.object) return resolved;
@@ -69,6 +70,17 @@ ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
                      "; say which with --state, --ingredient and --container: " + join(options, "; ") +
                      (same_label.size() > 10 ? "; ..." : "");
   return resolved;
+}
+
+std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests) {
+  std::vector<ResolvedGoal> goals;
+  std::map<std::string, std::size_t> uses;
+  for (const auto& request : requests) ++uses[request.object.label];
+  for (const auto& request : requests) {
+    goals.push_back(resolve_goal(foon, request));
+    goals.back().name = uses[request.object.label] > 1 ? describe(request.object) : request.object.label;
+  }
+  return goals;
 }
 
 std::vector<std::size_t> what_the_kitchen_lacks(const search::Problem& problem, std::size_t goal) {

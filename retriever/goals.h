@@ -20,9 +20,13 @@ struct ResolvedGoal {
   GoalRequest request;
   std::optional<std::size_t> object;  ///< the object node, when there is exactly one
   std::string problem;                ///< why there is none: not in the FOON, or ambiguous
+  /// What outputs call it: the label, or the label and states when two goals share a label.
+  std::string name;
 };
 
 ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request);
+/// Resolves every goal and names each (see ResolvedGoal::name).
+std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests);
 
 /// How an object is described to people: "sweet potato (sliced, in cutting board)".
 std::string describe(const ObjectNode& object);

@@ -57,6 +57,7 @@ Outputs:
   --render png|svg     with --format dot and -o: also run Graphviz's dot on each file
   --summary            print the table of units per goal and method
   --paper              with --summary: the paper's Table I beside it
+  -q, --quiet          no note for the trees that are executable (problems are still told)
   -h, --help           print this help and exit
       --version        print the version and exit
 
@@ -77,6 +78,7 @@ struct Arguments {
   std::string render;
   bool summary = false;
   bool paper = false;
+  bool quiet = false;
 };
 
 struct UsageError {
@@ -200,6 +202,8 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.summary = true;
     } else if (word == "--paper") {
       arguments.paper = true;
+    } else if (word == "-q" || word == "--quiet") {
+      arguments.quiet = true;
     } else {
       throw UsageError{"unknown option '" + word + "'"};
     }
@@ -250,8 +254,7 @@ int run(const Arguments& arguments) {
   if (foon::count_errors(diagnostics) > 0) return foon::exit_code::bad_input;
 
   const foon::search::Problem problem(read.foon, kitchen, utensils, rates);
-  std::vector<foon::retrieve::ResolvedGoal> goals;
-  for (const auto& request : requests) goals.push_back(foon::retrieve::resolve_goal(read.foon, request));
+  const std::vector<foon::retrieve::ResolvedGoal> goals = foon::retrieve::resolve_goals(read.foon, requests);
   bool ambiguous = false;
   for (const auto& goal : goals) {
     if (!goal.object) {
@@ -280,10 +283,14 @@ int run(const Arguments& arguments) {
   if (!arguments.output_folder.empty()) foon::make_folders(arguments.output_folder);
   for (const auto& answer : answers) {
     const std::string& name = foon::search::method_info(answer.method).name;
-    const std::string goal_label = answer.goal->request.object.label;
+    const std::string& goal_label = answer.goal->name;
     all_executable = all_executable && answer.executable();
-    std::cerr << tool << ": " << (answer.executable() ? "note" : "warning") << ": " << goal_label << " by " << name
-              << ": " << answer.verdict(problem) << "\n";
+    if (!answer.executable() || !arguments.quiet) {
+      std::cerr << tool << ": " << (answer.executable() ? "note" : "warning") << ": " << goal_label << " by " << name
+                << ": " << answer.verdict(problem) << "\n";
+    }
+    // No tree, nothing to write (the verdict above says why); an empty tree is written.
+    if (answer.result.outcome != foon::search::SearchResult::Outcome::found) continue;
     const std::string text = render(problem, answer, arguments);
     if (arguments.output_folder.empty()) {
       if (arguments.format == "text") std::cout << "# " << name << ": " << goal_label << "\n";

@@ -142,15 +142,17 @@ std::string summary_table(const std::vector<Answer>& answers, const std::vector<
       {"sweet potato", {{Method::ids, 3}, {Method::success_rate, 3}, {Method::fewest_inputs, 3}}},
       {"ice", {{Method::ids, 1}, {Method::success_rate, 1}, {Method::fewest_inputs, 1}}},
   };
+  std::size_t width = 16;
+  for (const auto& goal : goals) width = std::max(width, goal.name.size() + 2);
   std::ostringstream out;
-  out << std::left << std::setw(16) << "goal";
+  out << std::left << std::setw(static_cast<int>(width)) << "goal";
   for (const auto method : methods) {
     out << std::setw(15) << search::method_info(method).name;
     if (paper && table_one.begin()->second.count(method)) out << std::setw(8) << "paper";
   }
   out << "\n";
   for (const auto& goal : goals) {
-    out << std::setw(16) << goal.request.object.label;
+    out << std::setw(static_cast<int>(width)) << goal.name;
     for (const auto method : methods) {
       const auto answer = std::find_if(answers.begin(), answers.end(),
                                        [&](const Answer& a) { return a.goal == &goal && a.method == method; });

@@ -11,7 +11,7 @@ add_executable(foon_unit_tests
   unit/vocabulary_test.cc
   unit/writer_test.cc
 )
-target_link_libraries(foon_unit_tests PRIVATE foon foon_merge GTest::gtest_main)
+target_link_libraries(foon_unit_tests PRIVATE foon foon_merge foon_retrieve GTest::gtest_main)
 gtest_discover_tests(foon_unit_tests)
 
 # Dataset tests read the public FOON data beside the checkout. Without it they skip, unless
@@ -20,19 +20,22 @@ add_executable(foon_dataset_tests
   dataset/dataset_support.cc
   dataset/merge_dataset_test.cc
   dataset/read_dataset_test.cc
+  dataset/retrieve_dataset_test.cc
 )
-target_link_libraries(foon_dataset_tests PRIVATE foon foon_merge GTest::gtest_main)
+target_link_libraries(foon_dataset_tests PRIVATE foon foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_dataset_tests PRIVATE
   FOON_DATA_DIR="${FOON_DATA_DIR}"
   FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(foon_dataset_tests)
 
 # Golden tests of the command line: each folder under golden/<tool>/ is one case.
-file(GLOB golden_cases LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/golden/merge/*")
-foreach(case ${golden_cases})
-  if(IS_DIRECTORY ${case})
-    get_filename_component(name ${case} NAME)
-    add_test(NAME golden.merge.${name}
-      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_case.sh ${case} $<TARGET_FILE:foon-merge>)
-  endif()
+foreach(tool merge retrieve)
+  file(GLOB golden_cases LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/golden/${tool}/*")
+  foreach(case ${golden_cases})
+    if(IS_DIRECTORY ${case})
+      get_filename_component(name ${case} NAME)
+      add_test(NAME golden.${tool}.${name}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_case.sh ${case} $<TARGET_FILE:foon-${tool}>)
+    endif()
+  endforeach()
 endforeach()

@@ -1,0 +1,149 @@
+// Retrieval on the course assignment's data: the reference output, the sizes of every
+// method, and which trees a robot can execute.
+
+#include <fstream>
+#include <sstream>
+
+#include "dataset_support.h"
+#include "foon/formats.h"
+#include "foon/kitchen.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
+#include "retriever/report.h"
+
+namespace foon::search {
+namespace {
+
+using foon::testing::data_dir;
+
+struct Assignment {
+  ReadResult foon;
+  std::vector<AssignmentObject> kitchen, goals;
+  std::set<std::string> utensils;
+  std::map<std::string, double> rates;
+  std::vector<Diagnostic> diagnostics;
+
+  Assignment() : foon(read_file(data_dir() + "/foon-assignment/FOON.txt", ObjectModel::assignment)) {
+    const std::string folder = data_dir() + "/foon-assignment/";
+    kitchen = read_object_list(folder + "kitchen.json", diagnostics);
+    goals = read_object_list(folder + "goal_nodes.json", diagnostics);
+    utensils = read_utensils(folder + "utensils.txt", diagnostics);
+    rates = read_motion_rates(folder + "motion.txt", diagnostics);
+  }
+  Problem problem() const { return Problem(foon.foon, kitchen, utensils, rates); }
+  std::size_t goal(std::size_t i) const { return *foon.foon.find_object_by_key(object_key(goals[i])); }
+};
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+TEST(RetrieveAssignment, TheInputsReadWithoutAProblem) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  EXPECT_TRUE(data.diagnostics.empty());
+  EXPECT_EQ(data.kitchen.size(), 1174u);
+  EXPECT_EQ(data.goals.size(), 5u);
+  EXPECT_EQ(data.utensils.size(), 109u);
+  EXPECT_EQ(data.rates.size(), 129u);
+}
+
+TEST(RetrieveAssignment, BreadthFirstIsByteIdenticalToTheCoursesReferenceOutput) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  const Problem problem = data.problem();
+  for (std::size_t i = 0; i < data.goals.size(); ++i) {
+    const auto result = find_task_tree(problem, data.goal(i), Method::bfs);
+    const std::string expected =
+        read_bytes(data_dir() + "/foon-assignment/expected-bfs/output_BFS_" + data.goals[i].label + ".txt");
+    EXPECT_TRUE(write_task_tree(problem, result.units) == expected) << data.goals[i].label;
+  }
+}
+
+// Whipped cream, greek salad, macaroni, sweet potato, ice.
+TEST(RetrieveAssignment, EachMethodFindsTreesOfTheDocumentedSizes) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  const Problem problem = data.problem();
+  const std::map<Method, std::vector<std::size_t>> sizes = {
+      {Method::bfs, {10, 28, 7, 3, 1}},           {Method::ids, {10, 28, 5, 3, 1}},
+      {Method::success_rate, {10, 35, 7, 3, 1}},  {Method::fewest_inputs, {15, 28, 8, 3, 1}},
+      {Method::optimal, {0, 30, 5, 3, 1}},
+  };
+  for (const auto& [method, expected] : sizes) {
+    std::vector<std::size_t> found;
+    for (std::size_t i = 0; i < data.goals.size(); ++i) found.push_back(find_task_tree(problem, data.goal(i), method).units.size());
+    EXPECT_EQ(found, expected) << method_info(method).name;
+  }
+}
+
+TEST(RetrieveAssignment, EveryTreeIsCompleteAndOnlyWhippedCreamLeansOnALoop) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  const Problem problem = data.problem();
+  for (const auto method : {Method::bfs, Method::ids, Method::fewest_inputs}) {
+    for (std::size_t i = 0; i < data.goals.size(); ++i) {
+      const auto check = check_tree(problem, data.goal(i), find_task_tree(problem, data.goal(i), method).units);
+      EXPECT_TRUE(check.complete) << data.goals[i].label;
+      EXPECT_EQ(check.executable, i != 0) << method_info(method).name << " " << data.goals[i].label;
+    }
+  }
+  // The success-rate heuristic's macaroni also leans on a loop.
+  const auto macaroni = check_tree(problem, data.goal(2), find_task_tree(problem, data.goal(2), Method::success_rate).units);
+  EXPECT_TRUE(macaroni.complete);
+  EXPECT_FALSE(macaroni.executable);
+}
+
+TEST(RetrieveAssignment, OptimalAndGroundedIdsGiveOnlyExecutableTreesAndNoneForWhippedCream) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  const Problem problem = data.problem();
+  Options grounded;
+  grounded.grounded = true;
+  for (std::size_t i = 0; i < data.goals.size(); ++i) {
+    for (const auto& [method, options] : {std::pair{Method::optimal, Options{}}, std::pair{Method::ids, grounded}}) {
+      const auto result = find_task_tree(problem, data.goal(i), method, options);
+      if (i == 0) {
+        EXPECT_EQ(result.outcome, SearchResult::Outcome::no_tree) << method_info(method).name;
+        continue;
+      }
+      ASSERT_EQ(result.outcome, SearchResult::Outcome::found) << method_info(method).name << " " << data.goals[i].label;
+      EXPECT_TRUE(check_tree(problem, data.goal(i), result.units).executable) << data.goals[i].label;
+    }
+  }
+}
+
+TEST(RetrieveAssignment, TheSummaryShowsThePapersTableOneBeside) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  const Problem problem = data.problem();
+  std::vector<retrieve::ResolvedGoal> goals;
+  for (std::size_t i = 0; i < data.goals.size(); ++i) goals.push_back({{data.goals[i], false, "goal_nodes.json"}, data.goal(i), "", data.goals[i].label});
+  const std::vector<Method> methods = {Method::ids, Method::success_rate, Method::fewest_inputs};
+  std::vector<retrieve::Answer> answers;
+  for (const auto& goal : goals) {
+    for (const auto method : methods) {
+      retrieve::Answer answer;
+      answer.goal = &goal;
+      answer.method = method;
+      answer.result = find_task_tree(problem, *goal.object, method);
+      answer.check = check_tree(problem, *goal.object, answer.result.units);
+      answers.push_back(std::move(answer));
+    }
+  }
+  EXPECT_EQ(retrieve::summary_table(answers, methods, goals, true),
+            "goal            ids            paper   success-rate   paper   fewest-inputs  paper   \n"
+            "whipped cream   10!            10 =    10!            10 =    15!            15 =    \n"
+            "greek salad     28             31      35             32      28             28 =    \n"
+            "macaroni        5              7       7!             7 =     8              8 =     \n"
+            "sweet potato    3              3 =     3              3 =     3              3 =     \n"
+            "ice             1              1 =     1              1 =     1              1 =     \n"
+            "(units in each task tree; ! not executable in any order, - no tree; paper: Table I of the paper, = where "
+            "it matches)\n");
+}
+
+}  // namespace
+}  // namespace foon::search
