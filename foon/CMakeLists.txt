@@ -19,4 +19,4 @@ add_library(foon STATIC
   vocabulary.cc
 )
 target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foon PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(foon PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

@@ -1,8 +1,11 @@
 #include "foon/kitchen.h"
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <yaml-cpp/yaml.h>
 
 #include "foon/json_locator.h"
 #include "foon/text_util.h"
@@ -25,24 +28,66 @@ bool read_whole(const std::string& path, std::string& content, std::vector<Diagn
 
 }  // namespace
 
+/// A YAML document as JSON, with where each value stood (by JSON pointer). Scalars stay
+/// text: YAML 1.1's booleans ("on", "off", "yes") are states here, not true and false.
+nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& pointer, std::map<std::string, TextPosition>& places) {
+  places[pointer] = {static_cast<std::size_t>(node.Mark().line + 1), static_cast<std::size_t>(node.Mark().column + 1)};
+  if (node.IsSequence()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t i = 0; i < node.size(); ++i) list.push_back(yaml_to_json(node[i], pointer + "/" + std::to_string(i), places));
+    return list;
+  }
+  if (node.IsMap()) {
+    nlohmann::json map = nlohmann::json::object();
+    for (const auto& pair : node) {
+      const std::string key = pair.first.Scalar();
+      map[key] = yaml_to_json(pair.second, pointer + "/" + key, places);
+    }
+    return map;
+  }
+  if (node.IsNull()) return nullptr;
+  return node.Scalar();
+}
+
+bool is_yaml(const std::string& path) {
+  return path.size() > 5 && (path.ends_with(".yaml") || path.ends_with(".yml"));
+}
+
 std::vector<AssignmentObject> read_object_list(const std::string& path, std::vector<Diagnostic>& diagnostics) {
   std::vector<AssignmentObject> objects;
   std::string text;
   if (!read_whole(path, text, diagnostics)) return objects;
   nlohmann::json list;
-  try {
-    list = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto at = position_of_offset(text, e.byte == 0 ? 0 : e.byte - 1);
-    std::string message = e.what();
-    const auto colon = message.find(": ", message.find("column"));
-    if (colon != std::string::npos) message = message.substr(colon + 2);
-    diagnostics.push_back({path, at.line, at.column, Severity::error, "invalid JSON: " + message});
-    return objects;
+  std::map<std::string, TextPosition> yaml_places;
+  std::optional<JsonLocator> json_places;
+  if (is_yaml(path)) {
+    try {
+      list = yaml_to_json(YAML::Load(text), "", yaml_places);
+    } catch (const YAML::Exception& e) {
+      diagnostics.push_back({path, static_cast<std::size_t>(e.mark.line + 1), static_cast<std::size_t>(e.mark.column + 1),
+                             Severity::error, "invalid YAML: " + e.msg});
+      return objects;
+    }
+  } else {
+    try {
+      list = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+      const auto at = position_of_offset(text, e.byte == 0 ? 0 : e.byte - 1);
+      std::string message = e.what();
+      const auto colon = message.find(": ", message.find("column"));
+      if (colon != std::string::npos) message = message.substr(colon + 2);
+      diagnostics.push_back({path, at.line, at.column, Severity::error, "invalid JSON: " + message});
+      return objects;
+    }
+    json_places.emplace(text);
   }
-  const JsonLocator locator(text);
   auto fail = [&](const std::string& pointer, const std::string& message) {
-    const auto at = locator.find(pointer);
+    TextPosition at;
+    if (json_places) {
+      at = json_places->find(pointer);
+    } else if (const auto it = yaml_places.find(pointer); it != yaml_places.end()) {
+      at = it->second;
+    }
     diagnostics.push_back({path, at.line, at.column, Severity::error, message});
   };
   if (!list.is_array()) {

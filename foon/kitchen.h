@@ -14,7 +14,8 @@
 namespace foon {
 
 /// A JSON list of {"label", "states", "ingredients", "container"} (kitchen.json,
-/// goal_nodes.json). "states" and "ingredients" may be left out; "container" may be null.
+/// goal_nodes.json), or the same in YAML (a file ending .yaml or .yml). "states" and
+/// "ingredients" may be left out; "container" may be null.
 std::vector<AssignmentObject> read_object_list(const std::string& path, std::vector<Diagnostic>& diagnostics);
 
 /// "motion<TAB>rate" lines, rates from 0 to 1.

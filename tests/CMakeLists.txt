@@ -39,3 +39,7 @@ foreach(tool merge retrieve)
     endif()
   endforeach()
 endforeach()
+
+# The JSON that foon-retrieve writes matches its published schema.
+add_test(NAME schema.task_tree
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema/task_tree_outputs.sh $<TARGET_FILE:foon-retrieve>)
