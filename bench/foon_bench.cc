@@ -8,6 +8,9 @@
 #include <sstream>
 
 #include "foon/formats.h"
+#include "foon/kitchen.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
 #include "merger/merge.h"
 #include "synthetic_foon.h"
 
@@ -116,6 +119,59 @@ void BM_ReadSynthetic(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadSynthetic)->RangeMultiplier(10)->Range(10'000, 1'000'000)->Unit(benchmark::kMillisecond)
     ->Iterations(1)->Complexity(benchmark::oN);
+
+// All five methods for the five goals of the course, with loading the FOON, the kitchen
+// and the rest: what one foon-retrieve run costs.
+void BM_RetrieveAssignment(benchmark::State& state) {
+  const std::string folder = data_dir + "/foon-assignment/";
+  if (!std::filesystem::is_directory(folder)) {
+    state.SkipWithError("the FOON data folder is missing");
+    return;
+  }
+  for (auto _ : state) {
+    std::vector<foon::Diagnostic> diagnostics;
+    const auto read = foon::read_file(folder + "FOON.txt", foon::ObjectModel::assignment);
+    const auto kitchen = foon::read_object_list(folder + "kitchen.json", diagnostics);
+    const auto goals = foon::read_object_list(folder + "goal_nodes.json", diagnostics);
+    const foon::search::Problem problem(read.foon, kitchen, foon::read_utensils(folder + "utensils.txt", diagnostics),
+                                        foon::read_motion_rates(folder + "motion.txt", diagnostics));
+    for (const auto& goal : goals) {
+      const auto object = read.foon.find_object_by_key(foon::object_key(goal));
+      for (const auto& method : foon::search::methods()) {
+        const auto result = foon::search::find_task_tree(problem, *object, method.method);
+        benchmark::DoNotOptimize(foon::search::check_tree(problem, *object, result.units));
+      }
+    }
+  }
+}
+BENCHMARK(BM_RetrieveAssignment)->Unit(benchmark::kMillisecond);
+
+// optimal and ids on a synthetic FOON: the kitchen holds every object that no unit makes;
+// the goal is the last unit's output. The FOON is read and indexed outside the timing.
+void retrieve_synthetic(benchmark::State& state, foon::search::Method method) {
+  foon::Foon foon(foon::ObjectModel::assignment);
+  for (const auto& video : foon::bench::synthetic_videos(static_cast<std::size_t>(state.range(0)))) {
+    for (auto& unit : foon::read_text(video.text, video.name, foon::ObjectModel::assignment).foon.release_units()) {
+      foon.add_unit(std::move(unit));
+    }
+  }
+  std::vector<foon::AssignmentObject> kitchen;
+  for (std::size_t i = 0; i < foon.object_count(); ++i) {
+    if (foon.producers(i).empty()) kitchen.push_back(foon::to_assignment_object(foon.object(i)));
+  }
+  const foon::search::Problem problem(foon, kitchen, {}, {});
+  const std::size_t goal = foon.unit_outputs(foon.units().size() - 1).front();
+  foon::search::Options options;
+  options.max_depth = 20;
+  options.time_limit = 5;
+  std::size_t size = 0;
+  for (auto _ : state) size = foon::search::find_task_tree(problem, goal, method, options).units.size();
+  state.counters["tree"] = static_cast<double>(size);
+}
+void BM_RetrieveSyntheticOptimal(benchmark::State& state) { retrieve_synthetic(state, foon::search::Method::optimal); }
+void BM_RetrieveSyntheticIds(benchmark::State& state) { retrieve_synthetic(state, foon::search::Method::ids); }
+BENCHMARK(BM_RetrieveSyntheticOptimal)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RetrieveSyntheticIds)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -32,6 +32,14 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
       if (!skipped) explored_inputs_[unit].push_back(input);
     }
   }
+  explored_consumers_.resize(objects);
+  products_.resize(foon.units().size());
+  for (std::size_t unit = 0; unit < foon.units().size(); ++unit) {
+    for (const auto input : explored_inputs_[unit]) explored_consumers_[input].push_back(unit);
+    for (const auto output : foon.unit_outputs(unit)) {
+      if (!bare_[output]) products_[unit].push_back(output);
+    }
+  }
 }
 
 std::vector<std::size_t> Problem::producers(std::size_t object) const {

@@ -34,12 +34,18 @@ class Problem {
   double success_rate(std::size_t unit) const;
   /// All inputs of the unit, before the utensil rule.
   std::size_t input_count(std::size_t unit) const { return foon_.unit_inputs(unit).size(); }
+  /// The units that have the object among their explored inputs.
+  const std::vector<std::size_t>& explored_consumers(std::size_t object) const { return explored_consumers_[object]; }
+  /// The objects the unit outputs that something can produce (bare ones left out).
+  const std::vector<std::size_t>& products(std::size_t unit) const { return products_[unit]; }
 
  private:
   const Foon& foon_;
   std::vector<bool> in_kitchen_;
   std::vector<bool> bare_;
   std::vector<std::vector<std::size_t>> explored_inputs_;
+  std::vector<std::vector<std::size_t>> explored_consumers_;
+  std::vector<std::vector<std::size_t>> products_;
   std::map<std::string, double> motion_rates_;
 };
 

@@ -176,16 +176,11 @@ SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_k
   std::vector<std::size_t> best_unit(objects, SIZE_MAX);
   std::vector<bool> settled(objects, false);
   std::vector<std::size_t> pending(foon.units().size());
+  for (std::size_t unit = 0; unit < foon.units().size(); ++unit) pending[unit] = problem.explored_inputs(unit).size();
   std::vector<double> unit_cost(foon.units().size());
   for (std::size_t unit = 0; unit < foon.units().size(); ++unit) {
     // A motion without a rate is taken as rarely succeeding (rate 0.01), not as impossible.
     unit_cost[unit] = cost_kind == Cost::steps ? 1.0 : -std::log(std::max(problem.success_rate(unit), 0.01));
-  }
-  // Which units wait for each object, by the explored inputs only.
-  std::vector<std::vector<std::size_t>> waiting_units(objects);
-  for (std::size_t unit = 0; unit < foon.units().size(); ++unit) {
-    pending[unit] = problem.explored_inputs(unit).size();
-    for (const auto input : problem.explored_inputs(unit)) waiting_units[input].push_back(unit);
   }
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
@@ -202,11 +197,11 @@ SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_k
     settled[object] = true;
     ++result.expanded;
     if (object == goal) break;
-    for (const auto unit : waiting_units[object]) {
+    for (const auto unit : problem.explored_consumers(object)) {
       unit_cost[unit] += object_cost;
       if (--pending[unit] > 0) continue;
-      for (const auto output : foon.unit_outputs(unit)) {
-        if (settled[output] || problem.producers(output).empty()) continue;
+      for (const auto output : problem.products(unit)) {
+        if (settled[output]) continue;
         if (unit_cost[unit] < cost[output]) {
           cost[output] = unit_cost[unit];
           best_unit[output] = unit;
