@@ -211,16 +211,30 @@ SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_k
     }
   }
   if (!settled[goal]) return result;
-  // The tree: the best unit of each object needed, inputs before the units that use them.
+  // The tree: the best unit of each object needed, inputs before the units that use them
+  // (a post-order walk, with its own stack: trees can be deeper than the call stack).
   std::vector<bool> done(objects, false);
-  std::function<void(std::size_t)> collect = [&](std::size_t object) {
-    if (done[object] || problem.in_kitchen(object)) return;
-    done[object] = true;
+  std::unordered_set<std::size_t> in_tree;
+  std::vector<std::pair<std::size_t, std::size_t>> stack;  // (object, next input)
+  if (!problem.in_kitchen(goal)) {
+    stack.emplace_back(goal, 0);
+    done[goal] = true;
+  }
+  while (!stack.empty()) {
+    auto& [object, next] = stack.back();
     const std::size_t unit = best_unit[object];
-    for (const auto input : problem.explored_inputs(unit)) collect(input);
-    if (std::find(result.units.begin(), result.units.end(), unit) == result.units.end()) result.units.push_back(unit);
-  };
-  collect(goal);
+    const auto& inputs = problem.explored_inputs(unit);
+    if (next < inputs.size()) {
+      const std::size_t input = inputs[next++];
+      if (!done[input] && !problem.in_kitchen(input)) {
+        done[input] = true;
+        stack.emplace_back(input, 0);
+      }
+      continue;
+    }
+    if (in_tree.insert(unit).second) result.units.push_back(unit);
+    stack.pop_back();
+  }
   result.outcome = SearchResult::Outcome::found;
   return result;
 }
