@@ -20,6 +20,7 @@ find_package(yaml-cpp REQUIRED)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 add_subdirectory(foon)
+add_subdirectory(annotator)
 add_subdirectory(merger)
 add_subdirectory(retriever)
 

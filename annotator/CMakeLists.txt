@@ -1,0 +1,6 @@
+# The annotator's own code is a library so that the tests use exactly what the tool runs.
+add_library(foon_annotate STATIC annotation_reader.cc importer.cc)
+target_link_libraries(foon_annotate PUBLIC foon PRIVATE yaml-cpp)
+
+add_executable(foon-annotate main.cc)
+target_link_libraries(foon-annotate PRIVATE foon_annotate)

@@ -1,0 +1,67 @@
+#pragma once
+/// The YAML annotation of one cooking video, and its FOON subgraph.
+///
+/// The format (schemas/annotation.schema.json makes it exact):
+///   video: {id, title?, source?}            source: a string or a list of strings
+///   units: [{motion, start?, end?, actor?, success_rate?, inputs: [...], outputs: [...]}]
+///   an object: {object, in_motion?, goal?, states?: [plain | {relation: object} | {contains: [..]}]}
+/// Every key and state is kept as the text written: YAML 1.1's "on", "off", "yes" are
+/// words here, never booleans.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foon/diagnostics.h"
+#include "foon/graph.h"
+#include "foon/vocabulary.h"
+
+namespace foon::annotate {
+
+/// A time as written, and its seconds; assumed when not given.
+struct Time {
+  std::string text;  ///< "0:12", "1:02:03.5", "12" (seconds); empty: assumed
+  double seconds = 0;
+  std::size_t line = 0, column = 0;
+  bool assumed() const { return text.empty(); }
+};
+
+struct AnnotatedObject {
+  ObjectNode node;  ///< label, motion flag, goal marker, states
+  std::size_t line = 0, column = 0;
+};
+
+struct AnnotatedUnit {
+  std::string motion;
+  Time start, end;
+  std::string actor;
+  std::string success_rate;
+  std::vector<AnnotatedObject> inputs, outputs;
+  std::size_t line = 0, column = 0;
+};
+
+struct Annotation {
+  std::string video_id;
+  std::string title;
+  std::vector<std::string> sources;
+  std::vector<AnnotatedUnit> units;
+};
+
+struct AnnotationResult {
+  std::optional<Annotation> annotation;  ///< none when there is an error
+  std::vector<Diagnostic> diagnostics;
+};
+
+/// Reads and validates an annotation: every problem of the file in one pass. vocabulary,
+/// when not empty, is checked for the labels used (a warning names the nearest ones).
+AnnotationResult read_annotation(std::string_view text, const std::string& file, const Vocabulary& vocabulary = {});
+
+/// The video's FOON subgraph: "# Source:" lines, then its units, times as "<start,end>".
+Foon to_subgraph(const Annotation& annotation);
+
+/// "m:ss", "mm:ss", "h:mm:ss", each with an optional ".fff", or a number of seconds; the
+/// seconds, or nullopt when the text is none of these.
+std::optional<double> parse_time(std::string_view text);
+
+}  // namespace foon::annotate

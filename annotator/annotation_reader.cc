@@ -1,0 +1,430 @@
+// Reads an annotation YAML file node by node, so that every problem is reported with the
+// line and column of the value concerned, and reading goes on after each.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "annotator/annotation.h"
+#include "foon/text_util.h"
+
+namespace foon::annotate {
+
+namespace {
+
+const std::vector<std::string> top_keys = {"video", "units"};
+const std::vector<std::string> video_keys = {"id", "title", "source"};
+const std::vector<std::string> unit_keys = {"motion", "start", "end", "actor", "success_rate", "inputs", "outputs"};
+const std::vector<std::string> object_keys = {"object", "in_motion", "goal", "states"};
+
+std::string describe_kind(const YAML::Node& node) {
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a list";
+  if (node.IsNull()) return "nothing";
+  return "'" + node.Scalar() + "'";
+}
+
+class Reader {
+ public:
+  Reader(const std::string& file, const Vocabulary& vocabulary) : file_(file), vocabulary_(vocabulary) {}
+
+  AnnotationResult read(std::string_view text) {
+    YAML::Node document;
+    try {
+      document = YAML::Load(std::string(text));
+    } catch (const YAML::Exception& e) {
+      report(e.mark, Severity::error, "invalid YAML: " + e.msg);
+      return std::move(result_);
+    }
+    Annotation annotation;
+    if (!document.IsMap()) {
+      report(document.Mark(), Severity::error, "an annotation is a map with the keys 'video' and 'units'");
+      return std::move(result_);
+    }
+    const auto keys = check_keys(document, top_keys, "the annotation");
+    if (keys.count("video")) {
+      read_video(keys.at("video"), annotation);
+    } else {
+      report(document.Mark(), Severity::error, "missing 'video' (with its 'id')");
+    }
+    if (keys.count("units")) {
+      read_units(keys.at("units"), annotation);
+    } else {
+      report(document.Mark(), Severity::error, "missing 'units', the functional units of the video");
+    }
+    if (count_errors(result_.diagnostics) == 0) {
+      check_sequence(annotation);
+      result_.annotation = std::move(annotation);
+    }
+    return std::move(result_);
+  }
+
+ private:
+  void report(const YAML::Mark& mark, Severity severity, std::string message) {
+    const auto line = mark.line < 0 ? 0 : static_cast<std::size_t>(mark.line + 1);
+    const auto column = mark.column < 0 ? 0 : static_cast<std::size_t>(mark.column + 1);
+    result_.diagnostics.push_back({file_, line, column, severity, std::move(message)});
+  }
+  void error(const YAML::Node& node, std::string message) { report(node.Mark(), Severity::error, std::move(message)); }
+
+  /// The map's values by key; reports duplicate keys (yaml-cpp keeps them silently) and
+  /// unknown keys, with the nearest known one.
+  std::map<std::string, YAML::Node> check_keys(const YAML::Node& map, const std::vector<std::string>& known,
+                                               const std::string& what) {
+    std::map<std::string, YAML::Node> values;
+    for (const auto& pair : map) {
+      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "";
+      if (!pair.first.IsScalar()) {
+        error(pair.first, "a key of " + what + " must be a word");
+        continue;
+      }
+      if (values.count(key)) {
+        error(pair.first, "duplicate key '" + key + "' in " + what);
+        continue;
+      }
+      if (std::find(known.begin(), known.end(), key) == known.end()) {
+        const std::string guess = closest_match(key, known);
+        error(pair.first, "unknown key '" + key + "' in " + what +
+                              (guess.empty() ? "; expected " + join(known, ", ") : "; did you mean '" + guess + "'?"));
+        continue;
+      }
+      values.emplace(key, pair.second);
+    }
+    return values;
+  }
+
+  std::optional<std::string> text(const YAML::Node& node, const std::string& what) {
+    if (node.IsScalar() && !trim(node.Scalar()).empty()) return node.Scalar();
+    error(node, what + " must be a word or words, not " + describe_kind(node));
+    return std::nullopt;
+  }
+
+  std::optional<bool> flag(const YAML::Node& node, const std::string& what) {
+    if (node.IsScalar() && (node.Scalar() == "true" || node.Scalar() == "false")) return node.Scalar() == "true";
+    error(node, what + " must be true or false, not " + describe_kind(node));
+    return std::nullopt;
+  }
+
+  void read_video(const YAML::Node& node, Annotation& annotation) {
+    if (!node.IsMap()) {
+      error(node, "'video' must be a map with 'id', and maybe 'title' and 'source'");
+      return;
+    }
+    const auto keys = check_keys(node, video_keys, "'video'");
+    if (!keys.count("id")) {
+      error(node, "missing 'id' in 'video' (letters, digits, '-' and '_'; it names the output file)");
+    } else if (auto id = text(keys.at("id"), "'id'")) {
+      if (id->find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") != std::string::npos) {
+        error(keys.at("id"), "the video id '" + *id + "' may hold only letters, digits, '-' and '_'");
+      } else {
+        annotation.video_id = *id;
+      }
+    }
+    if (keys.count("title")) annotation.title = text(keys.at("title"), "'title'").value_or("");
+    if (keys.count("source")) {
+      const auto& source = keys.at("source");
+      if (source.IsSequence()) {
+        for (const auto& item : source) {
+          if (auto url = text(item, "each source")) annotation.sources.push_back(*url);
+        }
+      } else if (auto url = text(source, "'source' (a string or a list of strings)")) {
+        annotation.sources.push_back(*url);
+      }
+    }
+  }
+
+  void read_units(const YAML::Node& node, Annotation& annotation) {
+    if (!node.IsSequence() || node.size() == 0) {
+      error(node, "'units' must be a list of functional units");
+      return;
+    }
+    for (const auto& item : node) {
+      if (auto unit = read_unit(item)) annotation.units.push_back(std::move(*unit));
+    }
+  }
+
+  Time read_time(const YAML::Node& node, const char* which) {
+    Time time;
+    time.line = static_cast<std::size_t>(node.Mark().line + 1);
+    time.column = static_cast<std::size_t>(node.Mark().column + 1);
+    if (!node.IsScalar()) {
+      error(node, std::string("'") + which + "' must be a time, not " + describe_kind(node));
+      return time;
+    }
+    const std::string written = node.Scalar();
+    if (to_lower(written) == "assumed") return time;
+    const auto seconds = parse_time(written);
+    if (!seconds) {
+      error(node, "malformed time '" + written + "'; write m:ss, mm:ss or h:mm:ss (each with an optional .fff), "
+                  "a number of seconds, or assumed");
+      return time;
+    }
+    time.text = written;
+    time.seconds = *seconds;
+    return time;
+  }
+
+  std::optional<AnnotatedUnit> read_unit(const YAML::Node& node) {
+    if (!node.IsMap()) {
+      error(node, "a functional unit must be a map with 'motion', 'inputs' and 'outputs'");
+      return std::nullopt;
+    }
+    const std::size_t errors_before = count_errors(result_.diagnostics);
+    AnnotatedUnit unit;
+    unit.line = static_cast<std::size_t>(node.Mark().line + 1);
+    unit.column = static_cast<std::size_t>(node.Mark().column + 1);
+    const auto keys = check_keys(node, unit_keys, "a unit");
+    if (!keys.count("motion")) {
+      error(node, "missing 'motion' in this unit");
+    } else {
+      unit.motion = text(keys.at("motion"), "'motion'").value_or("");
+    }
+    if (keys.count("start")) unit.start = read_time(keys.at("start"), "start");
+    if (keys.count("end")) unit.end = read_time(keys.at("end"), "end");
+    if (!unit.start.assumed() && !unit.end.assumed() && unit.end.seconds < unit.start.seconds) {
+      error(keys.at("end"), "the unit ends (" + unit.end.text + ") before it starts (" + unit.start.text + ")");
+    }
+    if (keys.count("actor")) {
+      const auto actor = text(keys.at("actor"), "'actor'");
+      if (actor && *actor != "robot" && *actor != "human") {
+        error(keys.at("actor"), "'actor' must be robot or human, not '" + *actor + "'");
+      } else if (actor) {
+        unit.actor = *actor;
+      }
+    }
+    if (keys.count("success_rate")) {
+      const auto& rate = keys.at("success_rate");
+      char* end = nullptr;
+      const std::string written = rate.IsScalar() ? rate.Scalar() : "";
+      const double value = std::strtod(written.c_str(), &end);
+      if (!rate.IsScalar() || written.empty() || *end != '\0' || value < 0 || value > 1) {
+        error(rate, "'success_rate' must be a number from 0 to 1, not " + describe_kind(rate));
+      } else {
+        unit.success_rate = written;
+      }
+    }
+    if (!unit.success_rate.empty() && unit.actor.empty()) {
+      error(keys.at("success_rate"), "'success_rate' goes with 'actor' (robot or human), as in weighted FOONs");
+    }
+    for (const char* side : {"inputs", "outputs"}) {
+      auto& objects = std::string(side) == "inputs" ? unit.inputs : unit.outputs;
+      if (!keys.count(side)) {
+        error(node, std::string("missing '") + side + "' in this unit (at least one object)");
+        continue;
+      }
+      const auto& list = keys.at(side);
+      if (!list.IsSequence() || list.size() == 0) {
+        error(list, std::string("'") + side + "' must be a list of at least one object");
+        continue;
+      }
+      for (const auto& item : list) {
+        if (auto object = read_object(item)) objects.push_back(std::move(*object));
+      }
+    }
+    if (count_errors(result_.diagnostics) > errors_before) return std::nullopt;
+    return unit;
+  }
+
+  std::optional<AnnotatedObject> read_object(const YAML::Node& node) {
+    if (!node.IsMap()) {
+      error(node, "an object must be a map with 'object' (its label), and maybe 'states', 'in_motion', 'goal'");
+      return std::nullopt;
+    }
+    AnnotatedObject object;
+    object.line = static_cast<std::size_t>(node.Mark().line + 1);
+    object.column = static_cast<std::size_t>(node.Mark().column + 1);
+    object.node.line = object.line;
+    object.node.motion_flag = 0;
+    const auto keys = check_keys(node, object_keys, "an object");
+    if (!keys.count("object")) {
+      error(node, "missing 'object', the object's label");
+    } else if (auto label = text(keys.at("object"), "'object'")) {
+      object.node.label = *label;
+      check_vocabulary(VocabularyKind::object, *label, keys.at("object"));
+    }
+    if (keys.count("in_motion")) object.node.motion_flag = flag(keys.at("in_motion"), "'in_motion'").value_or(false) ? 1 : 0;
+    if (keys.count("goal") && flag(keys.at("goal"), "'goal'").value_or(false)) object.node.marker = "!";
+    if (keys.count("states")) {
+      const auto& states = keys.at("states");
+      if (!states.IsSequence()) {
+        error(states, "'states' must be a list: plain states, or one-key maps of a relation and its object");
+      } else {
+        for (const auto& state : states) read_state(state, object.node);
+      }
+    }
+    return object;
+  }
+
+  void read_state(const YAML::Node& node, ObjectNode& object) {
+    State state;
+    state.line = static_cast<std::size_t>(node.Mark().line + 1);
+    if (node.IsScalar()) {
+      state.label = node.Scalar();
+      check_vocabulary(VocabularyKind::state, state.label, node);
+      object.states.push_back(std::move(state));
+      return;
+    }
+    if (!node.IsMap()) {
+      error(node, "a state is a word, or a one-key map of a relation and its object ({on: cutting board})");
+      return;
+    }
+    if (node.size() != 1) {
+      error(node, "a state map holds one relation, not " + std::to_string(node.size()) + "; write each as its own state");
+      return;
+    }
+    const auto pair = *node.begin();
+    if (!pair.first.IsScalar()) {
+      error(pair.first, "a relation must be a word");
+      return;
+    }
+    state.label = pair.first.Scalar();
+    if (state.label == "contains") {
+      if (!pair.second.IsSequence()) {
+        error(pair.second, "'contains' takes the list of ingredients ({contains: [salt, pepper]})");
+        return;
+      }
+      std::vector<std::string> ingredients;
+      for (const auto& item : pair.second) {
+        if (auto ingredient = text(item, "an ingredient")) ingredients.push_back(*ingredient);
+      }
+      state.ingredients = std::move(ingredients);
+    } else {
+      if (pair.second.IsSequence()) {
+        error(pair.second, "the relation '" + state.label + "' takes one object, not a list (only 'contains' takes a list)");
+        return;
+      }
+      const auto related = text(pair.second, "the object of '" + state.label + "'");
+      if (!related) return;
+      state.related_object = *related;
+    }
+    check_vocabulary(VocabularyKind::state, state.label, pair.first);
+    object.states.push_back(std::move(state));
+  }
+
+  void check_vocabulary(VocabularyKind kind, const std::string& label, const YAML::Node& node) {
+    if (vocabulary_.entries(kind).empty() || vocabulary_.id_of(kind, label)) return;
+    std::vector<std::string> known;
+    for (const auto& entry : vocabulary_.entries(kind)) known.push_back(entry.label);
+    const std::string nearest = closest_match(label, known);
+    report(node.Mark(), Severity::warning,
+           vocabulary_kind_name(kind) + " '" + label + "' is not in the vocabulary index" +
+               (nearest.empty() ? "" : "; the nearest is '" + nearest + "'"));
+  }
+
+  /// The checks across units: times that go backwards, objects whose states jump, units
+  /// that change nothing.
+  void check_sequence(const Annotation& annotation) {
+    const AnnotatedUnit* previous_timed = nullptr;
+    std::map<std::string, const AnnotatedObject*> last_made;  // by label: the latest output
+    for (const auto& unit : annotation.units) {
+      if (!unit.start.assumed()) {
+        if (previous_timed && unit.start.seconds < previous_timed->start.seconds) {
+          result_.diagnostics.push_back({file_, unit.start.line, unit.start.column, Severity::warning,
+                                         "this unit starts (" + unit.start.text + ") before the one on line " +
+                                             std::to_string(previous_timed->line) + " (" + previous_timed->start.text + ")"});
+        }
+        previous_timed = &unit;
+      }
+      for (const auto& input : unit.inputs) {
+        const auto made = last_made.find(input.node.label);
+        if (made == last_made.end()) continue;
+        const ObjectNode& before = made->second->node;
+        if (object_key(before, ObjectModel::level3) != object_key(input.node, ObjectModel::level3) &&
+            !before.states.empty()) {
+          result_.diagnostics.push_back(
+              {file_, input.line, input.column, Severity::warning,
+               "'" + input.node.label + "' comes in as " + states_text(input.node) + " but the unit on line " +
+                   std::to_string(made->second->line) + " left it " + states_text(before)});
+        }
+      }
+      if (same_objects(unit.inputs, unit.outputs)) {
+        result_.diagnostics.push_back({file_, unit.line, unit.column, Severity::warning,
+                                       "this unit changes nothing: its outputs equal its inputs"});
+      }
+      for (const auto& output : unit.outputs) last_made[output.node.label] = &output;
+    }
+  }
+
+  static std::string states_text(const ObjectNode& object) {
+    std::vector<std::string> parts;
+    for (const auto& state : object.states) {
+      if (state.ingredients) parts.push_back(state.label + " " + join(*state.ingredients, ", "));
+      else if (state.related_object) parts.push_back(state.label + " " + *state.related_object);
+      else parts.push_back(state.label);
+    }
+    return "(" + join(parts, ", ") + ")";
+  }
+
+  static bool same_objects(const std::vector<AnnotatedObject>& a, const std::vector<AnnotatedObject>& b) {
+    std::set<std::string> left, right;
+    for (const auto& object : a) left.insert(object_key(object.node, ObjectModel::level3));
+    for (const auto& object : b) right.insert(object_key(object.node, ObjectModel::level3));
+    return left == right;
+  }
+
+  std::string file_;
+  const Vocabulary& vocabulary_;
+  AnnotationResult result_;
+};
+
+bool all_digits(std::string_view text) {
+  return !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+}  // namespace
+
+std::optional<double> parse_time(std::string_view text) {
+  std::string_view whole = text;
+  double fraction = 0;
+  if (const auto dot = text.find('.'); dot != std::string_view::npos) {
+    const auto digits = text.substr(dot + 1);
+    if (!all_digits(digits)) return std::nullopt;
+    fraction = std::stod("0." + std::string(digits));
+    whole = text.substr(0, dot);
+  }
+  const auto parts = split(whole, ':');
+  for (const auto& part : parts) {
+    if (!all_digits(part)) return std::nullopt;
+  }
+  if (parts.size() == 1) return std::stod(parts[0]) + fraction;  // seconds
+  if (parts.size() == 2 && parts[0].size() <= 2 && parts[1].size() == 2 && std::stoi(parts[1]) < 60) {
+    return std::stoi(parts[0]) * 60.0 + std::stoi(parts[1]) + fraction;
+  }
+  if (parts.size() == 3 && parts[1].size() == 2 && parts[2].size() == 2 && std::stoi(parts[1]) < 60 &&
+      std::stoi(parts[2]) < 60 && parts[0].size() <= 3) {
+    return std::stoi(parts[0]) * 3600.0 + std::stoi(parts[1]) * 60.0 + std::stoi(parts[2]) + fraction;
+  }
+  return std::nullopt;
+}
+
+AnnotationResult read_annotation(std::string_view text, const std::string& file, const Vocabulary& vocabulary) {
+  return Reader(file, vocabulary).read(text);
+}
+
+Foon to_subgraph(const Annotation& annotation) {
+  Foon foon;
+  for (const auto& source : annotation.sources) foon.header_comments.push_back("# Source:\t" + source);
+  if (!annotation.title.empty()) foon.header_comments.push_back("# Title:\t" + annotation.title);
+  for (const auto& annotated : annotation.units) {
+    FunctionalUnit unit;
+    for (const auto& input : annotated.inputs) unit.inputs.push_back(input.node);
+    for (const auto& output : annotated.outputs) unit.outputs.push_back(output.node);
+    unit.motion.label = annotated.motion;
+    unit.motion.line = annotated.line;
+    if (annotated.start.assumed() && annotated.end.assumed()) {
+      unit.motion.time_fields = {"<Assumed>"};
+    } else {
+      const auto shown = [](const Time& time) { return time.assumed() ? std::string("Assumed") : time.text; };
+      unit.motion.time_fields = {"<" + shown(annotated.start) + "," + shown(annotated.end) + ">"};
+    }
+    unit.motion.actor = annotated.actor;
+    unit.motion.success_rate = annotated.success_rate;
+    unit.sources.push_back({"", annotated.line, annotation.video_id});
+    foon.add_unit(std::move(unit));
+  }
+  return foon;
+}
+
+}  // namespace foon::annotate

@@ -1,0 +1,138 @@
+#include "annotator/importer.h"
+
+#include <set>
+#include <sstream>
+
+#include "annotator/annotation.h"
+#include "foon/text_util.h"
+
+namespace foon::annotate {
+
+namespace {
+
+struct Times {
+  std::string start, end;  ///< empty: assumed
+  bool valid = true;
+};
+
+bool is_assumed(const std::string& text) { return to_lower(trim(text)).rfind("assumed", 0) == 0; }
+
+/// The start and end of a motion's time fields, as written.
+Times times_of(const MotionNode& motion) {
+  Times times;
+  std::vector<std::string> parts;
+  if (motion.time_fields.size() == 2) {
+    parts = motion.time_fields;
+  } else if (motion.time_fields.size() == 1) {
+    std::string inside = motion.time_fields[0];
+    if (!inside.empty() && inside.front() == '<') inside.erase(0, 1);
+    if (!inside.empty() && inside.back() == '>') inside.pop_back();
+    parts = split(inside, inside.find(',') != std::string::npos ? ',' : '-');
+  }
+  if (parts.size() == 1 && is_assumed(parts[0])) return times;
+  if (parts.size() != 2) {
+    times.valid = parts.empty();
+    return times;
+  }
+  const std::pair<std::string*, std::string*> fields[] = {{&parts[0], &times.start}, {&parts[1], &times.end}};
+  for (const auto& [part, into] : fields) {
+    if (is_assumed(*part)) continue;
+    if (!parse_time(*part)) times.valid = false;
+    *into = *part;
+  }
+  return times;
+}
+
+std::string state_yaml(const State& state) {
+  if (state.ingredients) {
+    std::vector<std::string> items;
+    for (const auto& ingredient : *state.ingredients) items.push_back(yaml_scalar(ingredient));
+    return "{" + yaml_scalar(state.label) + ": [" + join(items, ", ") + "]}";
+  }
+  if (state.related_object) return "{" + yaml_scalar(state.label) + ": " + yaml_scalar(*state.related_object) + "}";
+  return yaml_scalar(state.label);
+}
+
+void write_object(std::ostringstream& out, const ObjectNode& object) {
+  out << "      - object: " << yaml_scalar(object.label) << "\n";
+  if (object.in_motion()) out << "        in_motion: true\n";
+  if (object.is_goal()) out << "        goal: true\n";
+  if (!object.states.empty()) {
+    std::vector<std::string> states;
+    for (const auto& state : object.states) states.push_back(state_yaml(state));
+    out << "        states: [" << join(states, ", ") << "]\n";
+  }
+}
+
+}  // namespace
+
+std::string yaml_scalar(const std::string& text) {
+  static const std::set<std::string> words = {"y", "n", "yes", "no", "on", "off", "true", "false", "null", "~"};
+  bool plain = !text.empty() && text == std::string(trim(text)) && !words.count(to_lower(text)) &&
+               text.find_first_of(":#{}[],&*!|>'\"%@`\t\\") == std::string::npos &&
+               text.find_first_not_of("0123456789.+-eE") != std::string::npos && text.front() != '-' &&
+               text.front() != '?';
+  if (plain) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    if (c == '\t') {
+      quoted += "\\t";
+      continue;
+    }
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id, const std::string& file,
+                               std::vector<Diagnostic>& diagnostics) {
+  std::ostringstream out;
+  out << "# yaml-language-server: $schema=../schemas/annotation.schema.json\n"
+      << "# Imported from " << file << " by foon-annotate --import.\n";
+  std::vector<std::string> sources, other_comments;
+  for (const auto& comment : subgraph.header_comments) {
+    const std::string text(trim(std::string_view(comment).substr(1)));
+    if (text.rfind("Source:", 0) == 0) {
+      sources.push_back(std::string(trim(text.substr(7))));
+    } else if (!text.empty()) {
+      other_comments.push_back(text);
+    }
+  }
+  for (const auto& comment : other_comments) out << "# " << comment << "\n";
+  out << "video:\n  id: " << yaml_scalar(video_id) << "\n";
+  if (sources.size() == 1) out << "  source: " << yaml_scalar(sources[0]) << "\n";
+  if (sources.size() > 1) {
+    out << "  source:\n";
+    for (const auto& source : sources) out << "    - " << yaml_scalar(source) << "\n";
+  }
+  out << "units:\n";
+  for (const auto& unit : subgraph.units()) {
+    const Times times = times_of(unit.motion);
+    if (!times.valid) {
+      std::string written = join(unit.motion.time_fields, " ");
+      out << "  # time as written: " << written << "\n";
+      const std::size_t line = unit.sources.empty() ? 0 : unit.sources.front().line;
+      diagnostics.push_back({file, unit.motion.line ? unit.motion.line : line, 0, Severity::warning,
+                             "the time '" + written + "' is not an annotation time; it is kept in a comment"});
+    }
+    out << "  - motion: " << yaml_scalar(unit.motion.label + (unit.motion.composite ? "*" : "")) << "\n";
+    if (times.valid && !times.start.empty()) out << "    start: \"" << times.start << "\"\n";
+    if (times.valid && !times.end.empty()) out << "    end: \"" << times.end << "\"\n";
+    if (!unit.motion.actor.empty()) out << "    actor: " << yaml_scalar(unit.motion.actor) << "\n";
+    if (!unit.motion.success_rate.empty()) out << "    success_rate: " << unit.motion.success_rate << "\n";
+    for (const auto& [side, objects] : {std::pair{"inputs", &unit.inputs}, std::pair{"outputs", &unit.outputs}}) {
+      if (objects->empty()) {
+        out << "    " << side << ": []\n";
+        diagnostics.push_back({file, unit.motion.line, 0, Severity::warning,
+                               std::string("this unit has no ") + side + "; an annotation needs at least one"});
+        continue;
+      }
+      out << "    " << side << ":\n";
+      for (const auto& object : *objects) write_object(out, object);
+    }
+  }
+  return out.str();
+}
+
+}  // namespace foon::annotate

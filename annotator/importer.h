@@ -1,0 +1,23 @@
+#pragma once
+/// Existing FOON subgraphs (any dialect the library reads) as annotation YAML, so that the
+/// lab's annotations can move to the new format.
+
+#include <string>
+#include <vector>
+
+#include "foon/diagnostics.h"
+#include "foon/graph.h"
+
+namespace foon::annotate {
+
+/// The annotation YAML of a subgraph. Times that are not valid annotation times (the lab's
+/// files hold a few, such as "1:116" or "<1:54-1:57,1:58-2:01>") are kept in a comment
+/// beside the unit and left out, each reported as a warning.
+std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id, const std::string& file,
+                               std::vector<Diagnostic>& diagnostics);
+
+/// A text as a YAML scalar: plain when YAML reads it back as the same text, else quoted
+/// (and always quoted for the words YAML 1.1 reads as booleans or null: on, off, yes, no, ...).
+std::string yaml_scalar(const std::string& text);
+
+}  // namespace foon::annotate

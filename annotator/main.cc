@@ -1,0 +1,214 @@
+// foon-annotate: YAML video annotations to FOON subgraphs, and existing subgraphs to YAML.
+//
+// The command line is parsed and checked first (nothing is opened); then each file is
+// read, validated and converted on its own, so that one bad annotation does not stop the
+// others; library errors are caught once here.
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "annotator/annotation.h"
+#include "annotator/importer.h"
+#include "foon/atomic_file.h"
+#include "foon/formats.h"
+#include "foon/writers.h"
+
+namespace {
+
+constexpr const char* tool = "foon-annotate";
+
+constexpr const char* usage_text = R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
+       foon-annotate --import FILE [-o OUT.yaml]
+
+Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
+validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
+"-" reads standard input.
+
+Options:
+  -o, --output OUT     write the subgraph to OUT (one input file only); default: stdout
+  -d, --dir DIR        write DIR/<video id>.<txt|json|dot>, one file a video
+  -f, --format F       idless (default; the revised lab subgraphs' dialect), lab (ids from
+                       --index; new labels get new ids, reported), json or dot
+      --index DIR      vocabulary index: labels not in it are warned about, with the
+                       nearest known ones; lab output takes its ids from it
+      --check          validate only; write nothing
+      --render png|svg with --format dot and -d: also draw each file with Graphviz's dot
+      --import FILE    write FILE (any FOON dialect) as annotation YAML
+  -h, --help           print this help and exit
+      --version        print the version and exit
+
+Exit status:
+  0  written (warnings allowed)
+  2  usage error
+  3  an annotation is invalid: nothing is written for that file; the others are
+)";
+
+struct Arguments {
+  std::vector<std::string> files;
+  std::string output, folder, index_folder, import_file, render;
+  foon::Format format = foon::Format::idless;
+  bool check_only = false;
+};
+
+struct UsageError {
+  std::string message;
+};
+
+std::optional<Arguments> parse_arguments(int argc, char** argv) {
+  Arguments arguments;
+  std::vector<std::string> words(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& word = words[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= words.size()) throw UsageError{"option " + word + " needs a value"};
+      return words[++i];
+    };
+    if (word == "-" || word.empty() || word[0] != '-') {
+      arguments.files.push_back(word);
+    } else if (word == "-h" || word == "--help") {
+      std::cout << usage_text;
+      return std::nullopt;
+    } else if (word == "--version") {
+      std::cout << "foon-annotate 0.1.0\n";
+      return std::nullopt;
+    } else if (word == "-o" || word == "--output") {
+      arguments.output = value();
+    } else if (word == "-d" || word == "--dir") {
+      arguments.folder = value();
+    } else if (word == "-f" || word == "--format") {
+      const std::string name = value();
+      const auto format = foon::parse_format(name);
+      if (!format || *format == foon::Format::assignment || *format == foon::Format::json_lab) {
+        throw UsageError{"unknown format '" + name + "'; expected idless, lab, json or dot"};
+      }
+      arguments.format = *format;
+    } else if (word == "--index") {
+      arguments.index_folder = value();
+    } else if (word == "--check") {
+      arguments.check_only = true;
+    } else if (word == "--render") {
+      arguments.render = value();
+      if (arguments.render != "png" && arguments.render != "svg") throw UsageError{"--render takes png or svg"};
+    } else if (word == "--import") {
+      arguments.import_file = value();
+    } else {
+      throw UsageError{"unknown option '" + word + "'"};
+    }
+  }
+  if (!arguments.import_file.empty()) {
+    if (!arguments.files.empty()) throw UsageError{"--import takes one FOON file and no annotations"};
+    return arguments;
+  }
+  if (arguments.files.empty()) throw UsageError{"no annotation FILE given"};
+  if (!arguments.output.empty() && !arguments.folder.empty()) throw UsageError{"give -o or -d, not both"};
+  if (!arguments.output.empty() && arguments.files.size() > 1) throw UsageError{"-o takes one input file; use -d DIR"};
+  if (!arguments.render.empty() && (arguments.format != foon::Format::dot || arguments.folder.empty())) {
+    throw UsageError{"--render needs --format dot and -d DIR"};
+  }
+  return arguments;
+}
+
+std::string extension(foon::Format format) {
+  if (format == foon::Format::json) return ".json";
+  if (format == foon::Format::dot) return ".dot";
+  return ".txt";
+}
+
+bool read_input(const std::string& path, std::string& text) {
+  if (path == "-") {
+    std::ostringstream buffer;
+    buffer << std::cin.rdbuf();
+    text = buffer.str();
+    return true;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  text = buffer.str();
+  return true;
+}
+
+int import_foon(const Arguments& arguments) {
+  const foon::ReadResult read = foon::read_file(arguments.import_file);
+  std::vector<foon::Diagnostic> diagnostics = read.diagnostics;
+  const std::string yaml =
+      foon::annotate::to_annotation_yaml(read.foon, foon::video_id_of(arguments.import_file), arguments.import_file, diagnostics);
+  for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  if (foon::count_errors(read.diagnostics) > 0) return foon::exit_code::bad_input;
+  foon::write_file_atomically(arguments.output.empty() ? "-" : arguments.output, yaml);
+  return foon::exit_code::success;
+}
+
+int run(const Arguments& arguments) {
+  if (!arguments.import_file.empty()) return import_foon(arguments);
+  std::vector<foon::Diagnostic> setup;
+  foon::Vocabulary vocabulary;
+  if (!arguments.index_folder.empty()) vocabulary = foon::Vocabulary::read_folder(arguments.index_folder, setup);
+  for (const auto& d : setup) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  if (foon::count_errors(setup) > 0) return foon::exit_code::bad_input;
+  const std::size_t known_objects = vocabulary.entries(foon::VocabularyKind::object).size();
+
+  bool any_invalid = false;
+  if (!arguments.folder.empty() && !arguments.check_only) foon::make_folders(arguments.folder);
+  for (const auto& file : arguments.files) {
+    const std::string shown = file == "-" ? "<stdin>" : file;
+    std::string text;
+    if (!read_input(file, text)) {
+      std::cerr << tool << ": error: " << shown << ": cannot open the file\n";
+      any_invalid = true;
+      continue;
+    }
+    const auto result = foon::annotate::read_annotation(text, shown, vocabulary);
+    for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+    if (!result.annotation) {
+      any_invalid = true;
+      continue;
+    }
+    if (arguments.check_only) continue;
+    const foon::Foon subgraph = foon::annotate::to_subgraph(*result.annotation);
+    foon::WriteOptions options;
+    options.vocabulary = &vocabulary;
+    const std::string written = foon::write_foon(subgraph, arguments.format, options);
+    std::string path = arguments.output.empty() ? "-" : arguments.output;
+    if (!arguments.folder.empty()) path = arguments.folder + "/" + result.annotation->video_id + extension(arguments.format);
+    foon::write_file_atomically(path, written);
+    if (!arguments.render.empty()) {
+      if (std::system("command -v dot >/dev/null 2>&1") != 0) {
+        throw foon::WriteError("--render needs Graphviz's dot (apt-get install graphviz)");
+      }
+      const std::string image = path.substr(0, path.size() - 4) + "." + arguments.render;
+      if (std::system(("dot -T" + arguments.render + " '" + path + "' -o '" + image + "'").c_str()) != 0) {
+        throw foon::WriteError("dot could not draw " + path);
+      }
+    }
+  }
+  if (arguments.format == foon::Format::lab) {
+    const std::size_t added = vocabulary.entries(foon::VocabularyKind::object).size() - known_objects;
+    if (added > 0) std::cerr << tool << ": note: " << added << " object label(s) got new ids\n";
+  }
+  return any_invalid ? foon::exit_code::bad_input : foon::exit_code::success;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const auto arguments = parse_arguments(argc, argv);
+    if (!arguments) return foon::exit_code::success;
+    return run(*arguments);
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": error: " << e.message << "\nTry 'foon-annotate --help'.\n";
+    return foon::exit_code::usage;
+  } catch (const foon::WriteError& e) {
+    std::cerr << tool << ": error: " << e.what() << "\n";
+    return foon::exit_code::write_failed;
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": error: internal error: " << e.what() << "\n";
+    return foon::exit_code::bad_input;
+  }
+}
