@@ -4,7 +4,10 @@
 /// The format (schemas/annotation.schema.json makes it exact):
 ///   video: {id, title?, source?}            source: a string or a list of strings
 ///   units: [{motion, start?, end?, actor?, success_rate?, inputs: [...], outputs: [...]}]
-///   an object: {object, in_motion?, goal?, states?: [plain | {relation: object} | {contains: [..]}]}
+///   an object: {object, in_motion?, goal?, states?: [plain | {relation: object} | {state: [ingredients]}]}
+///   ({contains: [salt]}, {greased: [butter]}); a relation word (in, on, with, ...) takes one
+///   object, contains a list. FOON text also holds "on {salt}" and "contains [bowl]": their
+///   long forms are {on: {ingredients: [salt]}} and {contains: {object: bowl}}.
 /// Every key and state is kept as the text written: YAML 1.1's "on", "off", "yes" are
 /// words here, never booleans.
 
@@ -33,7 +36,8 @@ struct AnnotatedObject {
 };
 
 struct AnnotatedUnit {
-  std::string motion;
+  std::string motion;      ///< without the composite marker
+  bool composite = false;  ///< written "pour*", as in FOON text
   Time start, end;
   std::string actor;
   std::string success_rate;

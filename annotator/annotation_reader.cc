@@ -18,6 +18,10 @@ const std::vector<std::string> top_keys = {"video", "units"};
 const std::vector<std::string> video_keys = {"id", "title", "source"};
 const std::vector<std::string> unit_keys = {"motion", "start", "end", "actor", "success_rate", "inputs", "outputs"};
 const std::vector<std::string> object_keys = {"object", "in_motion", "goal", "states"};
+/// Relations to one other object: a list after them is a mistake. Other states may take a
+/// list of ingredients ({greased: [butter]}), as FOON text allows.
+const std::set<std::string> relation_words = {"in", "on", "with", "under", "attached to", "below", "over",
+                                              "inside", "from", "on top of", "next to"};
 
 std::string describe_kind(const YAML::Node& node) {
   if (node.IsMap()) return "a map";
@@ -101,6 +105,17 @@ class Reader {
     return std::nullopt;
   }
 
+  /// An ingredient or a related object: blank is allowed, with a warning, because FOON text
+  /// holds a few ("{salt,,pepper}", "on\t[]") and importing must not lose them.
+  std::optional<std::string> name_or_blank(const YAML::Node& node, const std::string& what) {
+    if (!node.IsScalar()) {
+      error(node, what + " must be a word or words, not " + describe_kind(node));
+      return std::nullopt;
+    }
+    if (trim(node.Scalar()).empty()) report(node.Mark(), Severity::warning, what + " is blank");
+    return node.Scalar();
+  }
+
   std::optional<bool> flag(const YAML::Node& node, const std::string& what) {
     if (node.IsScalar() && (node.Scalar() == "true" || node.Scalar() == "false")) return node.Scalar() == "true";
     error(node, what + " must be true or false, not " + describe_kind(node));
@@ -180,6 +195,10 @@ class Reader {
       error(node, "missing 'motion' in this unit");
     } else {
       unit.motion = text(keys.at("motion"), "'motion'").value_or("");
+      if (unit.motion.size() > 1 && unit.motion.back() == '*') {
+        unit.composite = true;
+        unit.motion.pop_back();
+      }
     }
     if (keys.count("start")) unit.start = read_time(keys.at("start"), "start");
     if (keys.count("end")) unit.end = read_time(keys.at("end"), "end");
@@ -280,27 +299,52 @@ class Reader {
       return;
     }
     state.label = pair.first.Scalar();
-    if (state.label == "contains") {
-      if (!pair.second.IsSequence()) {
-        error(pair.second, "'contains' takes the list of ingredients ({contains: [salt, pepper]})");
+    const YAML::Node& value = pair.second;
+    const bool relation = relation_words.count(state.label) > 0;
+    if (value.IsMap()) {
+      // The long forms, for what FOON text allows but the short forms keep apart:
+      // {on: {ingredients: [..]}} and {contains: {object: x}}.
+      if (value.size() == 1 && value.begin()->first.IsScalar() && value.begin()->first.Scalar() == "ingredients") {
+        if (!read_ingredients(value.begin()->second, state)) return;
+      } else if (value.size() == 1 && value.begin()->first.IsScalar() && value.begin()->first.Scalar() == "object") {
+        const auto related = name_or_blank(value.begin()->second, "the object of '" + state.label + "'");
+        if (!related) return;
+        state.related_object = *related;
+      } else {
+        error(value, "the value of '" + state.label + "' must be an object, a list of ingredients, "
+                     "{object: x} or {ingredients: [..]}");
         return;
       }
-      std::vector<std::string> ingredients;
-      for (const auto& item : pair.second) {
-        if (auto ingredient = text(item, "an ingredient")) ingredients.push_back(*ingredient);
+    } else if (value.IsSequence()) {
+      if (relation) {
+        error(value, "the relation '" + state.label + "' takes one object, not a list");
+        return;
       }
-      state.ingredients = std::move(ingredients);
+      if (!read_ingredients(value, state)) return;
     } else {
-      if (pair.second.IsSequence()) {
-        error(pair.second, "the relation '" + state.label + "' takes one object, not a list (only 'contains' takes a list)");
+      if (state.label == "contains") {
+        error(value, "'contains' takes the list of ingredients ({contains: [salt, pepper]})");
         return;
       }
-      const auto related = text(pair.second, "the object of '" + state.label + "'");
+      const auto related = name_or_blank(value, "the object of '" + state.label + "'");
       if (!related) return;
       state.related_object = *related;
     }
     check_vocabulary(VocabularyKind::state, state.label, pair.first);
     object.states.push_back(std::move(state));
+  }
+
+  bool read_ingredients(const YAML::Node& list, State& state) {
+    if (!list.IsSequence()) {
+      error(list, "'ingredients' must be a list");
+      return false;
+    }
+    std::vector<std::string> ingredients;
+    for (const auto& item : list) {
+      if (auto ingredient = name_or_blank(item, "an ingredient")) ingredients.push_back(*ingredient);
+    }
+    state.ingredients = std::move(ingredients);
+    return true;
   }
 
   void check_vocabulary(VocabularyKind kind, const std::string& label, const YAML::Node& node) {
@@ -412,6 +456,7 @@ Foon to_subgraph(const Annotation& annotation) {
     for (const auto& input : annotated.inputs) unit.inputs.push_back(input.node);
     for (const auto& output : annotated.outputs) unit.outputs.push_back(output.node);
     unit.motion.label = annotated.motion;
+    unit.motion.composite = annotated.composite;
     unit.motion.line = annotated.line;
     if (annotated.start.assumed() && annotated.end.assumed()) {
       unit.motion.time_fields = {"<Assumed>"};

@@ -1,5 +1,6 @@
 #include "annotator/importer.h"
 
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -35,21 +36,37 @@ Times times_of(const MotionNode& motion) {
     return times;
   }
   const std::pair<std::string*, std::string*> fields[] = {{&parts[0], &times.start}, {&parts[1], &times.end}};
-  for (const auto& [part, into] : fields) {
+  std::optional<double> seconds[2];
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& [part, into] = fields[i];
     if (is_assumed(*part)) continue;
-    if (!parse_time(*part)) times.valid = false;
+    seconds[i] = parse_time(*part);
+    if (!seconds[i]) times.valid = false;
     *into = *part;
   }
+  // "4:21:50" beside "4:24" is minutes, seconds and hundredths, not hours: an annotation
+  // would read it as ending before it starts.
+  if (seconds[0] && seconds[1] && *seconds[1] < *seconds[0]) times.valid = false;
   return times;
 }
+
+const std::set<std::string> relation_words = {"in", "on", "with", "under", "attached to", "below", "over",
+                                              "inside", "from", "on top of", "next to"};
 
 std::string state_yaml(const State& state) {
   if (state.ingredients) {
     std::vector<std::string> items;
     for (const auto& ingredient : *state.ingredients) items.push_back(yaml_scalar(ingredient));
-    return "{" + yaml_scalar(state.label) + ": [" + join(items, ", ") + "]}";
+    const std::string list = "[" + join(items, ", ") + "]";
+    // A relation with ingredients ("on {salt}") takes the long form; see annotation.h.
+    if (relation_words.count(state.label)) return "{" + yaml_scalar(state.label) + ": {ingredients: " + list + "}}";
+    return "{" + yaml_scalar(state.label) + ": " + list + "}";
   }
-  if (state.related_object) return "{" + yaml_scalar(state.label) + ": " + yaml_scalar(*state.related_object) + "}";
+  if (state.related_object) {
+    // "contains [x]" (one related object) takes the long form: the short form of contains is a list.
+    if (state.label == "contains") return "{contains: {object: " + yaml_scalar(*state.related_object) + "}}";
+    return "{" + yaml_scalar(state.label) + ": " + yaml_scalar(*state.related_object) + "}";
+  }
   return yaml_scalar(state.label);
 }
 
@@ -114,7 +131,8 @@ std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id
       out << "  # time as written: " << written << "\n";
       const std::size_t line = unit.sources.empty() ? 0 : unit.sources.front().line;
       diagnostics.push_back({file, unit.motion.line ? unit.motion.line : line, 0, Severity::warning,
-                             "the time '" + written + "' is not an annotation time; it is kept in a comment"});
+                             "the time '" + written + "' is not an annotation time (or ends before it starts); "
+                             "it is kept in a comment"});
     }
     out << "  - motion: " << yaml_scalar(unit.motion.label + (unit.motion.composite ? "*" : "")) << "\n";
     if (times.valid && !times.start.empty()) out << "    start: \"" << times.start << "\"\n";

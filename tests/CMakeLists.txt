@@ -11,18 +11,19 @@ add_executable(foon_unit_tests
   unit/vocabulary_test.cc
   unit/writer_test.cc
 )
-target_link_libraries(foon_unit_tests PRIVATE foon foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_unit_tests PRIVATE foon foon_annotate foon_merge foon_retrieve GTest::gtest_main)
 gtest_discover_tests(foon_unit_tests)
 
 # Dataset tests read the public FOON data beside the checkout. Without it they skip, unless
 # FOON_REQUIRE_DATASET=1 is set (as CI does), when they fail.
 add_executable(foon_dataset_tests
+  dataset/annotate_dataset_test.cc
   dataset/dataset_support.cc
   dataset/merge_dataset_test.cc
   dataset/read_dataset_test.cc
   dataset/retrieve_dataset_test.cc
 )
-target_link_libraries(foon_dataset_tests PRIVATE foon foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_dataset_tests PRIVATE foon foon_annotate foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_dataset_tests PRIVATE
   FOON_DATA_DIR="${FOON_DATA_DIR}"
   FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
