@@ -30,7 +30,7 @@ target_compile_definitions(foon_dataset_tests PRIVATE
 gtest_discover_tests(foon_dataset_tests)
 
 # Golden tests of the command line: each folder under golden/<tool>/ is one case.
-foreach(tool merge retrieve)
+foreach(tool annotate merge retrieve)
   file(GLOB golden_cases LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/golden/${tool}/*")
   foreach(case ${golden_cases})
     if(IS_DIRECTORY ${case})

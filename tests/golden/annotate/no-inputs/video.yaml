@@ -1,0 +1,13 @@
+video:
+  id: tea
+  source: https://example.org/tea
+units:
+  - motion: pour
+    start: "0:10"
+    end: "0:20"
+    inputs: []
+    outputs:
+      - object: cup
+        states: [{contains: [water]}]
+      - object: kettle
+        states: [empty]

@@ -1,0 +1,7 @@
+video:
+  id: tea
+units:
+  - motion: pour
+    inputs:
+      - object: cup
+

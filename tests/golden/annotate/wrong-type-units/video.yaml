@@ -1,0 +1,3 @@
+video:
+  id: tea
+units: pour the tea

@@ -1,0 +1,6 @@
+video:
+  id: tea
+units:
+  - motion: pour
+    inputs: [{object: cup}
+
