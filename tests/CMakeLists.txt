@@ -44,3 +44,11 @@ endforeach()
 # The JSON that foon-retrieve writes matches its published schema.
 add_test(NAME schema.task_tree
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema/task_tree_outputs.sh $<TARGET_FILE:foon-retrieve>)
+
+# foon-annotate and schemas/annotation.schema.json agree on every YAML annotation in the repo.
+file(GLOB annotation_files
+  "${PROJECT_SOURCE_DIR}/videos_annotations/*.yaml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/golden/annotate/*/video.yaml")
+add_test(NAME schema.annotation
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/annotation_agreement.py $<TARGET_FILE:foon-annotate>
+          ${PROJECT_SOURCE_DIR}/schemas/annotation.schema.json ${annotation_files})

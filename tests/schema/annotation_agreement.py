@@ -1,0 +1,59 @@
+"""foon-annotate and schemas/annotation.schema.json agree on which annotations are valid.
+
+Reads each YAML file as YAML 1.2 would (only true and false are booleans), validates it
+against the schema, runs foon-annotate --check on it, and compares. The few rules a JSON
+Schema cannot state (duplicate keys, an end before its start, a YAML syntax error) are
+checked by the tool alone: files that break only those are listed in TOOL_ONLY.
+
+Usage: annotation_agreement.py FOON-ANNOTATE SCHEMA FILE...
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+
+import jsonschema
+import yaml
+
+TOOL_ONLY = {"duplicate-key", "end-before-start", "yaml-syntax-error"}
+
+
+class Yaml12Loader(yaml.SafeLoader):
+    """SafeLoader without YAML 1.1's yes/no/on/off booleans."""
+
+
+Yaml12Loader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+Yaml12Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|false)$"), list("tf"))
+
+
+def main(tool, schema_path, paths):
+    with open(schema_path, encoding="utf-8") as f:
+        validator = jsonschema.Draft7Validator(json.load(f))
+    disagreements = 0
+    for path in paths:
+        case = os.path.basename(os.path.dirname(path))
+        try:
+            with open(path, encoding="utf-8") as f:
+                document = yaml.load(f, Loader=Yaml12Loader)
+            schema_valid = not list(validator.iter_errors(document))
+        except yaml.YAMLError:
+            schema_valid = False
+        tool_valid = subprocess.run([tool, "--check", path], capture_output=True).returncode == 0
+        if case in TOOL_ONLY:
+            agree = not tool_valid  # the tool must catch what the schema cannot
+        else:
+            agree = schema_valid == tool_valid
+        if not agree:
+            disagreements += 1
+            print(f"{path}: schema says {'valid' if schema_valid else 'invalid'}, "
+                  f"foon-annotate says {'valid' if tool_valid else 'invalid'}")
+    print(f"{len(paths)} passed, {disagreements} failed")
+    return 1 if disagreements else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2], sys.argv[3:]))
