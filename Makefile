@@ -1,26 +1,28 @@
 # The two commands of the README:
-#   make        builds the tools and runs the main job on the examples that ship here:
-#               merges examples/subgraphs, then retrieves task trees for examples/goals.json
-#   make test   builds and runs every test (unit, golden, and the dataset tests on ../shared/data)
-# Both install missing Debian packages first (see scripts/install-deps).
+#   make        builds the tools, then runs the pipeline on the annotations that ship here:
+#               videos_annotations/*.yaml --foon-annotate--> build/subgraphs/*.txt
+#               --foon-merge--> build/universal.txt --foon-retrieve--> build/trees/
+#   make test   builds and runs every test (unit, golden, schema, and the dataset tests on
+#               ../shared/data)
+# Both install missing Debian packages first (see scripts/install-deps). Only the files
+# whose inputs changed are redone, and `make -j` annotates the videos in parallel.
 
 BUILD      ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+ANNOTATE   := $(BUILD)/annotator/foon-annotate
 MERGE      := $(BUILD)/merger/foon-merge
 RETRIEVE   := $(BUILD)/retriever/foon-retrieve
-OUT        := $(BUILD)/examples
+CORPUS     := videos_annotations
+ANNOTATIONS := $(filter-out $(CORPUS)/labels.yaml,$(wildcard $(CORPUS)/*.yaml))
+SUBGRAPHS  := $(patsubst $(CORPUS)/%.yaml,$(BUILD)/subgraphs/%.txt,$(ANNOTATIONS))
+UNIVERSAL  := $(BUILD)/universal.txt
+TREES      := $(BUILD)/trees
 
-.PHONY: all deps build test bench clean
+.PHONY: all deps build pipeline test bench clean
 
-all: build $(OUT)/universal.txt
-	@echo
-	@echo "Task trees for examples/goals.json from the kitchen examples/kitchen.json, by every method:"
-	$(RETRIEVE) --foon $(OUT)/universal.txt --kitchen examples/kitchen.json --goals examples/goals.json -o $(OUT)/trees --format plan -q
-	$(RETRIEVE) --foon $(OUT)/universal.txt --kitchen examples/kitchen.json --goals examples/goals.json -o $(OUT)/trees -q --summary
-	@echo
-	@echo "Merged FOON: $(OUT)/universal.txt (also .json with provenance, .dot to draw)."
-	@echo "Task trees: $(OUT)/trees/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)."
+all: build
+	@$(MAKE) --no-print-directory pipeline
 
 deps:
 	@scripts/install-deps
@@ -31,12 +33,25 @@ $(BUILD)/build.ninja: CMakeLists.txt | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: merge the example subgraphs, reconciling their labels.
-$(OUT)/universal.txt: build examples/labels.yaml $(wildcard examples/subgraphs/*.txt)
-	@mkdir -p $(OUT)
-	$(MERGE) --labels examples/labels.yaml --stats examples/subgraphs/*.txt -o $@
-	$(MERGE) -q --labels examples/labels.yaml examples/subgraphs/*.txt -o $(OUT)/universal.json
-	$(MERGE) -q --labels examples/labels.yaml examples/subgraphs/*.txt -o $(OUT)/universal.dot
+# One subgraph a video; a video whose annotation did not change is not redone.
+$(BUILD)/subgraphs/%.txt: $(CORPUS)/%.yaml $(ANNOTATE)
+	@mkdir -p $(@D)
+	$(ANNOTATE) $< -o $@
+
+$(UNIVERSAL): $(SUBGRAPHS) $(CORPUS)/labels.yaml $(MERGE)
+	$(MERGE) -q --labels $(CORPUS)/labels.yaml --stats $(SUBGRAPHS) -o $@
+	$(MERGE) -q --labels $(CORPUS)/labels.yaml $(SUBGRAPHS) -o $(basename $@).json
+
+# Task trees for the demo goals from the demo kitchen, by every method, as the course's
+# text files and as plans; then the summary table.
+pipeline: $(UNIVERSAL)
+	@rm -rf $(TREES)
+	$(RETRIEVE) -q --foon $(UNIVERSAL) --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES)
+	$(RETRIEVE) -q --foon $(UNIVERSAL) --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES) \
+	  --format plan --summary
+	@echo
+	@echo "Subgraphs: $(BUILD)/subgraphs/  universal FOON: $(UNIVERSAL) (and .json, with provenance)"
+	@echo "Task trees: $(TREES)/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -49,6 +49,7 @@ add_test(NAME schema.task_tree
 file(GLOB annotation_files
   "${PROJECT_SOURCE_DIR}/videos_annotations/*.yaml"
   "${CMAKE_CURRENT_SOURCE_DIR}/golden/annotate/*/video.yaml")
+list(FILTER annotation_files EXCLUDE REGEX "/labels\\.yaml$")  # the reconciliation file, not a video
 add_test(NAME schema.annotation
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/annotation_agreement.py $<TARGET_FILE:foon-annotate>
           ${PROJECT_SOURCE_DIR}/schemas/annotation.schema.json ${annotation_files})
