@@ -7,7 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "annotator/annotation.h"
+#include "annotator/importer.h"
 #include "foon/formats.h"
+#include "foon/writers.h"
 #include "foon/kitchen.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
@@ -172,6 +175,22 @@ void BM_RetrieveSyntheticOptimal(benchmark::State& state) { retrieve_synthetic(s
 void BM_RetrieveSyntheticIds(benchmark::State& state) { retrieve_synthetic(state, foon::search::Method::ids); }
 BENCHMARK(BM_RetrieveSyntheticOptimal)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RetrieveSyntheticIds)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Validating a 1,000-unit annotation and writing its subgraph, as foon-annotate does.
+void BM_AnnotateThousandUnits(benchmark::State& state) {
+  foon::Foon subgraph;
+  for (const auto& video : foon::bench::synthetic_videos(1000)) {
+    for (auto& unit : foon::read_text(video.text, video.name).foon.release_units()) subgraph.add_unit(std::move(unit));
+  }
+  std::vector<foon::Diagnostic> diagnostics;
+  const std::string yaml = foon::annotate::to_annotation_yaml(subgraph, "synthetic", "synthetic.txt", diagnostics);
+  for (auto _ : state) {
+    const auto result = foon::annotate::read_annotation(yaml, "synthetic.yaml");
+    benchmark::DoNotOptimize(foon::write_foon(foon::annotate::to_subgraph(*result.annotation), foon::Format::idless));
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * yaml.size()));
+}
+BENCHMARK(BM_AnnotateThousandUnits)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
