@@ -1,13 +1,12 @@
 // Reads an annotation YAML file node by node, so that every problem is reported with the
 // line and column of the value concerned, and reading goes on after each.
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "annotator/annotation.h"
+#include "annotator/yaml_tree.h"
 #include "foon/text_util.h"
 
 namespace foon::annotate {
@@ -23,11 +22,11 @@ const std::vector<std::string> object_keys = {"object", "in_motion", "goal", "st
 const std::set<std::string> relation_words = {"in", "on", "with", "under", "attached to", "below", "over",
                                               "inside", "from", "on top of", "next to"};
 
-std::string describe_kind(const YAML::Node& node) {
-  if (node.IsMap()) return "a map";
-  if (node.IsSequence()) return "a list";
-  if (node.IsNull()) return "nothing";
-  return "'" + node.Scalar() + "'";
+std::string describe_kind(const YamlNode& node) {
+  if (node.is_map()) return "a map";
+  if (node.is_sequence()) return "a list";
+  if (node.is_null()) return "nothing";
+  return "'" + node.scalar + "'";
 }
 
 class Reader {
@@ -35,28 +34,27 @@ class Reader {
   Reader(const std::string& file, const Vocabulary& vocabulary) : file_(file), vocabulary_(vocabulary) {}
 
   AnnotationResult read(std::string_view text) {
-    YAML::Node document;
-    try {
-      document = YAML::Load(std::string(text));
-    } catch (const YAML::Exception& e) {
-      report(e.mark, Severity::error, "invalid YAML: " + e.msg);
+    auto parsed = parse_yaml(text);
+    if (const auto* problem = std::get_if<YamlError>(&parsed)) {
+      result_.diagnostics.push_back({file_, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
       return std::move(result_);
     }
+    const YamlNode& document = std::get<YamlNode>(parsed);
     Annotation annotation;
-    if (!document.IsMap()) {
-      report(document.Mark(), Severity::error, "an annotation is a map with the keys 'video' and 'units'");
+    if (!document.is_map()) {
+      error(document, "an annotation is a map with the keys 'video' and 'units'");
       return std::move(result_);
     }
     const auto keys = check_keys(document, top_keys, "the annotation");
     if (keys.count("video")) {
       read_video(keys.at("video"), annotation);
     } else {
-      report(document.Mark(), Severity::error, "missing 'video' (with its 'id')");
+      error(document, "missing 'video' (with its 'id')");
     }
     if (keys.count("units")) {
       read_units(keys.at("units"), annotation);
     } else {
-      report(document.Mark(), Severity::error, "missing 'units', the functional units of the video");
+      error(document, "missing 'units', the functional units of the video");
     }
     if (count_errors(result_.diagnostics) == 0) {
       check_sequence(annotation);
@@ -66,21 +64,19 @@ class Reader {
   }
 
  private:
-  void report(const YAML::Mark& mark, Severity severity, std::string message) {
-    const auto line = mark.line < 0 ? 0 : static_cast<std::size_t>(mark.line + 1);
-    const auto column = mark.column < 0 ? 0 : static_cast<std::size_t>(mark.column + 1);
-    result_.diagnostics.push_back({file_, line, column, severity, std::move(message)});
+  void report(const YamlNode& node, Severity severity, std::string message) {
+    result_.diagnostics.push_back({file_, node.line, node.column, severity, std::move(message)});
   }
-  void error(const YAML::Node& node, std::string message) { report(node.Mark(), Severity::error, std::move(message)); }
+  void error(const YamlNode& node, std::string message) { report(node, Severity::error, std::move(message)); }
 
   /// The map's values by key; reports duplicate keys (yaml-cpp keeps them silently) and
   /// unknown keys, with the nearest known one.
-  std::map<std::string, YAML::Node> check_keys(const YAML::Node& map, const std::vector<std::string>& known,
+  std::map<std::string, YamlNode> check_keys(const YamlNode& map, const std::vector<std::string>& known,
                                                const std::string& what) {
-    std::map<std::string, YAML::Node> values;
-    for (const auto& pair : map) {
-      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "";
-      if (!pair.first.IsScalar()) {
+    std::map<std::string, YamlNode> values;
+    for (const auto& pair : map.pairs) {
+      const std::string key = pair.first.is_scalar() ? pair.first.scalar : "";
+      if (!pair.first.is_scalar()) {
         error(pair.first, "a key of " + what + " must be a word");
         continue;
       }
@@ -99,31 +95,31 @@ class Reader {
     return values;
   }
 
-  std::optional<std::string> text(const YAML::Node& node, const std::string& what) {
-    if (node.IsScalar() && !trim(node.Scalar()).empty()) return node.Scalar();
+  std::optional<std::string> text(const YamlNode& node, const std::string& what) {
+    if (node.is_scalar() && !trim(node.scalar).empty()) return node.scalar;
     error(node, what + " must be a word or words, not " + describe_kind(node));
     return std::nullopt;
   }
 
   /// An ingredient or a related object: blank is allowed, with a warning, because FOON text
   /// holds a few ("{salt,,pepper}", "on\t[]") and importing must not lose them.
-  std::optional<std::string> name_or_blank(const YAML::Node& node, const std::string& what) {
-    if (!node.IsScalar()) {
+  std::optional<std::string> name_or_blank(const YamlNode& node, const std::string& what) {
+    if (!node.is_scalar()) {
       error(node, what + " must be a word or words, not " + describe_kind(node));
       return std::nullopt;
     }
-    if (trim(node.Scalar()).empty()) report(node.Mark(), Severity::warning, what + " is blank");
-    return node.Scalar();
+    if (trim(node.scalar).empty()) report(node, Severity::warning, what + " is blank");
+    return node.scalar;
   }
 
-  std::optional<bool> flag(const YAML::Node& node, const std::string& what) {
-    if (node.IsScalar() && (node.Scalar() == "true" || node.Scalar() == "false")) return node.Scalar() == "true";
+  std::optional<bool> flag(const YamlNode& node, const std::string& what) {
+    if (node.is_scalar() && (node.scalar == "true" || node.scalar == "false")) return node.scalar == "true";
     error(node, what + " must be true or false, not " + describe_kind(node));
     return std::nullopt;
   }
 
-  void read_video(const YAML::Node& node, Annotation& annotation) {
-    if (!node.IsMap()) {
+  void read_video(const YamlNode& node, Annotation& annotation) {
+    if (!node.is_map()) {
       error(node, "'video' must be a map with 'id', and maybe 'title' and 'source'");
       return;
     }
@@ -140,8 +136,8 @@ class Reader {
     if (keys.count("title")) annotation.title = text(keys.at("title"), "'title'").value_or("");
     if (keys.count("source")) {
       const auto& source = keys.at("source");
-      if (source.IsSequence()) {
-        for (const auto& item : source) {
+      if (source.is_sequence()) {
+        for (const auto& item : source.items) {
           if (auto url = text(item, "each source")) annotation.sources.push_back(*url);
         }
       } else if (auto url = text(source, "'source' (a string or a list of strings)")) {
@@ -150,25 +146,25 @@ class Reader {
     }
   }
 
-  void read_units(const YAML::Node& node, Annotation& annotation) {
-    if (!node.IsSequence() || node.size() == 0) {
+  void read_units(const YamlNode& node, Annotation& annotation) {
+    if (!node.is_sequence() || node.size() == 0) {
       error(node, "'units' must be a list of functional units");
       return;
     }
-    for (const auto& item : node) {
+    for (const auto& item : node.items) {
       if (auto unit = read_unit(item)) annotation.units.push_back(std::move(*unit));
     }
   }
 
-  Time read_time(const YAML::Node& node, const char* which) {
+  Time read_time(const YamlNode& node, const char* which) {
     Time time;
-    time.line = static_cast<std::size_t>(node.Mark().line + 1);
-    time.column = static_cast<std::size_t>(node.Mark().column + 1);
-    if (!node.IsScalar()) {
+    time.line = node.line;
+    time.column = node.column;
+    if (!node.is_scalar()) {
       error(node, std::string("'") + which + "' must be a time, not " + describe_kind(node));
       return time;
     }
-    const std::string written = node.Scalar();
+    const std::string written = node.scalar;
     if (to_lower(written) == "assumed") return time;
     const auto seconds = parse_time(written);
     if (!seconds) {
@@ -181,15 +177,15 @@ class Reader {
     return time;
   }
 
-  std::optional<AnnotatedUnit> read_unit(const YAML::Node& node) {
-    if (!node.IsMap()) {
+  std::optional<AnnotatedUnit> read_unit(const YamlNode& node) {
+    if (!node.is_map()) {
       error(node, "a functional unit must be a map with 'motion', 'inputs' and 'outputs'");
       return std::nullopt;
     }
     const std::size_t errors_before = count_errors(result_.diagnostics);
     AnnotatedUnit unit;
-    unit.line = static_cast<std::size_t>(node.Mark().line + 1);
-    unit.column = static_cast<std::size_t>(node.Mark().column + 1);
+    unit.line = node.line;
+    unit.column = node.column;
     const auto keys = check_keys(node, unit_keys, "a unit");
     if (!keys.count("motion")) {
       error(node, "missing 'motion' in this unit");
@@ -216,9 +212,9 @@ class Reader {
     if (keys.count("success_rate")) {
       const auto& rate = keys.at("success_rate");
       char* end = nullptr;
-      const std::string written = rate.IsScalar() ? rate.Scalar() : "";
+      const std::string written = rate.is_scalar() ? rate.scalar : "";
       const double value = std::strtod(written.c_str(), &end);
-      if (!rate.IsScalar() || written.empty() || *end != '\0' || value < 0 || value > 1) {
+      if (!rate.is_scalar() || written.empty() || *end != '\0' || value < 0 || value > 1) {
         error(rate, "'success_rate' must be a number from 0 to 1, not " + describe_kind(rate));
       } else {
         unit.success_rate = written;
@@ -234,11 +230,11 @@ class Reader {
         continue;
       }
       const auto& list = keys.at(side);
-      if (!list.IsSequence() || list.size() == 0) {
+      if (!list.is_sequence() || list.size() == 0) {
         error(list, std::string("'") + side + "' must be a list of at least one object");
         continue;
       }
-      for (const auto& item : list) {
+      for (const auto& item : list.items) {
         if (auto object = read_object(item)) objects.push_back(std::move(*object));
       }
     }
@@ -246,14 +242,14 @@ class Reader {
     return unit;
   }
 
-  std::optional<AnnotatedObject> read_object(const YAML::Node& node) {
-    if (!node.IsMap()) {
+  std::optional<AnnotatedObject> read_object(const YamlNode& node) {
+    if (!node.is_map()) {
       error(node, "an object must be a map with 'object' (its label), and maybe 'states', 'in_motion', 'goal'");
       return std::nullopt;
     }
     AnnotatedObject object;
-    object.line = static_cast<std::size_t>(node.Mark().line + 1);
-    object.column = static_cast<std::size_t>(node.Mark().column + 1);
+    object.line = node.line;
+    object.column = node.column;
     object.node.line = object.line;
     object.node.motion_flag = 0;
     const auto keys = check_keys(node, object_keys, "an object");
@@ -267,25 +263,25 @@ class Reader {
     if (keys.count("goal") && flag(keys.at("goal"), "'goal'").value_or(false)) object.node.marker = "!";
     if (keys.count("states")) {
       const auto& states = keys.at("states");
-      if (!states.IsSequence()) {
+      if (!states.is_sequence()) {
         error(states, "'states' must be a list: plain states, or one-key maps of a relation and its object");
       } else {
-        for (const auto& state : states) read_state(state, object.node);
+        for (const auto& state : states.items) read_state(state, object.node);
       }
     }
     return object;
   }
 
-  void read_state(const YAML::Node& node, ObjectNode& object) {
+  void read_state(const YamlNode& node, ObjectNode& object) {
     State state;
-    state.line = static_cast<std::size_t>(node.Mark().line + 1);
-    if (node.IsScalar()) {
-      state.label = node.Scalar();
+    state.line = node.line;
+    if (node.is_scalar()) {
+      state.label = node.scalar;
       check_vocabulary(VocabularyKind::state, state.label, node);
       object.states.push_back(std::move(state));
       return;
     }
-    if (!node.IsMap()) {
+    if (!node.is_map()) {
       error(node, "a state is a word, or a one-key map of a relation and its object ({on: cutting board})");
       return;
     }
@@ -293,21 +289,21 @@ class Reader {
       error(node, "a state map holds one relation, not " + std::to_string(node.size()) + "; write each as its own state");
       return;
     }
-    const auto pair = *node.begin();
-    if (!pair.first.IsScalar()) {
+    const auto& pair = node.pairs.front();
+    if (!pair.first.is_scalar()) {
       error(pair.first, "a relation must be a word");
       return;
     }
-    state.label = pair.first.Scalar();
-    const YAML::Node& value = pair.second;
+    state.label = pair.first.scalar;
+    const YamlNode& value = pair.second;
     const bool relation = relation_words.count(state.label) > 0;
-    if (value.IsMap()) {
+    if (value.is_map()) {
       // The long forms, for what FOON text allows but the short forms keep apart:
       // {on: {ingredients: [..]}} and {contains: {object: x}}.
-      if (value.size() == 1 && value.begin()->first.IsScalar() && value.begin()->first.Scalar() == "ingredients") {
-        if (!read_ingredients(value.begin()->second, state)) return;
-      } else if (value.size() == 1 && value.begin()->first.IsScalar() && value.begin()->first.Scalar() == "object") {
-        const auto related = name_or_blank(value.begin()->second, "the object of '" + state.label + "'");
+      if (value.size() == 1 && value.pairs.front().first.is_scalar() && value.pairs.front().first.scalar == "ingredients") {
+        if (!read_ingredients(value.pairs.front().second, state)) return;
+      } else if (value.size() == 1 && value.pairs.front().first.is_scalar() && value.pairs.front().first.scalar == "object") {
+        const auto related = name_or_blank(value.pairs.front().second, "the object of '" + state.label + "'");
         if (!related) return;
         state.related_object = *related;
       } else {
@@ -315,7 +311,7 @@ class Reader {
                      "{object: x} or {ingredients: [..]}");
         return;
       }
-    } else if (value.IsSequence()) {
+    } else if (value.is_sequence()) {
       if (relation) {
         error(value, "the relation '" + state.label + "' takes one object, not a list");
         return;
@@ -334,25 +330,25 @@ class Reader {
     object.states.push_back(std::move(state));
   }
 
-  bool read_ingredients(const YAML::Node& list, State& state) {
-    if (!list.IsSequence()) {
+  bool read_ingredients(const YamlNode& list, State& state) {
+    if (!list.is_sequence()) {
       error(list, "'ingredients' must be a list");
       return false;
     }
     std::vector<std::string> ingredients;
-    for (const auto& item : list) {
+    for (const auto& item : list.items) {
       if (auto ingredient = name_or_blank(item, "an ingredient")) ingredients.push_back(*ingredient);
     }
     state.ingredients = std::move(ingredients);
     return true;
   }
 
-  void check_vocabulary(VocabularyKind kind, const std::string& label, const YAML::Node& node) {
+  void check_vocabulary(VocabularyKind kind, const std::string& label, const YamlNode& node) {
     if (vocabulary_.entries(kind).empty() || vocabulary_.id_of(kind, label)) return;
     std::vector<std::string> known;
     for (const auto& entry : vocabulary_.entries(kind)) known.push_back(entry.label);
     const std::string nearest = closest_match(label, known);
-    report(node.Mark(), Severity::warning,
+    report(node, Severity::warning,
            vocabulary_kind_name(kind) + " '" + label + "' is not in the vocabulary index" +
                (nearest.empty() ? "" : "; the nearest is '" + nearest + "'"));
   }

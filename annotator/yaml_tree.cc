@@ -1,0 +1,134 @@
+#include "annotator/yaml_tree.h"
+
+#include <yaml.h>
+
+#include <map>
+
+namespace foon::annotate {
+
+namespace {
+
+/// A node being built, and the anchor it will be known by.
+struct Frame {
+  YamlNode node;
+  std::string anchor;
+  bool has_key = false;  ///< maps: a key waits for its value
+  YamlNode key;
+};
+
+void place(YamlNode& node, const yaml_mark_t& mark) {
+  node.line = mark.line + 1;
+  node.column = mark.column + 1;
+}
+
+bool is_null_scalar(const yaml_event_t& event) {
+  if (event.data.scalar.style != YAML_PLAIN_SCALAR_STYLE) return false;
+  const std::string_view text(reinterpret_cast<const char*>(event.data.scalar.value), event.data.scalar.length);
+  return text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL";
+}
+
+}  // namespace
+
+std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
+  yaml_parser_t parser;
+  yaml_parser_initialize(&parser);
+  yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(text.data()), text.size());
+  std::vector<Frame> stack;
+  std::map<std::string, YamlNode> anchors;
+  YamlNode document;
+  bool have_document = false;
+  std::variant<YamlNode, YamlError> result = YamlNode{};
+
+  // Puts a finished node into its parent, or makes it the document.
+  auto attach = [&](YamlNode node) {
+    if (stack.empty()) {
+      if (!have_document) document = std::move(node);
+      have_document = true;
+      return;
+    }
+    Frame& parent = stack.back();
+    if (parent.node.is_sequence()) {
+      parent.node.items.push_back(std::move(node));
+    } else if (!parent.has_key) {
+      parent.key = std::move(node);
+      parent.has_key = true;
+    } else {
+      parent.node.pairs.emplace_back(std::move(parent.key), std::move(node));
+      parent.has_key = false;
+    }
+  };
+
+  bool done = false;
+  while (!done) {
+    yaml_event_t event;
+    if (!yaml_parser_parse(&parser, &event)) {
+      YamlError error;
+      error.message = parser.problem ? parser.problem : "malformed YAML";
+      if (parser.context) error.message = std::string(parser.context) + ": " + error.message;
+      error.line = parser.problem_mark.line + 1;
+      error.column = parser.problem_mark.column + 1;
+      result = error;
+      break;
+    }
+    const auto anchor_of = [](const yaml_char_t* anchor) {
+      return anchor ? std::string(reinterpret_cast<const char*>(anchor)) : std::string();
+    };
+    switch (event.type) {
+      case YAML_SCALAR_EVENT: {
+        YamlNode node;
+        place(node, event.start_mark);
+        if (!is_null_scalar(event)) {
+          node.kind = YamlNode::Kind::scalar;
+          node.scalar.assign(reinterpret_cast<const char*>(event.data.scalar.value), event.data.scalar.length);
+        }
+        if (event.data.scalar.anchor) anchors[anchor_of(event.data.scalar.anchor)] = node;
+        attach(std::move(node));
+        break;
+      }
+      case YAML_SEQUENCE_START_EVENT:
+      case YAML_MAPPING_START_EVENT: {
+        Frame frame;
+        frame.node.kind = event.type == YAML_SEQUENCE_START_EVENT ? YamlNode::Kind::sequence : YamlNode::Kind::map;
+        place(frame.node, event.start_mark);
+        frame.anchor = anchor_of(event.type == YAML_SEQUENCE_START_EVENT ? event.data.sequence_start.anchor
+                                                                         : event.data.mapping_start.anchor);
+        stack.push_back(std::move(frame));
+        break;
+      }
+      case YAML_SEQUENCE_END_EVENT:
+      case YAML_MAPPING_END_EVENT: {
+        Frame frame = std::move(stack.back());
+        stack.pop_back();
+        if (!frame.anchor.empty()) anchors[frame.anchor] = frame.node;
+        attach(std::move(frame.node));
+        break;
+      }
+      case YAML_ALIAS_EVENT: {
+        const auto it = anchors.find(anchor_of(event.data.alias.anchor));
+        if (it == anchors.end()) {
+          YamlError error{"unknown alias '*" + anchor_of(event.data.alias.anchor) + "'", event.start_mark.line + 1,
+                          event.start_mark.column + 1};
+          result = error;
+          done = true;
+          break;
+        }
+        YamlNode copy = it->second;
+        place(copy, event.start_mark);  // where it is used
+        attach(std::move(copy));
+        break;
+      }
+      case YAML_STREAM_END_EVENT:
+      case YAML_DOCUMENT_END_EVENT:
+        done = have_document || event.type == YAML_STREAM_END_EVENT;
+        break;
+      default:
+        break;
+    }
+    yaml_event_delete(&event);
+  }
+  yaml_parser_delete(&parser);
+  if (std::holds_alternative<YamlError>(result)) return result;
+  return document;
+}
+
+}  // namespace foon::annotate

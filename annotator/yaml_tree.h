@@ -1,0 +1,41 @@
+#pragma once
+/// A YAML document as a small tree of nodes that know where they stand, read with libyaml.
+///
+/// Annotations are read with libyaml's event parser, which is several times faster than
+/// yaml-cpp's loader on large files; every scalar stays the text written (YAML 1.1's "on"
+/// and "yes" are words), and duplicate keys are kept, so that the reader can report them.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace foon::annotate {
+
+struct YamlNode {
+  enum class Kind { null, scalar, sequence, map };
+  Kind kind = Kind::null;
+  std::string scalar;  ///< the text of a scalar
+  std::size_t line = 0, column = 0;  ///< 1-based
+  std::vector<YamlNode> items;                       ///< a sequence's
+  std::vector<std::pair<YamlNode, YamlNode>> pairs;  ///< a map's, in order, duplicates kept
+
+  bool is_map() const { return kind == Kind::map; }
+  bool is_sequence() const { return kind == Kind::sequence; }
+  bool is_scalar() const { return kind == Kind::scalar; }
+  bool is_null() const { return kind == Kind::null; }
+  /// Entries of a map or a sequence.
+  std::size_t size() const { return is_map() ? pairs.size() : items.size(); }
+};
+
+struct YamlError {
+  std::string message;
+  std::size_t line = 0, column = 0;  ///< 1-based
+};
+
+/// The first document of the text; an empty text is a null node.
+std::variant<YamlNode, YamlError> parse_yaml(std::string_view text);
+
+}  // namespace foon::annotate
