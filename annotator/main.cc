@@ -151,7 +151,7 @@ int run(const Arguments& arguments) {
   if (!arguments.index_folder.empty()) vocabulary = foon::Vocabulary::read_folder(arguments.index_folder, setup);
   for (const auto& d : setup) std::cerr << foon::format_diagnostic(tool, d) << "\n";
   if (foon::count_errors(setup) > 0) return foon::exit_code::bad_input;
-  const std::size_t known_objects = vocabulary.entries(foon::VocabularyKind::object).size();
+  const foon::Vocabulary known = vocabulary;
 
   bool any_invalid = false;
   if (!arguments.folder.empty() && !arguments.check_only) foon::make_folders(arguments.folder);
@@ -188,8 +188,15 @@ int run(const Arguments& arguments) {
     }
   }
   if (arguments.format == foon::Format::lab) {
-    const std::size_t added = vocabulary.entries(foon::VocabularyKind::object).size() - known_objects;
-    if (added > 0) std::cerr << tool << ": note: " << added << " object label(s) got new ids\n";
+    // New labels got new ids: say which, so that the index can be updated.
+    for (const auto kind : {foon::VocabularyKind::object, foon::VocabularyKind::state, foon::VocabularyKind::motion}) {
+      for (const auto& entry : vocabulary.entries(kind)) {
+        if (!known.id_of(kind, entry.label)) {
+          std::cerr << tool << ": note: new " << foon::vocabulary_kind_name(kind) << " id " << entry.id << " for '"
+                    << entry.label << "'\n";
+        }
+      }
+    }
   }
   return any_invalid ? foon::exit_code::bad_input : foon::exit_code::success;
 }

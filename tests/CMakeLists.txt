@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 add_executable(foon_unit_tests
+  unit/annotation_test.cc
   unit/atomic_file_test.cc
   unit/graph_test.cc
   unit/identity_test.cc
