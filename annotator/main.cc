@@ -14,6 +14,7 @@
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
 #include "foon/atomic_file.h"
+#include "foon/cli.h"
 #include "foon/formats.h"
 #include "foon/writers.h"
 
@@ -54,17 +55,13 @@ struct Arguments {
   bool check_only = false;
 };
 
-struct UsageError {
-  std::string message;
-};
-
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;
   std::vector<std::string> words(argv + 1, argv + argc);
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& word = words[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= words.size()) throw UsageError{"option " + word + " needs a value"};
+      if (i + 1 >= words.size()) throw foon::UsageError{"option " + word + " needs a value"};
       return words[++i];
     };
     if (word == "-" || word.empty() || word[0] != '-') {
@@ -83,7 +80,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       const std::string name = value();
       const auto format = foon::parse_format(name);
       if (!format || *format == foon::Format::assignment || *format == foon::Format::json_lab) {
-        throw UsageError{"unknown format '" + name + "'; expected idless, lab, json or dot"};
+        throw foon::UsageError{"unknown format '" + name + "'; expected idless, lab, json or dot"};
       }
       arguments.format = *format;
     } else if (word == "--index") {
@@ -92,22 +89,22 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.check_only = true;
     } else if (word == "--render") {
       arguments.render = value();
-      if (arguments.render != "png" && arguments.render != "svg") throw UsageError{"--render takes png or svg"};
+      if (arguments.render != "png" && arguments.render != "svg") throw foon::UsageError{"--render takes png or svg"};
     } else if (word == "--import") {
       arguments.import_file = value();
     } else {
-      throw UsageError{"unknown option '" + word + "'"};
+      throw foon::UsageError{"unknown option '" + word + "'"};
     }
   }
   if (!arguments.import_file.empty()) {
-    if (!arguments.files.empty()) throw UsageError{"--import takes one FOON file and no annotations"};
+    if (!arguments.files.empty()) throw foon::UsageError{"--import takes one FOON file and no annotations"};
     return arguments;
   }
-  if (arguments.files.empty()) throw UsageError{"no annotation FILE given"};
-  if (!arguments.output.empty() && !arguments.folder.empty()) throw UsageError{"give -o or -d, not both"};
-  if (!arguments.output.empty() && arguments.files.size() > 1) throw UsageError{"-o takes one input file; use -d DIR"};
+  if (arguments.files.empty()) throw foon::UsageError{"no annotation FILE given"};
+  if (!arguments.output.empty() && !arguments.folder.empty()) throw foon::UsageError{"give -o or -d, not both"};
+  if (!arguments.output.empty() && arguments.files.size() > 1) throw foon::UsageError{"-o takes one input file; use -d DIR"};
   if (!arguments.render.empty() && (arguments.format != foon::Format::dot || arguments.folder.empty())) {
-    throw UsageError{"--render needs --format dot and -d DIR"};
+    throw foon::UsageError{"--render needs --format dot and -d DIR"};
   }
   return arguments;
 }
@@ -177,15 +174,7 @@ int run(const Arguments& arguments) {
     std::string path = arguments.output.empty() ? "-" : arguments.output;
     if (!arguments.folder.empty()) path = arguments.folder + "/" + result.annotation->video_id + extension(arguments.format);
     foon::write_file_atomically(path, written);
-    if (!arguments.render.empty()) {
-      if (std::system("command -v dot >/dev/null 2>&1") != 0) {
-        throw foon::WriteError("--render needs Graphviz's dot (apt-get install graphviz)");
-      }
-      const std::string image = path.substr(0, path.size() - 4) + "." + arguments.render;
-      if (std::system(("dot -T" + arguments.render + " '" + path + "' -o '" + image + "'").c_str()) != 0) {
-        throw foon::WriteError("dot could not draw " + path);
-      }
-    }
+    if (!arguments.render.empty()) foon::render_with_graphviz(path, arguments.render);
   }
   if (arguments.format == foon::Format::lab) {
     // New labels got new ids: say which, so that the index can be updated.
@@ -204,18 +193,8 @@ int run(const Arguments& arguments) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return foon::run_tool(tool, [&] {
     const auto arguments = parse_arguments(argc, argv);
-    if (!arguments) return foon::exit_code::success;
-    return run(*arguments);
-  } catch (const UsageError& e) {
-    std::cerr << tool << ": error: " << e.message << "\nTry 'foon-annotate --help'.\n";
-    return foon::exit_code::usage;
-  } catch (const foon::WriteError& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
-    return foon::exit_code::write_failed;
-  } catch (const std::exception& e) {
-    std::cerr << tool << ": error: internal error: " << e.what() << "\n";
-    return foon::exit_code::bad_input;
-  }
+    return arguments ? run(*arguments) : foon::exit_code::success;
+  });
 }

@@ -1,5 +1,6 @@
 add_library(foon STATIC
   atomic_file.cc
+  cli.cc
   diagnostics.cc
   dot_writer.cc
   formats.cc

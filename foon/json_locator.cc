@@ -15,6 +15,14 @@ TextPosition position_of_offset(std::string_view text, std::size_t offset) {
   return position;
 }
 
+Diagnostic json_syntax_error(std::string_view text, const std::string& file, std::size_t byte, const std::string& what) {
+  const auto at = position_of_offset(text, byte == 0 ? 0 : byte - 1);
+  std::string message = what;
+  const auto colon = message.find(": ", message.find("column"));
+  if (colon != std::string::npos) message = message.substr(colon + 2);
+  return {file, at.line, at.column, Severity::error, "invalid JSON: " + message};
+}
+
 JsonLocator::JsonLocator(std::string_view text) : text_(text) {
   skip_blanks();
   if (at_ < text_.size()) scan_value("", 0);

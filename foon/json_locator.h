@@ -7,6 +7,8 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "foon/diagnostics.h"
+
 namespace foon {
 
 struct TextPosition {
@@ -16,6 +18,10 @@ struct TextPosition {
 
 /// The 1-based line and column of a byte offset.
 TextPosition position_of_offset(std::string_view text, std::size_t offset);
+
+/// nlohmann::json's parse error (its byte position and what()) as a diagnostic:
+/// "invalid JSON: <the parser's sentence>" at the line and column of the byte.
+Diagnostic json_syntax_error(std::string_view text, const std::string& file, std::size_t byte, const std::string& what);
 
 class JsonLocator {
  public:

@@ -22,12 +22,7 @@ class JsonReader {
     try {
       document = json::parse(text_);
     } catch (const json::parse_error& e) {
-      const auto position = position_of_offset(text_, e.byte == 0 ? 0 : e.byte - 1);
-      std::string message = e.what();
-      const auto colon = message.find(": ", message.find("column"));
-      if (colon != std::string::npos) message = message.substr(colon + 2);
-      result_.diagnostics.push_back({file_, position.line, position.column, Severity::error,
-                                     "invalid JSON: " + message});
+      result_.diagnostics.push_back(json_syntax_error(text_, file_, e.byte, e.what()));
       return std::move(result_);
     }
     locator_.emplace(text_);

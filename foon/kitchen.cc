@@ -72,11 +72,7 @@ std::vector<AssignmentObject> read_object_list(const std::string& path, std::vec
     try {
       list = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
-      const auto at = position_of_offset(text, e.byte == 0 ? 0 : e.byte - 1);
-      std::string message = e.what();
-      const auto colon = message.find(": ", message.find("column"));
-      if (colon != std::string::npos) message = message.substr(colon + 2);
-      diagnostics.push_back({path, at.line, at.column, Severity::error, "invalid JSON: " + message});
+      diagnostics.push_back(json_syntax_error(text, path, e.byte, e.what()));
       return objects;
     }
     json_places.emplace(text);

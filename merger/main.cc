@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "foon/atomic_file.h"
+#include "foon/cli.h"
 #include "foon/diagnostics.h"
 #include "foon/writers.h"
 #include "merger/merge.h"
@@ -68,10 +69,6 @@ struct Arguments {
   bool quiet = false;
 };
 
-struct UsageError {
-  std::string message;
-};
-
 bool ends_with(const std::string& text, const std::string& tail) {
   return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -84,7 +81,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& word = words[i];
     auto value = [&](const std::string& option) -> std::string {
-      if (i + 1 >= words.size()) throw UsageError{"option " + option + " needs a value"};
+      if (i + 1 >= words.size()) throw foon::UsageError{"option " + option + " needs a value"};
       return words[++i];
     };
     if (only_files || word == "-" || word.empty() || word[0] != '-') {
@@ -103,12 +100,12 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       const std::string name = value(word);
       arguments.format = foon::parse_format(name);
       if (!arguments.format) {
-        throw UsageError{"unknown format '" + name + "'; expected idless, lab, assignment, json, json-lab or dot"};
+        throw foon::UsageError{"unknown format '" + name + "'; expected idless, lab, assignment, json, json-lab or dot"};
       }
     } else if (word == "-m" || word == "--model") {
       const std::string name = value(word);
       const auto model = foon::parse_object_model(name);
-      if (!model) throw UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
+      if (!model) throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
       arguments.model = *model;
     } else if (word == "--labels") {
       arguments.labels_file = value(word);
@@ -129,12 +126,12 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
     } else if (word == "-q" || word == "--quiet") {
       arguments.quiet = true;
     } else {
-      throw UsageError{"unknown option '" + word + "'"};
+      throw foon::UsageError{"unknown option '" + word + "'"};
     }
   }
-  if (arguments.files.empty()) throw UsageError{"no input FILE given"};
+  if (arguments.files.empty()) throw foon::UsageError{"no input FILE given"};
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
-    throw UsageError{"standard input ('-') can be read only once"};
+    throw foon::UsageError{"standard input ('-') can be read only once"};
   }
   if (!arguments.format) {
     arguments.format = ends_with(arguments.output, ".json") ? foon::Format::json
@@ -208,22 +205,8 @@ int run(const Arguments& arguments) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return foon::run_tool(tool, [&] {
     const auto arguments = parse_arguments(argc, argv);
-    if (!arguments) return foon::exit_code::success;
-    return run(*arguments);
-  } catch (const UsageError& e) {
-    std::cerr << tool << ": error: " << e.message << "\n"
-              << "Try 'foon-merge --help'.\n";
-    return foon::exit_code::usage;
-  } catch (const foon::WriteError& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
-    return foon::exit_code::write_failed;
-  } catch (const foon::InputError& e) {
-    std::cerr << foon::format_diagnostic(tool, e.diagnostic()) << "\n";
-    return foon::exit_code::bad_input;
-  } catch (const std::exception& e) {
-    std::cerr << tool << ": error: internal error: " << e.what() << "\n";
-    return foon::exit_code::bad_input;
-  }
+    return arguments ? run(*arguments) : foon::exit_code::success;
+  });
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "foon/atomic_file.h"
+#include "foon/cli.h"
 #include "foon/formats.h"
 #include "foon/kitchen.h"
 #include "foon/text_util.h"
@@ -81,10 +82,6 @@ struct Arguments {
   bool quiet = false;
 };
 
-struct UsageError {
-  std::string message;
-};
-
 std::string method_list() {
   std::string text;
   for (const auto& info : foon::search::methods()) {
@@ -100,7 +97,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& word = words[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= words.size()) throw UsageError{"option " + word + " needs a value"};
+      if (i + 1 >= words.size()) throw foon::UsageError{"option " + word + " needs a value"};
       return words[++i];
     };
     auto number = [&](double smallest) {
@@ -108,13 +105,13 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       char* end = nullptr;
       const double parsed = std::strtod(text.c_str(), &end);
       if (end == text.c_str() || *end != '\0' || parsed < smallest) {
-        throw UsageError{"option " + word + " needs a number of at least " + std::to_string(static_cast<int>(smallest)) +
+        throw foon::UsageError{"option " + word + " needs a number of at least " + std::to_string(static_cast<int>(smallest)) +
                          ", not '" + text + "'"};
       }
       return parsed;
     };
     auto current_goal = [&]() -> foon::retrieve::GoalRequest& {
-      if (arguments.goals.empty()) throw UsageError{word + " qualifies a --goal, which must come first"};
+      if (arguments.goals.empty()) throw foon::UsageError{word + " qualifies a --goal, which must come first"};
       arguments.goals.back().label_only = false;
       return arguments.goals.back();
     };
@@ -157,7 +154,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
         std::vector<std::string> names;
         for (const auto& info : foon::search::methods()) names.push_back(info.name);
         const std::string guess = foon::closest_match(name, names);
-        throw UsageError{"unknown method '" + name + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+        throw foon::UsageError{"unknown method '" + name + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
                          " (--method list names them all)"};
       }
       arguments.methods.push_back(*method);
@@ -174,7 +171,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       } else if (cost == "success") {
         arguments.options.cost = foon::search::Cost::success;
       } else {
-        throw UsageError{"unknown cost '" + cost + "'; expected steps or success"};
+        throw foon::UsageError{"unknown cost '" + cost + "'; expected steps or success"};
       }
     } else if (word == "-o" || word == "--output") {
       arguments.output_folder = value();
@@ -182,7 +179,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.format = value();
       if (arguments.format != "text" && arguments.format != "json" && arguments.format != "plan" &&
           arguments.format != "dot") {
-        throw UsageError{"unknown format '" + arguments.format + "'; expected text, json, plan or dot"};
+        throw foon::UsageError{"unknown format '" + arguments.format + "'; expected text, json, plan or dot"};
       }
     } else if (word == "--order") {
       const std::string order = value();
@@ -191,12 +188,12 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       } else if (order == "execution") {
         arguments.order = foon::retrieve::Order::execution;
       } else {
-        throw UsageError{"unknown order '" + order + "'; expected reference or execution"};
+        throw foon::UsageError{"unknown order '" + order + "'; expected reference or execution"};
       }
     } else if (word == "--render") {
       arguments.render = value();
       if (arguments.render != "png" && arguments.render != "svg") {
-        throw UsageError{"--render takes png or svg, not '" + arguments.render + "'"};
+        throw foon::UsageError{"--render takes png or svg, not '" + arguments.render + "'"};
       }
     } else if (word == "--summary") {
       arguments.summary = true;
@@ -205,16 +202,16 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
     } else if (word == "-q" || word == "--quiet") {
       arguments.quiet = true;
     } else {
-      throw UsageError{"unknown option '" + word + "'"};
+      throw foon::UsageError{"unknown option '" + word + "'"};
     }
   }
-  if (arguments.foon_file.empty()) throw UsageError{"--foon FILE is required"};
-  if (arguments.kitchen_file.empty()) throw UsageError{"--kitchen FILE is required"};
-  if (arguments.goals_file.empty() == arguments.goals.empty()) throw UsageError{"give either --goals FILE or --goal LABEL"};
+  if (arguments.foon_file.empty()) throw foon::UsageError{"--foon FILE is required"};
+  if (arguments.kitchen_file.empty()) throw foon::UsageError{"--kitchen FILE is required"};
+  if (arguments.goals_file.empty() == arguments.goals.empty()) throw foon::UsageError{"give either --goals FILE or --goal LABEL"};
   if (!arguments.render.empty() && (arguments.format != "dot" || arguments.output_folder.empty())) {
-    throw UsageError{"--render needs --format dot and -o DIR"};
+    throw foon::UsageError{"--render needs --format dot and -o DIR"};
   }
-  if (arguments.paper && !arguments.summary) throw UsageError{"--paper goes with --summary"};
+  if (arguments.paper && !arguments.summary) throw foon::UsageError{"--paper goes with --summary"};
   if (arguments.methods.empty()) {
     for (const auto& info : foon::search::methods()) arguments.methods.push_back(info.method);
   }
@@ -301,14 +298,7 @@ int run(const Arguments& arguments) {
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const std::string path = arguments.output_folder + "/output_" + upper + "_" + goal_label + extension(arguments.format);
     foon::write_file_atomically(path, text);
-    if (!arguments.render.empty()) {
-      const std::string image = path.substr(0, path.size() - 4) + "." + arguments.render;
-      const std::string command = "dot -T" + arguments.render + " '" + path + "' -o '" + image + "'";
-      if (std::system("command -v dot >/dev/null 2>&1") != 0) {
-        throw foon::WriteError("--render needs Graphviz's dot (apt-get install graphviz)");
-      }
-      if (std::system(command.c_str()) != 0) throw foon::WriteError("dot could not draw " + path);
-    }
+    if (!arguments.render.empty()) foon::render_with_graphviz(path, arguments.render);
   }
   if (arguments.summary) {
     std::cout << foon::retrieve::summary_table(answers, arguments.methods, goals, arguments.paper);
@@ -319,18 +309,8 @@ int run(const Arguments& arguments) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return foon::run_tool(tool, [&] {
     const auto arguments = parse_arguments(argc, argv);
-    if (!arguments) return foon::exit_code::success;
-    return run(*arguments);
-  } catch (const UsageError& e) {
-    std::cerr << tool << ": error: " << e.message << "\nTry 'foon-retrieve --help'.\n";
-    return foon::exit_code::usage;
-  } catch (const foon::WriteError& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
-    return foon::exit_code::write_failed;
-  } catch (const std::exception& e) {
-    std::cerr << tool << ": error: internal error: " << e.what() << "\n";
-    return foon::exit_code::bad_input;
-  }
+    return arguments ? run(*arguments) : foon::exit_code::success;
+  });
 }

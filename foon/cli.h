@@ -1,0 +1,24 @@
+#pragma once
+/// What the three tools' main() functions share: the usage error, the one place where
+/// errors become a diagnostic and an exit code, and drawing with Graphviz.
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace foon {
+
+/// A bad command line: the message, then "Try 'TOOL --help'.", exit code 2.
+struct UsageError {
+  std::string message;
+};
+
+/// Runs a tool's body and turns what it throws into one diagnostic and an exit code:
+/// UsageError 2, WriteError 4, InputError 3, anything else 3 as an internal error.
+int run_tool(const std::string& tool, const std::function<int()>& body);
+
+/// Runs Graphviz's dot on a .dot file, writing the picture beside it (png or svg).
+/// Throws WriteError when dot is not installed or fails.
+void render_with_graphviz(const std::string& dot_path, const std::string& format);
+
+}  // namespace foon
