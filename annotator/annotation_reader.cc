@@ -345,12 +345,15 @@ class Reader {
 
   void check_vocabulary(VocabularyKind kind, const std::string& label, const YamlNode& node) {
     if (vocabulary_.entries(kind).empty() || vocabulary_.id_of(kind, label)) return;
-    std::vector<std::string> known;
-    for (const auto& entry : vocabulary_.entries(kind)) known.push_back(entry.label);
-    const std::string nearest = closest_match(label, known);
+    // The three nearest known labels, by edit distance (then alphabetically).
+    std::vector<std::pair<std::size_t, std::string>> nearest;
+    for (const auto& entry : vocabulary_.entries(kind)) nearest.emplace_back(edit_distance(label, entry.label, 64), entry.label);
+    std::sort(nearest.begin(), nearest.end());
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");
     report(node, Severity::warning,
-           vocabulary_kind_name(kind) + " '" + label + "' is not in the vocabulary index" +
-               (nearest.empty() ? "" : "; the nearest is '" + nearest + "'"));
+           vocabulary_kind_name(kind) + " '" + label + "' is not in the vocabulary index; the nearest known are " +
+               join(names, ", "));
   }
 
   /// The checks across units: times that go backwards, objects whose states jump, units
