@@ -54,3 +54,8 @@ list(FILTER annotation_files EXCLUDE REGEX "/labels\\.yaml$")  # the reconciliat
 add_test(NAME schema.annotation
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/annotation_agreement.py $<TARGET_FILE:foon-annotate>
           ${PROJECT_SOURCE_DIR}/schemas/annotation.schema.json ${annotation_files})
+
+# The shipped corpus: valid, merged, and every demo goal retrieved.
+add_test(NAME corpus.shipped_annotations
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/shipped_annotations.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)

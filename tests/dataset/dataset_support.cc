@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace foon::testing {
 
@@ -26,5 +28,12 @@ std::vector<std::string> files_in(const std::string& folder, const std::string& 
 }
 
 std::string test_data(const std::string& name) { return std::string(FOON_TEST_DATA_DIR) + "/" + name; }
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
 
 }  // namespace foon::testing

@@ -16,6 +16,8 @@ bool dataset_required();
 std::vector<std::string> files_in(const std::string& folder, const std::string& extension);
 /// A file shipped with the tests (tests/data).
 std::string test_data(const std::string& name);
+/// A file's bytes, exactly.
+std::string read_bytes(const std::string& path);
 
 }  // namespace foon::testing
 

@@ -11,6 +11,7 @@ namespace foon {
 namespace {
 
 using testing::data_dir;
+using testing::read_bytes;
 using testing::files_in;
 
 std::vector<std::string> every_foon_file() {
@@ -29,13 +30,6 @@ std::vector<std::string> every_foon_file() {
     files.push_back(data_dir() + "/" + file);
   }
   return files;
-}
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 TEST(PublicData, EveryFoonFileReadsWithoutAnError) {

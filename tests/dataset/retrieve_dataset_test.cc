@@ -15,6 +15,7 @@ namespace foon::search {
 namespace {
 
 using foon::testing::data_dir;
+using foon::testing::read_bytes;
 
 struct Assignment {
   ReadResult foon;
@@ -33,13 +34,6 @@ struct Assignment {
   Problem problem() const { return Problem(foon.foon, kitchen, utensils, rates); }
   std::size_t goal(std::size_t i) const { return *foon.foon.find_object_by_key(object_key(goals[i])); }
 };
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 TEST(RetrieveAssignment, TheInputsReadWithoutAProblem) {
   REQUIRE_DATASET();

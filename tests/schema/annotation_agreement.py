@@ -51,7 +51,7 @@ def main(tool, schema_path, paths):
             disagreements += 1
             print(f"{path}: schema says {'valid' if schema_valid else 'invalid'}, "
                   f"foon-annotate says {'valid' if tool_valid else 'invalid'}")
-    print(f"{len(paths)} passed, {disagreements} failed")
+    print(f"{len(paths)} files, {disagreements} disagreements between the schema and foon-annotate")
     return 1 if disagreements else 0
 
 

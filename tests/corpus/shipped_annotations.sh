@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The annotations that ship validate with no error and no warning, their subgraphs merge
+# with the corpus's reconciliation file, and every demo goal gets an executable tree by
+# every method: the pipeline `make` runs, end to end.
+# Usage: shipped_annotations.sh FOON-ANNOTATE FOON-MERGE FOON-RETRIEVE
+set -euo pipefail
+annotate=$1 merge=$2 retrieve=$3
+corpus=$(cd "$(dirname "$0")/../../videos_annotations" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+videos=()
+for file in "$corpus"/*.yaml; do
+  [ "$(basename "$file")" = labels.yaml ] || videos+=("$file")
+done
+[ ${#videos[@]} -ge 12 ] || { echo "only ${#videos[@]} annotated videos"; exit 1; }
+"$annotate" -d "$work/subgraphs" "${videos[@]}" 2>"$work/annotate.err"
+if [ -s "$work/annotate.err" ]; then cat "$work/annotate.err"; exit 1; fi
+"$merge" -q --labels "$corpus/labels.yaml" --stats=json "$work"/subgraphs/*.txt -o "$work/universal.txt" 2>"$work/stats.json"
+grep -q '"duplicates_removed":[1-9]' "$work/stats.json" || { echo "merging removed no duplicate"; cat "$work/stats.json"; exit 1; }
+grep -q '"labels_reconciled":[1-9]' "$work/stats.json" || { echo "nothing was reconciled"; exit 1; }
+"$retrieve" -q --foon "$work/universal.txt" --kitchen "$corpus/kitchen.json" --goals "$corpus/goals.json" -o "$work/trees"
+echo "${#videos[@]} videos: valid, merged, every goal retrieved"
