@@ -37,7 +37,7 @@ Options:
       --index DIR      vocabulary index: labels not in it are warned about, with the
                        nearest known ones; lab output takes its ids from it
       --check          validate only; write nothing
-      --render png|svg with --format dot and -d: also draw each file with Graphviz's dot
+      --render png|svg with --format dot and -o or -d: also draw each file with Graphviz's dot
       --import FILE    write FILE (any FOON dialect) as annotation YAML
   -h, --help           print this help and exit
       --version        print the version and exit
@@ -103,8 +103,9 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   if (arguments.files.empty()) throw foon::UsageError{"no annotation FILE given"};
   if (!arguments.output.empty() && !arguments.folder.empty()) throw foon::UsageError{"give -o or -d, not both"};
   if (!arguments.output.empty() && arguments.files.size() > 1) throw foon::UsageError{"-o takes one input file; use -d DIR"};
-  if (!arguments.render.empty() && (arguments.format != foon::Format::dot || arguments.folder.empty())) {
-    throw foon::UsageError{"--render needs --format dot and -d DIR"};
+  if (!arguments.render.empty() &&
+      (arguments.format != foon::Format::dot || (arguments.folder.empty() && arguments.output.empty()))) {
+    throw foon::UsageError{"--render needs --format dot and a file to draw from (-o FILE.dot or -d DIR)"};
   }
   return arguments;
 }
