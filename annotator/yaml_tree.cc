@@ -8,6 +8,10 @@ namespace foon::annotate {
 
 namespace {
 
+/// Annotations nest a handful of levels; deeper documents are refused early, so that
+/// neither the parser nor the tree's destruction works through a pathological depth.
+constexpr std::size_t max_depth = 64;
+
 /// A node being built, and the anchor it will be known by.
 struct Frame {
   YamlNode node;
@@ -87,6 +91,12 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
       }
       case YAML_SEQUENCE_START_EVENT:
       case YAML_MAPPING_START_EVENT: {
+        if (stack.size() >= max_depth) {
+          result = YamlError{"nested deeper than " + std::to_string(max_depth) + " levels; an annotation needs a few",
+                             event.start_mark.line + 1, event.start_mark.column + 1};
+          done = true;
+          break;
+        }
         Frame frame;
         frame.node.kind = event.type == YAML_SEQUENCE_START_EVENT ? YamlNode::Kind::sequence : YamlNode::Kind::map;
         place(frame.node, event.start_mark);

@@ -7,6 +7,7 @@ add_executable(foon_unit_tests
   unit/identity_test.cc
   unit/json_test.cc
   unit/merge_test.cc
+  unit/robustness_test.cc
   unit/search_test.cc
   unit/text_reader_test.cc
   unit/vocabulary_test.cc

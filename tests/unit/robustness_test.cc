@@ -1,0 +1,61 @@
+// Bad bytes never crash a reader or go unreported: garbage, deep nesting, huge units.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "annotator/annotation.h"
+#include "foon/formats.h"
+
+namespace foon {
+namespace {
+
+std::string garbage(std::size_t size, unsigned seed) {
+  std::mt19937 random(seed);
+  std::string bytes(size, '\0');
+  for (auto& byte : bytes) byte = static_cast<char>(std::uniform_int_distribution<int>(0, 255)(random));
+  return bytes;
+}
+
+TEST(Robustness, GarbageIsReportedByEveryReader) {
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    const std::string bytes = garbage(5000, seed);
+    EXPECT_GT(count_errors(read_text(bytes, "g.txt").diagnostics), 0u) << seed;
+    EXPECT_GT(count_errors(read_json(bytes, "g.json").diagnostics), 0u) << seed;
+    EXPECT_FALSE(annotate::read_annotation(bytes, "g.yaml").annotation) << seed;
+  }
+}
+
+TEST(Robustness, DeepNestingIsRefusedWithoutRecursingThroughIt) {
+  const std::string deep_json = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_GT(count_errors(read_json(deep_json, "deep.json").diagnostics), 0u);
+  const std::string deep_yaml = "video: " + std::string(100000, '[') + std::string(100000, ']') + "\n";
+  const auto result = annotate::read_annotation(deep_yaml, "deep.yaml");
+  ASSERT_FALSE(result.annotation);
+  EXPECT_EQ(result.diagnostics[0].message, "invalid YAML: nested deeper than 64 levels; an annotation needs a few");
+}
+
+TEST(Robustness, HugeUnitsAndStatesAreRead) {
+  std::string text;
+  for (int i = 0; i < 10000; ++i) text += "O\tthing " + std::to_string(i) + "\t0\n";
+  text += "O\tbowl\t0\nS\tcontains\t{";
+  for (int i = 0; i < 100000; ++i) text += (i ? "," : "") + std::string("grain");
+  text += "}\nM\tmix\t<Assumed>\nO\tbowl\t0\nS\tmixed\n//\n";
+  const ReadResult result = read_text(text, "huge.txt");
+  EXPECT_TRUE(result.diagnostics.empty());
+  ASSERT_EQ(result.foon.units().size(), 1u);
+  EXPECT_EQ(result.foon.units()[0].inputs.size(), 10001u);
+  EXPECT_EQ(result.foon.units()[0].inputs.back().states[0].ingredients->size(), 100000u);
+  EXPECT_EQ(result.foon.object_count(), 10002u);
+}
+
+TEST(Robustness, ANulByteStaysPartOfTheLabelAsWritten) {
+  const std::string text("O\tcup\t0\nM\tfill\t<Assumed>\nO\tcup\0\t1", 33);
+  const ReadResult result = read_text(text, "nul.txt");
+  ASSERT_EQ(result.foon.units().size(), 1u);
+  EXPECT_EQ(result.foon.units()[0].outputs[0].label, std::string("cup\0", 4));
+  EXPECT_TRUE(result.foon.units()[0].outputs[0].in_motion());
+}
+
+}  // namespace
+}  // namespace foon
