@@ -10,6 +10,8 @@ endif()
 
 option(FOON_BUILD_TESTS "Build the tests" ON)
 option(FOON_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(FOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOON_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 # The public FOON data the dataset tests read; it is never copied into the project.
 set(FOON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared FOON data folder")
 
@@ -21,11 +23,24 @@ find_path(LIBYAML_INCLUDE_DIR yaml.h REQUIRED)
 find_library(LIBYAML_LIBRARY yaml REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(FOON_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(FOON_SANITIZE ON)
+endif()
+if(FOON_SANITIZE)
+  # Any finding stops the program, so that a test with one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 add_subdirectory(foon)
 add_subdirectory(annotator)
 add_subdirectory(merger)
 add_subdirectory(retriever)
+
+if(FOON_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(FOON_BUILD_TESTS)
   enable_testing()

@@ -57,7 +57,7 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
       parent.key = std::move(node);
       parent.has_key = true;
     } else {
-      parent.node.pairs.emplace_back(std::move(parent.key), std::move(node));
+      parent.node.pairs.push_back(YamlPair{std::move(parent.key), std::move(node)});
       parent.has_key = false;
     }
   };

@@ -14,21 +14,30 @@
 
 namespace foon::annotate {
 
+struct YamlPair;
+
 struct YamlNode {
   enum class Kind { null, scalar, sequence, map };
   Kind kind = Kind::null;
   std::string scalar;  ///< the text of a scalar
   std::size_t line = 0, column = 0;  ///< 1-based
   std::vector<YamlNode> items;                       ///< a sequence's
-  std::vector<std::pair<YamlNode, YamlNode>> pairs;  ///< a map's, in order, duplicates kept
+  std::vector<YamlPair> pairs;  ///< a map's, in order, duplicates kept
 
   bool is_map() const { return kind == Kind::map; }
   bool is_sequence() const { return kind == Kind::sequence; }
   bool is_scalar() const { return kind == Kind::scalar; }
   bool is_null() const { return kind == Kind::null; }
   /// Entries of a map or a sequence.
-  std::size_t size() const { return is_map() ? pairs.size() : items.size(); }
+  std::size_t size() const;
 };
+
+/// A key and its value.
+struct YamlPair {
+  YamlNode first, second;
+};
+
+inline std::size_t YamlNode::size() const { return is_map() ? pairs.size() : items.size(); }
 
 struct YamlError {
   std::string message;

@@ -49,7 +49,8 @@ class JsonReader {
 
   /// Warns about keys other than the known ones.
   void check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> known) {
-    for (const auto& [key, value] : object.items()) {
+    for (const auto& item : object.items()) {
+      const std::string& key = item.key();
       if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) == known.end()) {
         report(pointer + "/" + key, Severity::warning, "unknown key \"" + key + "\" is ignored");
       }

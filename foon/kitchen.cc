@@ -54,15 +54,20 @@ bool is_yaml(const std::string& path) {
 }
 
 std::vector<AssignmentObject> read_object_list(const std::string& path, std::vector<Diagnostic>& diagnostics) {
-  std::vector<AssignmentObject> objects;
   std::string text;
-  if (!read_whole(path, text, diagnostics)) return objects;
+  if (!read_whole(path, text, diagnostics)) return {};
+  return read_object_list_text(text, path, is_yaml(path), diagnostics);
+}
+
+std::vector<AssignmentObject> read_object_list_text(std::string_view text, const std::string& path, bool yaml,
+                                                    std::vector<Diagnostic>& diagnostics) {
+  std::vector<AssignmentObject> objects;
   nlohmann::json list;
   std::map<std::string, TextPosition> yaml_places;
   std::optional<JsonLocator> json_places;
-  if (is_yaml(path)) {
+  if (yaml) {
     try {
-      list = yaml_to_json(YAML::Load(text), "", yaml_places);
+      list = yaml_to_json(YAML::Load(std::string(text)), "", yaml_places);
     } catch (const YAML::Exception& e) {
       diagnostics.push_back({path, static_cast<std::size_t>(e.mark.line + 1), static_cast<std::size_t>(e.mark.column + 1),
                              Severity::error, "invalid YAML: " + e.msg});

@@ -17,6 +17,9 @@ namespace foon {
 /// goal_nodes.json), or the same in YAML (a file ending .yaml or .yml). "states" and
 /// "ingredients" may be left out; "container" may be null.
 std::vector<AssignmentObject> read_object_list(const std::string& path, std::vector<Diagnostic>& diagnostics);
+/// The same from text already read; yaml chooses the syntax.
+std::vector<AssignmentObject> read_object_list_text(std::string_view text, const std::string& file, bool yaml,
+                                                    std::vector<Diagnostic>& diagnostics);
 
 /// "motion<TAB>rate" lines, rates from 0 to 1.
 std::map<std::string, double> read_motion_rates(const std::string& path, std::vector<Diagnostic>& diagnostics);

@@ -50,7 +50,7 @@ class TextReader {
       auto end = content.find('\n', start);
       if (end == std::string_view::npos) end = content.size();
       std::string_view line = content.substr(start, end - start);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      while (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF, and stray CRs
       read_line(line, ++line_number);
       start = end + 1;
     }
@@ -155,7 +155,7 @@ class TextReader {
       const std::string flag(fields.text[2]);
       if (flag == "0" || flag == "1") {
         object.motion_flag = flag[0] - '0';
-      } else if (flag.size() < 6 && flag.find_first_not_of("0123456789") == std::string::npos &&
+      } else if (!flag.empty() && flag.size() < 6 && flag.find_first_not_of("0123456789") == std::string::npos &&
                  std::stoi(flag) <= 1) {
         object.motion_flag = flag.back() - '0';
         warn(number, fields.column[2],

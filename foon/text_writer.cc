@@ -39,7 +39,7 @@ class TextWriter {
 
   void object(const ObjectNode& node) {
     if (format_ == Format::assignment) {
-      assignment_object(to_assignment_object(node));
+      assignment_object(node);
       return;
     }
     // What was not written (no flag in the assignment's files) is not invented, so that
@@ -56,16 +56,29 @@ class TextWriter {
     }
   }
 
-  void assignment_object(const AssignmentObject& node) {
+  /// The course's layout of an object in its model (plain states, then the ingredients,
+  /// then the container), with the text as written: the model's lower-casing is for
+  /// comparing, not for writing.
+  void assignment_object(const ObjectNode& node) {
     line("O\t" + node.label);
-    for (const auto& state : node.states) line("S\t" + state);
-    if (!node.ingredients.empty()) line("S\tcontains\t{" + join(node.ingredients, ",") + "}");
-    if (node.container) line("S\tin\t[" + *node.container + "]");
+    const std::vector<std::string>* ingredients = nullptr;
+    const std::string* container = nullptr;
+    for (const auto& state : node.states) {
+      if (state.ingredients) {
+        ingredients = &*state.ingredients;
+      } else if (state.related_object) {
+        container = &*state.related_object;
+      } else {
+        line("S\t" + state.label);
+      }
+    }
+    if (ingredients) line("S\tcontains\t{" + join(*ingredients, ",") + "}");
+    if (container) line("S\tin\t[" + *container + "]");
   }
 
   void motion(const MotionNode& node) {
     if (format_ == Format::assignment) {
-      line("M\t" + to_lower(rtrim(node.label)));
+      line("M\t" + node.label);
       return;
     }
     std::string text = "M" + id(VocabularyKind::motion, node.id, node.label) + "\t" + node.label +

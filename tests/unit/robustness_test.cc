@@ -49,6 +49,13 @@ TEST(Robustness, HugeUnitsAndStatesAreRead) {
   EXPECT_EQ(result.foon.object_count(), 10002u);
 }
 
+// Found by fuzz_text_reader: an empty flag field before a 4th field threw from std::stoi.
+TEST(Robustness, AnEmptyFlagFieldIsAnError) {
+  const ReadResult result = read_text("O\tonion\t\t[bowl]\nM\tstir\t0:01\t0:02\nO\tonion\t1\n//\n", "f.txt");
+  ASSERT_EQ(count_errors(result.diagnostics), 1u);
+  EXPECT_EQ(result.diagnostics[0].message, "the motion identifier must be 0 or 1, not ''");
+}
+
 TEST(Robustness, ANulByteStaysPartOfTheLabelAsWritten) {
   const std::string text("O\tcup\t0\nM\tfill\t<Assumed>\nO\tcup\0\t1", 33);
   const ReadResult result = read_text(text, "nul.txt");

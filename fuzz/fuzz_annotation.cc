@@ -1,0 +1,21 @@
+// libFuzzer target: the annotation reader and validator; a valid annotation becomes a
+// subgraph, and its import reads back as a valid annotation.
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "annotator/annotation.h"
+#include "annotator/importer.h"
+#include "foon/writers.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto result = foon::annotate::read_annotation(text, "fuzz.yaml");
+  if (!result.annotation) return 0;
+  const foon::Foon subgraph = foon::annotate::to_subgraph(*result.annotation);
+  (void)foon::write_foon(subgraph, foon::Format::idless);
+  std::vector<foon::Diagnostic> diagnostics;
+  const std::string yaml = foon::annotate::to_annotation_yaml(subgraph, "fuzz", "fuzz.txt", diagnostics);
+  if (!foon::annotate::read_annotation(yaml, "again.yaml").annotation) std::abort();
+  return 0;
+}

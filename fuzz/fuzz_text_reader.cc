@@ -1,0 +1,29 @@
+// libFuzzer target: the FOON text reader, in every dialect. Invariant: a file read
+// without an error writes back in its own dialect and reads again as the same units (at
+// level 3, with the same times; lab output gives ids to nodes that had none, so ids are
+// not compared).
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "foon/formats.h"
+#include "foon/writers.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const foon::ReadResult first = foon::read_text(text, "fuzz.txt");
+  (void)first.foon.object_count();  // builds the graph and the index too
+  if (foon::count_errors(first.diagnostics) > 0) return 0;
+  const std::string written = foon::write_foon(first.foon, first.format);
+  const foon::ReadResult second = foon::read_text(written, "again.txt");
+  if (second.foon.units().size() != first.foon.units().size()) std::abort();
+  for (std::size_t i = 0; i < first.foon.units().size(); ++i) {
+    const auto& a = first.foon.units()[i];
+    const auto& b = second.foon.units()[i];
+    if (foon::unit_key(a, foon::ObjectModel::level3) != foon::unit_key(b, foon::ObjectModel::level3) ||
+        a.motion.time_fields != b.motion.time_fields || a.motion.composite != b.motion.composite) {
+      std::abort();
+    }
+  }
+  return 0;
+}
