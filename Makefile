@@ -3,7 +3,8 @@
 #               videos_annotations/*.yaml --foon-annotate--> build/subgraphs/*.txt
 #               --foon-merge--> build/universal.txt --foon-retrieve--> build/trees/
 #   make test   builds and runs every test (unit, golden, schema, and the dataset tests on
-#               ../shared/data)
+#               ../shared/data), then all of them again built with AddressSanitizer and
+#               UndefinedBehaviorSanitizer (`make test-quick` skips that second run)
 # Both install missing Debian packages first (see scripts/install-deps). Only the files
 # whose inputs changed are redone, and `make -j` annotates the videos in parallel.
 
@@ -19,7 +20,9 @@ SUBGRAPHS  := $(patsubst $(CORPUS)/%.yaml,$(BUILD)/subgraphs/%.txt,$(ANNOTATIONS
 UNIVERSAL  := $(BUILD)/universal.txt
 TREES      := $(BUILD)/trees
 
-.PHONY: all deps build pipeline test bench clean
+FUZZ_SECONDS ?= 60
+
+.PHONY: all deps build pipeline test test-quick test-sanitize fuzz bench clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -53,8 +56,24 @@ pipeline: $(UNIVERSAL)
 	@echo "Subgraphs: $(BUILD)/subgraphs/  universal FOON: $(UNIVERSAL) (and .json, with provenance)"
 	@echo "Task trees: $(TREES)/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)"
 
-test: build
+test: test-quick test-sanitize
+
+test-quick: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Every test again, with the sanitizers: any finding fails the test it happens in.
+test-sanitize: deps
+	cmake -S . -B $(BUILD)-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOON_SANITIZE=ON \
+	  -DFOON_BUILD_BENCHMARKS=OFF
+	cmake --build $(BUILD)-sanitize -j $(JOBS)
+	cd $(BUILD)-sanitize && ctest --output-on-failure -j $(JOBS)
+
+# The libFuzzer targets (clang), each for FUZZ_SECONDS.
+fuzz: deps
+	cmake -S . -B $(BUILD)-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DFOON_FUZZ=ON -DFOON_BUILD_TESTS=OFF -DFOON_BUILD_BENCHMARKS=OFF
+	cmake --build $(BUILD)-fuzz -j $(JOBS)
+	fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
 
 # Google Benchmark figures, then foon-merge timed on synthetic corpora up to 10^6 units.
 bench: build
@@ -62,4 +81,4 @@ bench: build
 	bench/scale.sh $(BUILD)
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(BUILD)-sanitize $(BUILD)-fuzz

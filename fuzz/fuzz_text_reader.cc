@@ -1,7 +1,8 @@
 // libFuzzer target: the FOON text reader, in every dialect. Invariant: a file read
 // without an error writes back in its own dialect and reads again as the same units (at
 // level 3, with the same times; lab output gives ids to nodes that had none, so ids are
-// not compared).
+// not compared; the assignment dialect keeps only its own model, which writes every
+// relation as "in").
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
@@ -17,10 +18,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string written = foon::write_foon(first.foon, first.format);
   const foon::ReadResult second = foon::read_text(written, "again.txt");
   if (second.foon.units().size() != first.foon.units().size()) std::abort();
+  const auto model = first.format == foon::Format::assignment ? foon::ObjectModel::assignment : foon::ObjectModel::level3;
   for (std::size_t i = 0; i < first.foon.units().size(); ++i) {
     const auto& a = first.foon.units()[i];
     const auto& b = second.foon.units()[i];
-    if (foon::unit_key(a, foon::ObjectModel::level3) != foon::unit_key(b, foon::ObjectModel::level3) ||
+    if (foon::unit_key(a, model) != foon::unit_key(b, model) ||
         a.motion.time_fields != b.motion.time_fields || a.motion.composite != b.motion.composite) {
       std::abort();
     }
