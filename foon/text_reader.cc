@@ -28,11 +28,13 @@ struct Fields {
       if (tab == std::string_view::npos) break;
       start = tab + 1;
     }
-    // Trailing tabs and blanks are not fields.
+    // Trailing tabs and blanks are not fields; the field that is then last ends the line,
+    // so it loses its carriage returns as the line did.
     while (text.size() > 1 && trim(text.back()).empty()) {
       text.pop_back();
       column.pop_back();
     }
+    while (!text.back().empty() && text.back().back() == '\r') text.back().remove_suffix(1);
   }
   std::size_t size() const { return text.size(); }
 };

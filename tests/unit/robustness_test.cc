@@ -56,6 +56,14 @@ TEST(Robustness, AnEmptyFlagFieldIsAnError) {
   EXPECT_EQ(result.diagnostics[0].message, "the motion identifier must be 0 or 1, not ''");
 }
 
+// Found by fuzz_text_reader: a carriage return before a trailing blank field stayed in the
+// last real field, and went when the file was written back without the blank field.
+TEST(Robustness, CarriageReturnsBeforeTrailingBlankFieldsAreDropped) {
+  const ReadResult result = read_text("O\tpot\t0\nM\tstir\t<Assumed>\r\t \nO\tpot\t0\n//\n", "cr.txt");
+  ASSERT_EQ(result.foon.units().size(), 1u);
+  EXPECT_EQ(result.foon.units()[0].motion.time_fields, std::vector<std::string>{"<Assumed>"});
+}
+
 TEST(Robustness, ANulByteStaysPartOfTheLabelAsWritten) {
   const std::string text("O\tcup\t0\nM\tfill\t<Assumed>\nO\tcup\0\t1", 33);
   const ReadResult result = read_text(text, "nul.txt");
