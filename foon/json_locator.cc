@@ -18,8 +18,13 @@ TextPosition position_of_offset(std::string_view text, std::size_t offset) {
 Diagnostic json_syntax_error(std::string_view text, const std::string& file, std::size_t byte, const std::string& what) {
   const auto at = position_of_offset(text, byte == 0 ? 0 : byte - 1);
   std::string message = what;
-  const auto colon = message.find(": ", message.find("column"));
-  if (colon != std::string::npos) message = message.substr(colon + 2);
+  const auto column = message.find("column");
+  const auto colon = column == std::string::npos ? std::string::npos : message.find(": ", column);
+  if (colon != std::string::npos) {
+    message = message.substr(colon + 2);
+  } else if (message.rfind("[json.exception.", 0) == 0 && message.find("] ") != std::string::npos) {
+    message = message.substr(message.find("] ") + 2);  // "[json.exception.out_of_range.406] number overflow ..."
+  }
   return {file, at.line, at.column, Severity::error, "invalid JSON: " + message};
 }
 

@@ -24,6 +24,9 @@ class JsonReader {
     } catch (const json::parse_error& e) {
       result_.diagnostics.push_back(json_syntax_error(text_, file_, e.byte, e.what()));
       return std::move(result_);
+    } catch (const json::exception& e) {  // a number too large, and the like
+      result_.diagnostics.push_back(json_syntax_error(text_, file_, 0, e.what()));
+      return std::move(result_);
     }
     locator_.emplace(text_);
     if (document.is_array()) {

@@ -79,6 +79,9 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
     } catch (const nlohmann::json::parse_error& e) {
       diagnostics.push_back(json_syntax_error(text, path, e.byte, e.what()));
       return objects;
+    } catch (const nlohmann::json::exception& e) {  // a number too large, and the like
+      diagnostics.push_back(json_syntax_error(text, path, 0, e.what()));
+      return objects;
     }
     json_places.emplace(text);
   }

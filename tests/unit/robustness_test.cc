@@ -64,6 +64,14 @@ TEST(Robustness, CarriageReturnsBeforeTrailingBlankFieldsAreDropped) {
   EXPECT_EQ(result.foon.units()[0].motion.time_fields, std::vector<std::string>{"<Assumed>"});
 }
 
+// Found by fuzz_json_reader: a number too large for a double threw out_of_range, not a
+// parse error.
+TEST(Robustness, AHugeNumberInJsonIsAnError) {
+  const ReadResult result = read_json("[1" + std::string(400, '0') + "]", "n.json");
+  ASSERT_EQ(count_errors(result.diagnostics), 1u);
+  EXPECT_EQ(result.diagnostics[0].message.rfind("invalid JSON: number overflow", 0), 0u) << result.diagnostics[0].message;
+}
+
 TEST(Robustness, ANulByteStaysPartOfTheLabelAsWritten) {
   const std::string text("O\tcup\t0\nM\tfill\t<Assumed>\nO\tcup\0\t1", 33);
   const ReadResult result = read_text(text, "nul.txt");
