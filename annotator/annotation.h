@@ -61,6 +61,10 @@ struct AnnotationResult {
 /// when not empty, is checked for the labels used (a warning names the nearest ones).
 AnnotationResult read_annotation(std::string_view text, const std::string& file, const Vocabulary& vocabulary = {});
 
+/// The checks across units (warnings): times that go backwards, objects whose states
+/// differ from what an earlier unit left, units that change nothing.
+std::vector<Diagnostic> check_sequence(const Annotation& annotation, const std::string& file);
+
 /// The video's FOON subgraph: "# Source:" lines, then its units, times as "<start,end>".
 Foon to_subgraph(const Annotation& annotation);
 

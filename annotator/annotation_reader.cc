@@ -57,7 +57,8 @@ class Reader {
       error(document, "missing 'units', the functional units of the video");
     }
     if (count_errors(result_.diagnostics) == 0) {
-      check_sequence(annotation);
+      const auto warnings = check_sequence(annotation, file_);
+      result_.diagnostics.insert(result_.diagnostics.end(), warnings.begin(), warnings.end());
       result_.annotation = std::move(annotation);
     }
     return std::move(result_);
@@ -356,119 +357,15 @@ class Reader {
                join(names, ", "));
   }
 
-  /// The checks across units: times that go backwards, objects whose states jump, units
-  /// that change nothing.
-  void check_sequence(const Annotation& annotation) {
-    const AnnotatedUnit* previous_timed = nullptr;
-    std::map<std::string, const AnnotatedObject*> last_made;  // by label: the latest output
-    for (const auto& unit : annotation.units) {
-      if (!unit.start.assumed()) {
-        if (previous_timed && unit.start.seconds < previous_timed->start.seconds) {
-          result_.diagnostics.push_back({file_, unit.start.line, unit.start.column, Severity::warning,
-                                         "this unit starts (" + unit.start.text + ") before the one on line " +
-                                             std::to_string(previous_timed->line) + " (" + previous_timed->start.text + ")"});
-        }
-        previous_timed = &unit;
-      }
-      for (const auto& input : unit.inputs) {
-        const auto made = last_made.find(input.node.label);
-        if (made == last_made.end()) continue;
-        const ObjectNode& before = made->second->node;
-        if (object_key(before, ObjectModel::level3) != object_key(input.node, ObjectModel::level3) &&
-            !before.states.empty()) {
-          result_.diagnostics.push_back(
-              {file_, input.line, input.column, Severity::warning,
-               "'" + input.node.label + "' comes in as " + states_text(input.node) + " but the unit on line " +
-                   std::to_string(made->second->line) + " left it " + states_text(before)});
-        }
-      }
-      if (same_objects(unit.inputs, unit.outputs)) {
-        result_.diagnostics.push_back({file_, unit.line, unit.column, Severity::warning,
-                                       "this unit changes nothing: its outputs equal its inputs"});
-      }
-      for (const auto& output : unit.outputs) last_made[output.node.label] = &output;
-    }
-  }
-
-  static std::string states_text(const ObjectNode& object) {
-    std::vector<std::string> parts;
-    for (const auto& state : object.states) {
-      if (state.ingredients) parts.push_back(state.label + " " + join(*state.ingredients, ", "));
-      else if (state.related_object) parts.push_back(state.label + " " + *state.related_object);
-      else parts.push_back(state.label);
-    }
-    return "(" + join(parts, ", ") + ")";
-  }
-
-  static bool same_objects(const std::vector<AnnotatedObject>& a, const std::vector<AnnotatedObject>& b) {
-    std::set<std::string> left, right;
-    for (const auto& object : a) left.insert(object_key(object.node, ObjectModel::level3));
-    for (const auto& object : b) right.insert(object_key(object.node, ObjectModel::level3));
-    return left == right;
-  }
-
   std::string file_;
   const Vocabulary& vocabulary_;
   AnnotationResult result_;
 };
 
-bool all_digits(std::string_view text) {
-  return !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
-}
-
 }  // namespace
-
-std::optional<double> parse_time(std::string_view text) {
-  std::string_view whole = text;
-  double fraction = 0;
-  if (const auto dot = text.find('.'); dot != std::string_view::npos) {
-    const auto digits = text.substr(dot + 1);
-    if (!all_digits(digits)) return std::nullopt;
-    fraction = std::stod("0." + std::string(digits));
-    whole = text.substr(0, dot);
-  }
-  const auto parts = split(whole, ':');
-  for (const auto& part : parts) {
-    if (!all_digits(part)) return std::nullopt;
-  }
-  if (parts.size() == 1) return std::stod(parts[0]) + fraction;  // seconds
-  if (parts.size() == 2 && parts[0].size() <= 2 && parts[1].size() == 2 && std::stoi(parts[1]) < 60) {
-    return std::stoi(parts[0]) * 60.0 + std::stoi(parts[1]) + fraction;
-  }
-  if (parts.size() == 3 && parts[1].size() == 2 && parts[2].size() == 2 && std::stoi(parts[1]) < 60 &&
-      std::stoi(parts[2]) < 60 && parts[0].size() <= 3) {
-    return std::stoi(parts[0]) * 3600.0 + std::stoi(parts[1]) * 60.0 + std::stoi(parts[2]) + fraction;
-  }
-  return std::nullopt;
-}
 
 AnnotationResult read_annotation(std::string_view text, const std::string& file, const Vocabulary& vocabulary) {
   return Reader(file, vocabulary).read(text);
-}
-
-Foon to_subgraph(const Annotation& annotation) {
-  Foon foon;
-  for (const auto& source : annotation.sources) foon.header_comments.push_back("# Source:\t" + source);
-  if (!annotation.title.empty()) foon.header_comments.push_back("# Title:\t" + annotation.title);
-  for (const auto& annotated : annotation.units) {
-    FunctionalUnit unit;
-    for (const auto& input : annotated.inputs) unit.inputs.push_back(input.node);
-    for (const auto& output : annotated.outputs) unit.outputs.push_back(output.node);
-    unit.motion.label = annotated.motion;
-    unit.motion.composite = annotated.composite;
-    unit.motion.line = annotated.line;
-    if (annotated.start.assumed() && annotated.end.assumed()) {
-      unit.motion.time_fields = {"<Assumed>"};
-    } else {
-      const auto shown = [](const Time& time) { return time.assumed() ? std::string("Assumed") : time.text; };
-      unit.motion.time_fields = {"<" + shown(annotated.start) + "," + shown(annotated.end) + ">"};
-    }
-    unit.motion.actor = annotated.actor;
-    unit.motion.success_rate = annotated.success_rate;
-    unit.sources.push_back({"", annotated.line, annotation.video_id});
-    foon.add_unit(std::move(unit));
-  }
-  return foon;
 }
 
 }  // namespace foon::annotate
