@@ -1,7 +1,6 @@
 // Reads an annotation YAML file node by node, so that every problem is reported with the
 // line and column of the value concerned, and reading goes on after each.
 
-#include <cmath>
 #include <map>
 #include <set>
 

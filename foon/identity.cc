@@ -69,25 +69,18 @@ void append_assignment_key(std::string& out, const ObjectNode& object) {
   std::string& label = scratch.parts[object.states.size()];
   out += lower_rtrim_view(object.label, label);
   out += group_separator;
-  const std::vector<std::string>* ingredients = nullptr;
-  const std::string* container = nullptr;
   std::size_t plain = 0;
   for (const auto& state : object.states) {
-    if (state.ingredients) {
-      ingredients = &*state.ingredients;
-    } else if (state.related_object) {
-      container = &*state.related_object;
-    } else {
-      lower_rtrim_view(state.label, scratch.parts[plain++]);
-    }
+    if (state.is_plain()) lower_rtrim_view(state.label, scratch.parts[plain++]);
   }
   append_sorted_parts(out, scratch, plain);
   out += group_separator;
-  if (ingredients) append_sorted_ingredients(out, *ingredients, scratch);
+  const AssignmentExtras extras = assignment_extras(object);
+  if (extras.ingredients) append_sorted_ingredients(out, *extras.ingredients, scratch);
   out += group_separator;
-  if (container) {
+  if (extras.container) {
     out += '[';
-    out += *container;
+    out += *extras.container;
   }
 }
 
@@ -139,18 +132,27 @@ std::string object_model_name(ObjectModel model) {
   return "level3";
 }
 
+AssignmentExtras assignment_extras(const ObjectNode& object) {
+  AssignmentExtras extras;
+  for (const auto& state : object.states) {
+    if (state.ingredients) {
+      extras.ingredients = &*state.ingredients;
+    } else if (state.related_object) {
+      extras.container = &*state.related_object;
+    }
+  }
+  return extras;
+}
+
 AssignmentObject to_assignment_object(const ObjectNode& object) {
   AssignmentObject result;
   result.label = lower_rtrim(object.label);
   for (const auto& state : object.states) {
-    if (state.ingredients) {
-      result.ingredients = *state.ingredients;
-    } else if (state.related_object) {
-      result.container = *state.related_object;
-    } else {
-      result.states.push_back(lower_rtrim(state.label));
-    }
+    if (state.is_plain()) result.states.push_back(lower_rtrim(state.label));
   }
+  const AssignmentExtras extras = assignment_extras(object);
+  if (extras.ingredients) result.ingredients = *extras.ingredients;
+  if (extras.container) result.container = *extras.container;
   return result;
 }
 

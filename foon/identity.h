@@ -38,6 +38,15 @@ struct AssignmentObject {
   friend bool operator==(const AssignmentObject&, const AssignmentObject&) = default;
 };
 
+/// The assignment model's one rule for an object's states, kept in one place: the
+/// ingredients are those of the last state that lists some, the container is the related
+/// object of the last state that has one; every other state is plain (State::is_plain).
+struct AssignmentExtras {
+  const std::vector<std::string>* ingredients = nullptr;
+  const std::string* container = nullptr;
+};
+AssignmentExtras assignment_extras(const ObjectNode& object);
+
 AssignmentObject to_assignment_object(const ObjectNode& object);
 /// The assignment's objects back as nodes: plain states, then "contains {..}", then "in [c]".
 ObjectNode from_assignment_object(const AssignmentObject& object);

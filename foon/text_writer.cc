@@ -61,19 +61,12 @@ class TextWriter {
   /// comparing, not for writing.
   void assignment_object(const ObjectNode& node) {
     line("O\t" + node.label);
-    const std::vector<std::string>* ingredients = nullptr;
-    const std::string* container = nullptr;
     for (const auto& state : node.states) {
-      if (state.ingredients) {
-        ingredients = &*state.ingredients;
-      } else if (state.related_object) {
-        container = &*state.related_object;
-      } else {
-        line("S\t" + state.label);
-      }
+      if (state.is_plain()) line("S\t" + state.label);
     }
-    if (ingredients) line("S\tcontains\t{" + join(*ingredients, ",") + "}");
-    if (container) line("S\tin\t[" + *container + "]");
+    const AssignmentExtras extras = assignment_extras(node);
+    if (extras.ingredients) line("S\tcontains\t{" + join(*extras.ingredients, ",") + "}");
+    if (extras.container) line("S\tin\t[" + *extras.container + "]");
   }
 
   void motion(const MotionNode& node) {

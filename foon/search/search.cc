@@ -5,7 +5,6 @@
 #include <limits>
 #include <cmath>
 #include <deque>
-#include <functional>
 #include <queue>
 #include <unordered_set>
 
@@ -14,7 +13,7 @@ namespace foon::search {
 namespace {
 
 /// Picks one unit among an object's producers (never empty).
-using Choice = std::function<std::size_t(const Problem&, const std::vector<std::size_t>&)>;
+using Choice = std::size_t (*)(const Problem&, const std::vector<std::size_t>&);
 
 std::size_t first_producer(const Problem&, const std::vector<std::size_t>& producers) { return producers.front(); }
 
@@ -37,7 +36,7 @@ std::size_t fewest_inputs(const Problem& problem, const std::vector<std::size_t>
 /// skipped; otherwise one producer is taken (unless it is in the tree already) and its
 /// explored inputs not already waiting are queued. The tree is the units in reverse
 /// discovery order.
-SearchResult breadth_first(const Problem& problem, std::size_t goal, const Choice& choose) {
+SearchResult breadth_first(const Problem& problem, std::size_t goal, Choice choose) {
   SearchResult result;
   std::deque<std::size_t> queue{goal};
   std::unordered_set<std::size_t> waiting{goal}, popped, in_tree;
