@@ -26,6 +26,15 @@ std::size_t Foon::add_unit(FunctionalUnit unit) {
   return units_.size() - 1;
 }
 
+void Foon::add_units(std::vector<FunctionalUnit> units) {
+  if (units_.empty()) {
+    units_ = std::move(units);
+    return;
+  }
+  units_.reserve(units_.size() + units.size());
+  for (auto& unit : units) units_.push_back(std::move(unit));
+}
+
 std::vector<FunctionalUnit> Foon::release_units() {
   std::vector<FunctionalUnit> units = std::move(units_);
   units_.clear();

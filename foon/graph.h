@@ -50,6 +50,8 @@ class Foon {
   /// under model() share one vertex. Duplicate units are not detected here (that is the
   /// merger's job). Returns its index.
   std::size_t add_unit(FunctionalUnit unit);
+  /// Appends many units at once (a merger's result: no copy, no regrowth).
+  void add_units(std::vector<FunctionalUnit> units);
   const std::vector<FunctionalUnit>& units() const { return units_; }
   /// Hands the units over (for a merger that changes them), leaving no unit here; the
   /// comments stay.

@@ -1,5 +1,6 @@
 #include "merger/merge.h"
 
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -41,15 +42,13 @@ class Merger {
       check_ids(unit, file);
       apply_rules(unit, options_.rules, file, changes_);
       count_labels(unit, file);
-      key_buffer_.clear();
-      append_unit_key(unit, options_.model, key_buffer_);
-      const auto [it, inserted] = index_.try_emplace(key_buffer_, units_.size());
-      if (inserted) {
-        units_.push_back(std::move(unit));
-      } else {
+      if (const auto kept = find_kept(unit)) {
         ++stats_.duplicates_removed;
-        auto& sources = units_[it->second].sources;
+        auto& sources = units_[*kept].sources;
         sources.insert(sources.end(), unit.sources.begin(), unit.sources.end());
+      } else {
+        index_.emplace(key_hash_, units_.size());
+        units_.push_back(std::move(unit));
       }
     }
   }
@@ -58,7 +57,7 @@ class Merger {
     MergeResult result{Foon(options_.model), std::move(input_diagnostics), {}, {}};
     result.foon.header_comments = header_.release();
     result.foon.trailing_comments = trailing_.release();
-    for (auto& unit : units_) result.foon.add_unit(std::move(unit));
+    result.foon.add_units(std::move(units_));
     auto notes = changes_.notes();
     result.diagnostics.insert(result.diagnostics.end(), notes.begin(), notes.end());
     result.diagnostics.insert(result.diagnostics.end(), ids_.conflicts().begin(), ids_.conflicts().end());
@@ -75,6 +74,22 @@ class Merger {
   }
 
  private:
+  /// The kept unit with the same key as this one, if any. The index holds only the keys'
+  /// hashes (a million keys would cost hundreds of megabytes): a unit whose hash matches
+  /// has its key made again and compared, so a collision never merges two units.
+  std::optional<std::size_t> find_kept(const FunctionalUnit& unit) {
+    key_buffer_.clear();
+    append_unit_key(unit, options_.model, key_buffer_);
+    key_hash_ = std::hash<std::string>{}(key_buffer_);
+    const auto [first, last] = index_.equal_range(key_hash_);
+    for (auto it = first; it != last; ++it) {
+      other_key_buffer_.clear();
+      append_unit_key(units_[it->second], options_.model, other_key_buffer_);
+      if (other_key_buffer_ == key_buffer_) return it->second;
+    }
+    return std::nullopt;
+  }
+
   void check_ids(FunctionalUnit& unit, const std::string& file) {
     for_each_label(unit, [&](LabelUse use) {
       if (use.id && *use.id) ids_.check(use.kind, **use.id, use.label, file, use.line);
@@ -93,8 +108,9 @@ class Merger {
   MergeStats stats_;
   DistinctLines header_, trailing_;
   std::vector<FunctionalUnit> units_;
-  std::unordered_map<std::string, std::size_t> index_;
-  std::string key_buffer_;
+  std::unordered_multimap<std::size_t, std::size_t> index_;  // key hash -> kept unit
+  std::string key_buffer_, other_key_buffer_;
+  std::size_t key_hash_ = 0;
 };
 
 }  // namespace
