@@ -1,6 +1,12 @@
 #include "foon/json_locator.h"
 
+#include <algorithm>
+
 namespace foon {
+
+namespace {
+constexpr std::uint64_t fnv_offset_basis = 0xcbf29ce484222325ULL;
+}  // namespace
 
 TextPosition position_of_offset(std::string_view text, std::size_t offset) {
   TextPosition position;
@@ -29,13 +35,32 @@ Diagnostic json_syntax_error(std::string_view text, const std::string& file, std
 }
 
 JsonLocator::JsonLocator(std::string_view text) : text_(text) {
+  line_starts_.push_back(0);
+  for (std::size_t i = 0; i < text_.size(); ++i) {
+    if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  }
+  offsets_.reserve(text_.size() / 16);  // about one value in every 16 bytes of a FOON's JSON
   skip_blanks();
-  if (at_ < text_.size()) scan_value("", 0);
+  if (at_ < text_.size()) scan_value(extend(fnv_offset_basis, ""), 0);
+}
+
+JsonLocator::PointerHash JsonLocator::extend(PointerHash hash, std::string_view more) {
+  for (const char c : more) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;  // the 64-bit FNV prime
+  }
+  return hash;
 }
 
 TextPosition JsonLocator::find(const std::string& pointer) const {
-  const auto it = offsets_.find(pointer);
-  return position_of_offset(text_, it == offsets_.end() ? 0 : it->second);
+  const auto it = offsets_.find(extend(fnv_offset_basis, pointer));
+  return position(it == offsets_.end() ? 0 : it->second);
+}
+
+TextPosition JsonLocator::position(std::size_t offset) const {
+  const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+  const auto line = static_cast<std::size_t>(after - line_starts_.begin());  // 1-based
+  return {line, offset - line_starts_[line - 1] + 1};
 }
 
 void JsonLocator::skip_blanks() {
@@ -70,7 +95,7 @@ void JsonLocator::skip_nested_value() {
   } while (at_ < text_.size() && depth > 0);
 }
 
-void JsonLocator::scan_value(const std::string& pointer, std::size_t depth) {
+void JsonLocator::scan_value(PointerHash pointer, std::size_t depth) {
   offsets_.emplace(pointer, at_);
   if (at_ >= text_.size()) return;
   const char c = text_[at_];
@@ -84,7 +109,11 @@ void JsonLocator::scan_value(const std::string& pointer, std::size_t depth) {
       skip_blanks();
       ++at_;  // ':'
       skip_blanks();
-      scan_value(pointer + "/" + key, depth + 1);
+      const PointerHash member = extend(extend(pointer, "/"), key);
+      if (const auto seen = offsets_.find(member); seen != offsets_.end()) {
+        duplicate_keys_.push_back({key, position(seen->second), position(at_)});
+      }
+      scan_value(member, depth + 1);
       skip_blanks();
       if (at_ < text_.size() && text_[at_] == ',') ++at_;
       skip_blanks();
@@ -94,7 +123,7 @@ void JsonLocator::scan_value(const std::string& pointer, std::size_t depth) {
     ++at_;
     skip_blanks();
     for (std::size_t index = 0; at_ < text_.size() && text_[at_] != ']'; ++index) {
-      scan_value(pointer + "/" + std::to_string(index), depth + 1);
+      scan_value(extend(extend(pointer, "/"), std::to_string(index)), depth + 1);
       skip_blanks();
       if (at_ < text_.size() && text_[at_] == ',') ++at_;
       skip_blanks();

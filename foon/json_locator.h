@@ -3,9 +3,11 @@
 /// so that a diagnostic about the value's content can name its line and column.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "foon/diagnostics.h"
 
@@ -28,11 +30,28 @@ class JsonLocator {
   /// text must be valid JSON (it is scanned without checks).
   explicit JsonLocator(std::string_view text);
   /// The position of the value at pointer; of the document when it is not found.
+  /// O(log lines): a reader asks for the line of every object it reads.
   TextPosition find(const std::string& pointer) const;
+
+  /// A key written twice in one object: the JSON parser keeps the last value and says
+  /// nothing, so the reader reports it.
+  struct DuplicateKey {
+    std::string key;
+    TextPosition first, second;  ///< of the two values
+  };
+  const std::vector<DuplicateKey>& duplicate_keys() const { return duplicate_keys_; }
 
  private:
   void skip_blanks();
-  void scan_value(const std::string& pointer, std::size_t depth);
+  /// Pointers are kept as their FNV-1a hashes, made as the scan goes down (a child's is
+  /// its parent's carried on over "/key"): no string is built for any of the millions of
+  /// values of a large file. Two pointers with one hash would only misplace a message.
+  using PointerHash = std::uint64_t;
+  static PointerHash extend(PointerHash hash, std::string_view more);
+  struct Identity {
+    std::size_t operator()(PointerHash hash) const { return static_cast<std::size_t>(hash); }
+  };
+  void scan_value(PointerHash pointer, std::size_t depth);
   void skip_nested_value();
 
   static constexpr std::size_t max_depth = 64;
@@ -40,7 +59,11 @@ class JsonLocator {
 
   std::string_view text_;
   std::size_t at_ = 0;
-  std::unordered_map<std::string, std::size_t> offsets_;
+  TextPosition position(std::size_t offset) const;
+
+  std::unordered_map<PointerHash, std::size_t, Identity> offsets_;
+  std::vector<std::size_t> line_starts_;  // the offset of each line's first byte
+  std::vector<DuplicateKey> duplicate_keys_;
 };
 
 }  // namespace foon

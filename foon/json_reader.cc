@@ -5,12 +5,16 @@
 
 #include "foon/formats.h"
 #include "foon/json_locator.h"
+#include "foon/text_util.h"
 
 namespace foon {
 
 namespace {
 
 using nlohmann::json;
+
+/// See report_at.
+constexpr std::size_t max_errors = 20;
 
 class JsonReader {
  public:
@@ -29,6 +33,10 @@ class JsonReader {
       return std::move(result_);
     }
     locator_.emplace(text_);
+    for (const auto& duplicate : locator_->duplicate_keys()) {
+      error_at(duplicate.second, "key \"" + duplicate.key + "\" is written twice in one object (first on line " +
+                                     std::to_string(duplicate.first.line) + "); only one value can be kept");
+    }
     if (document.is_array()) {
       result_.format = Format::json_lab;
       read_lab_units(document);
@@ -43,8 +51,22 @@ class JsonReader {
 
  private:
   void report(const std::string& pointer, Severity severity, std::string message) {
-    const auto position = locator_ ? locator_->find(pointer) : TextPosition{};
+    report_at(locator_ ? locator_->find(pointer) : TextPosition{}, severity, std::move(message));
+  }
+  /// Past max_errors, one more error says so and the rest are dropped: a file that is
+  /// all wrong (a list of numbers, say) would otherwise give an error a value.
+  void report_at(TextPosition position, Severity severity, std::string message) {
+    if (severity == Severity::error && ++errors_ > max_errors) {
+      if (errors_ == max_errors + 1) {
+        result_.diagnostics.push_back({file_, position.line, position.column, Severity::error,
+                                       "too many errors: the rest are not reported"});
+      }
+      return;
+    }
     result_.diagnostics.push_back({file_, position.line, position.column, severity, std::move(message)});
+  }
+  void error_at(TextPosition position, std::string message) {
+    report_at(position, Severity::error, std::move(message));
   }
   void error(const std::string& pointer, std::string message) {
     report(pointer, Severity::error, std::move(message));
@@ -69,7 +91,21 @@ class JsonReader {
       error(pointer + "/" + key, std::string("\"") + key + "\" must be a string");
       return std::nullopt;
     }
-    return object[key].get<std::string>();
+    std::string value = object[key].get<std::string>();
+    if (!is_text(value, pointer + "/" + key)) return std::nullopt;
+    return value;
+  }
+
+  /// A label or comment becomes one field of a FOON text line: a tab, a newline or
+  /// another control character (written as an escape, "\u0000") would break that line.
+  bool is_text(const std::string& value, const std::string& pointer, bool comment = false) {
+    const auto fault = find_text_fault(value);
+    const auto tab = comment ? std::string::npos : value.find('\t');  // "# Source:\t<url>"
+    if (!fault && tab == std::string::npos) return true;
+    error(pointer, fault && fault->offset < tab ? "the string holds a " + fault->what.substr(0, fault->what.find(" in the text")) +
+                                                      " (FOON text cannot hold it)"
+                                                : "the string holds a tab (FOON text cannot hold it)");
+    return false;
   }
 
   std::vector<std::string> strings_at(const json& object, const char* key, const std::string& pointer) {
@@ -85,7 +121,9 @@ class JsonReader {
         error(pointer + "/" + key + "/" + std::to_string(i), std::string("each of \"") + key + "\" must be a string");
         continue;
       }
-      values.push_back(list[i].get<std::string>());
+      std::string value = list[i].get<std::string>();
+      const bool comment = std::string_view(key).find("comments") != std::string_view::npos;
+      if (is_text(value, pointer + "/" + key + "/" + std::to_string(i), comment)) values.push_back(std::move(value));
     }
     return values;
   }
@@ -316,6 +354,7 @@ class JsonReader {
   std::string video_;
   ReadResult result_;
   std::optional<JsonLocator> locator_;
+  std::size_t errors_ = 0;
 };
 
 }  // namespace

@@ -39,6 +39,10 @@ struct Fields {
   std::size_t size() const { return text.size(); }
 };
 
+/// A file that is not FOON at all (a binary, another format) would otherwise give an
+/// error a line: past this many, the reader stops.
+constexpr std::size_t max_errors = 20;
+
 class TextReader {
  public:
   TextReader(const std::string& file_name, ObjectModel model)
@@ -53,8 +57,19 @@ class TextReader {
       if (end == std::string_view::npos) end = content.size();
       std::string_view line = content.substr(start, end - start);
       while (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF, and stray CRs
-      read_line(line, ++line_number);
+      ++line_number;
+      // A line with a bad byte is still read, so that the lines after it make sense; its
+      // own other faults would only repeat the news.
+      if (const auto fault = find_text_fault(line)) {
+        error(line_number, fault->offset + 1, fault->what);
+        faulty_line_ = line_number;
+      }
+      read_line(line, line_number);
       start = end + 1;
+      if (errors_ >= max_errors) {
+        error(line_number, 0, "too many errors: the rest of the file is not read");
+        break;
+      }
     }
     finish_unit();
     result_.foon.trailing_comments = std::move(pending_comments_);
@@ -74,9 +89,12 @@ class TextReader {
 
  private:
   void error(std::size_t line, std::size_t column, std::string message) {
+    if (faulty_line_ != 0 && line == faulty_line_) return;
+    ++errors_;
     result_.diagnostics.push_back({file_, line, column, Severity::error, std::move(message)});
   }
   void warn(std::size_t line, std::size_t column, std::string message) {
+    if (faulty_line_ != 0 && line == faulty_line_) return;
     result_.diagnostics.push_back({file_, line, column, Severity::warning, std::move(message)});
   }
 
@@ -310,6 +328,8 @@ class TextReader {
   ReadResult result_;
   FunctionalUnit unit_;
   bool unit_started_ = false;
+  std::size_t errors_ = 0;
+  std::size_t faulty_line_ = 0;  // the last line with a byte that is not text
   bool started_any_unit_ = false;
   bool has_motion_ = false;
   std::size_t motion_line_ = 0;

@@ -101,4 +101,59 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
   return best;
 }
 
+namespace {
+
+/// The length of the UTF-8 sequence starting at text[i], or 0 when it is not valid
+/// (overlong forms, surrogates and code points past U+10FFFF included).
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;
+    if (lead == 0xED) high = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return length;
+}
+
+std::string hex_byte(unsigned char byte) {
+  static const char digits[] = "0123456789ABCDEF";
+  return std::string("0x") + digits[byte >> 4] + digits[byte & 0xF];
+}
+
+}  // namespace
+
+std::optional<TextFault> find_text_fault(std::string_view line) {
+  for (std::size_t i = 0; i < line.size();) {
+    const auto byte = static_cast<unsigned char>(line[i]);
+    if (byte < 0x80) {
+      if (byte == '\r') return TextFault{i, "carriage return inside a line (old Mac line ends? use LF or CR LF)"};
+      if ((byte < 0x20 && byte != '\t') || byte == 0x7F) {
+        return TextFault{i, "control character " + hex_byte(byte) + " in the text (is this a binary file?)"};
+      }
+      ++i;
+      continue;
+    }
+    const std::size_t length = utf8_sequence_length(line, i);
+    if (length == 0) return TextFault{i, "byte " + hex_byte(byte) + " is not valid UTF-8 (the file must be UTF-8)"};
+    i += length;
+  }
+  return std::nullopt;
+}
+
 }  // namespace foon

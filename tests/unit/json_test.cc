@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "foon/formats.h"
+#include "foon/json_locator.h"
 #include "test_support.h"
 #include "foon/writers.h"
 
@@ -84,6 +85,44 @@ TEST(ReadJson, ATopLevelOfAnotherShapeIsAnError) {
   EXPECT_EQ(messages(read_json("{\"units\": []}", "o.json")),
             std::vector<std::string>{"test: error: o.json:1:1: expected a list of functional units or an object with "
                                      "\"functional_units\""});
+}
+
+TEST(ReadJson, AKeyWrittenTwiceIsAnError) {
+  const std::string text = "[{\"input_nodes\": [], \"motion_node\": \"a\",\n \"motion_node\": \"b\", \"output_nodes\": []}]";
+  const auto found = messages(read_json(text, "d.json"));
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found[0], "test: error: d.json:2:17: key \"motion_node\" is written twice in one object (first on line 1); "
+                      "only one value can be kept");
+}
+
+TEST(ReadJson, ALabelWithAControlCharacterOrATabIsAnError) {
+  EXPECT_EQ(messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\u0000b\", \"output_nodes\": []}]", "c.json")),
+            (std::vector<std::string>{"test: warning: c.json:1:18: functional unit has no input object",
+                                      "test: warning: c.json:1:65: functional unit has no output object",
+                                      "test: error: c.json:1:37: the string holds a control character 0x00 (FOON text "
+                                      "cannot hold it)"}));
+  const auto tab = messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\tb\", \"output_nodes\": []}]", "t.json"));
+  EXPECT_EQ(tab.back(), "test: error: t.json:1:37: the string holds a tab (FOON text cannot hold it)");
+}
+
+TEST(ReadJson, StopsReportingAfterTwentyErrors) {
+  std::string text = "[1";
+  for (int i = 0; i < 49; ++i) text += ",1";
+  text += "]";
+  const auto found = messages(read_json(text, "n.json"));
+  ASSERT_EQ(found.size(), 21u);
+  EXPECT_EQ(found[20], "test: error: n.json:1:42: too many errors: the rest are not reported");
+}
+
+TEST(JsonLocator, FindsValuesByPointerInLargeDocuments) {
+  std::string text = "{\"a\": [";
+  for (int i = 0; i < 1000; ++i) text += std::string(i ? "," : "") + "\n {\"b\": " + std::to_string(i) + "}";
+  text += "]}";
+  const JsonLocator locator(text);
+  EXPECT_EQ(locator.find("/a/999/b").line, 1001u);
+  EXPECT_EQ(locator.find("/a/999/b").column, 8u);
+  EXPECT_EQ(locator.find("/a/0").line, 2u);
+  EXPECT_EQ(locator.find("/nowhere").line, 1u);
 }
 
 }  // namespace

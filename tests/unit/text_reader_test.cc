@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "foon/formats.h"
+#include "foon/text_util.h"
 #include "test_support.h"
 
 namespace foon {
@@ -153,6 +154,35 @@ TEST(ReadText, IncompleteUnitsAreWarnedAbout) {
 TEST(ReadText, AnEmptyFileIsAWarning) {
   EXPECT_EQ(messages(read_text("# nothing\n", "e.txt")),
             std::vector<std::string>{"test: warning: e.txt: the file holds no functional unit"});
+}
+
+TEST(TextFault, AcceptsUtf8AndTabsAndNamesTheFirstBadByte) {
+  EXPECT_FALSE(find_text_fault("jalape\xC3\xB1o\tcr\xC3\xA8me \xE2\x80\x93 \xF0\x9F\x8D\x85"));
+  const auto where = [](std::string_view text) {
+    const auto fault = find_text_fault(text);
+    return fault ? std::to_string(fault->offset) + " " + fault->what : std::string("none");
+  };
+  EXPECT_EQ(where("ab\xFF"), "2 byte 0xFF is not valid UTF-8 (the file must be UTF-8)");
+  EXPECT_EQ(where("\xC0\xAF"), "0 byte 0xC0 is not valid UTF-8 (the file must be UTF-8)");      // overlong '/'
+  EXPECT_EQ(where("x\xED\xA0\x80"), "1 byte 0xED is not valid UTF-8 (the file must be UTF-8)");  // a surrogate
+  EXPECT_EQ(where("\xF4\x90\x80\x80"), "0 byte 0xF4 is not valid UTF-8 (the file must be UTF-8)");  // past U+10FFFF
+  EXPECT_EQ(where("\xE2\x80"), "0 byte 0xE2 is not valid UTF-8 (the file must be UTF-8)");  // cut short
+  EXPECT_EQ(where(std::string_view("a\0b", 3)), "1 control character 0x00 in the text (is this a binary file?)");
+  EXPECT_EQ(where("a\rb"), "1 carriage return inside a line (old Mac line ends? use LF or CR LF)");
+}
+
+TEST(ReadText, ABadByteIsOneErrorAndTheLineIsStillRead) {
+  const ReadResult result = read_text("//\nO\toni\xFFon\t1\nS\twhole\nM\tslice\nO\tonion\t0\n//\n", "u.txt");
+  EXPECT_EQ(messages(result),
+            std::vector<std::string>{"test: error: u.txt:2:6: byte 0xFF is not valid UTF-8 (the file must be UTF-8)"});
+}
+
+TEST(ReadText, StopsAfterTwentyErrors) {
+  std::string text;
+  for (int i = 0; i < 50; ++i) text += "X\tnot foon\n";
+  const auto found = messages(read_text(text, "x.txt"));
+  ASSERT_EQ(found.size(), 21u);
+  EXPECT_EQ(found[20], "test: error: x.txt:20: too many errors: the rest of the file is not read");
 }
 
 TEST(ReadFile, AMissingFileIsAnError) {
