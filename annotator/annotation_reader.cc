@@ -96,9 +96,19 @@ class Reader {
   }
 
   std::optional<std::string> text(const YamlNode& node, const std::string& what) {
-    if (node.is_scalar() && !trim(node.scalar).empty()) return node.scalar;
-    error(node, what + " must be a word or words, not " + describe_kind(node));
-    return std::nullopt;
+    if (!node.is_scalar() || trim(node.scalar).empty()) {
+      error(node, what + " must be a word or words, not " + describe_kind(node));
+      return std::nullopt;
+    }
+    if (!fits_a_field(node, what)) return std::nullopt;
+    return node.scalar;
+  }
+
+  /// YAML escapes ("\t", "\x01") and block scalars can hold what a FOON line cannot.
+  bool fits_a_field(const YamlNode& node, const std::string& what) {
+    const auto fault = field_fault(node.scalar);
+    if (fault) error(node, what + " " + *fault);
+    return !fault;
   }
 
   /// An ingredient or a related object: blank is allowed, with a warning, because FOON text
@@ -108,6 +118,7 @@ class Reader {
       error(node, what + " must be a word or words, not " + describe_kind(node));
       return std::nullopt;
     }
+    if (!fits_a_field(node, what)) return std::nullopt;
     if (trim(node.scalar).empty()) report(node, Severity::warning, what + " is blank");
     return node.scalar;
   }

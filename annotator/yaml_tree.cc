@@ -2,7 +2,11 @@
 
 #include <yaml.h>
 
+#include <algorithm>
 #include <map>
+
+#include "foon/json_locator.h"
+#include "foon/text_util.h"
 
 namespace foon::annotate {
 
@@ -11,6 +15,19 @@ namespace {
 /// Annotations nest a handful of levels; deeper documents are refused early, so that
 /// neither the parser nor the tree's destruction works through a pathological depth.
 constexpr std::size_t max_depth = 64;
+
+/// Aliases are expanded (the tree holds a copy where each is used), so nine aliases of
+/// nine aliases of ... ("a billion laughs") would grow without bound. Without aliases a
+/// node takes at least two bytes of text; a document may expand to twice that, and at
+/// least to 10^5 nodes, and no further.
+std::size_t node_budget(std::string_view text) { return std::max<std::size_t>(100'000, 4 * text.size()); }
+
+std::size_t count_nodes(const YamlNode& node) {
+  std::size_t count = 1;
+  for (const auto& item : node.items) count += count_nodes(item);
+  for (const auto& pair : node.pairs) count += count_nodes(pair.first) + count_nodes(pair.second);
+  return count;
+}
 
 /// A node being built, and the anchor it will be known by.
 struct Frame {
@@ -38,7 +55,12 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
   yaml_parser_initialize(&parser);
   yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(text.data()), text.size());
   std::vector<Frame> stack;
-  std::map<std::string, YamlNode> anchors;
+  struct Anchored {
+    YamlNode node;
+    std::size_t nodes;  // in node's tree
+  };
+  std::map<std::string, Anchored> anchors;
+  std::size_t nodes = 0;
   YamlNode document;
   bool have_document = false;
   std::variant<YamlNode, YamlError> result = YamlNode{};
@@ -69,8 +91,15 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
       YamlError error;
       error.message = parser.problem ? parser.problem : "malformed YAML";
       if (parser.context) error.message = std::string(parser.context) + ": " + error.message;
-      error.line = parser.problem_mark.line + 1;
-      error.column = parser.problem_mark.column + 1;
+      if (parser.error == YAML_READER_ERROR) {  // bad bytes: libyaml gives an offset, not a mark
+        const auto at = position_of_offset(text, parser.problem_offset);
+        error.line = at.line;
+        error.column = at.column;
+        if (parser.problem_value >= 0) error.message += " (byte " + hex_byte(static_cast<unsigned char>(parser.problem_value)) + ")";
+      } else {
+        error.line = parser.problem_mark.line + 1;
+        error.column = parser.problem_mark.column + 1;
+      }
       result = error;
       break;
     }
@@ -85,7 +114,8 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
           node.kind = YamlNode::Kind::scalar;
           node.scalar.assign(reinterpret_cast<const char*>(event.data.scalar.value), event.data.scalar.length);
         }
-        if (event.data.scalar.anchor) anchors[anchor_of(event.data.scalar.anchor)] = node;
+        if (event.data.scalar.anchor) anchors[anchor_of(event.data.scalar.anchor)] = {node, 1};
+        ++nodes;
         attach(std::move(node));
         break;
       }
@@ -109,7 +139,8 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
       case YAML_MAPPING_END_EVENT: {
         Frame frame = std::move(stack.back());
         stack.pop_back();
-        if (!frame.anchor.empty()) anchors[frame.anchor] = frame.node;
+        if (!frame.anchor.empty()) anchors[frame.anchor] = {frame.node, count_nodes(frame.node)};
+        ++nodes;
         attach(std::move(frame.node));
         break;
       }
@@ -122,14 +153,28 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
           done = true;
           break;
         }
-        YamlNode copy = it->second;
+        nodes += it->second.nodes;
+        if (nodes > node_budget(text)) {
+          result = YamlError{"aliases expand the document past " + std::to_string(node_budget(text)) +
+                                 " nodes (is it a \"billion laughs\" bomb?)",
+                             event.start_mark.line + 1, event.start_mark.column + 1};
+          done = true;
+          break;
+        }
+        YamlNode copy = it->second.node;
         place(copy, event.start_mark);  // where it is used
         attach(std::move(copy));
         break;
       }
+      case YAML_DOCUMENT_START_EVENT:
+        if (have_document) {  // a second annotation would be dropped without a word
+          result = YamlError{"a second YAML document starts here ('---'); a file holds one annotation",
+                             event.start_mark.line + 1, event.start_mark.column + 1};
+          done = true;
+        }
+        break;
       case YAML_STREAM_END_EVENT:
-      case YAML_DOCUMENT_END_EVENT:
-        done = have_document || event.type == YAML_STREAM_END_EVENT;
+        done = true;
         break;
       default:
         break;

@@ -44,7 +44,8 @@ struct YamlError {
   std::size_t line = 0, column = 0;  ///< 1-based
 };
 
-/// The first document of the text; an empty text is a null node.
+/// The one document of the text; an empty text is a null node. A second document, nesting
+/// deeper than 64 levels, or aliases that expand it far past its size, are errors.
 std::variant<YamlNode, YamlError> parse_yaml(std::string_view text);
 
 }  // namespace foon::annotate

@@ -96,15 +96,14 @@ class JsonReader {
     return value;
   }
 
-  /// A label or comment becomes one field of a FOON text line: a tab, a newline or
-  /// another control character (written as an escape, "\u0000") would break that line.
+  /// A label or comment becomes one field of a FOON text line (comments may hold tabs:
+  /// "# Source:\t<url>").
   bool is_text(const std::string& value, const std::string& pointer, bool comment = false) {
-    const auto fault = find_text_fault(value);
-    const auto tab = comment ? std::string::npos : value.find('\t');  // "# Source:\t<url>"
-    if (!fault && tab == std::string::npos) return true;
-    error(pointer, fault && fault->offset < tab ? "the string holds a " + fault->what.substr(0, fault->what.find(" in the text")) +
-                                                      " (FOON text cannot hold it)"
-                                                : "the string holds a tab (FOON text cannot hold it)");
+    std::string checked = value;
+    if (comment) std::replace(checked.begin(), checked.end(), '\t', ' ');
+    const auto fault = field_fault(checked);
+    if (!fault) return true;
+    error(pointer, "the string " + *fault);
     return false;
   }
 

@@ -131,12 +131,12 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
   return length;
 }
 
+}  // namespace
+
 std::string hex_byte(unsigned char byte) {
   static const char digits[] = "0123456789ABCDEF";
   return std::string("0x") + digits[byte >> 4] + digits[byte & 0xF];
 }
-
-}  // namespace
 
 std::optional<TextFault> find_text_fault(std::string_view line) {
   for (std::size_t i = 0; i < line.size();) {
@@ -154,6 +154,15 @@ std::optional<TextFault> find_text_fault(std::string_view line) {
     i += length;
   }
   return std::nullopt;
+}
+
+std::optional<std::string> field_fault(std::string_view value) {
+  const auto fault = find_text_fault(value);
+  const auto tab = value.find('\t');
+  if (tab != std::string_view::npos && (!fault || tab < fault->offset)) return "holds a tab (FOON text cannot hold it)";
+  if (!fault) return std::nullopt;
+  if (value[fault->offset] == '\n' || value[fault->offset] == '\r') return "holds a line break (FOON text cannot hold it)";
+  return "holds a " + fault->what.substr(0, fault->what.find(" in the text")) + " (FOON text cannot hold it)";
 }
 
 }  // namespace foon

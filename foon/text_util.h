@@ -26,6 +26,14 @@ struct TextFault {
 };
 std::optional<TextFault> find_text_fault(std::string_view line);
 
+/// "0x0F": a byte, for messages.
+std::string hex_byte(unsigned char byte);
+
+/// Why a value read from JSON or YAML cannot be one field of a FOON text line, as the end
+/// of a sentence ("holds a tab"), or nullopt when it can. Escapes ("\t", "\u0000") let
+/// those formats hold what a FOON line cannot.
+std::optional<std::string> field_fault(std::string_view value);
+
 /// Levenshtein distance, giving up (returning limit + 1) once it exceeds limit.
 std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t limit);
 
