@@ -139,4 +139,14 @@ void JsonLocator::scan_value(PointerHash pointer, std::size_t depth) {
   }
 }
 
+std::vector<Diagnostic> duplicate_key_errors(const JsonLocator& locator, const std::string& file) {
+  std::vector<Diagnostic> errors;
+  for (const auto& duplicate : locator.duplicate_keys()) {
+    errors.push_back({file, duplicate.second.line, duplicate.second.column, Severity::error,
+                      "key \"" + duplicate.key + "\" is written twice in one object (first on line " +
+                          std::to_string(duplicate.first.line) + "); only one value can be kept"});
+  }
+  return errors;
+}
+
 }  // namespace foon

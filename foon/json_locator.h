@@ -66,4 +66,7 @@ class JsonLocator {
   std::vector<DuplicateKey> duplicate_keys_;
 };
 
+/// One error for each key the locator saw written twice.
+std::vector<Diagnostic> duplicate_key_errors(const JsonLocator& locator, const std::string& file);
+
 }  // namespace foon

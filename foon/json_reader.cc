@@ -33,9 +33,8 @@ class JsonReader {
       return std::move(result_);
     }
     locator_.emplace(text_);
-    for (const auto& duplicate : locator_->duplicate_keys()) {
-      error_at(duplicate.second, "key \"" + duplicate.key + "\" is written twice in one object (first on line " +
-                                     std::to_string(duplicate.first.line) + "); only one value can be kept");
+    for (auto& duplicate : duplicate_key_errors(*locator_, file_)) {
+      error_at({duplicate.line, duplicate.column}, std::move(duplicate.message));
     }
     if (document.is_array()) {
       result_.format = Format::json_lab;

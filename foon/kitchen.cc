@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "foon/json_locator.h"
@@ -26,28 +27,89 @@ bool read_whole(const std::string& path, std::string& content, std::vector<Diagn
   return true;
 }
 
-}  // namespace
-
 /// A YAML document as JSON, with where each value stood (by JSON pointer). Scalars stay
 /// text: YAML 1.1's booleans ("on", "off", "yes") are states here, not true and false.
-nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& pointer, std::map<std::string, TextPosition>& places) {
-  places[pointer] = {static_cast<std::size_t>(node.Mark().line + 1), static_cast<std::size_t>(node.Mark().column + 1)};
-  if (node.IsSequence()) {
-    nlohmann::json list = nlohmann::json::array();
-    for (std::size_t i = 0; i < node.size(); ++i) list.push_back(yaml_to_json(node[i], pointer + "/" + std::to_string(i), places));
-    return list;
-  }
-  if (node.IsMap()) {
-    nlohmann::json map = nlohmann::json::object();
-    for (const auto& pair : node) {
-      const std::string key = pair.first.Scalar();
-      map[key] = yaml_to_json(pair.second, pointer + "/" + key, places);
+class YamlToJson {
+ public:
+  /// Aliases share nodes in yaml-cpp, but a walk visits every use: nine aliases of nine
+  /// aliases of ... ("a billion laughs") would never end. A kitchen holds a few hundred
+  /// values; the walk stops at this many.
+  static constexpr std::size_t max_values = 100'000;
+
+  YamlToJson(const std::string& path, std::vector<Diagnostic>& diagnostics) : path_(path), diagnostics_(diagnostics) {}
+  std::map<std::string, TextPosition> places;
+
+  /// False when the document is refused (the reason is in diagnostics).
+  bool convert(const YAML::Node& node, const std::string& pointer, nlohmann::json& out) {
+    const TextPosition at{static_cast<std::size_t>(node.Mark().line + 1), static_cast<std::size_t>(node.Mark().column + 1)};
+    places[pointer] = at;
+    if (++values_ > max_values) {
+      diagnostics_.push_back({path_, at.line, at.column, Severity::error,
+                              "the document has more than " + std::to_string(max_values) +
+                                  " values (aliases of aliases?); a kitchen or goal list needs a few hundred"});
+      return false;
     }
-    return map;
+    if (node.IsSequence()) {
+      out = nlohmann::json::array();
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        if (!convert(node[i], pointer + "/" + std::to_string(i), out.emplace_back())) return false;
+      }
+    } else if (node.IsMap()) {
+      out = nlohmann::json::object();
+      for (const auto& pair : node) {
+        const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "";
+        if (out.contains(key)) {  // yaml-cpp keeps both; one of them would be dropped unseen
+          diagnostics_.push_back({path_, static_cast<std::size_t>(pair.first.Mark().line + 1),
+                                  static_cast<std::size_t>(pair.first.Mark().column + 1), Severity::error,
+                                  "key '" + key + "' is written twice in one map; only one value can be kept"});
+        }
+        if (!convert(pair.second, pointer + "/" + key, out[key])) return false;
+      }
+    } else if (node.IsNull()) {
+      out = nullptr;
+    } else {
+      out = node.Scalar();
+    }
+    return true;
   }
-  if (node.IsNull()) return nullptr;
-  return node.Scalar();
+
+ private:
+  const std::string& path_;
+  std::vector<Diagnostic>& diagnostics_;
+  std::size_t values_ = 0;
+};
+
+/// The one YAML document of text as JSON; nullopt (and the reason in diagnostics) when
+/// the text is not YAML, holds more than one document, or is refused by YamlToJson.
+std::optional<nlohmann::json> read_yaml_as_json(std::string_view text, const std::string& path, YamlToJson& converter,
+                                                std::vector<Diagnostic>& diagnostics) {
+  const auto at = [&](const YAML::Mark& mark) {
+    return TextPosition{static_cast<std::size_t>(mark.line + 1), static_cast<std::size_t>(mark.column + 1)};
+  };
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::DeepRecursion& e) {
+    diagnostics.push_back({path, at(e.mark).line, at(e.mark).column, Severity::error,
+                           "invalid YAML: nested too deep; a kitchen or goal list needs a few levels"});
+    return std::nullopt;
+  } catch (const YAML::Exception& e) {
+    diagnostics.push_back({path, at(e.mark).line, at(e.mark).column, Severity::error, "invalid YAML: " + e.msg});
+    return std::nullopt;
+  }
+  if (documents.size() > 1) {
+    diagnostics.push_back({path, at(documents[1].Mark()).line, 1, Severity::error,
+                           "a second YAML document starts here ('---'); a file holds one list"});
+    return std::nullopt;
+  }
+  nlohmann::json out;
+  if (documents.empty()) return out;  // null: "expected a list" follows
+  const auto errors = count_errors(diagnostics);
+  if (!converter.convert(documents[0], "", out) || count_errors(diagnostics) > errors) return std::nullopt;
+  return out;
 }
+
+}  // namespace
 
 bool is_yaml(const std::string& path) {
   return path.size() > 5 && (path.ends_with(".yaml") || path.ends_with(".yml"));
@@ -63,16 +125,12 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
                                                     std::vector<Diagnostic>& diagnostics) {
   std::vector<AssignmentObject> objects;
   nlohmann::json list;
-  std::map<std::string, TextPosition> yaml_places;
+  YamlToJson yaml_places(path, diagnostics);
   std::optional<JsonLocator> json_places;
   if (yaml) {
-    try {
-      list = yaml_to_json(YAML::Load(std::string(text)), "", yaml_places);
-    } catch (const YAML::Exception& e) {
-      diagnostics.push_back({path, static_cast<std::size_t>(e.mark.line + 1), static_cast<std::size_t>(e.mark.column + 1),
-                             Severity::error, "invalid YAML: " + e.msg});
-      return objects;
-    }
+    auto document = read_yaml_as_json(text, path, yaml_places, diagnostics);
+    if (!document) return objects;
+    list = std::move(*document);
   } else {
     try {
       list = nlohmann::json::parse(text);
@@ -84,12 +142,15 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
       return objects;
     }
     json_places.emplace(text);
+    const auto duplicates = duplicate_key_errors(*json_places, path);
+    diagnostics.insert(diagnostics.end(), duplicates.begin(), duplicates.end());
+    if (!duplicates.empty()) return objects;
   }
   auto fail = [&](const std::string& pointer, const std::string& message) {
     TextPosition at;
     if (json_places) {
       at = json_places->find(pointer);
-    } else if (const auto it = yaml_places.find(pointer); it != yaml_places.end()) {
+    } else if (const auto it = yaml_places.places.find(pointer); it != yaml_places.places.end()) {
       at = it->second;
     }
     diagnostics.push_back({path, at.line, at.column, Severity::error, message});
@@ -109,9 +170,18 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
       fail(pointer, "missing \"label\" (a string)");
       continue;
     }
-    AssignmentObject object;
-    object.label = to_lower(rtrim(item["label"].get<std::string>()));
     bool ok = true;
+    // Escapes ("\t", "\u0007") and YAML's unchecked bytes can bring what no label holds.
+    auto fits = [&](const std::string& value, const std::string& at) {
+      if (const auto fault = field_fault(value)) {
+        fail(at, "the string " + *fault);
+        ok = false;
+      }
+      return ok;
+    };
+    AssignmentObject object;
+    if (!fits(item["label"].get<std::string>(), pointer + "/label")) continue;
+    object.label = to_lower(rtrim(item["label"].get<std::string>()));
     auto strings = [&](const char* key, std::vector<std::string>& into, bool lower) {
       if (!item.contains(key)) return;
       const auto& values = item[key];
@@ -120,7 +190,10 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
         ok = false;
         return;
       }
-      for (const auto& value : values) into.push_back(lower ? to_lower(rtrim(value.get<std::string>())) : value.get<std::string>());
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        const std::string value = values[k].get<std::string>();
+        if (fits(value, pointer + "/" + key + "/" + std::to_string(k))) into.push_back(lower ? to_lower(rtrim(value)) : value);
+      }
     };
     strings("states", object.states, true);
     strings("ingredients", object.ingredients, false);
@@ -128,7 +201,7 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
       if (!item["container"].is_string()) {
         fail(pointer + "/container", "\"container\" must be a string or null");
         ok = false;
-      } else {
+      } else if (fits(item["container"].get<std::string>(), pointer + "/container")) {
         object.container = item["container"].get<std::string>();
       }
     }

@@ -161,8 +161,10 @@ std::optional<std::string> field_fault(std::string_view value) {
   const auto tab = value.find('\t');
   if (tab != std::string_view::npos && (!fault || tab < fault->offset)) return "holds a tab (FOON text cannot hold it)";
   if (!fault) return std::nullopt;
-  if (value[fault->offset] == '\n' || value[fault->offset] == '\r') return "holds a line break (FOON text cannot hold it)";
-  return "holds a " + fault->what.substr(0, fault->what.find(" in the text")) + " (FOON text cannot hold it)";
+  const auto byte = static_cast<unsigned char>(value[fault->offset]);
+  if (byte == '\n' || byte == '\r') return "holds a line break (FOON text cannot hold it)";
+  if (byte < 0x80) return "holds the control character " + hex_byte(byte) + " (FOON text cannot hold it)";
+  return "holds byte " + hex_byte(byte) + ", which is not valid UTF-8";
 }
 
 }  // namespace foon

@@ -99,7 +99,7 @@ TEST(ReadJson, ALabelWithAControlCharacterOrATabIsAnError) {
   EXPECT_EQ(messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\u0000b\", \"output_nodes\": []}]", "c.json")),
             (std::vector<std::string>{"test: warning: c.json:1:18: functional unit has no input object",
                                       "test: warning: c.json:1:65: functional unit has no output object",
-                                      "test: error: c.json:1:37: the string holds a control character 0x00 (FOON text "
+                                      "test: error: c.json:1:37: the string holds the control character 0x00 (FOON text "
                                       "cannot hold it)"}));
   const auto tab = messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\tb\", \"output_nodes\": []}]", "t.json"));
   EXPECT_EQ(tab.back(), "test: error: t.json:1:37: the string holds a tab (FOON text cannot hold it)");
