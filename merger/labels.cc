@@ -1,5 +1,6 @@
 #include "merger/labels.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -110,6 +111,11 @@ void read_rule_map(const YAML::Node& node, const std::string& path, const std::s
       report(diagnostics, path, pair.first.Mark(), Severity::error, "each entry of '" + section + "' must be 'label: canonical label'");
       continue;
     }
+    const auto fault = field_fault(pair.first.Scalar()) ? field_fault(pair.first.Scalar()) : field_fault(pair.second.Scalar());
+    if (fault) {
+      report(diagnostics, path, pair.first.Mark(), Severity::error, "the entry " + *fault);
+      continue;
+    }
     // Scalars are read as text, so 'on: off' stays two words and never becomes booleans.
     const std::string from = normalised_label(pair.first.Scalar());
     const std::string to = normalised_label(pair.second.Scalar());
@@ -143,14 +149,23 @@ LabelRules read_label_rules(const std::string& path, std::vector<Diagnostic>& di
     diagnostics.push_back({path, 0, 0, Severity::error, "cannot open the file"});
     return rules;
   }
-  YAML::Node document;
+  std::vector<YAML::Node> documents;
   try {
-    document = YAML::Load(in);
+    documents = YAML::LoadAll(in);
+  } catch (const YAML::DeepRecursion& e) {
+    report(diagnostics, path, e.mark, Severity::error, "invalid YAML: nested too deep; the file holds three flat maps");
+    return rules;
   } catch (const YAML::Exception& e) {
     report(diagnostics, path, e.mark, Severity::error, "invalid YAML: " + e.msg);
     return rules;
   }
-  if (document.IsNull()) return rules;
+  if (documents.size() > 1) {
+    report(diagnostics, path, documents[1].Mark(), Severity::error,
+           "a second YAML document starts here ('---'); the file holds one");
+    return rules;
+  }
+  if (documents.empty() || documents[0].IsNull()) return rules;
+  const YAML::Node& document = documents[0];
   if (!document.IsMap()) {
     report(diagnostics, path, document.Mark(), Severity::error, "expected the maps 'objects', 'states' and 'motions'");
     return rules;
