@@ -31,6 +31,15 @@ Diagnostic json_syntax_error(std::string_view text, const std::string& file, std
   } else if (message.rfind("[json.exception.", 0) == 0 && message.find("] ") != std::string::npos) {
     message = message.substr(message.find("] ") + 2);  // "[json.exception.out_of_range.406] number overflow ..."
   }
+  // The parser quotes what it read ("number overflow parsing '1000...'"): a long quote
+  // would hide the sentence.
+  constexpr std::size_t longest_quote = 40;
+  if (const auto open = message.find('\''); open != std::string::npos) {
+    const auto close = message.find('\'', open + 1);
+    if (close != std::string::npos && close - open - 1 > longest_quote) {
+      message = message.substr(0, open + 1 + longest_quote) + "..." + message.substr(close);
+    }
+  }
   return {file, at.line, at.column, Severity::error, "invalid JSON: " + message};
 }
 

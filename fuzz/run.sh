@@ -18,11 +18,12 @@ seed() {  # seed TARGET FILE...
     [ -f "$file" ] && cp "$file" "$work/seeds-$target/$((n++))"
   done
 }
-seed text_reader "$root"/tests/golden/merge/*/*.txt "$root"/tests/golden/retrieve/*/foon.txt
-seed json_reader "$root"/tests/golden/retrieve/*/*.json "$root"/tests/unit/*.cc
-seed annotation "$root"/tests/golden/annotate/*/video.yaml "$root"/videos_annotations/*.yaml
+bad="$root/tests/bad_input"
+seed text_reader "$root"/tests/golden/merge/*/*.txt "$root"/tests/golden/retrieve/*/foon.txt "$bad"/text/*[^d]
+seed json_reader "$root"/tests/golden/retrieve/*/*.json "$root"/tests/unit/*.cc "$bad"/json/*[^d]
+seed annotation "$root"/tests/golden/annotate/*/video.yaml "$root"/videos_annotations/*.yaml "$bad"/annotation/*[^d]
 seed kitchen "$root"/tests/golden/retrieve/*/kitchen.json "$root"/tests/golden/retrieve/*/goals.json \
-  "$root"/tests/golden/retrieve/yaml-kitchen/kitchen.yaml "$root"/videos_annotations/kitchen.json
+  "$root"/tests/golden/retrieve/yaml-kitchen/kitchen.yaml "$root"/videos_annotations/kitchen.json "$bad"/kitchen/*[^d]
 for target in text_reader json_reader annotation kitchen; do
   echo "fuzzing $target for $seconds s"
   "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \

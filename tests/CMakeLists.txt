@@ -60,3 +60,22 @@ add_test(NAME schema.annotation
 add_test(NAME corpus.shipped_annotations
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/shipped_annotations.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+
+# The bad-input corpus: every bad_input/<format>/<name>.expected is one case, run on the
+# file <name> beside it or, for the large ones, written by generate_large.py first.
+set(bad_input_large ${CMAKE_CURRENT_BINARY_DIR}/bad-input-large)
+add_test(NAME bad_input.generate_large
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/generate_large.py ${bad_input_large})
+set_tests_properties(bad_input.generate_large PROPERTIES FIXTURES_SETUP bad_input_large)
+file(GLOB bad_input_cases CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*/*.expected")
+foreach(expected ${bad_input_cases})
+  get_filename_component(folder ${expected} DIRECTORY)
+  get_filename_component(format ${folder} NAME)
+  get_filename_component(name ${expected} NAME_WLE)
+  add_test(NAME bad_input.${format}.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_case.sh ${PROJECT_BINARY_DIR} ${expected} ${bad_input_large})
+  set_tests_properties(bad_input.${format}.${name} PROPERTIES FIXTURES_REQUIRED bad_input_large TIMEOUT 60)
+  if(FOON_SANITIZE)
+    set_tests_properties(bad_input.${format}.${name} PROPERTIES ENVIRONMENT FOON_SANITIZED=1)
+  endif()
+endforeach()

@@ -1,0 +1,5 @@
+video:
+  id: ok
+  title: Sliced onion
+  source: https://example.org/ok
+units: []

@@ -1,0 +1,2 @@
+- &a {label: lol, states: [a,a,a,a,a,a,a,a,a,a]}
+- &b {label: x, states: [*a,*a,*a,*a,*a,*a,*a,*a]}

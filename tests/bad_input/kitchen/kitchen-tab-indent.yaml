@@ -1,0 +1,2 @@
+- label: egg
+	states: [raw]

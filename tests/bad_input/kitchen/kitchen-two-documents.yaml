@@ -1,0 +1,3 @@
+- label: egg
+---
+- label: ham
