@@ -48,7 +48,5 @@ if(FOON_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(FOON_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
-endif()
+# bench/ holds the synthetic FOON generator (used by tests too) and the benchmarks.
+add_subdirectory(bench)

@@ -1,5 +1,10 @@
-add_executable(foon_bench foon_bench.cc synthetic_foon.cc)
-target_link_libraries(foon_bench PRIVATE foon foon_annotate foon_merge foon_retrieve benchmark::benchmark)
-target_compile_definitions(foon_bench PRIVATE FOON_DATA_DIR="${FOON_DATA_DIR}")
-
+# The synthetic FOON generator: the scale report and the nothing-lost tests use it.
 add_executable(foon-synthetic generate_synthetic.cc synthetic_foon.cc)
+target_link_libraries(foon-synthetic PRIVATE foon)
+
+if(FOON_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(foon_bench foon_bench.cc synthetic_foon.cc)
+  target_link_libraries(foon_bench PRIVATE foon foon_annotate foon_merge foon_retrieve benchmark::benchmark)
+  target_compile_definitions(foon_bench PRIVATE FOON_DATA_DIR="${FOON_DATA_DIR}")
+endif()

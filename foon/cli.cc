@@ -1,5 +1,6 @@
 #include "foon/cli.h"
 
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 
@@ -8,6 +9,9 @@
 namespace foon {
 
 int run_tool(const std::string& tool, const std::function<int()>& body) {
+  // Past a file size limit (ulimit -f) a write fails with EFBIG and is reported like a
+  // full disk, instead of the signal ending the tool with no word.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     return body();
   } catch (const UsageError& e) {

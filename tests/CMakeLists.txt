@@ -79,3 +79,13 @@ foreach(expected ${bad_input_cases})
     set_tests_properties(bad_input.${format}.${name} PROPERTIES ENVIRONMENT FOON_SANITIZED=1)
   endif()
 endforeach()
+
+# Nothing lost: a merge killed while writing, and tools stopped by a full disk, leave the
+# old outputs as they were.
+add_test(NAME nothing_lost.kill_during_write
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost/kill_during_write.py
+          $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-synthetic>)
+set_tests_properties(nothing_lost.kill_during_write PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME nothing_lost.full_disk
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost/full_disk.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
