@@ -2,9 +2,10 @@
 #   make        builds the tools, then runs the pipeline on the annotations that ship here:
 #               videos_annotations/*.yaml --foon-annotate--> build/subgraphs/*.txt
 #               --foon-merge--> build/universal.txt --foon-retrieve--> build/trees/
-#   make test   builds and runs every test (unit, golden, schema, and the dataset tests on
-#               ../shared/data), then all of them again built with AddressSanitizer and
-#               UndefinedBehaviorSanitizer (`make test-quick` skips that second run)
+#   make test   builds and runs every test (unit, golden, schema, bad-input corpus, nothing
+#               lost, and the dataset tests on ../shared/data), then all of them again
+#               built with AddressSanitizer and UndefinedBehaviorSanitizer, then each
+#               fuzzer for FUZZ_SECONDS (`make test-quick` runs the first part only)
 # Both install missing Debian packages first (see scripts/install-deps). Only the files
 # whose inputs changed are redone, and `make -j` annotates the videos in parallel.
 
@@ -41,9 +42,29 @@ $(BUILD)/subgraphs/%.txt: $(CORPUS)/%.yaml $(ANNOTATE)
 	@mkdir -p $(@D)
 	$(ANNOTATE) $< -o $@
 
-$(UNIVERSAL): $(SUBGRAPHS) $(CORPUS)/labels.yaml $(MERGE)
-	$(MERGE) -q --labels $(CORPUS)/labels.yaml --stats $(SUBGRAPHS) -o $@
-	$(MERGE) -q --labels $(CORPUS)/labels.yaml $(SUBGRAPHS) -o $(basename $@).json
+# The merge is hierarchical, so that `make -j` keeps every core busy on thousands of
+# videos: each batch of BATCH_SIZE subgraphs (in name order) is merged on its own, labels
+# reconciled, into JSON (which keeps every unit's sources); then the batches are merged.
+# The result is the flat merge's, byte for byte (tests/corpus/hierarchical_merge.sh).
+# MERGE_INPUTS and LABELS may be set on the command line to merge other subgraphs.
+BATCH_SIZE   ?= 50
+LABELS       ?= $(CORPUS)/labels.yaml
+MERGE_INPUTS  = $(SUBGRAPHS)
+BATCH_COUNT   = $(shell echo $$(( ($(words $(MERGE_INPUTS)) + $(BATCH_SIZE) - 1) / $(BATCH_SIZE) )))
+BATCHES       = $(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(BUILD)/batches/batch-$(n).json)
+batch_members = $(wordlist $(shell echo $$(( ($(1) - 1) * $(BATCH_SIZE) + 1 ))),$(shell echo $$(( $(1) * $(BATCH_SIZE) ))),$(MERGE_INPUTS))
+
+# Rules applied in the batches only: applied again they would chain (a -> b, then b -> c).
+define batch_rule
+$(BUILD)/batches/batch-$(1).json: $(call batch_members,$(1)) $(LABELS) $(MERGE)
+	@mkdir -p $$(@D)
+	$(MERGE) -q $(if $(LABELS),--labels $(LABELS)) $(call batch_members,$(1)) -o $$@
+endef
+$(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(eval $(call batch_rule,$(n))))
+
+$(UNIVERSAL): $(BATCHES) $(MERGE)
+	$(MERGE) -q --stats $(BATCHES) -o $@
+	$(MERGE) -q $(BATCHES) -o $(basename $@).json
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.
@@ -56,7 +77,7 @@ pipeline: $(UNIVERSAL)
 	@echo "Subgraphs: $(BUILD)/subgraphs/  universal FOON: $(UNIVERSAL) (and .json, with provenance)"
 	@echo "Task trees: $(TREES)/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)"
 
-test: test-quick test-sanitize
+test: test-quick test-sanitize fuzz
 
 test-quick: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -72,7 +93,7 @@ test-sanitize: deps
 fuzz: deps
 	cmake -S . -B $(BUILD)-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DFOON_FUZZ=ON -DFOON_BUILD_TESTS=OFF -DFOON_BUILD_BENCHMARKS=OFF
-	cmake --build $(BUILD)-fuzz -j $(JOBS)
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_text_reader fuzz_json_reader fuzz_annotation fuzz_kitchen
 	fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
 
 # Google Benchmark figures, then foon-merge timed on synthetic corpora up to 10^6 units.

@@ -89,3 +89,6 @@ set_tests_properties(nothing_lost.kill_during_write PROPERTIES TIMEOUT 600 RUN_S
 add_test(NAME nothing_lost.full_disk
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost/full_disk.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+add_test(NAME corpus.hierarchical_merge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/hierarchical_merge.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> ${FOON_DATA_DIR})

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The Makefile's hierarchical merge (batches, then a merge of the batches) must give the
+# flat merge's universal FOON byte for byte, as text and as JSON with every unit's sources:
+# on the videos that ship (batches of 5) and on the lab's 111 subgraphs (batches of 10).
+#   hierarchical_merge.sh FOON_ANNOTATE FOON_MERGE DATA_DIR
+set -u
+annotate=$1 merge=$2 data=$3
+root=$(cd "$(dirname "$0")/../.." && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failed=0
+
+# same NAME FOLDER FLAT_ARGS...: FOLDER/universal.{txt,json} against a flat merge
+same() {
+  local name=$1 folder=$2
+  shift 2
+  "$merge" -q "$@" -o "$folder/flat.txt" 2>/dev/null && "$merge" -q "$@" -o "$folder/flat.json" 2>/dev/null
+  local batches
+  batches=$(ls "$folder/batches" | wc -l)
+  for format in txt json; do
+    if cmp -s "$folder/flat.$format" "$folder/universal.$format"; then
+      echo "$name: hierarchical ($batches batches) = flat, as $format ($(wc -c <"$folder/flat.$format") bytes)"
+    else
+      echo "$name: the hierarchical merge differs from the flat one, as $format"
+      diff "$folder/flat.$format" "$folder/universal.$format" | head -20
+      failed=1
+    fi
+  done
+  [ "$batches" -gt 1 ] || { echo "$name: only $batches batch: nothing was tested"; failed=1; }
+}
+
+make -s -C "$root" BUILD="$work/shipped" ANNOTATE="$annotate" MERGE="$merge" BATCH_SIZE=5 \
+  "$work/shipped/universal.txt" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
+same "shipped videos" "$work/shipped" --labels "$root/videos_annotations/labels.yaml" "$work"/shipped/subgraphs/*.txt
+
+lab="$data/foon-lab/foon_api-FOON-111"
+if [ ! -d "$lab" ]; then
+  echo "the lab's subgraphs are not in $lab"
+  [ "${FOON_REQUIRE_DATASET:-0}" = 1 ] && exit 1
+  echo "skipped that part (set FOON_REQUIRE_DATASET=1 to fail instead)"
+  exit $failed
+fi
+make -s -C "$root" BUILD="$work/lab" MERGE="$merge" BATCH_SIZE=10 LABELS= MERGE_INPUTS="$(echo "$lab"/*.txt)" \
+  "$work/lab/universal.txt" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
+same "lab subgraphs" "$work/lab" "$lab"/*.txt
+exit $failed
