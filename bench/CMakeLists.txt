@@ -1,6 +1,9 @@
-# The synthetic FOON generator: the scale report and the nothing-lost tests use it.
+# The synthetic FOON generator (the scale report and the nothing-lost tests use it), and a
+# reader that only reads, for the report.
 add_executable(foon-synthetic generate_synthetic.cc synthetic_foon.cc)
-target_link_libraries(foon-synthetic PRIVATE foon)
+target_link_libraries(foon-synthetic PRIVATE foon nlohmann_json::nlohmann_json)
+add_executable(foon-read read_corpus.cc)
+target_link_libraries(foon-read PRIVATE foon)
 
 if(FOON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

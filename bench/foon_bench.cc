@@ -173,7 +173,7 @@ void retrieve_synthetic(benchmark::State& state, foon::search::Method method) {
 }
 void BM_RetrieveSyntheticOptimal(benchmark::State& state) { retrieve_synthetic(state, foon::search::Method::optimal); }
 void BM_RetrieveSyntheticIds(benchmark::State& state) { retrieve_synthetic(state, foon::search::Method::ids); }
-BENCHMARK(BM_RetrieveSyntheticOptimal)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RetrieveSyntheticOptimal)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RetrieveSyntheticIds)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Validating a 1,000-unit annotation and writing its subgraph, as foon-annotate does.

@@ -21,9 +21,15 @@ const std::vector<std::string> motions = {"slice", "chop", "dice", "pour", "mix"
 
 std::vector<SyntheticVideo> synthetic_videos(std::size_t units, unsigned seed) {
   std::mt19937 random(seed);
+  // Labels are drawn with Zipf-like weights (the k-th of a list 1/k as often as the
+  // first), as in the public data, where a few labels (bowl, knife, salt) are everywhere
+  // and most are rare.
   auto pick = [&](const std::vector<std::string>& from) -> const std::string& {
-    return from[std::uniform_int_distribution<std::size_t>(0, from.size() - 1)(random)];
+    std::vector<double> weights;
+    for (std::size_t k = 1; k <= from.size(); ++k) weights.push_back(1.0 / static_cast<double>(k));
+    return from[std::discrete_distribution<std::size_t>(weights.begin(), weights.end())(random)];
   };
+  auto percent = [&](int chance) { return std::uniform_int_distribution<int>(0, 99)(random) < chance; };
   // Variants multiply the vocabulary as videos grow, like a corpus of many recipes.
   const std::size_t variants = 1 + units / 2000;
   auto variant = [&](const std::string& label) {
@@ -37,18 +43,23 @@ std::vector<SyntheticVideo> synthetic_videos(std::size_t units, unsigned seed) {
     SyntheticVideo video;
     video.name = "video-" + std::to_string(videos.size()) + ".txt";
     video.text = "# Source:\thttps://example.org/" + std::to_string(videos.size()) + "\n//\n";
+    std::string food, container, state;  // what the previous unit made
     for (std::size_t u = 0; u < per_video && made < units; ++u, ++made) {
       // Common steps recur across videos, as "slice the onion" does in the public data.
-      if (!recent.empty() && std::uniform_int_distribution<int>(0, 99)(random) < 5) {
+      if (!recent.empty() && percent(5)) {
         video.text += recent[std::uniform_int_distribution<std::size_t>(0, recent.size() - 1)(random)];
+        food.clear();
         continue;
       }
-      std::string t;
-      const std::string food = variant(pick(ingredients));
-      const std::string container = pick(containers);
-      const std::string before = pick(states);
+      // A recipe's steps build on each other: most take the object the step before made,
+      // so intermediate objects are shared and task trees are many units deep.
+      if (food.empty() || !percent(60)) {
+        food = variant(pick(ingredients));
+        container = pick(containers);
+        state = pick(states);
+      }
       const std::string after = pick(states);
-      t += "O\t" + food + "\t1\nS\t" + before + "\nS\tin\t[" + container + "]\n";
+      std::string t = "O\t" + food + "\t1\nS\t" + state + "\nS\tin\t[" + container + "]\n";
       const std::size_t extra = std::uniform_int_distribution<std::size_t>(0, 3)(random);
       for (std::size_t e = 0; e < extra; ++e) t += "O\t" + pick(tools) + "\t0\n";
       t += "O\t" + container + "\t0\nS\tcontains\t{" + food + "," + pick(ingredients) + "}\n";
@@ -56,6 +67,7 @@ std::vector<SyntheticVideo> synthetic_videos(std::size_t units, unsigned seed) {
       t += "O\t" + food + "\t1\nS\t" + after + "\nS\tin\t[" + container + "]\n//\n";
       if (recent.size() < 1000) recent.push_back(t);
       video.text += t;
+      state = after;
     }
     videos.push_back(std::move(video));
   }

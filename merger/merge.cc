@@ -27,6 +27,15 @@ class DistinctLines {
   std::unordered_set<std::string> seen_;
 };
 
+/// Vectors filled by push_back keep up to twice the room they need; a merge keeps a
+/// million units, and the room was a third of its memory.
+void compact(FunctionalUnit& unit) {
+  for (auto* side : {&unit.inputs, &unit.outputs}) {
+    side->shrink_to_fit();
+    for (auto& object : *side) object.states.shrink_to_fit();
+  }
+}
+
 class Merger {
  public:
   explicit Merger(const MergeOptions& options) : options_(options), ids_(options.index, options.index_folder) {}
@@ -48,6 +57,7 @@ class Merger {
         sources.insert(sources.end(), unit.sources.begin(), unit.sources.end());
       } else {
         index_.emplace(key_hash_, units_.size());
+        compact(unit);
         units_.push_back(std::move(unit));
       }
     }
