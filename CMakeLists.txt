@@ -17,8 +17,7 @@ set(FOON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "The s
 
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(yaml-cpp REQUIRED)
-# libyaml (Debian's libyaml-dev) reads the annotations: its event parser is fast on large files.
+# libyaml (Debian's libyaml-dev) reads every YAML input (foon/yaml_tree.h says why not yaml-cpp).
 find_path(LIBYAML_INCLUDE_DIR yaml.h REQUIRED)
 find_library(LIBYAML_LIBRARY yaml REQUIRED)
 

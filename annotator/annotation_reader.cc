@@ -5,7 +5,7 @@
 #include <set>
 
 #include "annotator/annotation.h"
-#include "annotator/yaml_tree.h"
+#include "foon/yaml_tree.h"
 #include "foon/text_util.h"
 
 namespace foon::annotate {

@@ -18,6 +18,7 @@ add_library(foon STATIC
   text_util.cc
   text_writer.cc
   vocabulary.cc
+  yaml_tree.cc
 )
-target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foon PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBYAML_INCLUDE_DIR})
+target_link_libraries(foon PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json ${LIBYAML_LIBRARY})

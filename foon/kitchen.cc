@@ -5,11 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/yaml.h>
 
 #include "foon/json_locator.h"
 #include "foon/text_util.h"
+#include "foon/yaml_tree.h"
 
 namespace foon {
 
@@ -29,84 +28,30 @@ bool read_whole(const std::string& path, std::string& content, std::vector<Diagn
 
 /// A YAML document as JSON, with where each value stood (by JSON pointer). Scalars stay
 /// text: YAML 1.1's booleans ("on", "off", "yes") are states here, not true and false.
-class YamlToJson {
- public:
-  /// Aliases share nodes in yaml-cpp, but a walk visits every use: nine aliases of nine
-  /// aliases of ... ("a billion laughs") would never end. A kitchen holds a few hundred
-  /// values; the walk stops at this many.
-  static constexpr std::size_t max_values = 100'000;
-
-  YamlToJson(const std::string& path, std::vector<Diagnostic>& diagnostics) : path_(path), diagnostics_(diagnostics) {}
-  std::map<std::string, TextPosition> places;
-
-  /// False when the document is refused (the reason is in diagnostics).
-  bool convert(const YAML::Node& node, const std::string& pointer, nlohmann::json& out) {
-    const TextPosition at{static_cast<std::size_t>(node.Mark().line + 1), static_cast<std::size_t>(node.Mark().column + 1)};
-    places[pointer] = at;
-    if (++values_ > max_values) {
-      diagnostics_.push_back({path_, at.line, at.column, Severity::error,
-                              "the document has more than " + std::to_string(max_values) +
-                                  " values (aliases of aliases?); a kitchen or goal list needs a few hundred"});
-      return false;
+nlohmann::json yaml_to_json(const YamlNode& node, const std::string& pointer, std::map<std::string, TextPosition>& places,
+                            const std::string& path, std::vector<Diagnostic>& diagnostics) {
+  places[pointer] = {node.line, node.column};
+  if (node.is_sequence()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t i = 0; i < node.items.size(); ++i) {
+      list.push_back(yaml_to_json(node.items[i], pointer + "/" + std::to_string(i), places, path, diagnostics));
     }
-    if (node.IsSequence()) {
-      out = nlohmann::json::array();
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        if (!convert(node[i], pointer + "/" + std::to_string(i), out.emplace_back())) return false;
+    return list;
+  }
+  if (node.is_map()) {
+    nlohmann::json map = nlohmann::json::object();
+    for (const auto& [key_node, value] : node.pairs) {
+      const std::string key = key_node.is_scalar() ? key_node.scalar : "";
+      if (map.contains(key)) {  // the tree keeps both; one of them would be dropped unseen
+        diagnostics.push_back({path, key_node.line, key_node.column, Severity::error,
+                               "key '" + key + "' is written twice in one map; only one value can be kept"});
       }
-    } else if (node.IsMap()) {
-      out = nlohmann::json::object();
-      for (const auto& pair : node) {
-        const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "";
-        if (out.contains(key)) {  // yaml-cpp keeps both; one of them would be dropped unseen
-          diagnostics_.push_back({path_, static_cast<std::size_t>(pair.first.Mark().line + 1),
-                                  static_cast<std::size_t>(pair.first.Mark().column + 1), Severity::error,
-                                  "key '" + key + "' is written twice in one map; only one value can be kept"});
-        }
-        if (!convert(pair.second, pointer + "/" + key, out[key])) return false;
-      }
-    } else if (node.IsNull()) {
-      out = nullptr;
-    } else {
-      out = node.Scalar();
+      map[key] = yaml_to_json(value, pointer + "/" + key, places, path, diagnostics);
     }
-    return true;
+    return map;
   }
-
- private:
-  const std::string& path_;
-  std::vector<Diagnostic>& diagnostics_;
-  std::size_t values_ = 0;
-};
-
-/// The one YAML document of text as JSON; nullopt (and the reason in diagnostics) when
-/// the text is not YAML, holds more than one document, or is refused by YamlToJson.
-std::optional<nlohmann::json> read_yaml_as_json(std::string_view text, const std::string& path, YamlToJson& converter,
-                                                std::vector<Diagnostic>& diagnostics) {
-  const auto at = [&](const YAML::Mark& mark) {
-    return TextPosition{static_cast<std::size_t>(mark.line + 1), static_cast<std::size_t>(mark.column + 1)};
-  };
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(text));
-  } catch (const YAML::DeepRecursion& e) {
-    diagnostics.push_back({path, at(e.mark).line, at(e.mark).column, Severity::error,
-                           "invalid YAML: nested too deep; a kitchen or goal list needs a few levels"});
-    return std::nullopt;
-  } catch (const YAML::Exception& e) {
-    diagnostics.push_back({path, at(e.mark).line, at(e.mark).column, Severity::error, "invalid YAML: " + e.msg});
-    return std::nullopt;
-  }
-  if (documents.size() > 1) {
-    diagnostics.push_back({path, at(documents[1].Mark()).line, 1, Severity::error,
-                           "a second YAML document starts here ('---'); a file holds one list"});
-    return std::nullopt;
-  }
-  nlohmann::json out;
-  if (documents.empty()) return out;  // null: "expected a list" follows
-  const auto errors = count_errors(diagnostics);
-  if (!converter.convert(documents[0], "", out) || count_errors(diagnostics) > errors) return std::nullopt;
-  return out;
+  if (node.is_null()) return nullptr;
+  return node.scalar;
 }
 
 }  // namespace
@@ -125,12 +70,17 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
                                                     std::vector<Diagnostic>& diagnostics) {
   std::vector<AssignmentObject> objects;
   nlohmann::json list;
-  YamlToJson yaml_places(path, diagnostics);
+  std::map<std::string, TextPosition> yaml_places;
   std::optional<JsonLocator> json_places;
   if (yaml) {
-    auto document = read_yaml_as_json(text, path, yaml_places, diagnostics);
-    if (!document) return objects;
-    list = std::move(*document);
+    const auto parsed = parse_yaml(text);
+    if (const auto* problem = std::get_if<YamlError>(&parsed)) {
+      diagnostics.push_back({path, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
+      return objects;
+    }
+    const auto errors = count_errors(diagnostics);
+    list = yaml_to_json(std::get<YamlNode>(parsed), "", yaml_places, path, diagnostics);
+    if (count_errors(diagnostics) > errors) return objects;
   } else {
     try {
       list = nlohmann::json::parse(text);
@@ -150,7 +100,7 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
     TextPosition at;
     if (json_places) {
       at = json_places->find(pointer);
-    } else if (const auto it = yaml_places.places.find(pointer); it != yaml_places.places.end()) {
+    } else if (const auto it = yaml_places.find(pointer); it != yaml_places.end()) {
       at = it->second;
     }
     diagnostics.push_back({path, at.line, at.column, Severity::error, message});

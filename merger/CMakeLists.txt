@@ -5,7 +5,7 @@ add_library(foon_merge STATIC
   likely_duplicates.cc
   merge.cc
 )
-target_link_libraries(foon_merge PUBLIC foon yaml-cpp)
+target_link_libraries(foon_merge PUBLIC foon)
 
 add_executable(foon-merge main.cc)
 target_link_libraries(foon-merge PRIVATE foon_merge nlohmann_json::nlohmann_json)

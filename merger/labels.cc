@@ -1,12 +1,12 @@
 #include "merger/labels.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "foon/text_util.h"
+#include "foon/yaml_tree.h"
 
 namespace foon::merge {
 
@@ -92,48 +92,46 @@ const std::map<std::string, std::string>& LabelRules::map(LabelKind kind) const 
 
 namespace {
 
-void report(std::vector<Diagnostic>& diagnostics, const std::string& path, const YAML::Mark& mark,
-            Severity severity, std::string message) {
-  diagnostics.push_back({path, static_cast<std::size_t>(mark.line + 1), static_cast<std::size_t>(mark.column + 1),
-                         severity, std::move(message)});
+void report(std::vector<Diagnostic>& diagnostics, const std::string& path, const YamlNode& node, Severity severity,
+            std::string message) {
+  diagnostics.push_back({path, node.line, node.column, severity, std::move(message)});
 }
 
-void read_rule_map(const YAML::Node& node, const std::string& path, const std::string& section,
+void read_rule_map(const YamlNode& node, const std::string& path, const std::string& section,
                    std::map<std::string, std::string>& rules, std::vector<Diagnostic>& diagnostics) {
-  if (node.IsNull()) return;
-  if (!node.IsMap()) {
-    report(diagnostics, path, node.Mark(), Severity::error,
-           "'" + section + "' must map labels to their canonical label ('tongs: tong')");
+  if (node.is_null()) return;
+  if (!node.is_map()) {
+    report(diagnostics, path, node, Severity::error, "'" + section + "' must map labels to their canonical label ('tongs: tong')");
     return;
   }
-  for (const auto& pair : node) {
-    if (!pair.first.IsScalar() || !pair.second.IsScalar()) {
-      report(diagnostics, path, pair.first.Mark(), Severity::error, "each entry of '" + section + "' must be 'label: canonical label'");
+  for (const auto& [key, value] : node.pairs) {
+    if (!key.is_scalar() || !value.is_scalar()) {
+      report(diagnostics, path, key, Severity::error, "each entry of '" + section + "' must be 'label: canonical label'");
       continue;
     }
-    const auto fault = field_fault(pair.first.Scalar()) ? field_fault(pair.first.Scalar()) : field_fault(pair.second.Scalar());
+    const auto fault = field_fault(key.scalar) ? field_fault(key.scalar) : field_fault(value.scalar);
     if (fault) {
-      report(diagnostics, path, pair.first.Mark(), Severity::error, "the entry " + *fault);
+      report(diagnostics, path, key, Severity::error, "the entry " + *fault);
       continue;
     }
     // Scalars are read as text, so 'on: off' stays two words and never becomes booleans.
-    const std::string from = normalised_label(pair.first.Scalar());
-    const std::string to = normalised_label(pair.second.Scalar());
+    const std::string from = normalised_label(key.scalar);
+    const std::string to = normalised_label(value.scalar);
     if (rules.count(from)) {
-      report(diagnostics, path, pair.first.Mark(), Severity::error, "duplicate key '" + from + "' in '" + section + "'");
+      report(diagnostics, path, key, Severity::error, "duplicate key '" + from + "' in '" + section + "'");
       continue;
     }
     if (from == to) {
-      report(diagnostics, path, pair.first.Mark(), Severity::warning, "'" + from + "' is mapped to itself");
+      report(diagnostics, path, key, Severity::warning, "'" + from + "' is mapped to itself");
       continue;
     }
     rules.emplace(from, to);
   }
-  for (const auto& pair : node) {
-    if (!pair.second.IsScalar()) continue;
-    const std::string to = normalised_label(pair.second.Scalar());
+  for (const auto& [key, value] : node.pairs) {
+    if (!value.is_scalar()) continue;
+    const std::string to = normalised_label(value.scalar);
     if (rules.count(to)) {
-      report(diagnostics, path, pair.second.Mark(), Severity::warning,
+      report(diagnostics, path, value, Severity::warning,
              "'" + to + "' is itself mapped to '" + rules.at(to) + "'; rules are applied once, not in chains");
     }
   }
@@ -149,43 +147,34 @@ LabelRules read_label_rules(const std::string& path, std::vector<Diagnostic>& di
     diagnostics.push_back({path, 0, 0, Severity::error, "cannot open the file"});
     return rules;
   }
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(in);
-  } catch (const YAML::DeepRecursion& e) {
-    report(diagnostics, path, e.mark, Severity::error, "invalid YAML: nested too deep; the file holds three flat maps");
-    return rules;
-  } catch (const YAML::Exception& e) {
-    report(diagnostics, path, e.mark, Severity::error, "invalid YAML: " + e.msg);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto parsed = parse_yaml(text);
+  if (const auto* problem = std::get_if<YamlError>(&parsed)) {
+    diagnostics.push_back({path, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
     return rules;
   }
-  if (documents.size() > 1) {
-    report(diagnostics, path, documents[1].Mark(), Severity::error,
-           "a second YAML document starts here ('---'); the file holds one");
-    return rules;
-  }
-  if (documents.empty() || documents[0].IsNull()) return rules;
-  const YAML::Node& document = documents[0];
-  if (!document.IsMap()) {
-    report(diagnostics, path, document.Mark(), Severity::error, "expected the maps 'objects', 'states' and 'motions'");
+  const YamlNode& document = std::get<YamlNode>(parsed);
+  if (document.is_null()) return rules;
+  if (!document.is_map()) {
+    report(diagnostics, path, document, Severity::error, "expected the maps 'objects', 'states' and 'motions'");
     return rules;
   }
   std::set<std::string> seen;
-  for (const auto& section : document) {
-    const std::string name = section.first.IsScalar() ? section.first.Scalar() : "";
+  for (const auto& [key, value] : document.pairs) {
+    const std::string name = key.is_scalar() ? key.scalar : "";
     if (!seen.insert(name).second) {
-      report(diagnostics, path, section.first.Mark(), Severity::error, "duplicate key '" + name + "'");
+      report(diagnostics, path, key, Severity::error, "duplicate key '" + name + "'");
       continue;
     }
     if (name == "objects") {
-      read_rule_map(section.second, path, name, rules.objects, diagnostics);
+      read_rule_map(value, path, name, rules.objects, diagnostics);
     } else if (name == "states") {
-      read_rule_map(section.second, path, name, rules.states, diagnostics);
+      read_rule_map(value, path, name, rules.states, diagnostics);
     } else if (name == "motions") {
-      read_rule_map(section.second, path, name, rules.motions, diagnostics);
+      read_rule_map(value, path, name, rules.motions, diagnostics);
     } else {
       const std::string guess = closest_match(name, {"objects", "states", "motions"});
-      report(diagnostics, path, section.first.Mark(), Severity::error,
+      report(diagnostics, path, key, Severity::error,
              "unknown key '" + name + "'" + (guess.empty() ? "; expected objects, states or motions" : "; did you mean '" + guess + "'?"));
     }
   }

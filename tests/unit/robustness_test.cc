@@ -6,6 +6,7 @@
 
 #include "annotator/annotation.h"
 #include "foon/formats.h"
+#include "foon/kitchen.h"
 
 namespace foon {
 namespace {
@@ -32,7 +33,7 @@ TEST(Robustness, DeepNestingIsRefusedWithoutRecursingThroughIt) {
   const std::string deep_yaml = "video: " + std::string(100000, '[') + std::string(100000, ']') + "\n";
   const auto result = annotate::read_annotation(deep_yaml, "deep.yaml");
   ASSERT_FALSE(result.annotation);
-  EXPECT_EQ(result.diagnostics[0].message, "invalid YAML: nested deeper than 64 levels; an annotation needs a few");
+  EXPECT_EQ(result.diagnostics[0].message, "invalid YAML: nested deeper than 64 levels; no FOON input needs more than a few");
 }
 
 TEST(Robustness, HugeUnitsAndStatesAreRead) {
@@ -72,12 +73,26 @@ TEST(Robustness, AHugeNumberInJsonIsAnError) {
   EXPECT_EQ(result.diagnostics[0].message.rfind("invalid JSON: number overflow", 0), 0u) << result.diagnostics[0].message;
 }
 
-TEST(Robustness, ANulByteStaysPartOfTheLabelAsWritten) {
+// Found by fuzzing, when the NUL went unreported: the line is still read as written (so
+// that a round trip keeps it), and the byte is an error.
+TEST(Robustness, ANulByteIsAnErrorAndTheLineIsStillRead) {
   const std::string text("O\tcup\t0\nM\tfill\t<Assumed>\nO\tcup\0\t1", 33);
   const ReadResult result = read_text(text, "nul.txt");
+  ASSERT_EQ(result.diagnostics.size(), 1u);
+  EXPECT_EQ(result.diagnostics[0].message, "control character 0x00 in the text (is this a binary file?)");
   ASSERT_EQ(result.foon.units().size(), 1u);
   EXPECT_EQ(result.foon.units()[0].outputs[0].label, std::string("cup\0", 4));
   EXPECT_TRUE(result.foon.units()[0].outputs[0].in_motion());
+}
+
+// Found by fuzzing: yaml-cpp's LoadAll never returned on these six bytes (the reason the
+// kitchens are read with libyaml now).
+TEST(Robustness, AFlowEndWithoutAStartInAYamlKitchenIsAnError) {
+  std::vector<Diagnostic> diagnostics;
+  EXPECT_TRUE(read_object_list_text(", ]3]\n", "k.yaml", true, diagnostics).empty());
+  ASSERT_EQ(diagnostics.size(), 1u);
+  EXPECT_EQ(diagnostics[0].severity, Severity::error);
+  EXPECT_EQ(diagnostics[0].message.rfind("invalid YAML: ", 0), 0u) << diagnostics[0].message;
 }
 
 }  // namespace

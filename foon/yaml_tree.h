@@ -1,9 +1,12 @@
 #pragma once
 /// A YAML document as a small tree of nodes that know where they stand, read with libyaml.
 ///
-/// Annotations are read with libyaml's event parser, which is several times faster than
-/// yaml-cpp's loader on large files; every scalar stays the text written (YAML 1.1's "on"
-/// and "yes" are words), and duplicate keys are kept, so that the reader can report them.
+/// Every YAML input (annotations, kitchens and goals, reconciliation files) is read with
+/// libyaml's event parser. yaml-cpp 0.7, tried first, was several times slower on large
+/// annotations, and its LoadAll never returns on the six bytes ", ]3]\n" (found by
+/// fuzzing), while its Load drops every document after the first without a word. Every
+/// scalar stays the text written (YAML 1.1's "on" and "yes" are words), and duplicate keys
+/// are kept, so that a reader can report them.
 
 #include <cstddef>
 #include <string>
@@ -12,7 +15,7 @@
 #include <variant>
 #include <vector>
 
-namespace foon::annotate {
+namespace foon {
 
 struct YamlPair;
 
@@ -48,4 +51,4 @@ struct YamlError {
 /// deeper than 64 levels, or aliases that expand it far past its size, are errors.
 std::variant<YamlNode, YamlError> parse_yaml(std::string_view text);
 
-}  // namespace foon::annotate
+}  // namespace foon

@@ -1,4 +1,4 @@
-#include "annotator/yaml_tree.h"
+#include "foon/yaml_tree.h"
 
 #include <yaml.h>
 
@@ -8,11 +8,11 @@
 #include "foon/json_locator.h"
 #include "foon/text_util.h"
 
-namespace foon::annotate {
+namespace foon {
 
 namespace {
 
-/// Annotations nest a handful of levels; deeper documents are refused early, so that
+/// FOON inputs nest a handful of levels; deeper documents are refused early, so that
 /// neither the parser nor the tree's destruction works through a pathological depth.
 constexpr std::size_t max_depth = 64;
 
@@ -122,7 +122,7 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
       case YAML_SEQUENCE_START_EVENT:
       case YAML_MAPPING_START_EVENT: {
         if (stack.size() >= max_depth) {
-          result = YamlError{"nested deeper than " + std::to_string(max_depth) + " levels; an annotation needs a few",
+          result = YamlError{"nested deeper than " + std::to_string(max_depth) + " levels; no FOON input needs more than a few",
                              event.start_mark.line + 1, event.start_mark.column + 1};
           done = true;
           break;
@@ -168,7 +168,7 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
       }
       case YAML_DOCUMENT_START_EVENT:
         if (have_document) {  // a second annotation would be dropped without a word
-          result = YamlError{"a second YAML document starts here ('---'); a file holds one annotation",
+          result = YamlError{"a second YAML document starts here ('---'); a file holds one",
                              event.start_mark.line + 1, event.start_mark.column + 1};
           done = true;
         }
@@ -186,4 +186,4 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
   return document;
 }
 
-}  // namespace foon::annotate
+}  // namespace foon
