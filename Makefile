@@ -23,7 +23,7 @@ TREES      := $(BUILD)/trees
 
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build pipeline test test-quick test-sanitize fuzz bench clean
+.PHONY: all deps build pipeline test test-quick test-sanitize fuzz bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -96,10 +96,15 @@ fuzz: deps
 	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_text_reader fuzz_json_reader fuzz_annotation fuzz_kitchen
 	fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
 
-# Google Benchmark figures, then foon-merge timed on synthetic corpora up to 10^6 units.
+# The Google Benchmark figures.
 bench: build
 	$(BUILD)/bench/foon_bench
-	bench/scale.sh $(BUILD)
+
+# The scale report: read, merge and retrieve at 10^4..10^6 units, time and memory, the
+# growth fitted; writes docs/scale.{md,dat,png} and the table into README.md.
+bench-report: build
+	@scripts/install-deps report
+	bench/report.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-sanitize $(BUILD)-fuzz
