@@ -1,15 +1,17 @@
 // Writes a synthetic FOON corpus for scale measurements:
 //   foon-synthetic UNITS FOLDER
 // FOLDER gets one id-less subgraph file a video (video-N.txt, 20 units each), and, for
-// foon-retrieve, kitchen.json (every object that no unit makes) and goals.json (what the
-// last unit makes).
+// foon-retrieve, goals.json (the last video's deepest product: the object made at the
+// end of its longest chain of steps) and kitchen.json: what that video starts from (its
+// inputs that no step before them made). The search has the whole FOON to go through; the
+// goal can be made from that kitchen whatever loops the other videos close.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <string>
 
 #include "foon/formats.h"
@@ -35,22 +37,34 @@ int main(int argc, char** argv) {
   const std::size_t units = std::stoul(argv[1]);
   const std::filesystem::path folder = argv[2];
   std::filesystem::create_directories(folder);
-  std::set<std::string> made;                       // keys of objects some unit outputs
-  std::map<std::string, foon::ObjectNode> needed;   // inputs, by key
+  const auto key = [](const foon::ObjectNode& object) { return foon::object_key(object, foon::ObjectModel::assignment); };
+  std::map<std::string, foon::ObjectNode> start;  // the last video's starting inputs
   foon::ObjectNode goal;
   for (const auto& video : foon::bench::synthetic_videos(units)) {
     std::ofstream(folder / video.name, std::ios::binary) << video.text;
     const auto read = foon::read_text(video.text, video.name, foon::ObjectModel::assignment);
+    std::map<std::string, std::size_t> depth_here;  // objects made in this video: steps to make them
+    std::size_t deepest = 0;
+    start.clear();
     for (const auto& unit : read.foon.units()) {
-      for (const auto& object : unit.outputs) made.insert(foon::object_key(object, foon::ObjectModel::assignment));
-      for (const auto& object : unit.inputs) needed.emplace(foon::object_key(object, foon::ObjectModel::assignment), object);
-      goal = unit.outputs.back();
+      std::size_t depth = 1;
+      for (const auto& object : unit.inputs) {
+        const auto made_before = depth_here.find(key(object));
+        if (made_before == depth_here.end()) {
+          start.emplace(key(object), object);
+        } else {
+          depth = std::max(depth, made_before->second + 1);
+        }
+      }
+      for (const auto& object : unit.outputs) depth_here.emplace(key(object), depth);
+      if (depth > deepest && !start.count(key(unit.outputs.back()))) {
+        deepest = depth;
+        goal = unit.outputs.back();
+      }
     }
   }
   nlohmann::json kitchen = nlohmann::json::array();
-  for (const auto& [key, object] : needed) {
-    if (!made.count(key)) kitchen.push_back(as_json(foon::to_assignment_object(object)));
-  }
+  for (const auto& [object_key, object] : start) kitchen.push_back(as_json(foon::to_assignment_object(object)));
   std::ofstream(folder / "kitchen.json") << kitchen.dump(1) << "\n";
   std::ofstream(folder / "goals.json") << nlohmann::json::array({as_json(foon::to_assignment_object(goal))}).dump(1) << "\n";
   return 0;

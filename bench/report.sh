@@ -83,8 +83,7 @@ plot "$docs/scale.dat" using 1:2 with linespoints lw 2 title "read", \
      "" using 1:4 with linespoints lw 2 title "merge", \
      "" using 1:6 with linespoints lw 2 title "retrieve (optimal, command)", \
      "" using 1:8 with linespoints lw 2 title "optimal search alone", \
-     "" using 1:(\$5/1024) axes x1y2 with linespoints dt 2 lw 2 title "merge memory (right)", \
-     "" using 1:(\$2*\$1/\$1) with lines lc rgb "#bbbbbb" notitle
+     "" using 1:(\$5/1024) axes x1y2 with linespoints dt 2 lw 2 title "merge memory (right)"
 PLOT
 
 # The table into the README, between its markers.
