@@ -96,14 +96,20 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
     diagnostics.insert(diagnostics.end(), duplicates.begin(), duplicates.end());
     if (!duplicates.empty()) return objects;
   }
+  // As in the FOON readers, a list that is all wrong gives 20 errors and a last word,
+  // not an error an item.
+  constexpr std::size_t max_errors = 20;
+  std::size_t errors = 0;
   auto fail = [&](const std::string& pointer, const std::string& message) {
+    if (++errors > max_errors + 1) return;
     TextPosition at;
     if (json_places) {
       at = json_places->find(pointer);
     } else if (const auto it = yaml_places.find(pointer); it != yaml_places.end()) {
       at = it->second;
     }
-    diagnostics.push_back({path, at.line, at.column, Severity::error, message});
+    diagnostics.push_back({path, at.line, at.column, Severity::error,
+                           errors > max_errors ? "too many errors: the rest are not reported" : message});
   };
   if (!list.is_array()) {
     fail("", "expected a list of objects, each {\"label\", \"states\", \"ingredients\", \"container\"}");
