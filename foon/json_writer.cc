@@ -55,42 +55,86 @@ ordered_json assignment_json(const ObjectNode& node) {
   return entry;
 }
 
+/// The dump of a value that stands `depth` levels down in a document dumped with this
+/// indent: what a whole-document dump would write there (strings in a dump never hold a
+/// raw newline, so every line break is a line of the dump).
+/// (The first line's margin is left out when the caller wrote a key there.)
+void append_nested(std::string& out, const ordered_json& value, int indent, int depth, bool first_margin = true) {
+  const std::string dumped = value.dump(indent, ' ', false, ordered_json::error_handler_t::replace);
+  const std::string margin(static_cast<std::size_t>(indent * depth), ' ');
+  if (first_margin) out += margin;
+  for (const char c : dumped) {
+    out += c;
+    if (c == '\n') out += margin;
+  }
+}
+
+ordered_json unit_json(const FunctionalUnit& unit) {
+  ordered_json entry;
+  if (!unit.comments_before.empty()) entry["comments_before"] = unit.comments_before;
+  entry["input_nodes"] = side_json(unit.inputs);
+  entry["motion_node"] = motion_json(unit.motion);
+  entry["output_nodes"] = side_json(unit.outputs);
+  ordered_json sources = ordered_json::array();
+  for (const auto& source : unit.sources) {
+    sources.push_back({{"file", source.file}, {"line", source.line}, {"video", source.video}});
+  }
+  entry["sources"] = std::move(sources);
+  return entry;
+}
+
+ordered_json lab_unit_json(const FunctionalUnit& unit) {
+  ordered_json entry;
+  entry["input_nodes"] = ordered_json::array();
+  for (const auto& input : unit.inputs) entry["input_nodes"].push_back(assignment_json(input));
+  entry["motion_node"] = unit.motion.label;
+  entry["output_nodes"] = ordered_json::array();
+  for (const auto& output : unit.outputs) entry["output_nodes"].push_back(assignment_json(output));
+  return entry;
+}
+
 }  // namespace
 
+// Both writers dump one unit at a time, as a whole-document dump would lay it out: a
+// document of 10^6 units held as one JSON value would take several GiB.
+
 std::string write_json(const Foon& foon) {
-  ordered_json document;
-  if (!foon.header_comments.empty()) document["header_comments"] = foon.header_comments;
-  ordered_json units = ordered_json::array();
-  for (const auto& unit : foon.units()) {
-    ordered_json entry;
-    if (!unit.comments_before.empty()) entry["comments_before"] = unit.comments_before;
-    entry["input_nodes"] = side_json(unit.inputs);
-    entry["motion_node"] = motion_json(unit.motion);
-    entry["output_nodes"] = side_json(unit.outputs);
-    ordered_json sources = ordered_json::array();
-    for (const auto& source : unit.sources) {
-      sources.push_back({{"file", source.file}, {"line", source.line}, {"video", source.video}});
-    }
-    entry["sources"] = std::move(sources);
-    units.push_back(std::move(entry));
+  constexpr int indent = 2;
+  std::string out = "{\n";
+  const auto member = [&](const char* key, const ordered_json& value, bool last) {
+    out += "  \"" + std::string(key) + "\": ";
+    append_nested(out, value, indent, 1, false);
+    out += last ? "\n" : ",\n";
+  };
+  if (!foon.header_comments.empty()) member("header_comments", foon.header_comments, false);
+  out += "  \"functional_units\": [";
+  const auto& units = foon.units();
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    out += i == 0 ? "\n" : ",\n";
+    append_nested(out, unit_json(units[i]), indent, 2);
   }
-  document["functional_units"] = std::move(units);
-  if (!foon.trailing_comments.empty()) document["trailing_comments"] = foon.trailing_comments;
-  return document.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
+  out += units.empty() ? "]" : "\n  ]";
+  if (!foon.trailing_comments.empty()) {
+    out += ",\n";
+    member("trailing_comments", foon.trailing_comments, true);
+  } else {
+    out += "\n";
+  }
+  out += "}\n";
+  return out;
 }
 
 std::string write_json_lab(const Foon& foon) {
-  ordered_json units = ordered_json::array();
-  for (const auto& unit : foon.units()) {
-    ordered_json entry;
-    entry["input_nodes"] = ordered_json::array();
-    for (const auto& input : unit.inputs) entry["input_nodes"].push_back(assignment_json(input));
-    entry["motion_node"] = unit.motion.label;
-    entry["output_nodes"] = ordered_json::array();
-    for (const auto& output : unit.outputs) entry["output_nodes"].push_back(assignment_json(output));
-    units.push_back(std::move(entry));
+  constexpr int indent = 4;
+  const auto& units = foon.units();
+  if (units.empty()) return "[]\n";
+  std::string out = "[";
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    out += i == 0 ? "\n" : ",\n";
+    append_nested(out, lab_unit_json(units[i]), indent, 1);
   }
-  return units.dump(4, ' ', false, ordered_json::error_handler_t::replace) + "\n";
+  out += "\n]\n";
+  return out;
 }
 
 }  // namespace foon

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "foon/formats.h"
 #include "foon/writers.h"
 
@@ -83,6 +85,19 @@ TEST(WriteDot, DrawsObjectsAsGreenCirclesAndMotionsAsRedBoxesLeftToRight) {
             "  n1 -> n0;\n"
             "  n0 -> n2;\n"
             "}\n");
+}
+
+// The JSON writers dump one unit at a time; what they write must be what one dump of the
+// whole document would be, in both shapes, comments and empty FOONs included.
+TEST(WriteJson, UnitByUnitIsTheWholeDocumentsDump) {
+  const std::string text = std::string(idless) + "# the end\n";
+  for (const std::string& input : {text, std::string("# only a comment\n")}) {
+    const ReadResult read = read_text(input, "v.txt");
+    const std::string json = write_json(read.foon);
+    EXPECT_EQ(json, nlohmann::ordered_json::parse(json).dump(2) + "\n");
+    const std::string lab = write_json_lab(read.foon);
+    EXPECT_EQ(lab, nlohmann::ordered_json::parse(lab).dump(4) + "\n");
+  }
 }
 
 TEST(TimeRangeText, ShowsStartAndEndOrNothingWhenAssumed) {
