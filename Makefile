@@ -23,7 +23,7 @@ TREES      := $(BUILD)/trees
 
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build pipeline test test-quick test-sanitize fuzz bench bench-report clean
+.PHONY: all deps build pipeline universal test test-quick test-sanitize fuzz bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -46,10 +46,12 @@ $(BUILD)/subgraphs/%.txt: $(CORPUS)/%.yaml $(ANNOTATE)
 # videos: each batch of BATCH_SIZE subgraphs (in name order) is merged on its own, labels
 # reconciled, into JSON (which keeps every unit's sources); then the batches are merged.
 # The result is the flat merge's, byte for byte (tests/corpus/hierarchical_merge.sh).
-# MERGE_INPUTS and LABELS may be set on the command line to merge other subgraphs.
+# To merge a folder of existing subgraphs instead of the corpus's (every *.txt in it, in
+# name order):  make universal SUBGRAPH_DIR=folder LABELS=   (LABELS= for no labels file)
 BATCH_SIZE   ?= 50
 LABELS       ?= $(CORPUS)/labels.yaml
-MERGE_INPUTS  = $(SUBGRAPHS)
+SUBGRAPH_DIR ?=
+MERGE_INPUTS  = $(if $(SUBGRAPH_DIR),$(sort $(wildcard $(SUBGRAPH_DIR)/*.txt)),$(SUBGRAPHS))
 BATCH_COUNT   = $(shell echo $$(( ($(words $(MERGE_INPUTS)) + $(BATCH_SIZE) - 1) / $(BATCH_SIZE) )))
 BATCHES       = $(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(BUILD)/batches/batch-$(n).json)
 batch_members = $(wordlist $(shell echo $$(( ($(1) - 1) * $(BATCH_SIZE) + 1 ))),$(shell echo $$(( $(1) * $(BATCH_SIZE) ))),$(MERGE_INPUTS))
@@ -61,6 +63,8 @@ $(BUILD)/batches/batch-$(1).json: $(call batch_members,$(1)) $(LABELS) $(MERGE)
 	$(MERGE) -q $(if $(LABELS),--labels $(LABELS)) $(call batch_members,$(1)) -o $$@
 endef
 $(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(eval $(call batch_rule,$(n))))
+
+universal: $(UNIVERSAL)
 
 $(UNIVERSAL): $(BATCHES) $(MERGE)
 	$(MERGE) -q --stats $(BATCHES) -o $@

@@ -51,6 +51,9 @@ JsonLocator::JsonLocator(std::string_view text) : text_(text) {
   offsets_.reserve(text_.size() / 16);  // about one value in every 16 bytes of a FOON's JSON
   skip_blanks();
   if (at_ < text_.size()) scan_value(extend(fnv_offset_basis, ""), 0);
+  // Sorted once, searched by halving: cheaper than a hash table of millions of nodes. The
+  // sort is stable, so a pointer written twice finds its first place.
+  std::stable_sort(offsets_.begin(), offsets_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
 JsonLocator::PointerHash JsonLocator::extend(PointerHash hash, std::string_view more) {
@@ -62,8 +65,10 @@ JsonLocator::PointerHash JsonLocator::extend(PointerHash hash, std::string_view 
 }
 
 TextPosition JsonLocator::find(const std::string& pointer) const {
-  const auto it = offsets_.find(extend(fnv_offset_basis, pointer));
-  return position(it == offsets_.end() ? 0 : it->second);
+  const PointerHash hash = extend(fnv_offset_basis, pointer);
+  const auto it = std::lower_bound(offsets_.begin(), offsets_.end(), hash,
+                                   [](const auto& entry, PointerHash h) { return entry.first < h; });
+  return position(it == offsets_.end() || it->first != hash ? 0 : it->second);
 }
 
 TextPosition JsonLocator::position(std::size_t offset) const {
@@ -105,7 +110,7 @@ void JsonLocator::skip_nested_value() {
 }
 
 void JsonLocator::scan_value(PointerHash pointer, std::size_t depth) {
-  offsets_.emplace(pointer, at_);
+  offsets_.emplace_back(pointer, at_);
   if (at_ >= text_.size()) return;
   const char c = text_[at_];
   if ((c == '{' || c == '[') && depth >= max_depth) {
@@ -113,15 +118,16 @@ void JsonLocator::scan_value(PointerHash pointer, std::size_t depth) {
   } else if (c == '{') {
     ++at_;
     skip_blanks();
+    std::vector<std::pair<std::string, std::size_t>> keys;  // this object's, with where their values start
     while (at_ < text_.size() && text_[at_] != '}') {
-      const std::string key = scan_string();
+      std::string key = scan_string();
       skip_blanks();
       ++at_;  // ':'
       skip_blanks();
+      const auto seen = std::find_if(keys.begin(), keys.end(), [&](const auto& k) { return k.first == key; });
+      if (seen != keys.end()) duplicate_keys_.push_back({key, position(seen->second), position(at_)});
       const PointerHash member = extend(extend(pointer, "/"), key);
-      if (const auto seen = offsets_.find(member); seen != offsets_.end()) {
-        duplicate_keys_.push_back({key, position(seen->second), position(at_)});
-      }
+      keys.emplace_back(std::move(key), at_);
       scan_value(member, depth + 1);
       skip_blanks();
       if (at_ < text_.size() && text_[at_] == ',') ++at_;

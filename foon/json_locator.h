@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "foon/diagnostics.h"
@@ -48,9 +47,6 @@ class JsonLocator {
   /// values of a large file. Two pointers with one hash would only misplace a message.
   using PointerHash = std::uint64_t;
   static PointerHash extend(PointerHash hash, std::string_view more);
-  struct Identity {
-    std::size_t operator()(PointerHash hash) const { return static_cast<std::size_t>(hash); }
-  };
   void scan_value(PointerHash pointer, std::size_t depth);
   void skip_nested_value();
 
@@ -61,7 +57,7 @@ class JsonLocator {
   std::size_t at_ = 0;
   TextPosition position(std::size_t offset) const;
 
-  std::unordered_map<PointerHash, std::size_t, Identity> offsets_;
+  std::vector<std::pair<PointerHash, std::size_t>> offsets_;  // sorted by hash after the scan
   std::vector<std::size_t> line_starts_;  // the offset of each line's first byte
   std::vector<DuplicateKey> duplicate_keys_;
 };

@@ -40,7 +40,7 @@ if [ ! -d "$lab" ]; then
   echo "skipped that part (set FOON_REQUIRE_DATASET=1 to fail instead)"
   exit $failed
 fi
-make -s -C "$root" BUILD="$work/lab" MERGE="$merge" BATCH_SIZE=10 LABELS= MERGE_INPUTS="$(echo "$lab"/*.txt)" \
+make -s -C "$root" BUILD="$work/lab" MERGE="$merge" BATCH_SIZE=10 LABELS= SUBGRAPH_DIR="$lab" \
   "$work/lab/universal.txt" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
-same "lab subgraphs" "$work/lab" "$lab"/*.txt
+same "lab subgraphs" "$work/lab" $(LC_ALL=C; printf '%s\n' "$lab"/*.txt)  # make's order: bytes
 exit $failed
