@@ -127,7 +127,7 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
       continue;
     }
     bool ok = true;
-    // Escapes ("\t", "\u0007") and YAML's unchecked bytes can bring what no label holds.
+    // Escapes ("\t", JSON's "\u0007", YAML's "\x07") can bring what no label holds.
     auto fits = [&](const std::string& value, const std::string& at) {
       if (const auto fault = field_fault(value)) {
         fail(at, "the string " + *fault);
