@@ -81,7 +81,12 @@ pipeline: $(UNIVERSAL)
 	@echo "Subgraphs: $(BUILD)/subgraphs/  universal FOON: $(UNIVERSAL) (and .json, with provenance)"
 	@echo "Task trees: $(TREES)/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)"
 
-test: test-quick test-sanitize fuzz
+# One stage after the other, even under make -j: the fuzzers' hang limit and the kill
+# test's timing want the machine to themselves.
+test:
+	@$(MAKE) --no-print-directory test-quick
+	@$(MAKE) --no-print-directory test-sanitize
+	@$(MAKE) --no-print-directory fuzz
 
 test-quick: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
