@@ -69,7 +69,7 @@ class Reader {
   }
   void error(const YamlNode& node, std::string message) { report(node, Severity::error, std::move(message)); }
 
-  /// The map's values by key; reports duplicate keys (yaml-cpp keeps them silently) and
+  /// The map's values by key; reports duplicate keys (the tree keeps both; a map would keep one silently) and
   /// unknown keys, with the nearest known one.
   std::map<std::string, YamlNode> check_keys(const YamlNode& map, const std::vector<std::string>& known,
                                                const std::string& what) {
