@@ -3,8 +3,11 @@
 /// errors become a diagnostic and an exit code, and drawing with Graphviz.
 
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "foon/diagnostics.h"
 
 namespace foon {
 
@@ -16,6 +19,17 @@ struct UsageError {
 /// Runs a tool's body and turns what it throws into one diagnostic and an exit code:
 /// UsageError 2, WriteError 4, InputError 3, anything else 3 as an internal error.
 int run_tool(const std::string& tool, const std::function<int()>& body);
+
+/// A tool's whole main(): parse the command line (nullopt when --help or --version was
+/// answered), run, and let run_tool turn what is thrown into a diagnostic and an exit code.
+template <class Arguments>
+int tool_main(const std::string& tool, int argc, char** argv, std::optional<Arguments> (*parse)(int, char**),
+              int (*run)(const Arguments&)) {
+  return run_tool(tool, [&] {
+    const auto arguments = parse(argc, argv);
+    return arguments ? run(*arguments) : exit_code::success;
+  });
+}
 
 /// Runs Graphviz's dot on a .dot file, writing the picture beside it (png or svg).
 /// Throws WriteError when dot is not installed or fails.

@@ -28,6 +28,26 @@ std::string format_diagnostic(const std::string& tool, const Diagnostic& diagnos
 std::size_t count_errors(const std::vector<Diagnostic>& diagnostics);
 std::size_t count_warnings(const std::vector<Diagnostic>& diagnostics);
 
+/// Collects a reader's diagnostics with at most `limit` errors: the next error becomes
+/// "too many errors: the rest are not reported" and later ones are dropped, so that a
+/// file that is all wrong (a list of numbers, say) does not give an error a value.
+class LimitedDiagnostics {
+ public:
+  explicit LimitedDiagnostics(std::vector<Diagnostic>& into, std::size_t limit = 20) : into_(into), limit_(limit) {}
+  void add(Diagnostic diagnostic) {
+    if (diagnostic.severity == Severity::error && ++errors_ > limit_) {
+      if (errors_ > limit_ + 1) return;
+      diagnostic.message = "too many errors: the rest are not reported";
+    }
+    into_.push_back(std::move(diagnostic));
+  }
+
+ private:
+  std::vector<Diagnostic>& into_;
+  std::size_t limit_;
+  std::size_t errors_ = 0;
+};
+
 /// Exit codes shared by every tool.
 namespace exit_code {
 inline constexpr int success = 0;

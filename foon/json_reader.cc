@@ -13,9 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-/// See report_at.
-constexpr std::size_t max_errors = 20;
-
 class JsonReader {
  public:
   JsonReader(std::string_view text, const std::string& file_name, ObjectModel model)
@@ -52,17 +49,8 @@ class JsonReader {
   void report(const std::string& pointer, Severity severity, std::string message) {
     report_at(locator_ ? locator_->find(pointer) : TextPosition{}, severity, std::move(message));
   }
-  /// Past max_errors, one more error says so and the rest are dropped: a file that is
-  /// all wrong (a list of numbers, say) would otherwise give an error a value.
   void report_at(TextPosition position, Severity severity, std::string message) {
-    if (severity == Severity::error && ++errors_ > max_errors) {
-      if (errors_ == max_errors + 1) {
-        result_.diagnostics.push_back({file_, position.line, position.column, Severity::error,
-                                       "too many errors: the rest are not reported"});
-      }
-      return;
-    }
-    result_.diagnostics.push_back({file_, position.line, position.column, severity, std::move(message)});
+    reported_.add({file_, position.line, position.column, severity, std::move(message)});
   }
   void error_at(TextPosition position, std::string message) {
     report_at(position, Severity::error, std::move(message));
@@ -95,18 +83,16 @@ class JsonReader {
     return value;
   }
 
-  /// A label or comment becomes one field of a FOON text line (comments may hold tabs:
-  /// "# Source:\t<url>").
+  /// A label or comment becomes one field of a FOON text line.
   bool is_text(const std::string& value, const std::string& pointer, bool comment = false) {
-    std::string checked = value;
-    if (comment) std::replace(checked.begin(), checked.end(), '\t', ' ');
-    const auto fault = field_fault(checked);
+    const auto fault = field_fault(value, comment);
     if (!fault) return true;
     error(pointer, "the string " + *fault);
     return false;
   }
 
-  std::vector<std::string> strings_at(const json& object, const char* key, const std::string& pointer) {
+  std::vector<std::string> strings_at(const json& object, const char* key, const std::string& pointer,
+                                      bool comments = false) {
     std::vector<std::string> values;
     if (!object.contains(key)) return values;
     const auto& list = object[key];
@@ -120,8 +106,7 @@ class JsonReader {
         continue;
       }
       std::string value = list[i].get<std::string>();
-      const bool comment = std::string_view(key).find("comments") != std::string_view::npos;
-      if (is_text(value, pointer + "/" + key + "/" + std::to_string(i), comment)) values.push_back(std::move(value));
+      if (is_text(value, pointer + "/" + key + "/" + std::to_string(i), comments)) values.push_back(std::move(value));
     }
     return values;
   }
@@ -181,8 +166,8 @@ class JsonReader {
 
   void read_document(const json& document) {
     check_keys(document, "", {"functional_units", "header_comments", "trailing_comments"});
-    result_.foon.header_comments = strings_at(document, "header_comments", "");
-    result_.foon.trailing_comments = strings_at(document, "trailing_comments", "");
+    result_.foon.header_comments = strings_at(document, "header_comments", "", true);
+    result_.foon.trailing_comments = strings_at(document, "trailing_comments", "", true);
     const auto& units = document["functional_units"];
     if (!units.is_array()) {
       error("/functional_units", "\"functional_units\" must be a list");
@@ -208,7 +193,7 @@ class JsonReader {
     } else {
       ok = false;
     }
-    unit.comments_before = strings_at(entry, "comments_before", pointer);
+    unit.comments_before = strings_at(entry, "comments_before", pointer, true);
     if (entry.contains("sources") && entry["sources"].is_array()) {
       for (std::size_t i = 0; i < entry["sources"].size(); ++i) {
         const auto& source = entry["sources"][i];
@@ -352,7 +337,7 @@ class JsonReader {
   std::string video_;
   ReadResult result_;
   std::optional<JsonLocator> locator_;
-  std::size_t errors_ = 0;
+  LimitedDiagnostics reported_{result_.diagnostics};
 };
 
 }  // namespace

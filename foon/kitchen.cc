@@ -96,20 +96,15 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
     diagnostics.insert(diagnostics.end(), duplicates.begin(), duplicates.end());
     if (!duplicates.empty()) return objects;
   }
-  // As in the FOON readers, a list that is all wrong gives 20 errors and a last word,
-  // not an error an item.
-  constexpr std::size_t max_errors = 20;
-  std::size_t errors = 0;
+  LimitedDiagnostics reported(diagnostics);
   auto fail = [&](const std::string& pointer, const std::string& message) {
-    if (++errors > max_errors + 1) return;
     TextPosition at;
     if (json_places) {
       at = json_places->find(pointer);
     } else if (const auto it = yaml_places.find(pointer); it != yaml_places.end()) {
       at = it->second;
     }
-    diagnostics.push_back({path, at.line, at.column, Severity::error,
-                           errors > max_errors ? "too many errors: the rest are not reported" : message});
+    reported.add({path, at.line, at.column, Severity::error, message});
   };
   if (!list.is_array()) {
     fail("", "expected a list of objects, each {\"label\", \"states\", \"ingredients\", \"container\"}");
@@ -129,11 +124,12 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
     bool ok = true;
     // Escapes ("\t", JSON's "\u0007", YAML's "\x07") can bring what no label holds.
     auto fits = [&](const std::string& value, const std::string& at) {
-      if (const auto fault = field_fault(value)) {
+      const auto fault = field_fault(value);
+      if (fault) {
         fail(at, "the string " + *fault);
         ok = false;
       }
-      return ok;
+      return !fault;
     };
     AssignmentObject object;
     if (!fits(item["label"].get<std::string>(), pointer + "/label")) continue;

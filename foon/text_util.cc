@@ -156,9 +156,9 @@ std::optional<TextFault> find_text_fault(std::string_view line) {
   return std::nullopt;
 }
 
-std::optional<std::string> field_fault(std::string_view value) {
+std::optional<std::string> field_fault(std::string_view value, bool tabs_allowed) {
   const auto fault = find_text_fault(value);
-  const auto tab = value.find('\t');
+  const auto tab = tabs_allowed ? std::string_view::npos : value.find('\t');
   if (tab != std::string_view::npos && (!fault || tab < fault->offset)) return "holds a tab (FOON text cannot hold it)";
   if (!fault) return std::nullopt;
   const auto byte = static_cast<unsigned char>(value[fault->offset]);

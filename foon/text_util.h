@@ -32,7 +32,8 @@ std::string hex_byte(unsigned char byte);
 /// Why a value read from JSON or YAML cannot be one field of a FOON text line, as the end
 /// of a sentence ("holds a tab"), or nullopt when it can. Escapes ("\t", "\u0000") let
 /// those formats hold what a FOON line cannot.
-std::optional<std::string> field_fault(std::string_view value);
+/// A comment line may hold tabs ("# Source:\t<url>"): pass tabs_allowed for one.
+std::optional<std::string> field_fault(std::string_view value, bool tabs_allowed = false);
 
 /// Levenshtein distance, giving up (returning limit + 1) once it exceeds limit.
 std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t limit);

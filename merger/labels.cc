@@ -109,7 +109,8 @@ void read_rule_map(const YamlNode& node, const std::string& path, const std::str
       report(diagnostics, path, key, Severity::error, "each entry of '" + section + "' must be 'label: canonical label'");
       continue;
     }
-    const auto fault = field_fault(key.scalar) ? field_fault(key.scalar) : field_fault(value.scalar);
+    auto fault = field_fault(key.scalar);
+    if (!fault) fault = field_fault(value.scalar);
     if (fault) {
       report(diagnostics, path, key, Severity::error, "the entry " + *fault);
       continue;

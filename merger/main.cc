@@ -204,9 +204,4 @@ int run(const Arguments& arguments) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return foon::run_tool(tool, [&] {
-    const auto arguments = parse_arguments(argc, argv);
-    return arguments ? run(*arguments) : foon::exit_code::success;
-  });
-}
+int main(int argc, char** argv) { return foon::tool_main<Arguments>(tool, argc, argv, parse_arguments, run); }
