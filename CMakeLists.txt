@@ -20,6 +20,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # libyaml (Debian's libyaml-dev) reads every YAML input (foon/yaml_tree.h says why not yaml-cpp).
 find_path(LIBYAML_INCLUDE_DIR yaml.h REQUIRED)
 find_library(LIBYAML_LIBRARY yaml REQUIRED)
+# xxHash (Debian's libxxhash-dev): a fast hash that is the same on every machine, so that
+# the hash tables of a pack file can be stored in it.
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+find_library(XXHASH_LIBRARY xxhash REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(FOON_FUZZ)

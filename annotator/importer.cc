@@ -124,7 +124,7 @@ std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id
     for (const auto& source : sources) out << "    - " << yaml_scalar(source) << "\n";
   }
   out << "units:\n";
-  for (const auto& unit : subgraph.units()) {
+  for (const auto& unit : subgraph.all_units()) {
     const Times times = times_of(unit.motion);
     if (!times.valid) {
       std::string written = join(unit.motion.time_fields, " ");

@@ -98,7 +98,7 @@ void merge_synthetic(benchmark::State& state, bool with_census) {
   std::size_t written = 0;
   for (auto _ : state) {
     const auto merged = foon::merge::merge_foons(pointers, names, options);
-    written = merged.foon.units().size();
+    written = merged.foon.unit_count();
   }
   state.SetComplexityN(state.range(0));
   state.counters["distinct"] = static_cast<double>(written);
@@ -139,7 +139,7 @@ void BM_RetrieveAssignment(benchmark::State& state) {
     const foon::search::Problem problem(read.foon, kitchen, foon::read_utensils(folder + "utensils.txt", diagnostics),
                                         foon::read_motion_rates(folder + "motion.txt", diagnostics));
     for (const auto& goal : goals) {
-      const auto object = read.foon.find_object_by_key(foon::object_key(goal));
+      const auto object = read.foon.find_object(goal);
       for (const auto& method : foon::search::methods()) {
         const auto result = foon::search::find_task_tree(problem, *object, method.method);
         benchmark::DoNotOptimize(foon::search::check_tree(problem, *object, result.units));
@@ -154,7 +154,7 @@ BENCHMARK(BM_RetrieveAssignment)->Unit(benchmark::kMillisecond);
 void retrieve_synthetic(benchmark::State& state, foon::search::Method method) {
   foon::Foon foon(foon::ObjectModel::assignment);
   for (const auto& video : foon::bench::synthetic_videos(static_cast<std::size_t>(state.range(0)))) {
-    for (auto& unit : foon::read_text(video.text, video.name, foon::ObjectModel::assignment).foon.release_units()) {
+    for (auto& unit : foon::read_text(video.text, video.name, foon::ObjectModel::assignment).foon.all_units()) {
       foon.add_unit(std::move(unit));
     }
   }
@@ -163,7 +163,7 @@ void retrieve_synthetic(benchmark::State& state, foon::search::Method method) {
     if (foon.producers(i).empty()) kitchen.push_back(foon::to_assignment_object(foon.object(i)));
   }
   const foon::search::Problem problem(foon, kitchen, {}, {});
-  const std::size_t goal = foon.unit_outputs(foon.units().size() - 1).front();
+  const std::size_t goal = foon.unit_outputs(foon.unit_count() - 1).front();
   foon::search::Options options;
   options.max_depth = 20;
   options.time_limit = 5;
@@ -180,7 +180,7 @@ BENCHMARK(BM_RetrieveSyntheticIds)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark
 void BM_AnnotateThousandUnits(benchmark::State& state) {
   foon::Foon subgraph;
   for (const auto& video : foon::bench::synthetic_videos(1000)) {
-    for (auto& unit : foon::read_text(video.text, video.name).foon.release_units()) subgraph.add_unit(std::move(unit));
+    for (auto& unit : foon::read_text(video.text, video.name).foon.all_units()) subgraph.add_unit(std::move(unit));
   }
   std::vector<foon::Diagnostic> diagnostics;
   const std::string yaml = foon::annotate::to_annotation_yaml(subgraph, "synthetic", "synthetic.txt", diagnostics);

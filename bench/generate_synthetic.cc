@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     std::map<std::string, std::size_t> depth_here;  // objects made in this video: steps to make them
     std::size_t deepest = 0;
     start.clear();
-    for (const auto& unit : read.foon.units()) {
+    for (const auto& unit : read.foon.all_units()) {
       std::size_t depth = 1;
       for (const auto& object : unit.inputs) {
         const auto made_before = depth_here.find(key(object));

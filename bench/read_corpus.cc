@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   std::size_t units = 0, errors = 0;
   for (int i = 1; i < argc; ++i) {
     const foon::ReadResult read = foon::read_file(argv[i]);
-    units += read.foon.units().size();
+    units += read.foon.unit_count();
     errors += foon::count_errors(read.diagnostics);
   }
   std::cout << units << " units read\n";

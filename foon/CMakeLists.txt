@@ -5,6 +5,7 @@ add_library(foon STATIC
   dot_writer.cc
   formats.cc
   graph.cc
+  label_table.cc
   identity.cc
   json_locator.cc
   json_reader.cc
@@ -21,4 +22,4 @@ add_library(foon STATIC
   yaml_tree.cc
 )
 target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBYAML_INCLUDE_DIR})
-target_link_libraries(foon PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json ${LIBYAML_LIBRARY})
+target_link_libraries(foon PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json ${LIBYAML_LIBRARY} ${XXHASH_LIBRARY})

@@ -56,20 +56,26 @@ std::string write_dot(const Foon& foon) {
   for (auto [v, end] = boost::vertices(graph); v != end; ++v) {
     const NodeProperties& node = graph[*v];
     if (node.kind == NodeKind::object) {
-      const ObjectNode& object = foon.object(node.index);
+      const ObjectNode object = foon.object(node.index);
       std::string label = escape(object.label);
       for (const auto& state : object.states) label += "\\n" + escape(state_text(state));
       out << "  n" << *v << " [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"" << label << "\"];\n";
     } else {
-      const MotionNode& motion = foon.units()[node.index].motion;
+      const MotionNode motion = foon.expand_motion(node.index);
       std::string label = escape(motion.label) + (motion.composite ? "*" : "");
       const std::string time = time_range_text(motion);
       if (!time.empty()) label += "\\n" + escape(time);
       out << "  n" << *v << " [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"" << label << "\"];\n";
     }
   }
-  for (auto [e, end] = boost::edges(graph); e != end; ++e) {
-    out << "  n" << boost::source(*e, graph) << " -> n" << boost::target(*e, graph) << ";\n";
+  // Edges unit by unit, as they were added: the inputs into the motion, the motion into
+  // its outputs.
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    const Vertex motion = foon.motion_vertex(unit);
+    for (const auto input : foon.unit_inputs(unit)) out << "  n" << foon.object_vertex(input) << " -> n" << motion << ";\n";
+    for (const auto output : foon.unit_outputs(unit)) {
+      out << "  n" << motion << " -> n" << foon.object_vertex(output) << ";\n";
+    }
   }
   out << "}\n";
   return out.str();

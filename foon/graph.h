@@ -1,79 +1,159 @@
 #pragma once
-/// Foon: a functional object-oriented network on Boost.Graph.
+/// Foon: a functional object-oriented network, compact, on Boost.Graph.
 ///
-/// Object vertices are distinct objects under the network's object model; every functional
-/// unit has one motion vertex, with edges input object → motion → output object. The
-/// units themselves are kept as read (see model.h); the graph indexes them.
+/// A FOON is kept in flat arrays (records.h): every string once in a label table, every
+/// distinct object node and motion node once, and each functional unit as a motion and a
+/// range of node indices. Nothing is lost: ids, markers, flags, times as written, the order
+/// of states, comments and sources are all kept, and unit(i) gives a unit back as read.
+///
+/// On top of the arrays, the index: distinct objects under the FOON's object model (nodes
+/// equal under the model share one object), and, built in one pass when first asked for,
+/// the producers and consumers of every object and the distinct inputs and outputs of
+/// every unit as contiguous ranges, and the Boost.Graph network of them. A FOON loaded
+/// from a pack file (pack.h) has its arrays and its index mapped from the file as they are.
 
-#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
-#include <unordered_map>
+#include <string_view>
 #include <vector>
 
+#include "foon/column.h"
 #include "foon/identity.h"
+#include "foon/label_table.h"
 #include "foon/model.h"
+#include "foon/records.h"
 
 namespace foon {
 
-enum class NodeKind { object, motion };
+enum class NodeKind : std::uint32_t { object, motion };
 
 /// Bundled vertex property: what the vertex is and where its data lives.
 struct NodeProperties {
   NodeKind kind = NodeKind::object;
-  std::size_t index = 0;  ///< into Foon::object(i) for objects, Foon::units() for motions
+  std::uint32_t index = 0;  ///< into Foon::object(i) for objects, the units for motions
 };
 
-// Edges in a vector rather than Boost's default list: one allocation per edge saved, and
-// edges are never removed.
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, NodeProperties,
-                                    boost::no_property, boost::no_property, boost::vecS>;
+/// Vertices are numbered as they first appear, unit by unit: the motion, then the new
+/// objects among its inputs, then among its outputs (so a drawing reads in FOON order).
+using Graph = boost::compressed_sparse_row_graph<boost::bidirectionalS, NodeProperties, boost::no_property,
+                                                 boost::no_property, std::uint32_t, std::uint32_t>;
 using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
 
-/// A FOON: its functional units as read, and the graph of them.
-///
-/// The graph and the object index are built when first asked for, and kept up to date
-/// from then on: a reader or a merger that only passes units along never pays for them.
+/// Indices into a FOON's units or objects, contiguous in memory.
+using Ids = std::span<const std::uint32_t>;
+
+class Pack;
+
+/// The ids of a range, copied (for comparing in tests, or keeping).
+inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.end()}; }
+
 class Foon {
  public:
   explicit Foon(ObjectModel model = ObjectModel::level3) : model_(model) {}
-  Foon(const Foon&) = default;
-  Foon& operator=(const Foon&) = default;
-  /// Boost 1.74's adjacency_list copies when moved; swapping it makes moves cheap.
-  Foon(Foon&& other) noexcept;
-  Foon& operator=(Foon&& other) noexcept;
 
   ObjectModel model() const { return model_; }
 
-  /// Appends a unit. Once the graph exists, indexing it costs O(its size): objects equal
-  /// under model() share one vertex. Duplicate units are not detected here (that is the
-  /// merger's job). Returns its index.
-  std::size_t add_unit(FunctionalUnit unit);
-  /// Appends many units at once (a merger's result: no copy, no regrowth).
-  void add_units(std::vector<FunctionalUnit> units);
-  const std::vector<FunctionalUnit>& units() const { return units_; }
-  /// Hands the units over (for a merger that changes them), leaving no unit here; the
-  /// comments stay.
-  std::vector<FunctionalUnit> release_units();
+  // ---- Building ----
 
-  std::size_t object_count() const { return index().objects.size(); }
-  /// The first node seen of distinct object i.
-  const ObjectNode& object(std::size_t i) const;
+  /// Appends a unit, given in the expanded form (its strings interned). Returns its index.
+  std::size_t add_unit(const FunctionalUnit& unit);
+  /// Appends a unit of stored nodes (the readers' fast path). Returns its index.
+  std::size_t add_unit(const UnitDraft& unit);
+  LabelId intern(std::string_view text) { return labels_.intern(text); }
+  /// The index of a node with this content, stored when new.
+  std::uint32_t intern_node(const NodeDraft& node);
+  std::uint32_t intern_motion(const MotionRecord& motion);
+  /// Adds one more place a unit was read (a merger's duplicate).
+  void add_source(std::size_t unit, const SourceRecord& source);
+  /// Readers keep where every node and state was read (unit(i) gives the lines back); a
+  /// merged FOON does not.
+  void keep_lines(bool keep) { keep_lines_ = keep; }
+  /// Gives back the room the arrays keep beyond their size (after building).
+  void shrink();
+
+  // ---- The compact form ----
+
+  const LabelTable& labels() const { return labels_; }
+  /// The text of a label; "" for no_label.
+  std::string_view text(LabelId id) const { return id == no_label ? std::string_view() : labels_[id]; }
+  std::size_t unit_count() const { return units_.size(); }
+  const UnitRecord& unit_record(std::size_t unit) const { return units_[unit]; }
+  Ids input_nodes(std::size_t unit) const { return unit_nodes_.span(units_[unit].nodes_begin, units_[unit].input_count); }
+  Ids output_nodes(std::size_t unit) const {
+    return unit_nodes_.span(units_[unit].nodes_begin + units_[unit].input_count, units_[unit].output_count);
+  }
+  const MotionRecord& motion(std::size_t unit) const { return motions_[units_[unit].motion]; }
+  std::size_t node_count() const { return nodes_.size(); }
+  const NodeRecord& node(std::uint32_t node) const { return nodes_[node]; }
+  std::span<const StateRecord> states(const NodeRecord& node) const {
+    return states_.span(node.states_begin, node.state_count);
+  }
+  /// A state's ingredients (empty when it has none: see StateRecord::ingredient_count).
+  std::span<const LabelId> ingredients(const StateRecord& state) const {
+    return state.ingredient_count == none ? std::span<const LabelId>()
+                                          : ingredients_.span(state.ingredients_begin, state.ingredient_count);
+  }
+  std::span<const LabelId> comments(std::size_t unit) const {
+    return comments_.span(units_[unit].comments_begin, units_[unit].comment_count);
+  }
+  std::span<const SourceRecord> sources(std::size_t unit) const;
+  /// Where the unit's motion, nodes (inputs, then outputs) and their states (in order)
+  /// were read; 0 and empty ranges when lines are not kept.
+  std::uint32_t motion_line(std::size_t unit) const { return unit < motion_lines_.size() ? motion_lines_[unit] : 0; }
+  Ids node_lines(std::size_t unit) const {
+    if (unit >= motion_lines_.size()) return {};
+    return node_lines_.span(units_[unit].nodes_begin, units_[unit].input_count + units_[unit].output_count);
+  }
+  Ids state_lines(std::size_t unit) const {
+    if (unit >= motion_lines_.size()) return {};
+    const std::uint32_t end = unit + 1 < state_line_begin_.size() ? state_line_begin_[unit + 1]
+                                                                   : static_cast<std::uint32_t>(state_lines_.size());
+    return state_lines_.span(state_line_begin_[unit], end - state_line_begin_[unit]);
+  }
+
+  // ---- The expanded form (allocates: for a few units at a time) ----
+
+  FunctionalUnit unit(std::size_t unit) const;
+  /// Every unit expanded (a copy of the whole FOON as strings: for tests and small files).
+  std::vector<FunctionalUnit> all_units() const;
+  ObjectNode expand_node(std::uint32_t node) const;
+  MotionNode expand_motion(std::size_t unit) const;
+
+  // ---- Objects under the model, and the graph ----
+
+  std::size_t object_count() const;
+  /// The first node seen of distinct object i, expanded.
+  ObjectNode object(std::size_t i) const { return expand_node(object_node(i)); }
+  std::uint32_t object_node(std::size_t i) const {
+    identify_all();
+    return object_nodes_[i];
+  }
+  /// The distinct object a stored node is (new objects are numbered in the order asked).
+  std::uint32_t object_of_node(std::uint32_t node) const;
   std::optional<std::size_t> find_object(const ObjectNode& object) const;
-  std::optional<std::size_t> find_object_by_key(const std::string& key) const;
+  /// An object given in the assignment's model (kitchens, goals).
+  std::optional<std::size_t> find_object(const AssignmentObject& object) const;
 
-  /// Distinct objects a unit takes and makes, in the order written (repeats removed).
-  std::vector<std::size_t> unit_inputs(std::size_t unit) const;
-  std::vector<std::size_t> unit_outputs(std::size_t unit) const;
-  /// Units that output object i, in insertion order.
-  std::vector<std::size_t> producers(std::size_t object) const;
-  /// Units that take object i as an input, in insertion order.
-  std::vector<std::size_t> consumers(std::size_t object) const;
+  /// Distinct objects a unit takes and makes, in the order written.
+  Ids unit_inputs(std::size_t unit) const;
+  Ids unit_outputs(std::size_t unit) const;
+  /// Units that output object i, in FOON order.
+  Ids producers(std::size_t object) const;
+  /// Units that take object i as an input, in FOON order.
+  Ids consumers(std::size_t object) const;
 
-  const Graph& graph() const { return index().graph; }
-  Vertex object_vertex(std::size_t object) const { return index().object_vertices[object]; }
-  Vertex motion_vertex(std::size_t unit) const { return index().motion_vertices[unit]; }
+  /// The Boost.Graph network: input object → motion → output object.
+  const Graph& graph() const;
+  Vertex object_vertex(std::size_t object) const;
+  Vertex motion_vertex(std::size_t unit) const;
+
+  /// The label lower-cased and right-trimmed (the assignment model's spelling), interned.
+  LabelId lowered(LabelId label) const;
 
   /// Comment lines before the first unit ("# Source:\t<url>", "# Date created:\t...").
   std::vector<std::string> header_comments;
@@ -82,34 +162,67 @@ class Foon {
   /// Whether a '//' line opens the units (most files have one; some start with an object).
   bool leading_separator = true;
 
- private:
-  /// Where the first node of a distinct object stands among the units.
-  struct ObjectPlace {
-    std::size_t unit;
-    bool output;
-    std::size_t position;
-  };
-  struct Index {
-    Graph graph;
-    std::vector<ObjectPlace> objects;
-    std::vector<Vertex> object_vertices;
-    std::vector<Vertex> motion_vertices;
-    std::unordered_map<std::string, std::size_t> by_key;
-    std::string key_buffer;  // reused from object to object
-  };
+  /// Bytes of memory the arrays and the index hold.
+  std::size_t memory_bytes() const;
 
-  /// The indices (into objects or units) at the other end of a vertex's in- or out-edges.
-  std::vector<std::size_t> sources_of(Vertex vertex) const;
-  std::vector<std::size_t> targets_of(Vertex vertex) const;
-  /// The index, extended first to the units added since it was last used.
-  const Index& index() const;
-  void index_unit(std::size_t unit) const;
-  std::size_t intern_object(std::size_t unit, bool output, std::size_t position) const;
+ private:
+  friend class Pack;
+
+/// The ids of a range, copied (for comparing in tests, or keeping).
+inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.end()}; }
+
+  /// The key of a node under the model, as integers; equal keys, equal objects.
+  void object_key_of(const NodeRecord& node, std::span<const StateRecord> states, const LabelId* ingredients,
+                     std::vector<std::uint32_t>& key) const;
+  std::optional<std::size_t> find_object_by_key(const std::vector<std::uint32_t>& key) const;
+  void identify_all() const;
+  void build_index() const;
+  void merge_extra_sources() const;
 
   ObjectModel model_;
-  std::vector<FunctionalUnit> units_;
-  mutable Index index_;
+  bool keep_lines_ = false;
+
+  // The FOON itself.
+  mutable LabelTable labels_;  // mutable: lowered() adds lower-cased spellings
+  Column<NodeRecord> nodes_;
+  Column<StateRecord> states_;
+  Column<LabelId> ingredients_;
+  Column<MotionRecord> motions_;
+  Column<UnitRecord> units_;
+  Column<std::uint32_t> unit_nodes_;
+  Column<LabelId> comments_;
+  mutable Column<std::uint32_t> source_begin_;  // a unit's sources: [begin[u], begin[u+1])
+  mutable Column<SourceRecord> sources_;
+  mutable std::vector<std::pair<std::uint32_t, SourceRecord>> extra_sources_;  // added to kept units
+
+  // Where each part was read (when keep_lines_).
+  Column<std::uint32_t> motion_lines_, node_lines_, state_line_begin_, state_lines_;
+
+  // Hash tables for interning nodes and motions (index + 1 a slot; rebuilt when empty).
+  Column<std::uint32_t> node_slots_, motion_slots_;
+
+  // The index: distinct objects.
+  mutable Column<LabelId> lowered_;             // label -> its lowered label, or none
+  mutable Column<std::uint32_t> node_objects_;  // node -> object, or none
+  mutable Column<std::uint32_t> object_nodes_;  // object -> its first node
+  mutable Column<std::uint32_t> object_slots_;  // hash table of objects by key
+  mutable std::size_t identified_units_ = 0;
+  mutable std::vector<std::uint32_t> key_, other_key_, parts_;  // reused buffers
+  mutable std::vector<std::size_t> part_begin_, order_;
+
+  // The index: ranges, built in one pass (for indexed_units_ units).
+  mutable Column<std::uint32_t> unit_object_begin_;  // 2 a unit: inputs at 2u, outputs at 2u+1
+  mutable Column<std::uint32_t> unit_objects_;
+  mutable Column<std::uint32_t> producer_begin_, producers_;
+  mutable Column<std::uint32_t> consumer_begin_, consumers_;
   mutable std::size_t indexed_units_ = 0;
+  mutable bool indexed_ = false;
+
+  mutable std::shared_ptr<const Graph> graph_;
+  mutable std::vector<Vertex> object_vertices_, motion_vertices_;
+  mutable std::size_t graphed_units_ = 0;
+
+  std::shared_ptr<const void> mapping_;  // the pack file the views point into
 };
 
 }  // namespace foon

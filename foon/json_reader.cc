@@ -16,7 +16,9 @@ using nlohmann::json;
 class JsonReader {
  public:
   JsonReader(std::string_view text, const std::string& file_name, ObjectModel model)
-      : text_(text), file_(file_name), video_(video_id_of(file_name)), result_{Foon(model), Format::json, {}} {}
+      : text_(text), file_(file_name), video_(video_id_of(file_name)), result_{Foon(model), Format::json, {}} {
+    result_.foon.keep_lines(true);
+  }
 
   ReadResult read() {
     json document;

@@ -108,12 +108,11 @@ std::string write_json(const Foon& foon) {
   };
   if (!foon.header_comments.empty()) member("header_comments", foon.header_comments, false);
   out += "  \"functional_units\": [";
-  const auto& units = foon.units();
-  for (std::size_t i = 0; i < units.size(); ++i) {
+  for (std::size_t i = 0; i < foon.unit_count(); ++i) {
     out += i == 0 ? "\n" : ",\n";
-    append_nested(out, unit_json(units[i]), indent, 2);
+    append_nested(out, unit_json(foon.unit(i)), indent, 2);
   }
-  out += units.empty() ? "]" : "\n  ]";
+  out += foon.unit_count() == 0 ? "]" : "\n  ]";
   if (!foon.trailing_comments.empty()) {
     out += ",\n";
     member("trailing_comments", foon.trailing_comments, true);
@@ -126,12 +125,11 @@ std::string write_json(const Foon& foon) {
 
 std::string write_json_lab(const Foon& foon) {
   constexpr int indent = 4;
-  const auto& units = foon.units();
-  if (units.empty()) return "[]\n";
+  if (foon.unit_count() == 0) return "[]\n";
   std::string out = "[";
-  for (std::size_t i = 0; i < units.size(); ++i) {
+  for (std::size_t i = 0; i < foon.unit_count(); ++i) {
     out += i == 0 ? "\n" : ",\n";
-    append_nested(out, lab_unit_json(units[i]), indent, 1);
+    append_nested(out, lab_unit_json(foon.unit(i)), indent, 1);
   }
   out += "\n]\n";
   return out;

@@ -46,7 +46,11 @@ constexpr std::size_t max_errors = 20;
 class TextReader {
  public:
   TextReader(const std::string& file_name, ObjectModel model)
-      : file_(file_name), video_(video_id_of(file_name)), result_{Foon(model), Format::idless, {}} {}
+      : file_(file_name), video_(video_id_of(file_name)), result_{Foon(model), Format::idless, {}} {
+    result_.foon.keep_lines(true);
+    file_label_ = result_.foon.intern(file_);
+    video_label_ = result_.foon.intern(video_);
+  }
 
   ReadResult read(std::string_view content) {
     if (content.substr(0, 3) == "\xEF\xBB\xBF") content.remove_prefix(3);
@@ -73,15 +77,15 @@ class TextReader {
     }
     finish_unit();
     result_.foon.trailing_comments = std::move(pending_comments_);
-    result_.foon.leading_separator = saw_leading_separator_ || result_.foon.units().empty();
+    result_.foon.leading_separator = saw_leading_separator_ || result_.foon.unit_count() == 0;
     if (saw_ids_) {
       result_.format = Format::lab;
-    } else if (saw_flags_or_times_ || result_.foon.units().empty()) {
+    } else if (saw_flags_or_times_ || result_.foon.unit_count() == 0) {
       result_.format = Format::idless;
     } else {
       result_.format = Format::assignment;
     }
-    if (result_.foon.units().empty() && count_errors(result_.diagnostics) == 0) {
+    if (result_.foon.unit_count() == 0 && count_errors(result_.diagnostics) == 0) {
       warn(0, 0, "the file holds no functional unit");
     }
     return std::move(result_);
@@ -134,26 +138,35 @@ class TextReader {
     if (unit_started_) return;
     unit_started_ = true;
     started_any_unit_ = true;
-    unit_ = FunctionalUnit{};
-    unit_.comments_before = std::move(pending_comments_);
+    draft_.clear();
+    for (const auto& comment : pending_comments_) draft_.comments.push_back(result_.foon.intern(comment));
     pending_comments_.clear();
-    unit_.sources.push_back({file_, number, video_});
+    draft_.sources.push_back({file_label_, video_label_, number});
     has_motion_ = false;
-    current_object_ = nullptr;
+    has_node_ = false;
   }
 
+  /// The object being read is complete: it is stored, and the unit refers to it.
+  void finish_node() {
+    if (!has_node_) return;
+    has_node_ = false;
+    draft_.nodes.push_back(result_.foon.intern_node(node_));
+  }
+
+  LabelId intern(std::string_view text) { return result_.foon.intern(text); }
+
   /// The id after the line's kind letter: none, or a number.
-  std::optional<long> read_id(const Fields& fields, std::size_t number, const char* kind) {
-    const std::string digits(fields.text[0].substr(1));
-    if (digits.empty()) return std::nullopt;
+  std::int64_t read_id(const Fields& fields, std::size_t number, const char* kind) {
+    const std::string_view digits = fields.text[0].substr(1);
+    if (digits.empty()) return no_id;
     saw_ids_ = true;
     const bool numeric = digits.size() < 12 &&
         std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); });
     if (!numeric) {
-      error(number, 2, std::string(kind) + " id '" + digits + "' is not a number");
-      return std::nullopt;
+      error(number, 2, std::string(kind) + " id '" + std::string(digits) + "' is not a number");
+      return no_id;
     }
-    return std::stol(digits);
+    return std::stol(std::string(digits));
   }
 
   /// The label field of an O, S or M line; nullopt (reported) when it is missing or blank.
@@ -166,39 +179,39 @@ class TextReader {
 
   void read_object(const Fields& fields, std::size_t number) {
     start_unit_if_needed(number);
-    ObjectNode object;
-    object.line = number;
+    finish_node();
+    node_.clear();
+    has_node_ = true;
+    NodeRecord& object = node_.node;
+    draft_.node_lines.push_back(static_cast<std::uint32_t>(number));
     object.id = read_id(fields, number, "object");
-    if (const auto label = label_field(fields, number, "object")) object.label = *label;
+    const auto label = label_field(fields, number, "object");
+    object.label = intern(label ? *label : std::string_view());
     if (fields.size() >= 3) {
       saw_flags_or_times_ = true;
-      const std::string flag(fields.text[2]);
+      const std::string_view flag = fields.text[2];
       if (flag == "0" || flag == "1") {
         object.motion_flag = flag[0] - '0';
       } else if (!flag.empty() && flag.size() < 6 && flag.find_first_not_of("0123456789") == std::string::npos &&
-                 std::stoi(flag) <= 1) {
+                 std::stoi(std::string(flag)) <= 1) {
         object.motion_flag = flag.back() - '0';
         warn(number, fields.column[2],
-             "the motion identifier '" + flag + "' is read as " + std::string(1, flag.back()));
+             "the motion identifier '" + std::string(flag) + "' is read as " + std::string(1, flag.back()));
       } else {
-        error(number, fields.column[2], "the motion identifier must be 0 or 1, not '" + flag + "'");
+        error(number, fields.column[2], "the motion identifier must be 0 or 1, not '" + std::string(flag) + "'");
       }
     }
-    if (fields.size() >= 4) object.marker = std::string(fields.text[3]);
+    if (fields.size() >= 4 && !fields.text[3].empty()) object.marker = intern(fields.text[3]);
     if (fields.size() > 4) {
       error(number, fields.column[4],
             "object line has " + std::to_string(fields.size()) + " fields; expected at most 4 (O, label, flag, marker)");
     }
-    auto& side = has_motion_ ? unit_.outputs : unit_.inputs;
-    side.push_back(std::move(object));
-    current_object_ = &side.back();
   }
 
   void read_state(const Fields& fields, std::size_t number) {
-    State state;
-    state.line = number;
+    StateRecord state;
     state.id = read_id(fields, number, "state");
-    if (current_object_ == nullptr) {
+    if (!has_node_) {
       error(number, 1,
             has_motion_ && unit_started_ ? "state line after the motion line belongs to no object"
                                          : "state line before any object");
@@ -206,9 +219,9 @@ class TextReader {
     }
     const auto label = label_field(fields, number, "state");
     if (!label) return;
-    state.label = *label;
+    state.label = intern(*label);
     if (fields.size() >= 3) {
-      const std::string extra(fields.text[2]);
+      const std::string_view extra = fields.text[2];
       const std::size_t column = fields.column[2];
       if (extra.empty()) {
         error(number, column, "a state's third field is empty");
@@ -216,20 +229,30 @@ class TextReader {
       }
       if (extra.front() == '[') {
         if (extra.back() != ']' || extra.size() < 2) {
-          error(number, column, "unclosed '[' in related object '" + extra + "'");
+          error(number, column, "unclosed '[' in related object '" + std::string(extra) + "'");
           return;
         }
-        state.related_object = extra.substr(1, extra.size() - 2);
+        state.related = intern(extra.substr(1, extra.size() - 2));
       } else if (extra.front() == '{') {
         if (extra.back() != '}' || extra.size() < 2) {
-          error(number, column, "unclosed '{' in ingredients '" + extra + "'");
+          error(number, column, "unclosed '{' in ingredients '" + std::string(extra) + "'");
           return;
         }
-        const std::string inside = extra.substr(1, extra.size() - 2);
-        state.ingredients = inside.empty() ? std::vector<std::string>{} : split(inside, ',');
+        const std::string_view inside = extra.substr(1, extra.size() - 2);
+        state.ingredients_begin = static_cast<std::uint32_t>(node_.ingredients.size());
+        if (!inside.empty()) {
+          std::size_t start = 0;
+          while (true) {  // split on ',', nothing trimmed: "a,,b" is three ingredients
+            const auto comma = inside.find(',', start);
+            node_.ingredients.push_back(intern(inside.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+            if (comma == std::string_view::npos) break;
+            start = comma + 1;
+          }
+        }
+        state.ingredient_count = static_cast<std::uint32_t>(node_.ingredients.size() - state.ingredients_begin);
       } else {
         error(number, column,
-              "a state's third field must be [related object] or {ingredients}, not '" + extra + "'");
+              "a state's third field must be [related object] or {ingredients}, not '" + std::string(extra) + "'");
         return;
       }
     }
@@ -237,66 +260,74 @@ class TextReader {
       error(number, fields.column[3],
             "state line has " + std::to_string(fields.size()) + " fields; expected at most 3");
     }
-    current_object_->states.push_back(std::move(state));
+    node_.states.push_back(state);
+    draft_.state_lines.push_back(static_cast<std::uint32_t>(number));
   }
 
   void read_motion(const Fields& fields, std::size_t number) {
     start_unit_if_needed(number);
+    finish_node();
     if (has_motion_) {
       warn(number, 1,
            "second motion line in one functional unit (the first is on line " + std::to_string(motion_line_) +
                "); a '//' is probably missing: this line is not read and the objects after it are outputs "
                "of the first motion");
-      current_object_ = nullptr;
       return;
     }
     has_motion_ = true;
     motion_line_ = number;
-    current_object_ = nullptr;
-    MotionNode& motion = unit_.motion;
-    motion.line = number;
+    draft_.input_count = static_cast<std::uint32_t>(draft_.nodes.size());
+    MotionRecord& motion = draft_.motion;
+    draft_.motion_line = static_cast<std::uint32_t>(number);
     motion.id = read_id(fields, number, "motion");
-    if (const auto label = label_field(fields, number, "motion")) {
-      motion.label = *label;
-      if (motion.label.size() > 1 && motion.label.back() == '*') {
-        motion.composite = true;
-        motion.label.pop_back();
+    std::string_view label;
+    if (const auto field = label_field(fields, number, "motion")) {
+      label = *field;
+      if (label.size() > 1 && label.back() == '*') {
+        motion.composite = 1;
+        label.remove_suffix(1);
         saw_flags_or_times_ = true;  // the assignment's files have no '*' either
       }
     }
+    motion.label = intern(label);
     std::size_t next = 2;
     if (fields.size() > 2) {
       saw_flags_or_times_ = true;
-      const std::string first(fields.text[2]);
+      const std::string_view first = fields.text[2];
       if (!first.empty() && first.front() == '<') {
         if (first.back() != '>') {
-          warn(number, fields.column[2], "motion time '" + first + "' has no closing '>'");
+          warn(number, fields.column[2], "motion time '" + std::string(first) + "' has no closing '>'");
         }
-        motion.time_fields = {first};
+        motion.times[0] = intern(first);
+        motion.time_count = 1;
         next = 3;
       } else if (fields.size() == 3) {
-        motion.time_fields = {first};
+        motion.times[0] = intern(first);
+        motion.time_count = 1;
         next = 3;
       } else {
-        motion.time_fields = {first, std::string(fields.text[3])};
+        motion.times[0] = intern(first);
+        motion.times[1] = intern(fields.text[3]);
+        motion.time_count = 2;
         next = 4;
       }
     }
     if (fields.size() > next) read_actor_and_rate(fields, next, number, motion);
   }
 
-  void read_actor_and_rate(const Fields& fields, std::size_t at, std::size_t number, MotionNode& motion) {
-    motion.actor = std::string(fields.text[at]);
-    if (motion.actor != "robot" && motion.actor != "human") {
-      error(number, fields.column[at], "the actor must be 'robot' or 'human', not '" + motion.actor + "'");
+  void read_actor_and_rate(const Fields& fields, std::size_t at, std::size_t number, MotionRecord& motion) {
+    const std::string_view actor = fields.text[at];
+    motion.actor = actor.empty() ? no_label : intern(actor);
+    if (actor != "robot" && actor != "human") {
+      error(number, fields.column[at], "the actor must be 'robot' or 'human', not '" + std::string(actor) + "'");
     }
     if (fields.size() > at + 1) {
-      motion.success_rate = std::string(fields.text[at + 1]);
+      const std::string rate_text(fields.text[at + 1]);
+      if (!rate_text.empty()) motion.success_rate = intern(rate_text);
       char* end = nullptr;
-      const double rate = std::strtod(motion.success_rate.c_str(), &end);
-      if (end == motion.success_rate.c_str() || *end != '\0' || rate < 0 || rate > 1) {
-        error(number, fields.column[at + 1],
-              "the success rate must be a number from 0 to 1, not '" + motion.success_rate + "'");
+      const double rate = std::strtod(rate_text.c_str(), &end);
+      if (end == rate_text.c_str() || *end != '\0' || rate < 0 || rate > 1) {
+        error(number, fields.column[at + 1], "the success rate must be a number from 0 to 1, not '" + rate_text + "'");
       }
     }
     if (fields.size() > at + 2) {
@@ -309,31 +340,33 @@ class TextReader {
   // without a word.
   void finish_unit() {
     if (!unit_started_) return;
+    finish_node();
     unit_started_ = false;
-    current_object_ = nullptr;
-    const std::size_t line = unit_.sources.front().line;
+    const std::size_t line = draft_.sources.front().line;
     if (!has_motion_) {
-      warn(line, 0, "functional unit has no motion line; its " + std::to_string(unit_.inputs.size()) +
+      warn(line, 0, "functional unit has no motion line; its " + std::to_string(draft_.nodes.size()) +
                         " object(s) are not read");
       return;
     }
-    if (unit_.inputs.empty()) warn(line, 0, "functional unit has no input object");
-    if (unit_.outputs.empty()) warn(line, 0, "functional unit has no output object");
-    result_.foon.add_unit(std::move(unit_));
+    if (draft_.input_count == 0) warn(line, 0, "functional unit has no input object");
+    if (draft_.nodes.size() == draft_.input_count) warn(line, 0, "functional unit has no output object");
+    result_.foon.add_unit(draft_);
   }
 
   std::string file_;
   std::string video_;
   Fields fields_;  // reused from line to line
   ReadResult result_;
-  FunctionalUnit unit_;
+  LabelId file_label_ = 0, video_label_ = 0;
+  UnitDraft draft_;  // the unit being read
+  NodeDraft node_;   // the object being read
+  bool has_node_ = false;
   bool unit_started_ = false;
   std::size_t errors_ = 0;
   std::size_t faulty_line_ = 0;  // the last line with a byte that is not text
   bool started_any_unit_ = false;
   bool has_motion_ = false;
   std::size_t motion_line_ = 0;
-  ObjectNode* current_object_ = nullptr;
   std::vector<std::string> pending_comments_;
   bool saw_ids_ = false;
   bool saw_leading_separator_ = false;

@@ -1,4 +1,4 @@
-#include <sstream>
+// The FOON text writer: every dialect, from the compact arrays (nothing is expanded).
 
 #include "foon/identity.h"
 #include "foon/text_util.h"
@@ -10,92 +10,156 @@ namespace {
 
 class TextWriter {
  public:
-  TextWriter(Format format, const WriteOptions& options)
-      : format_(format),
+  TextWriter(const Foon& foon, Format format, const WriteOptions& options)
+      : foon_(foon),
+        format_(format),
         end_of_line_(options.crlf ? "\r\n" : "\n"),
         vocabulary_(options.vocabulary ? options.vocabulary : &own_vocabulary_) {}
 
-  std::string write(const Foon& foon) {
-    for (const auto& comment : foon.header_comments) line(comment);
-    if (foon.leading_separator) line("//");
-    for (const auto& unit : foon.units()) {
-      for (const auto& comment : unit.comments_before) line(comment);
-      for (const auto& input : unit.inputs) object(input);
-      motion(unit.motion);
-      for (const auto& output : unit.outputs) object(output);
+  std::string write() {
+    for (const auto& comment : foon_.header_comments) line(comment);
+    if (foon_.leading_separator) line("//");
+    for (std::size_t unit = 0; unit < foon_.unit_count(); ++unit) {
+      for (const LabelId comment : foon_.comments(unit)) line(text(comment));
+      for (const auto node : foon_.input_nodes(unit)) object(foon_.node(node));
+      motion(foon_.motion(unit));
+      for (const auto node : foon_.output_nodes(unit)) object(foon_.node(node));
       line("//");
     }
-    for (const auto& comment : foon.trailing_comments) line(comment);
-    return std::move(out_).str();
+    for (const auto& comment : foon_.trailing_comments) line(comment);
+    return std::move(out_);
   }
 
  private:
-  void line(const std::string& text) { out_ << text << end_of_line_; }
+  std::string_view text(LabelId id) const { return foon_.text(id); }
+  void line(std::string_view text) {
+    out_ += text;
+    out_ += end_of_line_;
+  }
+  void end_line() { out_ += end_of_line_; }
 
-  std::string id(VocabularyKind kind, const std::optional<long>& written, const std::string& label) {
-    if (format_ != Format::lab) return "";
-    return std::to_string(written ? *written : vocabulary_->assign(kind, label));
+  /// The kind letter and, in the lab dialect, the id: the one written, else the
+  /// vocabulary's for the label.
+  void kind_and_id(char kind, VocabularyKind vocabulary, std::int64_t written, LabelId label) {
+    out_ += kind;
+    if (format_ != Format::lab) return;
+    out_ += std::to_string(written != no_id ? written : vocabulary_->assign(vocabulary, std::string(text(label))));
   }
 
-  void object(const ObjectNode& node) {
+  void object(const NodeRecord& node) {
     if (format_ == Format::assignment) {
       assignment_object(node);
       return;
     }
     // What was not written (no flag in the assignment's files) is not invented, so that
     // every file writes back as it was read.
-    std::string text = "O" + id(VocabularyKind::object, node.id, node.label) + "\t" + node.label;
-    if (node.motion_flag || !node.marker.empty()) text += "\t" + std::to_string(node.motion_flag.value_or(0));
-    if (!node.marker.empty()) text += "\t" + node.marker;
-    line(text);
-    for (const auto& state : node.states) {
-      std::string s = "S" + id(VocabularyKind::state, state.id, state.label) + "\t" + state.label;
-      if (state.related_object) s += "\t[" + *state.related_object + "]";
-      if (state.ingredients) s += "\t{" + join(*state.ingredients, ",") + "}";
-      line(s);
+    kind_and_id('O', VocabularyKind::object, node.id, node.label);
+    out_ += '\t';
+    out_ += text(node.label);
+    if (node.motion_flag >= 0 || node.marker != no_label) {
+      out_ += '\t';
+      out_ += std::to_string(node.motion_flag >= 0 ? node.motion_flag : 0);
+    }
+    if (node.marker != no_label) {
+      out_ += '\t';
+      out_ += text(node.marker);
+    }
+    end_line();
+    for (const auto& state : foon_.states(node)) {
+      kind_and_id('S', VocabularyKind::state, state.id, state.label);
+      out_ += '\t';
+      out_ += text(state.label);
+      if (state.related != no_label) {
+        out_ += "\t[";
+        out_ += text(state.related);
+        out_ += ']';
+      }
+      if (state.ingredient_count != none) {
+        out_ += "\t{";
+        ingredients(state);
+        out_ += '}';
+      }
+      end_line();
+    }
+  }
+
+  void ingredients(const StateRecord& state) {
+    bool first = true;
+    for (const LabelId ingredient : foon_.ingredients(state)) {
+      if (!first) out_ += ',';
+      first = false;
+      out_ += text(ingredient);
     }
   }
 
   /// The course's layout of an object in its model (plain states, then the ingredients,
   /// then the container), with the text as written: the model's lower-casing is for
   /// comparing, not for writing.
-  void assignment_object(const ObjectNode& node) {
-    line("O\t" + node.label);
-    for (const auto& state : node.states) {
-      if (state.is_plain()) line("S\t" + state.label);
+  void assignment_object(const NodeRecord& node) {
+    out_ += "O\t";
+    line(text(node.label));
+    const StateRecord* with_ingredients = nullptr;
+    const StateRecord* with_container = nullptr;
+    for (const auto& state : foon_.states(node)) {
+      if (state.ingredient_count != none) {
+        with_ingredients = &state;
+      } else if (state.related != no_label) {
+        with_container = &state;
+      } else {
+        out_ += "S\t";
+        line(text(state.label));
+      }
     }
-    const AssignmentExtras extras = assignment_extras(node);
-    if (extras.ingredients) line("S\tcontains\t{" + join(*extras.ingredients, ",") + "}");
-    if (extras.container) line("S\tin\t[" + *extras.container + "]");
+    if (with_ingredients) {
+      out_ += "S\tcontains\t{";
+      ingredients(*with_ingredients);
+      line("}");
+    }
+    if (with_container) {
+      out_ += "S\tin\t[";
+      out_ += text(with_container->related);
+      line("]");
+    }
   }
 
-  void motion(const MotionNode& node) {
+  void motion(const MotionRecord& node) {
     if (format_ == Format::assignment) {
-      line("M\t" + node.label);
+      out_ += "M\t";
+      line(text(node.label));
       return;
     }
-    std::string text = "M" + id(VocabularyKind::motion, node.id, node.label) + "\t" + node.label +
-                       (node.composite ? "*" : "");
-    for (const auto& field : node.time_fields) text += "\t" + field;
-    if (!node.actor.empty() || !node.success_rate.empty()) {
-      if (node.time_fields.empty()) text += format_ == Format::lab ? "\tAssumed\tAssumed" : "\t<Assumed>";
-      text += "\t" + node.actor;
+    kind_and_id('M', VocabularyKind::motion, node.id, node.label);
+    out_ += '\t';
+    out_ += text(node.label);
+    if (node.composite) out_ += '*';
+    for (std::size_t i = 0; i < node.time_count; ++i) {
+      out_ += '\t';
+      out_ += text(node.times[i]);
     }
-    if (!node.success_rate.empty()) text += "\t" + node.success_rate;
-    line(text);
+    if (node.actor != no_label || node.success_rate != no_label) {
+      if (node.time_count == 0) out_ += format_ == Format::lab ? "\tAssumed\tAssumed" : "\t<Assumed>";
+      out_ += '\t';
+      out_ += text(node.actor);
+    }
+    if (node.success_rate != no_label) {
+      out_ += '\t';
+      out_ += text(node.success_rate);
+    }
+    end_line();
   }
 
+  const Foon& foon_;
   Format format_;
   std::string end_of_line_;
   Vocabulary own_vocabulary_;
   Vocabulary* vocabulary_;
-  std::ostringstream out_;
+  std::string out_;
 };
 
 }  // namespace
 
 std::string write_text(const Foon& foon, Format format, const WriteOptions& options) {
-  return TextWriter(format, options).write(foon);
+  return TextWriter(foon, format, options).write();
 }
 
 std::string write_foon(const Foon& foon, Format format, const WriteOptions& options) {

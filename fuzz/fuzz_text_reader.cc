@@ -17,11 +17,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (foon::count_errors(first.diagnostics) > 0) return 0;
   const std::string written = foon::write_foon(first.foon, first.format);
   const foon::ReadResult second = foon::read_text(written, "again.txt");
-  if (second.foon.units().size() != first.foon.units().size()) std::abort();
+  if (second.foon.unit_count() != first.foon.unit_count()) std::abort();
   const auto model = first.format == foon::Format::assignment ? foon::ObjectModel::assignment : foon::ObjectModel::level3;
-  for (std::size_t i = 0; i < first.foon.units().size(); ++i) {
-    const auto& a = first.foon.units()[i];
-    const auto& b = second.foon.units()[i];
+  for (std::size_t i = 0; i < first.foon.unit_count(); ++i) {
+    const auto& a = first.foon.unit(i);
+    const auto& b = second.foon.unit(i);
     if (foon::unit_key(a, model) != foon::unit_key(b, model) ||
         a.motion.time_fields != b.motion.time_fields || a.motion.composite != b.motion.composite) {
       std::abort();

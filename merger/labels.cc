@@ -10,22 +10,6 @@
 
 namespace foon::merge {
 
-void for_each_label(FunctionalUnit& unit, const std::function<void(LabelUse)>& visit) {
-  auto visit_object = [&](ObjectNode& object) {
-    visit({LabelKind::object, object.label, &object.id, object.line});
-    for (auto& state : object.states) {
-      visit({LabelKind::state, state.label, &state.id, state.line});
-      if (state.related_object) visit({LabelKind::object, *state.related_object, nullptr, state.line});
-      if (state.ingredients) {
-        for (auto& ingredient : *state.ingredients) visit({LabelKind::object, ingredient, nullptr, state.line});
-      }
-    }
-  };
-  for (auto& input : unit.inputs) visit_object(input);
-  visit({LabelKind::motion, unit.motion.label, &unit.motion.id, unit.motion.line});
-  for (auto& output : unit.outputs) visit_object(output);
-}
-
 namespace {
 /// True when normalising would not change the label (most labels): no capital, no blank
 /// at either end, no blank but single spaces inside.
@@ -64,21 +48,6 @@ std::vector<Diagnostic> ChangeLog::notes() const {
     notes.push_back({change.file, change.line, 0, Severity::note, std::move(message)});
   }
   return notes;
-}
-
-void normalise_unit(FunctionalUnit& unit, const std::string& file, ChangeLog& log) {
-  for_each_label(unit, [&](LabelUse use) {
-    const bool starred = use.kind == LabelKind::motion && !use.label.empty() && use.label.back() == '*';
-    if (!starred && is_normal(use.label)) return;
-    std::string fixed = normalised_label(use.label);
-    if (use.kind == LabelKind::motion && fixed.size() > 1 && fixed.back() == '*') {
-      fixed = std::string(rtrim(std::string_view(fixed).substr(0, fixed.size() - 1)));
-      unit.motion.composite = true;
-    }
-    if (fixed == use.label) return;
-    log.record(use.kind, use.label, fixed, "normalised", file, use.line);
-    use.label = std::move(fixed);
-  });
 }
 
 const std::map<std::string, std::string>& LabelRules::map(LabelKind kind) const {
@@ -180,18 +149,6 @@ LabelRules read_label_rules(const std::string& path, std::vector<Diagnostic>& di
     }
   }
   return rules;
-}
-
-void apply_rules(FunctionalUnit& unit, const LabelRules& rules, const std::string& file, ChangeLog& log) {
-  if (rules.empty()) return;
-  for_each_label(unit, [&](LabelUse use) {
-    const auto& map = rules.map(use.kind);
-    const auto it = map.find(use.label);
-    if (it == map.end()) return;
-    log.record(use.kind, use.label, it->second, "reconciled (" + rules.file + ")", file, use.line);
-    use.label = it->second;
-    if (use.id) use.id->reset();
-  });
 }
 
 }  // namespace foon::merge

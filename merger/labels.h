@@ -3,7 +3,6 @@
 /// their spelling, and a reconciliation file that maps variants to one canonical label.
 /// Every change is logged, so the merger can say exactly what it did.
 
-#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,18 +16,6 @@ namespace foon::merge {
 
 /// Objects include related objects ("in [bowl]") and ingredients ("{salt}").
 using LabelKind = VocabularyKind;
-
-/// One label somewhere in a unit. id points to the node's id for labels written on their
-/// own line (objects, states, motions); related objects and ingredients have none (null).
-struct LabelUse {
-  LabelKind kind;
-  std::string& label;
-  std::optional<long>* id;
-  std::size_t line;
-};
-
-/// Calls visit for every label of the unit, in the order they are written.
-void for_each_label(FunctionalUnit& unit, const std::function<void(LabelUse)>& visit);
 
 /// Trim, collapse inner blanks, lower-case.
 std::string normalised_label(std::string_view label);
@@ -57,10 +44,6 @@ class ChangeLog {
   std::size_t occurrences_ = 0;
 };
 
-/// Normalises every label of the unit (and reads a trailing '*' left on a motion label
-/// after trimming as the composite flag).
-void normalise_unit(FunctionalUnit& unit, const std::string& file, ChangeLog& log);
-
 /// A reconciliation file's maps: variant label → canonical label, per kind.
 struct LabelRules {
   std::map<std::string, std::string> objects, states, motions;
@@ -73,9 +56,5 @@ struct LabelRules {
 /// Reads a YAML file with the maps "objects", "states" and "motions". Keys and values are
 /// normalised as labels are. Problems are diagnostics with line and column.
 LabelRules read_label_rules(const std::string& path, std::vector<Diagnostic>& diagnostics);
-
-/// Replaces every label the rules map (once: the rules are not applied to their results).
-/// A renamed label loses its id: the id belonged to the old label.
-void apply_rules(FunctionalUnit& unit, const LabelRules& rules, const std::string& file, ChangeLog& log);
 
 }  // namespace foon::merge

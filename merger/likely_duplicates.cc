@@ -76,19 +76,14 @@ bool likely_same(const std::string& a, std::size_t a_uses, const std::string& b,
 
 }  // namespace
 
-void LabelCensus::count(LabelKind kind, const std::string& label, const std::string& file, std::size_t line) {
-  auto [it, inserted] = uses_[static_cast<int>(kind)].try_emplace(label);
-  if (inserted) {
-    it->second.file = file;
-    it->second.line = line;
-  }
-  ++it->second.count;
-}
-
 std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates() const {
   std::vector<Pair> pairs;
   for (int k = 0; k < 3; ++k) {
-    const auto& uses = uses_[k];
+    std::unordered_map<std::string, Use> uses;
+    for (LabelId id = 0; id < by_id_[k].size(); ++id) {
+      const IdUse& use = by_id_[k][id];
+      if (use.count > 0) uses.emplace(labels_[id], Use{use.count, std::string(labels_[use.file]), use.line});
+    }
     std::vector<const std::string*> labels;
     for (const auto& [label, use] : uses) labels.push_back(&label);
     std::sort(labels.begin(), labels.end(), [](const std::string* a, const std::string* b) { return *a < *b; });

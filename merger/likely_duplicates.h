@@ -10,14 +10,26 @@
 #include <vector>
 
 #include "foon/diagnostics.h"
+#include "foon/label_table.h"
 #include "merger/labels.h"
 
 namespace foon::merge {
 
 class LabelCensus {
  public:
+  /// The census counts labels of this table by id; file names are its labels too.
+  explicit LabelCensus(const LabelTable& labels) : labels_(labels) {}
+
   /// Counts one use of a label; the first use is its place.
-  void count(LabelKind kind, const std::string& label, const std::string& file, std::size_t line);
+  void count(LabelKind kind, LabelId label, LabelId file, std::size_t line) {
+    auto& uses = by_id_[static_cast<int>(kind)];
+    if (uses.size() <= label) uses.resize(label + 1);
+    IdUse& use = uses[label];
+    if (use.count++ == 0) {
+      use.file = file;
+      use.line = line;
+    }
+  }
 
   struct Pair {
     LabelKind kind;
@@ -40,7 +52,13 @@ class LabelCensus {
     std::string file;
     std::size_t line = 0;
   };
-  std::unordered_map<std::string, Use> uses_[3];
+  struct IdUse {
+    std::size_t count = 0;
+    LabelId file = no_label;
+    std::size_t line = 0;
+  };
+  const LabelTable& labels_;
+  std::vector<IdUse> by_id_[3];
 };
 
 }  // namespace foon::merge

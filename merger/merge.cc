@@ -1,9 +1,10 @@
 #include "merger/merge.h"
 
+#include <algorithm>
 #include <optional>
-#include <unordered_map>
 #include <unordered_set>
 
+#include "foon/text_util.h"
 #include "merger/id_check.h"
 #include "merger/likely_duplicates.h"
 
@@ -27,47 +28,72 @@ class DistinctLines {
   std::unordered_set<std::string> seen_;
 };
 
-/// Vectors filled by push_back keep up to twice the room they need; a merge keeps a
-/// million units, and the room was a third of its memory.
-void compact(FunctionalUnit& unit) {
-  for (auto* side : {&unit.inputs, &unit.outputs}) {
-    side->shrink_to_fit();
-    for (auto& object : *side) object.states.shrink_to_fit();
-  }
+/// One label somewhere in a unit, in the order they are written: each object's label,
+/// then each of its states' label, related object and ingredients; the motion after the
+/// inputs. `id` is the node's id for labels written on their own line (objects, states,
+/// motions); has_id is false for related objects and ingredients.
+struct LabelUse {
+  LabelKind kind;
+  LabelId label;
+  bool has_id;
+  std::int64_t id;
+  std::size_t line;
+};
+
+template <class Visit>
+void for_each_label(const Foon& foon, std::size_t unit, Visit visit) {
+  const Ids node_lines = foon.node_lines(unit);
+  const Ids state_lines = foon.state_lines(unit);
+  std::size_t node_index = 0, state_index = 0;
+  const auto visit_node = [&](std::uint32_t index) {
+    const NodeRecord& node = foon.node(index);
+    const std::size_t line = node_index < node_lines.size() ? node_lines[node_index] : 0;
+    ++node_index;
+    visit(LabelUse{LabelKind::object, node.label, node.id != no_id, node.id, line});
+    for (const StateRecord& state : foon.states(node)) {
+      const std::size_t at = state_index < state_lines.size() ? state_lines[state_index] : 0;
+      ++state_index;
+      visit(LabelUse{LabelKind::state, state.label, state.id != no_id, state.id, at});
+      if (state.related != no_label) visit(LabelUse{LabelKind::object, state.related, false, no_id, at});
+      for (const LabelId ingredient : foon.ingredients(state)) {
+        visit(LabelUse{LabelKind::object, ingredient, false, no_id, at});
+      }
+    }
+  };
+  for (const auto node : foon.input_nodes(unit)) visit_node(node);
+  const MotionRecord& motion = foon.motion(unit);
+  visit(LabelUse{LabelKind::motion, motion.label, motion.id != no_id, motion.id, foon.motion_line(unit)});
+  for (const auto node : foon.output_nodes(unit)) visit_node(node);
 }
+
+/// What the merge makes of one label of an input, for one kind: normalised, then the
+/// reconciliation file's rule. Worked out once per label of each input file.
+struct LabelFate {
+  bool known = false;
+  bool normalised = false;  ///< normalising changed it
+  bool starred = false;     ///< a motion label that kept a '*': the composite flag
+  bool renamed = false;     ///< a rule changed it (its id is dropped)
+  std::string normal;       ///< after normalising
+  std::string canonical;    ///< after the rule
+  LabelId merged = no_label;  ///< the final label, in the merged FOON
+};
 
 class Merger {
  public:
-  explicit Merger(const MergeOptions& options) : options_(options), ids_(options.index, options.index_folder) {}
+  explicit Merger(const MergeOptions& options)
+      : options_(options), ids_(options.index, options.index_folder), result_(options.model), census_(result_.labels()) {}
 
-  /// Takes the units of one input (changed in place: normalised, reconciled).
-  void add(std::vector<FunctionalUnit> units, const Foon& read, const std::string& file) {
+  /// Adds the units of one input, normalised and reconciled, each unit once.
+  void add(const Foon& read, const std::string& file) {
     ++stats_.files_read;
     header_.add(read.header_comments);
     trailing_.add(read.trailing_comments);
-    for (auto& unit : units) {
-      ++stats_.units_read;
-      if (options_.normalise) normalise_unit(unit, file, changes_);
-      check_ids(unit, file);
-      apply_rules(unit, options_.rules, file, changes_);
-      count_labels(unit, file);
-      if (const auto kept = find_kept(unit)) {
-        ++stats_.duplicates_removed;
-        auto& sources = units_[*kept].sources;
-        sources.insert(sources.end(), unit.sources.begin(), unit.sources.end());
-      } else {
-        index_.emplace(key_hash_, units_.size());
-        compact(unit);
-        units_.push_back(std::move(unit));
-      }
-    }
+    start_file(read, file);
+    for (std::size_t unit = 0; unit < read.unit_count(); ++unit) add_unit(read, unit);
   }
 
   MergeResult finish(std::vector<Diagnostic> input_diagnostics) {
     MergeResult result{Foon(options_.model), std::move(input_diagnostics), {}, {}};
-    result.foon.header_comments = header_.release();
-    result.foon.trailing_comments = trailing_.release();
-    result.foon.add_units(std::move(units_));
     auto notes = changes_.notes();
     result.diagnostics.insert(result.diagnostics.end(), notes.begin(), notes.end());
     result.diagnostics.insert(result.diagnostics.end(), ids_.conflicts().begin(), ids_.conflicts().end());
@@ -75,52 +101,234 @@ class Merger {
       for (const auto& pair : census_.likely_duplicates()) result.diagnostics.push_back(LabelCensus::warning(pair));
     }
     for (int k = 0; k < 3; ++k) result.ids_seen[k] = ids_.seen(static_cast<LabelKind>(k));
-    stats_.units_written = result.foon.units().size();
+    result_.header_comments = header_.release();
+    result_.trailing_comments = trailing_.release();
+    result_.shrink();
+    stats_.units_written = result_.unit_count();
     stats_.labels_reconciled = changes_.occurrences();
     stats_.warnings = count_warnings(result.diagnostics);
     stats_.errors = count_errors(result.diagnostics);
     result.stats = stats_;
+    result.foon = std::move(result_);
     return result;
   }
 
  private:
-  /// The kept unit with the same key as this one, if any. The index holds only the keys'
-  /// hashes (a million keys would cost hundreds of megabytes): a unit whose hash matches
-  /// has its key made again and compared, so a collision never merges two units.
-  std::optional<std::size_t> find_kept(const FunctionalUnit& unit) {
-    key_buffer_.clear();
-    append_unit_key(unit, options_.model, key_buffer_);
-    key_hash_ = std::hash<std::string>{}(key_buffer_);
-    const auto [first, last] = index_.equal_range(key_hash_);
-    for (auto it = first; it != last; ++it) {
-      other_key_buffer_.clear();
-      append_unit_key(units_[it->second], options_.model, other_key_buffer_);
-      if (other_key_buffer_ == key_buffer_) return it->second;
+  void start_file(const Foon& read, const std::string& file) {
+    read_ = &read;
+    file_ = file;
+    file_label_ = result_.intern(file);
+    for (auto& fates : fates_) fates.assign(read.labels().size(), LabelFate{});
+    raw_.assign(read.labels().size(), no_label);
+    nodes_.assign(read.node_count(), none);
+  }
+
+  const LabelFate& fate(LabelKind kind, LabelId label) {
+    LabelFate& fate = fates_[static_cast<int>(kind)][label];
+    if (fate.known) return fate;
+    fate.known = true;
+    const std::string_view text = read_->text(label);
+    fate.normal = std::string(text);
+    if (options_.normalise) {
+      std::string fixed = normalised_label(text);
+      bool starred = false;
+      if (kind == LabelKind::motion && fixed.size() > 1 && fixed.back() == '*') {
+        fixed = std::string(rtrim(std::string_view(fixed).substr(0, fixed.size() - 1)));
+        starred = true;
+      }
+      if (fixed != text) {
+        fate.normalised = true;
+        fate.starred = starred;
+        fate.normal = std::move(fixed);
+      }
+    }
+    fate.canonical = fate.normal;
+    if (!options_.rules.empty()) {
+      const auto& map = options_.rules.map(kind);
+      if (const auto it = map.find(fate.normal); it != map.end()) {
+        fate.renamed = true;
+        fate.canonical = it->second;
+      }
+    }
+    fate.merged = result_.intern(fate.canonical);
+    return fate;
+  }
+
+  LabelId raw(LabelId label) {
+    if (label == no_label) return no_label;
+    if (raw_[label] == no_label) raw_[label] = result_.intern(read_->text(label));
+    return raw_[label];
+  }
+
+  /// A node of the input as the merged FOON's node: labels reconciled, renamed ones
+  /// without their id.
+  std::uint32_t merged_node(std::uint32_t index) {
+    if (nodes_[index] != none) return nodes_[index];
+    const NodeRecord& node = read_->node(index);
+    draft_node_.clear();
+    const LabelFate& label = fate(LabelKind::object, node.label);
+    draft_node_.node = node;
+    draft_node_.node.label = label.merged;
+    if (label.renamed) draft_node_.node.id = no_id;
+    draft_node_.node.marker = raw(node.marker);
+    for (const StateRecord& state : read_->states(node)) {
+      StateRecord copy = state;
+      const LabelFate& state_fate = fate(LabelKind::state, state.label);
+      copy.label = state_fate.merged;
+      if (state_fate.renamed) copy.id = no_id;
+      if (state.related != no_label) copy.related = fate(LabelKind::object, state.related).merged;
+      if (state.ingredient_count != none) {
+        copy.ingredients_begin = static_cast<std::uint32_t>(draft_node_.ingredients.size());
+        for (const LabelId ingredient : read_->ingredients(state)) {
+          draft_node_.ingredients.push_back(fate(LabelKind::object, ingredient).merged);
+        }
+      }
+      draft_node_.states.push_back(copy);
+    }
+    nodes_[index] = result_.intern_node(draft_node_);
+    return nodes_[index];
+  }
+
+  void add_unit(const Foon& read, std::size_t unit) {
+    ++stats_.units_read;
+    // The four passes of the merger over the unit's labels, in this order: normalising,
+    // checking ids, the reconciliation file, the census.
+    if (options_.normalise) {
+      for_each_label(read, unit, [&](const LabelUse& use) {
+        const LabelFate& f = fate(use.kind, use.label);
+        if (f.normalised) changes_.record(use.kind, std::string(read.text(use.label)), f.normal, "normalised", file_, use.line);
+      });
+    }
+    for_each_label(read, unit, [&](const LabelUse& use) {
+      if (use.has_id) ids_.check(use.kind, use.id, fate(use.kind, use.label).normal, file_, use.line);
+    });
+    if (!options_.rules.empty()) {
+      const std::string reason = "reconciled (" + options_.rules.file + ")";
+      for_each_label(read, unit, [&](const LabelUse& use) {
+        const LabelFate& f = fate(use.kind, use.label);
+        if (f.renamed) changes_.record(use.kind, f.normal, f.canonical, reason, file_, use.line);
+      });
+    }
+    if (options_.find_likely_duplicates) {
+      for_each_label(read, unit, [&](const LabelUse& use) {
+        census_.count(use.kind, fate(use.kind, use.label).merged, file_label_, use.line);
+      });
+    }
+
+    draft_.clear();
+    for (const auto node : read.input_nodes(unit)) draft_.nodes.push_back(merged_node(node));
+    draft_.input_count = static_cast<std::uint32_t>(draft_.nodes.size());
+    for (const auto node : read.output_nodes(unit)) draft_.nodes.push_back(merged_node(node));
+    const MotionRecord& motion = read.motion(unit);
+    const LabelFate& motion_fate = fate(LabelKind::motion, motion.label);
+    draft_.motion = motion;
+    draft_.motion.label = motion_fate.merged;
+    if (motion_fate.starred) draft_.motion.composite = 1;
+    if (motion_fate.renamed) draft_.motion.id = no_id;
+    for (std::size_t i = 0; i < motion.time_count; ++i) draft_.motion.times[i] = raw(motion.times[i]);
+    draft_.motion.actor = raw(motion.actor);
+    draft_.motion.success_rate = raw(motion.success_rate);
+    for (const auto& source : read.sources(unit)) {
+      draft_.sources.push_back({raw(source.file), raw(source.video), source.line});
+    }
+
+    unit_key(draft_, key_);
+    const std::uint64_t hash = stable_hash(key_.data(), key_.size() * sizeof(std::uint32_t));
+    if (const auto kept = find_kept(hash)) {
+      ++stats_.duplicates_removed;
+      for (const auto& source : draft_.sources) result_.add_source(*kept, source);
+      return;
+    }
+    for (const LabelId comment : read.comments(unit)) draft_.comments.push_back(raw(comment));
+    const std::size_t index = result_.add_unit(draft_);
+    insert_kept(hash, index);
+  }
+
+  /// Same motion label, same set of input objects, same set of output objects under the
+  /// model (order and repetition ignored). The composite marker and the times are not
+  /// part of it.
+  void unit_key(const UnitDraft& unit, std::vector<std::uint32_t>& key) {
+    key.clear();
+    key.push_back(options_.model == ObjectModel::assignment ? result_.lowered(unit.motion.label) : unit.motion.label);
+    const auto side = [&](std::size_t begin, std::size_t end) {
+      const std::size_t from = key.size();
+      for (std::size_t i = begin; i < end; ++i) key.push_back(result_.object_of_node(unit.nodes[i]));
+      std::sort(key.begin() + static_cast<std::ptrdiff_t>(from), key.end());
+      key.erase(std::unique(key.begin() + static_cast<std::ptrdiff_t>(from), key.end()), key.end());
+      key.push_back(none);
+    };
+    side(0, unit.input_count);
+    side(unit.input_count, unit.nodes.size());
+  }
+
+  void kept_key(std::size_t unit, std::vector<std::uint32_t>& key) {
+    UnitDraft& draft = kept_draft_;
+    draft.nodes.assign(result_.input_nodes(unit).begin(), result_.input_nodes(unit).end());
+    draft.input_count = static_cast<std::uint32_t>(draft.nodes.size());
+    const auto outputs = result_.output_nodes(unit);
+    draft.nodes.insert(draft.nodes.end(), outputs.begin(), outputs.end());
+    draft.motion = result_.motion(unit);
+    unit_key(draft, key);
+  }
+
+  /// The kept unit with the same key as key_, if any. The table holds units and their
+  /// keys' hashes: a unit whose hash matches has its key made again and compared, so a
+  /// collision never merges two units.
+  std::optional<std::size_t> find_kept(std::uint64_t hash) {
+    if (slots_.empty()) return std::nullopt;
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t slot = hash & mask; slots_[slot] != 0; slot = (slot + 1) & mask) {
+      const std::uint32_t unit = slots_[slot] - 1;
+      if (hashes_[unit] != hash) continue;
+      kept_key(unit, other_key_);
+      if (other_key_ == key_) return unit;
     }
     return std::nullopt;
   }
 
-  void check_ids(FunctionalUnit& unit, const std::string& file) {
-    for_each_label(unit, [&](LabelUse use) {
-      if (use.id && *use.id) ids_.check(use.kind, **use.id, use.label, file, use.line);
-    });
-  }
-
-  void count_labels(FunctionalUnit& unit, const std::string& file) {
-    if (!options_.find_likely_duplicates) return;
-    for_each_label(unit, [&](LabelUse use) { census_.count(use.kind, use.label, file, use.line); });
+  void insert_kept(std::uint64_t hash, std::size_t unit) {
+    hashes_.push_back(hash);
+    if ((hashes_.size() + 1) * 2 > slots_.size()) {
+      std::vector<std::uint32_t> slots(std::max<std::size_t>(1024, slots_.size() * 2), 0);
+      const std::size_t mask = slots.size() - 1;
+      for (std::size_t u = 0; u < hashes_.size(); ++u) {
+        std::size_t slot = hashes_[u] & mask;
+        while (slots[slot] != 0) slot = (slot + 1) & mask;
+        slots[slot] = static_cast<std::uint32_t>(u + 1);
+      }
+      slots_ = std::move(slots);
+      return;
+    }
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t slot = hash & mask;
+    while (slots_[slot] != 0) slot = (slot + 1) & mask;
+    slots_[slot] = static_cast<std::uint32_t>(unit + 1);
   }
 
   const MergeOptions& options_;
   IdChecker ids_;
   ChangeLog changes_;
+  Foon result_;
   LabelCensus census_;
   MergeStats stats_;
   DistinctLines header_, trailing_;
-  std::vector<FunctionalUnit> units_;
-  std::unordered_multimap<std::size_t, std::size_t> index_;  // key hash -> kept unit
-  std::string key_buffer_, other_key_buffer_;
-  std::size_t key_hash_ = 0;
+
+  // The input being added, and what its labels and nodes become.
+  const Foon* read_ = nullptr;
+  std::string file_;
+  LabelId file_label_ = no_label;
+  std::vector<LabelFate> fates_[3];
+  std::vector<LabelId> raw_;
+  std::vector<std::uint32_t> nodes_;
+
+  // Reused from unit to unit.
+  NodeDraft draft_node_;
+  UnitDraft draft_, kept_draft_;
+  std::vector<std::uint32_t> key_, other_key_;
+
+  // The kept units by the hash of their key.
+  std::vector<std::uint64_t> hashes_;
+  std::vector<std::uint32_t> slots_;
 };
 
 }  // namespace
@@ -128,7 +336,7 @@ class Merger {
 MergeResult merge_foons(const std::vector<const Foon*>& foons, const std::vector<std::string>& names,
                         const MergeOptions& options) {
   Merger merger(options);
-  for (std::size_t i = 0; i < foons.size(); ++i) merger.add(foons[i]->units(), *foons[i], names[i]);
+  for (std::size_t i = 0; i < foons.size(); ++i) merger.add(*foons[i], names[i]);
   return merger.finish({});
 }
 
@@ -136,11 +344,9 @@ MergeResult merge_files(const std::vector<std::string>& files, const MergeOption
   Merger merger(options);
   std::vector<Diagnostic> diagnostics;
   for (const auto& file : files) {
-    // Objects are interned by the merge's own model; reading in it costs nothing extra.
     ReadResult read = read_file(file, options.model);
     diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
-    std::vector<FunctionalUnit> units = read.foon.release_units();
-    merger.add(std::move(units), read.foon, file == "-" ? "<stdin>" : file);
+    merger.add(read.foon, file == "-" ? "<stdin>" : file);
   }
   return merger.finish(std::move(diagnostics));
 }
@@ -152,9 +358,16 @@ Vocabulary vocabulary_of(const MergeResult& merged, const Vocabulary& index) {
       vocabulary.add(static_cast<LabelKind>(k), {id, label, ""});  // refused when taken: the index wins
     }
   }
-  for (const auto& read : merged.foon.units()) {
-    FunctionalUnit unit = read;  // for_each_label visits mutable labels
-    for_each_label(unit, [&](LabelUse use) { vocabulary.assign(use.kind, use.label); });
+  const Foon& foon = merged.foon;
+  std::vector<char> assigned[3];
+  for (auto& done : assigned) done.assign(foon.labels().size(), 0);
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    for_each_label(foon, unit, [&](const LabelUse& use) {
+      char& done = assigned[static_cast<int>(use.kind)][use.label];
+      if (done) return;
+      done = 1;
+      vocabulary.assign(use.kind, std::string(foon.text(use.label)));
+    });
   }
   return vocabulary;
 }

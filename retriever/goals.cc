@@ -36,15 +36,22 @@ std::string describe(const AssignmentObject& object) { return describe(from_assi
 ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
   ResolvedGoal resolved{request, std::nullopt, "", request.object.label};
   if (!request.label_only) {
-    resolved.object = foon.find_object_by_key(object_key(request.object));
+    resolved.object = foon.find_object(request.object);
     if (resolved.object) return resolved;
   }
+  // By label id: the objects whose lowered label is the goal's, and every label there is.
   std::vector<std::size_t> same_label;
   std::set<std::string> labels;
+  const auto wanted = foon.labels().find(request.object.label);
+  std::vector<char> seen_label;
   for (std::size_t i = 0; i < foon.object_count(); ++i) {
-    const AssignmentObject candidate = to_assignment_object(foon.object(i));
-    labels.insert(candidate.label);
-    if (candidate.label == request.object.label) same_label.push_back(i);
+    const LabelId label = foon.lowered(foon.node(foon.object_node(i)).label);
+    if (seen_label.size() <= label) seen_label.resize(label + 1, 0);
+    if (!seen_label[label]) {
+      seen_label[label] = 1;
+      labels.emplace(foon.text(label));
+    }
+    if (wanted && label == *wanted) same_label.push_back(i);
   }
   if (request.label_only && same_label.size() == 1) {
     resolved.object = same_label.front();

@@ -81,7 +81,7 @@ std::string plan_text(const search::Problem& problem, const Answer& answer) {
   const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
   std::size_t number = 0;
   for (const auto unit_index : steps) {
-    const FunctionalUnit& unit = problem.foon().units()[unit_index];
+    const FunctionalUnit unit = problem.foon().unit(unit_index);
     std::vector<std::string> things, tools, made;
     for (const auto& input : unit.inputs) (input.states.empty() ? tools : things).push_back(describe(input));
     for (const auto& output : unit.outputs) {
@@ -104,7 +104,7 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
   tree["verdict"] = answer.verdict(problem);
   nlohmann::ordered_json units = nlohmann::ordered_json::array();
   for (const auto unit_index : answer.result.units) {
-    const FunctionalUnit& unit = problem.foon().units()[unit_index];
+    const FunctionalUnit unit = problem.foon().unit(unit_index);
     nlohmann::ordered_json entry;
     entry["input_nodes"] = nlohmann::ordered_json::array();
     for (const auto& input : unit.inputs) entry["input_nodes"].push_back(object_json(to_assignment_object(input)));
@@ -128,7 +128,7 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
 
 std::string dot_text(const search::Problem& problem, const Answer& answer) {
   Foon tree(ObjectModel::assignment);
-  for (const auto unit : answer.result.units) tree.add_unit(problem.foon().units()[unit]);
+  for (const auto unit : answer.result.units) tree.add_unit(problem.foon().unit(unit));
   return write_dot(tree);
 }
 

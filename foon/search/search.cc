@@ -13,19 +13,19 @@ namespace foon::search {
 namespace {
 
 /// Picks one unit among an object's producers (never empty).
-using Choice = std::size_t (*)(const Problem&, const std::vector<std::size_t>&);
+using Choice = std::size_t (*)(const Problem&, Ids);
 
-std::size_t first_producer(const Problem&, const std::vector<std::size_t>& producers) { return producers.front(); }
+std::size_t first_producer(const Problem&, Ids producers) { return producers.front(); }
 
 /// The paper's heuristic 1: the highest motion success rate; ties go to the first.
-std::size_t highest_success_rate(const Problem& problem, const std::vector<std::size_t>& producers) {
+std::size_t highest_success_rate(const Problem& problem, Ids producers) {
   return *std::max_element(producers.begin(), producers.end(), [&](std::size_t a, std::size_t b) {
     return problem.success_rate(a) < problem.success_rate(b);
   });
 }
 
 /// The paper's heuristic 2: the fewest input nodes; ties go to the first.
-std::size_t fewest_inputs(const Problem& problem, const std::vector<std::size_t>& producers) {
+std::size_t fewest_inputs(const Problem& problem, Ids producers) {
   return *std::min_element(producers.begin(), producers.end(), [&](std::size_t a, std::size_t b) {
     return problem.input_count(a) < problem.input_count(b);
   });
@@ -174,10 +174,10 @@ SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_k
   std::vector<double> cost(objects, infinity);
   std::vector<std::size_t> best_unit(objects, SIZE_MAX);
   std::vector<bool> settled(objects, false);
-  std::vector<std::size_t> pending(foon.units().size());
-  for (std::size_t unit = 0; unit < foon.units().size(); ++unit) pending[unit] = problem.explored_inputs(unit).size();
-  std::vector<double> unit_cost(foon.units().size());
-  for (std::size_t unit = 0; unit < foon.units().size(); ++unit) {
+  std::vector<std::size_t> pending(foon.unit_count());
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) pending[unit] = problem.explored_inputs(unit).size();
+  std::vector<double> unit_cost(foon.unit_count());
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
     // A motion without a rate is taken as rarely succeeding (rate 0.01), not as impossible.
     unit_cost[unit] = cost_kind == Cost::steps ? 1.0 : -std::log(std::max(problem.success_rate(unit), 0.01));
   }

@@ -109,7 +109,7 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
 
 std::string write_task_tree(const Problem& problem, const std::vector<std::size_t>& units) {
   Foon tree(ObjectModel::assignment);
-  for (const auto unit : units) tree.add_unit(problem.foon().units()[unit]);
+  for (const auto unit : units) tree.add_unit(problem.foon().unit(unit));
   return write_foon(tree, Format::assignment);
 }
 

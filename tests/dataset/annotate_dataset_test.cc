@@ -48,10 +48,10 @@ RoundTrip round_trip(const std::string& folder) {
       continue;
     }
     const Foon again = to_subgraph(*annotated.annotation);
-    bool same = again.units().size() == original.foon.units().size();
-    for (std::size_t i = 0; same && i < again.units().size(); ++i) {
-      const auto& a = original.foon.units()[i];
-      const auto& b = again.units()[i];
+    bool same = again.unit_count() == original.foon.unit_count();
+    for (std::size_t i = 0; same && i < again.unit_count(); ++i) {
+      const auto& a = original.foon.unit(i);
+      const auto& b = again.unit(i);
       ++trip.units;
       same = unit_key(a, ObjectModel::level3) == unit_key(b, ObjectModel::level3) &&
              a.motion.composite == b.motion.composite;

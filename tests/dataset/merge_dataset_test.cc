@@ -20,7 +20,7 @@ const char* lab_with_ids = "foon-lab/foon_api-FOON-111";
 
 std::multiset<std::string> keys_of(const Foon& foon, ObjectModel model) {
   std::multiset<std::string> keys;
-  for (const auto& unit : foon.units()) keys.insert(unit_key(unit, model));
+  for (const auto& unit : foon.all_units()) keys.insert(unit_key(unit, model));
   return keys;
 }
 
@@ -48,10 +48,10 @@ TEST(MergePublicData, TheRevisedSubgraphsGiveTheUnitCountsOfTheLab) {
   ASSERT_EQ(files.size(), 111u);
   const MergeResult assignment = merge(files, ObjectModel::assignment);
   EXPECT_EQ(assignment.stats.units_read, 2487u);
-  EXPECT_EQ(assignment.foon.units().size(), 2376u);
+  EXPECT_EQ(assignment.foon.unit_count(), 2376u);
   EXPECT_EQ(count_errors(assignment.diagnostics), 0u);
   const MergeResult level3 = merge(files, ObjectModel::level3);
-  EXPECT_EQ(level3.foon.units().size(), 2381u);
+  EXPECT_EQ(level3.foon.unit_count(), 2381u);
   EXPECT_EQ(level3.stats.duplicates_removed, 2487u - 2381u);
 }
 
@@ -64,7 +64,7 @@ TEST(MergePublicData, NothingIsLostAndNothingInvented) {
   for (const auto& file : files) {
     for (const auto& key : keys_of(read_file(file).foon, ObjectModel::level3)) inputs.insert(key);
   }
-  for (const auto& unit : merged.foon.units()) sources += unit.sources.size();
+  for (const auto& unit : merged.foon.all_units()) sources += unit.sources.size();
   EXPECT_EQ(distinct(keys_of(merged.foon, ObjectModel::level3)), inputs);
   EXPECT_EQ(sources, 2487u);  // every unit read is one source of a unit written
 }
@@ -76,7 +76,7 @@ TEST(MergePublicData, TheJsonSubgraphsGiveTheSameCountButDifferInContent) {
   REQUIRE_DATASET();
   const auto json_files = files_in(revised_json, ".json");
   ASSERT_EQ(json_files.size(), 111u);
-  EXPECT_EQ(merge(json_files, ObjectModel::assignment).foon.units().size(), 2376u);
+  EXPECT_EQ(merge(json_files, ObjectModel::assignment).foon.unit_count(), 2376u);
   // File by file, the units of a TXT subgraph that its JSON version does not hold.
   const auto txt_files = files_in(revised_txt, ".txt");
   std::size_t differing = 0;
@@ -132,7 +132,7 @@ TEST(MergePublicData, TheAssignmentFoonDiffersFromTheMergedSubgraphsByTheLabsRen
   EXPECT_EQ(common_units(merged_renamed.foon, course_renamed.foon), 2364u);
   // What remains: 12 units on each side, the lab's other edits (among them "ribs" → "rib"
   // in 8 of them, which the lab did not make everywhere).
-  EXPECT_EQ(merged_renamed.foon.units().size() - 2364u, 12u);
+  EXPECT_EQ(merged_renamed.foon.unit_count() - 2364u, 12u);
   LabelRules with_ribs = renames;
   with_ribs.objects.emplace("ribs", "rib");
   EXPECT_EQ(common_units(merge(files, ObjectModel::assignment, false, with_ribs).foon,

@@ -43,7 +43,7 @@ TEST(PublicData, EveryFoonFileReadsWithoutAnError) {
       EXPECT_NE(d.severity, Severity::error) << format_diagnostic("read", d);
     }
     warnings += count_warnings(result.diagnostics);
-    EXPECT_FALSE(result.foon.units().empty()) << file;
+    EXPECT_FALSE(result.foon.unit_count() == 0) << file;
   }
   // The quirks of the data, each read and warned about: see ReadText.IncompleteUnitsAreWarnedAbout.
   EXPECT_EQ(warnings, 14u);
@@ -66,12 +66,12 @@ TEST(PublicData, EveryFileWrittenInItsOwnDialectReadsBackAsTheSameGraph) {
     const ReadResult first = read_file(file);
     const std::string written = write_foon(first.foon, first.format);
     const ReadResult second = first.format == Format::json_lab ? read_json(written, file) : read_text(written, file);
-    ASSERT_EQ(second.foon.units().size(), first.foon.units().size()) << file;
+    ASSERT_EQ(second.foon.unit_count(), first.foon.unit_count()) << file;
     EXPECT_EQ(second.format, first.format) << file;
     EXPECT_EQ(second.foon.header_comments, first.foon.header_comments) << file;
     EXPECT_EQ(second.foon.object_count(), first.foon.object_count()) << file;
-    for (std::size_t i = 0; i < first.foon.units().size(); ++i) {
-      ASSERT_TRUE(second.foon.units()[i].same_content(first.foon.units()[i])) << file << " unit " << i;
+    for (std::size_t i = 0; i < first.foon.unit_count(); ++i) {
+      ASSERT_TRUE(second.foon.unit(i).same_content(first.foon.unit(i))) << file << " unit " << i;
     }
   }
 }
@@ -80,7 +80,7 @@ TEST(PublicData, TheAssignmentFoonWritesBackByteForByte) {
   REQUIRE_DATASET();
   const std::string path = data_dir() + "/foon-assignment/FOON.txt";
   const ReadResult result = read_file(path);
-  EXPECT_EQ(result.foon.units().size(), 2376u);
+  EXPECT_EQ(result.foon.unit_count(), 2376u);
   EXPECT_EQ(result.foon.object_count(), 4305u);  // distinct under level 3 = the assignment's count here
   EXPECT_TRUE(write_foon(result.foon, Format::assignment) == read_bytes(path));
 }
@@ -120,7 +120,7 @@ TEST(PublicData, TheAssignmentFoonHasTheCoursesObjectCount) {
 TEST(PublicData, TheLabFilesWithIdsHoldTheirCountedUnits) {
   REQUIRE_DATASET();
   std::size_t units = 0;
-  for (const auto& file : files_in("foon-lab/foon_api-FOON-111", ".txt")) units += read_file(file).foon.units().size();
+  for (const auto& file : files_in("foon-lab/foon_api-FOON-111", ".txt")) units += read_file(file).foon.unit_count();
   EXPECT_EQ(units, 2337u);
 }
 

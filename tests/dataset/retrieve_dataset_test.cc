@@ -32,7 +32,7 @@ struct Assignment {
     rates = read_motion_rates(folder + "motion.txt", diagnostics);
   }
   Problem problem() const { return Problem(foon.foon, kitchen, utensils, rates); }
-  std::size_t goal(std::size_t i) const { return *foon.foon.find_object_by_key(object_key(goals[i])); }
+  std::size_t goal(std::size_t i) const { return *foon.foon.find_object(goals[i]); }
 };
 
 TEST(RetrieveAssignment, TheInputsReadWithoutAProblem) {

@@ -14,7 +14,7 @@ constexpr const char* text =
 
 TEST(Foon, ObjectsEqualUnderTheModelShareOneVertex) {
   const Foon foon = read_text(text, "g.txt").foon;
-  EXPECT_EQ(foon.units().size(), 3u);
+  EXPECT_EQ(foon.unit_count(), 3u);
   EXPECT_EQ(foon.object_count(), 5u);  // onion whole, knife, onion chopped, pan, onion fried
   EXPECT_EQ(boost::num_vertices(foon.graph()), 8u);
   EXPECT_EQ(boost::num_edges(foon.graph()), 9u);
@@ -29,20 +29,20 @@ TEST(Foon, ProducersAndConsumersComeInInsertionOrder) {
   chopped.states = {State{.label = "chopped"}};
   const auto object = foon.find_object(chopped);
   ASSERT_TRUE(object);
-  EXPECT_EQ(foon.producers(*object), (std::vector<std::size_t>{0, 1}));
-  EXPECT_EQ(foon.consumers(*object), std::vector<std::size_t>{2});
+  EXPECT_EQ(to_vector(foon.producers(*object)), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(to_vector(foon.consumers(*object)), std::vector<std::size_t>{2});
   EXPECT_EQ(foon.unit_inputs(0).size(), 2u);
   EXPECT_EQ(foon.unit_outputs(0).size(), 2u);
-  const auto knife = foon.find_object(foon.units()[0].inputs[1]);
+  const auto knife = foon.find_object(foon.unit(0).inputs[1]);
   ASSERT_TRUE(knife);
   // The knife a motion leaves unchanged stands on both sides: its own producer.
-  EXPECT_EQ(foon.producers(*knife), std::vector<std::size_t>{0});
-  EXPECT_EQ(foon.consumers(*knife), std::vector<std::size_t>{0});
+  EXPECT_EQ(to_vector(foon.producers(*knife)), std::vector<std::size_t>{0});
+  EXPECT_EQ(to_vector(foon.consumers(*knife)), std::vector<std::size_t>{0});
 }
 
 TEST(Foon, AnObjectListedTwiceOnOneSideGetsOneEdge) {
   const Foon foon = read_text("O\tpot\t0\nO\tpot\t0\nM\tstir\t<Assumed>\nO\tpot\t0\n//\n", "t.txt").foon;
-  EXPECT_EQ(foon.units()[0].inputs.size(), 2u);  // the unit is kept as written
+  EXPECT_EQ(foon.unit(0).inputs.size(), 2u);  // the unit is kept as written
   EXPECT_EQ(foon.unit_inputs(0).size(), 1u);
 }
 

@@ -28,8 +28,8 @@ TEST(ReadJson, ReadsTheLabListShapeInTheAssignmentModel) {
   const ReadResult result = read_json(lab_json, "0001.json");
   EXPECT_TRUE(result.diagnostics.empty());
   EXPECT_EQ(result.format, Format::json_lab);
-  ASSERT_EQ(result.foon.units().size(), 1u);
-  const auto& unit = result.foon.units()[0];
+  ASSERT_EQ(result.foon.unit_count(), 1u);
+  const auto& unit = result.foon.unit(0);
   EXPECT_EQ(unit.motion.label, "turn on");
   EXPECT_EQ(unit.inputs[0].states[1], (State{.label = "in", .related_object = "mixing bowl"}));
   EXPECT_EQ(unit.inputs[1].states[0], (State{.label = "contains", .ingredients = std::vector<std::string>{"salt", "pepper"}}));
@@ -46,9 +46,9 @@ TEST(ReadJson, ThisLibrarysShapeRoundTripsEverything) {
   const ReadResult json_read = read_json(json, "v.json");
   EXPECT_TRUE(json_read.diagnostics.empty()) << messages(json_read)[0];
   EXPECT_EQ(json_read.format, Format::json);
-  ASSERT_EQ(json_read.foon.units().size(), 1u);
-  EXPECT_TRUE(json_read.foon.units()[0].same_content(text_read.foon.units()[0]));
-  EXPECT_EQ(json_read.foon.units()[0].sources, text_read.foon.units()[0].sources);
+  ASSERT_EQ(json_read.foon.unit_count(), 1u);
+  EXPECT_TRUE(json_read.foon.unit(0).same_content(text_read.foon.unit(0)));
+  EXPECT_EQ(json_read.foon.unit(0).sources, text_read.foon.unit(0).sources);
   EXPECT_EQ(write_text(json_read.foon, Format::lab, {}), text);
 }
 
@@ -60,7 +60,7 @@ TEST(ReadJson, AcceptsFoonApiStyleStartAndEndTimesAndObjectIngredients) {
     "output_nodes": [{"object_label": "bowl"}]}]})";
   const ReadResult result = read_json(text, "api.json");
   EXPECT_TRUE(result.diagnostics.empty());
-  const auto& unit = result.foon.units()[0];
+  const auto& unit = result.foon.unit(0);
   EXPECT_EQ(unit.motion.time_fields, (std::vector<std::string>{"0:01", "0:04"}));
   EXPECT_EQ(unit.inputs[0].states[0].ingredients, std::vector<std::string>{"salt"});
 }

@@ -32,7 +32,7 @@ MergeResult merge_texts(const std::vector<std::pair<std::string, std::string>>& 
 
 std::set<std::string> unit_keys(const Foon& foon, ObjectModel model = ObjectModel::level3) {
   std::set<std::string> keys;
-  for (const auto& unit : foon.units()) keys.insert(unit_key(unit, model));
+  for (const auto& unit : foon.all_units()) keys.insert(unit_key(unit, model));
   return keys;
 }
 
@@ -42,19 +42,19 @@ constexpr const char* fry = "O\tonion\t1\nS\tchopped\nO\tpan\t0\nM\tfry\t<Assume
 
 TEST(MergeSubgraphs, DuplicateUnitsFromTwoVideosCollapseToOne) {
   const MergeResult merged = merge_texts({{"a.txt", chop}, {"b.txt", chop_again}});
-  ASSERT_EQ(merged.foon.units().size(), 1u);
+  ASSERT_EQ(merged.foon.unit_count(), 1u);
   EXPECT_EQ(merged.stats.units_read, 2u);
   EXPECT_EQ(merged.stats.duplicates_removed, 1u);
-  const auto& unit = merged.foon.units()[0];
+  const auto& unit = merged.foon.unit(0);
   EXPECT_EQ(unit.motion.time_fields, std::vector<std::string>{"<0:05,0:10>"});  // the first one's
   EXPECT_EQ(unit.sources, (std::vector<Provenance>{{"a.txt", 1, "a"}, {"b.txt", 1, "b"}}));
 }
 
 TEST(MergeSubgraphs, UnitsKeepTheOrderOfTheirFirstAppearance) {
   const MergeResult merged = merge_texts({{"a.txt", fry}, {"b.txt", std::string(chop) + fry}});
-  ASSERT_EQ(merged.foon.units().size(), 2u);
-  EXPECT_EQ(merged.foon.units()[0].motion.label, "fry");
-  EXPECT_EQ(merged.foon.units()[1].motion.label, "chop");
+  ASSERT_EQ(merged.foon.unit_count(), 2u);
+  EXPECT_EQ(merged.foon.unit(0).motion.label, "fry");
+  EXPECT_EQ(merged.foon.unit(1).motion.label, "chop");
 }
 
 TEST(MergeSubgraphs, IsCommutativeAndAssociativeAsASet) {
@@ -70,14 +70,14 @@ TEST(MergeSubgraphs, TheObjectModelDecidesWhatIsADuplicate) {
   const std::string raw_chop = "O\tonion\t1\nS\traw\nO\tknife\t0\nM\tchop\t<Assumed>\nO\tonion\t1\nS\tchopped\n//\n";
   MergeOptions by_label;
   by_label.model = ObjectModel::level1;
-  EXPECT_EQ(merge_texts({{"a", chop}, {"b", raw_chop}}).foon.units().size(), 2u);
-  EXPECT_EQ(merge_texts({{"a", chop}, {"b", raw_chop}}, by_label).foon.units().size(), 1u);
+  EXPECT_EQ(merge_texts({{"a", chop}, {"b", raw_chop}}).foon.unit_count(), 2u);
+  EXPECT_EQ(merge_texts({{"a", chop}, {"b", raw_chop}}, by_label).foon.unit_count(), 1u);
 }
 
 TEST(MergeSubgraphs, NormalisesLabelsAndReportsEachChangeOnce) {
   const std::string shouting = "O\tOnion \t1\nS\twhole\nO\tknife\t0\nM\tchop\t<Assumed>\nO\tOnion \t1\nS\tchopped\n//\n";
   const MergeResult merged = merge_texts({{"a.txt", chop}, {"b.txt", shouting}});
-  EXPECT_EQ(merged.foon.units().size(), 1u);
+  EXPECT_EQ(merged.foon.unit_count(), 1u);
   EXPECT_EQ(messages(merged.diagnostics, Severity::note),
             std::vector<std::string>{"test: note: b.txt:1: object label 'Onion ' normalised to 'onion' (2 times)"});
   EXPECT_EQ(merged.stats.labels_reconciled, 2u);
@@ -85,8 +85,8 @@ TEST(MergeSubgraphs, NormalisesLabelsAndReportsEachChangeOnce) {
 
 TEST(MergeSubgraphs, ATrailingStarLeftAfterTrimmingBecomesTheCompositeFlag) {
   const MergeResult merged = merge_texts({{"a.txt", "O\tpot\t0\nM\tpour *\t<Assumed>\nO\tpot\t0\n//\n"}});
-  EXPECT_EQ(merged.foon.units()[0].motion.label, "pour");
-  EXPECT_TRUE(merged.foon.units()[0].motion.composite);
+  EXPECT_EQ(merged.foon.unit(0).motion.label, "pour");
+  EXPECT_TRUE(merged.foon.unit(0).motion.composite);
 }
 
 TEST(MergeSubgraphs, AReconciliationFileMapsVariantsEverywhereAndDropsStaleIds) {
@@ -95,7 +95,7 @@ TEST(MergeSubgraphs, AReconciliationFileMapsVariantsEverywhereAndDropsStaleIds) 
   options.rules.file = "labels.yaml";
   const std::string a = "O1\ttongs\t1\nO2\tbowl\t0\nS3\tcontains\t{tongs}\nM4\tpick\tAssumed\tAssumed\nO1\ttongs\t1\n//\n";
   const MergeResult merged = merge_texts({{"a.txt", a}}, options);
-  const auto& unit = merged.foon.units()[0];
+  const auto& unit = merged.foon.unit(0);
   EXPECT_EQ(unit.inputs[0].label, "tong");
   EXPECT_FALSE(unit.inputs[0].id.has_value());
   EXPECT_EQ(unit.inputs[1].states[0].ingredients, std::vector<std::string>{"tong"});

@@ -44,9 +44,9 @@ TEST(Robustness, HugeUnitsAndStatesAreRead) {
   text += "}\nM\tmix\t<Assumed>\nO\tbowl\t0\nS\tmixed\n//\n";
   const ReadResult result = read_text(text, "huge.txt");
   EXPECT_TRUE(result.diagnostics.empty());
-  ASSERT_EQ(result.foon.units().size(), 1u);
-  EXPECT_EQ(result.foon.units()[0].inputs.size(), 10001u);
-  EXPECT_EQ(result.foon.units()[0].inputs.back().states[0].ingredients->size(), 100000u);
+  ASSERT_EQ(result.foon.unit_count(), 1u);
+  EXPECT_EQ(result.foon.unit(0).inputs.size(), 10001u);
+  EXPECT_EQ(result.foon.unit(0).inputs.back().states[0].ingredients->size(), 100000u);
   EXPECT_EQ(result.foon.object_count(), 10002u);
 }
 
@@ -61,8 +61,8 @@ TEST(Robustness, AnEmptyFlagFieldIsAnError) {
 // last real field, and went when the file was written back without the blank field.
 TEST(Robustness, CarriageReturnsBeforeTrailingBlankFieldsAreDropped) {
   const ReadResult result = read_text("O\tpot\t0\nM\tstir\t<Assumed>\r\t \nO\tpot\t0\n//\n", "cr.txt");
-  ASSERT_EQ(result.foon.units().size(), 1u);
-  EXPECT_EQ(result.foon.units()[0].motion.time_fields, std::vector<std::string>{"<Assumed>"});
+  ASSERT_EQ(result.foon.unit_count(), 1u);
+  EXPECT_EQ(result.foon.unit(0).motion.time_fields, std::vector<std::string>{"<Assumed>"});
 }
 
 // Found by fuzz_json_reader: a number too large for a double threw out_of_range, not a
@@ -80,9 +80,9 @@ TEST(Robustness, ANulByteIsAnErrorAndTheLineIsStillRead) {
   const ReadResult result = read_text(text, "nul.txt");
   ASSERT_EQ(result.diagnostics.size(), 1u);
   EXPECT_EQ(result.diagnostics[0].message, "control character 0x00 in the text (is this a binary file?)");
-  ASSERT_EQ(result.foon.units().size(), 1u);
-  EXPECT_EQ(result.foon.units()[0].outputs[0].label, std::string("cup\0", 4));
-  EXPECT_TRUE(result.foon.units()[0].outputs[0].in_motion());
+  ASSERT_EQ(result.foon.unit_count(), 1u);
+  EXPECT_EQ(result.foon.unit(0).outputs[0].label, std::string("cup\0", 4));
+  EXPECT_TRUE(result.foon.unit(0).outputs[0].in_motion());
 }
 
 // Found by fuzzing: yaml-cpp's LoadAll never returned on these six bytes (the reason the

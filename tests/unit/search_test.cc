@@ -23,7 +23,7 @@ struct Fixture {
 
   explicit Fixture(const std::string& text) : foon(read_text(text, "t.txt", ObjectModel::assignment).foon) {}
   Problem problem() const { return Problem(foon, kitchen, utensils, rates); }
-  std::size_t object(const AssignmentObject& o) const { return *foon.find_object_by_key(object_key(o)); }
+  std::size_t object(const AssignmentObject& o) const { return *foon.find_object(o); }
 };
 
 const AssignmentObject tea_goal{"tea", {"brewed"}, {}, "cup"};
@@ -38,7 +38,7 @@ Fixture tea_fixture() {
 
 std::vector<std::string> motions(const Problem& problem, const std::vector<std::size_t>& units) {
   std::vector<std::string> names;
-  for (const auto unit : units) names.push_back(problem.foon().units()[unit].motion.label);
+  for (const auto unit : units) names.push_back(problem.foon().unit(unit).motion.label);
   return names;
 }
 

@@ -26,8 +26,8 @@ TEST(ReadText, ReadsTheLabDialectWithIds) {
   const ReadResult result = read_text(lab_unit, "a.txt");
   EXPECT_TRUE(result.diagnostics.empty()) << messages(result)[0];
   EXPECT_EQ(result.format, Format::lab);
-  ASSERT_EQ(result.foon.units().size(), 1u);
-  const FunctionalUnit& unit = result.foon.units()[0];
+  ASSERT_EQ(result.foon.unit_count(), 1u);
+  const FunctionalUnit& unit = result.foon.unit(0);
   EXPECT_EQ(result.foon.header_comments, std::vector<std::string>{"# Source:\thttps://www.youtube.com/watch?v=x"});
   ASSERT_EQ(unit.inputs.size(), 2u);
   EXPECT_EQ(unit.inputs[0].id, 12);
@@ -50,8 +50,8 @@ TEST(ReadText, CrlfLfBomMissingFinalNewlineAndTrailingBlanksAllReadAlike) {
   const ReadResult plain = read_text(lf, "lf.txt");
   const ReadResult odd = read_text(quirky, "odd.txt");
   EXPECT_TRUE(odd.diagnostics.empty()) << messages(odd)[0];
-  ASSERT_EQ(odd.foon.units().size(), 1u);
-  EXPECT_TRUE(odd.foon.units()[0].same_content(plain.foon.units()[0]));
+  ASSERT_EQ(odd.foon.unit_count(), 1u);
+  EXPECT_TRUE(odd.foon.unit(0).same_content(plain.foon.unit(0)));
   EXPECT_EQ(odd.format, Format::idless);
 }
 
@@ -60,9 +60,9 @@ TEST(ReadText, EveryTimeNotationIsKeptAsWritten) {
                                   "Assumed\tAssumed", "assumed\tassumed", "1:16\t1:19:50"}) {
     const ReadResult result = read_text("O\tpot\t0\nM\tstir\t" + times + "\nO\tpot\t0\n//\n", "t.txt");
     EXPECT_TRUE(result.diagnostics.empty()) << times;
-    ASSERT_EQ(result.foon.units().size(), 1u);
+    ASSERT_EQ(result.foon.unit_count(), 1u);
     std::string joined;
-    for (const auto& field : result.foon.units()[0].motion.time_fields) joined += (joined.empty() ? "" : "\t") + field;
+    for (const auto& field : result.foon.unit(0).motion.time_fields) joined += (joined.empty() ? "" : "\t") + field;
     EXPECT_EQ(joined, times);
   }
 }
@@ -72,21 +72,21 @@ TEST(ReadText, ReadsActorAndSuccessRateAfterEitherTimeNotation) {
   const ReadResult b = read_text("O1\tpot\t0\nM2\tstir\t0:01\t0:05\thuman\t0.25\nO1\tpot\t0\n//\n", "b.txt");
   EXPECT_TRUE(a.diagnostics.empty());
   EXPECT_TRUE(b.diagnostics.empty());
-  EXPECT_EQ(a.foon.units()[0].motion.actor, "robot");
-  EXPECT_EQ(a.foon.units()[0].motion.success_rate, "0.8");
-  EXPECT_EQ(b.foon.units()[0].motion.actor, "human");
-  EXPECT_EQ(b.foon.units()[0].motion.success_rate, "0.25");
+  EXPECT_EQ(a.foon.unit(0).motion.actor, "robot");
+  EXPECT_EQ(a.foon.unit(0).motion.success_rate, "0.8");
+  EXPECT_EQ(b.foon.unit(0).motion.actor, "human");
+  EXPECT_EQ(b.foon.unit(0).motion.success_rate, "0.25");
 }
 
 TEST(ReadText, DetectsTheAssignmentDialectByItsMissingFlagsAndTimes) {
   const ReadResult result = read_text("# Date created:\t21.10.2021\n//\nO\tonion\nS\twhole\nM\tchop\nO\tonion\nS\tchopped\n//\n", "FOON.txt");
   EXPECT_EQ(result.format, Format::assignment);
-  EXPECT_FALSE(result.foon.units()[0].inputs[0].motion_flag.has_value());
+  EXPECT_FALSE(result.foon.unit(0).inputs[0].motion_flag.has_value());
 }
 
 TEST(ReadText, KeepsTextAsWritten) {
   const ReadResult result = read_text("O\tBowl \t0\nS\tcontains\t{ peanut butter,jam}\nM\tspread\t<Assumed>\nO\tBowl \t0\n//\n", "k.txt");
-  const auto& input = result.foon.units()[0].inputs[0];
+  const auto input = result.foon.unit(0).inputs[0];
   EXPECT_EQ(input.label, "Bowl ");
   EXPECT_EQ(input.states[0].ingredients, (std::vector<std::string>{" peanut butter", "jam"}));
 }
@@ -119,7 +119,7 @@ TEST(ReadText, ReportsEveryMalformedLineAndGoesOn) {
       "test: error: bad.txt:8:21: the actor must be 'robot' or 'human', not 'cook'",
       "test: error: bad.txt:12:24: the success rate must be a number from 0 to 1, not '1.5'",
   }));
-  EXPECT_EQ(result.foon.units().size(), 2u);
+  EXPECT_EQ(result.foon.unit_count(), 2u);
 }
 
 TEST(ReadText, IncompleteUnitsAreWarnedAbout) {
@@ -147,8 +147,8 @@ TEST(ReadText, IncompleteUnitsAreWarnedAbout) {
       "probably missing: this line is not read and the objects after it are outputs of the first motion",
       "test: warning: w.txt:13:9: the motion identifier '00' is read as 0",
   }));
-  ASSERT_EQ(result.foon.units().size(), 3u);
-  EXPECT_EQ(result.foon.units()[2].outputs.size(), 2u);
+  ASSERT_EQ(result.foon.unit_count(), 3u);
+  EXPECT_EQ(result.foon.unit(2).outputs.size(), 2u);
 }
 
 TEST(ReadText, AnEmptyFileIsAWarning) {

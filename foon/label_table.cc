@@ -1,0 +1,57 @@
+#include "foon/label_table.h"
+
+#include <stdexcept>
+#include <string>
+#include <xxhash.h>
+
+namespace foon {
+
+std::uint64_t stable_hash(const void* data, std::size_t size) { return XXH3_64bits(data, size); }
+
+std::optional<LabelId> LabelTable::find(std::string_view text) const {
+  if (slots_.empty()) return std::nullopt;
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t slot = stable_hash(text) & mask;; slot = (slot + 1) & mask) {
+    const std::uint32_t entry = slots_[slot];
+    if (entry == 0) return std::nullopt;
+    if ((*this)[entry - 1] == text) return entry - 1;
+  }
+}
+
+LabelId LabelTable::intern(std::string_view text) {
+  if (!bytes_.empty() && text.data() >= bytes_.begin() && text.data() < bytes_.end()) {
+    return intern(std::string(text));  // a label of this table: copied, as the bytes may move
+  }
+  if ((size() + 1) * 2 > slots_.size()) grow();
+  std::vector<std::uint32_t>& slots = slots_.mutate();
+  const std::size_t mask = slots.size() - 1;
+  std::size_t slot = stable_hash(text) & mask;
+  for (;; slot = (slot + 1) & mask) {
+    const std::uint32_t entry = slots[slot];
+    if (entry == 0) break;
+    if ((*this)[entry - 1] == text) return entry - 1;
+  }
+  std::vector<char>& bytes = bytes_.mutate();
+  if (bytes.size() + text.size() > 0xFFFFFFFFu || size() >= 0xFFFFFFFEu) {
+    throw std::length_error("a FOON's labels may hold at most 4 GiB");
+  }
+  bytes.insert(bytes.end(), text.begin(), text.end());
+  ends_.push_back(static_cast<std::uint32_t>(bytes.size()));
+  const auto id = static_cast<LabelId>(size() - 1);
+  slots[slot] = id + 1;
+  return id;
+}
+
+void LabelTable::grow() {
+  std::size_t capacity = slots_.empty() ? 64 : slots_.size() * 2;
+  std::vector<std::uint32_t> slots(capacity, 0);
+  const std::size_t mask = capacity - 1;
+  for (LabelId id = 0; id < size(); ++id) {
+    std::size_t slot = stable_hash((*this)[id]) & mask;
+    while (slots[slot] != 0) slot = (slot + 1) & mask;
+    slots[slot] = id + 1;
+  }
+  slots_.mutate() = std::move(slots);
+}
+
+}  // namespace foon
