@@ -16,6 +16,7 @@ option(FOON_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" O
 set(FOON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared FOON data folder")
 
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
+find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 # libyaml (Debian's libyaml-dev) reads every YAML input (foon/yaml_tree.h says why not yaml-cpp).
 find_path(LIBYAML_INCLUDE_DIR yaml.h REQUIRED)

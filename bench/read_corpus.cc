@@ -1,6 +1,8 @@
 // Reads FOON files and does nothing else, so that the scale report can time the readers
-// on their own:  foon-read FILE...   (prints the number of units read)
+// on their own:  foon-read [--memory] FILE...   (prints the number of units read; with
+// --memory, what the compact form of each file holds and its bytes a unit)
 
+#include <cstring>
 #include <iostream>
 
 #include "foon/diagnostics.h"
@@ -8,10 +10,21 @@
 
 int main(int argc, char** argv) {
   std::size_t units = 0, errors = 0;
+  bool memory = false;
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--memory") == 0) {
+      memory = true;
+      continue;
+    }
     const foon::ReadResult read = foon::read_file(argv[i]);
     units += read.foon.unit_count();
     errors += foon::count_errors(read.diagnostics);
+    if (memory) {
+      const foon::Foon& f = read.foon;
+      const double per_unit = f.unit_count() ? static_cast<double>(f.memory_bytes()) / static_cast<double>(f.unit_count()) : 0;
+      std::cout << argv[i] << ": " << f.unit_count() << " units, " << f.node_count() << " object nodes, "
+                << f.labels().size() << " labels; " << f.memory_bytes() << " bytes, " << per_unit << " a unit\n";
+    }
   }
   std::cout << units << " units read\n";
   return errors == 0 ? 0 : 3;

@@ -3,6 +3,7 @@ add_library(foon STATIC
   cli.cc
   diagnostics.cc
   dot_writer.cc
+  file_bytes.cc
   formats.cc
   graph.cc
   label_table.cc
@@ -22,4 +23,4 @@ add_library(foon STATIC
   yaml_tree.cc
 )
 target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBYAML_INCLUDE_DIR})
-target_link_libraries(foon PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json ${LIBYAML_LIBRARY} ${XXHASH_LIBRARY})
+target_link_libraries(foon PUBLIC Boost::headers Threads::Threads PRIVATE nlohmann_json::nlohmann_json ${LIBYAML_LIBRARY} ${XXHASH_LIBRARY})

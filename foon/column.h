@@ -8,6 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "foon/huge_allocator.h"
+
 namespace foon {
 
 template <class T>
@@ -24,7 +26,7 @@ class Column {
   const T* end() const { return data() + size(); }
 
   /// The owned vector, to change (a viewed column is copied first).
-  std::vector<T>& mutate() {
+  Array<T>& mutate() {
     if (viewing_) {
       owned_.assign(view_, view_ + view_size_);
       viewing_ = false;
@@ -55,7 +57,7 @@ class Column {
   std::size_t owned_bytes() const { return owned_.capacity() * sizeof(T); }
 
  private:
-  std::vector<T> owned_;
+  Array<T> owned_;
   bool viewing_ = false;
   const T* view_ = nullptr;
   std::size_t view_size_ = 0;

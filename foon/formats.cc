@@ -1,13 +1,10 @@
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <iterator>
-#include <sstream>
-
 #include "foon/formats.h"
+
+#include "foon/file_bytes.h"
 #include "foon/text_util.h"
 
 namespace foon {
+
 
 std::optional<Format> parse_format(std::string_view name) {
   if (name == "lab") return Format::lab;
@@ -32,26 +29,15 @@ std::string format_name(Format format) {
 }
 
 ReadResult read_file(const std::string& path, ObjectModel model) {
-  std::string content;
   const std::string shown = path == "-" ? "<stdin>" : path;
-  if (path == "-") {
-    content.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-  } else if (std::filesystem::is_directory(path)) {
+  std::string error;
+  const auto bytes = FileBytes::open(path, error);
+  if (!bytes) {
     ReadResult failed{Foon(model), Format::idless, {}};
-    failed.diagnostics.push_back({shown, 0, 0, Severity::error, "is a folder; name the files in it (" + shown + "/*.txt)"});
+    failed.diagnostics.push_back({shown, 0, 0, Severity::error, error});
     return failed;
-  } else {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      ReadResult failed{Foon(model), Format::idless, {}};
-      failed.diagnostics.push_back({shown, 0, 0, Severity::error, "cannot open the file"});
-      return failed;
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    content = std::move(buffer).str();
   }
-  std::string_view text = content;
+  std::string_view text = bytes->view();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   const auto first = trim(text);
   if (!first.empty() && (first.front() == '[' || first.front() == '{')) {

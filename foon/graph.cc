@@ -47,31 +47,44 @@ std::uint64_t hash_of(const std::vector<std::uint32_t>& words) {
 
 std::uint64_t hash_of(const MotionRecord& motion) { return stable_hash(&motion, sizeof motion); }
 
-/// Open addressing: finds the slot of an entry equal to what `same` looks for, or the
-/// empty slot where it goes. Slots hold index + 1; 0 is empty.
-template <class Same>
-std::size_t probe(const Column<std::uint32_t>& slots, std::uint64_t hash, Same same) {
-  const std::size_t mask = slots.size() - 1;
-  std::size_t slot = hash & mask;
-  while (slots[slot] != 0 && !same(slots[slot] - 1)) slot = (slot + 1) & mask;
-  return slot;
+/// Open addressing, each slot the high half of the entry's hash and its index + 1 (0:
+/// empty), so that most entries that only share a slot are passed over without reading
+/// them. Finds the slot of an entry equal to what `same` looks for, or the empty slot
+/// where it goes.
+std::uint64_t slot_entry(std::uint64_t hash, std::size_t index) {
+  return (hash & 0xFFFFFFFF00000000ull) | static_cast<std::uint32_t>(index + 1);
 }
 
-/// Doubles a table (or makes one) and puts every entry back, by its hash.
+template <class Same>
+std::size_t probe(const Column<std::uint64_t>& slots, std::uint64_t hash, Same same) {
+  const std::size_t mask = slots.size() - 1;
+  const std::uint64_t tag = hash & 0xFFFFFFFF00000000ull;
+  std::size_t slot = hash & mask;
+  for (;; slot = (slot + 1) & mask) {
+    const std::uint64_t entry = slots[slot];
+    if (entry == 0) return slot;
+    if ((entry & 0xFFFFFFFF00000000ull) == tag && same(static_cast<std::uint32_t>(entry) - 1)) return slot;
+  }
+}
+
+std::uint32_t index_in(std::uint64_t entry) { return static_cast<std::uint32_t>(entry) - 1; }
+
+/// Makes a table for entries (or a larger one) and puts every entry back, by its hash.
 template <class Hash>
-void regrow(Column<std::uint32_t>& slots, std::size_t entries, Hash hash) {
+void regrow(Column<std::uint64_t>& slots, std::size_t entries, Hash hash) {
   std::size_t capacity = 64;
   while (capacity < (entries + 1) * 2) capacity *= 2;
-  std::vector<std::uint32_t> table(capacity, 0);
+  Array<std::uint64_t> table(capacity, 0);
   for (std::size_t i = 0; i < entries; ++i) {
-    std::size_t slot = hash(i) & (capacity - 1);
+    const std::uint64_t h = hash(i);
+    std::size_t slot = h & (capacity - 1);
     while (table[slot] != 0) slot = (slot + 1) & (capacity - 1);
-    table[slot] = static_cast<std::uint32_t>(i + 1);
+    table[slot] = slot_entry(h, i);
   }
   slots.mutate() = std::move(table);
 }
 
-bool needs_growth(const Column<std::uint32_t>& slots, std::size_t entries) {
+bool needs_growth(const Column<std::uint64_t>& slots, std::size_t entries) {
   return (entries + 1) * 2 > slots.size();
 }
 
@@ -80,18 +93,40 @@ bool needs_growth(const Column<std::uint32_t>& slots, std::size_t entries) {
 // ---- Building ----
 
 std::uint32_t Foon::intern_node(const NodeDraft& draft) {
-  if (needs_growth(node_slots_, nodes_.size())) {
-    regrow(node_slots_, nodes_.size(), [&](std::size_t i) {
+  if (node_hashes_.size() != nodes_.size()) {  // loaded from a pack: the hashes are made again
+    node_hashes_.clear();
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
       node_content(nodes_[i], states(nodes_[i]), ingredients_.data(), other_key_);
-      return hash_of(other_key_);
-    });
+      node_hashes_.push_back(hash_of(other_key_));
+    }
+    node_slots_.clear();
+  }
+  if (needs_growth(node_slots_, nodes_.size())) {
+    regrow(node_slots_, nodes_.size(), [&](std::size_t i) { return node_hashes_[i]; });
   }
   node_content(draft.node, draft.states, draft.ingredients.data(), key_);
-  const std::size_t slot = probe(node_slots_, hash_of(key_), [&](std::uint32_t i) {
+  const std::uint64_t hash = hash_of(key_);
+  const auto same_node = [&](std::uint32_t i) {
+    node_content(nodes_[i], states(nodes_[i]), ingredients_.data(), other_key_);
+    return other_key_ == key_;
+  };
+  // Most nodes were used a unit or two before (what one step makes, the next takes): a
+  // small table of recent nodes answers them without the big table's cache misses.
+  // (Only for tables past the caches: a small FOON gains nothing from it.)
+  if (recent_nodes_.empty() && nodes_.size() > 65536) recent_nodes_.resize(4096);
+  std::pair<std::uint64_t, std::uint32_t> unused;
+  auto& recent = recent_nodes_.empty() ? unused : recent_nodes_[hash % recent_nodes_.size()];
+  if (!recent_nodes_.empty() && recent.first == hash && recent.second < nodes_.size() && same_node(recent.second)) {
+    return recent.second;
+  }
+  const std::size_t slot = probe(node_slots_, hash, [&](std::uint32_t i) {
     node_content(nodes_[i], states(nodes_[i]), ingredients_.data(), other_key_);
     return other_key_ == key_;
   });
-  if (node_slots_[slot] != 0) return node_slots_[slot] - 1;
+  if (node_slots_[slot] != 0) {
+    recent = {hash, index_in(node_slots_[slot])};
+    return recent.second;
+  }
   NodeRecord node = draft.node;
   node.states_begin = checked_index(states_.size());
   node.state_count = checked_index(draft.states.size());
@@ -106,7 +141,9 @@ std::uint32_t Foon::intern_node(const NodeDraft& draft) {
   }
   const std::uint32_t index = checked_index(nodes_.size());
   nodes_.push_back(node);
-  node_slots_.mutate()[slot] = index + 1;
+  node_hashes_.push_back(hash);
+  node_slots_.mutate()[slot] = slot_entry(hash, index);
+  recent = {hash, index};
   return index;
 }
 
@@ -114,13 +151,14 @@ std::uint32_t Foon::intern_motion(const MotionRecord& motion) {
   if (needs_growth(motion_slots_, motions_.size())) {
     regrow(motion_slots_, motions_.size(), [&](std::size_t i) { return hash_of(motions_[i]); });
   }
-  const std::size_t slot = probe(motion_slots_, hash_of(motion), [&](std::uint32_t i) {
+  const std::uint64_t hash = hash_of(motion);
+  const std::size_t slot = probe(motion_slots_, hash, [&](std::uint32_t i) {
     return std::memcmp(&motions_[i], &motion, sizeof motion) == 0;
   });
-  if (motion_slots_[slot] != 0) return motion_slots_[slot] - 1;
+  if (motion_slots_[slot] != 0) return index_in(motion_slots_[slot]);
   const std::uint32_t index = checked_index(motions_.size());
   motions_.push_back(motion);
-  motion_slots_.mutate()[slot] = index + 1;
+  motion_slots_.mutate()[slot] = slot_entry(hash, index);
   return index;
 }
 
@@ -207,8 +245,8 @@ void Foon::merge_extra_sources() const {
   if (extra_sources_.empty()) return;
   std::stable_sort(extra_sources_.begin(), extra_sources_.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::uint32_t> begin;
-  std::vector<SourceRecord> merged;
+  Array<std::uint32_t> begin;
+  Array<SourceRecord> merged;
   begin.reserve(source_begin_.size());
   merged.reserve(sources_.size() + extra_sources_.size());
   auto extra = extra_sources_.begin();
@@ -394,40 +432,48 @@ void Foon::object_key_of(const NodeRecord& node, std::span<const StateRecord> no
   }
 }
 
+void Foon::hash_objects() const {
+  if (object_hashes_.size() == object_nodes_.size()) return;
+  object_hashes_.clear();
+  for (const auto node : object_nodes_) {
+    object_key_of(nodes_[node], states(nodes_[node]), ingredients_.data(), other_key_);
+    object_hashes_.push_back(hash_of(other_key_));
+  }
+}
+
 std::uint32_t Foon::object_of_node(std::uint32_t node) const {
   if (node_objects_.size() <= node) node_objects_.mutate().resize(nodes_.size(), none);
   if (node_objects_[node] != none) return node_objects_[node];
-  std::vector<std::uint32_t> key;
-  object_key_of(nodes_[node], states(nodes_[node]), ingredients_.data(), key);
-  const auto found = find_object_by_key(key);
+  object_key_of(nodes_[node], states(nodes_[node]), ingredients_.data(), object_key_);
+  const std::uint64_t hash = hash_of(object_key_);
+  const auto found = find_object_by_key(object_key_, hash);
   std::uint32_t object = 0;
   if (found) {
     object = static_cast<std::uint32_t>(*found);
   } else {
     if (needs_growth(object_slots_, object_nodes_.size())) {
-      regrow(object_slots_, object_nodes_.size(), [&](std::size_t i) {
-        object_key_of(nodes_[object_nodes_[i]], states(nodes_[object_nodes_[i]]), ingredients_.data(), other_key_);
-        return hash_of(other_key_);
-      });
+      regrow(object_slots_, object_nodes_.size(), [&](std::size_t i) { return object_hashes_[i]; });
     }
     object = checked_index(object_nodes_.size());
     object_nodes_.push_back(node);
-    const std::size_t slot = probe(object_slots_, hash_of(key), [](std::uint32_t) { return false; });
-    object_slots_.mutate()[slot] = object + 1;
+    object_hashes_.push_back(hash);
+    const std::size_t slot = probe(object_slots_, hash, [](std::uint32_t) { return false; });
+    object_slots_.mutate()[slot] = slot_entry(hash, object);
   }
   node_objects_.mutate()[node] = object;
   return object;
 }
 
-std::optional<std::size_t> Foon::find_object_by_key(const std::vector<std::uint32_t>& key) const {
+std::optional<std::size_t> Foon::find_object_by_key(const std::vector<std::uint32_t>& key, std::uint64_t hash) const {
+  hash_objects();
   if (object_slots_.empty()) return std::nullopt;
-  const std::size_t slot = probe(object_slots_, hash_of(key), [&](std::uint32_t object) {
+  const std::size_t slot = probe(object_slots_, hash, [&](std::uint32_t object) {
     const NodeRecord& node = nodes_[object_nodes_[object]];
     object_key_of(node, states(node), ingredients_.data(), other_key_);
     return other_key_ == key;
   });
   if (object_slots_[slot] == 0) return std::nullopt;
-  return object_slots_[slot] - 1;
+  return index_in(object_slots_[slot]);
 }
 
 void Foon::identify_all() const {
@@ -485,7 +531,7 @@ std::optional<std::size_t> Foon::find_object(const ObjectNode& object) const {
   }
   std::vector<std::uint32_t> key;
   object_key_of(draft.node, draft.states, draft.ingredients.data(), key);
-  return find_object_by_key(key);
+  return find_object_by_key(key, hash_of(key));
 }
 
 std::optional<std::size_t> Foon::find_object(const AssignmentObject& object) const {
@@ -499,7 +545,7 @@ void Foon::build_index() const {
   identify_all();
   const std::size_t units = units_.size();
   const std::size_t objects = object_nodes_.size();
-  std::vector<std::uint32_t> begin, list;
+  Array<std::uint32_t> begin, list;
   begin.reserve(2 * units + 1);
   list.reserve(unit_nodes_.size());
   for (std::size_t u = 0; u < units; ++u) {
@@ -521,12 +567,12 @@ void Foon::build_index() const {
   begin.push_back(checked_index(list.size()));
   // Producers (units that output an object) and consumers, by counting: in unit order.
   const auto invert = [&](int side, Column<std::uint32_t>& out_begin, Column<std::uint32_t>& out) {
-    std::vector<std::uint32_t> counts(objects + 1, 0);
+    Array<std::uint32_t> counts(objects + 1, 0);
     for (std::size_t u = 0; u < units; ++u) {
       for (std::uint32_t i = begin[2 * u + side]; i < begin[2 * u + side + 1]; ++i) ++counts[list[i] + 1];
     }
     for (std::size_t o = 0; o < objects; ++o) counts[o + 1] += counts[o];
-    std::vector<std::uint32_t> ids(counts[objects]);
+    Array<std::uint32_t> ids(counts[objects]);
     std::vector<std::uint32_t> next(counts.begin(), counts.end() - 1);
     for (std::size_t u = 0; u < units; ++u) {
       for (std::uint32_t i = begin[2 * u + side]; i < begin[2 * u + side + 1]; ++i) {

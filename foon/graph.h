@@ -12,6 +12,7 @@
 /// every unit as contiguous ranges, and the Boost.Graph network of them. A FOON loaded
 /// from a pack file (pack.h) has its arrays and its index mapped from the file as they are.
 
+#include <array>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <cstddef>
 #include <cstdint>
@@ -174,7 +175,8 @@ inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.en
   /// The key of a node under the model, as integers; equal keys, equal objects.
   void object_key_of(const NodeRecord& node, std::span<const StateRecord> states, const LabelId* ingredients,
                      std::vector<std::uint32_t>& key) const;
-  std::optional<std::size_t> find_object_by_key(const std::vector<std::uint32_t>& key) const;
+  std::optional<std::size_t> find_object_by_key(const std::vector<std::uint32_t>& key, std::uint64_t hash) const;
+  void hash_objects() const;
   void identify_all() const;
   void build_index() const;
   void merge_extra_sources() const;
@@ -198,16 +200,19 @@ inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.en
   // Where each part was read (when keep_lines_).
   Column<std::uint32_t> motion_lines_, node_lines_, state_line_begin_, state_lines_;
 
-  // Hash tables for interning nodes and motions (index + 1 a slot; rebuilt when empty).
-  Column<std::uint32_t> node_slots_, motion_slots_;
+  // Hash tables for interning nodes and motions (see probe() in graph.cc).
+  Column<std::uint64_t> node_slots_, motion_slots_;
+  std::vector<std::uint64_t> node_hashes_;              // the hash of each node's content
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> recent_nodes_;  // by hash: see intern_node
+  mutable std::vector<std::uint64_t> object_hashes_;  // the hash of each object's key
 
   // The index: distinct objects.
   mutable Column<LabelId> lowered_;             // label -> its lowered label, or none
   mutable Column<std::uint32_t> node_objects_;  // node -> object, or none
   mutable Column<std::uint32_t> object_nodes_;  // object -> its first node
-  mutable Column<std::uint32_t> object_slots_;  // hash table of objects by key
+  mutable Column<std::uint64_t> object_slots_;  // hash table of objects by key
   mutable std::size_t identified_units_ = 0;
-  mutable std::vector<std::uint32_t> key_, other_key_, parts_;  // reused buffers
+  mutable std::vector<std::uint32_t> key_, other_key_, object_key_, parts_;  // reused buffers
   mutable std::vector<std::size_t> part_begin_, order_;
 
   // The index: ranges, built in one pass (for indexed_units_ units).

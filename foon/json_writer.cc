@@ -95,10 +95,12 @@ ordered_json lab_unit_json(const FunctionalUnit& unit) {
 
 }  // namespace
 
+constexpr std::size_t chunk = 1 << 20;  // bytes sent to the sink at a time
+
 // Both writers dump one unit at a time, as a whole-document dump would lay it out: a
 // document of 10^6 units held as one JSON value would take several GiB.
 
-std::string write_json(const Foon& foon) {
+void write_json(const Foon& foon, const Sink& sink) {
   constexpr int indent = 2;
   std::string out = "{\n";
   const auto member = [&](const char* key, const ordered_json& value, bool last) {
@@ -111,6 +113,10 @@ std::string write_json(const Foon& foon) {
   for (std::size_t i = 0; i < foon.unit_count(); ++i) {
     out += i == 0 ? "\n" : ",\n";
     append_nested(out, unit_json(foon.unit(i)), indent, 2);
+    if (out.size() >= chunk) {
+      sink(out);
+      out.clear();
+    }
   }
   out += foon.unit_count() == 0 ? "]" : "\n  ]";
   if (!foon.trailing_comments.empty()) {
@@ -120,18 +126,34 @@ std::string write_json(const Foon& foon) {
     out += "\n";
   }
   out += "}\n";
-  return out;
+  sink(out);
 }
 
-std::string write_json_lab(const Foon& foon) {
+void write_json_lab(const Foon& foon, const Sink& sink) {
   constexpr int indent = 4;
-  if (foon.unit_count() == 0) return "[]\n";
+  if (foon.unit_count() == 0) return sink("[]\n");
   std::string out = "[";
   for (std::size_t i = 0; i < foon.unit_count(); ++i) {
     out += i == 0 ? "\n" : ",\n";
     append_nested(out, lab_unit_json(foon.unit(i)), indent, 1);
+    if (out.size() >= chunk) {
+      sink(out);
+      out.clear();
+    }
   }
   out += "\n]\n";
+  sink(out);
+}
+
+std::string write_json(const Foon& foon) {
+  std::string out;
+  write_json(foon, [&](std::string_view piece) { out += piece; });
+  return out;
+}
+
+std::string write_json_lab(const Foon& foon) {
+  std::string out;
+  write_json_lab(foon, [&](std::string_view piece) { out += piece; });
   return out;
 }
 

@@ -23,7 +23,7 @@ LabelId LabelTable::intern(std::string_view text) {
     return intern(std::string(text));  // a label of this table: copied, as the bytes may move
   }
   if ((size() + 1) * 2 > slots_.size()) grow();
-  std::vector<std::uint32_t>& slots = slots_.mutate();
+  Array<std::uint32_t>& slots = slots_.mutate();
   const std::size_t mask = slots.size() - 1;
   std::size_t slot = stable_hash(text) & mask;
   for (;; slot = (slot + 1) & mask) {
@@ -31,7 +31,7 @@ LabelId LabelTable::intern(std::string_view text) {
     if (entry == 0) break;
     if ((*this)[entry - 1] == text) return entry - 1;
   }
-  std::vector<char>& bytes = bytes_.mutate();
+  Array<char>& bytes = bytes_.mutate();
   if (bytes.size() + text.size() > 0xFFFFFFFFu || size() >= 0xFFFFFFFEu) {
     throw std::length_error("a FOON's labels may hold at most 4 GiB");
   }
@@ -44,7 +44,7 @@ LabelId LabelTable::intern(std::string_view text) {
 
 void LabelTable::grow() {
   std::size_t capacity = slots_.empty() ? 64 : slots_.size() * 2;
-  std::vector<std::uint32_t> slots(capacity, 0);
+  Array<std::uint32_t> slots(capacity, 0);
   const std::size_t mask = capacity - 1;
   for (LabelId id = 0; id < size(); ++id) {
     std::size_t slot = stable_hash((*this)[id]) & mask;

@@ -139,7 +139,16 @@ std::string hex_byte(unsigned char byte) {
 }
 
 std::optional<TextFault> find_text_fault(std::string_view line) {
-  for (std::size_t i = 0; i < line.size();) {
+  // Nearly every line is printable ASCII and tabs: that is checked first, byte by byte
+  // with nothing else to do; the rest of the line from the first other byte on is read
+  // as UTF-8.
+  std::size_t start = 0;
+  while (start < line.size()) {
+    const auto byte = static_cast<unsigned char>(line[start]);
+    if (static_cast<unsigned>(byte - 0x20) >= 0x5Fu && byte != '\t') break;
+    ++start;
+  }
+  for (std::size_t i = start; i < line.size();) {
     const auto byte = static_cast<unsigned char>(line[i]);
     if (byte < 0x80) {
       if (byte == '\r') return TextFault{i, "carriage return inside a line (old Mac line ends? use LF or CR LF)"};

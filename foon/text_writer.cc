@@ -10,13 +10,14 @@ namespace {
 
 class TextWriter {
  public:
-  TextWriter(const Foon& foon, Format format, const WriteOptions& options)
+  TextWriter(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink)
       : foon_(foon),
+        sink_(sink),
         format_(format),
         end_of_line_(options.crlf ? "\r\n" : "\n"),
         vocabulary_(options.vocabulary ? options.vocabulary : &own_vocabulary_) {}
 
-  std::string write() {
+  void write() {
     for (const auto& comment : foon_.header_comments) line(comment);
     if (foon_.leading_separator) line("//");
     for (std::size_t unit = 0; unit < foon_.unit_count(); ++unit) {
@@ -25,12 +26,19 @@ class TextWriter {
       motion(foon_.motion(unit));
       for (const auto node : foon_.output_nodes(unit)) object(foon_.node(node));
       line("//");
+      if (out_.size() >= chunk) flush();
     }
     for (const auto& comment : foon_.trailing_comments) line(comment);
-    return std::move(out_);
+    flush();
   }
 
  private:
+  static constexpr std::size_t chunk = 1 << 20;
+
+  void flush() {
+    sink_(out_);
+    out_.clear();
+  }
   std::string_view text(LabelId id) const { return foon_.text(id); }
   void line(std::string_view text) {
     out_ += text;
@@ -149,6 +157,7 @@ class TextWriter {
   }
 
   const Foon& foon_;
+  const Sink& sink_;
   Format format_;
   std::string end_of_line_;
   Vocabulary own_vocabulary_;
@@ -158,17 +167,29 @@ class TextWriter {
 
 }  // namespace
 
+void write_text(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink) {
+  TextWriter(foon, format, options, sink).write();
+}
+
 std::string write_text(const Foon& foon, Format format, const WriteOptions& options) {
-  return TextWriter(foon, format, options).write();
+  std::string out;
+  write_text(foon, format, options, [&](std::string_view piece) { out += piece; });
+  return out;
+}
+
+void write_foon(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink) {
+  switch (format) {
+    case Format::json: return write_json(foon, sink);
+    case Format::json_lab: return write_json_lab(foon, sink);
+    case Format::dot: return sink(write_dot(foon));
+    default: return write_text(foon, format, options, sink);
+  }
 }
 
 std::string write_foon(const Foon& foon, Format format, const WriteOptions& options) {
-  switch (format) {
-    case Format::json: return write_json(foon);
-    case Format::json_lab: return write_json_lab(foon);
-    case Format::dot: return write_dot(foon);
-    default: return write_text(foon, format, options);
-  }
+  std::string out;
+  write_foon(foon, format, options, [&](std::string_view piece) { out += piece; });
+  return out;
 }
 
 }  // namespace foon

@@ -1,7 +1,9 @@
 #pragma once
 /// Writing a Foon in each format of formats.h.
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "foon/formats.h"
 #include "foon/vocabulary.h"
@@ -15,12 +17,21 @@ struct WriteOptions {
   Vocabulary* vocabulary = nullptr;
 };
 
+/// Where a writer sends its output, a piece at a time (an AtomicFile, say): a FOON of a
+/// million units is never held as one string.
+using Sink = std::function<void(std::string_view)>;
+
 /// The whole file in the given format.
 std::string write_foon(const Foon& foon, Format format, const WriteOptions& options = {});
+/// The same, sent to sink piece by piece.
+void write_foon(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink);
 
 std::string write_text(const Foon& foon, Format format, const WriteOptions& options);
 std::string write_json(const Foon& foon);
 std::string write_json_lab(const Foon& foon);
+void write_text(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink);
+void write_json(const Foon& foon, const Sink& sink);
+void write_json_lab(const Foon& foon, const Sink& sink);
 /// Object nodes as green circles (label and states), motion nodes as red boxes (motion and
 /// time), left to right, as in Fig. 2 of the FOON papers.
 std::string write_dot(const Foon& foon);

@@ -197,7 +197,9 @@ int run(const Arguments& arguments) {
   foon::Vocabulary vocabulary = needs_ids ? foon::merge::vocabulary_of(merged, options.index) : foon::Vocabulary{};
   foon::WriteOptions write_options;
   write_options.vocabulary = &vocabulary;
-  foon::write_file_atomically(arguments.output, foon::write_foon(merged.foon, *arguments.format, write_options));
+  foon::AtomicFile output(arguments.output);
+  foon::write_foon(merged.foon, *arguments.format, write_options, [&](std::string_view piece) { output.write(piece); });
+  output.commit();
   if (!arguments.write_index_folder.empty()) vocabulary.write_folder(arguments.write_index_folder);
   return foon::exit_code::success;
 }
