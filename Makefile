@@ -44,7 +44,8 @@ $(BUILD)/subgraphs/%.txt: $(CORPUS)/%.yaml $(ANNOTATE)
 
 # The merge is hierarchical, so that `make -j` keeps every core busy on thousands of
 # videos: each batch of BATCH_SIZE subgraphs (in name order) is merged on its own, labels
-# reconciled, into JSON (which keeps every unit's sources); then the batches are merged.
+# reconciled, into a pack file (binary, read in place, and it keeps every unit's
+# sources); then the batches are merged.
 # The result is the flat merge's, byte for byte (tests/corpus/hierarchical_merge.sh).
 # To merge a folder of existing subgraphs instead of the corpus's (every *.txt in it, in
 # name order):  make universal SUBGRAPH_DIR=folder LABELS=   (LABELS= for no labels file)
@@ -53,12 +54,12 @@ LABELS       ?= $(CORPUS)/labels.yaml
 SUBGRAPH_DIR ?=
 MERGE_INPUTS  = $(if $(SUBGRAPH_DIR),$(sort $(wildcard $(SUBGRAPH_DIR)/*.txt)),$(SUBGRAPHS))
 BATCH_COUNT   = $(shell echo $$(( ($(words $(MERGE_INPUTS)) + $(BATCH_SIZE) - 1) / $(BATCH_SIZE) )))
-BATCHES       = $(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(BUILD)/batches/batch-$(n).json)
+BATCHES       = $(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(BUILD)/batches/batch-$(n).foonpack)
 batch_members = $(wordlist $(shell echo $$(( ($(1) - 1) * $(BATCH_SIZE) + 1 ))),$(shell echo $$(( $(1) * $(BATCH_SIZE) ))),$(MERGE_INPUTS))
 
 # Rules applied in the batches only: applied again they would chain (a -> b, then b -> c).
 define batch_rule
-$(BUILD)/batches/batch-$(1).json: $(call batch_members,$(1)) $(LABELS) $(MERGE)
+$(BUILD)/batches/batch-$(1).foonpack: $(call batch_members,$(1)) $(LABELS) $(MERGE)
 	@mkdir -p $$(@D)
 	$(MERGE) -q $(if $(LABELS),--labels $(LABELS)) $(call batch_members,$(1)) -o $$@
 endef
@@ -66,19 +67,21 @@ $(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(eval $(call batch_rule,$(n))))
 
 universal: $(UNIVERSAL)
 
+# The batches are merged once, into the pack; the text and JSON are that pack written out.
 $(UNIVERSAL): $(BATCHES) $(MERGE)
-	$(MERGE) -q --stats $(BATCHES) -o $@
-	$(MERGE) -q $(BATCHES) -o $(basename $@).json
+	$(MERGE) -q --stats $(BATCHES) -o $(basename $@).foonpack
+	$(MERGE) -q $(basename $@).foonpack -o $@
+	$(MERGE) -q $(basename $@).foonpack -o $(basename $@).json
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.
 pipeline: $(UNIVERSAL)
 	@rm -rf $(TREES)
-	$(RETRIEVE) -q --foon $(UNIVERSAL) --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES)
-	$(RETRIEVE) -q --foon $(UNIVERSAL) --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES) \
+	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES)
+	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES) \
 	  --format plan --summary
 	@echo
-	@echo "Subgraphs: $(BUILD)/subgraphs/  universal FOON: $(UNIVERSAL) (and .json, with provenance)"
+	@echo "Subgraphs: $(BUILD)/subgraphs/  universal FOON: $(UNIVERSAL) (and .json, with provenance; .foonpack, to query)"
 	@echo "Task trees: $(TREES)/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)"
 
 # One stage after the other, even under make -j: the fuzzers' hang limit and the kill

@@ -13,6 +13,7 @@ add_library(foon STATIC
   json_writer.cc
   kitchen.cc
   model.cc
+  pack.cc
   search/problem.cc
   search/search.cc
   search/task_tree.cc

@@ -1,6 +1,7 @@
 #include "foon/formats.h"
 
 #include "foon/file_bytes.h"
+#include "foon/pack.h"
 #include "foon/text_util.h"
 
 namespace foon {
@@ -13,6 +14,7 @@ std::optional<Format> parse_format(std::string_view name) {
   if (name == "json") return Format::json;
   if (name == "json-lab") return Format::json_lab;
   if (name == "dot") return Format::dot;
+  if (name == "pack") return Format::pack;
   return std::nullopt;
 }
 
@@ -24,6 +26,7 @@ std::string format_name(Format format) {
     case Format::json: return "json";
     case Format::json_lab: return "json-lab";
     case Format::dot: return "dot";
+    case Format::pack: return "pack";
   }
   return "idless";
 }
@@ -37,6 +40,7 @@ ReadResult read_file(const std::string& path, ObjectModel model) {
     failed.diagnostics.push_back({shown, 0, 0, Severity::error, error});
     return failed;
   }
+  if (is_pack(bytes->view())) return read_pack(bytes, shown, model);
   std::string_view text = bytes->view();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   const auto first = trim(text);

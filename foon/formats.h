@@ -18,9 +18,10 @@ enum class Format {
   json,        ///< this library's lossless JSON: {"functional_units": [...]}, with provenance
   json_lab,    ///< the lab's JSON list of units in the assignment's object model
   dot,         ///< Graphviz drawing (write only)
+  pack,        ///< the binary pack file (pack.h): read in place, with its index
 };
 
-/// "lab", "idless", "assignment", "json", "json-lab", "dot".
+/// "lab", "idless", "assignment", "json", "json-lab", "dot", "pack".
 std::optional<Format> parse_format(std::string_view name);
 std::string format_name(Format format);
 
@@ -39,7 +40,8 @@ ReadResult read_text(std::string_view content, const std::string& file_name,
 ReadResult read_json(std::string_view content, const std::string& file_name,
                      ObjectModel model = ObjectModel::level3);
 
-/// Reads a file ("-" is standard input), JSON or text by its first character.
+/// Reads a file ("-" is standard input): a pack file by its magic bytes, else JSON or
+/// text by its first character.
 ReadResult read_file(const std::string& path, ObjectModel model = ObjectModel::level3);
 
 }  // namespace foon

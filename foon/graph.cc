@@ -282,6 +282,26 @@ void Foon::shrink() {
   labels_.ends_.shrink();
 }
 
+void Foon::set_model(ObjectModel model) {
+  if (model == model_) return;
+  model_ = model;
+  node_objects_.clear();
+  object_nodes_.clear();
+  object_slots_.clear();
+  object_hashes_.clear();
+  identified_units_ = 0;
+  unit_object_begin_.clear();
+  unit_objects_.clear();
+  producer_begin_.clear();
+  producers_.clear();
+  consumer_begin_.clear();
+  consumers_.clear();
+  indexed_ = false;
+  indexed_units_ = 0;
+  graph_.reset();
+  graphed_units_ = 0;
+}
+
 // ---- The expanded form ----
 
 ObjectNode Foon::expand_node(std::uint32_t index) const {

@@ -58,6 +58,8 @@ class Foon {
   explicit Foon(ObjectModel model = ObjectModel::level3) : model_(model) {}
 
   ObjectModel model() const { return model_; }
+  /// Makes objects equal under another model: the index is made again when next used.
+  void set_model(ObjectModel model);
 
   // ---- Building ----
 
@@ -204,7 +206,7 @@ inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.en
   Column<std::uint64_t> node_slots_, motion_slots_;
   std::vector<std::uint64_t> node_hashes_;              // the hash of each node's content
   std::vector<std::pair<std::uint64_t, std::uint32_t>> recent_nodes_;  // by hash: see intern_node
-  mutable std::vector<std::uint64_t> object_hashes_;  // the hash of each object's key
+  mutable Column<std::uint64_t> object_hashes_;  // the hash of each object's key
 
   // The index: distinct objects.
   mutable Column<LabelId> lowered_;             // label -> its lowered label, or none

@@ -1,6 +1,7 @@
 // The FOON text writer: every dialect, from the compact arrays (nothing is expanded).
 
 #include "foon/identity.h"
+#include "foon/pack.h"
 #include "foon/text_util.h"
 #include "foon/writers.h"
 
@@ -182,6 +183,7 @@ void write_foon(const Foon& foon, Format format, const WriteOptions& options, co
     case Format::json: return write_json(foon, sink);
     case Format::json_lab: return write_json_lab(foon, sink);
     case Format::dot: return sink(write_dot(foon));
+    case Format::pack: return write_pack(foon, sink);
     default: return write_text(foon, format, options, sink);
   }
 }

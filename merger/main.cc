@@ -24,12 +24,17 @@ constexpr const char* usage_text = R"(Usage: foon-merge [options] FILE... [-o OU
 Merges FOON subgraphs into one universal FOON: the union of their functional units,
 duplicates removed, labels normalised and reconciled, every change reported.
 Each FILE may be in any dialect (lab with ids, id-less, the assignment's, either JSON
-shape); "-" reads standard input. Units keep the order of their first appearance.
+shape) or a pack file; "-" reads standard input. Units keep the order of their first
+appearance.
 
 Options:
   -o, --output FILE      write the merged FOON to FILE (atomically) instead of stdout
-  -f, --format FORMAT    idless (default), lab, assignment, json, json-lab or dot;
-                         without it, an OUTPUT ending in .json gets json, .dot gets dot
+  -f, --format FORMAT    idless (default), lab, assignment, json, json-lab, dot or pack;
+                         without it, an OUTPUT ending in .json gets json, .dot gets dot,
+                         .foonpack gets pack (binary: read in place by every tool, with
+                         every unit's sources and an index for foon-retrieve)
+      --pack-index MODEL the object model of a pack's index (default: assignment, the
+                         model foon-retrieve searches in)
   -m, --model MODEL      what makes two units the same: level1 (labels), level2 (+ states),
                          level3 (+ ingredients; the default) or assignment
       --labels FILE      reconciliation file (YAML) with the maps objects, states and
@@ -58,6 +63,7 @@ struct Arguments {
   std::vector<std::string> files;
   std::string output = "-";
   std::optional<foon::Format> format;
+  foon::ObjectModel pack_index = foon::ObjectModel::assignment;
   foon::ObjectModel model = foon::ObjectModel::level3;
   std::string labels_file;
   std::string index_folder;
@@ -100,13 +106,18 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       const std::string name = value(word);
       arguments.format = foon::parse_format(name);
       if (!arguments.format) {
-        throw foon::UsageError{"unknown format '" + name + "'; expected idless, lab, assignment, json, json-lab or dot"};
+        throw foon::UsageError{"unknown format '" + name + "'; expected idless, lab, assignment, json, json-lab, dot or pack"};
       }
     } else if (word == "-m" || word == "--model") {
       const std::string name = value(word);
       const auto model = foon::parse_object_model(name);
       if (!model) throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
       arguments.model = *model;
+    } else if (word == "--pack-index") {
+      const std::string name = value(word);
+      const auto model = foon::parse_object_model(name);
+      if (!model) throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
+      arguments.pack_index = *model;
     } else if (word == "--labels") {
       arguments.labels_file = value(word);
     } else if (word == "--index") {
@@ -134,9 +145,10 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
     throw foon::UsageError{"standard input ('-') can be read only once"};
   }
   if (!arguments.format) {
-    arguments.format = ends_with(arguments.output, ".json") ? foon::Format::json
-                       : ends_with(arguments.output, ".dot") ? foon::Format::dot
-                                                             : foon::Format::idless;
+    arguments.format = ends_with(arguments.output, ".json")       ? foon::Format::json
+                       : ends_with(arguments.output, ".dot")      ? foon::Format::dot
+                       : ends_with(arguments.output, ".foonpack") ? foon::Format::pack
+                                                                  : foon::Format::idless;
   }
   return arguments;
 }
@@ -197,6 +209,7 @@ int run(const Arguments& arguments) {
   foon::Vocabulary vocabulary = needs_ids ? foon::merge::vocabulary_of(merged, options.index) : foon::Vocabulary{};
   foon::WriteOptions write_options;
   write_options.vocabulary = &vocabulary;
+  if (*arguments.format == foon::Format::pack) merged.foon.set_model(arguments.pack_index);
   foon::AtomicFile output(arguments.output);
   foon::write_foon(merged.foon, *arguments.format, write_options, [&](std::string_view piece) { output.write(piece); });
   output.commit();

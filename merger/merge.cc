@@ -196,27 +196,38 @@ class Merger {
 
   void add_unit(const Foon& read, std::size_t unit) {
     ++stats_.units_read;
+    // Where a label is reported: its line, or for an input that keeps no lines (a pack),
+    // the place its unit was first read.
+    const bool has_lines = read.motion_line(unit) != 0 || !read.node_lines(unit).empty();
+    const auto& first_source = read.sources(unit);
+    const std::string place_file = has_lines || first_source.empty() ? file_ : std::string(read.text(first_source[0].file));
+    const LabelId place_label = has_lines || first_source.empty() ? file_label_ : raw(first_source[0].file);
+    const auto line_of = [&](const LabelUse& use) {
+      return has_lines || first_source.empty() ? use.line : static_cast<std::size_t>(first_source[0].line);
+    };
     // The four passes of the merger over the unit's labels, in this order: normalising,
     // checking ids, the reconciliation file, the census.
     if (options_.normalise) {
       for_each_label(read, unit, [&](const LabelUse& use) {
         const LabelFate& f = fate(use.kind, use.label);
-        if (f.normalised) changes_.record(use.kind, std::string(read.text(use.label)), f.normal, "normalised", file_, use.line);
+        if (f.normalised) {
+          changes_.record(use.kind, std::string(read.text(use.label)), f.normal, "normalised", place_file, line_of(use));
+        }
       });
     }
     for_each_label(read, unit, [&](const LabelUse& use) {
-      if (use.has_id) ids_.check(use.kind, use.id, fate(use.kind, use.label).normal, file_, use.line);
+      if (use.has_id) ids_.check(use.kind, use.id, fate(use.kind, use.label).normal, place_file, line_of(use));
     });
     if (!options_.rules.empty()) {
       const std::string reason = "reconciled (" + options_.rules.file + ")";
       for_each_label(read, unit, [&](const LabelUse& use) {
         const LabelFate& f = fate(use.kind, use.label);
-        if (f.renamed) changes_.record(use.kind, f.normal, f.canonical, reason, file_, use.line);
+        if (f.renamed) changes_.record(use.kind, f.normal, f.canonical, reason, place_file, line_of(use));
       });
     }
     if (options_.find_likely_duplicates) {
       for_each_label(read, unit, [&](const LabelUse& use) {
-        census_.count(use.kind, fate(use.kind, use.label).merged, file_label_, use.line);
+        census_.count(use.kind, fate(use.kind, use.label).merged, place_label, line_of(use));
       });
     }
 
