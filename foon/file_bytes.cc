@@ -72,6 +72,12 @@ std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::s
   return bytes;
 }
 
+std::shared_ptr<const FileBytes> FileBytes::from_string(std::string bytes) {
+  std::shared_ptr<FileBytes> result(new FileBytes());
+  result->copy_ = std::move(bytes);
+  return result;
+}
+
 FileBytes::~FileBytes() {
   if (map_) ::munmap(map_, size_);
 }

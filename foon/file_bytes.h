@@ -12,6 +12,8 @@ class FileBytes {
  public:
   /// The file's bytes, or null with the reason in error. "-" is standard input.
   static std::shared_ptr<const FileBytes> open(const std::string& path, std::string& error);
+  /// Bytes already in memory (a test's, a fuzzer's).
+  static std::shared_ptr<const FileBytes> from_string(std::string bytes);
   ~FileBytes();
   FileBytes(const FileBytes&) = delete;
   FileBytes& operator=(const FileBytes&) = delete;

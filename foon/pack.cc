@@ -2,6 +2,7 @@
 
 #include <xxhash.h>
 
+#include <cstddef>
 #include <cstring>
 #include <map>
 #include <optional>
@@ -460,6 +461,12 @@ class Pack {
 };
 
 void write_pack(const Foon& foon, const Sink& sink) { Pack::write(foon, sink); }
+
+void seal_pack(std::string& bytes) {
+  if (bytes.size() < sizeof(Header)) return;
+  const std::uint64_t checksum = XXH3_64bits(bytes.data() + sizeof(Header), bytes.size() - sizeof(Header));
+  std::memcpy(bytes.data() + offsetof(Header, checksum), &checksum, sizeof checksum);
+}
 
 ReadResult read_pack(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model) {
   return Pack::read(std::move(bytes), file, model);

@@ -32,6 +32,10 @@ inline bool is_pack(std::string_view bytes) { return bytes.substr(0, pack_magic.
 /// Writes the FOON as a pack, with its index in the FOON's own model.
 void write_pack(const Foon& foon, const Sink& sink);
 
+/// Recomputes the checksum in a pack's header after its bytes were changed by hand (tests
+/// and the fuzzer use it to reach the checks behind the checksum). Needs the header.
+void seal_pack(std::string& bytes);
+
 /// Reads a pack file's bytes (kept alive by the FOON, whose arrays are views into them).
 /// The index is used when the pack's model is `model`; otherwise it is made again when
 /// first needed.

@@ -4,6 +4,7 @@ add_executable(foon_unit_tests
   unit/annotation_test.cc
   unit/atomic_file_test.cc
   unit/graph_test.cc
+  unit/pack_test.cc
   unit/identity_test.cc
   unit/json_test.cc
   unit/merge_test.cc
@@ -92,3 +93,12 @@ add_test(NAME nothing_lost.full_disk
 add_test(NAME corpus.hierarchical_merge
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/hierarchical_merge.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> ${FOON_DATA_DIR})
+
+# The bad-input corpus's pack files, made at test time from a valid pack (make_bad_packs.cc).
+add_executable(make_bad_packs tools/make_bad_packs.cc)
+target_link_libraries(make_bad_packs PRIVATE foon)
+add_test(NAME bad_input.generate_packs COMMAND make_bad_packs ${bad_input_large})
+set_tests_properties(bad_input.generate_packs PROPERTIES FIXTURES_SETUP bad_input_large)
+add_test(NAME corpus.pack_round_trip
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pack_round_trip.sh
+          $<TARGET_FILE:foon-synthetic> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)

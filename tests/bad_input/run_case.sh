@@ -5,7 +5,7 @@
 #
 # The input FORMAT/NAME sits beside the expected file, or (for the cases too large to keep)
 # in LARGE/FORMAT/, where generate_large.py writes them. It is read by the tool of its
-# format: text and json by foon-merge, annotation by foon-annotate, kitchen by
+# format: text, json and pack by foon-merge, annotation by foon-annotate, kitchen by
 # foon-retrieve (as --goals when NAME starts with "goals", else as --kitchen).
 # The expected file holds "exit N" and then the tool's standard error, exactly. The run
 # must also end within 20 s, stay under 4 GiB of address space (not under the sanitizers,
@@ -30,7 +30,7 @@ trap 'rm -rf "$work"' EXIT
 cp "$input" "$work/$name"
 cd "$work" || exit 1
 case $format in
-  text | json) command=("$build/merger/foon-merge" -q "$name" -o out.txt) output=out.txt ;;
+  text | json | pack) command=("$build/merger/foon-merge" -q "$name" -o out.txt) output=out.txt ;;
   annotation) command=("$build/annotator/foon-annotate" "$name" -o out.txt) output=out.txt ;;
   kitchen)
     cp "$here/kitchen-fixture/"* .

@@ -5,6 +5,7 @@
 
 #include "dataset_support.h"
 #include "foon/formats.h"
+#include "foon/pack.h"
 #include "foon/writers.h"
 
 namespace foon {
@@ -73,6 +74,23 @@ TEST(PublicData, EveryFileWrittenInItsOwnDialectReadsBackAsTheSameGraph) {
     for (std::size_t i = 0; i < first.foon.unit_count(); ++i) {
       ASSERT_TRUE(second.foon.unit(i).same_content(first.foon.unit(i))) << file << " unit " << i;
     }
+  }
+}
+
+// The pack keeps everything: every public FOON file, packed and written in its own
+// dialect, gives the bytes the text itself writes (and, as the test after the next shows,
+// those are the file's own bytes for all but the malformed few).
+TEST(PublicData, EveryFileThroughAPackWritesTheSameBytes) {
+  REQUIRE_DATASET();
+  for (const auto& file : every_foon_file()) {
+    const ReadResult first = read_file(file);
+    std::string packed;
+    write_pack(first.foon, [&](std::string_view piece) { packed += piece; });
+    const ReadResult again = read_pack(FileBytes::from_string(packed), file, ObjectModel::level3);
+    ASSERT_TRUE(again.diagnostics.empty()) << file;
+    EXPECT_EQ(write_foon(again.foon, first.format), write_foon(first.foon, first.format)) << file;
+    EXPECT_EQ(write_foon(again.foon, Format::json), write_foon(first.foon, Format::json)) << file;
+    EXPECT_EQ(again.foon.object_count(), first.foon.object_count()) << file;
   }
 }
 

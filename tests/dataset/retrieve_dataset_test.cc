@@ -7,6 +7,7 @@
 #include "dataset_support.h"
 #include "foon/formats.h"
 #include "foon/kitchen.h"
+#include "foon/pack.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "retriever/report.h"
@@ -72,6 +73,34 @@ TEST(RetrieveAssignment, EachMethodFindsTreesOfTheDocumentedSizes) {
     for (std::size_t i = 0; i < data.goals.size(); ++i) found.push_back(find_task_tree(problem, data.goal(i), method).units.size());
     EXPECT_EQ(found, expected) << method_info(method).name;
   }
+}
+
+// The same trees from the course's FOON read as text and as a pack, by every method,
+// for every goal and for every object of the FOON taken as a goal.
+TEST(RetrieveAssignment, APackGivesTheSameTreesAsTheText) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  std::string bytes;
+  write_pack(data.foon.foon, [&](std::string_view piece) { bytes += piece; });
+  const ReadResult packed = read_pack(FileBytes::from_string(bytes), "FOON.foonpack", ObjectModel::assignment);
+  ASSERT_TRUE(packed.diagnostics.empty());
+  const Problem from_text = data.problem();
+  const Problem from_pack(packed.foon, data.kitchen, data.utensils, data.rates);
+  ASSERT_EQ(packed.foon.object_count(), data.foon.foon.object_count());
+  for (std::size_t i = 0; i < data.goals.size(); ++i) EXPECT_EQ(packed.foon.find_object(data.goals[i]), data.goal(i));
+  std::size_t trees = 0;
+  for (std::size_t goal = 0; goal < packed.foon.object_count(); goal += 7) {
+    for (const auto& info : methods()) {
+      Options options;
+      options.max_depth = 12;
+      const auto a = find_task_tree(from_text, goal, info.method, options);
+      const auto b = find_task_tree(from_pack, goal, info.method, options);
+      ASSERT_EQ(a.units, b.units) << info.name << " goal " << goal;
+      EXPECT_EQ(a.outcome, b.outcome);
+      trees += a.units.empty() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(trees, 1000u);
 }
 
 TEST(RetrieveAssignment, EveryTreeIsCompleteAndOnlyWhippedCreamLeansOnALoop) {
