@@ -41,6 +41,9 @@ add_subdirectory(foon)
 add_subdirectory(annotator)
 add_subdirectory(merger)
 add_subdirectory(retriever)
+# The bad pack files of the bad-input corpus and the pack fuzzer's seeds (tests/tools/).
+add_executable(make_bad_packs tests/tools/make_bad_packs.cc)
+target_link_libraries(make_bad_packs PRIVATE foon)
 
 if(FOON_FUZZ)
   add_subdirectory(fuzz)

@@ -156,6 +156,8 @@ class Pack {
     for (LabelId label = 0; label < foon.labels_.size(); ++label) foon.lowered(label);
     foon.build_index();
     foon.hash_objects();
+    // Nodes no unit uses (a merge's dropped duplicates leave some) have no object.
+    if (foon.node_objects_.size() < foon.nodes_.size()) foon.node_objects_.mutate().resize(foon.nodes_.size(), none);
     foon.merge_extra_sources();
     std::string header_text, trailing_text;
     std::vector<std::uint32_t> header_text_ends, trailing_text_ends;
@@ -333,6 +335,7 @@ class Pack {
         if (end < begin || end > f.labels_.bytes_.size()) return error("a label ends out of bounds");
         begin = end;
       }
+      if (begin != f.labels_.bytes_.size()) return error("the label bytes hold more than the labels");
       for (LabelId id = 0; id < label_count; ++id) {
         const std::string_view text = f.labels_[id];
         if (text.find('\n') != std::string_view::npos || text.find('\r') != std::string_view::npos) {
@@ -418,8 +421,13 @@ class Pack {
       for (const std::uint32_t object : f.node_objects_) {
         if (object != none && object >= objects) return error("the index refers to an object out of bounds");
       }
-      for (const std::uint32_t node : f.unit_nodes_) {
-        if (f.node_objects_[node] == none) return error("the index leaves out an object node a unit uses");
+      for (std::size_t unit = 0; unit < unit_count; ++unit) {
+        const UnitRecord& record = f.units_[unit];
+        for (std::uint32_t i = 0; i < record.input_count + record.output_count; ++i) {
+          if (f.node_objects_[f.unit_nodes_[record.nodes_begin + i]] == none) {
+            return error("the index leaves out an object node a unit uses");
+          }
+        }
       }
       for (const std::uint32_t node : f.object_nodes_) {
         if (node >= node_count) return error("an object refers to a node out of bounds");

@@ -24,11 +24,14 @@ seed json_reader "$root"/tests/golden/retrieve/*/*.json "$root"/tests/unit/*.cc 
 seed annotation "$root"/tests/golden/annotate/*/video.yaml "$root"/videos_annotations/*.yaml "$bad"/annotation/*[^d]
 seed kitchen "$root"/tests/golden/retrieve/*/kitchen.json "$root"/tests/golden/retrieve/*/goals.json \
   "$root"/tests/golden/retrieve/yaml-kitchen/kitchen.yaml "$root"/videos_annotations/kitchen.json "$bad"/kitchen/*[^d]
-for target in text_reader json_reader annotation kitchen; do
+# Pack seeds: the bad-input corpus's packs (binary, made by this toolchain, so made here).
+"$build/make_bad_packs" "$work/packs"
+seed pack "$work/packs"/pack/* "$root"/fuzz/regressions/pack/*
+for target in text_reader json_reader annotation kitchen pack; do
   echo "fuzzing $target for $seconds s"
   "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/fuzz-findings/$target-" "$work/corpus-$target" "$work/seeds-$target" 2>"$work/$target.log" ||
     { tail -40 "$work/$target.log"; echo "fuzz_$target found a problem: see $build/fuzz-findings/"; exit 1; }
   grep -E 'stat::number_of_executed_units' "$work/$target.log" || true
 done
-echo "4 fuzz targets ran $seconds s each: no crash, hang or leak"
+echo "5 fuzz targets ran $seconds s each: no crash, hang or leak"

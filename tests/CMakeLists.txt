@@ -15,6 +15,7 @@ add_executable(foon_unit_tests
   unit/writer_test.cc
 )
 target_link_libraries(foon_unit_tests PRIVATE foon foon_annotate foon_merge foon_retrieve GTest::gtest_main)
+target_compile_definitions(foon_unit_tests PRIVATE FOON_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
 gtest_discover_tests(foon_unit_tests)
 
 # Dataset tests read the public FOON data beside the checkout. Without it they skip, unless
@@ -95,9 +96,7 @@ add_test(NAME corpus.hierarchical_merge
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> ${FOON_DATA_DIR})
 
 # The bad-input corpus's pack files, made at test time from a valid pack (make_bad_packs.cc).
-add_executable(make_bad_packs tools/make_bad_packs.cc)
-target_link_libraries(make_bad_packs PRIVATE foon)
-add_test(NAME bad_input.generate_packs COMMAND make_bad_packs ${bad_input_large})
+add_test(NAME bad_input.generate_packs COMMAND $<TARGET_FILE:make_bad_packs> ${bad_input_large})
 set_tests_properties(bad_input.generate_packs PROPERTIES FIXTURES_SETUP bad_input_large)
 add_test(NAME corpus.pack_round_trip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pack_round_trip.sh

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "foon/formats.h"
 #include "foon/pack.h"
@@ -131,6 +134,38 @@ TEST(Pack, EveryDamageIsAnErrorAndNothingIsKept) {
     }
   }
   EXPECT_GT(refused, 100u);
+}
+
+// What the pack fuzzer found (fuzz/regressions/pack/): each, sealed, either is refused or
+// reads, writes back as a pack, and reads again as the same FOON.
+TEST(Pack, TheFuzzersFindingsReadBackOrAreRefused) {
+  std::size_t cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(FOON_FUZZ_REGRESSIONS "/pack")) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    seal_pack(bytes);
+    const ReadResult first = unpack(bytes, ObjectModel::assignment);
+    ++cases;
+    if (count_errors(first.diagnostics) > 0) continue;
+    const ReadResult second = unpack(pack_of(first.foon), ObjectModel::assignment);
+    EXPECT_EQ(count_errors(second.diagnostics), 0u) << entry.path() << ": " << second.diagnostics.at(0).message;
+    EXPECT_EQ(write_foon(second.foon, Format::lab), write_foon(first.foon, Format::lab)) << entry.path();
+  }
+  EXPECT_EQ(cases, 3u);
+}
+
+TEST(Pack, AMergeWithUnusedNodesPacksAndReadsBack) {
+  // The second unit is a duplicate of the first but for a flag: its node is stored, and no
+  // unit uses it.
+  Foon foon;
+  foon.add_unit(read_text("O\tpot\t0\nM\tstir\t<Assumed>\nO\tpot\t0\n//\n", "a.txt").foon.unit(0));
+  NodeDraft unused;
+  unused.node.label = foon.intern("pot");
+  unused.node.motion_flag = 1;
+  foon.intern_node(unused);
+  const ReadResult again = unpack(pack_of(foon));
+  EXPECT_TRUE(again.diagnostics.empty());
+  EXPECT_EQ(again.foon.node_count(), 2u);
 }
 
 TEST(Pack, IsRecognisedByItsMagicBytesWhereverAFoonIsRead) {
