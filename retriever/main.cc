@@ -282,6 +282,7 @@ int run(const Arguments& arguments) {
 
   bool all_executable = answers.size() == goals.size() * arguments.methods.size();
   if (!arguments.output_folder.empty()) foon::make_folders(arguments.output_folder);
+  std::vector<std::pair<std::string, std::string>> files;  // written together, with one sync
   for (const auto& answer : answers) {
     const std::string& name = foon::search::method_info(answer.method).name;
     const std::string& goal_label = answer.goal->name;
@@ -301,8 +302,11 @@ int run(const Arguments& arguments) {
     std::string upper = name;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const std::string path = arguments.output_folder + "/output_" + upper + "_" + goal_label + extension(arguments.format);
-    foon::write_file_atomically(path, text);
-    if (!arguments.render.empty()) foon::render_with_graphviz(path, arguments.render);
+    files.emplace_back(path, text);
+  }
+  foon::write_files_atomically(files);
+  if (!arguments.render.empty()) {
+    for (const auto& [path, text] : files) foon::render_with_graphviz(path, arguments.render);
   }
   if (arguments.summary) {
     std::cout << foon::retrieve::summary_table(answers, arguments.methods, goals, arguments.paper);

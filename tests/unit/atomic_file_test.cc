@@ -35,6 +35,29 @@ TEST(WriteFileAtomically, ReplacesTheFileWhole) {
   EXPECT_EQ(read_all(path), "new\n");
 }
 
+TEST(WriteFilesAtomically, ReplacesEveryFileWithOneSyncForAll) {
+  const auto folder = fresh_folder();
+  std::vector<std::pair<std::string, std::string>> files;
+  for (int i = 0; i < 300; ++i) files.emplace_back((folder / ("tree-" + std::to_string(i) + ".txt")).string(), std::to_string(i));
+  write_file_atomically(files[7].first, "old\n");
+  write_files_atomically(files);  // more than the signal handler's slots: written in groups
+  for (const auto& [path, content] : files) EXPECT_EQ(read_all(path), content);
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) entries += entry.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(entries, 300u);  // no temporary file left
+}
+
+TEST(WriteFilesAtomically, OneFileThatCannotBeWrittenLeavesEveryOtherAsItWas) {
+  const auto folder = fresh_folder();
+  const std::string first = (folder / "a.txt").string();
+  write_file_atomically(first, "old\n");
+  EXPECT_THROW(write_files_atomically({{first, "new\n"}, {(folder / "missing" / "b.txt").string(), "b"}}), WriteError);
+  EXPECT_EQ(read_all(first), "old\n");
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) entries += entry.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(entries, 1u);
+}
+
 // A full disk, simulated with a file size limit in a child process: the write fails, the
 // old output stays as it was, and no temporary file is left behind.
 TEST(WriteFileAtomically, AFailedWriteLeavesTheOldFileIntact) {
