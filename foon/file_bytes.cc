@@ -54,7 +54,9 @@ std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::s
   }
   if (S_ISREG(info.st_mode) && info.st_size > 0) {
     const auto size = static_cast<std::size_t>(info.st_size);
-    void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    // Populated at once: every byte is read (parsed, or checked and checksummed), and one
+    // call costs less than a page fault every few pages.
+    void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
     if (map != MAP_FAILED) {
       ::madvise(map, size, MADV_SEQUENTIAL);
       ::close(fd);

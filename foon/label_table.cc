@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 #include <string>
+// Inlined: most labels are a few bytes, and a call into the library would cost more than
+// the hash.
+#define XXH_INLINE_ALL
 #include <xxhash.h>
 
 namespace foon {

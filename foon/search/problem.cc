@@ -1,5 +1,6 @@
 #include "foon/search/problem.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "foon/text_util.h"
@@ -8,31 +9,42 @@ namespace foon::search {
 
 namespace {
 
-/// An object as the assignment's model sees it, in label ids: its lowered label, whether
-/// it is bare, the ingredients of its last state with some, and its container.
-struct ModelView {
+/// What the utensil rule asks of an object, in label ids: its lowered label, the one
+/// ingredient of its last state with ingredients (none unless exactly one), and its
+/// container (the related object of its last state with one).
+struct UtensilView {
   LabelId label = no_label;
-  bool bare = true;
-  std::span<const LabelId> ingredients;
+  LabelId single_ingredient = no_label;
   LabelId container = no_label;
 };
 
-ModelView model_view(const Foon& foon, std::size_t object) {
+UtensilView utensil_view(const Foon& foon, std::size_t object) {
   const NodeRecord& node = foon.node(foon.object_node(object));
-  ModelView view;
+  UtensilView view;
   view.label = foon.lowered(node.label);
-  bool plain = false;
   for (const StateRecord& state : foon.states(node)) {
     if (state.ingredient_count != none) {
-      view.ingredients = foon.ingredients(state);
+      view.single_ingredient = state.ingredient_count == 1 ? foon.ingredients(state)[0] : no_label;
     } else if (state.related != no_label) {
       view.container = state.related;
+    }
+  }
+  return view;
+}
+
+bool is_bare(const Foon& foon, std::size_t object) {
+  const NodeRecord& node = foon.node(foon.object_node(object));
+  bool plain = false, ingredients = false, container = false;
+  for (const StateRecord& state : foon.states(node)) {
+    if (state.ingredient_count != none) {
+      ingredients = state.ingredient_count > 0;  // the last such state counts
+    } else if (state.related != no_label) {
+      container = true;
     } else {
       plain = true;
     }
   }
-  view.bare = !plain && view.ingredients.empty() && view.container == no_label;
-  return view;
+  return !plain && !ingredients && !container;
 }
 
 }  // namespace
@@ -41,62 +53,97 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
                  const std::map<std::string, double>& motion_rates)
     : foon_(foon) {
   const std::size_t objects = foon.object_count();
-  const std::size_t units = foon.unit_count();
   in_kitchen_.assign(objects, 0);
   for (const auto& item : kitchen) {
     if (const auto object = foon.find_object(item)) in_kitchen_[*object] = 1;
   }
-  std::vector<ModelView> views(objects);
   bare_.resize(objects);
-  for (std::size_t i = 0; i < objects; ++i) {
-    views[i] = model_view(foon, i);
-    bare_[i] = views[i].bare ? 1 : 0;
-  }
-  // Utensils and rates by label id: a label the FOON lacks is in no unit.
-  std::vector<char> utensil(foon.labels().size(), 0);
-  for (const auto& label : utensils) {
-    if (const auto id = foon.labels().find(label)) utensil[*id] = 1;
-  }
+  for (std::size_t i = 0; i < objects; ++i) bare_[i] = is_bare(foon, i) ? 1 : 0;
+
+  // Rates by motion node: a FOON has few distinct motions, however many units.
   std::unordered_map<LabelId, double> rate_of;
   for (const auto& [motion, rate] : motion_rates) {
     if (const auto id = foon.labels().find(motion)) rate_of[*id] = rate;
   }
-  rates_.resize(units);
-  explored_begin_.reserve(units + 1);
-  explored_begin_.push_back(0);
-  for (std::size_t unit = 0; unit < units; ++unit) {
+  std::size_t motions = 0;
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) motions = std::max<std::size_t>(motions, foon.unit_record(unit).motion + 1);
+  motion_rates_.assign(motions, 0.0);
+  std::vector<char> rated(motions, 0);
+  for (std::size_t unit = 0; unit < foon.unit_count() && !rate_of.empty(); ++unit) {
+    const std::uint32_t motion = foon.unit_record(unit).motion;
+    if (rated[motion]) continue;
+    rated[motion] = 1;
     const auto found = rate_of.find(foon.lowered(foon.motion(unit).label));
-    rates_[unit] = found == rate_of.end() ? 0.0 : found->second;
+    if (found != rate_of.end()) motion_rates_[motion] = found->second;
+  }
+
+  // The utensil rule, only where a unit has an input whose label is a utensil.
+  if (utensils.empty()) return;
+  std::vector<char> utensil(foon.labels().size(), 0);
+  for (const auto& label : utensils) {
+    if (const auto id = foon.labels().find(label)) utensil[*id] = 1;
+  }
+  std::unordered_map<std::size_t, UtensilView> views;
+  const auto view = [&](std::size_t object) -> const UtensilView& {
+    auto found = views.find(object);
+    if (found == views.end()) found = views.emplace(object, utensil_view(foon, object)).first;
+    return found->second;
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> skipped;  // (object, unit)
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
     const auto inputs = foon.unit_inputs(unit);
+    const std::size_t begin = inputs_list_.size();
+    bool any = false;
     for (const auto input : inputs) {
-      const ModelView& candidate = views[input];
-      bool skipped = false;
-      if (candidate.label < utensil.size() && utensil[candidate.label] && candidate.ingredients.size() == 1) {
-        for (const auto other : inputs) {
-          skipped = skipped || (views[other].label == candidate.ingredients[0] && views[other].container == candidate.label);
+      const LabelId label = foon.lowered(foon.node(foon.object_node(input)).label);
+      bool skip = false;
+      if (label < utensil.size() && utensil[label]) {
+        const UtensilView& candidate = view(input);
+        if (candidate.single_ingredient != no_label) {
+          for (const auto other : inputs) {
+            const UtensilView& o = view(other);
+            skip = skip || (o.label == candidate.single_ingredient && o.container == candidate.label);
+          }
         }
       }
-      if (!skipped) explored_.push_back(input);
+      if (skip) {
+        any = true;
+        skipped.emplace_back(input, static_cast<std::uint32_t>(unit));
+      } else {
+        inputs_list_.push_back(input);
+      }
     }
-    explored_begin_.push_back(static_cast<std::uint32_t>(explored_.size()));
-  }
-  // Explored consumers, by counting, in unit order.
-  consumer_begin_.assign(objects + 1, 0);
-  for (const auto input : explored_) ++consumer_begin_[input + 1];
-  for (std::size_t o = 0; o < objects; ++o) consumer_begin_[o + 1] += consumer_begin_[o];
-  consumers_.resize(explored_.size());
-  std::vector<std::uint32_t> next(consumer_begin_.begin(), consumer_begin_.end() - 1);
-  for (std::size_t unit = 0; unit < units; ++unit) {
-    for (const auto input : explored_inputs(unit)) consumers_[next[input]++] = static_cast<std::uint32_t>(unit);
-  }
-  product_begin_.reserve(units + 1);
-  product_begin_.push_back(0);
-  for (std::size_t unit = 0; unit < units; ++unit) {
-    for (const auto output : foon.unit_outputs(unit)) {
-      if (!bare_[output]) products_.push_back(output);
+    if (any) {
+      own_inputs_[unit] = {begin, inputs_list_.size()};
+    } else {
+      inputs_list_.resize(begin);
     }
-    product_begin_.push_back(static_cast<std::uint32_t>(products_.size()));
   }
+  // An object skipped by some unit has, as explored consumers, its consumers but those.
+  std::sort(skipped.begin(), skipped.end());
+  for (std::size_t i = 0; i < skipped.size();) {
+    const std::uint32_t object = skipped[i].first;
+    const std::size_t begin = consumers_list_.size();
+    for (const auto unit : foon.consumers(object)) {
+      if (!std::binary_search(skipped.begin(), skipped.end(), std::make_pair(object, unit))) consumers_list_.push_back(unit);
+    }
+    own_consumers_[object] = {begin, consumers_list_.size()};
+    while (i < skipped.size() && skipped[i].first == object) ++i;
+  }
+}
+
+Ids Problem::explored_inputs(std::size_t unit) const {
+  if (own_inputs_.empty()) return foon_.unit_inputs(unit);
+  const auto found = own_inputs_.find(unit);
+  if (found == own_inputs_.end()) return foon_.unit_inputs(unit);
+  return {inputs_list_.data() + found->second.first, found->second.second - found->second.first};
+}
+
+Ids Problem::explored_consumers(std::size_t object) const {
+  if (own_consumers_.empty()) return foon_.consumers(object);
+  const auto found = own_consumers_.find(object);
+  if (found == own_consumers_.end()) return foon_.consumers(object);
+  return {consumers_list_.data() + found->second.first, found->second.second - found->second.first};
 }
 
 }  // namespace foon::search

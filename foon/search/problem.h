@@ -3,8 +3,8 @@
 ///
 /// Retrieval works in the assignment's object model, because kitchens and goals are
 /// written in it: the FOON given must be read with ObjectModel::assignment. Everything a
-/// search asks is answered from flat arrays built once here: producers, explored inputs
-/// and consumers as contiguous ranges.
+/// search asks is answered from contiguous ranges: the FOON's own (a pack file's, mapped),
+/// and arrays of its own only for the units and objects the utensil rule changes.
 
 #include <map>
 #include <set>
@@ -23,34 +23,30 @@ class Problem {
 
   const Foon& foon() const { return foon_; }
   bool in_kitchen(std::size_t object) const { return in_kitchen_[object] != 0; }
+  /// No state, no ingredient, no container (like "knife"): a tool, which nothing produces.
+  bool bare(std::size_t object) const { return bare_[object] != 0; }
 
-  /// The units that output the object, in FOON order. A bare object (no state, no
-  /// ingredient, no container, like "knife") is produced by none: it is a tool.
-  Ids producers(std::size_t object) const { return bare_[object] ? Ids() : foon_.producers(object); }
+  /// The units that output the object, in FOON order; none for a bare object.
+  Ids producers(std::size_t object) const { return bare(object) ? Ids() : foon_.producers(object); }
   /// The unit's inputs but those of the utensil rule: an input whose label is a utensil
   /// and that holds exactly one ingredient X is skipped when another input of the same
   /// unit is X inside that utensil ("bowl contains {onion}" beside "onion in [bowl]").
-  Ids explored_inputs(std::size_t unit) const { return range(explored_begin_, explored_, unit); }
+  Ids explored_inputs(std::size_t unit) const;
   /// The success rate of the unit's motion (motion.txt); 0 for a motion without one.
-  double success_rate(std::size_t unit) const { return rates_[unit]; }
+  double success_rate(std::size_t unit) const { return motion_rates_[foon_.unit_record(unit).motion]; }
   /// All inputs of the unit, before the utensil rule.
   std::size_t input_count(std::size_t unit) const { return foon_.unit_inputs(unit).size(); }
   /// The units that have the object among their explored inputs.
-  Ids explored_consumers(std::size_t object) const { return range(consumer_begin_, consumers_, object); }
-  /// The objects the unit outputs that something can produce (bare ones left out).
-  Ids products(std::size_t unit) const { return range(product_begin_, products_, unit); }
+  Ids explored_consumers(std::size_t object) const;
 
  private:
-  static Ids range(const std::vector<std::uint32_t>& begin, const std::vector<std::uint32_t>& items, std::size_t i) {
-    return {items.data() + begin[i], begin[i + 1] - begin[i]};
-  }
-
   const Foon& foon_;
   std::vector<char> in_kitchen_, bare_;
-  std::vector<double> rates_;
-  std::vector<std::uint32_t> explored_begin_, explored_;
-  std::vector<std::uint32_t> consumer_begin_, consumers_;
-  std::vector<std::uint32_t> product_begin_, products_;
+  std::vector<double> motion_rates_;  // by motion node
+  // Where the utensil rule skips an input: the units and objects whose ranges differ from
+  // the FOON's, and those ranges (begin and end into the lists).
+  std::map<std::size_t, std::pair<std::size_t, std::size_t>> own_inputs_, own_consumers_;
+  std::vector<std::uint32_t> inputs_list_, consumers_list_;
 };
 
 }  // namespace foon::search

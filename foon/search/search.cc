@@ -199,8 +199,8 @@ SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_k
     for (const auto unit : problem.explored_consumers(object)) {
       unit_cost[unit] += object_cost;
       if (--pending[unit] > 0) continue;
-      for (const auto output : problem.products(unit)) {
-        if (settled[output]) continue;
+      for (const auto output : foon.unit_outputs(unit)) {
+        if (settled[output] || problem.bare(output)) continue;
         if (unit_cost[unit] < cost[output]) {
           cost[output] = unit_cost[unit];
           best_unit[output] = unit;
