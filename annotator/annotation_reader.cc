@@ -5,8 +5,8 @@
 #include <set>
 
 #include "annotator/annotation.h"
-#include "foon/yaml_tree.h"
 #include "foon/text_util.h"
+#include "foon/yaml_tree.h"
 
 namespace foon::annotate {
 
@@ -18,8 +18,8 @@ const std::vector<std::string> unit_keys = {"motion", "start", "end", "actor", "
 const std::vector<std::string> object_keys = {"object", "in_motion", "goal", "states"};
 /// Relations to one other object: a list after them is a mistake. Other states may take a
 /// list of ingredients ({greased: [butter]}), as FOON text allows.
-const std::set<std::string> relation_words = {"in", "on", "with", "under", "attached to", "below", "over",
-                                              "inside", "from", "on top of", "next to"};
+const std::set<std::string> relation_words = {"in",   "on",     "with", "under",     "attached to", "below",
+                                              "over", "inside", "from", "on top of", "next to"};
 
 std::string describe_kind(const YamlNode& node) {
   if (node.is_map()) return "a map";
@@ -35,7 +35,8 @@ class Reader {
   AnnotationResult read(std::string_view text) {
     auto parsed = parse_yaml(text);
     if (const auto* problem = std::get_if<YamlError>(&parsed)) {
-      result_.diagnostics.push_back({file_, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
+      result_.diagnostics.push_back(
+          {file_, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
       return std::move(result_);
     }
     const YamlNode& document = std::get<YamlNode>(parsed);
@@ -72,7 +73,7 @@ class Reader {
   /// The map's values by key; reports duplicate keys (the tree keeps both; a map would keep one silently) and
   /// unknown keys, with the nearest known one.
   std::map<std::string, YamlNode> check_keys(const YamlNode& map, const std::vector<std::string>& known,
-                                               const std::string& what) {
+                                             const std::string& what) {
     std::map<std::string, YamlNode> values;
     for (const auto& pair : map.pairs) {
       const std::string key = pair.first.is_scalar() ? pair.first.scalar : "";
@@ -138,7 +139,8 @@ class Reader {
     if (!keys.count("id")) {
       error(node, "missing 'id' in 'video' (letters, digits, '-' and '_'; it names the output file)");
     } else if (auto id = text(keys.at("id"), "'id'")) {
-      if (id->find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") != std::string::npos) {
+      if (id->find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") !=
+          std::string::npos) {
         error(keys.at("id"), "the video id '" + *id + "' may hold only letters, digits, '-' and '_'");
       } else {
         annotation.video_id = *id;
@@ -179,8 +181,9 @@ class Reader {
     if (to_lower(written) == "assumed") return time;
     const auto seconds = parse_time(written);
     if (!seconds) {
-      error(node, "malformed time '" + written + "'; write m:ss, mm:ss or h:mm:ss (each with an optional .fff), "
-                  "a number of seconds, or assumed");
+      error(node, "malformed time '" + written +
+                      "'; write m:ss, mm:ss or h:mm:ss (each with an optional .fff), "
+                      "a number of seconds, or assumed");
       return time;
     }
     time.text = written;
@@ -270,7 +273,8 @@ class Reader {
       object.node.label = *label;
       check_vocabulary(VocabularyKind::object, *label, keys.at("object"));
     }
-    if (keys.count("in_motion")) object.node.motion_flag = flag(keys.at("in_motion"), "'in_motion'").value_or(false) ? 1 : 0;
+    if (keys.count("in_motion"))
+      object.node.motion_flag = flag(keys.at("in_motion"), "'in_motion'").value_or(false) ? 1 : 0;
     if (keys.count("goal") && flag(keys.at("goal"), "'goal'").value_or(false)) object.node.marker = "!";
     if (keys.count("states")) {
       const auto& states = keys.at("states");
@@ -297,7 +301,8 @@ class Reader {
       return;
     }
     if (node.size() != 1) {
-      error(node, "a state map holds one relation, not " + std::to_string(node.size()) + "; write each as its own state");
+      error(node,
+            "a state map holds one relation, not " + std::to_string(node.size()) + "; write each as its own state");
       return;
     }
     const auto& pair = node.pairs.front();
@@ -311,15 +316,18 @@ class Reader {
     if (value.is_map()) {
       // The long forms, for what FOON text allows but the short forms keep apart:
       // {on: {ingredients: [..]}} and {contains: {object: x}}.
-      if (value.size() == 1 && value.pairs.front().first.is_scalar() && value.pairs.front().first.scalar == "ingredients") {
+      if (value.size() == 1 && value.pairs.front().first.is_scalar() &&
+          value.pairs.front().first.scalar == "ingredients") {
         if (!read_ingredients(value.pairs.front().second, state)) return;
-      } else if (value.size() == 1 && value.pairs.front().first.is_scalar() && value.pairs.front().first.scalar == "object") {
+      } else if (value.size() == 1 && value.pairs.front().first.is_scalar() &&
+                 value.pairs.front().first.scalar == "object") {
         const auto related = name_or_blank(value.pairs.front().second, "the object of '" + state.label + "'");
         if (!related) return;
         state.related_object = *related;
       } else {
-        error(value, "the value of '" + state.label + "' must be an object, a list of ingredients, "
-                     "{object: x} or {ingredients: [..]}");
+        error(value, "the value of '" + state.label +
+                         "' must be an object, a list of ingredients, "
+                         "{object: x} or {ingredients: [..]}");
         return;
       }
     } else if (value.is_sequence()) {
@@ -358,7 +366,8 @@ class Reader {
     if (vocabulary_.entries(kind).empty() || vocabulary_.id_of(kind, label)) return;
     // The three nearest known labels, by edit distance (then alphabetically).
     std::vector<std::pair<std::size_t, std::string>> nearest;
-    for (const auto& entry : vocabulary_.entries(kind)) nearest.emplace_back(edit_distance(label, entry.label, 64), entry.label);
+    for (const auto& entry : vocabulary_.entries(kind))
+      nearest.emplace_back(edit_distance(label, entry.label, 64), entry.label);
     std::sort(nearest.begin(), nearest.end());
     std::vector<std::string> names;
     for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");

@@ -16,7 +16,9 @@ struct Times {
   bool valid = true;
 };
 
-bool is_assumed(const std::string& text) { return to_lower(trim(text)).rfind("assumed", 0) == 0; }
+bool is_assumed(const std::string& text) {
+  return to_lower(trim(text)).rfind("assumed", 0) == 0;
+}
 
 /// The start and end of a motion's time fields, as written.
 Times times_of(const MotionNode& motion) {
@@ -50,8 +52,8 @@ Times times_of(const MotionNode& motion) {
   return times;
 }
 
-const std::set<std::string> relation_words = {"in", "on", "with", "under", "attached to", "below", "over",
-                                              "inside", "from", "on top of", "next to"};
+const std::set<std::string> relation_words = {"in",   "on",     "with", "under",     "attached to", "below",
+                                              "over", "inside", "from", "on top of", "next to"};
 
 std::string state_yaml(const State& state) {
   if (state.ingredients) {
@@ -131,8 +133,9 @@ std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id
       out << "  # time as written: " << written << "\n";
       const std::size_t line = unit.sources.empty() ? 0 : unit.sources.front().line;
       diagnostics.push_back({file, unit.motion.line ? unit.motion.line : line, 0, Severity::warning,
-                             "the time '" + written + "' is not an annotation time (or ends before it starts); "
-                             "it is kept in a comment"});
+                             "the time '" + written +
+                                 "' is not an annotation time (or ends before it starts); "
+                                 "it is kept in a comment"});
     }
     out << "  - motion: " << yaml_scalar(unit.motion.label + (unit.motion.composite ? "*" : "")) << "\n";
     if (times.valid && !times.start.empty()) out << "    start: \"" << times.start << "\"\n";

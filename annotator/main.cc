@@ -22,7 +22,8 @@ namespace {
 
 constexpr const char* tool = "foon-annotate";
 
-constexpr const char* usage_text = R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
+constexpr const char* usage_text =
+    R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
        foon-annotate --import FILE [-o OUT.yaml]
 
 Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
@@ -102,7 +103,8 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   }
   if (arguments.files.empty()) throw foon::UsageError{"no annotation FILE given"};
   if (!arguments.output.empty() && !arguments.folder.empty()) throw foon::UsageError{"give -o or -d, not both"};
-  if (!arguments.output.empty() && arguments.files.size() > 1) throw foon::UsageError{"-o takes one input file; use -d DIR"};
+  if (!arguments.output.empty() && arguments.files.size() > 1)
+    throw foon::UsageError{"-o takes one input file; use -d DIR"};
   if (!arguments.render.empty() &&
       (arguments.format != foon::Format::dot || (arguments.folder.empty() && arguments.output.empty()))) {
     throw foon::UsageError{"--render needs --format dot and a file to draw from (-o FILE.dot or -d DIR)"};
@@ -134,8 +136,8 @@ bool read_input(const std::string& path, std::string& text) {
 int import_foon(const Arguments& arguments) {
   const foon::ReadResult read = foon::read_file(arguments.import_file);
   std::vector<foon::Diagnostic> diagnostics = read.diagnostics;
-  const std::string yaml =
-      foon::annotate::to_annotation_yaml(read.foon, foon::video_id_of(arguments.import_file), arguments.import_file, diagnostics);
+  const std::string yaml = foon::annotate::to_annotation_yaml(read.foon, foon::video_id_of(arguments.import_file),
+                                                              arguments.import_file, diagnostics);
   for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
   if (foon::count_errors(read.diagnostics) > 0) return foon::exit_code::bad_input;
   foon::write_file_atomically(arguments.output.empty() ? "-" : arguments.output, yaml);
@@ -173,7 +175,8 @@ int run(const Arguments& arguments) {
     options.vocabulary = &vocabulary;
     const std::string written = foon::write_foon(subgraph, arguments.format, options);
     std::string path = arguments.output.empty() ? "-" : arguments.output;
-    if (!arguments.folder.empty()) path = arguments.folder + "/" + result.annotation->video_id + extension(arguments.format);
+    if (!arguments.folder.empty())
+      path = arguments.folder + "/" + result.annotation->video_id + extension(arguments.format);
     foon::write_file_atomically(path, written);
     if (!arguments.render.empty()) foon::render_with_graphviz(path, arguments.render);
   }
@@ -193,4 +196,6 @@ int run(const Arguments& arguments) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return foon::tool_main<Arguments>(tool, argc, argv, parse_arguments, run); }
+int main(int argc, char** argv) {
+  return foon::tool_main<Arguments>(tool, argc, argv, parse_arguments, run);
+}

@@ -10,10 +10,10 @@
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
 #include "foon/formats.h"
-#include "foon/writers.h"
 #include "foon/kitchen.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
+#include "foon/writers.h"
 #include "merger/merge.h"
 #include "synthetic_foon.h"
 
@@ -103,12 +103,24 @@ void merge_synthetic(benchmark::State& state, bool with_census) {
   state.SetComplexityN(state.range(0));
   state.counters["distinct"] = static_cast<double>(written);
 }
-void BM_MergeSynthetic(benchmark::State& state) { merge_synthetic(state, true); }
-void BM_MergeSyntheticWithoutLabelCensus(benchmark::State& state) { merge_synthetic(state, false); }
-BENCHMARK(BM_MergeSynthetic)->RangeMultiplier(10)->Range(10'000, 1'000'000)->Unit(benchmark::kMillisecond)
-    ->Iterations(1)->Complexity(benchmark::oN);
-BENCHMARK(BM_MergeSyntheticWithoutLabelCensus)->RangeMultiplier(10)->Range(10'000, 1'000'000)
-    ->Unit(benchmark::kMillisecond)->Iterations(1)->Complexity(benchmark::oN);
+void BM_MergeSynthetic(benchmark::State& state) {
+  merge_synthetic(state, true);
+}
+void BM_MergeSyntheticWithoutLabelCensus(benchmark::State& state) {
+  merge_synthetic(state, false);
+}
+BENCHMARK(BM_MergeSynthetic)
+    ->RangeMultiplier(10)
+    ->Range(10'000, 1'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
+BENCHMARK(BM_MergeSyntheticWithoutLabelCensus)
+    ->RangeMultiplier(10)
+    ->Range(10'000, 1'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
 
 void BM_ReadSynthetic(benchmark::State& state) {
   const auto videos = foon::bench::synthetic_videos(static_cast<std::size_t>(state.range(0)));
@@ -120,8 +132,12 @@ void BM_ReadSynthetic(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_ReadSynthetic)->RangeMultiplier(10)->Range(10'000, 1'000'000)->Unit(benchmark::kMillisecond)
-    ->Iterations(1)->Complexity(benchmark::oN);
+BENCHMARK(BM_ReadSynthetic)
+    ->RangeMultiplier(10)
+    ->Range(10'000, 1'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Complexity(benchmark::oN);
 
 // All five methods for the five goals of the course, with loading the FOON, the kitchen
 // and the rest: what one foon-retrieve run costs.
@@ -171,9 +187,18 @@ void retrieve_synthetic(benchmark::State& state, foon::search::Method method) {
   for (auto _ : state) size = foon::search::find_task_tree(problem, goal, method, options).units.size();
   state.counters["tree"] = static_cast<double>(size);
 }
-void BM_RetrieveSyntheticOptimal(benchmark::State& state) { retrieve_synthetic(state, foon::search::Method::optimal); }
-void BM_RetrieveSyntheticIds(benchmark::State& state) { retrieve_synthetic(state, foon::search::Method::ids); }
-BENCHMARK(BM_RetrieveSyntheticOptimal)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+void BM_RetrieveSyntheticOptimal(benchmark::State& state) {
+  retrieve_synthetic(state, foon::search::Method::optimal);
+}
+void BM_RetrieveSyntheticIds(benchmark::State& state) {
+  retrieve_synthetic(state, foon::search::Method::ids);
+}
+BENCHMARK(BM_RetrieveSyntheticOptimal)
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 BENCHMARK(BM_RetrieveSyntheticIds)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Validating a 1,000-unit annotation and writing its subgraph, as foon-annotate does.

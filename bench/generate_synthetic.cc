@@ -37,7 +37,9 @@ int main(int argc, char** argv) {
   const std::size_t units = std::stoul(argv[1]);
   const std::filesystem::path folder = argv[2];
   std::filesystem::create_directories(folder);
-  const auto key = [](const foon::ObjectNode& object) { return foon::object_key(object, foon::ObjectModel::assignment); };
+  const auto key = [](const foon::ObjectNode& object) {
+    return foon::object_key(object, foon::ObjectModel::assignment);
+  };
   std::map<std::string, foon::ObjectNode> start;  // the last video's starting inputs
   foon::ObjectNode goal;
   for (const auto& video : foon::bench::synthetic_videos(units)) {
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   nlohmann::json kitchen = nlohmann::json::array();
   for (const auto& [object_key, object] : start) kitchen.push_back(as_json(foon::to_assignment_object(object)));
   std::ofstream(folder / "kitchen.json") << kitchen.dump(1) << "\n";
-  std::ofstream(folder / "goals.json") << nlohmann::json::array({as_json(foon::to_assignment_object(goal))}).dump(1) << "\n";
+  std::ofstream(folder / "goals.json") << nlohmann::json::array({as_json(foon::to_assignment_object(goal))}).dump(1)
+                                       << "\n";
   return 0;
 }

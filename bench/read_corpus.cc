@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
     errors += foon::count_errors(read.diagnostics);
     if (memory) {
       const foon::Foon& f = read.foon;
-      const double per_unit = f.unit_count() ? static_cast<double>(f.memory_bytes()) / static_cast<double>(f.unit_count()) : 0;
+      const double per_unit =
+          f.unit_count() ? static_cast<double>(f.memory_bytes()) / static_cast<double>(f.unit_count()) : 0;
       std::cout << argv[i] << ": " << f.unit_count() << " units, " << f.node_count() << " object nodes, "
                 << f.labels().size() << " labels; " << f.memory_bytes() << " bytes, " << per_unit << " a unit\n";
     }

@@ -8,28 +8,47 @@ namespace {
 
 // Kitchen words, most common first (labels are drawn Zipf-like from each list).
 const std::vector<std::string> ingredients = {
-    "salt", "water", "onion", "garlic", "butter", "olive oil", "black pepper", "sugar", "egg", "flour",
-    "milk", "tomato", "cheese", "potato", "lemon", "chicken", "rice", "carrot", "beef", "sweet potato",
-    "celery", "parsley", "cream", "vinegar", "honey", "basil", "ginger", "bell pepper", "cucumber", "mushroom",
-    "spinach", "bacon", "shrimp", "lettuce", "corn", "bread", "pasta", "yogurt", "cinnamon", "paprika",
-    "cumin", "oregano", "thyme", "soy sauce", "mayonnaise", "mustard", "ketchup", "lime", "apple", "banana",
-    "strawberry", "orange", "avocado", "zucchini", "cabbage", "broccoli", "peas", "beans", "lentils", "tofu",
-    "pork", "sausage", "salmon", "tuna", "chocolate", "vanilla", "baking powder", "baking soda", "yeast", "oats"};
-const std::vector<std::string> containers = {"bowl", "pot", "frying pan", "cutting board", "plate", "baking tray",
-                                             "mixing bowl", "cup", "measuring cup", "blender", "saucepan",
-                                             "glass", "jar", "tray", "casserole dish", "colander", "wok",
-                                             "food processor", "measuring spoon", "baking dish"};
-const std::vector<std::string> tools = {"knife", "spoon", "spatula", "whisk", "tong", "fork", "peeler", "grater",
-                                        "ladle", "rolling pin", "masher", "brush", "scissors", "zester", "skewer"};
+    "salt",      "water",   "onion",         "garlic",       "butter",     "olive oil", "black pepper", "sugar",
+    "egg",       "flour",   "milk",          "tomato",       "cheese",     "potato",    "lemon",        "chicken",
+    "rice",      "carrot",  "beef",          "sweet potato", "celery",     "parsley",   "cream",        "vinegar",
+    "honey",     "basil",   "ginger",        "bell pepper",  "cucumber",   "mushroom",  "spinach",      "bacon",
+    "shrimp",    "lettuce", "corn",          "bread",        "pasta",      "yogurt",    "cinnamon",     "paprika",
+    "cumin",     "oregano", "thyme",         "soy sauce",    "mayonnaise", "mustard",   "ketchup",      "lime",
+    "apple",     "banana",  "strawberry",    "orange",       "avocado",    "zucchini",  "cabbage",      "broccoli",
+    "peas",      "beans",   "lentils",       "tofu",         "pork",       "sausage",   "salmon",       "tuna",
+    "chocolate", "vanilla", "baking powder", "baking soda",  "yeast",      "oats"};
+const std::vector<std::string> containers = {"bowl",
+                                             "pot",
+                                             "frying pan",
+                                             "cutting board",
+                                             "plate",
+                                             "baking tray",
+                                             "mixing bowl",
+                                             "cup",
+                                             "measuring cup",
+                                             "blender",
+                                             "saucepan",
+                                             "glass",
+                                             "jar",
+                                             "tray",
+                                             "casserole dish",
+                                             "colander",
+                                             "wok",
+                                             "food processor",
+                                             "measuring spoon",
+                                             "baking dish"};
+const std::vector<std::string> tools = {"knife",  "spoon",  "spatula",  "whisk",  "tong",
+                                        "fork",   "peeler", "grater",   "ladle",  "rolling pin",
+                                        "masher", "brush",  "scissors", "zester", "skewer"};
 const std::vector<std::string> states = {
-    "whole", "raw", "chopped", "sliced", "diced", "minced", "peeled", "cooked", "fried", "boiled",
-    "mixed", "melted", "ground", "liquid", "grated", "mashed", "baked", "roasted", "steamed", "beaten",
-    "whipped", "cut", "halved", "cubed", "shredded", "crushed", "toasted", "grilled", "hot", "cold",
-    "frozen", "soft", "dry", "wet", "seasoned", "drained", "rinsed", "washed", "squeezed", "cracked"};
+    "whole",   "raw",    "chopped", "sliced", "diced",    "minced",  "peeled",  "cooked",  "fried",    "boiled",
+    "mixed",   "melted", "ground",  "liquid", "grated",   "mashed",  "baked",   "roasted", "steamed",  "beaten",
+    "whipped", "cut",    "halved",  "cubed",  "shredded", "crushed", "toasted", "grilled", "hot",      "cold",
+    "frozen",  "soft",   "dry",     "wet",    "seasoned", "drained", "rinsed",  "washed",  "squeezed", "cracked"};
 const std::vector<std::string> motions = {
-    "pick-and-place", "pour", "stir", "mix", "slice", "chop", "sprinkle", "dice", "cut", "fry",
-    "boil", "peel", "grate", "whisk", "bake", "mince", "spread", "scoop", "squeeze", "mash",
-    "roll", "flip", "crack", "season", "blend", "drain", "rinse", "grill", "toast", "knead"};
+    "pick-and-place", "pour", "stir",  "mix",    "slice", "chop",  "sprinkle", "dice",  "cut",     "fry",
+    "boil",           "peel", "grate", "whisk",  "bake",  "mince", "spread",   "scoop", "squeeze", "mash",
+    "roll",           "flip", "crack", "season", "blend", "drain", "rinse",    "grill", "toast",   "knead"};
 
 }  // namespace
 

@@ -4,11 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -55,7 +55,8 @@ extern "C" void remove_temporary_and_stop(int signal_number) {
 /// Registers a temporary file for the handler; the slot, or max_pending when none is free.
 std::size_t register_temporary(const std::string& temporary) {
   static const bool installed = [] {
-    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) std::signal(signal_number, remove_temporary_and_stop);
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT})
+      std::signal(signal_number, remove_temporary_and_stop);
     return true;
   }();
   (void)installed;
@@ -143,7 +144,7 @@ void AtomicFile::rename() {
     const int saved = errno;
     ::unlink(temporary_.c_str());
     unregister_temporary(pending_);
-  pending_ = max_pending;
+    pending_ = max_pending;
     fail(path_, "rename", saved);
   }
   unregister_temporary(pending_);

@@ -51,10 +51,10 @@ class LimitedDiagnostics {
 /// Exit codes shared by every tool.
 namespace exit_code {
 inline constexpr int success = 0;
-inline constexpr int no_result = 1;    ///< retriever: no task tree (not a failure of the tool)
-inline constexpr int usage = 2;        ///< bad command line
-inline constexpr int bad_input = 3;    ///< an input file is malformed; nothing was written
-inline constexpr int write_failed = 4; ///< the output could not be written; the old one is intact
+inline constexpr int no_result = 1;     ///< retriever: no task tree (not a failure of the tool)
+inline constexpr int usage = 2;         ///< bad command line
+inline constexpr int bad_input = 3;     ///< an input file is malformed; nothing was written
+inline constexpr int write_failed = 4;  ///< the output could not be written; the old one is intact
 }  // namespace exit_code
 
 /// Thrown by library code for a problem that stops the whole operation; each main()

@@ -16,7 +16,9 @@ std::string escape(const std::string& text) {
   return escaped;
 }
 
-bool is_assumed(std::string_view field) { return to_lower(trim(field)).rfind("assume", 0) == 0; }
+bool is_assumed(std::string_view field) {
+  return to_lower(trim(field)).rfind("assume", 0) == 0;
+}
 
 std::string state_text(const State& state) {
   std::string text = state.label;
@@ -72,7 +74,8 @@ std::string write_dot(const Foon& foon) {
   // its outputs.
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
     const Vertex motion = foon.motion_vertex(unit);
-    for (const auto input : foon.unit_inputs(unit)) out << "  n" << foon.object_vertex(input) << " -> n" << motion << ";\n";
+    for (const auto input : foon.unit_inputs(unit))
+      out << "  n" << foon.object_vertex(input) << " -> n" << motion << ";\n";
     for (const auto output : foon.unit_outputs(unit)) {
       out << "  n" << motion << " -> n" << foon.object_vertex(output) << ";\n";
     }

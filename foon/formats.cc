@@ -6,7 +6,6 @@
 
 namespace foon {
 
-
 std::optional<Format> parse_format(std::string_view name) {
   if (name == "lab") return Format::lab;
   if (name == "idless") return Format::idless;
@@ -20,13 +19,20 @@ std::optional<Format> parse_format(std::string_view name) {
 
 std::string format_name(Format format) {
   switch (format) {
-    case Format::lab: return "lab";
-    case Format::idless: return "idless";
-    case Format::assignment: return "assignment";
-    case Format::json: return "json";
-    case Format::json_lab: return "json-lab";
-    case Format::dot: return "dot";
-    case Format::pack: return "pack";
+    case Format::lab:
+      return "lab";
+    case Format::idless:
+      return "idless";
+    case Format::assignment:
+      return "assignment";
+    case Format::json:
+      return "json";
+    case Format::json_lab:
+      return "json-lab";
+    case Format::dot:
+      return "dot";
+    case Format::pack:
+      return "pack";
   }
   return "idless";
 }

@@ -33,12 +33,10 @@ struct ReadResult {
 
 /// Reads FOON text in any dialect; the dialect is detected from the lines themselves.
 /// Never throws on malformed content: every problem is a diagnostic and reading goes on.
-ReadResult read_text(std::string_view content, const std::string& file_name,
-                     ObjectModel model = ObjectModel::level3);
+ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model = ObjectModel::level3);
 
 /// Reads either JSON shape. Never throws on malformed content.
-ReadResult read_json(std::string_view content, const std::string& file_name,
-                     ObjectModel model = ObjectModel::level3);
+ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model = ObjectModel::level3);
 
 /// Reads a file ("-" is standard input): a pack file by its magic bytes, else JSON or
 /// text by its first character.

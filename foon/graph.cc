@@ -45,7 +45,9 @@ std::uint64_t hash_of(const std::vector<std::uint32_t>& words) {
   return stable_hash(words.data(), words.size() * sizeof(std::uint32_t));
 }
 
-std::uint64_t hash_of(const MotionRecord& motion) { return stable_hash(&motion, sizeof motion); }
+std::uint64_t hash_of(const MotionRecord& motion) {
+  return stable_hash(&motion, sizeof motion);
+}
 
 /// Open addressing, each slot the high half of the entry's hash and its index + 1 (0:
 /// empty), so that most entries that only share a slot are passed over without reading
@@ -67,7 +69,9 @@ std::size_t probe(const Column<std::uint64_t>& slots, std::uint64_t hash, Same s
   }
 }
 
-std::uint32_t index_in(std::uint64_t entry) { return static_cast<std::uint32_t>(entry) - 1; }
+std::uint32_t index_in(std::uint64_t entry) {
+  return static_cast<std::uint32_t>(entry) - 1;
+}
 
 /// Makes a table for entries (or a larger one) and puts every entry back, by its hash.
 template <class Hash>
@@ -152,9 +156,8 @@ std::uint32_t Foon::intern_motion(const MotionRecord& motion) {
     regrow(motion_slots_, motions_.size(), [&](std::size_t i) { return hash_of(motions_[i]); });
   }
   const std::uint64_t hash = hash_of(motion);
-  const std::size_t slot = probe(motion_slots_, hash, [&](std::uint32_t i) {
-    return std::memcmp(&motions_[i], &motion, sizeof motion) == 0;
-  });
+  const std::size_t slot = probe(
+      motion_slots_, hash, [&](std::uint32_t i) { return std::memcmp(&motions_[i], &motion, sizeof motion) == 0; });
   if (motion_slots_[slot] != 0) return index_in(motion_slots_[slot]);
   const std::uint32_t index = checked_index(motions_.size());
   motions_.push_back(motion);
@@ -233,7 +236,8 @@ std::size_t Foon::add_unit(const FunctionalUnit& unit) {
   draft.motion.success_rate = optional_label(motion.success_rate);
   draft.motion_line = static_cast<std::uint32_t>(motion.line);
   for (const auto& comment : unit.comments_before) draft.comments.push_back(intern(comment));
-  for (const auto& source : unit.sources) draft.sources.push_back({intern(source.file), intern(source.video), source.line});
+  for (const auto& source : unit.sources)
+    draft.sources.push_back({intern(source.file), intern(source.video), source.line});
   return add_unit(draft);
 }
 
@@ -612,7 +616,8 @@ void Foon::build_index() const {
 
 Ids Foon::unit_inputs(std::size_t unit) const {
   build_index();
-  return unit_objects_.span(unit_object_begin_[2 * unit], unit_object_begin_[2 * unit + 1] - unit_object_begin_[2 * unit]);
+  return unit_objects_.span(unit_object_begin_[2 * unit],
+                            unit_object_begin_[2 * unit + 1] - unit_object_begin_[2 * unit]);
 }
 
 Ids Foon::unit_outputs(std::size_t unit) const {

@@ -51,7 +51,9 @@ using Ids = std::span<const std::uint32_t>;
 class Pack;
 
 /// The ids of a range, copied (for comparing in tests, or keeping).
-inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.end()}; }
+inline std::vector<std::size_t> to_vector(Ids ids) {
+  return {ids.begin(), ids.end()};
+}
 
 class Foon {
  public:
@@ -86,7 +88,9 @@ class Foon {
   std::string_view text(LabelId id) const { return id == no_label ? std::string_view() : labels_[id]; }
   std::size_t unit_count() const { return units_.size(); }
   const UnitRecord& unit_record(std::size_t unit) const { return units_[unit]; }
-  Ids input_nodes(std::size_t unit) const { return unit_nodes_.span(units_[unit].nodes_begin, units_[unit].input_count); }
+  Ids input_nodes(std::size_t unit) const {
+    return unit_nodes_.span(units_[unit].nodes_begin, units_[unit].input_count);
+  }
   Ids output_nodes(std::size_t unit) const {
     return unit_nodes_.span(units_[unit].nodes_begin + units_[unit].input_count, units_[unit].output_count);
   }
@@ -115,7 +119,7 @@ class Foon {
   Ids state_lines(std::size_t unit) const {
     if (unit >= motion_lines_.size()) return {};
     const std::uint32_t end = unit + 1 < state_line_begin_.size() ? state_line_begin_[unit + 1]
-                                                                   : static_cast<std::uint32_t>(state_lines_.size());
+                                                                  : static_cast<std::uint32_t>(state_lines_.size());
     return state_lines_.span(state_line_begin_[unit], end - state_line_begin_[unit]);
   }
 
@@ -171,8 +175,8 @@ class Foon {
  private:
   friend class Pack;
 
-/// The ids of a range, copied (for comparing in tests, or keeping).
-inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.end()}; }
+  /// The ids of a range, copied (for comparing in tests, or keeping).
+  inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.end()}; }
 
   /// The key of a node under the model, as integers; equal keys, equal objects.
   void object_key_of(const NodeRecord& node, std::span<const StateRecord> states, const LabelId* ingredients,
@@ -204,9 +208,9 @@ inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.en
 
   // Hash tables for interning nodes and motions (see probe() in graph.cc).
   Column<std::uint64_t> node_slots_, motion_slots_;
-  std::vector<std::uint64_t> node_hashes_;              // the hash of each node's content
+  std::vector<std::uint64_t> node_hashes_;                             // the hash of each node's content
   std::vector<std::pair<std::uint64_t, std::uint32_t>> recent_nodes_;  // by hash: see intern_node
-  mutable Column<std::uint64_t> object_hashes_;  // the hash of each object's key
+  mutable Column<std::uint64_t> object_hashes_;                        // the hash of each object's key
 
   // The index: distinct objects.
   mutable Column<LabelId> lowered_;             // label -> its lowered label, or none

@@ -30,7 +30,9 @@ std::string_view lower_rtrim_view(std::string_view text, std::string& buffer) {
   return buffer;
 }
 
-std::string lower_rtrim(std::string_view text) { return to_lower(rtrim(text)); }
+std::string lower_rtrim(std::string_view text) {
+  return to_lower(rtrim(text));
+}
 
 /// Appends the words sorted, each followed by item_separator.
 void append_sorted(std::string& out, std::vector<std::string_view>& words) {
@@ -124,10 +126,14 @@ std::optional<ObjectModel> parse_object_model(std::string_view name) {
 
 std::string object_model_name(ObjectModel model) {
   switch (model) {
-    case ObjectModel::level1: return "level1";
-    case ObjectModel::level2: return "level2";
-    case ObjectModel::level3: return "level3";
-    case ObjectModel::assignment: return "assignment";
+    case ObjectModel::level1:
+      return "level1";
+    case ObjectModel::level2:
+      return "level2";
+    case ObjectModel::level3:
+      return "level3";
+    case ObjectModel::assignment:
+      return "assignment";
   }
   return "level3";
 }

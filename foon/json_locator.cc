@@ -21,7 +21,8 @@ TextPosition position_of_offset(std::string_view text, std::size_t offset) {
   return position;
 }
 
-Diagnostic json_syntax_error(std::string_view text, const std::string& file, std::size_t byte, const std::string& what) {
+Diagnostic json_syntax_error(std::string_view text, const std::string& file, std::size_t byte,
+                             const std::string& what) {
   const auto at = position_of_offset(text, byte == 0 ? 0 : byte - 1);
   std::string message = what;
   const auto column = message.find("column");
@@ -147,8 +148,8 @@ void JsonLocator::scan_value(PointerHash pointer, std::size_t depth) {
   } else if (c == '"') {
     scan_string();
   } else {
-    while (at_ < text_.size() && text_[at_] != ',' && text_[at_] != '}' && text_[at_] != ']' &&
-           text_[at_] != ' ' && text_[at_] != '\n' && text_[at_] != '\r' && text_[at_] != '\t') {
+    while (at_ < text_.size() && text_[at_] != ',' && text_[at_] != '}' && text_[at_] != ']' && text_[at_] != ' ' &&
+           text_[at_] != '\n' && text_[at_] != '\r' && text_[at_] != '\t') {
       ++at_;
     }
   }

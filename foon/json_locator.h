@@ -58,7 +58,7 @@ class JsonLocator {
   TextPosition position(std::size_t offset) const;
 
   std::vector<std::pair<PointerHash, std::size_t>> offsets_;  // sorted by hash after the scan
-  std::vector<std::size_t> line_starts_;  // the offset of each line's first byte
+  std::vector<std::size_t> line_starts_;                      // the offset of each line's first byte
   std::vector<DuplicateKey> duplicate_keys_;
 };
 

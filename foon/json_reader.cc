@@ -57,9 +57,7 @@ class JsonReader {
   void error_at(TextPosition position, std::string message) {
     report_at(position, Severity::error, std::move(message));
   }
-  void error(const std::string& pointer, std::string message) {
-    report(pointer, Severity::error, std::move(message));
-  }
+  void error(const std::string& pointer, std::string message) { report(pointer, Severity::error, std::move(message)); }
 
   /// Warns about keys other than the known ones.
   void check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> known) {
@@ -155,8 +153,7 @@ class JsonReader {
     check_keys(value, pointer, {"label", "states", "ingredients", "container"});
     const auto label = string_at(value, "label", pointer, true);
     if (!label) return std::nullopt;
-    AssignmentObject object{*label, strings_at(value, "states", pointer),
-                            strings_at(value, "ingredients", pointer),
+    AssignmentObject object{*label, strings_at(value, "states", pointer), strings_at(value, "ingredients", pointer),
                             string_at(value, "container", pointer, false)};
     ObjectNode node = from_assignment_object(object);
     node.line = locator_->find(pointer).line;
@@ -214,7 +211,8 @@ class JsonReader {
 
   std::optional<ObjectNode> read_object(const json& value, const std::string& pointer) {
     if (!require_object(value, pointer, "an object node")) return std::nullopt;
-    check_keys(value, pointer, {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients"});
+    check_keys(value, pointer,
+               {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients"});
     ObjectNode object;
     object.line = locator_->find(pointer).line;
     const auto label = string_at(value, "object_label", pointer, true);
@@ -267,8 +265,9 @@ class JsonReader {
 
   std::optional<MotionNode> read_motion(const json& value, const std::string& pointer) {
     if (!require_object(value, pointer, "\"motion_node\"")) return std::nullopt;
-    check_keys(value, pointer, {"motion_id", "motion_label", "composite", "time_fields", "start_time",
-                                "end_time", "actor", "success_rate"});
+    check_keys(
+        value, pointer,
+        {"motion_id", "motion_label", "composite", "time_fields", "start_time", "end_time", "actor", "success_rate"});
     MotionNode motion;
     motion.line = locator_->find(pointer).line;
     const auto label = string_at(value, "motion_label", pointer, true);
@@ -319,8 +318,8 @@ class JsonReader {
     }
     if (list.empty()) {
       report(pointer + "/" + key, Severity::warning,
-             std::string("functional unit has no ") +
-                 (std::string_view(key) == "input_nodes" ? "input" : "output") + " object");
+             std::string("functional unit has no ") + (std::string_view(key) == "input_nodes" ? "input" : "output") +
+                 " object");
     }
     bool ok = true;
     for (std::size_t i = 0; i < list.size(); ++i) {

@@ -28,8 +28,9 @@ bool read_whole(const std::string& path, std::string& content, std::vector<Diagn
 
 /// A YAML document as JSON, with where each value stood (by JSON pointer). Scalars stay
 /// text: YAML 1.1's booleans ("on", "off", "yes") are states here, not true and false.
-nlohmann::json yaml_to_json(const YamlNode& node, const std::string& pointer, std::map<std::string, TextPosition>& places,
-                            const std::string& path, std::vector<Diagnostic>& diagnostics) {
+nlohmann::json yaml_to_json(const YamlNode& node, const std::string& pointer,
+                            std::map<std::string, TextPosition>& places, const std::string& path,
+                            std::vector<Diagnostic>& diagnostics) {
   places[pointer] = {node.line, node.column};
   if (node.is_sequence()) {
     nlohmann::json list = nlohmann::json::array();
@@ -75,7 +76,8 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
   if (yaml) {
     const auto parsed = parse_yaml(text);
     if (const auto* problem = std::get_if<YamlError>(&parsed)) {
-      diagnostics.push_back({path, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
+      diagnostics.push_back(
+          {path, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
       return objects;
     }
     const auto errors = count_errors(diagnostics);
@@ -137,14 +139,16 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
     auto strings = [&](const char* key, std::vector<std::string>& into, bool lower) {
       if (!item.contains(key)) return;
       const auto& values = item[key];
-      if (!values.is_array() || !std::all_of(values.begin(), values.end(), [](const auto& v) { return v.is_string(); })) {
+      if (!values.is_array() ||
+          !std::all_of(values.begin(), values.end(), [](const auto& v) { return v.is_string(); })) {
         fail(pointer + "/" + key, std::string("\"") + key + "\" must be a list of strings");
         ok = false;
         return;
       }
       for (std::size_t k = 0; k < values.size(); ++k) {
         const std::string value = values[k].get<std::string>();
-        if (fits(value, pointer + "/" + key + "/" + std::to_string(k))) into.push_back(lower ? to_lower(rtrim(value)) : value);
+        if (fits(value, pointer + "/" + key + "/" + std::to_string(k)))
+          into.push_back(lower ? to_lower(rtrim(value)) : value);
       }
     };
     strings("states", object.states, true);

@@ -9,7 +9,9 @@
 
 namespace foon {
 
-std::uint64_t stable_hash(const void* data, std::size_t size) { return XXH3_64bits(data, size); }
+std::uint64_t stable_hash(const void* data, std::size_t size) {
+  return XXH3_64bits(data, size);
+}
 
 std::optional<LabelId> LabelTable::find(std::string_view text) const {
   if (slots_.empty()) return std::nullopt;

@@ -18,7 +18,9 @@ inline constexpr LabelId no_label = 0xFFFFFFFFu;
 /// A stable 64-bit hash (XXH3): the same on every machine and build, so that hash tables
 /// can be stored in a pack file.
 std::uint64_t stable_hash(const void* data, std::size_t size);
-inline std::uint64_t stable_hash(std::string_view text) { return stable_hash(text.data(), text.size()); }
+inline std::uint64_t stable_hash(std::string_view text) {
+  return stable_hash(text.data(), text.size());
+}
 
 class LabelTable {
  public:

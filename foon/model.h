@@ -18,7 +18,7 @@ namespace foon {
 struct State {
   std::optional<long> id = {};  ///< lab dialect only; advisory
   std::string label = {};
-  std::optional<std::string> related_object = {};           ///< the text between '[' and ']'
+  std::optional<std::string> related_object = {};            ///< the text between '[' and ']'
   std::optional<std::vector<std::string>> ingredients = {};  ///< split on ',', nothing trimmed
   std::size_t line = 0;  ///< where it was read (0: not read from a file); not part of equality
 
@@ -45,8 +45,8 @@ struct ObjectNode {
   bool in_motion() const { return motion_flag.value_or(0) == 1; }
   bool is_goal() const { return marker == "!"; }
   bool operator==(const ObjectNode& other) const {
-    return id == other.id && label == other.label && motion_flag == other.motion_flag &&
-           marker == other.marker && states == other.states;
+    return id == other.id && label == other.label && motion_flag == other.motion_flag && marker == other.marker &&
+           states == other.states;
   }
 };
 
@@ -63,8 +63,8 @@ struct MotionNode {
   std::size_t line = 0;      ///< where it was read (0: not read from a file); not part of equality
 
   bool operator==(const MotionNode& other) const {
-    return id == other.id && label == other.label && composite == other.composite &&
-           time_fields == other.time_fields && actor == other.actor && success_rate == other.success_rate;
+    return id == other.id && label == other.label && composite == other.composite && time_fields == other.time_fields &&
+           actor == other.actor && success_rate == other.success_rate;
   }
 };
 

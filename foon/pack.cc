@@ -70,7 +70,9 @@ enum Section : std::uint32_t {
   consumers,
 };
 
-std::uint32_t model_number(ObjectModel model) { return static_cast<std::uint32_t>(model); }
+std::uint32_t model_number(ObjectModel model) {
+  return static_cast<std::uint32_t>(model);
+}
 
 /// A pack being written: sections gathered, then laid out.
 class PackWriter {
@@ -291,7 +293,8 @@ class Pack {
     bool map(Section id, Column<T>& column) {
       const auto found = sections_.find(id);
       if (found == sections_.end()) return error("section " + std::to_string(id) + " is missing");
-      if (found->second.element_size != sizeof(T)) return error("section " + std::to_string(id) + " has the wrong element size");
+      if (found->second.element_size != sizeof(T))
+        return error("section " + std::to_string(id) + " has the wrong element size");
       column.view(reinterpret_cast<const T*>(bytes_.data() + found->second.offset), found->second.count);
       return true;
     }
@@ -440,7 +443,8 @@ class Pack {
       for (const std::uint64_t entry : f.object_slots_) {
         if (static_cast<std::uint32_t>(entry) > objects) return error("the object table points out of bounds");
       }
-      if (!check_offsets(f.unit_object_begin_, 2 * unit_count, f.unit_objects_.size(), "a unit's objects")) return false;
+      if (!check_offsets(f.unit_object_begin_, 2 * unit_count, f.unit_objects_.size(), "a unit's objects"))
+        return false;
       for (const std::uint32_t object : f.unit_objects_) {
         if (object >= objects) return error("a unit's object is out of bounds");
       }
@@ -468,7 +472,9 @@ class Pack {
   };
 };
 
-void write_pack(const Foon& foon, const Sink& sink) { Pack::write(foon, sink); }
+void write_pack(const Foon& foon, const Sink& sink) {
+  Pack::write(foon, sink);
+}
 
 void seal_pack(std::string& bytes) {
   if (bytes.size() < sizeof(Header)) return;

@@ -27,7 +27,9 @@ inline constexpr std::string_view pack_magic = "FOONPACK";
 inline constexpr std::uint32_t pack_version = 1;
 
 /// Whether bytes start like a pack file.
-inline bool is_pack(std::string_view bytes) { return bytes.substr(0, pack_magic.size()) == pack_magic; }
+inline bool is_pack(std::string_view bytes) {
+  return bytes.substr(0, pack_magic.size()) == pack_magic;
+}
 
 /// Writes the FOON as a pack, with its index in the FOON's own model.
 void write_pack(const Foon& foon, const Sink& sink);

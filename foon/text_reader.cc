@@ -35,7 +35,8 @@ struct Fields {
       const auto below = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmplt_epi8(bytes, space)));
       const auto tabs_here = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, tab)));
       const auto odd = (below & ~tabs_here) | static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, del)));
-      for (unsigned bits = tabs_here; bits != 0; bits &= bits - 1) tabs.push_back(i + static_cast<std::size_t>(__builtin_ctz(bits)));
+      for (unsigned bits = tabs_here; bits != 0; bits &= bits - 1)
+        tabs.push_back(i + static_cast<std::size_t>(__builtin_ctz(bits)));
       if (odd != 0 && special == std::string_view::npos) special = i + static_cast<std::size_t>(__builtin_ctz(odd));
     }
 #endif
@@ -71,7 +72,9 @@ struct Fields {
     }
     while (!text.back().empty() && text.back().back() == '\r') text.back().remove_suffix(1);
   }
-  std::size_t size() const { return text.size(); }
+  std::size_t size() const {
+    return text.size();
+  }
 };
 
 /// A file that is not FOON at all (a binary, another format) would otherwise give an
@@ -159,9 +162,15 @@ class TextReader {
     }
     fields_.split_line(line);
     switch (line.front()) {
-      case 'O': read_object(fields_, number); return;
-      case 'S': read_state(fields_, number); return;
-      case 'M': read_motion(fields_, number); return;
+      case 'O':
+        read_object(fields_, number);
+        return;
+      case 'S':
+        read_state(fields_, number);
+        return;
+      case 'M':
+        read_motion(fields_, number);
+        return;
       default:
         error(number, 1,
               "a line must start with O (object), S (state), M (motion), '//' (end of unit) or "
@@ -198,7 +207,7 @@ class TextReader {
     if (digits.empty()) return no_id;
     saw_ids_ = true;
     const bool numeric = digits.size() < 12 &&
-        std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); });
+                         std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); });
     if (!numeric) {
       error(number, 2, std::string(kind) + " id '" + std::string(digits) + "' is not a number");
       return no_id;
@@ -240,8 +249,9 @@ class TextReader {
     }
     if (fields.size() >= 4 && !fields.text[3].empty()) object.marker = intern(fields.text[3]);
     if (fields.size() > 4) {
-      error(number, fields.column[4],
-            "object line has " + std::to_string(fields.size()) + " fields; expected at most 4 (O, label, flag, marker)");
+      error(
+          number, fields.column[4],
+          "object line has " + std::to_string(fields.size()) + " fields; expected at most 4 (O, label, flag, marker)");
     }
   }
 
@@ -281,7 +291,8 @@ class TextReader {
           std::size_t start = 0;
           while (true) {  // split on ',', nothing trimmed: "a,,b" is three ingredients
             const auto comma = inside.find(',', start);
-            node_.ingredients.push_back(intern(inside.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+            node_.ingredients.push_back(
+                intern(inside.substr(start, comma == std::string_view::npos ? comma : comma - start)));
             if (comma == std::string_view::npos) break;
             start = comma + 1;
           }
@@ -381,8 +392,9 @@ class TextReader {
     unit_started_ = false;
     const std::size_t line = draft_.sources.front().line;
     if (!has_motion_) {
-      warn(line, 0, "functional unit has no motion line; its " + std::to_string(draft_.nodes.size()) +
-                        " object(s) are not read");
+      warn(
+          line, 0,
+          "functional unit has no motion line; its " + std::to_string(draft_.nodes.size()) + " object(s) are not read");
       return;
     }
     if (draft_.input_count == 0) warn(line, 0, "functional unit has no input object");

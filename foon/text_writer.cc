@@ -180,11 +180,16 @@ std::string write_text(const Foon& foon, Format format, const WriteOptions& opti
 
 void write_foon(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink) {
   switch (format) {
-    case Format::json: return write_json(foon, sink);
-    case Format::json_lab: return write_json_lab(foon, sink);
-    case Format::dot: return sink(write_dot(foon));
-    case Format::pack: return write_pack(foon, sink);
-    default: return write_text(foon, format, options, sink);
+    case Format::json:
+      return write_json(foon, sink);
+    case Format::json_lab:
+      return write_json_lab(foon, sink);
+    case Format::dot:
+      return sink(write_dot(foon));
+    case Format::pack:
+      return write_pack(foon, sink);
+    default:
+      return write_text(foon, format, options, sink);
   }
 }
 

@@ -18,9 +18,12 @@ std::string vocabulary_file_name(VocabularyKind kind) {
 
 std::string vocabulary_kind_name(VocabularyKind kind) {
   switch (kind) {
-    case VocabularyKind::object: return "object";
-    case VocabularyKind::state: return "state";
-    case VocabularyKind::motion: return "motion";
+    case VocabularyKind::object:
+      return "object";
+    case VocabularyKind::state:
+      return "state";
+    case VocabularyKind::motion:
+      return "motion";
   }
   return "object";
 }
@@ -74,18 +77,19 @@ Vocabulary Vocabulary::read_folder(const std::string& folder, std::vector<Diagno
       if (!line.empty() && line.back() == '\r') line.pop_back();
       if (trim(line).empty() || line.rfind("//", 0) == 0) continue;
       const auto fields = split(line, '\t');
-      const bool numeric = !fields[0].empty() && fields[0].size() < 12 &&
-          fields[0].find_first_not_of("0123456789") == std::string::npos;
+      const bool numeric =
+          !fields[0].empty() && fields[0].size() < 12 && fields[0].find_first_not_of("0123456789") == std::string::npos;
       if (!numeric || fields.size() < 2) {
-        diagnostics.push_back({path, number, 1, Severity::error,
-                               "expected 'id<TAB>label', with a whole number as the id"});
+        diagnostics.push_back(
+            {path, number, 1, Severity::error, "expected 'id<TAB>label', with a whole number as the id"});
         continue;
       }
-      Entry entry{std::stol(fields[0]), fields[1], fields.size() > 2 ? join({fields.begin() + 2, fields.end()}, "\t") : ""};
+      Entry entry{std::stol(fields[0]), fields[1],
+                  fields.size() > 2 ? join({fields.begin() + 2, fields.end()}, "\t") : ""};
       if (const Entry* other = vocabulary.entry_with_id(kind, entry.id)) {
-        diagnostics.push_back({path, number, 1, Severity::warning,
-                               "id " + fields[0] + " is given to '" + other->label + "' already; '" +
-                                   entry.label + "' is ignored"});
+        diagnostics.push_back(
+            {path, number, 1, Severity::warning,
+             "id " + fields[0] + " is given to '" + other->label + "' already; '" + entry.label + "' is ignored"});
       } else if (vocabulary.id_of(kind, entry.label)) {
         diagnostics.push_back({path, number, fields[0].size() + 2, Severity::warning,
                                "'" + entry.label + "' has id " + std::to_string(*vocabulary.id_of(kind, entry.label)) +

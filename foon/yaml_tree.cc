@@ -20,7 +20,9 @@ constexpr std::size_t max_depth = 64;
 /// nine aliases of ... ("a billion laughs") would grow without bound. Without aliases a
 /// node takes at least two bytes of text; a document may expand to twice that, and at
 /// least to 10^5 nodes, and no further.
-std::size_t node_budget(std::string_view text) { return std::max<std::size_t>(100'000, 4 * text.size()); }
+std::size_t node_budget(std::string_view text) {
+  return std::max<std::size_t>(100'000, 4 * text.size());
+}
 
 std::size_t count_nodes(const YamlNode& node) {
   std::size_t count = 1;
@@ -95,7 +97,8 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
         const auto at = position_of_offset(text, parser.problem_offset);
         error.line = at.line;
         error.column = at.column;
-        if (parser.problem_value >= 0) error.message += " (byte " + hex_byte(static_cast<unsigned char>(parser.problem_value)) + ")";
+        if (parser.problem_value >= 0)
+          error.message += " (byte " + hex_byte(static_cast<unsigned char>(parser.problem_value)) + ")";
       } else {
         error.line = parser.problem_mark.line + 1;
         error.column = parser.problem_mark.column + 1;
@@ -122,8 +125,9 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
       case YAML_SEQUENCE_START_EVENT:
       case YAML_MAPPING_START_EVENT: {
         if (stack.size() >= max_depth) {
-          result = YamlError{"nested deeper than " + std::to_string(max_depth) + " levels; no FOON input needs more than a few",
-                             event.start_mark.line + 1, event.start_mark.column + 1};
+          result = YamlError{
+              "nested deeper than " + std::to_string(max_depth) + " levels; no FOON input needs more than a few",
+              event.start_mark.line + 1, event.start_mark.column + 1};
           done = true;
           break;
         }
@@ -168,8 +172,8 @@ std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
       }
       case YAML_DOCUMENT_START_EVENT:
         if (have_document) {  // a second annotation would be dropped without a word
-          result = YamlError{"a second YAML document starts here ('---'); a file holds one",
-                             event.start_mark.line + 1, event.start_mark.column + 1};
+          result = YamlError{"a second YAML document starts here ('---'); a file holds one", event.start_mark.line + 1,
+                             event.start_mark.column + 1};
           done = true;
         }
         break;

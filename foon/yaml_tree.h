@@ -22,10 +22,10 @@ struct YamlPair;
 struct YamlNode {
   enum class Kind { null, scalar, sequence, map };
   Kind kind = Kind::null;
-  std::string scalar;  ///< the text of a scalar
+  std::string scalar;                ///< the text of a scalar
   std::size_t line = 0, column = 0;  ///< 1-based
-  std::vector<YamlNode> items;                       ///< a sequence's
-  std::vector<YamlPair> pairs;  ///< a map's, in order, duplicates kept
+  std::vector<YamlNode> items;       ///< a sequence's
+  std::vector<YamlPair> pairs;       ///< a map's, in order, duplicates kept
 
   bool is_map() const { return kind == Kind::map; }
   bool is_sequence() const { return kind == Kind::sequence; }
@@ -40,7 +40,9 @@ struct YamlPair {
   YamlNode first, second;
 };
 
-inline std::size_t YamlNode::size() const { return is_map() ? pairs.size() : items.size(); }
+inline std::size_t YamlNode::size() const {
+  return is_map() ? pairs.size() : items.size();
+}
 
 struct YamlError {
   std::string message;

@@ -11,7 +11,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string bytes(reinterpret_cast<const char*>(data), size);
   foon::seal_pack(bytes);
-  const foon::ReadResult first = foon::read_pack(foon::FileBytes::from_string(bytes), "fuzz.foonpack", foon::ObjectModel::assignment);
+  const foon::ReadResult first =
+      foon::read_pack(foon::FileBytes::from_string(bytes), "fuzz.foonpack", foon::ObjectModel::assignment);
   if (foon::count_errors(first.diagnostics) > 0) return 0;
   // Everything a tool asks of a FOON, from the mapped arrays.
   for (std::size_t object = 0; object < first.foon.object_count(); ++object) {
@@ -22,7 +23,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text = foon::write_foon(first.foon, foon::Format::lab);
   std::string again;
   foon::write_pack(first.foon, [&](std::string_view piece) { again += piece; });
-  const foon::ReadResult second = foon::read_pack(foon::FileBytes::from_string(again), "again.foonpack", foon::ObjectModel::assignment);
-  if (foon::count_errors(second.diagnostics) > 0 || foon::write_foon(second.foon, foon::Format::lab) != text) std::abort();
+  const foon::ReadResult second =
+      foon::read_pack(foon::FileBytes::from_string(again), "again.foonpack", foon::ObjectModel::assignment);
+  if (foon::count_errors(second.diagnostics) > 0 || foon::write_foon(second.foon, foon::Format::lab) != text)
+    std::abort();
   return 0;
 }

@@ -18,12 +18,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string written = foon::write_foon(first.foon, first.format);
   const foon::ReadResult second = foon::read_text(written, "again.txt");
   if (second.foon.unit_count() != first.foon.unit_count()) std::abort();
-  const auto model = first.format == foon::Format::assignment ? foon::ObjectModel::assignment : foon::ObjectModel::level3;
+  const auto model =
+      first.format == foon::Format::assignment ? foon::ObjectModel::assignment : foon::ObjectModel::level3;
   for (std::size_t i = 0; i < first.foon.unit_count(); ++i) {
     const auto& a = first.foon.unit(i);
     const auto& b = second.foon.unit(i);
-    if (foon::unit_key(a, model) != foon::unit_key(b, model) ||
-        a.motion.time_fields != b.motion.time_fields || a.motion.composite != b.motion.composite) {
+    if (foon::unit_key(a, model) != foon::unit_key(b, model) || a.motion.time_fields != b.motion.time_fields ||
+        a.motion.composite != b.motion.composite) {
       std::abort();
     }
   }

@@ -24,17 +24,17 @@ void IdChecker::check(LabelKind kind, long id, const std::string& label, const s
   if (!new_label && by_label->second.first != id) {
     const Place& first = by_label->second.second;
     conflict(kind_name + "@" + label + "@" + first.label_or_id + "@" + id_text,
-             kind_name + " '" + label + "' has id " + id_text + " here but " + first.label_or_id + " at " +
-                 first.file + ":" + std::to_string(first.line));
+             kind_name + " '" + label + "' has id " + id_text + " here but " + first.label_or_id + " at " + first.file +
+                 ":" + std::to_string(first.line));
   }
   if (const auto* entry = index_.entry_with_id(kind, id); entry && entry->label != label) {
-    conflict(kind_name + "!" + id_text + "!" + label,
-             kind_name + " id " + id_text + " is '" + label + "' here but '" + entry->label + "' in " + index_folder_ +
-                 "/" + vocabulary_file_name(kind));
+    conflict(kind_name + "!" + id_text + "!" + label, kind_name + " id " + id_text + " is '" + label + "' here but '" +
+                                                          entry->label + "' in " + index_folder_ + "/" +
+                                                          vocabulary_file_name(kind));
   } else if (const auto indexed = index_.id_of(kind, label); indexed && *indexed != id) {
-    conflict(kind_name + "?" + label + "?" + id_text,
-             kind_name + " '" + label + "' has id " + id_text + " here but " + std::to_string(*indexed) + " in " +
-                 index_folder_ + "/" + vocabulary_file_name(kind));
+    conflict(kind_name + "?" + label + "?" + id_text, kind_name + " '" + label + "' has id " + id_text + " here but " +
+                                                          std::to_string(*indexed) + " in " + index_folder_ + "/" +
+                                                          vocabulary_file_name(kind));
   }
 }
 

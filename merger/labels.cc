@@ -1,6 +1,5 @@
 #include "merger/labels.h"
 
-
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -42,8 +41,8 @@ void ChangeLog::record(LabelKind kind, const std::string& from, const std::strin
 std::vector<Diagnostic> ChangeLog::notes() const {
   std::vector<Diagnostic> notes;
   for (const auto& change : changes_) {
-    std::string message = vocabulary_kind_name(change.kind) + " label '" + change.from + "' " + change.reason +
-                          " to '" + change.to + "'";
+    std::string message =
+        vocabulary_kind_name(change.kind) + " label '" + change.from + "' " + change.reason + " to '" + change.to + "'";
     if (change.count > 1) message += " (" + std::to_string(change.count) + " times)";
     notes.push_back({change.file, change.line, 0, Severity::note, std::move(message)});
   }
@@ -52,9 +51,12 @@ std::vector<Diagnostic> ChangeLog::notes() const {
 
 const std::map<std::string, std::string>& LabelRules::map(LabelKind kind) const {
   switch (kind) {
-    case LabelKind::object: return objects;
-    case LabelKind::state: return states;
-    case LabelKind::motion: return motions;
+    case LabelKind::object:
+      return objects;
+    case LabelKind::state:
+      return states;
+    case LabelKind::motion:
+      return motions;
   }
   return objects;
 }
@@ -70,12 +72,14 @@ void read_rule_map(const YamlNode& node, const std::string& path, const std::str
                    std::map<std::string, std::string>& rules, std::vector<Diagnostic>& diagnostics) {
   if (node.is_null()) return;
   if (!node.is_map()) {
-    report(diagnostics, path, node, Severity::error, "'" + section + "' must map labels to their canonical label ('tongs: tong')");
+    report(diagnostics, path, node, Severity::error,
+           "'" + section + "' must map labels to their canonical label ('tongs: tong')");
     return;
   }
   for (const auto& [key, value] : node.pairs) {
     if (!key.is_scalar() || !value.is_scalar()) {
-      report(diagnostics, path, key, Severity::error, "each entry of '" + section + "' must be 'label: canonical label'");
+      report(diagnostics, path, key, Severity::error,
+             "each entry of '" + section + "' must be 'label: canonical label'");
       continue;
     }
     auto fault = field_fault(key.scalar);
@@ -145,7 +149,8 @@ LabelRules read_label_rules(const std::string& path, std::vector<Diagnostic>& di
     } else {
       const std::string guess = closest_match(name, {"objects", "states", "motions"});
       report(diagnostics, path, key, Severity::error,
-             "unknown key '" + name + "'" + (guess.empty() ? "; expected objects, states or motions" : "; did you mean '" + guess + "'?"));
+             "unknown key '" + name + "'" +
+                 (guess.empty() ? "; expected objects, states or motions" : "; did you mean '" + guess + "'?"));
     }
   }
   return rules;

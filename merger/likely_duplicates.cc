@@ -9,7 +9,9 @@ namespace foon::merge {
 
 namespace {
 
-std::size_t allowed_edits(std::size_t length) { return length >= 10 ? 2 : 1; }
+std::size_t allowed_edits(std::size_t length) {
+  return length >= 10 ? 2 : 1;
+}
 
 /// Labels shorter than this are too short to tell a typo from another word ("pan", "pot").
 constexpr std::size_t shortest_compared = 4;
@@ -44,7 +46,8 @@ bool has_digit(const std::string& word) {
 std::string singular(const std::string& word) {
   auto ends = [&](std::string_view tail) { return word.size() > tail.size() + 2 && word.ends_with(tail); };
   if (ends("ies")) return word.substr(0, word.size() - 3) + "y";
-  if (ends("oes") || ends("ches") || ends("shes") || ends("sses") || ends("xes")) return word.substr(0, word.size() - 2);
+  if (ends("oes") || ends("ches") || ends("shes") || ends("sses") || ends("xes"))
+    return word.substr(0, word.size() - 2);
   if (ends("s") && !ends("ss")) return word.substr(0, word.size() - 1);
   return "";
 }

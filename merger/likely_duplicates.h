@@ -4,9 +4,9 @@
 /// strings left after deleting one or two letters, and only labels that share one are
 /// compared. Linear in the number of distinct labels.
 
-#include <unordered_map>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "foon/diagnostics.h"

@@ -106,17 +106,20 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       const std::string name = value(word);
       arguments.format = foon::parse_format(name);
       if (!arguments.format) {
-        throw foon::UsageError{"unknown format '" + name + "'; expected idless, lab, assignment, json, json-lab, dot or pack"};
+        throw foon::UsageError{"unknown format '" + name +
+                               "'; expected idless, lab, assignment, json, json-lab, dot or pack"};
       }
     } else if (word == "-m" || word == "--model") {
       const std::string name = value(word);
       const auto model = foon::parse_object_model(name);
-      if (!model) throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
+      if (!model)
+        throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
       arguments.model = *model;
     } else if (word == "--pack-index") {
       const std::string name = value(word);
       const auto model = foon::parse_object_model(name);
-      if (!model) throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
+      if (!model)
+        throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
       arguments.pack_index = *model;
     } else if (word == "--labels") {
       arguments.labels_file = value(word);
@@ -219,4 +222,6 @@ int run(const Arguments& arguments) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return foon::tool_main<Arguments>(tool, argc, argv, parse_arguments, run); }
+int main(int argc, char** argv) {
+  return foon::tool_main<Arguments>(tool, argc, argv, parse_arguments, run);
+}

@@ -5,8 +5,8 @@
 #include <deque>
 #include <exception>
 #include <mutex>
-#include <thread>
 #include <optional>
+#include <thread>
 #include <unordered_set>
 
 #include "foon/text_util.h"
@@ -75,18 +75,21 @@ void for_each_label(const Foon& foon, std::size_t unit, Visit visit) {
 /// reconciliation file's rule. Worked out once per label of each input file.
 struct LabelFate {
   bool known = false;
-  bool normalised = false;  ///< normalising changed it
-  bool starred = false;     ///< a motion label that kept a '*': the composite flag
-  bool renamed = false;     ///< a rule changed it (its id is dropped)
-  std::string normal;       ///< after normalising
-  std::string canonical;    ///< after the rule
+  bool normalised = false;    ///< normalising changed it
+  bool starred = false;       ///< a motion label that kept a '*': the composite flag
+  bool renamed = false;       ///< a rule changed it (its id is dropped)
+  std::string normal;         ///< after normalising
+  std::string canonical;      ///< after the rule
   LabelId merged = no_label;  ///< the final label, in the merged FOON
 };
 
 class Merger {
  public:
   explicit Merger(const MergeOptions& options)
-      : options_(options), ids_(options.index, options.index_folder), result_(options.model), census_(result_.labels()) {}
+      : options_(options),
+        ids_(options.index, options.index_folder),
+        result_(options.model),
+        census_(result_.labels()) {}
 
   /// Adds the units of one input, normalised and reconciled, each unit once.
   void add(const Foon& read, const std::string& file) {
@@ -200,7 +203,8 @@ class Merger {
     // the place its unit was first read.
     const bool has_lines = read.motion_line(unit) != 0 || !read.node_lines(unit).empty();
     const auto& first_source = read.sources(unit);
-    const std::string place_file = has_lines || first_source.empty() ? file_ : std::string(read.text(first_source[0].file));
+    const std::string place_file =
+        has_lines || first_source.empty() ? file_ : std::string(read.text(first_source[0].file));
     const LabelId place_label = has_lines || first_source.empty() ? file_label_ : raw(first_source[0].file);
     const auto line_of = [&](const LabelUse& use) {
       return has_lines || first_source.empty() ? use.line : static_cast<std::size_t>(first_source[0].line);
@@ -211,7 +215,8 @@ class Merger {
       for_each_label(read, unit, [&](const LabelUse& use) {
         const LabelFate& f = fate(use.kind, use.label);
         if (f.normalised) {
-          changes_.record(use.kind, std::string(read.text(use.label)), f.normal, "normalised", place_file, line_of(use));
+          changes_.record(use.kind, std::string(read.text(use.label)), f.normal, "normalised", place_file,
+                          line_of(use));
         }
       });
     }

@@ -15,10 +15,10 @@ namespace foon::merge {
 
 struct MergeOptions {
   ObjectModel model = ObjectModel::level3;  ///< unit identity
-  bool normalise = true;                   ///< trim, collapse blanks, lower-case
-  LabelRules rules;                        ///< the reconciliation file's maps
-  Vocabulary index;                        ///< ids to check against (may be empty)
-  std::string index_folder;                ///< where index came from, for messages
+  bool normalise = true;                    ///< trim, collapse blanks, lower-case
+  LabelRules rules;                         ///< the reconciliation file's maps
+  Vocabulary index;                         ///< ids to check against (may be empty)
+  std::string index_folder;                 ///< where index came from, for messages
   bool find_likely_duplicates = true;
 };
 

@@ -31,7 +31,9 @@ std::string describe(const ObjectNode& object) {
   return object_text(object.label, parts);
 }
 
-std::string describe(const AssignmentObject& object) { return describe(from_assignment_object(object)); }
+std::string describe(const AssignmentObject& object) {
+  return describe(from_assignment_object(object));
+}
 
 ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
   ResolvedGoal resolved{request, std::nullopt, "", request.object.label};
@@ -64,8 +66,8 @@ ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
     std::sort(nearest.begin(), nearest.end());
     std::vector<std::string> names;
     for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");
-    resolved.problem = "the goal '" + request.object.label + "' is not in the FOON; the nearest labels are " +
-                       join(names, ", ");
+    resolved.problem =
+        "the goal '" + request.object.label + "' is not in the FOON; the nearest labels are " + join(names, ", ");
     return resolved;
   }
   std::vector<std::string> options;

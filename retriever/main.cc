@@ -24,7 +24,8 @@ namespace {
 
 constexpr const char* tool = "foon-retrieve";
 
-constexpr const char* usage_text = R"(Usage: foon-retrieve --foon FOON --kitchen KITCHEN (--goals GOALS | --goal LABEL [qualifiers]) [options]
+constexpr const char* usage_text =
+    R"(Usage: foon-retrieve --foon FOON --kitchen KITCHEN (--goals GOALS | --goal LABEL [qualifiers]) [options]
 
 Finds task trees: the functional units that, done in order, make each goal from what the
 kitchen holds. Every tree is checked: complete (every input is in the kitchen or made by a
@@ -105,8 +106,8 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       char* end = nullptr;
       const double parsed = std::strtod(text.c_str(), &end);
       if (end == text.c_str() || *end != '\0' || parsed < smallest) {
-        throw foon::UsageError{"option " + word + " needs a number of at least " + std::to_string(static_cast<int>(smallest)) +
-                         ", not '" + text + "'"};
+        throw foon::UsageError{"option " + word + " needs a number of at least " +
+                               std::to_string(static_cast<int>(smallest)) + ", not '" + text + "'"};
       }
       return parsed;
     };
@@ -154,8 +155,9 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
         std::vector<std::string> names;
         for (const auto& info : foon::search::methods()) names.push_back(info.name);
         const std::string guess = foon::closest_match(name, names);
-        throw foon::UsageError{"unknown method '" + name + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                         " (--method list names them all)"};
+        throw foon::UsageError{"unknown method '" + name + "'" +
+                               (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                               " (--method list names them all)"};
       }
       arguments.methods.push_back(*method);
     } else if (word == "--max-depth") {
@@ -207,7 +209,8 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   }
   if (arguments.foon_file.empty()) throw foon::UsageError{"--foon FILE is required"};
   if (arguments.kitchen_file.empty()) throw foon::UsageError{"--kitchen FILE is required"};
-  if (arguments.goals_file.empty() == arguments.goals.empty()) throw foon::UsageError{"give either --goals FILE or --goal LABEL"};
+  if (arguments.goals_file.empty() == arguments.goals.empty())
+    throw foon::UsageError{"give either --goals FILE or --goal LABEL"};
   if (!arguments.render.empty() && (arguments.format != "dot" || arguments.output_folder.empty())) {
     throw foon::UsageError{"--render needs --format dot and -o DIR"};
   }
@@ -225,7 +228,8 @@ std::string extension(const std::string& format) {
   return ".txt";
 }
 
-std::string render(const foon::search::Problem& problem, const foon::retrieve::Answer& answer, const Arguments& arguments) {
+std::string render(const foon::search::Problem& problem, const foon::retrieve::Answer& answer,
+                   const Arguments& arguments) {
   if (arguments.format == "json") return foon::retrieve::json_text(problem, answer);
   if (arguments.format == "plan") return foon::retrieve::plan_text(problem, answer);
   if (arguments.format == "dot") return foon::retrieve::dot_text(problem, answer);
@@ -249,8 +253,8 @@ int run(const Arguments& arguments) {
   }
   const auto rates = arguments.motions_file.empty() ? std::map<std::string, double>{}
                                                     : foon::read_motion_rates(arguments.motions_file, diagnostics);
-  const auto utensils =
-      arguments.utensils_file.empty() ? std::set<std::string>{} : foon::read_utensils(arguments.utensils_file, diagnostics);
+  const auto utensils = arguments.utensils_file.empty() ? std::set<std::string>{}
+                                                        : foon::read_utensils(arguments.utensils_file, diagnostics);
   for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
   if (foon::count_errors(diagnostics) > 0) return foon::exit_code::bad_input;
 
@@ -301,7 +305,8 @@ int run(const Arguments& arguments) {
     }
     std::string upper = name;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    const std::string path = arguments.output_folder + "/output_" + upper + "_" + goal_label + extension(arguments.format);
+    const std::string path =
+        arguments.output_folder + "/output_" + upper + "_" + goal_label + extension(arguments.format);
     files.emplace_back(path, text);
   }
   foon::write_files_atomically(files);
@@ -316,4 +321,6 @@ int run(const Arguments& arguments) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return foon::tool_main<Arguments>(tool, argc, argv, parse_arguments, run); }
+int main(int argc, char** argv) {
+  return foon::tool_main<Arguments>(tool, argc, argv, parse_arguments, run);
+}

@@ -22,25 +22,32 @@ std::vector<std::string> described(const search::Problem& problem, const std::ve
 }
 
 nlohmann::ordered_json object_json(const AssignmentObject& object) {
-  return {{"label", object.label},
-          {"states", object.states},
-          {"ingredients", object.ingredients},
-          {"container", object.container ? nlohmann::ordered_json(*object.container) : nlohmann::ordered_json(nullptr)}};
+  return {
+      {"label", object.label},
+      {"states", object.states},
+      {"ingredients", object.ingredients},
+      {"container", object.container ? nlohmann::ordered_json(*object.container) : nlohmann::ordered_json(nullptr)}};
 }
 
 const char* outcome_name(Outcome outcome) {
   switch (outcome) {
-    case Outcome::found: return "found";
-    case Outcome::no_tree: return "no tree";
-    case Outcome::depth_limit: return "depth limit reached";
-    case Outcome::time_limit: return "time limit reached";
+    case Outcome::found:
+      return "found";
+    case Outcome::no_tree:
+      return "no tree";
+    case Outcome::depth_limit:
+      return "depth limit reached";
+    case Outcome::time_limit:
+      return "time limit reached";
   }
   return "no tree";
 }
 
 }  // namespace
 
-bool Answer::executable() const { return result.outcome == Outcome::found && check.executable; }
+bool Answer::executable() const {
+  return result.outcome == Outcome::found && check.executable;
+}
 
 std::string Answer::verdict(const search::Problem& problem) const {
   const std::size_t steps = result.units.size();
@@ -52,8 +59,8 @@ std::string Answer::verdict(const search::Problem& problem) const {
     auto names = described(problem, lacking);
     const std::size_t count = names.size();
     if (names.size() > 5) names.resize(5);
-    return "no tree: the kitchen lacks, and no unit makes, " + join(names, "; ") + (count > 5 ? "; ..." : "") +
-           " (" + std::to_string(count) + " in all)";
+    return "no tree: the kitchen lacks, and no unit makes, " + join(names, "; ") + (count > 5 ? "; ..." : "") + " (" +
+           std::to_string(count) + " in all)";
   }
   if (!check.complete) {
     return "tree of " + std::to_string(steps) + " steps, not complete: nothing makes " +
@@ -62,7 +69,8 @@ std::string Answer::verdict(const search::Problem& problem) const {
   if (!check.executable) {
     const std::string start = "tree of " + std::to_string(steps) + " steps, not executable: ";
     const auto loop = described(problem, check.loop);
-    if (loop.size() == 1) return start + loop.front() + " is needed by the only step in the tree that makes it (a loop)";
+    if (loop.size() == 1)
+      return start + loop.front() + " is needed by the only step in the tree that makes it (a loop)";
     return start + join(loop, " needs ") + " needs " + loop.front() + " (a loop)";
   }
   if (steps == 0) return "the goal is in the kitchen already";
@@ -116,13 +124,14 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
   tree["units"] = std::move(units);
   std::vector<std::size_t> order;
   for (const auto unit : answer.check.execution_order) {
-    order.push_back(static_cast<std::size_t>(
-        std::find(answer.result.units.begin(), answer.result.units.end(), unit) - answer.result.units.begin()));
+    order.push_back(static_cast<std::size_t>(std::find(answer.result.units.begin(), answer.result.units.end(), unit) -
+                                             answer.result.units.begin()));
   }
   tree["execution_order"] = order;
   tree["loop"] = described(problem, answer.check.loop);
   tree["missing"] = described(problem, answer.check.missing);
-  tree["statistics"] = {{"expanded", answer.result.expanded}, {"depth", answer.result.depth}, {"seconds", answer.seconds}};
+  tree["statistics"] = {
+      {"expanded", answer.result.expanded}, {"depth", answer.result.depth}, {"seconds", answer.seconds}};
   return tree.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 

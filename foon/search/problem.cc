@@ -66,7 +66,8 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
     if (const auto id = foon.labels().find(motion)) rate_of[*id] = rate;
   }
   std::size_t motions = 0;
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) motions = std::max<std::size_t>(motions, foon.unit_record(unit).motion + 1);
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit)
+    motions = std::max<std::size_t>(motions, foon.unit_record(unit).motion + 1);
   motion_rates_.assign(motions, 0.0);
   std::vector<char> rated(motions, 0);
   for (std::size_t unit = 0; unit < foon.unit_count() && !rate_of.empty(); ++unit) {
@@ -125,7 +126,8 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
     const std::uint32_t object = skipped[i].first;
     const std::size_t begin = consumers_list_.size();
     for (const auto unit : foon.consumers(object)) {
-      if (!std::binary_search(skipped.begin(), skipped.end(), std::make_pair(object, unit))) consumers_list_.push_back(unit);
+      if (!std::binary_search(skipped.begin(), skipped.end(), std::make_pair(object, unit)))
+        consumers_list_.push_back(unit);
     }
     own_consumers_[object] = {begin, consumers_list_.size()};
     while (i < skipped.size() && skipped[i].first == object) ++i;

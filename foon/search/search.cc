@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <queue>
 #include <unordered_set>
 
@@ -15,7 +15,9 @@ namespace {
 /// Picks one unit among an object's producers (never empty).
 using Choice = std::size_t (*)(const Problem&, Ids);
 
-std::size_t first_producer(const Problem&, Ids producers) { return producers.front(); }
+std::size_t first_producer(const Problem&, Ids producers) {
+  return producers.front();
+}
 
 /// The paper's heuristic 1: the highest motion success rate; ties go to the first.
 std::size_t highest_success_rate(const Problem& problem, Ids producers) {
@@ -57,8 +59,8 @@ SearchResult breadth_first(const Problem& problem, std::size_t goal, Choice choo
     }
   }
   result.units.assign(discovered.rbegin(), discovered.rend());
-  result.outcome = problem.in_kitchen(goal) || !result.units.empty() ? SearchResult::Outcome::found
-                                                                      : SearchResult::Outcome::no_tree;
+  result.outcome =
+      problem.in_kitchen(goal) || !result.units.empty() ? SearchResult::Outcome::found : SearchResult::Outcome::no_tree;
   return result;
 }
 
@@ -267,11 +269,16 @@ const MethodInfo& method_info(Method method) {
 
 SearchResult find_task_tree(const Problem& problem, std::size_t goal, Method method, const Options& options) {
   switch (method) {
-    case Method::bfs: return breadth_first(problem, goal, first_producer);
-    case Method::success_rate: return breadth_first(problem, goal, highest_success_rate);
-    case Method::fewest_inputs: return breadth_first(problem, goal, fewest_inputs);
-    case Method::ids: return iterative_deepening(problem, goal, options);
-    case Method::optimal: return cheapest_tree(problem, goal, options.cost);
+    case Method::bfs:
+      return breadth_first(problem, goal, first_producer);
+    case Method::success_rate:
+      return breadth_first(problem, goal, highest_success_rate);
+    case Method::fewest_inputs:
+      return breadth_first(problem, goal, fewest_inputs);
+    case Method::ids:
+      return iterative_deepening(problem, goal, options);
+    case Method::optimal:
+      return cheapest_tree(problem, goal, options.cost);
   }
   return {};
 }

@@ -55,12 +55,16 @@ RoundTrip round_trip(const std::string& folder) {
       ++trip.units;
       same = unit_key(a, ObjectModel::level3) == unit_key(b, ObjectModel::level3) &&
              a.motion.composite == b.motion.composite;
-      for (std::size_t k = 0; same && k < a.inputs.size(); ++k) same = a.inputs[k].in_motion() == b.inputs[k].in_motion();
-      for (std::size_t k = 0; same && k < a.outputs.size(); ++k) same = a.outputs[k].in_motion() == b.outputs[k].in_motion();
+      for (std::size_t k = 0; same && k < a.inputs.size(); ++k)
+        same = a.inputs[k].in_motion() == b.inputs[k].in_motion();
+      for (std::size_t k = 0; same && k < a.outputs.size(); ++k)
+        same = a.outputs[k].in_motion() == b.outputs[k].in_motion();
       if (same && normalised_times(a.motion) == normalised_times(b.motion)) ++trip.units_with_kept_times;
     }
-    if (same) ++trip.identical_files;
-    else trip.failed.push_back(path.substr(path.find_last_of('/') + 1));
+    if (same)
+      ++trip.identical_files;
+    else
+      trip.failed.push_back(path.substr(path.find_last_of('/') + 1));
   }
   return trip;
 }

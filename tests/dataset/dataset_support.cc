@@ -27,7 +27,9 @@ std::vector<std::string> files_in(const std::string& folder, const std::string& 
   return files;
 }
 
-std::string test_data(const std::string& name) { return std::string(FOON_TEST_DATA_DIR) + "/" + name; }
+std::string test_data(const std::string& name) {
+  return std::string(FOON_TEST_DATA_DIR) + "/" + name;
+}
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -22,10 +22,10 @@ std::string read_bytes(const std::string& path);
 }  // namespace foon::testing
 
 /// The first line of every dataset test.
-#define REQUIRE_DATASET()                                                                             \
-  do {                                                                                                \
-    if (foon::testing::data_dir().empty()) {                                                          \
+#define REQUIRE_DATASET()                                                                                   \
+  do {                                                                                                      \
+    if (foon::testing::data_dir().empty()) {                                                                \
       if (foon::testing::dataset_required()) FAIL() << "the FOON data folder " FOON_DATA_DIR " is missing"; \
-      GTEST_SKIP() << "the FOON data folder " FOON_DATA_DIR " is missing";                            \
-    }                                                                                                 \
+      GTEST_SKIP() << "the FOON data folder " FOON_DATA_DIR " is missing";                                  \
+    }                                                                                                       \
   } while (false)

@@ -24,7 +24,9 @@ std::multiset<std::string> keys_of(const Foon& foon, ObjectModel model) {
   return keys;
 }
 
-std::set<std::string> distinct(const std::multiset<std::string>& keys) { return {keys.begin(), keys.end()}; }
+std::set<std::string> distinct(const std::multiset<std::string>& keys) {
+  return {keys.begin(), keys.end()};
+}
 
 MergeResult merge(const std::vector<std::string>& files, ObjectModel model, bool normalise = true,
                   const LabelRules& rules = {}) {
@@ -82,7 +84,8 @@ TEST(MergePublicData, TheJsonSubgraphsGiveTheSameCountButDifferInContent) {
   std::size_t differing = 0;
   for (std::size_t i = 0; i < txt_files.size(); ++i) {
     const auto json_keys = keys_of(read_file(json_files[i]).foon, ObjectModel::assignment);
-    for (const auto& key : keys_of(read_file(txt_files[i]).foon, ObjectModel::assignment)) differing += !json_keys.count(key);
+    for (const auto& key : keys_of(read_file(txt_files[i]).foon, ObjectModel::assignment))
+      differing += !json_keys.count(key);
   }
   EXPECT_EQ(differing, 28u);
 }
@@ -105,7 +108,8 @@ TEST(MergePublicData, TheLikelyDuplicateLabelsOfTheLabFilesAreReported) {
     if (first == std::string::npos) continue;
     const auto a_end = d.message.find('\'', first + 8);
     const auto b_start = d.message.find(" and '", a_end) + 6;
-    pairs.emplace(d.message.substr(first + 8, a_end - first - 8), d.message.substr(b_start, d.message.find('\'', b_start) - b_start));
+    pairs.emplace(d.message.substr(first + 8, a_end - first - 8),
+                  d.message.substr(b_start, d.message.find('\'', b_start) - b_start));
   }
   EXPECT_TRUE(pairs.count({"baking try", "baking tray"}));
   EXPECT_TRUE(pairs.count({"choocolate", "chocolate"}));

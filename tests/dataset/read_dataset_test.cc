@@ -12,8 +12,8 @@ namespace foon {
 namespace {
 
 using testing::data_dir;
-using testing::read_bytes;
 using testing::files_in;
+using testing::read_bytes;
 
 std::vector<std::string> every_foon_file() {
   std::vector<std::string> files;

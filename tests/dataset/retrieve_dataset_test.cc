@@ -64,13 +64,14 @@ TEST(RetrieveAssignment, EachMethodFindsTreesOfTheDocumentedSizes) {
   const Assignment data;
   const Problem problem = data.problem();
   const std::map<Method, std::vector<std::size_t>> sizes = {
-      {Method::bfs, {10, 28, 7, 3, 1}},           {Method::ids, {10, 28, 5, 3, 1}},
-      {Method::success_rate, {10, 35, 7, 3, 1}},  {Method::fewest_inputs, {15, 28, 8, 3, 1}},
+      {Method::bfs, {10, 28, 7, 3, 1}},          {Method::ids, {10, 28, 5, 3, 1}},
+      {Method::success_rate, {10, 35, 7, 3, 1}}, {Method::fewest_inputs, {15, 28, 8, 3, 1}},
       {Method::optimal, {0, 30, 5, 3, 1}},
   };
   for (const auto& [method, expected] : sizes) {
     std::vector<std::size_t> found;
-    for (std::size_t i = 0; i < data.goals.size(); ++i) found.push_back(find_task_tree(problem, data.goal(i), method).units.size());
+    for (std::size_t i = 0; i < data.goals.size(); ++i)
+      found.push_back(find_task_tree(problem, data.goal(i), method).units.size());
     EXPECT_EQ(found, expected) << method_info(method).name;
   }
 }
@@ -115,7 +116,8 @@ TEST(RetrieveAssignment, EveryTreeIsCompleteAndOnlyWhippedCreamLeansOnALoop) {
     }
   }
   // The success-rate heuristic's macaroni also leans on a loop.
-  const auto macaroni = check_tree(problem, data.goal(2), find_task_tree(problem, data.goal(2), Method::success_rate).units);
+  const auto macaroni =
+      check_tree(problem, data.goal(2), find_task_tree(problem, data.goal(2), Method::success_rate).units);
   EXPECT_TRUE(macaroni.complete);
   EXPECT_FALSE(macaroni.executable);
 }
@@ -144,7 +146,8 @@ TEST(RetrieveAssignment, TheSummaryShowsThePapersTableOneBeside) {
   const Assignment data;
   const Problem problem = data.problem();
   std::vector<retrieve::ResolvedGoal> goals;
-  for (std::size_t i = 0; i < data.goals.size(); ++i) goals.push_back({{data.goals[i], false, "goal_nodes.json"}, data.goal(i), "", data.goals[i].label});
+  for (std::size_t i = 0; i < data.goals.size(); ++i)
+    goals.push_back({{data.goals[i], false, "goal_nodes.json"}, data.goal(i), "", data.goals[i].label});
   const std::vector<Method> methods = {Method::ids, Method::success_rate, Method::fewest_inputs};
   std::vector<retrieve::Answer> answers;
   for (const auto& goal : goals) {

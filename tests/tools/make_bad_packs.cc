@@ -16,7 +16,8 @@ namespace {
 
 constexpr const char* small_foon =
     "# Source:\thttps://example.org/tea\n//\n"
-    "O\twater\t0\nS\tcold\nS\tin\t[kettle]\nO\tstove\t0\nS\ton\nM\tboil\t<0:01,0:05>\nO\twater\t0\nS\thot\nS\tin\t[kettle]\n//\n"
+    "O\twater\t0\nS\tcold\nS\tin\t[kettle]\nO\tstove\t0\nS\ton\nM\tboil\t<0:01,0:05>\nO\twater\t0\nS\thot\nS\tin\t["
+    "kettle]\n//\n"
     "O\twater\t0\nS\thot\nS\tin\t[kettle]\nO\tcup\t0\nS\tcontains\t{tea bag}\nM\tpour\t<0:06,0:09>\n"
     "O\ttea\t0\nS\tbrewed\nS\tin\t[cup]\n//\n";
 
@@ -28,7 +29,9 @@ std::uint64_t read64(const std::string& bytes, std::size_t at) {
   std::memcpy(&value, bytes.data() + at, sizeof value);
   return value;
 }
-void write32(std::string& bytes, std::size_t at, std::uint32_t value) { std::memcpy(bytes.data() + at, &value, sizeof value); }
+void write32(std::string& bytes, std::size_t at, std::uint32_t value) {
+  std::memcpy(bytes.data() + at, &value, sizeof value);
+}
 
 /// Where section `id` starts, from the section table.
 std::size_t section_offset(const std::string& bytes, std::uint32_t id) {

@@ -1,6 +1,7 @@
+#include "annotator/annotation.h"
+
 #include <gtest/gtest.h>
 
-#include "annotator/annotation.h"
 #include "annotator/importer.h"
 #include "foon/writers.h"
 #include "test_support.h"
@@ -23,7 +24,8 @@ constexpr const char* annotation =
     "video:\n  id: lamp\n  source: [https://example.org/a, https://example.org/b]\nunits:\n"
     "  - motion: pour*\n    start: 12\n    end: \"0:20\"\n    actor: robot\n    success_rate: 0.8\n"
     "    inputs:\n      - &jug {object: jug, in_motion: true, states: [{contains: [water]}, on]}\n"
-    "    outputs:\n      - object: jug\n        goal: true\n        states: [{greased: [butter]}, {on: {ingredients: [salt]}}, {contains: {object: bowl}}]\n";
+    "    outputs:\n      - object: jug\n        goal: true\n        states: [{greased: [butter]}, {on: {ingredients: "
+    "[salt]}}, {contains: {object: bowl}}]\n";
 
 TEST(ReadAnnotation, KeepsYamlBooleanWordsAndReadsEveryForm) {
   const auto result = read_annotation(annotation, "a.yaml");

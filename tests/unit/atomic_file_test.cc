@@ -1,3 +1,5 @@
+#include "foon/atomic_file.h"
+
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -8,7 +10,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "foon/atomic_file.h"
 #include "foon/diagnostics.h"
 
 namespace foon {
@@ -38,7 +39,8 @@ TEST(WriteFileAtomically, ReplacesTheFileWhole) {
 TEST(WriteFilesAtomically, ReplacesEveryFileWithOneSyncForAll) {
   const auto folder = fresh_folder();
   std::vector<std::pair<std::string, std::string>> files;
-  for (int i = 0; i < 300; ++i) files.emplace_back((folder / ("tree-" + std::to_string(i) + ".txt")).string(), std::to_string(i));
+  for (int i = 0; i < 300; ++i)
+    files.emplace_back((folder / ("tree-" + std::to_string(i) + ".txt")).string(), std::to_string(i));
   write_file_atomically(files[7].first, "old\n");
   write_files_atomically(files);  // more than the signal handler's slots: written in groups
   for (const auto& [path, content] : files) EXPECT_EQ(read_all(path), content);

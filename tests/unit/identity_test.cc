@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "foon/identity.h"
+
+#include <gtest/gtest.h>
 
 namespace foon {
 namespace {
@@ -52,7 +52,8 @@ TEST(ObjectKey, TheMotionFlagIsNotPartOfAnyLevel) {
 TEST(AssignmentObject, SplitsStatesIntoPlainIngredientsAndContainer) {
   ObjectNode node;
   node.label = "Salad ";
-  node.states = {State{.label = "Mixed"}, State{.label = "contains", .ingredients = std::vector<std::string>{"a", " b"}},
+  node.states = {State{.label = "Mixed"},
+                 State{.label = "contains", .ingredients = std::vector<std::string>{"a", " b"}},
                  State{.label = "on", .related_object = "plate"}};
   const AssignmentObject object = to_assignment_object(node);
   EXPECT_EQ(object.label, "salad");

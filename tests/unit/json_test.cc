@@ -2,8 +2,8 @@
 
 #include "foon/formats.h"
 #include "foon/json_locator.h"
-#include "test_support.h"
 #include "foon/writers.h"
+#include "test_support.h"
 
 namespace foon {
 namespace {
@@ -32,7 +32,8 @@ TEST(ReadJson, ReadsTheLabListShapeInTheAssignmentModel) {
   const auto& unit = result.foon.unit(0);
   EXPECT_EQ(unit.motion.label, "turn on");
   EXPECT_EQ(unit.inputs[0].states[1], (State{.label = "in", .related_object = "mixing bowl"}));
-  EXPECT_EQ(unit.inputs[1].states[0], (State{.label = "contains", .ingredients = std::vector<std::string>{"salt", "pepper"}}));
+  EXPECT_EQ(unit.inputs[1].states[0],
+            (State{.label = "contains", .ingredients = std::vector<std::string>{"salt", "pepper"}}));
   EXPECT_EQ(unit.inputs[1].line, 5u);
   EXPECT_EQ(write_json_lab(result.foon), write_json_lab(read_json(write_json_lab(result.foon), "again.json").foon));
 }
@@ -73,12 +74,13 @@ TEST(ReadJson, SyntaxErrorsNameLineAndColumn) {
 
 TEST(ReadJson, ShapeErrorsNameTheValuesPlace) {
   const char* text = "[\n  {\"input_nodes\": [{\"states\": []}],\n   \"output_nodes\": [],\n   \"motion\": \"x\"}\n]\n";
-  EXPECT_EQ(messages(read_json(text, "shape.json")), (std::vector<std::string>{
-      "test: warning: shape.json:4:14: unknown key \"motion\" is ignored",
-      "test: error: shape.json:2:20: missing \"label\"",
-      "test: warning: shape.json:3:20: functional unit has no output object",
-      "test: error: shape.json:2:3: missing \"motion_node\"",
-  }));
+  EXPECT_EQ(messages(read_json(text, "shape.json")),
+            (std::vector<std::string>{
+                "test: warning: shape.json:4:14: unknown key \"motion\" is ignored",
+                "test: error: shape.json:2:20: missing \"label\"",
+                "test: warning: shape.json:3:20: functional unit has no output object",
+                "test: error: shape.json:2:3: missing \"motion_node\"",
+            }));
 }
 
 TEST(ReadJson, ATopLevelOfAnotherShapeIsAnError) {
@@ -88,20 +90,24 @@ TEST(ReadJson, ATopLevelOfAnotherShapeIsAnError) {
 }
 
 TEST(ReadJson, AKeyWrittenTwiceIsAnError) {
-  const std::string text = "[{\"input_nodes\": [], \"motion_node\": \"a\",\n \"motion_node\": \"b\", \"output_nodes\": []}]";
+  const std::string text =
+      "[{\"input_nodes\": [], \"motion_node\": \"a\",\n \"motion_node\": \"b\", \"output_nodes\": []}]";
   const auto found = messages(read_json(text, "d.json"));
   ASSERT_FALSE(found.empty());
-  EXPECT_EQ(found[0], "test: error: d.json:2:17: key \"motion_node\" is written twice in one object (first on line 1); "
-                      "only one value can be kept");
+  EXPECT_EQ(found[0],
+            "test: error: d.json:2:17: key \"motion_node\" is written twice in one object (first on line 1); "
+            "only one value can be kept");
 }
 
 TEST(ReadJson, ALabelWithAControlCharacterOrATabIsAnError) {
-  EXPECT_EQ(messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\u0000b\", \"output_nodes\": []}]", "c.json")),
-            (std::vector<std::string>{"test: warning: c.json:1:18: functional unit has no input object",
-                                      "test: warning: c.json:1:65: functional unit has no output object",
-                                      "test: error: c.json:1:37: the string holds the control character 0x00 (FOON text "
-                                      "cannot hold it)"}));
-  const auto tab = messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\tb\", \"output_nodes\": []}]", "t.json"));
+  EXPECT_EQ(
+      messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\u0000b\", \"output_nodes\": []}]", "c.json")),
+      (std::vector<std::string>{"test: warning: c.json:1:18: functional unit has no input object",
+                                "test: warning: c.json:1:65: functional unit has no output object",
+                                "test: error: c.json:1:37: the string holds the control character 0x00 (FOON text "
+                                "cannot hold it)"}));
+  const auto tab =
+      messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\tb\", \"output_nodes\": []}]", "t.json"));
   EXPECT_EQ(tab.back(), "test: error: t.json:1:37: the string holds a tab (FOON text cannot hold it)");
 }
 

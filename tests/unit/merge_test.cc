@@ -1,3 +1,5 @@
+#include "merger/merge.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -5,7 +7,6 @@
 #include <set>
 
 #include "foon/writers.h"
-#include "merger/merge.h"
 
 namespace foon::merge {
 namespace {
@@ -37,7 +38,8 @@ std::set<std::string> unit_keys(const Foon& foon, ObjectModel model = ObjectMode
 }
 
 constexpr const char* chop = "O\tonion\t1\nS\twhole\nO\tknife\t0\nM\tchop\t<0:05,0:10>\nO\tonion\t1\nS\tchopped\n//\n";
-constexpr const char* chop_again = "O\tknife\t1\nO\tonion\t0\nS\twhole\nM\tchop\t<1:05,1:10>\nO\tonion\t0\nS\tchopped\n//\n";
+constexpr const char* chop_again =
+    "O\tknife\t1\nO\tonion\t0\nS\twhole\nM\tchop\t<1:05,1:10>\nO\tonion\t0\nS\tchopped\n//\n";
 constexpr const char* fry = "O\tonion\t1\nS\tchopped\nO\tpan\t0\nM\tfry\t<Assumed>\nO\tonion\t0\nS\tfried\n//\n";
 
 TEST(MergeSubgraphs, DuplicateUnitsFromTwoVideosCollapseToOne) {
@@ -75,7 +77,8 @@ TEST(MergeSubgraphs, TheObjectModelDecidesWhatIsADuplicate) {
 }
 
 TEST(MergeSubgraphs, NormalisesLabelsAndReportsEachChangeOnce) {
-  const std::string shouting = "O\tOnion \t1\nS\twhole\nO\tknife\t0\nM\tchop\t<Assumed>\nO\tOnion \t1\nS\tchopped\n//\n";
+  const std::string shouting =
+      "O\tOnion \t1\nS\twhole\nO\tknife\t0\nM\tchop\t<Assumed>\nO\tOnion \t1\nS\tchopped\n//\n";
   const MergeResult merged = merge_texts({{"a.txt", chop}, {"b.txt", shouting}});
   EXPECT_EQ(merged.foon.unit_count(), 1u);
   EXPECT_EQ(messages(merged.diagnostics, Severity::note),
@@ -93,14 +96,16 @@ TEST(MergeSubgraphs, AReconciliationFileMapsVariantsEverywhereAndDropsStaleIds) 
   MergeOptions options;
   options.rules.objects = {{"tongs", "tong"}};
   options.rules.file = "labels.yaml";
-  const std::string a = "O1\ttongs\t1\nO2\tbowl\t0\nS3\tcontains\t{tongs}\nM4\tpick\tAssumed\tAssumed\nO1\ttongs\t1\n//\n";
+  const std::string a =
+      "O1\ttongs\t1\nO2\tbowl\t0\nS3\tcontains\t{tongs}\nM4\tpick\tAssumed\tAssumed\nO1\ttongs\t1\n//\n";
   const MergeResult merged = merge_texts({{"a.txt", a}}, options);
   const auto& unit = merged.foon.unit(0);
   EXPECT_EQ(unit.inputs[0].label, "tong");
   EXPECT_FALSE(unit.inputs[0].id.has_value());
   EXPECT_EQ(unit.inputs[1].states[0].ingredients, std::vector<std::string>{"tong"});
   EXPECT_EQ(messages(merged.diagnostics, Severity::note),
-            std::vector<std::string>{"test: note: a.txt:1: object label 'tongs' reconciled (labels.yaml) to 'tong' (3 times)"});
+            std::vector<std::string>{
+                "test: note: a.txt:1: object label 'tongs' reconciled (labels.yaml) to 'tong' (3 times)"});
 }
 
 TEST(MergeSubgraphs, OneIdWithTwoLabelsIsReportedWithBothPlaces) {
@@ -118,11 +123,12 @@ TEST(MergeSubgraphs, OneLabelWithTwoIdsAndDisagreementsWithTheIndexAreReported) 
   const std::string a = "O7\tbowl\t0\nM1\tpour\tAssumed\tAssumed\nO7\tbowl\t0\n//\n";
   const std::string b = "O8\tbowl\t0\nM9\tpour*\tAssumed\tAssumed\nO8\tbowl\t0\n//\n";
   const MergeResult merged = merge_texts({{"a.txt", a}, {"b.txt", b}}, options);
-  EXPECT_EQ(messages(merged.diagnostics, Severity::warning), (std::vector<std::string>{
-      "test: warning: b.txt:1:1: object 'bowl' has id 8 here but 7 at a.txt:1",
-      "test: warning: b.txt:2:1: motion 'pour' has id 9 here but 1 at a.txt:2",
-      "test: warning: b.txt:2:1: motion id 9 is 'pour' here but 'stir' in index/FOON-motion_index.txt",
-  }));
+  EXPECT_EQ(messages(merged.diagnostics, Severity::warning),
+            (std::vector<std::string>{
+                "test: warning: b.txt:1:1: object 'bowl' has id 8 here but 7 at a.txt:1",
+                "test: warning: b.txt:2:1: motion 'pour' has id 9 here but 1 at a.txt:2",
+                "test: warning: b.txt:2:1: motion id 9 is 'pour' here but 'stir' in index/FOON-motion_index.txt",
+            }));
 }
 
 TEST(MergeSubgraphs, ReportsLabelsThatAreProbablyTheSameWord) {
@@ -130,12 +136,14 @@ TEST(MergeSubgraphs, ReportsLabelsThatAreProbablyTheSameWord) {
   for (int i = 0; i < 4; ++i) text += "O\tdrinking glass\t0\nM\tfill\t<Assumed>\nO\tdrinking glass\t0\nS\tfull\n//\n";
   text += "O\tdrinking glas\t0\nO\ttongs\t1\nM\tfill\t<Assumed>\nO\tdrinking glas\t0\nS\tfull\nO\ttong\t1\n//\n";
   const MergeResult merged = merge_texts({{"a.txt", text}});
-  EXPECT_EQ(messages(merged.diagnostics, Severity::warning), (std::vector<std::string>{
-      "test: warning: a.txt:21: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first at a.txt:1) "
-      "are probably the same; if so, map one to the other in a reconciliation file (--labels)",
-      "test: warning: a.txt:26: object labels 'tong' (1 use) and 'tongs' (1 use, first at a.txt:22) "
-      "are probably the same; if so, map one to the other in a reconciliation file (--labels)",
-  }));
+  EXPECT_EQ(messages(merged.diagnostics, Severity::warning),
+            (std::vector<std::string>{
+                "test: warning: a.txt:21: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first "
+                "at a.txt:1) "
+                "are probably the same; if so, map one to the other in a reconciliation file (--labels)",
+                "test: warning: a.txt:26: object labels 'tong' (1 use) and 'tongs' (1 use, first at a.txt:22) "
+                "are probably the same; if so, map one to the other in a reconciliation file (--labels)",
+            }));
 }
 
 TEST(MergeSubgraphs, TwoCommonWordsOneLetterApartAreNotReported) {
@@ -162,7 +170,8 @@ std::string write_temporary(const std::string& name, const std::string& text) {
 }
 
 TEST(ReadLabelRules, ReadsTheThreeMapsAsText) {
-  const auto path = write_temporary("rules.yaml", "objects:\n  Tongs: tong\nstates:\n  on: off\nmotions:\n  pick and place: pick-and-place\n");
+  const auto path = write_temporary(
+      "rules.yaml", "objects:\n  Tongs: tong\nstates:\n  on: off\nmotions:\n  pick and place: pick-and-place\n");
   std::vector<Diagnostic> diagnostics;
   const LabelRules rules = read_label_rules(path, diagnostics);
   EXPECT_TRUE(diagnostics.empty());
@@ -172,16 +181,18 @@ TEST(ReadLabelRules, ReadsTheThreeMapsAsText) {
 }
 
 TEST(ReadLabelRules, ReportsProblemsWithLineAndColumn) {
-  const auto path = write_temporary("bad-rules.yaml", "objects:\n  tongs: tong\n  tongs: tongs2\n  tong: pincers\nstats:\n  x: y\n");
+  const auto path =
+      write_temporary("bad-rules.yaml", "objects:\n  tongs: tong\n  tongs: tongs2\n  tong: pincers\nstats:\n  x: y\n");
   std::vector<Diagnostic> diagnostics;
   read_label_rules(path, diagnostics);
   std::vector<std::string> lines;
   for (const auto& d : diagnostics) lines.push_back(format_diagnostic("test", d));
   EXPECT_EQ(lines, (std::vector<std::string>{
-      "test: error: " + path + ":3:3: duplicate key 'tongs' in 'objects'",
-      "test: warning: " + path + ":2:10: 'tong' is itself mapped to 'pincers'; rules are applied once, not in chains",
-      "test: error: " + path + ":5:1: unknown key 'stats'; did you mean 'states'?",
-  }));
+                       "test: error: " + path + ":3:3: duplicate key 'tongs' in 'objects'",
+                       "test: warning: " + path +
+                           ":2:10: 'tong' is itself mapped to 'pincers'; rules are applied once, not in chains",
+                       "test: error: " + path + ":5:1: unknown key 'stats'; did you mean 'states'?",
+                   }));
 }
 
 }  // namespace

@@ -1,3 +1,5 @@
+#include "foon/pack.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -6,7 +8,6 @@
 #include <iterator>
 
 #include "foon/formats.h"
-#include "foon/pack.h"
 #include "foon/search/search.h"
 #include "foon/writers.h"
 
@@ -107,9 +108,9 @@ TEST(Pack, EveryDamageIsAnErrorAndNothingIsKept) {
                : std::string("(no single error)");
   };
   EXPECT_EQ(error_of(valid.substr(0, 10)), "pack file: truncated: 10 bytes, shorter than its header");
-  EXPECT_EQ(error_of(valid.substr(0, valid.size() - 8)),
-            "pack file: truncated or extended: the header says " + std::to_string(valid.size()) + " bytes, the file has " +
-                std::to_string(valid.size() - 8));
+  EXPECT_EQ(error_of(valid.substr(0, valid.size() - 8)), "pack file: truncated or extended: the header says " +
+                                                             std::to_string(valid.size()) + " bytes, the file has " +
+                                                             std::to_string(valid.size() - 8));
   // Any single flipped bit behind the header is seen by the checksum.
   for (std::size_t at = 64; at < valid.size(); at += 37) {
     std::string flipped = valid;

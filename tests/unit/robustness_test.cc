@@ -33,7 +33,8 @@ TEST(Robustness, DeepNestingIsRefusedWithoutRecursingThroughIt) {
   const std::string deep_yaml = "video: " + std::string(100000, '[') + std::string(100000, ']') + "\n";
   const auto result = annotate::read_annotation(deep_yaml, "deep.yaml");
   ASSERT_FALSE(result.annotation);
-  EXPECT_EQ(result.diagnostics[0].message, "invalid YAML: nested deeper than 64 levels; no FOON input needs more than a few");
+  EXPECT_EQ(result.diagnostics[0].message,
+            "invalid YAML: nested deeper than 64 levels; no FOON input needs more than a few");
 }
 
 TEST(Robustness, HugeUnitsAndStatesAreRead) {
@@ -70,7 +71,8 @@ TEST(Robustness, CarriageReturnsBeforeTrailingBlankFieldsAreDropped) {
 TEST(Robustness, AHugeNumberInJsonIsAnError) {
   const ReadResult result = read_json("[1" + std::string(400, '0') + "]", "n.json");
   ASSERT_EQ(count_errors(result.diagnostics), 1u);
-  EXPECT_EQ(result.diagnostics[0].message.rfind("invalid JSON: number overflow", 0), 0u) << result.diagnostics[0].message;
+  EXPECT_EQ(result.diagnostics[0].message.rfind("invalid JSON: number overflow", 0), 0u)
+      << result.diagnostics[0].message;
 }
 
 // Found by fuzzing, when the NUL went unreported: the line is still read as written (so

@@ -1,7 +1,8 @@
+#include "foon/search/search.h"
+
 #include <gtest/gtest.h>
 
 #include "foon/formats.h"
-#include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 
 namespace foon::search {
@@ -10,7 +11,8 @@ namespace {
 // Tea: boil water (two ways: by kettle, or by pot, whose motion succeeds more often and
 // which takes fewer inputs), then pour it into a cup holding a tea bag.
 constexpr const char* tea =
-    "O\twater\t0\nS\tcold\nS\tin\t[kettle]\nO\tstove\t0\nS\ton\nM\tboil\t<Assumed>\nO\twater\t0\nS\thot\nS\tin\t[kettle]\n//\n"
+    "O\twater\t0\nS\tcold\nS\tin\t[kettle]\nO\tstove\t0\nS\ton\nM\tboil\t<Assumed>\nO\twater\t0\nS\thot\nS\tin\t["
+    "kettle]\n//\n"
     "O\twater\t0\nS\tcold\nS\tin\t[pot]\nM\theat\t<Assumed>\nO\twater\t0\nS\thot\nS\tin\t[kettle]\n//\n"
     "O\twater\t0\nS\thot\nS\tin\t[kettle]\nO\tcup\t0\nS\tcontains\t{tea bag}\nM\tpour\t<Assumed>\n"
     "O\ttea\t0\nS\tbrewed\nS\tin\t[cup]\n//\n";
@@ -30,7 +32,9 @@ const AssignmentObject tea_goal{"tea", {"brewed"}, {}, "cup"};
 
 Fixture tea_fixture() {
   Fixture f(tea);
-  f.kitchen = {{"water", {"cold"}, {}, "kettle"}, {"water", {"cold"}, {}, "pot"}, {"stove", {"on"}, {}, {}},
+  f.kitchen = {{"water", {"cold"}, {}, "kettle"},
+               {"water", {"cold"}, {}, "pot"},
+               {"stove", {"on"}, {}, {}},
                {"cup", {}, {"tea bag"}, {}}};
   f.rates = {{"boil", 0.5}, {"heat", 0.8}, {"pour", 0.9}};
   return f;
@@ -127,14 +131,16 @@ TEST(FindTaskTree, TheTimeLimitIsReportedAsSuch) {
   const auto result = find_task_tree(f.problem(), f.object({"dough", {"step 2000"}, {}, {}}), Method::ids, options);
   EXPECT_EQ(result.outcome, SearchResult::Outcome::time_limit);
   // optimal needs one pass to find the whole chain.
-  EXPECT_EQ(find_task_tree(f.problem(), f.object({"dough", {"step 2000"}, {}, {}}), Method::optimal).units.size(), 2000u);
+  EXPECT_EQ(find_task_tree(f.problem(), f.object({"dough", {"step 2000"}, {}, {}}), Method::optimal).units.size(),
+            2000u);
 }
 
 // Whisking cream needs whipped cream in the bowl: a unit that lists its own output among its
 // inputs. The reference's convention counts an object on the path as done, so ids finds a
 // tree that cannot be executed; grounded ids and optimal find none.
 constexpr const char* loop =
-    "O\tcream\t0\nS\twhipped\nS\tin\t[bowl]\nO\twhisk\t1\nM\twhisk\t<Assumed>\nO\tcream\t0\nS\twhipped\nS\tin\t[bowl]\n//\n";
+    "O\tcream\t0\nS\twhipped\nS\tin\t[bowl]\nO\twhisk\t1\nM\twhisk\t<Assumed>\nO\tcream\t0\nS\twhipped\nS\tin\t[bowl]"
+    "\n//\n";
 
 TEST(FindTaskTree, ALoopIsFoundByTheReferenceConventionAndRefusedWhenGrounded) {
   Fixture f(loop);
@@ -156,8 +162,9 @@ TEST(FindTaskTree, ALoopIsFoundByTheReferenceConventionAndRefusedWhenGrounded) {
 // Onion chopped in a bowl: the bowl "contains {onion}" is skipped when "onion in [bowl]"
 // is an input of the same unit and the bowl is a utensil.
 TEST(Problem, TheUtensilRuleSkipsTheUtensilHoldingTheOtherInput) {
-  Fixture f("O\tbowl\t0\nS\tcontains\t{onion}\nO\tonion\t1\nS\twhole\nS\tin\t[bowl]\nO\tknife\t1\nM\tchop\t<Assumed>\n"
-            "O\tonion\t0\nS\tchopped\nS\tin\t[bowl]\n//\n");
+  Fixture f(
+      "O\tbowl\t0\nS\tcontains\t{onion}\nO\tonion\t1\nS\twhole\nS\tin\t[bowl]\nO\tknife\t1\nM\tchop\t<Assumed>\n"
+      "O\tonion\t0\nS\tchopped\nS\tin\t[bowl]\n//\n");
   f.utensils = {"bowl"};
   const Problem problem = f.problem();
   const auto inputs = problem.explored_inputs(0);

@@ -15,6 +15,8 @@ inline std::vector<std::string> messages(const std::vector<Diagnostic>& diagnost
   return lines;
 }
 
-inline std::vector<std::string> messages(const ReadResult& result) { return messages(result.diagnostics); }
+inline std::vector<std::string> messages(const ReadResult& result) {
+  return messages(result.diagnostics);
+}
 
 }  // namespace foon::testing

@@ -46,7 +46,8 @@ TEST(ReadText, ReadsTheLabDialectWithIds) {
 
 TEST(ReadText, CrlfLfBomMissingFinalNewlineAndTrailingBlanksAllReadAlike) {
   const std::string lf = "//\nO\tonion\t1\nS\twhole\nM\tslice\t<Assumed>\nO\tonion\t0\nS\tsliced\n//\n";
-  const std::string quirky = "\xEF\xBB\xBF//\r\nO\tonion\t1\t\r\nS\twhole\t \nM\tslice\t<Assumed>\nO\tonion\t0\nS\tsliced\n//";
+  const std::string quirky =
+      "\xEF\xBB\xBF//\r\nO\tonion\t1\t\r\nS\twhole\t \nM\tslice\t<Assumed>\nO\tonion\t0\nS\tsliced\n//";
   const ReadResult plain = read_text(lf, "lf.txt");
   const ReadResult odd = read_text(quirky, "odd.txt");
   EXPECT_TRUE(odd.diagnostics.empty()) << messages(odd)[0];
@@ -79,13 +80,15 @@ TEST(ReadText, ReadsActorAndSuccessRateAfterEitherTimeNotation) {
 }
 
 TEST(ReadText, DetectsTheAssignmentDialectByItsMissingFlagsAndTimes) {
-  const ReadResult result = read_text("# Date created:\t21.10.2021\n//\nO\tonion\nS\twhole\nM\tchop\nO\tonion\nS\tchopped\n//\n", "FOON.txt");
+  const ReadResult result =
+      read_text("# Date created:\t21.10.2021\n//\nO\tonion\nS\twhole\nM\tchop\nO\tonion\nS\tchopped\n//\n", "FOON.txt");
   EXPECT_EQ(result.format, Format::assignment);
   EXPECT_FALSE(result.foon.unit(0).inputs[0].motion_flag.has_value());
 }
 
 TEST(ReadText, KeepsTextAsWritten) {
-  const ReadResult result = read_text("O\tBowl \t0\nS\tcontains\t{ peanut butter,jam}\nM\tspread\t<Assumed>\nO\tBowl \t0\n//\n", "k.txt");
+  const ReadResult result =
+      read_text("O\tBowl \t0\nS\tcontains\t{ peanut butter,jam}\nM\tspread\t<Assumed>\nO\tBowl \t0\n//\n", "k.txt");
   const auto input = result.foon.unit(0).inputs[0];
   EXPECT_EQ(input.label, "Bowl ");
   EXPECT_EQ(input.states[0].ingredients, (std::vector<std::string>{" peanut butter", "jam"}));
@@ -93,13 +96,13 @@ TEST(ReadText, KeepsTextAsWritten) {
 
 TEST(ReadText, ReportsEveryMalformedLineAndGoesOn) {
   const std::string text =
-      "S\twhole\n"                 // 1: state before any object
-      "O\tonion\t2\n"              // 2: bad flag
-      "S\tin\t[bowl\n"             // 3: unclosed [
-      "S\tcontains\t{salt\n"       // 4: unclosed {
-      "S\tcut\tbowl\n"             // 5: third field of unknown shape
-      "Ox\tknife\t0\n"             // 6: non-numeric id
-      "X\twhat\n"                  // 7: unknown line kind
+      "S\twhole\n"                     // 1: state before any object
+      "O\tonion\t2\n"                  // 2: bad flag
+      "S\tin\t[bowl\n"                 // 3: unclosed [
+      "S\tcontains\t{salt\n"           // 4: unclosed {
+      "S\tcut\tbowl\n"                 // 5: third field of unknown shape
+      "Ox\tknife\t0\n"                 // 6: non-numeric id
+      "X\twhat\n"                      // 7: unknown line kind
       "M\tslice\t<0:01,0:02>\tcook\n"  // 8: bad actor
       "O\tonion\t0\n"
       "//\n"
@@ -108,45 +111,49 @@ TEST(ReadText, ReportsEveryMalformedLineAndGoesOn) {
       "O\tpot\t0\n"
       "//\n";
   const ReadResult result = read_text(text, "bad.txt");
-  EXPECT_EQ(messages(result), (std::vector<std::string>{
-      "test: error: bad.txt:1:1: state line before any object",
-      "test: error: bad.txt:2:9: the motion identifier must be 0 or 1, not '2'",
-      "test: error: bad.txt:3:6: unclosed '[' in related object '[bowl'",
-      "test: error: bad.txt:4:12: unclosed '{' in ingredients '{salt'",
-      "test: error: bad.txt:5:7: a state's third field must be [related object] or {ingredients}, not 'bowl'",
-      "test: error: bad.txt:6:2: object id 'x' is not a number",
-      "test: error: bad.txt:7:1: a line must start with O (object), S (state), M (motion), '//' (end of unit) or '#' (comment)",
-      "test: error: bad.txt:8:21: the actor must be 'robot' or 'human', not 'cook'",
-      "test: error: bad.txt:12:24: the success rate must be a number from 0 to 1, not '1.5'",
-  }));
+  EXPECT_EQ(messages(result),
+            (std::vector<std::string>{
+                "test: error: bad.txt:1:1: state line before any object",
+                "test: error: bad.txt:2:9: the motion identifier must be 0 or 1, not '2'",
+                "test: error: bad.txt:3:6: unclosed '[' in related object '[bowl'",
+                "test: error: bad.txt:4:12: unclosed '{' in ingredients '{salt'",
+                "test: error: bad.txt:5:7: a state's third field must be [related object] or {ingredients}, not 'bowl'",
+                "test: error: bad.txt:6:2: object id 'x' is not a number",
+                "test: error: bad.txt:7:1: a line must start with O (object), S (state), M (motion), '//' (end of "
+                "unit) or '#' (comment)",
+                "test: error: bad.txt:8:21: the actor must be 'robot' or 'human', not 'cook'",
+                "test: error: bad.txt:12:24: the success rate must be a number from 0 to 1, not '1.5'",
+            }));
   EXPECT_EQ(result.foon.unit_count(), 2u);
 }
 
 TEST(ReadText, IncompleteUnitsAreWarnedAbout) {
   const std::string text =
       "O\tonion\t0\n"
-      "//\n"                        // a unit without a motion
+      "//\n"  // a unit without a motion
       "O\tbowl\t0\n"
       "M\tpour\t<Assumed>\n"
-      "//\n"                        // without outputs
+      "//\n"  // without outputs
       "M\tstir\t<Assumed>\n"
       "O\tpot\t0\n"
-      "//\n"                        // without inputs
+      "//\n"  // without inputs
       "O\tpot\t0\n"
       "M\tstir\t<Assumed>\n"
       "O\tpot\t0\n"
-      "M\tserve\t<Assumed>\n"       // a '//' is missing
+      "M\tserve\t<Assumed>\n"  // a '//' is missing
       "O\tplate\t00\n"
       "//\n";
   const ReadResult result = read_text(text, "w.txt");
-  EXPECT_EQ(messages(result), (std::vector<std::string>{
-      "test: warning: w.txt:1: functional unit has no motion line; its 1 object(s) are not read",
-      "test: warning: w.txt:3: functional unit has no output object",
-      "test: warning: w.txt:6: functional unit has no input object",
-      "test: warning: w.txt:12:1: second motion line in one functional unit (the first is on line 10); a '//' is "
-      "probably missing: this line is not read and the objects after it are outputs of the first motion",
-      "test: warning: w.txt:13:9: the motion identifier '00' is read as 0",
-  }));
+  EXPECT_EQ(
+      messages(result),
+      (std::vector<std::string>{
+          "test: warning: w.txt:1: functional unit has no motion line; its 1 object(s) are not read",
+          "test: warning: w.txt:3: functional unit has no output object",
+          "test: warning: w.txt:6: functional unit has no input object",
+          "test: warning: w.txt:12:1: second motion line in one functional unit (the first is on line 10); a '//' is "
+          "probably missing: this line is not read and the objects after it are outputs of the first motion",
+          "test: warning: w.txt:13:9: the motion identifier '00' is read as 0",
+      }));
   ASSERT_EQ(result.foon.unit_count(), 3u);
   EXPECT_EQ(result.foon.unit(2).outputs.size(), 2u);
 }
@@ -163,10 +170,10 @@ TEST(TextFault, AcceptsUtf8AndTabsAndNamesTheFirstBadByte) {
     return fault ? std::to_string(fault->offset) + " " + fault->what : std::string("none");
   };
   EXPECT_EQ(where("ab\xFF"), "2 byte 0xFF is not valid UTF-8 (the file must be UTF-8)");
-  EXPECT_EQ(where("\xC0\xAF"), "0 byte 0xC0 is not valid UTF-8 (the file must be UTF-8)");      // overlong '/'
-  EXPECT_EQ(where("x\xED\xA0\x80"), "1 byte 0xED is not valid UTF-8 (the file must be UTF-8)");  // a surrogate
+  EXPECT_EQ(where("\xC0\xAF"), "0 byte 0xC0 is not valid UTF-8 (the file must be UTF-8)");          // overlong '/'
+  EXPECT_EQ(where("x\xED\xA0\x80"), "1 byte 0xED is not valid UTF-8 (the file must be UTF-8)");     // a surrogate
   EXPECT_EQ(where("\xF4\x90\x80\x80"), "0 byte 0xF4 is not valid UTF-8 (the file must be UTF-8)");  // past U+10FFFF
-  EXPECT_EQ(where("\xE2\x80"), "0 byte 0xE2 is not valid UTF-8 (the file must be UTF-8)");  // cut short
+  EXPECT_EQ(where("\xE2\x80"), "0 byte 0xE2 is not valid UTF-8 (the file must be UTF-8)");          // cut short
   EXPECT_EQ(where(std::string_view("a\0b", 3)), "1 control character 0x00 in the text (is this a binary file?)");
   EXPECT_EQ(where("a\rb"), "1 carriage return inside a line (old Mac line ends? use LF or CR LF)");
 }

@@ -1,9 +1,9 @@
+#include "foon/vocabulary.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include "foon/vocabulary.h"
 
 namespace foon {
 namespace {
@@ -52,10 +52,10 @@ TEST(Vocabulary, ReportsBadLinesAndTakenIds) {
   for (const auto& d : diagnostics) lines.push_back(format_diagnostic("test", d));
   const std::string path = folder + "/FOON-state_index.txt";
   EXPECT_EQ(lines, (std::vector<std::string>{
-      "test: error: " + path + ":3:1: expected 'id<TAB>label', with a whole number as the id",
-      "test: warning: " + path + ":4:1: id 0 is given to 'empty' already; 'clean' is ignored",
-      "test: warning: " + path + ":5:3: 'empty' has id 0 already; id 1 is ignored",
-  }));
+                       "test: error: " + path + ":3:1: expected 'id<TAB>label', with a whole number as the id",
+                       "test: warning: " + path + ":4:1: id 0 is given to 'empty' already; 'clean' is ignored",
+                       "test: warning: " + path + ":5:3: 'empty' has id 0 already; id 1 is ignored",
+                   }));
 }
 
 }  // namespace

@@ -74,7 +74,8 @@ TEST(WriteText, FlagsAndTimesThatWereNotWrittenAreNotInvented) {
 }
 
 TEST(WriteDot, DrawsObjectsAsGreenCirclesAndMotionsAsRedBoxesLeftToRight) {
-  const Foon foon = read_text("O\tonion\t1\nS\twhole\nM\tslice\t<0:12,0:41>\nO\tonion\t1\nS\tsliced\n//\n", "d.txt").foon;
+  const Foon foon =
+      read_text("O\tonion\t1\nS\twhole\nM\tslice\t<0:12,0:41>\nO\tonion\t1\nS\tsliced\n//\n", "d.txt").foon;
   EXPECT_EQ(write_dot(foon),
             "digraph foon {\n"
             "  rankdir=LR;\n"
