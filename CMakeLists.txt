@@ -15,6 +15,15 @@ option(FOON_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" O
 # The public FOON data the dataset tests read; it is never copied into the project.
 set(FOON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared FOON data folder")
 
+# The tools are linked statically where the sanitizers allow it: a small query (the
+# course's data, five goals) takes a few milliseconds, and loading libstdc++ and the other
+# shared libraries at start-up costs as much again on this kind of machine.
+option(FOON_STATIC "Link the executables statically" ON)
+set(FOON_TOOL_LINK_OPTIONS "")
+if(FOON_STATIC AND NOT FOON_SANITIZE AND NOT FOON_FUZZ)
+  set(FOON_TOOL_LINK_OPTIONS -static)
+  set(CMAKE_FIND_LIBRARY_SUFFIXES .a)  # libyaml.a, libxxhash.a
+endif()
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -44,6 +53,7 @@ add_subdirectory(retriever)
 # The bad pack files of the bad-input corpus and the pack fuzzer's seeds (tests/tools/).
 add_executable(make_bad_packs tests/tools/make_bad_packs.cc)
 target_link_libraries(make_bad_packs PRIVATE foon)
+target_link_options(make_bad_packs PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 
 if(FOON_FUZZ)
   add_subdirectory(fuzz)

@@ -4,3 +4,4 @@ target_link_libraries(foon_annotate PUBLIC foon)
 
 add_executable(foon-annotate main.cc)
 target_link_libraries(foon-annotate PRIVATE foon_annotate)
+target_link_options(foon-annotate PRIVATE ${FOON_TOOL_LINK_OPTIONS})

@@ -2,8 +2,10 @@
 # reader that only reads, for the report.
 add_executable(foon-synthetic generate_synthetic.cc synthetic_foon.cc)
 target_link_libraries(foon-synthetic PRIVATE foon nlohmann_json::nlohmann_json)
+target_link_options(foon-synthetic PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 add_executable(foon-read read_corpus.cc)
 target_link_libraries(foon-read PRIVATE foon)
+target_link_options(foon-read PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 
 if(FOON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

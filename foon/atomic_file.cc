@@ -22,21 +22,6 @@ namespace {
   throw WriteError("cannot write " + path + ": " + what + ": " + std::strerror(error_number));
 }
 
-void write_all(int fd, const std::string& content, const std::string& path, const std::string& temporary) {
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int saved = errno;
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      fail(path, "write", saved);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-}
-
 /// The temporary files being written, for the signal handler: a tool stopped by Ctrl-C
 /// or `kill` while writing removes them, as it does on any other failure. (SIGKILL cannot
 /// be caught: then a temporary file stays, and the output is still untouched.)

@@ -306,6 +306,20 @@ void Foon::set_model(ObjectModel model) {
   graphed_units_ = 0;
 }
 
+void Foon::reserve_for_text(std::size_t bytes) {
+  // About 15 bytes a line, an object or a state a line, 160 bytes a unit.
+  units_.mutate().reserve(bytes / 160 + 1);
+  source_begin_.mutate().reserve(bytes / 160 + 2);
+  sources_.mutate().reserve(bytes / 160 + 1);
+  unit_nodes_.mutate().reserve(bytes / 35 + 1);
+  if (keep_lines_) {
+    motion_lines_.mutate().reserve(bytes / 160 + 1);
+    state_line_begin_.mutate().reserve(bytes / 160 + 1);
+    node_lines_.mutate().reserve(bytes / 35 + 1);
+    state_lines_.mutate().reserve(bytes / 30 + 1);
+  }
+}
+
 // ---- The expanded form ----
 
 ObjectNode Foon::expand_node(std::uint32_t index) const {

@@ -80,6 +80,9 @@ class Foon {
   void keep_lines(bool keep) { keep_lines_ = keep; }
   /// Gives back the room the arrays keep beyond their size (after building).
   void shrink();
+  /// Makes room for a FOON read from this many bytes of text, so that the arrays do not
+  /// grow (and copy) as it is read; a guess, from the public data's density.
+  void reserve_for_text(std::size_t bytes);
 
   // ---- The compact form ----
 

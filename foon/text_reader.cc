@@ -92,6 +92,7 @@ class TextReader {
 
   ReadResult read(std::string_view content) {
     if (content.substr(0, 3) == "\xEF\xBB\xBF") content.remove_prefix(3);
+    result_.foon.reserve_for_text(content.size());
     std::size_t line_number = 0;
     std::size_t start = 0;
     while (start < content.size()) {

@@ -4,3 +4,4 @@ target_link_libraries(foon_retrieve PUBLIC foon PRIVATE nlohmann_json::nlohmann_
 
 add_executable(foon-retrieve main.cc)
 target_link_libraries(foon-retrieve PRIVATE foon_retrieve nlohmann_json::nlohmann_json)
+target_link_options(foon-retrieve PRIVATE ${FOON_TOOL_LINK_OPTIONS})
