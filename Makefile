@@ -2,16 +2,23 @@
 #   make        builds the tools, then runs the pipeline on the annotations that ship here:
 #               videos_annotations/*.yaml --foon-annotate--> build/subgraphs/*.txt
 #               --foon-merge--> build/universal.txt --foon-retrieve--> build/trees/
-#   make test   builds and runs every test (unit, golden, schema, bad-input corpus, nothing
-#               lost, and the dataset tests on ../shared/data), then all of them again
+#   make test   checks the C++ format (.clang-format), builds and runs every test (unit,
+#               golden, schema, bad-input corpus, nothing lost, and the dataset tests on
+#               ../shared/data), then all of them again
 #               built with AddressSanitizer and UndefinedBehaviorSanitizer, then each
 #               fuzzer for FUZZ_SECONDS (`make test-quick` runs the first part only)
 # Both install missing Debian packages first (see scripts/install-deps). Only the files
 # whose inputs changed are redone, and `make -j` annotates the videos in parallel.
 
+# No built-in rules: for each of thousands of subgraphs make would otherwise look for a way
+# to remake it (from RCS, SCCS, ...), a second of stat calls for 5,000 videos.
+MAKEFLAGS  += --no-builtin-rules
+.SUFFIXES:
+
 BUILD      ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+JOBS       := $(JOBS)
 ANNOTATE   := $(BUILD)/annotator/foon-annotate
 MERGE      := $(BUILD)/merger/foon-merge
 RETRIEVE   := $(BUILD)/retriever/foon-retrieve
@@ -52,10 +59,15 @@ $(BUILD)/subgraphs/%.txt: $(CORPUS)/%.yaml $(ANNOTATE)
 BATCH_SIZE   ?= 50
 LABELS       ?= $(CORPUS)/labels.yaml
 SUBGRAPH_DIR ?=
-MERGE_INPUTS  = $(if $(SUBGRAPH_DIR),$(sort $(wildcard $(SUBGRAPH_DIR)/*.txt)),$(SUBGRAPHS))
-BATCH_COUNT   = $(shell echo $$(( ($(words $(MERGE_INPUTS)) + $(BATCH_SIZE) - 1) / $(BATCH_SIZE) )))
-BATCHES       = $(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(BUILD)/batches/batch-$(n).foonpack)
-batch_members = $(wordlist $(shell echo $$(( ($(1) - 1) * $(BATCH_SIZE) + 1 ))),$(shell echo $$(( $(1) * $(BATCH_SIZE) ))),$(MERGE_INPUTS))
+# (Expanded once: with thousands of videos, a list made again at every use costs seconds.)
+MERGE_INPUTS := $(if $(SUBGRAPH_DIR),$(sort $(wildcard $(SUBGRAPH_DIR)/*.txt)),$(SUBGRAPHS))
+# Each batch as "first:last" word numbers, from one shell (a shell a batch costs seconds).
+BATCH_RANGES := $(shell n=$(words $(MERGE_INPUTS)); i=1; while [ $$i -le $$n ]; do \
+                  echo $$i:$$((i + $(BATCH_SIZE) - 1)); i=$$((i + $(BATCH_SIZE))); done)
+BATCH_NUMBERS := $(shell seq 1 $(words $(BATCH_RANGES)))
+BATCHES      := $(foreach n,$(BATCH_NUMBERS),$(BUILD)/batches/batch-$(n).foonpack)
+batch_range   = $(subst :, ,$(word $(1),$(BATCH_RANGES)))
+batch_members = $(wordlist $(firstword $(call batch_range,$(1))),$(lastword $(call batch_range,$(1))),$(MERGE_INPUTS))
 
 # Rules applied in the batches only: applied again they would chain (a -> b, then b -> c).
 define batch_rule
@@ -63,19 +75,21 @@ $(BUILD)/batches/batch-$(1).foonpack: $(call batch_members,$(1)) $(LABELS) $(MER
 	@mkdir -p $$(@D)
 	$(MERGE) -q $(if $(LABELS),--labels $(LABELS)) $(call batch_members,$(1)) -o $$@
 endef
-$(foreach n,$(shell seq 1 $(BATCH_COUNT)),$(eval $(call batch_rule,$(n))))
+$(foreach n,$(BATCH_NUMBERS),$(eval $(call batch_rule,$(n))))
 
 universal: $(UNIVERSAL)
 
-# The batches are merged once, into the pack; the text and JSON are that pack written out.
+# The batches are merged once, into the text and the pack; the JSON, for the pipeline, is
+# that pack written out.
 $(UNIVERSAL): $(BATCHES) $(MERGE)
-	$(MERGE) -q --stats $(BATCHES) -o $(basename $@).foonpack
+	$(MERGE) -q --stats $(BATCHES) -o $@ -o $(basename $@).foonpack
+
+$(basename $(UNIVERSAL)).json: $(UNIVERSAL) $(MERGE)
 	$(MERGE) -q $(basename $@).foonpack -o $@
-	$(MERGE) -q $(basename $@).foonpack -o $(basename $@).json
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.
-pipeline: $(UNIVERSAL)
+pipeline: $(UNIVERSAL) $(basename $(UNIVERSAL)).json
 	@rm -rf $(TREES)
 	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES)
 	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES) \
@@ -86,7 +100,8 @@ pipeline: $(UNIVERSAL)
 
 # One stage after the other, even under make -j: the fuzzers' hang limit and the kill
 # test's timing want the machine to themselves.
-test:
+test: deps
+	@.ci/check-format
 	@$(MAKE) --no-print-directory test-quick
 	@$(MAKE) --no-print-directory test-sanitize
 	@$(MAKE) --no-print-directory fuzz

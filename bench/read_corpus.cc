@@ -2,6 +2,7 @@
 // on their own:  foon-read [--memory] FILE...   (prints the number of units read; with
 // --memory, what the compact form of each file holds and its bytes a unit)
 
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 
@@ -21,10 +22,12 @@ int main(int argc, char** argv) {
     errors += foon::count_errors(read.diagnostics);
     if (memory) {
       const foon::Foon& f = read.foon;
-      const double per_unit =
-          f.unit_count() ? static_cast<double>(f.memory_bytes()) / static_cast<double>(f.unit_count()) : 0;
+      if (f.object_count() > 0) (void)f.producers(0);  // the index too
+      const auto count = static_cast<double>(std::max<std::size_t>(f.unit_count(), 1));
       std::cout << argv[i] << ": " << f.unit_count() << " units, " << f.node_count() << " object nodes, "
-                << f.labels().size() << " labels; " << f.memory_bytes() << " bytes, " << per_unit << " a unit\n";
+                << f.labels().size() << " labels; " << f.memory_bytes(false) << " bytes, "
+                << static_cast<double>(f.memory_bytes(false)) / count << " a unit ("
+                << static_cast<double>(f.memory_bytes(true)) / count << " with the lines of every node)\n";
     }
   }
   std::cout << units << " units read\n";

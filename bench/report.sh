@@ -6,12 +6,16 @@
 #   bench/report.sh BUILD_DIR
 #
 # read:     foon-read over the corpus's files (one a video, 20 units each)
-# merge:    foon-merge over the same files, to one universal FOON
+# merge:    foon-merge over the same files, to one universal FOON as text (and, timed
+#           apart, as a pack file)
 # retrieve: foon-retrieve --method optimal on that universal FOON, for the last unit's
 #           output, from a kitchen of every object that no unit makes (the whole command:
-#           reading the FOON and the kitchen included)
+#           reading the FOON and the kitchen included), from the pack and from the text
 # search:   the optimal search alone, in process (Google Benchmark, the FOON read and
 #           indexed outside the timing)
+# bytes:    the compact FOON in memory, index included, a unit (foon-read --memory)
+# At 10^5 units it also times `make -j2 universal` (batches as packs, then their merge)
+# against one flat merge of the same files to text.
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -39,8 +43,21 @@ for units in "${sizes[@]}"; do
     echo "$units units: read, merge, retrieve" >&2
     measure read "$build/bench/foon-read" ./video-*.txt
     measure merge "$build/merger/foon-merge" -q ./video-*.txt -o universal.txt
+    measure merge_pack "$build/merger/foon-merge" -q ./video-*.txt -o universal.foonpack
+    measure retrieve_pack "$build/retriever/foon-retrieve" -q --foon universal.foonpack --kitchen kitchen.json \
+      --goals goals.json --method optimal -o trees-pack
     measure retrieve "$build/retriever/foon-retrieve" -q --foon universal.txt --kitchen kitchen.json \
       --goals goals.json --method optimal -o trees
+    "$build/bench/foon-read" --memory universal.txt | awk -F'bytes, ' '/a unit/ { split($2, a, " "); print a[1] }' \
+      >>"$work/bytes"
+    if [ "$units" = 100000 ]; then
+      echo "$units units: make -j2 universal against a flat merge" >&2
+      mkdir -p videos && ln video-*.txt videos/  # the folder holds the merges' outputs too
+      measure flat "$build/merger/foon-merge" -q ./video-*.txt -o flat.txt
+      measure batched make -s -C "$root" -j2 BUILD="$corpus/make" MERGE="$build/merger/foon-merge" BATCH_SIZE=500 \
+        LABELS= SUBGRAPH_DIR="$corpus/videos" "$corpus/make/universal.txt"
+      cmp -s flat.txt "$corpus/make/universal.txt" || { echo "the batched merge differs from the flat one"; exit 1; }
+    fi
   )
   rm -rf "$corpus"
 done
@@ -49,8 +66,9 @@ echo "the optimal search alone" >&2
   awk -F, '/BM_RetrieveSyntheticOptimal\// { split($1, name, "/"); print $4 / 1000 }' >"$work/search"
 
 {
-  echo "# units read_s read_KiB merge_s merge_KiB retrieve_s retrieve_KiB search_s"
-  paste -d' ' <(printf '%s\n' "${sizes[@]}") "$work/read" "$work/merge" "$work/retrieve" "$work/search"
+  echo "# units read_s read_KiB merge_s merge_KiB retrieve_s retrieve_KiB search_s merge_pack_s merge_pack_KiB retrieve_pack_s retrieve_pack_KiB bytes_a_unit"
+  paste -d' ' <(printf '%s\n' "${sizes[@]}") "$work/read" "$work/merge" "$work/retrieve" "$work/search" \
+    "$work/merge_pack" "$work/retrieve_pack" "$work/bytes"
 } >"$docs/scale.dat"
 
 # The least-squares slope of log(y) against log(units): y grows as units^slope.
@@ -59,11 +77,13 @@ fit() {
     END { printf "%.2f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }' "$docs/scale.dat"
 }
 {
-  echo "| units | read | merge | merge memory | retrieve (optimal, whole command) | retrieve memory | optimal search alone |"
-  echo "|---:|---:|---:|---:|---:|---:|---:|"
-  awk '!/^#/ { printf "| %d | %.2f s | %.2f s | %d MiB | %.2f s | %d MiB | %.3f s |\n", $1, $2, $4, $5 / 1024, $6, $7 / 1024, $8 }' \
+  echo "| units | read | merge to text | merge memory | merge to pack | retrieve from pack (optimal, whole command) | its memory | retrieve from text | its memory | optimal search alone | compact FOON a unit |"
+  echo "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+  awk '!/^#/ { printf "| %d | %.2f s | %.2f s | %d MiB | %.2f s | %.2f s | %d MiB | %.2f s | %d MiB | %.3f s | %d B |\n", $1, $2, $4, $5 / 1024, $9, $11, $12 / 1024, $6, $7 / 1024, $8, $13 }' \
     "$docs/scale.dat"
-  echo "| growth exponent | $(fit 2) | $(fit 4) | $(fit 5) | $(fit 6) | $(fit 7) | $(fit 8) |"
+  echo "| growth exponent | $(fit 2) | $(fit 4) | $(fit 5) | $(fit 9) | $(fit 11) | $(fit 12) | $(fit 6) | $(fit 7) | $(fit 8) | |"
+  awk '{ printf "\nAt 10^5 units, `make -j2 universal` (batches of 500 as packs, then their merge): %.2f s; one flat merge of the same files to text: %.2f s.\n", $1, f }' \
+    f="$(cut -d' ' -f1 "$work/flat")" "$work/batched"
 } >"$docs/scale.md"
 
 gnuplot <<PLOT
@@ -81,10 +101,18 @@ set key top left
 set grid
 plot "$docs/scale.dat" using 1:2 with linespoints lw 2 title "read", \
      "" using 1:4 with linespoints lw 2 title "merge", \
-     "" using 1:6 with linespoints lw 2 title "retrieve (optimal, command)", \
+     "" using 1:6 with linespoints lw 2 title "retrieve from text (optimal, command)", \
+     "" using 1:11 with linespoints lw 2 title "retrieve from pack (optimal, command)", \
      "" using 1:8 with linespoints lw 2 title "optimal search alone", \
      "" using 1:(\$5/1024) axes x1y2 with linespoints dt 2 lw 2 title "merge memory (right)"
 PLOT
+
+# foon-retrieve against the plain Python search on the course's data.
+if [ -d "$root/../shared/data/foon-assignment" ]; then
+  echo >>"$docs/scale.md"
+  echo "On the course's data (FOON.txt, its kitchen and 5 goals, bfs, -o DIR): $("$root/bench/course_ratio.sh" "$build")." \
+    >>"$docs/scale.md"
+fi
 
 # The table into the README, between its markers.
 python3 - "$root/README.md" "$docs/scale.md" <<'PY'

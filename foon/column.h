@@ -53,8 +53,9 @@ class Column {
     view_ = data;
     view_size_ = size;
   }
-  /// Bytes held in memory (a view holds none).
+  /// Bytes held in memory (a view holds none), counting the room kept for growth or not.
   std::size_t owned_bytes() const { return owned_.capacity() * sizeof(T); }
+  std::size_t used_bytes() const { return viewing_ ? 0 : owned_.size() * sizeof(T); }
 
  private:
   Array<T> owned_;

@@ -703,16 +703,16 @@ Vertex Foon::motion_vertex(std::size_t unit) const {
   return motion_vertices_[unit];
 }
 
-std::size_t Foon::memory_bytes() const {
-  return labels_.bytes_.owned_bytes() + labels_.ends_.owned_bytes() + labels_.slots_.owned_bytes() +
-         nodes_.owned_bytes() + states_.owned_bytes() + ingredients_.owned_bytes() + motions_.owned_bytes() +
-         units_.owned_bytes() + unit_nodes_.owned_bytes() + comments_.owned_bytes() + source_begin_.owned_bytes() +
-         sources_.owned_bytes() + motion_lines_.owned_bytes() + node_lines_.owned_bytes() +
-         state_line_begin_.owned_bytes() + state_lines_.owned_bytes() + node_slots_.owned_bytes() +
-         motion_slots_.owned_bytes() + lowered_.owned_bytes() + node_objects_.owned_bytes() +
-         object_nodes_.owned_bytes() + object_slots_.owned_bytes() + unit_object_begin_.owned_bytes() +
-         unit_objects_.owned_bytes() + producer_begin_.owned_bytes() + producers_.owned_bytes() +
-         consumer_begin_.owned_bytes() + consumers_.owned_bytes();
+std::size_t Foon::memory_bytes(bool with_lines) const {
+  std::size_t bytes = 0;
+  const auto add = [&](const auto&... columns) { ((bytes += columns.used_bytes()), ...); };
+  add(labels_.bytes_, labels_.ends_, labels_.slots_, nodes_, states_, ingredients_, motions_, units_, unit_nodes_,
+      comments_, source_begin_, sources_, node_slots_, motion_slots_, lowered_, node_objects_, object_nodes_,
+      object_slots_, object_hashes_, unit_object_begin_, unit_objects_, producer_begin_, producers_, consumer_begin_,
+      consumers_);
+  bytes += node_hashes_.size() * sizeof(std::uint64_t);
+  if (with_lines) add(motion_lines_, node_lines_, state_line_begin_, state_lines_);
+  return bytes;
 }
 
 }  // namespace foon

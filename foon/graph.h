@@ -172,8 +172,9 @@ class Foon {
   /// Whether a '//' line opens the units (most files have one; some start with an object).
   bool leading_separator = true;
 
-  /// Bytes of memory the arrays and the index hold.
-  std::size_t memory_bytes() const;
+  /// Bytes of memory the arrays and the index hold (their sizes, not the room kept for
+  /// growth), with or without the lines a reader keeps for its diagnostics.
+  std::size_t memory_bytes(bool with_lines = true) const;
 
  private:
   friend class Pack;

@@ -28,7 +28,9 @@ shape) or a pack file; "-" reads standard input. Units keep the order of their f
 appearance.
 
 Options:
-  -o, --output FILE      write the merged FOON to FILE (atomically) instead of stdout
+  -o, --output FILE      write the merged FOON to FILE (atomically) instead of stdout;
+                         given more than once, the one merge is written to each FILE,
+                         in the format its name ends in
   -f, --format FORMAT    idless (default), lab, assignment, json, json-lab, dot or pack;
                          without it, an OUTPUT ending in .json gets json, .dot gets dot,
                          .foonpack gets pack (binary: read in place by every tool, with
@@ -61,7 +63,8 @@ Exit status:
 
 struct Arguments {
   std::vector<std::string> files;
-  std::string output = "-";
+  std::vector<std::string> outputs;
+  std::vector<foon::Format> formats;  // one an output
   std::optional<foon::Format> format;
   foon::ObjectModel pack_index = foon::ObjectModel::assignment;
   foon::ObjectModel model = foon::ObjectModel::level3;
@@ -80,6 +83,14 @@ bool ends_with(const std::string& text, const std::string& tail) {
 }
 
 /// Returns nullopt when the run is over already (--help, --version).
+/// The format an output's name asks for: .json, .dot, .foonpack, else the id-less text.
+foon::Format format_of(const std::string& output) {
+  return ends_with(output, ".json")       ? foon::Format::json
+         : ends_with(output, ".dot")      ? foon::Format::dot
+         : ends_with(output, ".foonpack") ? foon::Format::pack
+                                          : foon::Format::idless;
+}
+
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;
   std::vector<std::string> words(argv + 1, argv + argc);
@@ -101,7 +112,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       std::cout << "foon-merge 0.1.0\n";
       return std::nullopt;
     } else if (word == "-o" || word == "--output") {
-      arguments.output = value(word);
+      arguments.outputs.push_back(value(word));
     } else if (word == "-f" || word == "--format") {
       const std::string name = value(word);
       arguments.format = foon::parse_format(name);
@@ -147,11 +158,15 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
     throw foon::UsageError{"standard input ('-') can be read only once"};
   }
-  if (!arguments.format) {
-    arguments.format = ends_with(arguments.output, ".json")       ? foon::Format::json
-                       : ends_with(arguments.output, ".dot")      ? foon::Format::dot
-                       : ends_with(arguments.output, ".foonpack") ? foon::Format::pack
-                                                                  : foon::Format::idless;
+  if (arguments.outputs.empty()) arguments.outputs.push_back("-");
+  if (arguments.outputs.size() > 1 && arguments.format) {
+    throw foon::UsageError{"--format goes with one output; with several, each takes the format its name ends in"};
+  }
+  if (std::count(arguments.outputs.begin(), arguments.outputs.end(), "-") > 1) {
+    throw foon::UsageError{"standard output ('-') can be written only once"};
+  }
+  for (const auto& output : arguments.outputs) {
+    arguments.formats.push_back(arguments.format ? *arguments.format : format_of(output));
   }
   return arguments;
 }
@@ -208,14 +223,22 @@ int run(const Arguments& arguments) {
   }
 
   // Only lab output and --write-index need ids; computing them costs a pass over every label.
-  const bool needs_ids = *arguments.format == foon::Format::lab || !arguments.write_index_folder.empty();
+  const bool needs_ids = std::count(arguments.formats.begin(), arguments.formats.end(), foon::Format::lab) > 0 ||
+                         !arguments.write_index_folder.empty();
   foon::Vocabulary vocabulary = needs_ids ? foon::merge::vocabulary_of(merged, options.index) : foon::Vocabulary{};
   foon::WriteOptions write_options;
   write_options.vocabulary = &vocabulary;
-  if (*arguments.format == foon::Format::pack) merged.foon.set_model(arguments.pack_index);
-  foon::AtomicFile output(arguments.output);
-  foon::write_foon(merged.foon, *arguments.format, write_options, [&](std::string_view piece) { output.write(piece); });
-  output.commit();
+  // Each output is replaced whole; packs last, as their index may be in another model.
+  for (const bool packs : {false, true}) {
+    for (std::size_t i = 0; i < arguments.outputs.size(); ++i) {
+      const foon::Format format = arguments.formats[i];
+      if ((format == foon::Format::pack) != packs) continue;
+      if (packs) merged.foon.set_model(arguments.pack_index);
+      foon::AtomicFile output(arguments.outputs[i]);
+      foon::write_foon(merged.foon, format, write_options, [&](std::string_view piece) { output.write(piece); });
+      output.commit();
+    }
+  }
   if (!arguments.write_index_folder.empty()) vocabulary.write_folder(arguments.write_index_folder);
   return foon::exit_code::success;
 }

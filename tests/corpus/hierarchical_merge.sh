@@ -30,7 +30,7 @@ same() {
 }
 
 make -s -C "$root" BUILD="$work/shipped" ANNOTATE="$annotate" MERGE="$merge" BATCH_SIZE=5 \
-  "$work/shipped/universal.txt" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
+  "$work/shipped/universal.txt" "$work/shipped/universal.json" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
 same "shipped videos" "$work/shipped" --labels "$root/videos_annotations/labels.yaml" "$work"/shipped/subgraphs/*.txt
 
 lab="$data/foon-lab/foon_api-FOON-111"
@@ -41,6 +41,6 @@ if [ ! -d "$lab" ]; then
   exit $failed
 fi
 make -s -C "$root" BUILD="$work/lab" MERGE="$merge" BATCH_SIZE=10 LABELS= SUBGRAPH_DIR="$lab" \
-  "$work/lab/universal.txt" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
+  "$work/lab/universal.txt" "$work/lab/universal.json" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
 same "lab subgraphs" "$work/lab" $(LC_ALL=C; printf '%s\n' "$lab"/*.txt)  # make's order: bytes
 exit $failed
