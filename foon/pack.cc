@@ -86,7 +86,7 @@ class PackWriter {
     add(id, column.data(), column.size());
   }
 
-  void write(std::uint32_t model, std::uint32_t flags, const Sink& sink) {
+  void write(ObjectModel model, bool leading_separator, const Sink& sink) {
     std::vector<SectionEntry> table;
     std::uint64_t offset = padded(sizeof(Header) + sections_.size() * sizeof(SectionEntry));
     for (const auto& section : sections_) {
@@ -98,8 +98,8 @@ class PackWriter {
     header.version = pack_version;
     header.section_count = static_cast<std::uint32_t>(sections_.size());
     header.file_size = offset;
-    header.model = model;
-    header.flags = flags;
+    header.model = model_number(model);
+    header.flags = leading_separator ? 1u : 0u;
     // The checksum first (the arrays are in memory), then the bytes in order.
     XXH3_state_t* state = XXH3_createState();
     XXH3_64bits_reset(state);
@@ -200,7 +200,7 @@ class Pack {
     pack.add(producers, foon.producers_);
     pack.add(consumer_begin, foon.consumer_begin_);
     pack.add(consumers, foon.consumers_);
-    pack.write(model_number(foon.model_), foon.leading_separator ? 1u : 0u, sink);
+    pack.write(foon.model_, foon.leading_separator, sink);
   }
 
   static ReadResult read(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model) {

@@ -261,8 +261,8 @@ class Merger {
       return;
     }
     for (const LabelId comment : read.comments(unit)) draft_.comments.push_back(raw(comment));
-    const std::size_t index = result_.add_unit(draft_);
-    insert_kept(hash, index);
+    hashes_.push_back(hash);
+    insert_kept(result_.add_unit(draft_));
   }
 
   /// Same motion label, same set of input objects, same set of output objects under the
@@ -307,8 +307,9 @@ class Merger {
     return std::nullopt;
   }
 
-  void insert_kept(std::uint64_t hash, std::size_t unit) {
-    hashes_.push_back(hash);
+  /// Puts a kept unit, whose key's hash is hashes_[unit], in the table.
+  void insert_kept(std::size_t unit) {
+    const std::uint64_t hash = hashes_[unit];
     if ((hashes_.size() + 1) * 2 > slots_.size()) {
       std::vector<std::uint32_t> slots(std::max<std::size_t>(1024, slots_.size() * 2), 0);
       const std::size_t mask = slots.size() - 1;
