@@ -221,6 +221,23 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   return arguments;
 }
 
+/// A label as part of a file name: '/' (and '%', which escapes it) percent-encoded, so that
+/// a goal's label ("salt/pepper", or "../../x" from a hostile goals file) never names a
+/// folder and every output stays in the one asked for.
+std::string file_name_part(const std::string& label) {
+  std::string name;
+  for (const char c : label) {
+    if (c == '/') {
+      name += "%2F";
+    } else if (c == '%') {
+      name += "%25";
+    } else {
+      name += c;
+    }
+  }
+  return name;
+}
+
 std::string extension(const std::string& format) {
   if (format == "json") return ".json";
   if (format == "plan") return ".plan.txt";
@@ -306,7 +323,7 @@ int run(const Arguments& arguments) {
     std::string upper = name;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const std::string path =
-        arguments.output_folder + "/output_" + upper + "_" + goal_label + extension(arguments.format);
+        arguments.output_folder + "/output_" + upper + "_" + file_name_part(goal_label) + extension(arguments.format);
     files.emplace_back(path, text);
   }
   foon::write_files_atomically(files);
