@@ -4,6 +4,7 @@ add_library(foon STATIC
   diagnostics.cc
   dot_writer.cc
   file_bytes.cc
+  foon_index.cc
   formats.cc
   graph.cc
   label_table.cc

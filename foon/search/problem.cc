@@ -115,7 +115,9 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
       }
     }
     if (any) {
-      own_inputs_[unit] = {begin, inputs_list_.size()};
+      if (own_input_range_.empty()) own_input_range_.assign(foon.unit_count(), none);
+      own_input_range_[unit] = static_cast<std::uint32_t>(own_ranges_.size());
+      own_ranges_.emplace_back(begin, inputs_list_.size());
     } else {
       inputs_list_.resize(begin);
     }
@@ -129,23 +131,23 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
       if (!std::binary_search(skipped.begin(), skipped.end(), std::make_pair(object, unit)))
         consumers_list_.push_back(unit);
     }
-    own_consumers_[object] = {begin, consumers_list_.size()};
+    if (own_consumer_range_.empty()) own_consumer_range_.assign(objects, none);
+    own_consumer_range_[object] = static_cast<std::uint32_t>(own_ranges_.size());
+    own_ranges_.emplace_back(begin, consumers_list_.size());
     while (i < skipped.size() && skipped[i].first == object) ++i;
   }
 }
 
 Ids Problem::explored_inputs(std::size_t unit) const {
-  if (own_inputs_.empty()) return foon_.unit_inputs(unit);
-  const auto found = own_inputs_.find(unit);
-  if (found == own_inputs_.end()) return foon_.unit_inputs(unit);
-  return {inputs_list_.data() + found->second.first, found->second.second - found->second.first};
+  if (own_input_range_.empty() || own_input_range_[unit] == none) return foon_.unit_inputs(unit);
+  const auto [begin, end] = own_ranges_[own_input_range_[unit]];
+  return {inputs_list_.data() + begin, end - begin};
 }
 
 Ids Problem::explored_consumers(std::size_t object) const {
-  if (own_consumers_.empty()) return foon_.consumers(object);
-  const auto found = own_consumers_.find(object);
-  if (found == own_consumers_.end()) return foon_.consumers(object);
-  return {consumers_list_.data() + found->second.first, found->second.second - found->second.first};
+  if (own_consumer_range_.empty() || own_consumer_range_[object] == none) return foon_.consumers(object);
+  const auto [begin, end] = own_ranges_[own_consumer_range_[object]];
+  return {consumers_list_.data() + begin, end - begin};
 }
 
 }  // namespace foon::search

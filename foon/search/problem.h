@@ -43,9 +43,11 @@ class Problem {
   const Foon& foon_;
   std::vector<char> in_kitchen_, bare_;
   std::vector<double> motion_rates_;  // by motion node
-  // Where the utensil rule skips an input: the units and objects whose ranges differ from
-  // the FOON's, and those ranges (begin and end into the lists).
-  std::map<std::size_t, std::pair<std::size_t, std::size_t>> own_inputs_, own_consumers_;
+  // Where the utensil rule skips an input, a range of its own: for each unit (object), the
+  // index of its range in own_ranges_, or none for the FOON's; empty when nothing is
+  // skipped. Looked up in the searches' inner loops, hence a vector, not a map.
+  std::vector<std::uint32_t> own_input_range_, own_consumer_range_;
+  std::vector<std::pair<std::size_t, std::size_t>> own_ranges_;  // begin and end into the lists
   std::vector<std::uint32_t> inputs_list_, consumers_list_;
 };
 
