@@ -55,9 +55,7 @@ add_executable(make_bad_packs tests/tools/make_bad_packs.cc)
 target_link_libraries(make_bad_packs PRIVATE foon)
 target_link_options(make_bad_packs PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 
-if(FOON_FUZZ)
-  add_subdirectory(fuzz)
-endif()
+add_subdirectory(fuzz)
 
 if(FOON_BUILD_TESTS)
   enable_testing()

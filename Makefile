@@ -29,8 +29,9 @@ UNIVERSAL  := $(BUILD)/universal.txt
 TREES      := $(BUILD)/trees
 
 FUZZ_SECONDS ?= 60
+KEEP_CORPUS  ?= 0
 
-.PHONY: all deps build pipeline universal test test-quick test-sanitize fuzz bench bench-report clean
+.PHONY: all deps build pipeline universal test test-quick test-sanitize fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -122,7 +123,12 @@ fuzz: deps
 	  -DFOON_FUZZ=ON -DFOON_BUILD_TESTS=OFF -DFOON_BUILD_BENCHMARKS=OFF
 	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_text_reader fuzz_json_reader fuzz_annotation fuzz_kitchen fuzz_pack \
 	  make_bad_packs
-	fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
+	KEEP_CORPUS=$(KEEP_CORPUS) fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
+
+# Each target for 10 minutes; what it finds that reaches new code is merged into
+# fuzz/corpus/TARGET, to be committed (fuzz/README.md).
+fuzz-long:
+	@$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=600 KEEP_CORPUS=1
 
 # The Google Benchmark figures.
 bench: build

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "annotator/annotation.h"
+#include "foon/label_rule.h"
 #include "foon/text_util.h"
 #include "foon/yaml_tree.h"
 
@@ -35,8 +36,7 @@ class Reader {
   AnnotationResult read(std::string_view text) {
     auto parsed = parse_yaml(text);
     if (const auto* problem = std::get_if<YamlError>(&parsed)) {
-      result_.diagnostics.push_back(
-          {file_, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
+      result_.diagnostics.push_back({file_, problem->line, problem->column, Severity::error, problem->sentence()});
       return std::move(result_);
     }
     const YamlNode& document = std::get<YamlNode>(parsed);

@@ -7,6 +7,8 @@ add_library(foon STATIC
   foon_index.cc
   formats.cc
   graph.cc
+  label_check.cc
+  label_rule.cc
   label_table.cc
   identity.cc
   json_locator.cc

@@ -1,5 +1,6 @@
 #include <sstream>
 
+#include "foon/label_check.h"
 #include "foon/text_util.h"
 #include "foon/writers.h"
 
@@ -50,6 +51,7 @@ std::string time_range_text(const MotionNode& motion) {
 }
 
 std::string write_dot(const Foon& foon) {
+  check_labels(foon);
   std::ostringstream out;
   out << "digraph foon {\n"
          "  rankdir=LR;\n"

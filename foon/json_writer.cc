@@ -1,6 +1,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foon/identity.h"
+#include "foon/label_check.h"
 #include "foon/writers.h"
 
 namespace foon {
@@ -101,6 +102,7 @@ constexpr std::size_t chunk = 1 << 20;  // bytes sent to the sink at a time
 // document of 10^6 units held as one JSON value would take several GiB.
 
 void write_json(const Foon& foon, const Sink& sink) {
+  check_labels(foon);
   constexpr int indent = 2;
   std::string out = "{\n";
   const auto member = [&](const char* key, const ordered_json& value, bool last) {
@@ -130,6 +132,7 @@ void write_json(const Foon& foon, const Sink& sink) {
 }
 
 void write_json_lab(const Foon& foon, const Sink& sink) {
+  check_labels(foon);
   constexpr int indent = 4;
   if (foon.unit_count() == 0) return sink("[]\n");
   std::string out = "[";

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "foon/json_locator.h"
+#include "foon/label_rule.h"
 #include "foon/text_util.h"
 #include "foon/yaml_tree.h"
 
@@ -76,8 +77,7 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
   if (yaml) {
     const auto parsed = parse_yaml(text);
     if (const auto* problem = std::get_if<YamlError>(&parsed)) {
-      diagnostics.push_back(
-          {path, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
+      diagnostics.push_back({path, problem->line, problem->column, Severity::error, problem->sentence()});
       return objects;
     }
     const auto errors = count_errors(diagnostics);
@@ -182,6 +182,10 @@ std::map<std::string, double> read_motion_rates(const std::string& path, std::ve
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (trim(line).empty()) continue;
+    if (auto fault = text_line_error(path, number, line)) {
+      diagnostics.push_back(std::move(*fault));
+      continue;
+    }
     const auto fields = split(line, '\t');
     if (fields.size() < 2 || trim(fields[1]).empty()) {
       diagnostics.push_back({path, number, line.size() + 1, Severity::error,
@@ -206,8 +210,15 @@ std::set<std::string> read_utensils(const std::string& path, std::vector<Diagnos
   std::string text;
   if (!read_whole(path, text, diagnostics)) return utensils;
   std::istringstream in(text);
+  std::size_t number = 0;
   for (std::string line; std::getline(in, line);) {
-    if (!trim(line).empty()) utensils.insert(to_lower(rtrim(line)));
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (auto fault = text_line_error(path, number, line)) {
+      diagnostics.push_back(std::move(*fault));
+    } else if (!trim(line).empty()) {
+      utensils.insert(to_lower(rtrim(line)));
+    }
   }
   return utensils;
 }

@@ -7,6 +7,8 @@
 #include <map>
 #include <optional>
 
+#include "foon/label_check.h"
+#include "foon/label_rule.h"
 #include "foon/text_util.h"
 
 namespace foon {
@@ -306,7 +308,9 @@ class Pack {
       std::uint32_t begin = 0;
       for (const std::uint32_t end : ends) {
         if (end < begin || end > bytes.size()) return error("a comment ends out of bounds");
-        out.emplace_back(bytes.data() + begin, end - begin);
+        const std::string_view text(bytes.data() + begin, end - begin);
+        if (const auto fault = find_text_fault(text)) return error("a comment: " + fault->what);
+        out.emplace_back(text);
         begin = end;
       }
       return true;
@@ -473,6 +477,7 @@ class Pack {
 };
 
 void write_pack(const Foon& foon, const Sink& sink) {
+  check_labels(foon);
   Pack::write(foon, sink);
 }
 

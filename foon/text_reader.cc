@@ -8,6 +8,7 @@
 #endif
 
 #include "foon/formats.h"
+#include "foon/label_rule.h"
 #include "foon/text_util.h"
 
 namespace foon {

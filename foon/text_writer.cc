@@ -1,6 +1,7 @@
 // The FOON text writer: every dialect, from the compact arrays (nothing is expanded).
 
 #include "foon/identity.h"
+#include "foon/label_check.h"
 #include "foon/pack.h"
 #include "foon/text_util.h"
 #include "foon/writers.h"
@@ -8,6 +9,29 @@
 namespace foon {
 
 namespace {
+
+/// What FOON text cannot hold even where the label rule allows it: a ',' in an ingredient
+/// (it separates them in "{a,b}") and a '*' ending a motion's label (it marks a composite
+/// unit). JSON and the pack hold both; the text writer refuses rather than write a FOON
+/// that reads back as another.
+void check_text_fields(const Foon& foon) {
+  for (std::uint32_t n = 0; n < foon.node_count(); ++n) {
+    for (const StateRecord& state : foon.states(foon.node(n))) {
+      for (const LabelId ingredient : foon.ingredients(state)) {
+        if (foon.text(ingredient).find(',') == std::string_view::npos) continue;
+        throw WriteError("cannot write the ingredient \"" + std::string(foon.text(ingredient)) +
+                         "\" in FOON text, where ',' separates ingredients (JSON or a pack can hold it)");
+      }
+    }
+  }
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    const std::string_view label = foon.text(foon.motion(unit).label);
+    if (label.empty() || label.back() != '*') continue;
+    throw WriteError(
+        "cannot write the motion \"" + std::string(label) +
+        "\" in FOON text, where a '*' ending a motion marks a composite unit (JSON or a pack can hold it)");
+  }
+}
 
 class TextWriter {
  public:
@@ -169,6 +193,8 @@ class TextWriter {
 }  // namespace
 
 void write_text(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink) {
+  check_labels(foon);
+  check_text_fields(foon);
   TextWriter(foon, format, options, sink).write();
 }
 

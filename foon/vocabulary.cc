@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "foon/atomic_file.h"
+#include "foon/label_rule.h"
 #include "foon/text_util.h"
 
 namespace foon {
@@ -76,6 +77,10 @@ Vocabulary Vocabulary::read_folder(const std::string& folder, std::vector<Diagno
       ++number;
       if (!line.empty() && line.back() == '\r') line.pop_back();
       if (trim(line).empty() || line.rfind("//", 0) == 0) continue;
+      if (auto fault = text_line_error(path, number, line)) {
+        diagnostics.push_back(std::move(*fault));
+        continue;
+      }
       const auto fields = split(line, '\t');
       const bool numeric =
           !fields[0].empty() && fields[0].size() < 12 && fields[0].find_first_not_of("0123456789") == std::string::npos;

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include "foon/json_locator.h"
+#include "foon/label_rule.h"
 #include "foon/text_util.h"
 
 namespace foon {
@@ -50,9 +52,29 @@ bool is_null_scalar(const yaml_event_t& event) {
   return text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL";
 }
 
+/// The first character that no FOON file may hold (label_rule.h), found before libyaml
+/// reads the text: libyaml takes U+0085, U+2028 and U+2029 for line breaks and would
+/// report something else further on, and names a bad character by its last byte.
+std::optional<YamlError> find_refused_character(std::string_view text) {
+  const std::size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // a byte order mark
+  std::size_t line = 1, line_start = 0;
+  for (std::size_t begin = start; begin < text.size();) {
+    std::size_t end = text.find_first_of("\r\n", begin);  // a CR alone ends a line to YAML too
+    if (end == std::string_view::npos) end = text.size();
+    if (const auto fault = find_text_fault(text.substr(begin, end - begin))) {
+      return YamlError{fault->what, line, begin - line_start + fault->offset + 1, false};
+    }
+    if (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n') ++end;
+    ++line;
+    line_start = begin = end + 1;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::variant<YamlNode, YamlError> parse_yaml(std::string_view text) {
+  if (auto refused = find_refused_character(text)) return std::move(*refused);
   yaml_parser_t parser;
   yaml_parser_initialize(&parser);
   yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(text.data()), text.size());

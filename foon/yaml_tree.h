@@ -47,6 +47,9 @@ inline std::size_t YamlNode::size() const {
 struct YamlError {
   std::string message;
   std::size_t line = 0, column = 0;  ///< 1-based
+  bool syntax = true;                ///< false: valid YAML holding a character no FOON may hold
+  /// The message as a diagnostic says it: "invalid YAML: ..." for a syntax error.
+  std::string sentence() const { return syntax ? "invalid YAML: " + message : message; }
 };
 
 /// The one document of the text; an empty text is a null node. A second document, nesting

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Runs each libFuzzer target for SECONDS (default 60) on seeds taken from the tests and the
-# corpus; fails on the first crash, hang (10 s an input) or runaway memory, leaving the
-# input that did it in BUILD/fuzz-findings/. Usage: fuzz/run.sh BUILD [SECONDS]
+# Runs each libFuzzer target for SECONDS (default 60) on its kept corpus (fuzz/corpus/TARGET),
+# its fixed findings (fuzz/regressions/TARGET) and seeds taken from the tests; fails on the
+# first crash, hang (10 s an input) or runaway memory, leaving the input that did it in
+# BUILD/fuzz-findings/. With KEEP_CORPUS=1, a clean run merges what it found that reaches
+# new code into fuzz/corpus/TARGET (libFuzzer's -merge=1 keeps the smallest inputs that
+# cover it), to be committed. Usage: fuzz/run.sh BUILD [SECONDS]
 set -euo pipefail
 build=$1
 seconds=${2:-60}
@@ -13,9 +16,10 @@ seed() {  # seed TARGET FILE...
   local target=$1
   shift
   mkdir -p "$work/seeds-$target" "$work/corpus-$target"
-  local n=0
+  local n
+  n=$(ls "$work/seeds-$target" | wc -l)
   for file in "$@"; do
-    [ -f "$file" ] && cp "$file" "$work/seeds-$target/$((n++))"
+    if [ -f "$file" ]; then cp "$file" "$work/seeds-$target/$((n++))"; fi
   done
 }
 bad="$root/tests/bad_input"
@@ -26,12 +30,29 @@ seed kitchen "$root"/tests/golden/retrieve/*/kitchen.json "$root"/tests/golden/r
   "$root"/tests/golden/retrieve/yaml-kitchen/kitchen.yaml "$root"/videos_annotations/kitchen.json "$bad"/kitchen/*[^d]
 # Pack seeds: the bad-input corpus's packs (binary, made by this toolchain, so made here).
 "$build/make_bad_packs" "$work/packs"
-seed pack "$work/packs"/pack/* "$root"/fuzz/regressions/pack/*
-for target in text_reader json_reader annotation kitchen pack; do
+seed pack "$work/packs"/pack/*
+targets="text_reader json_reader annotation kitchen pack"
+for target in $targets; do
+  seed "$target" "$root"/fuzz/corpus/"$target"/* "$root"/fuzz/regressions/"$target"/*
+done
+for target in $targets; do
   echo "fuzzing $target for $seconds s"
   "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/fuzz-findings/$target-" "$work/corpus-$target" "$work/seeds-$target" 2>"$work/$target.log" ||
     { tail -40 "$work/$target.log"; echo "fuzz_$target found a problem: see $build/fuzz-findings/"; exit 1; }
   grep -E 'stat::number_of_executed_units' "$work/$target.log" || true
+  if [ "${KEEP_CORPUS:-0}" = 1 ]; then
+    # Merged into a copy of the seeds, so that only inputs reaching code the seeds do not
+    # are kept; libFuzzer names each by its SHA-1, the seeds keep their numbers.
+    kept="$root/fuzz/corpus/$target"
+    mkdir -p "$kept"
+    before=$(ls "$kept" | wc -l)
+    rm -rf "$work/merge-$target"
+    cp -r "$work/seeds-$target" "$work/merge-$target"
+    "$build/fuzz/fuzz_$target" -merge=1 -timeout=10 -rss_limit_mb=2048 "$work/merge-$target" \
+      "$work/corpus-$target" 2>>"$work/$target.log"
+    find "$work/merge-$target" -type f -regextype posix-extended -regex '.*/[0-9a-f]{40}' -exec cp {} "$kept/" \;
+    echo "fuzz/corpus/$target: $before -> $(ls "$kept" | wc -l) inputs"
+  fi
 done
 echo "5 fuzz targets ran $seconds s each: no crash, hang or leak"

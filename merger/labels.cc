@@ -4,6 +4,7 @@
 #include <iterator>
 #include <set>
 
+#include "foon/label_rule.h"
 #include "foon/text_util.h"
 #include "foon/yaml_tree.h"
 
@@ -124,7 +125,7 @@ LabelRules read_label_rules(const std::string& path, std::vector<Diagnostic>& di
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto parsed = parse_yaml(text);
   if (const auto* problem = std::get_if<YamlError>(&parsed)) {
-    diagnostics.push_back({path, problem->line, problem->column, Severity::error, "invalid YAML: " + problem->message});
+    diagnostics.push_back({path, problem->line, problem->column, Severity::error, problem->sentence()});
     return rules;
   }
   const YamlNode& document = std::get<YamlNode>(parsed);

@@ -7,6 +7,8 @@ add_executable(foon_unit_tests
   unit/pack_test.cc
   unit/identity_test.cc
   unit/json_test.cc
+  unit/label_round_trip_test.cc
+  unit/label_rule_test.cc
   unit/merge_test.cc
   unit/robustness_test.cc
   unit/search_test.cc
@@ -96,6 +98,15 @@ add_test(NAME corpus.hierarchical_merge
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> ${FOON_DATA_DIR})
 
 # The bad-input corpus's pack files, made at test time from a valid pack (make_bad_packs.cc).
+# Every fuzz target replays its seeds and the findings that were fixed (fuzz/).
+foreach(target ${FOON_FUZZ_TARGETS})
+  set(replay_inputs ${PROJECT_SOURCE_DIR}/fuzz/corpus/${target})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/regressions/${target})
+    list(APPEND replay_inputs ${PROJECT_SOURCE_DIR}/fuzz/regressions/${target})
+  endif()
+  add_test(NAME fuzz_replay.${target} COMMAND $<TARGET_FILE:replay_${target}> ${replay_inputs})
+endforeach()
+
 add_test(NAME bad_input.generate_packs COMMAND $<TARGET_FILE:make_bad_packs> ${bad_input_large})
 set_tests_properties(bad_input.generate_packs PROPERTIES FIXTURES_SETUP bad_input_large)
 add_test(NAME corpus.pack_round_trip

@@ -104,8 +104,8 @@ TEST(ReadJson, ALabelWithAControlCharacterOrATabIsAnError) {
       messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\u0000b\", \"output_nodes\": []}]", "c.json")),
       (std::vector<std::string>{"test: warning: c.json:1:18: functional unit has no input object",
                                 "test: warning: c.json:1:65: functional unit has no output object",
-                                "test: error: c.json:1:37: the string holds the control character 0x00 (FOON text "
-                                "cannot hold it)"}));
+                                "test: error: c.json:1:37: the string holds the control character U+0000 (NUL) at "
+                                "character 2, which no label may hold"}));
   const auto tab =
       messages(read_json("[{\"input_nodes\": [], \"motion_node\": \"a\\tb\", \"output_nodes\": []}]", "t.json"));
   EXPECT_EQ(tab.back(), "test: error: t.json:1:37: the string holds a tab (FOON text cannot hold it)");

@@ -81,7 +81,7 @@ TEST(Robustness, ANulByteIsAnErrorAndTheLineIsStillRead) {
   const std::string text("O\tcup\t0\nM\tfill\t<Assumed>\nO\tcup\0\t1", 33);
   const ReadResult result = read_text(text, "nul.txt");
   ASSERT_EQ(result.diagnostics.size(), 1u);
-  EXPECT_EQ(result.diagnostics[0].message, "control character 0x00 in the text (is this a binary file?)");
+  EXPECT_EQ(result.diagnostics[0].message, "control character U+0000 (NUL) in the text (is this a binary file?)");
   ASSERT_EQ(result.foon.unit_count(), 1u);
   EXPECT_EQ(result.foon.unit(0).outputs[0].label, std::string("cup\0", 4));
   EXPECT_TRUE(result.foon.unit(0).outputs[0].in_motion());

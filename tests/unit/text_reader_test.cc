@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "foon/formats.h"
+#include "foon/label_rule.h"
 #include "foon/text_util.h"
 #include "test_support.h"
 
@@ -174,7 +175,8 @@ TEST(TextFault, AcceptsUtf8AndTabsAndNamesTheFirstBadByte) {
   EXPECT_EQ(where("x\xED\xA0\x80"), "1 byte 0xED is not valid UTF-8 (the file must be UTF-8)");     // a surrogate
   EXPECT_EQ(where("\xF4\x90\x80\x80"), "0 byte 0xF4 is not valid UTF-8 (the file must be UTF-8)");  // past U+10FFFF
   EXPECT_EQ(where("\xE2\x80"), "0 byte 0xE2 is not valid UTF-8 (the file must be UTF-8)");          // cut short
-  EXPECT_EQ(where(std::string_view("a\0b", 3)), "1 control character 0x00 in the text (is this a binary file?)");
+  EXPECT_EQ(where(std::string_view("a\0b", 3)),
+            "1 control character U+0000 (NUL) in the text (is this a binary file?)");
   EXPECT_EQ(where("a\rb"), "1 carriage return inside a line (old Mac line ends? use LF or CR LF)");
 }
 

@@ -1,0 +1,67 @@
+#include "foon/label_check.h"
+
+#include "foon/diagnostics.h"
+#include "foon/label_rule.h"
+
+namespace foon {
+
+namespace {
+
+/// The label with each character the rule refuses written as "<U+0085>" (a bad byte as
+/// "<0xFF>"), so that the message itself holds nothing a terminal or a log would obey.
+std::string shown(std::string_view label, bool tabs_allowed) {
+  std::string out;
+  while (const auto fault = find_char_fault(label, tabs_allowed)) {
+    out += label.substr(0, fault->offset);
+    out += "<" +
+           (fault->valid_utf8 ? code_point_text(fault->code_point)
+                              : hex_byte(static_cast<unsigned char>(label[fault->offset]))) +
+           ">";
+    std::size_t length = 1;
+    while (fault->valid_utf8 && fault->offset + length < label.size() &&
+           (static_cast<unsigned char>(label[fault->offset + length]) & 0xC0) == 0x80) {
+      ++length;
+    }
+    label.remove_prefix(fault->offset + length);
+  }
+  return out + std::string(label);
+}
+
+void check(std::string_view label, bool tabs_allowed) {
+  if (const auto why = field_fault(label, tabs_allowed)) {
+    throw WriteError("cannot write the label \"" + shown(label, tabs_allowed) + "\": it " + *why);
+  }
+}
+
+}  // namespace
+
+void check_labels(const Foon& foon) {
+  // Every string the FOON holds, as a comment may (tabs allowed) ...
+  const LabelTable& labels = foon.labels();
+  for (LabelId id = 0; id < labels.size(); ++id) check(labels[id], true);
+  for (const auto& comment : foon.header_comments) check(comment, true);
+  for (const auto& comment : foon.trailing_comments) check(comment, true);
+  // ... and then the fields of nodes, which are separated by tabs in a text line.
+  const auto no_tab = [&](LabelId id) {
+    if (id != no_label && foon.text(id).find('\t') != std::string_view::npos) check(foon.text(id), false);
+  };
+  for (std::uint32_t n = 0; n < foon.node_count(); ++n) {
+    const NodeRecord& node = foon.node(n);
+    no_tab(node.label);
+    no_tab(node.marker);
+    for (const StateRecord& state : foon.states(node)) {
+      no_tab(state.label);
+      no_tab(state.related);
+      for (const LabelId ingredient : foon.ingredients(state)) no_tab(ingredient);
+    }
+  }
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    const MotionRecord& motion = foon.motion(unit);
+    no_tab(motion.label);
+    for (std::uint8_t t = 0; t < motion.time_count && t < 2; ++t) no_tab(motion.times[t]);
+    no_tab(motion.actor);
+    no_tab(motion.success_rate);
+  }
+}
+
+}  // namespace foon

@@ -1,0 +1,15 @@
+video:
+  id: knife
+  title: Sliced onion
+units:
+  - motion: slice
+    start: "0:12"
+    end: "0:41"
+    inputs:
+      - object: onion
+        in_motion: true
+        states: [whole]
+      - object: kni fe
+    outputs:
+      - object: onion
+        states: [sliced]
