@@ -108,12 +108,7 @@ std::string yaml_scalar(const std::string& text) {
 std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id, const std::string& file,
                                std::vector<Diagnostic>& diagnostics) {
   check_labels(subgraph);
-  for (std::size_t unit = 0; unit < subgraph.unit_count(); ++unit) {
-    const std::string_view motion = subgraph.text(subgraph.motion(unit).label);
-    if (motion.empty() || motion.back() != '*') continue;
-    throw WriteError("cannot write the motion \"" + std::string(motion) +
-                     "\" in an annotation, where a '*' ending a motion marks a composite unit");
-  }
+  check_composite_markers(subgraph, "an annotation");
   std::ostringstream out;
   out << "# yaml-language-server: $schema=../schemas/annotation.schema.json\n"
       << "# Imported from " << file << " by foon-annotate --import.\n";

@@ -84,6 +84,17 @@ class JsonReader {
     return value;
   }
 
+  /// The label of an object, state or motion: present, text, and not blank (FOON text has
+  /// no way to write a blank one).
+  std::optional<std::string> label_at(const json& object, const char* key, const std::string& pointer) {
+    auto value = string_at(object, key, pointer, true);
+    if (value && trim(*value).empty()) {
+      error(pointer + "/" + key, std::string("\"") + key + "\" is blank: every object, state and motion has a label");
+      return std::nullopt;
+    }
+    return value;
+  }
+
   /// A label or comment becomes one field of a FOON text line.
   bool is_text(const std::string& value, const std::string& pointer, bool comment = false) {
     const auto fault = field_fault(value, comment);
@@ -139,7 +150,7 @@ class JsonReader {
       unit.sources.push_back({file_, locator_->find(pointer).line, video_});
       bool ok = read_side(entry, "input_nodes", pointer, unit.inputs, &JsonReader::read_lab_object);
       ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_lab_object) && ok;
-      if (auto motion = string_at(entry, "motion_node", pointer, true)) {
+      if (auto motion = label_at(entry, "motion_node", pointer)) {
         unit.motion.label = *motion;
         unit.motion.line = locator_->find(pointer + "/motion_node").line;
       } else {
@@ -152,10 +163,15 @@ class JsonReader {
   std::optional<ObjectNode> read_lab_object(const json& value, const std::string& pointer) {
     if (!require_object(value, pointer, "an object node")) return std::nullopt;
     check_keys(value, pointer, {"label", "states", "ingredients", "container"});
-    const auto label = string_at(value, "label", pointer, true);
+    const auto label = label_at(value, "label", pointer);
     if (!label) return std::nullopt;
     AssignmentObject object{*label, strings_at(value, "states", pointer), strings_at(value, "ingredients", pointer),
                             string_at(value, "container", pointer, false)};
+    for (std::size_t i = 0; i < object.states.size(); ++i) {
+      if (!trim(object.states[i]).empty()) continue;
+      error(pointer + "/states/" + std::to_string(i), "a state is blank: every state has a label");
+      return std::nullopt;
+    }
     ObjectNode node = from_assignment_object(object);
     node.line = locator_->find(pointer).line;
     for (auto& state : node.states) state.line = node.line;
@@ -216,7 +232,7 @@ class JsonReader {
                {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients"});
     ObjectNode object;
     object.line = locator_->find(pointer).line;
-    const auto label = string_at(value, "object_label", pointer, true);
+    const auto label = label_at(value, "object_label", pointer);
     if (!label) return std::nullopt;
     object.label = *label;
     object.id = id_at(value, "object_id", pointer);
@@ -240,7 +256,7 @@ class JsonReader {
         check_keys(states[i], at, {"state_id", "state_label", "relative_object", "ingredients"});
         State state;
         state.line = locator_->find(at).line;
-        const auto state_label = string_at(states[i], "state_label", at, true);
+        const auto state_label = label_at(states[i], "state_label", at);
         if (!state_label) return std::nullopt;
         state.label = *state_label;
         state.id = id_at(states[i], "state_id", at);
@@ -271,7 +287,7 @@ class JsonReader {
         {"motion_id", "motion_label", "composite", "time_fields", "start_time", "end_time", "actor", "success_rate"});
     MotionNode motion;
     motion.line = locator_->find(pointer).line;
-    const auto label = string_at(value, "motion_label", pointer, true);
+    const auto label = label_at(value, "motion_label", pointer);
     if (!label) return std::nullopt;
     motion.label = *label;
     motion.id = id_at(value, "motion_id", pointer);

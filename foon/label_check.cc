@@ -2,6 +2,7 @@
 
 #include "foon/diagnostics.h"
 #include "foon/label_rule.h"
+#include "foon/text_util.h"
 
 namespace foon {
 
@@ -41,15 +42,22 @@ void check_labels(const Foon& foon) {
   for (LabelId id = 0; id < labels.size(); ++id) check(labels[id], true);
   for (const auto& comment : foon.header_comments) check(comment, true);
   for (const auto& comment : foon.trailing_comments) check(comment, true);
-  // ... and then the fields of nodes, which are separated by tabs in a text line.
+  // ... and then the fields of nodes, which are separated by tabs in a text line; an
+  // object, a state and a motion have a label that is not blank.
+  const auto named = [&](LabelId id, const char* what) {
+    if (id == no_label || trim(foon.text(id)).empty())
+      throw WriteError(std::string("cannot write ") + what + " without a label");
+  };
   const auto no_tab = [&](LabelId id) {
     if (id != no_label && foon.text(id).find('\t') != std::string_view::npos) check(foon.text(id), false);
   };
   for (std::uint32_t n = 0; n < foon.node_count(); ++n) {
     const NodeRecord& node = foon.node(n);
+    named(node.label, "an object");
     no_tab(node.label);
     no_tab(node.marker);
     for (const StateRecord& state : foon.states(node)) {
+      named(state.label, "a state");
       no_tab(state.label);
       no_tab(state.related);
       for (const LabelId ingredient : foon.ingredients(state)) no_tab(ingredient);
@@ -57,10 +65,25 @@ void check_labels(const Foon& foon) {
   }
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
     const MotionRecord& motion = foon.motion(unit);
+    if (!motion.composite) named(motion.label, "a motion");
     no_tab(motion.label);
     for (std::uint8_t t = 0; t < motion.time_count && t < 2; ++t) no_tab(motion.times[t]);
     no_tab(motion.actor);
     no_tab(motion.success_rate);
+  }
+}
+
+void check_composite_markers(const Foon& foon, const std::string& in) {
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    const MotionRecord& motion = foon.motion(unit);
+    const std::string_view label = foon.text(motion.label);
+    if (motion.composite && label.empty()) {
+      throw WriteError("cannot write a composite motion without a label in " + in + ", where \"*\" alone is a label");
+    }
+    if (!motion.composite && label.size() > 1 && label.back() == '*') {
+      throw WriteError("cannot write the motion \"" + shown(label, false) + "\" in " + in +
+                       ", where a '*' ending a motion marks a composite unit (JSON or a pack can hold it)");
+    }
   }
 }
 

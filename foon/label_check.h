@@ -11,4 +11,10 @@ namespace foon {
 /// tabs; no other label may.
 void check_labels(const Foon& foon);
 
+/// Throws WriteError for a motion that FOON text and annotations, where a '*' ending a
+/// motion's label (after at least one other character) marks a composite unit, would read
+/// back as another: a label ending in '*' that is not composite, or a composite motion
+/// with an empty label. `in` names the format for the message ("FOON text").
+void check_composite_markers(const Foon& foon, const std::string& in);
+
 }  // namespace foon

@@ -11,9 +11,9 @@ namespace foon {
 namespace {
 
 /// What FOON text cannot hold even where the label rule allows it: a ',' in an ingredient
-/// (it separates them in "{a,b}") and a '*' ending a motion's label (it marks a composite
-/// unit). JSON and the pack hold both; the text writer refuses rather than write a FOON
-/// that reads back as another.
+/// (it separates them in "{a,b}"), and a '*' ending a motion's label that is not the
+/// composite marker. JSON and the pack hold both; the text writer refuses rather than
+/// write a FOON that reads back as another.
 void check_text_fields(const Foon& foon) {
   for (std::uint32_t n = 0; n < foon.node_count(); ++n) {
     for (const StateRecord& state : foon.states(foon.node(n))) {
@@ -24,13 +24,7 @@ void check_text_fields(const Foon& foon) {
       }
     }
   }
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    const std::string_view label = foon.text(foon.motion(unit).label);
-    if (label.empty() || label.back() != '*') continue;
-    throw WriteError(
-        "cannot write the motion \"" + std::string(label) +
-        "\" in FOON text, where a '*' ending a motion marks a composite unit (JSON or a pack can hold it)");
-  }
+  check_composite_markers(foon, "FOON text");
 }
 
 class TextWriter {

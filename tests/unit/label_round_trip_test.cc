@@ -125,13 +125,16 @@ std::string utf8(char32_t c) {
 
 struct Label {
   std::string text;
-  bool refused;  ///< by the category table
+  bool refused;  ///< by the category table, or blank
 };
 
 /// "kni" + each sample + "fe", then random mixtures of samples and letters.
 std::vector<Label> generated_labels() {
   std::vector<Label> labels;
-  for (const Sample& s : samples) labels.push_back({"kni" + utf8(s.code_point) + "fe", refused_category(s.category)});
+  for (const Sample& s : samples) {
+    labels.push_back({"kni" + utf8(s.code_point) + "fe", refused_category(s.category)});
+    labels.push_back({utf8(s.code_point), refused_category(s.category)});  // alone: "*" is a motion, not a marker
+  }
   std::mt19937 random(17);
   std::uniform_int_distribution<std::size_t> pick(0, samples.size() - 1), length(1, 5), letter(0, 25);
   for (int n = 0; n < 400; ++n) {
@@ -148,6 +151,9 @@ std::vector<Label> generated_labels() {
     }
     labels.push_back(label);
   }
+  // A blank label is no label: every writer refuses it (FOON text cannot write one).
+  for (Label& label : labels)
+    label.refused = label.refused || label.text.find_first_not_of(" \t\r\n\v\f") == std::string::npos;
   return labels;
 }
 
@@ -193,7 +199,7 @@ std::vector<FunctionalUnit> content(const Foon& foon) {
 /// What FOON text cannot hold whatever the rule: a ',' inside an ingredient (the test puts
 /// the label there) and a '*' ending a motion (a composite unit).
 bool text_cannot_hold(const std::string& label) {
-  return label.find(',') != std::string::npos || label.back() == '*';
+  return label.find(',') != std::string::npos || (label.size() > 1 && label.back() == '*');
 }
 
 bool same(const Foon& a, const Foon& b) {
@@ -266,7 +272,8 @@ TEST(LabelRoundTrip, AnImportedAnnotationReadsBackTheSame) {
     try {
       yaml = annotate::to_annotation_yaml(foon, "video", "x.txt", diagnostics);
     } catch (const WriteError&) {
-      EXPECT_TRUE(label.refused || label.text.back() == '*') << "the importer refused a label it can hold";
+      EXPECT_TRUE(label.refused || (label.text.size() > 1 && label.text.back() == '*'))
+          << "the importer refused a label it can hold";
       continue;
     }
     EXPECT_FALSE(label.refused) << "a label the rule refuses was written";
