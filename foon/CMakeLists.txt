@@ -18,6 +18,8 @@ add_library(foon STATIC
   model.cc
   pack.cc
   search/problem.cc
+  search/hitting_set.cc
+  search/minimal_tree.cc
   search/search.cc
   search/task_tree.cc
   text_reader.cc

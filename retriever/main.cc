@@ -46,11 +46,15 @@ Searches:
   --method M           one of the methods below (repeatable; default: all of them);
                        --method list prints them
   --max-depth N        ids: the largest depth limit (default 100)
-  --time-limit S       seconds each goal may take, per method (default: none)
+  --time-limit S       seconds each goal may take, per method (default: none); optimal then
+                       gives the cheapest tree it found, and says it is not proved
   --grounded           ids: an object already on the path is a dead end, not done, so only
                        executable trees are found
-  --cost C             optimal: steps (default; each step counts 1) or success (the tree
-                       most likely to succeed, by the motions' success rates)
+  --cost C             optimal and knuth: steps (default; each step counts 1) or success
+                       (the tree most likely to succeed, by the motions' success rates)
+  --prune              drop every step the goal does not need from each tree (one whose
+                       outputs are unused, or all made by another step); optimal's trees
+                       never hold one
 
 Outputs:
   -o, --output DIR     write output_<METHOD>_<goal>.<ext> files there (else: standard output)
@@ -166,6 +170,8 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.options.time_limit = number(0);
     } else if (word == "--grounded") {
       arguments.options.grounded = true;
+    } else if (word == "--prune") {
+      arguments.options.prune = true;
     } else if (word == "--cost") {
       const std::string cost = value();
       if (cost == "steps") {
@@ -293,6 +299,7 @@ int run(const Arguments& arguments) {
       foon::retrieve::Answer answer;
       answer.goal = &goal;
       answer.method = method;
+      answer.cost = arguments.options.cost;
       const auto start = std::chrono::steady_clock::now();
       answer.result = foon::search::find_task_tree(problem, *goal.object, method, arguments.options);
       answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

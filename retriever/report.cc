@@ -74,7 +74,13 @@ std::string Answer::verdict(const search::Problem& problem) const {
     return start + join(loop, " needs ") + " needs " + loop.front() + " (a loop)";
   }
   if (steps == 0) return "the goal is in the kitchen already";
-  return "executable, " + std::to_string(steps) + (steps == 1 ? " step" : " steps");
+  std::string verdict = "executable, " + std::to_string(steps) + (steps == 1 ? " step" : " steps");
+  if (method == Method::optimal) {
+    const char* best = cost == search::Cost::steps ? "the fewest" : "the likeliest to succeed";
+    verdict += result.proved ? std::string(", ") + best + " (proved)"
+                             : std::string(", ") + best + " found before the time limit (not proved)";
+  }
+  return verdict;
 }
 
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order) {
@@ -110,6 +116,7 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
   tree["complete"] = answer.check.complete;
   tree["executable"] = answer.executable();
   tree["verdict"] = answer.verdict(problem);
+  if (answer.method == Method::optimal) tree["proved"] = answer.result.proved;
   nlohmann::ordered_json units = nlohmann::ordered_json::array();
   for (const auto unit_index : answer.result.units) {
     const FunctionalUnit unit = problem.foon().unit(unit_index);

@@ -15,6 +15,7 @@ struct Answer {
   const ResolvedGoal* goal = nullptr;
   search::Method method = search::Method::bfs;
   search::SearchResult result;
+  search::Cost cost = search::Cost::steps;
   search::TreeCheck check;
   double seconds = 0;
 

@@ -10,6 +10,7 @@ add_executable(foon_unit_tests
   unit/label_round_trip_test.cc
   unit/label_rule_test.cc
   unit/merge_test.cc
+  unit/minimal_tree_test.cc
   unit/robustness_test.cc
   unit/search_test.cc
   unit/text_reader_test.cc

@@ -47,7 +47,50 @@ bool is_bare(const Foon& foon, std::size_t object) {
   return !plain && !ingredients && !container;
 }
 
+/// Which units the kitchen can reach: each once every explored input is in the kitchen or
+/// made by a unit reached before (Knuth's pass, without costs).
+std::vector<char> reachable_units(const Problem& problem) {
+  const Foon& foon = problem.foon();
+  std::vector<char> reached(foon.object_count(), 0), applicable(foon.unit_count(), 0);
+  std::vector<std::uint32_t> pending(foon.unit_count());
+  std::vector<std::size_t> queue;
+  const auto fire = [&](std::size_t unit) {
+    applicable[unit] = 1;
+    for (const auto output : foon.unit_outputs(unit)) {
+      if (!reached[output] && !problem.bare(output)) {
+        reached[output] = 1;
+        queue.push_back(output);
+      }
+    }
+  };
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    pending[unit] = static_cast<std::uint32_t>(problem.explored_inputs(unit).size());
+  }
+  for (std::size_t object = 0; object < foon.object_count(); ++object) {
+    if (problem.in_kitchen(object) && !reached[object]) {
+      reached[object] = 1;
+      queue.push_back(object);
+    }
+  }
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    if (pending[unit] == 0) fire(unit);
+  }
+  while (!queue.empty()) {
+    const std::size_t object = queue.back();
+    queue.pop_back();
+    for (const auto unit : problem.explored_consumers(object)) {
+      if (--pending[unit] == 0) fire(unit);
+    }
+  }
+  return applicable;
+}
+
 }  // namespace
+
+const std::vector<char>& Problem::reachable_units() const {
+  if (!reachable_) reachable_ = foon::search::reachable_units(*this);
+  return *reachable_;
+}
 
 Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen, const std::set<std::string>& utensils,
                  const std::map<std::string, double>& motion_rates)

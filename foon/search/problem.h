@@ -7,6 +7,7 @@
 /// and arrays of its own only for the units and objects the utensil rule changes.
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ class Problem {
   std::size_t input_count(std::size_t unit) const { return foon_.unit_inputs(unit).size(); }
   /// The units that have the object among their explored inputs.
   Ids explored_consumers(std::size_t object) const;
+  /// For each unit, whether the kitchen can reach it: every explored input is in the
+  /// kitchen or made by a unit it reaches. Worked out once, when first asked.
+  const std::vector<char>& reachable_units() const;
 
  private:
   const Foon& foon_;
@@ -49,6 +53,7 @@ class Problem {
   std::vector<std::uint32_t> own_input_range_, own_consumer_range_;
   std::vector<std::pair<std::size_t, std::size_t>> own_ranges_;  // begin and end into the lists
   std::vector<std::uint32_t> inputs_list_, consumers_list_;
+  mutable std::optional<std::vector<char>> reachable_;
 };
 
 }  // namespace foon::search

@@ -8,6 +8,10 @@
 #include <queue>
 #include <unordered_set>
 
+#include "foon/search/deadline.h"
+#include "foon/search/minimal_tree.h"
+#include "foon/search/task_tree.h"
+
 namespace foon::search {
 
 namespace {
@@ -63,26 +67,6 @@ SearchResult breadth_first(const Problem& problem, std::size_t goal, Choice choo
       problem.in_kitchen(goal) || !result.units.empty() ? SearchResult::Outcome::found : SearchResult::Outcome::no_tree;
   return result;
 }
-
-/// A time limit, checked every so often.
-class Deadline {
- public:
-  explicit Deadline(double seconds)
-      : unlimited_(seconds <= 0),
-        end_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                    std::chrono::duration<double>(unlimited_ ? 0 : seconds))) {}
-  bool passed() {
-    if (unlimited_ || ++calls_ % 1024 != 0) return passed_;
-    passed_ = std::chrono::steady_clock::now() > end_;
-    return passed_;
-  }
-
- private:
-  bool unlimited_;
-  std::chrono::steady_clock::time_point end_;
-  std::size_t calls_ = 0;
-  bool passed_ = false;
-};
 
 /// One pass of iterative deepening at a depth limit (the paper's §IV.A).
 class DepthLimitedSearch {
@@ -168,7 +152,7 @@ SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const
 /// least of its producers, a unit 1 plus what its explored inputs cost. Objects are settled
 /// in order of cost, and a unit counts only once every explored input is settled, so the
 /// tree never leans on a loop: its steps can be done in order from the kitchen.
-SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_kind) {
+SearchResult knuth_tree(const Problem& problem, std::size_t goal, Cost cost_kind) {
   SearchResult result;
   const Foon& foon = problem.foon();
   const std::size_t objects = foon.object_count();
@@ -179,10 +163,7 @@ SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_k
   std::vector<std::size_t> pending(foon.unit_count());
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) pending[unit] = problem.explored_inputs(unit).size();
   std::vector<double> unit_cost(foon.unit_count());
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    // A motion without a rate is taken as rarely succeeding (rate 0.01), not as impossible.
-    unit_cost[unit] = cost_kind == Cost::steps ? 1.0 : -std::log(std::max(problem.success_rate(unit), 0.01));
-  }
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) unit_cost[unit] = step_cost(problem, unit, cost_kind);
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
   for (std::size_t object = 0; object < objects; ++object) {
@@ -240,7 +221,45 @@ SearchResult cheapest_tree(const Problem& problem, std::size_t goal, Cost cost_k
   return result;
 }
 
+SearchResult optimal_tree(const Problem& problem, std::size_t goal, const Options& options) {
+  std::vector<double> unit_cost(problem.foon().unit_count());
+  for (std::size_t unit = 0; unit < unit_cost.size(); ++unit) unit_cost[unit] = step_cost(problem, unit, options.cost);
+  Deadline deadline(options.time_limit);
+  const MinimalTree tree = minimal_tree(problem, goal, unit_cost, deadline);
+  SearchResult result;
+  result.outcome = tree.found    ? SearchResult::Outcome::found
+                   : tree.proved ? SearchResult::Outcome::no_tree
+                                 : SearchResult::Outcome::time_limit;
+  result.units = tree.units;
+  result.proved = tree.proved;
+  result.landmarks = tree.landmarks;
+  result.expanded = tree.relevant_objects;
+  return result;
+}
+
+SearchResult search(const Problem& problem, std::size_t goal, Method method, const Options& options) {
+  switch (method) {
+    case Method::bfs:
+      return breadth_first(problem, goal, first_producer);
+    case Method::success_rate:
+      return breadth_first(problem, goal, highest_success_rate);
+    case Method::fewest_inputs:
+      return breadth_first(problem, goal, fewest_inputs);
+    case Method::ids:
+      return iterative_deepening(problem, goal, options);
+    case Method::optimal:
+      return optimal_tree(problem, goal, options);
+    case Method::knuth:
+      return knuth_tree(problem, goal, options.cost);
+  }
+  return {};
+}
+
 }  // namespace
+
+double step_cost(const Problem& problem, std::size_t unit, Cost cost) {
+  return cost == Cost::steps ? 1.0 : -std::log(std::max(problem.success_rate(unit), 0.01));
+}
 
 const std::vector<MethodInfo>& methods() {
   static const std::vector<MethodInfo> table = {
@@ -248,7 +267,8 @@ const std::vector<MethodInfo>& methods() {
       {Method::success_rate, "success-rate", "h1", "greedy: the producer whose motion succeeds most often"},
       {Method::fewest_inputs, "fewest-inputs", "h2", "greedy: the producer with the fewest inputs"},
       {Method::bfs, "bfs", "", "the course's reference breadth-first search (first producer)"},
-      {Method::optimal, "optimal", "", "the fewest steps, always executable in order (AND-OR Dijkstra)"},
+      {Method::optimal, "optimal", "", "the fewest distinct steps (or --cost success), executable, proved"},
+      {Method::knuth, "knuth", "", "Knuth's sum-cost search: linear; a shared step counts once per use"},
   };
   return table;
 }
@@ -268,19 +288,11 @@ const MethodInfo& method_info(Method method) {
 }
 
 SearchResult find_task_tree(const Problem& problem, std::size_t goal, Method method, const Options& options) {
-  switch (method) {
-    case Method::bfs:
-      return breadth_first(problem, goal, first_producer);
-    case Method::success_rate:
-      return breadth_first(problem, goal, highest_success_rate);
-    case Method::fewest_inputs:
-      return breadth_first(problem, goal, fewest_inputs);
-    case Method::ids:
-      return iterative_deepening(problem, goal, options);
-    case Method::optimal:
-      return cheapest_tree(problem, goal, options.cost);
+  SearchResult result = search(problem, goal, method, options);
+  if (options.prune && result.outcome == SearchResult::Outcome::found) {
+    result.units = prune_tree(problem, goal, result.units);
   }
-  return {};
+  return result;
 }
 
 }  // namespace foon::search

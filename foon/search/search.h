@@ -10,7 +10,7 @@
 
 namespace foon::search {
 
-enum class Method { bfs, ids, success_rate, fewest_inputs, optimal };
+enum class Method { bfs, ids, success_rate, fewest_inputs, optimal, knuth };
 
 struct MethodInfo {
   Method method;
@@ -25,9 +25,9 @@ const std::vector<MethodInfo>& methods();
 std::optional<Method> parse_method(std::string_view name);
 const MethodInfo& method_info(Method method);
 
-/// How optimal counts a tree's cost.
+/// How optimal (and knuth) count a tree's cost.
 enum class Cost {
-  steps,    ///< each use of a step counts 1
+  steps,    ///< each distinct step counts 1 (knuth: each use of a step)
   success,  ///< -log of the motion's success rate: the most likely tree to succeed
 };
 
@@ -35,7 +35,10 @@ struct Options {
   std::size_t max_depth = 100;  ///< ids: the largest depth limit tried
   double time_limit = 0;        ///< seconds a goal may take; 0: no limit
   bool grounded = false;        ///< ids: an object on the current path is a dead end, not done
-  Cost cost = Cost::steps;      ///< optimal
+  Cost cost = Cost::steps;      ///< optimal and knuth
+  /// Drops every step the goal does not need (prune_tree in task_tree.h); optimal's trees
+  /// never hold one.
+  bool prune = false;
 };
 
 /// What a search found.
@@ -47,7 +50,15 @@ struct SearchResult {
   std::vector<std::size_t> units;
   std::size_t expanded = 0;  ///< objects expanded
   std::size_t depth = 0;     ///< ids: the depth limit that succeeded
+  /// optimal: no tree is cheaper. False when the time limit stopped the search, which then
+  /// gives the cheapest tree it found.
+  bool proved = false;
+  std::size_t landmarks = 0;  ///< optimal: the landmarks the proof needed
 };
+
+/// What one step costs under the cost kind: 1, or -log of its motion's success rate (a
+/// motion without a rate is taken as rarely succeeding, 0.01, not as impossible).
+double step_cost(const Problem& problem, std::size_t unit, Cost cost);
 
 /// Searches for a tree that makes object `goal`. An object already in the kitchen needs
 /// none: the tree is empty.

@@ -107,6 +107,24 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
   return check;
 }
 
+std::vector<std::size_t> prune_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units) {
+  const TreeCheck before = check_tree(problem, goal, units);
+  std::vector<std::size_t> tree = units;
+  for (std::size_t i = 0; i < tree.size();) {
+    std::vector<std::size_t> without = tree;
+    without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+    const TreeCheck after = check_tree(problem, goal, without);
+    if (after.complete == before.complete && after.executable == before.executable &&
+        (before.complete || after.missing == before.missing)) {
+      tree = std::move(without);
+      i = 0;  // a step kept so far may have become droppable
+    } else {
+      ++i;
+    }
+  }
+  return tree;
+}
+
 std::string write_task_tree(const Problem& problem, const std::vector<std::size_t>& units) {
   Foon tree(ObjectModel::assignment);
   for (const auto unit : units) tree.add_unit(problem.foon().unit(unit));

@@ -25,6 +25,12 @@ struct TreeCheck {
 
 TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units);
 
+/// The tree without the steps the goal does not need: a step goes when the tree without it
+/// is still complete (and still executable, when it was), as a step does whose outputs are
+/// all unused, or all made by another step of the tree. Steps are tried in the tree's
+/// order, again until none goes; the order of those that stay is kept.
+std::vector<std::size_t> prune_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units);
+
 /// The units in the course's task-tree layout ("//", then each unit and "//").
 std::string write_task_tree(const Problem& problem, const std::vector<std::size_t>& units);
 

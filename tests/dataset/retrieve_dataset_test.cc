@@ -66,7 +66,7 @@ TEST(RetrieveAssignment, EachMethodFindsTreesOfTheDocumentedSizes) {
   const std::map<Method, std::vector<std::size_t>> sizes = {
       {Method::bfs, {10, 28, 7, 3, 1}},          {Method::ids, {10, 28, 5, 3, 1}},
       {Method::success_rate, {10, 35, 7, 3, 1}}, {Method::fewest_inputs, {15, 28, 8, 3, 1}},
-      {Method::optimal, {0, 30, 5, 3, 1}},
+      {Method::optimal, {0, 25, 5, 3, 1}},       {Method::knuth, {0, 30, 5, 3, 1}},
   };
   for (const auto& [method, expected] : sizes) {
     std::vector<std::size_t> found;
@@ -74,6 +74,79 @@ TEST(RetrieveAssignment, EachMethodFindsTreesOfTheDocumentedSizes) {
       found.push_back(find_task_tree(problem, data.goal(i), method).units.size());
     EXPECT_EQ(found, expected) << method_info(method).name;
   }
+  // Pruned, the paper's methods lose the steps nothing needs (greek salad by success rate
+  // makes lemon juice twice, by two units).
+  const std::map<Method, std::vector<std::size_t>> pruned = {
+      {Method::bfs, {10, 28, 7, 3, 1}},          {Method::ids, {10, 28, 5, 3, 1}},
+      {Method::success_rate, {10, 28, 7, 3, 1}}, {Method::fewest_inputs, {10, 28, 8, 3, 1}},
+      {Method::optimal, {0, 25, 5, 3, 1}},       {Method::knuth, {0, 25, 5, 3, 1}},
+  };
+  for (const auto& [method, expected] : pruned) {
+    std::vector<std::size_t> found;
+    for (std::size_t i = 0; i < data.goals.size(); ++i)
+      found.push_back(find_task_tree(problem, data.goal(i), method, {.prune = true}).units.size());
+    EXPECT_EQ(found, expected) << method_info(method).name << " --prune";
+  }
+}
+
+// optimal proves its trees minimal on the course's goals; whipped cream has no executable
+// tree (every way to it leans on a loop), which is proved too.
+TEST(RetrieveAssignment, OptimalProvesItsTreesMinimal) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  const Problem problem = data.problem();
+  for (const Cost cost : {Cost::steps, Cost::success}) {
+    std::vector<std::size_t> sizes;
+    for (std::size_t i = 0; i < data.goals.size(); ++i) {
+      const auto result = find_task_tree(problem, data.goal(i), Method::optimal, {.cost = cost});
+      EXPECT_TRUE(result.proved) << i;
+      sizes.push_back(result.units.size());
+    }
+    EXPECT_EQ(sizes, (cost == Cost::steps ? std::vector<std::size_t>{0, 25, 5, 3, 1}
+                                          : std::vector<std::size_t>{0, 25, 6, 3, 1}));
+  }
+  EXPECT_EQ(find_task_tree(problem, data.goal(0), Method::optimal).outcome, SearchResult::Outcome::no_tree);
+}
+
+/// Whether a step of the tree can go: without it, the tree is as complete and as
+/// executable as with it.
+bool has_droppable_step(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units) {
+  const TreeCheck whole = check_tree(problem, goal, units);
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    std::vector<std::size_t> without = units;
+    without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+    const TreeCheck check = check_tree(problem, goal, without);
+    if (check.complete == whole.complete && check.executable == whole.executable && check.complete) return true;
+  }
+  return false;
+}
+
+// Every object of the course's FOON as a goal: no optimal tree holds a step that can be
+// dropped, and, pruned, no tree of any method does.
+TEST(RetrieveAssignment, NoTreeHoldsADroppableStepOnEveryObjectAsAGoal) {
+  REQUIRE_DATASET();
+  const Assignment data;
+  const Problem problem = data.problem();
+  std::size_t optimal_trees = 0, pruned_trees = 0;
+  for (std::size_t goal = 0; goal < data.foon.foon.object_count(); ++goal) {
+    const auto optimal = find_task_tree(problem, goal, Method::optimal);
+    if (optimal.outcome == SearchResult::Outcome::found) {
+      ++optimal_trees;
+      EXPECT_TRUE(optimal.proved) << goal;
+      EXPECT_FALSE(has_droppable_step(problem, goal, optimal.units)) << "optimal, goal " << goal;
+    }
+    for (const auto& info : methods()) {
+      Options options;
+      options.prune = true;
+      options.max_depth = 12;
+      const auto pruned = find_task_tree(problem, goal, info.method, options);
+      if (pruned.outcome != SearchResult::Outcome::found) continue;
+      ++pruned_trees;
+      EXPECT_FALSE(has_droppable_step(problem, goal, pruned.units)) << info.name << " --prune, goal " << goal;
+    }
+  }
+  EXPECT_GT(optimal_trees, 3000u);
+  EXPECT_GT(pruned_trees, 15000u);
 }
 
 // The same trees from the course's FOON read as text and as a pack, by every method,

@@ -1,0 +1,41 @@
+#pragma once
+/// The cheapest task tree that can be executed in order from the kitchen: the fewest
+/// distinct steps, or the highest product of their success rates; proved.
+///
+/// Such a tree is a plan of a delete-free planning problem: objects are facts, the kitchen
+/// is the initial state, and a unit is an action that needs its explored inputs and adds its
+/// outputs. Its cheapest plan (h+ in the planning literature) is NP-hard to find in general.
+/// It is found exactly here by the hitting-set method of Haslum, Slaney and Thiébaux
+/// ("Minimal landmarks for optimal delete-free planning", ICAPS 2012):
+///   - a landmark is a set of units of which every tree holds at least one;
+///   - the cheapest set of units that hits every landmark found so far costs no more than
+///     any tree: a lower bound;
+///   - when those units make the goal, they are the cheapest tree; when they do not, what
+///     they reach gives a new landmark, and the search goes on.
+/// Knuth's sum-cost tree, pruned, is the first upper bound, improved by completing each
+/// hitting set into a tree: when the lower bound meets it, that tree is the cheapest.
+
+#include <cstddef>
+#include <vector>
+
+#include "foon/search/deadline.h"
+#include "foon/search/problem.h"
+
+namespace foon::search {
+
+struct MinimalTree {
+  bool found = false;              ///< a tree exists, and units holds the cheapest one known
+  bool proved = false;             ///< no tree costs less (false: the deadline passed first)
+  std::vector<std::size_t> units;  ///< in an execution order: inputs are made before they are used
+  double cost = 0;                 ///< the sum of the units' costs
+  std::size_t landmarks = 0;       ///< how many were needed: the size of the proof
+  std::size_t relevant_objects = 0;
+};
+
+/// unit_cost gives each FOON unit's cost (1 for the fewest steps; -log of its success
+/// rate for the most likely tree), and must not be negative. A goal in the kitchen needs
+/// the empty tree.
+MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::vector<double>& unit_cost,
+                         Deadline& deadline);
+
+}  // namespace foon::search

@@ -1,0 +1,139 @@
+// optimal against an exhaustive enumeration: on small generated FOONs with shared
+// sub-trees and alternative producers, every subset of units is tried, and the cheapest
+// set that makes the goal executably from the kitchen is what optimal must match.
+#include "foon/search/minimal_tree.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "foon/formats.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
+
+namespace foon::search {
+namespace {
+
+struct Generated {
+  Foon foon;
+  std::vector<AssignmentObject> kitchen;
+  std::map<std::string, double> rates;
+};
+
+/// Objects o0..o11 ("o3" with the state "s"); o0..o2 are in the kitchen. Each unit takes
+/// one to three objects and makes one or two others; motions m0..m13 each have a rate.
+Generated generate(unsigned seed, std::size_t units) {
+  std::mt19937 random(seed);
+  const auto object = [](std::size_t i) { return "O\to" + std::to_string(i) + "\nS\ts\n"; };
+  std::uniform_int_distribution<std::size_t> pick(0, 11), inputs(1, 3), outputs(1, 2);
+  std::string text;
+  for (std::size_t u = 0; u < units; ++u) {
+    const std::size_t in = inputs(random), out = outputs(random);
+    for (std::size_t k = 0; k < in; ++k) text += object(pick(random));
+    text += "M\tm" + std::to_string(u) + "\n";
+    // Outputs lean towards later objects, so that goals have deep trees.
+    for (std::size_t k = 0; k < out; ++k) text += object(3 + random() % 9);
+    text += "//\n";
+  }
+  Generated g{read_text(text, "g.txt", ObjectModel::assignment).foon, {}, {}};
+  for (std::size_t i = 0; i < 3; ++i) g.kitchen.push_back({"o" + std::to_string(i), {"s"}, {}, {}});
+  std::uniform_real_distribution<double> rate(0.1, 0.95);
+  for (std::size_t u = 0; u < units; ++u) g.rates["m" + std::to_string(u)] = std::round(rate(random) * 100) / 100;
+  return g;
+}
+
+/// The cheapest cost of a set of units from which the goal can be made in order, by trying
+/// every subset (infinity when none).
+double cheapest_by_enumeration(const Problem& problem, std::size_t goal, Cost cost) {
+  const std::size_t units = problem.foon().unit_count();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::uint32_t subset = 0; subset < (1u << units); ++subset) {
+    std::vector<std::size_t> tree;
+    double sum = 0;
+    for (std::size_t u = 0; u < units; ++u) {
+      if (subset & (1u << u)) {
+        tree.push_back(u);
+        sum += step_cost(problem, u, cost);
+      }
+    }
+    if (sum >= best) continue;
+    const TreeCheck check = check_tree(problem, goal, tree);
+    if (check.complete && check.executable) best = sum;
+  }
+  return best;
+}
+
+TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
+  std::size_t trees = 0, shorter_than_knuth = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    const Generated g = generate(seed, 11 + seed % 3);
+    const Problem problem(g.foon, g.kitchen, {}, g.rates);
+    for (std::size_t goal = 0; goal < g.foon.object_count(); ++goal) {
+      if (problem.in_kitchen(goal)) continue;
+      for (const Cost cost : {Cost::steps, Cost::success}) {
+        SCOPED_TRACE("seed " + std::to_string(seed) + ", goal " + std::to_string(goal));
+        const double expected = cheapest_by_enumeration(problem, goal, cost);
+        const SearchResult result = find_task_tree(problem, goal, Method::optimal, {.cost = cost});
+        if (std::isinf(expected)) {
+          EXPECT_EQ(result.outcome, SearchResult::Outcome::no_tree);
+          continue;
+        }
+        ASSERT_EQ(result.outcome, SearchResult::Outcome::found);
+        EXPECT_TRUE(result.proved);
+        double sum = 0;
+        for (const auto unit : result.units) sum += step_cost(problem, unit, cost);
+        EXPECT_NEAR(sum, expected, 1e-9);
+        const TreeCheck check = check_tree(problem, goal, result.units);
+        EXPECT_TRUE(check.complete && check.executable);
+        EXPECT_EQ(check.execution_order, result.units);  // given in an execution order
+        ++trees;
+        if (cost == Cost::steps) {
+          const auto knuth = find_task_tree(problem, goal, Method::knuth);
+          shorter_than_knuth += knuth.units.size() > result.units.size();
+        }
+      }
+    }
+  }
+  EXPECT_GT(trees, 200u);             // the generated FOONs have many goals with trees
+  EXPECT_GT(shorter_than_knuth, 2u);  // and some where counting shared steps once matters
+}
+
+TEST(MinimalTree, TheTimeLimitGivesTheBestTreeFoundUnproved) {
+  const Generated g = generate(7, 14);
+  const Problem problem(g.foon, g.kitchen, {}, g.rates);
+  for (std::size_t goal = 0; goal < g.foon.object_count(); ++goal) {
+    if (problem.in_kitchen(goal)) continue;
+    std::vector<double> costs(g.foon.unit_count(), 1.0);
+    Deadline passed(1e-12);
+    for (int i = 0; i < 2048; ++i) passed.passed();  // the clock is read every 1024 calls
+    const MinimalTree tree = minimal_tree(problem, goal, costs, passed);
+    const auto knuth = find_task_tree(problem, goal, Method::knuth);
+    if (knuth.outcome != SearchResult::Outcome::found) continue;
+    EXPECT_TRUE(tree.found);
+    EXPECT_FALSE(tree.proved);
+    EXPECT_LE(tree.units.size(), knuth.units.size());  // the first upper bound: Knuth's, pruned
+    const TreeCheck check = check_tree(problem, goal, tree.units);
+    EXPECT_TRUE(check.executable);
+  }
+}
+
+TEST(PruneTree, DropsAStepWhoseOutputsAnotherStepMakes) {
+  // Two ways to make the juice: of a tree holding both, the first tried goes.
+  const std::string text =
+      "O\tlemon\nS\twhole\nM\tsqueeze\nO\tjuice\nS\tfresh\n//\n"
+      "O\tlemon\nS\twhole\nM\tpress\nO\tjuice\nS\tfresh\n//\n"
+      "O\tjuice\nS\tfresh\nM\tpour\nO\tglass\nS\tfull\n//\n";
+  const Foon foon = read_text(text, "p.txt", ObjectModel::assignment).foon;
+  const Problem problem(foon, {{"lemon", {"whole"}, {}, {}}}, {}, {});
+  const std::size_t glass = *foon.find_object(AssignmentObject{"glass", {"full"}, {}, {}});
+  EXPECT_EQ(prune_tree(problem, glass, {0, 1, 2}), (std::vector<std::size_t>{1, 2}));
+  EXPECT_EQ(prune_tree(problem, glass, {1, 0, 2}), (std::vector<std::size_t>{0, 2}));
+  EXPECT_EQ(prune_tree(problem, glass, {0, 2}), (std::vector<std::size_t>{0, 2}));
+}
+
+}  // namespace
+}  // namespace foon::search
