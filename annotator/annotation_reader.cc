@@ -291,6 +291,11 @@ class Reader {
     State state;
     state.line = node.line;
     if (node.is_scalar()) {
+      if (!fits_a_field(node, "a state")) return;
+      if (trim(node.scalar).empty()) {
+        error(node, "a state must be a word or words, not blank");
+        return;
+      }
       state.label = node.scalar;
       check_vocabulary(VocabularyKind::state, state.label, node);
       object.states.push_back(std::move(state));
@@ -306,10 +311,11 @@ class Reader {
       return;
     }
     const auto& pair = node.pairs.front();
-    if (!pair.first.is_scalar()) {
+    if (!pair.first.is_scalar() || trim(pair.first.scalar).empty()) {
       error(pair.first, "a relation must be a word");
       return;
     }
+    if (!fits_a_field(pair.first, "a relation")) return;
     state.label = pair.first.scalar;
     const YamlNode& value = pair.second;
     const bool relation = relation_words.count(state.label) > 0;

@@ -59,6 +59,7 @@ class JsonReader {
     report_at(position, Severity::error, std::move(message));
   }
   void error(const std::string& pointer, std::string message) { report(pointer, Severity::error, std::move(message)); }
+  void warn(const std::string& pointer, std::string message) { report(pointer, Severity::warning, std::move(message)); }
 
   /// Warns about keys other than the known ones.
   void check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> known) {
@@ -132,6 +133,33 @@ class JsonReader {
     return object[key].get<long>();
   }
 
+  /// A true-or-false key of this toolchain's own; false when absent.
+  bool flag_at(const json& object, const char* key, const std::string& pointer) {
+    if (!object.contains(key)) return false;
+    if (object[key].is_boolean()) return object[key].get<bool>();
+    error(pointer + "/" + key, std::string("\"") + key + "\" must be true or false");
+    return false;
+  }
+
+  /// Ingredients given per object belong to its "contains" state; without one, to its last
+  /// state that relates to no object ("greased" {butter}); without that, to a new
+  /// "contains" state. None: no state gets a list.
+  static void attach_ingredients(ObjectNode& object, std::vector<std::string> ingredients) {
+    if (ingredients.empty()) return;  // FGA writes [] for every object without any
+    auto holder =
+        std::find_if(object.states.begin(), object.states.end(), [](const State& s) { return s.label == "contains"; });
+    if (holder == object.states.end()) {
+      auto plain =
+          std::find_if(object.states.rbegin(), object.states.rend(), [](const State& s) { return !s.related_object; });
+      if (plain != object.states.rend()) holder = std::prev(plain.base());
+    }
+    if (holder != object.states.end()) {
+      holder->ingredients = std::move(ingredients);
+    } else {
+      object.states.push_back(State{.label = "contains", .ingredients = std::move(ingredients)});
+    }
+  }
+
   bool require_object(const json& value, const std::string& pointer, const char* what) {
     if (value.is_object()) return true;
     error(pointer, std::string(what) + " must be a JSON object");
@@ -181,8 +209,14 @@ class JsonReader {
   // --- this library's shape ---------------------------------------------------------------
 
   void read_document(const json& document) {
-    check_keys(document, "", {"functional_units", "header_comments", "trailing_comments"});
+    check_keys(document, "", {"functional_units", "source", "header_comments", "trailing_comments"});
     result_.foon.header_comments = strings_at(document, "header_comments", "", true);
+    // FGA lists the videos in "source"; this toolchain keeps them as "# Source:" comments.
+    if (!document.contains("header_comments")) {
+      for (const auto& video : strings_at(document, "source", "", false)) {
+        result_.foon.header_comments.push_back("# Source:\t" + std::string(trim(video)));
+      }
+    }
     result_.foon.trailing_comments = strings_at(document, "trailing_comments", "", true);
     const auto& units = document["functional_units"];
     if (!units.is_array()) {
@@ -229,19 +263,33 @@ class JsonReader {
   std::optional<ObjectNode> read_object(const json& value, const std::string& pointer) {
     if (!require_object(value, pointer, "an object node")) return std::nullopt;
     check_keys(value, pointer,
-               {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients"});
+               {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients",
+                "has_portions", "id_assigned", "in_motion_assigned"});
     ObjectNode object;
     object.line = locator_->find(pointer).line;
     const auto label = label_at(value, "object_label", pointer);
     if (!label) return std::nullopt;
     object.label = *label;
     object.id = id_at(value, "object_id", pointer);
-    if (auto flag = id_at(value, "object_in_motion", pointer)) {
-      if (*flag != 0 && *flag != 1) {
-        error(pointer + "/object_in_motion", "\"object_in_motion\" must be 0 or 1");
+    if (value.contains("object_in_motion")) {  // FGA writes "0" and "1", strings
+      const auto& flag = value["object_in_motion"];
+      const bool number = flag.is_number_integer() && (flag.get<long>() == 0 || flag.get<long>() == 1);
+      const bool text = flag.is_string() && (flag.get<std::string>() == "0" || flag.get<std::string>() == "1");
+      if (!number && !text) {
+        error(pointer + "/object_in_motion", "\"object_in_motion\" must be 0 or 1 (or \"0\" or \"1\")");
         return std::nullopt;
       }
-      object.motion_flag = static_cast<int>(*flag);
+      object.motion_flag = number ? static_cast<int>(flag.get<long>()) : flag.get<std::string>()[0] - '0';
+    }
+    if (value.contains("has_portions")) {  // FGA's; "False" everywhere in its data, and not kept
+      const auto& portions = value["has_portions"];
+      const bool no = portions == json(false) || portions == json("False") || portions == json("false");
+      const bool yes = portions == json(true) || portions == json("True") || portions == json("true");
+      if (!no && !yes) {
+        error(pointer + "/has_portions", "\"has_portions\" must be \"True\" or \"False\"");
+        return std::nullopt;
+      }
+      if (yes) warn(pointer + "/has_portions", "\"has_portions\": this toolchain does not keep portions");
     }
     object.marker = string_at(value, "marker", pointer, false).value_or("");
     if (value.contains("object_states")) {
@@ -265,39 +313,36 @@ class JsonReader {
         object.states.push_back(std::move(state));
       }
     }
-    // FOON_API writes an object's ingredients beside its states: they belong to its
-    // "contains" state.
-    if (value.contains("ingredients")) {
-      auto ingredients = strings_at(value, "ingredients", pointer);
-      auto contains = std::find_if(object.states.begin(), object.states.end(),
-                                   [](const State& s) { return s.label == "contains" && !s.ingredients; });
-      if (contains != object.states.end()) {
-        contains->ingredients = std::move(ingredients);
-      } else if (!ingredients.empty()) {
-        object.states.push_back(State{.label = "contains", .ingredients = std::move(ingredients)});
-      }
+    // FGA and FOON_API write an object's ingredients beside its states (this toolchain
+    // writes each state's own as well, and then they are the ones read).
+    const bool per_state = std::any_of(object.states.begin(), object.states.end(),
+                                       [](const State& state) { return state.ingredients.has_value(); });
+    if (value.contains("ingredients") && !per_state)
+      attach_ingredients(object, strings_at(value, "ingredients", pointer));
+    if (flag_at(value, "id_assigned", pointer)) {  // the input had no ids: ours were made up
+      object.id.reset();
+      for (auto& state : object.states) state.id.reset();
     }
+    if (flag_at(value, "in_motion_assigned", pointer)) object.motion_flag.reset();
     return object;
   }
 
   std::optional<MotionNode> read_motion(const json& value, const std::string& pointer) {
     if (!require_object(value, pointer, "\"motion_node\"")) return std::nullopt;
-    check_keys(
-        value, pointer,
-        {"motion_id", "motion_label", "composite", "time_fields", "start_time", "end_time", "actor", "success_rate"});
+    check_keys(value, pointer,
+               {"motion_id", "motion_label", "composite", "time_fields", "start_time", "end_time", "actor",
+                "success_rate", "robot_type", "weight_success", "id_assigned"});
     MotionNode motion;
     motion.line = locator_->find(pointer).line;
     const auto label = label_at(value, "motion_label", pointer);
     if (!label) return std::nullopt;
     motion.label = *label;
     motion.id = id_at(value, "motion_id", pointer);
-    if (value.contains("composite")) {
-      if (!value["composite"].is_boolean()) {
-        error(pointer + "/composite", "\"composite\" must be true or false");
-        return std::nullopt;
-      }
-      motion.composite = value["composite"].get<bool>();
-    }
+    // FGA writes a composite unit's '*' as part of the label, as FOON text does.
+    const bool starred = motion.label.size() > 1 && motion.label.back() == '*';
+    motion.composite = value.contains("composite") ? flag_at(value, "composite", pointer) : starred;
+    if (motion.composite && starred) motion.label.pop_back();
+    if (flag_at(value, "id_assigned", pointer)) motion.id.reset();
     if (value.contains("time_fields")) {
       motion.time_fields = strings_at(value, "time_fields", pointer);
     } else {
@@ -305,17 +350,20 @@ class JsonReader {
       const auto end = string_at(value, "end_time", pointer, false);
       if (start || end) motion.time_fields = {start.value_or("Assumed"), end.value_or("Assumed")};
     }
-    motion.actor = string_at(value, "actor", pointer, false).value_or("");
-    if (value.contains("success_rate")) {
-      const auto& rate = value["success_rate"];
+    // FGA's weighted FOON names them robot_type and weight_success.
+    motion.actor = string_at(value, value.contains("robot_type") ? "robot_type" : "actor", pointer, false).value_or("");
+    for (const char* key : {"weight_success", "success_rate"}) {
+      if (!value.contains(key)) continue;
+      const auto& rate = value[key];
       if (rate.is_number()) {
         motion.success_rate = rate.dump();
       } else if (rate.is_string()) {
         motion.success_rate = rate.get<std::string>();
       } else {
-        error(pointer + "/success_rate", "\"success_rate\" must be a number");
+        error(pointer + "/" + key, std::string("\"") + key + "\" must be a number");
         return std::nullopt;
       }
+      break;
     }
     return motion;
   }

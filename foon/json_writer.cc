@@ -2,6 +2,8 @@
 
 #include "foon/identity.h"
 #include "foon/label_check.h"
+#include "foon/text_util.h"
+#include "foon/vocabulary.h"
 #include "foon/writers.h"
 
 namespace foon {
@@ -10,39 +12,80 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json object_json(const ObjectNode& node) {
+/// Ids for the nodes that have none: FGA and FOON_view need one on every node.
+struct IdSource {
+  Vocabulary own;
+  Vocabulary* vocabulary;
+  long of(VocabularyKind kind, const std::string& label) { return vocabulary->assign(kind, label); }
+};
+
+// The object and motion of FGA's JSON (FOON_graph_analyser's _saveFOON_json, which the
+// lab's viewer reads too): ids everywhere, ingredients per object, "0"/"1" and
+// "True"/"False" as strings, times as start_time and end_time. What this toolchain keeps
+// beyond it goes in keys those tools do not read, so that the file reads back as it was:
+// each state's own ingredients, "id_assigned" and "in_motion_assigned" where the input had
+// no id or motion flag, the time fields as written, the marker.
+ordered_json object_json(const ObjectNode& node, IdSource& ids) {
   ordered_json object;
-  if (node.id) object["object_id"] = *node.id;
+  object["object_id"] = node.id ? *node.id : ids.of(VocabularyKind::object, node.label);
   object["object_label"] = node.label;
-  if (node.motion_flag) object["object_in_motion"] = *node.motion_flag;
-  if (!node.marker.empty()) object["marker"] = node.marker;
   ordered_json states = ordered_json::array();
+  std::vector<std::string> ingredients;
   for (const auto& state : node.states) {
     ordered_json s;
-    if (state.id) s["state_id"] = *state.id;
+    s["state_id"] = state.id ? *state.id : ids.of(VocabularyKind::state, state.label);
     s["state_label"] = state.label;
     if (state.related_object) s["relative_object"] = *state.related_object;
-    if (state.ingredients) s["ingredients"] = *state.ingredients;
+    if (state.ingredients) {
+      s["ingredients"] = *state.ingredients;
+      ingredients.insert(ingredients.end(), state.ingredients->begin(), state.ingredients->end());
+    }
     states.push_back(std::move(s));
   }
   object["object_states"] = std::move(states);
+  object["ingredients"] = ingredients;
+  object["object_in_motion"] = node.motion_flag.value_or(0) == 1 ? "1" : "0";
+  object["has_portions"] = "False";
+  if (!node.marker.empty()) object["marker"] = node.marker;
+  if (!node.id) object["id_assigned"] = true;
+  if (!node.motion_flag) object["in_motion_assigned"] = true;
   return object;
 }
 
-ordered_json motion_json(const MotionNode& node) {
+/// "<0:12,0:41>", "<0:12-0:41>", "0:12" "0:41", "<Assumed>": the start and the end.
+std::pair<std::string, std::string> start_and_end(const std::vector<std::string>& fields) {
+  if (fields.size() == 2) return {fields[0], fields[1]};
+  if (fields.size() != 1) return {"Assumed", "Assumed"};
+  std::string inside = fields[0];
+  if (!inside.empty() && inside.front() == '<') inside.erase(0, 1);
+  if (!inside.empty() && inside.back() == '>') inside.pop_back();
+  auto cut = inside.find(',');
+  if (cut == std::string::npos) cut = inside.find('-');
+  if (cut == std::string::npos) return {inside, inside};
+  return {inside.substr(0, cut), inside.substr(cut + 1)};
+}
+
+ordered_json motion_json(const MotionNode& node, IdSource& ids) {
   ordered_json motion;
-  if (node.id) motion["motion_id"] = *node.id;
-  motion["motion_label"] = node.label;
-  if (node.composite) motion["composite"] = true;
-  if (!node.time_fields.empty()) motion["time_fields"] = node.time_fields;
-  if (!node.actor.empty()) motion["actor"] = node.actor;
-  if (!node.success_rate.empty()) motion["success_rate"] = node.success_rate;
+  // FGA writes a composite unit's '*' as part of the label.
+  const std::string label = node.label + (node.composite ? "*" : "");
+  motion["motion_id"] = node.id ? *node.id : ids.of(VocabularyKind::motion, label);
+  motion["motion_label"] = label;
+  const auto [start, end] = start_and_end(node.time_fields);
+  motion["start_time"] = start;
+  motion["end_time"] = end;
+  if (!node.actor.empty()) motion["robot_type"] = node.actor;
+  if (!node.success_rate.empty()) motion["weight_success"] = node.success_rate;
+  if (node.time_fields.size() != 2) motion["time_fields"] = node.time_fields;
+  // A label that ends in '*' without being composite says so, or it would read as one.
+  if (!node.composite && node.label.size() > 1 && node.label.back() == '*') motion["composite"] = false;
+  if (!node.id) motion["id_assigned"] = true;
   return motion;
 }
 
-ordered_json side_json(const std::vector<ObjectNode>& nodes) {
+ordered_json side_json(const std::vector<ObjectNode>& nodes, IdSource& ids) {
   ordered_json side = ordered_json::array();
-  for (const auto& node : nodes) side.push_back(object_json(node));
+  for (const auto& node : nodes) side.push_back(object_json(node, ids));
   return side;
 }
 
@@ -70,12 +113,12 @@ void append_nested(std::string& out, const ordered_json& value, int indent, int 
   }
 }
 
-ordered_json unit_json(const FunctionalUnit& unit) {
+ordered_json unit_json(const FunctionalUnit& unit, IdSource& ids) {
   ordered_json entry;
+  entry["input_nodes"] = side_json(unit.inputs, ids);
+  entry["motion_node"] = motion_json(unit.motion, ids);
+  entry["output_nodes"] = side_json(unit.outputs, ids);
   if (!unit.comments_before.empty()) entry["comments_before"] = unit.comments_before;
-  entry["input_nodes"] = side_json(unit.inputs);
-  entry["motion_node"] = motion_json(unit.motion);
-  entry["output_nodes"] = side_json(unit.outputs);
   ordered_json sources = ordered_json::array();
   for (const auto& source : unit.sources) {
     sources.push_back({{"file", source.file}, {"line", source.line}, {"video", source.video}});
@@ -101,8 +144,10 @@ constexpr std::size_t chunk = 1 << 20;  // bytes sent to the sink at a time
 // Both writers dump one unit at a time, as a whole-document dump would lay it out: a
 // document of 10^6 units held as one JSON value would take several GiB.
 
-void write_json(const Foon& foon, const Sink& sink) {
+void write_json(const Foon& foon, const WriteOptions& options, const Sink& sink) {
   check_labels(foon);
+  IdSource ids;
+  ids.vocabulary = options.vocabulary ? options.vocabulary : &ids.own;
   constexpr int indent = 2;
   std::string out = "{\n";
   const auto member = [&](const char* key, const ordered_json& value, bool last) {
@@ -110,23 +155,26 @@ void write_json(const Foon& foon, const Sink& sink) {
     append_nested(out, value, indent, 1, false);
     out += last ? "\n" : ",\n";
   };
-  if (!foon.header_comments.empty()) member("header_comments", foon.header_comments, false);
   out += "  \"functional_units\": [";
   for (std::size_t i = 0; i < foon.unit_count(); ++i) {
     out += i == 0 ? "\n" : ",\n";
-    append_nested(out, unit_json(foon.unit(i)), indent, 2);
+    append_nested(out, unit_json(foon.unit(i), ids), indent, 2);
     if (out.size() >= chunk) {
       sink(out);
       out.clear();
     }
   }
   out += foon.unit_count() == 0 ? "]" : "\n  ]";
-  if (!foon.trailing_comments.empty()) {
-    out += ",\n";
-    member("trailing_comments", foon.trailing_comments, true);
-  } else {
-    out += "\n";
+  // FGA's list of the videos, from the "# Source:" comments; the comments themselves too.
+  std::vector<std::string> videos;
+  for (const auto& comment : foon.header_comments) {
+    const std::string_view text = trim(std::string_view(comment).substr(comment.empty() ? 0 : 1));
+    if (text.rfind("Source:", 0) == 0) videos.emplace_back(trim(text.substr(7)));
   }
+  out += ",\n";
+  member("source", videos, foon.header_comments.empty() && foon.trailing_comments.empty());
+  if (!foon.header_comments.empty()) member("header_comments", foon.header_comments, foon.trailing_comments.empty());
+  if (!foon.trailing_comments.empty()) member("trailing_comments", foon.trailing_comments, true);
   out += "}\n";
   sink(out);
 }
@@ -148,9 +196,9 @@ void write_json_lab(const Foon& foon, const Sink& sink) {
   sink(out);
 }
 
-std::string write_json(const Foon& foon) {
+std::string write_json(const Foon& foon, const WriteOptions& options) {
   std::string out;
-  write_json(foon, [&](std::string_view piece) { out += piece; });
+  write_json(foon, options, [&](std::string_view piece) { out += piece; });
   return out;
 }
 

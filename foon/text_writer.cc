@@ -201,7 +201,7 @@ std::string write_text(const Foon& foon, Format format, const WriteOptions& opti
 void write_foon(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink) {
   switch (format) {
     case Format::json:
-      return write_json(foon, sink);
+      return write_json(foon, options, sink);
     case Format::json_lab:
       return write_json_lab(foon, sink);
     case Format::dot:

@@ -12,7 +12,7 @@ namespace foon {
 
 struct WriteOptions {
   bool crlf = false;  ///< text formats: end lines with CR LF, as the lab's FOON-111 files do
-  /// lab format: where nodes without an id get theirs (labels not in it are added with new
+  /// lab format and JSON: where nodes without an id get theirs (labels not in it are added with new
   /// ids). Nodes that have an id keep it. When null, a fresh vocabulary is used.
   Vocabulary* vocabulary = nullptr;
 };
@@ -27,10 +27,10 @@ std::string write_foon(const Foon& foon, Format format, const WriteOptions& opti
 void write_foon(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink);
 
 std::string write_text(const Foon& foon, Format format, const WriteOptions& options);
-std::string write_json(const Foon& foon);
+std::string write_json(const Foon& foon, const WriteOptions& options = {});
 std::string write_json_lab(const Foon& foon);
 void write_text(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink);
-void write_json(const Foon& foon, const Sink& sink);
+void write_json(const Foon& foon, const WriteOptions& options, const Sink& sink);
 void write_json_lab(const Foon& foon, const Sink& sink);
 /// Object nodes as green circles (label and states), motion nodes as red boxes (motion and
 /// time), left to right, as in Fig. 2 of the FOON papers.

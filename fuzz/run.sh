@@ -31,7 +31,7 @@ seed kitchen "$root"/tests/golden/retrieve/*/kitchen.json "$root"/tests/golden/r
 # Pack seeds: the bad-input corpus's packs (binary, made by this toolchain, so made here).
 "$build/make_bad_packs" "$work/packs"
 seed pack "$work/packs"/pack/*
-targets="text_reader json_reader annotation kitchen pack"
+targets=${FUZZ_TARGETS:-"text_reader json_reader annotation kitchen pack"}  # FUZZ_TARGETS picks some
 for target in $targets; do
   seed "$target" "$root"/fuzz/corpus/"$target"/* "$root"/fuzz/regressions/"$target"/*
 done
@@ -55,4 +55,4 @@ for target in $targets; do
     echo "fuzz/corpus/$target: $before -> $(ls "$kept" | wc -l) inputs"
   fi
 done
-echo "5 fuzz targets ran $seconds s each: no crash, hang or leak"
+echo "fuzz targets ($targets) ran $seconds s each: no crash, hang or leak"

@@ -26,6 +26,7 @@ gtest_discover_tests(foon_unit_tests)
 add_executable(foon_dataset_tests
   dataset/annotate_dataset_test.cc
   dataset/dataset_support.cc
+  dataset/lab_formats_dataset_test.cc
   dataset/merge_dataset_test.cc
   dataset/read_dataset_test.cc
   dataset/retrieve_dataset_test.cc

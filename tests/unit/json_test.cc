@@ -133,3 +133,45 @@ TEST(JsonLocator, FindsValuesByPointerInLargeDocuments) {
 
 }  // namespace
 }  // namespace foon
+
+namespace foon {
+namespace {
+
+// FGA's JSON as FOON_graph_analyser writes it: strings for the flags, ingredients per
+// object, times as start and end, the videos in "source". It reads without a word.
+TEST(ReadJson, FgasShapeReadsWithoutAWarning) {
+  const std::string fga = R"({"functional_units": [{"input_nodes": [
+      {"object_id": 12, "object_label": "baking tray", "object_states": [{"state_id": 16, "state_label": "clean"}],
+       "ingredients": [], "object_in_motion": "0", "has_portions": "False"}],
+    "motion_node": {"motion_id": 82, "motion_label": "spread*", "start_time": "0:25", "end_time": "0:27"},
+    "output_nodes": [
+      {"object_id": 12, "object_label": "baking tray", "object_states": [{"state_id": 57, "state_label": "greased"}],
+       "ingredients": ["butter"], "object_in_motion": "1", "has_portions": "False"}]}],
+   "source": ["https://example.org/muffins"]})";
+  const ReadResult result = read_json(fga, "fga.json");
+  EXPECT_TRUE(result.diagnostics.empty()) << result.diagnostics.front().message;
+  EXPECT_EQ(write_foon(result.foon, Format::lab),
+            "# Source:\thttps://example.org/muffins\n//\nO12\tbaking tray\t0\nS16\tclean\nM82\tspread*\t0:25\t0:27\n"
+            "O12\tbaking tray\t1\nS57\tgreased\t{butter}\n//\n");
+}
+
+// Our JSON has FGA's shape, and what FGA's lacks is in keys of its own: it reads back as
+// it was, ids and motion flags that the input did not have included.
+TEST(WriteJson, HasFgasShapeAndReadsBackWithNothingMadeUp) {
+  const std::string text =
+      "# Source:\thttps://example.org/a\n//\nO\tonion\nS\tchopped\nS\tin\t[bowl]\n"
+      "M\tpour*\nO\tbowl\nS\tcontains\t{onion}\n//\n";
+  const ReadResult read = read_text(text, "a.txt");
+  const std::string json = write_json(read.foon);
+  EXPECT_NE(json.find(R"("object_in_motion": "0")"), std::string::npos);
+  EXPECT_NE(json.find(R"("motion_label": "pour*")"), std::string::npos);
+  EXPECT_NE(json.find(R"("source": [)"), std::string::npos);
+  const ReadResult again = read_json(json, "a.json");
+  EXPECT_TRUE(again.diagnostics.empty());
+  EXPECT_EQ(write_foon(again.foon, Format::idless), text);
+  EXPECT_FALSE(again.foon.unit(0).inputs[0].id);
+  EXPECT_FALSE(again.foon.unit(0).inputs[0].motion_flag);
+}
+
+}  // namespace
+}  // namespace foon
