@@ -112,15 +112,15 @@ class Reader {
     return !fault;
   }
 
-  /// An ingredient or a related object: blank is allowed, with a warning, because FOON text
-  /// holds a few ("{salt,,pepper}", "on\t[]") and importing must not lose them.
+  /// An ingredient or a related object: a blank one is a warning, and not kept (callers
+  /// leave it out), as FOON text's "{salt,,pepper}" and "on\t[]" are: no label is empty.
   std::optional<std::string> name_or_blank(const YamlNode& node, const std::string& what) {
     if (!node.is_scalar()) {
       error(node, what + " must be a word or words, not " + describe_kind(node));
       return std::nullopt;
     }
     if (!fits_a_field(node, what)) return std::nullopt;
-    if (trim(node.scalar).empty()) report(node, Severity::warning, what + " is blank");
+    if (trim(node.scalar).empty()) report(node, Severity::warning, what + " is blank and not kept");
     return node.scalar;
   }
 
@@ -329,7 +329,7 @@ class Reader {
                  value.pairs.front().first.scalar == "object") {
         const auto related = name_or_blank(value.pairs.front().second, "the object of '" + state.label + "'");
         if (!related) return;
-        state.related_object = *related;
+        if (!trim(*related).empty()) state.related_object = *related;
       } else {
         error(value, "the value of '" + state.label +
                          "' must be an object, a list of ingredients, "
@@ -349,7 +349,7 @@ class Reader {
       }
       const auto related = name_or_blank(value, "the object of '" + state.label + "'");
       if (!related) return;
-      state.related_object = *related;
+      if (!trim(*related).empty()) state.related_object = *related;
     }
     check_vocabulary(VocabularyKind::state, state.label, pair.first);
     object.states.push_back(std::move(state));
@@ -362,7 +362,8 @@ class Reader {
     }
     std::vector<std::string> ingredients;
     for (const auto& item : list.items) {
-      if (auto ingredient = name_or_blank(item, "an ingredient")) ingredients.push_back(*ingredient);
+      const auto ingredient = name_or_blank(item, "an ingredient");
+      if (ingredient && !trim(*ingredient).empty()) ingredients.push_back(*ingredient);
     }
     state.ingredients = std::move(ingredients);
     return true;

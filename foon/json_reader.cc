@@ -133,6 +133,21 @@ class JsonReader {
     return object[key].get<long>();
   }
 
+  /// A list of ingredients, without the empty ones ("{salt,,pepper}" in FOON text, "" in
+  /// FGA's JSON), each a warning: no label is empty.
+  std::vector<std::string> ingredients_at(const json& object, const std::string& pointer) {
+    std::vector<std::string> kept;
+    const auto list = strings_at(object, "ingredients", pointer);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (trim(list[i]).empty()) {
+        warn(pointer + "/ingredients/" + std::to_string(i), "empty ingredient is not kept");
+      } else {
+        kept.push_back(list[i]);
+      }
+    }
+    return kept;
+  }
+
   /// A true-or-false key of this toolchain's own; false when absent.
   bool flag_at(const json& object, const char* key, const std::string& pointer) {
     if (!object.contains(key)) return false;
@@ -309,7 +324,11 @@ class JsonReader {
         state.label = *state_label;
         state.id = id_at(states[i], "state_id", at);
         state.related_object = string_at(states[i], "relative_object", at, false);
-        if (states[i].contains("ingredients")) state.ingredients = strings_at(states[i], "ingredients", at);
+        if (state.related_object && trim(*state.related_object).empty()) {
+          warn(at + "/relative_object", "empty related object is not kept");
+          state.related_object.reset();
+        }
+        if (states[i].contains("ingredients")) state.ingredients = ingredients_at(states[i], at);
         object.states.push_back(std::move(state));
       }
     }
@@ -317,8 +336,7 @@ class JsonReader {
     // writes each state's own as well, and then they are the ones read).
     const bool per_state = std::any_of(object.states.begin(), object.states.end(),
                                        [](const State& state) { return state.ingredients.has_value(); });
-    if (value.contains("ingredients") && !per_state)
-      attach_ingredients(object, strings_at(value, "ingredients", pointer));
+    if (value.contains("ingredients") && !per_state) attach_ingredients(object, ingredients_at(value, pointer));
     if (flag_at(value, "id_assigned", pointer)) {  // the input had no ids: ours were made up
       object.id.reset();
       for (auto& state : object.states) state.id.reset();

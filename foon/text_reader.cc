@@ -281,7 +281,12 @@ class TextReader {
           error(number, column, "unclosed '[' in related object '" + std::string(extra) + "'");
           return;
         }
-        state.related = intern(extra.substr(1, extra.size() - 2));
+        const std::string_view related = extra.substr(1, extra.size() - 2);
+        if (trim(related).empty()) {  // "on\t[]" (0005): no object, and no empty label
+          warn(number, column, "empty related object '" + std::string(extra) + "' is not kept");
+        } else {
+          state.related = intern(related);
+        }
       } else if (extra.front() == '{') {
         if (extra.back() != '}' || extra.size() < 2) {
           error(number, column, "unclosed '{' in ingredients '" + std::string(extra) + "'");
@@ -291,10 +296,15 @@ class TextReader {
         state.ingredients_begin = static_cast<std::uint32_t>(node_.ingredients.size());
         if (!inside.empty()) {
           std::size_t start = 0;
-          while (true) {  // split on ',', nothing trimmed: "a,,b" is three ingredients
+          while (true) {  // split on ',', nothing trimmed (" peanut butter" stays as written)
             const auto comma = inside.find(',', start);
-            node_.ingredients.push_back(
-                intern(inside.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+            const std::string_view ingredient =
+                inside.substr(start, comma == std::string_view::npos ? comma : comma - start);
+            if (trim(ingredient).empty()) {  // "{salt,,pepper}", "{...,whipped cream,}" (0071, 0083)
+              warn(number, column + 1 + start, "empty ingredient in '" + std::string(extra) + "' is not kept");
+            } else {
+              node_.ingredients.push_back(intern(ingredient));
+            }
             if (comma == std::string_view::npos) break;
             start = comma + 1;
           }

@@ -222,9 +222,13 @@ int run(const Arguments& arguments) {
     return foon::exit_code::bad_input;
   }
 
-  // Only lab output and --write-index need ids; computing them costs a pass over every label.
-  const bool needs_ids = std::count(arguments.formats.begin(), arguments.formats.end(), foon::Format::lab) > 0 ||
-                         !arguments.write_index_folder.empty();
+  // Only lab output, JSON (FGA's shape has an id on every node) and --write-index need ids;
+  // computing them costs a pass over every label.
+  const auto writes = [&](foon::Format format) {
+    return std::count(arguments.formats.begin(), arguments.formats.end(), format) > 0;
+  };
+  const bool needs_ids =
+      writes(foon::Format::lab) || writes(foon::Format::json) || !arguments.write_index_folder.empty();
   foon::Vocabulary vocabulary = needs_ids ? foon::merge::vocabulary_of(merged, options.index) : foon::Vocabulary{};
   foon::WriteOptions write_options;
   write_options.vocabulary = &vocabulary;

@@ -5,6 +5,8 @@
 
 #include "dataset_support.h"
 #include "foon/formats.h"
+#include "foon/text_util.h"
+#include "foon/vocabulary.h"
 #include "foon/writers.h"
 #include "merger/merge.h"
 
@@ -39,7 +41,10 @@ TEST(LabFormats, FgasJsonReadsAsFgasTextOfTheSameFoon) {
   REQUIRE_DATASET();
   const ReadResult json = read_file(fga("universal-FOON-111.json"));
   const ReadResult text = read_file(fga("universal-FOON-111.txt"));
-  EXPECT_TRUE(json.diagnostics.empty()) << json.diagnostics.front().message;
+  // Its only warnings: the 5 empty ingredients that the lab's trailing commas left
+  // ("{...,whipped cream,}"), which are not kept, as in FOON text.
+  ASSERT_EQ(json.diagnostics.size(), 5u);
+  for (const auto& diagnostic : json.diagnostics) EXPECT_EQ(diagnostic.message, "empty ingredient is not kept");
   ASSERT_EQ(json.foon.unit_count(), 2211u);
   ASSERT_EQ(text.foon.unit_count(), 2211u);
   std::size_t dropped = 0, dropped_related = 0;
@@ -108,6 +113,31 @@ TEST(LabFormats, OurJsonHasFgasShapeAndReadsBackAsTheLabMerge) {
     ASSERT_TRUE(again.foon.unit(i).same_content(merged.foon.unit(i))) << "unit " << i;
     ASSERT_EQ(again.foon.unit(i).sources.size(), merged.foon.unit(i).sources.size());
   }
+}
+
+}  // namespace
+}  // namespace foon
+
+namespace foon {
+namespace {
+
+// The index files (--write-index) of the lab's 111 files hold no empty label: "S on []"
+// (0005) and the trailing commas of 0071 and 0083 are not kept.
+TEST(LabFormats, TheIndexOfTheLabFilesHoldsNoEmptyLabel) {
+  REQUIRE_DATASET();
+  const merge::MergeResult merged = merge::merge_files(files_in("foon-lab/foon_api-FOON-111", ".txt"), {});
+  Vocabulary vocabulary = merge::vocabulary_of(merged, {});
+  WriteOptions options;
+  options.vocabulary = &vocabulary;
+  (void)write_foon(merged.foon, Format::lab, options);
+  std::size_t entries = 0;
+  for (const auto kind : {VocabularyKind::object, VocabularyKind::state, VocabularyKind::motion}) {
+    for (const auto& entry : vocabulary.entries(kind)) {
+      EXPECT_FALSE(trim(entry.label).empty()) << vocabulary_kind_name(kind) << " " << entry.id;
+      ++entries;
+    }
+  }
+  EXPECT_GT(entries, 700u);
 }
 
 }  // namespace

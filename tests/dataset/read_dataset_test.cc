@@ -46,8 +46,9 @@ TEST(PublicData, EveryFoonFileReadsWithoutAnError) {
     warnings += count_warnings(result.diagnostics);
     EXPECT_FALSE(result.foon.unit_count() == 0) << file;
   }
-  // The quirks of the data, each read and warned about: see ReadText.IncompleteUnitsAreWarnedAbout.
-  EXPECT_EQ(warnings, 14u);
+  // The quirks of the data, each read and warned about: see ReadText.IncompleteUnitsAreWarnedAbout;
+  // and 6 empty related objects or ingredients ("on\t[]" in 0005, trailing commas in 0071), not kept.
+  EXPECT_EQ(warnings, 20u);
 }
 
 TEST(PublicData, TheDialectOfEachFolderIsDetected) {
@@ -157,12 +158,14 @@ std::vector<std::string> files_not_written_back(const std::string& folder, bool 
 }
 
 // Only the files with a malformed unit (see EveryFoonFileReadsWithoutAnError), a doubled
-// "//" (0014) or a trailing tab (0064) differ.
+// "//" (0014), a trailing tab (0064) or an empty related object or ingredient, which is not
+// kept (0005, 0071), differ.
 TEST(PublicData, TheSubgraphFilesWriteBackByteForByte) {
   REQUIRE_DATASET();
-  EXPECT_EQ(files_not_written_back("foon-lab/foon_api-FOON-111", /*crlf=*/true),
-            (std::vector<std::string>{"0014-grilled_shrimp.txt", "0083-pastel-fried_savory_pastry.txt",
-                                      "ACT-0054-lentil_kofta-2.txt"}));
+  EXPECT_EQ(
+      files_not_written_back("foon-lab/foon_api-FOON-111", /*crlf=*/true),
+      (std::vector<std::string>{"0005-chipotle-bean_sandwich.txt", "0014-grilled_shrimp.txt", "0071-banana_pudding.txt",
+                                "0083-pastel-fried_savory_pastry.txt", "ACT-0054-lentil_kofta-2.txt"}));
   EXPECT_EQ(files_not_written_back("foon-lab/task-tree-generation/subgraphs/TXT", /*crlf=*/false),
             (std::vector<std::string>{"0032-cheeseburger.txt", "0064-goat_cheese_frittata-mahalo.txt",
                                       "0083-pastel-fried_savory_pastry.txt", "ACT-0054-lentil_kofta-2.txt"}));

@@ -231,3 +231,36 @@ TEST(LabelRule, TheTextWriterRefusesWhatFoonTextCannotHold) {
 
 }  // namespace
 }  // namespace foon
+
+namespace foon {
+namespace {
+
+// No label is empty: an empty related object or ingredient is a warning where it stands
+// and is not kept, in FOON text, JSON and annotations alike.
+TEST(EmptyLabels, AnEmptyRelatedObjectOrIngredientIsAWarningAndNotKept) {
+  const auto text =
+      read_text("//\nO\tbowl\t1\nS\ton\t[]\nS\tcontains\t{salt,,pepper,}\nM\tmix\nO\tbowl\t0\n//\n", "e.txt");
+  EXPECT_EQ(testing::messages(text),
+            (std::vector<std::string>{"test: warning: e.txt:3:6: empty related object '[]' is not kept",
+                                      "test: warning: e.txt:4:18: empty ingredient in '{salt,,pepper,}' is not kept",
+                                      "test: warning: e.txt:4:26: empty ingredient in '{salt,,pepper,}' is not kept"}));
+  EXPECT_EQ(write_foon(text.foon, Format::idless),
+            "//\nO\tbowl\t1\nS\ton\nS\tcontains\t{salt,pepper}\nM\tmix\nO\tbowl\t0\n//\n");
+  const auto json = read_json(
+      R"({"functional_units": [{"input_nodes": [{"object_label": "bowl", "object_states": [{"state_label": "on", "relative_object": ""}], "ingredients": ["salt", ""]}], "motion_node": {"motion_label": "mix"}, "output_nodes": [{"object_label": "bowl"}]}]})",
+      "e.json");
+  EXPECT_EQ(testing::messages(json),
+            (std::vector<std::string>{"test: warning: e.json:1:124: empty related object is not kept",
+                                      "test: warning: e.json:1:154: empty ingredient is not kept"}));
+  const auto annotation = annotate::read_annotation(
+      "video:\n  id: v\nunits:\n  - motion: mix\n    inputs:\n      - object: bowl\n        states: [{on: \"\"}, "
+      "{contains: [salt, \" \"]}]\n    outputs:\n      - object: bowl\n",
+      "e.yaml");
+  ASSERT_TRUE(annotation.annotation);
+  EXPECT_EQ(testing::messages(annotation.diagnostics),
+            (std::vector<std::string>{"test: warning: e.yaml:7:23: the object of 'on' is blank and not kept",
+                                      "test: warning: e.yaml:7:46: an ingredient is blank and not kept"}));
+}
+
+}  // namespace
+}  // namespace foon

@@ -19,8 +19,8 @@ constexpr const char* tea =
     "O1\twater\t0\nS2\tcold\nS3\tin\t[kettle]\nO4\tstove\t0\nS5\ton\nM6\tboil*\t0:01\t0:05\trobot\t0.5\n"
     "O1\twater\t0\t!\nS7\thot\nS3\tin\t[kettle]\n//\n"
     "# a comment before the second unit\n"
-    "O1\twater\t0\nS7\thot\nS3\tin\t[kettle]\nO8\tcup\t1\nS9\tcontains\t{tea bag, sugar,}\nM10\tpour\t<Assumed>\n"
-    "O11\ttea\t0\nS12\tbrewed\nS3\tin\t[cup]\nS13\ton\t[]\n//\n"
+    "O1\twater\t0\nS7\thot\nS3\tin\t[kettle]\nO8\tcup\t1\nS9\tcontains\t{tea bag, sugar}\nM10\tpour\t<Assumed>\n"
+    "O11\ttea\t0\nS12\tbrewed\nS3\tin\t[cup]\nS13\ton\t[saucer]\n//\n"
     "# the end\n";
 
 std::string pack_of(const Foon& foon) {
@@ -76,8 +76,8 @@ TEST(Pack, TheIndexIsUsedAsStoredInItsModelAndMadeAgainInAnother) {
   const AssignmentObject hot_water{"water", {"hot"}, {}, "kettle"};
   ASSERT_TRUE(packed.foon.find_object(hot_water));
   EXPECT_EQ(packed.foon.find_object(hot_water), read.foon.find_object(hot_water));
-  // "on []" is the tea's last relation: its container is "" in the assignment's model.
-  EXPECT_TRUE(packed.foon.find_object(AssignmentObject{"tea", {"brewed"}, {}, ""}));
+  // "on [saucer]" is the tea's last relation: its container in the assignment's model.
+  EXPECT_TRUE(packed.foon.find_object(AssignmentObject{"tea", {"brewed"}, {}, "saucer"}));
   EXPECT_FALSE(packed.foon.find_object(AssignmentObject{"tea", {"brewed"}, {}, "cup"}));
 }
 
