@@ -28,15 +28,18 @@ std::string shown(std::string_view label, bool tabs_allowed) {
   return out + std::string(label);
 }
 
+/// Thrown inside label_fault at the first fault, with what it is.
+struct Fault {
+  std::string what;
+};
+
 void check(std::string_view label, bool tabs_allowed) {
   if (const auto why = field_fault(label, tabs_allowed)) {
-    throw WriteError("cannot write the label \"" + shown(label, tabs_allowed) + "\": it " + *why);
+    throw Fault{"the label \"" + shown(label, tabs_allowed) + "\": it " + *why};
   }
 }
 
-}  // namespace
-
-void check_labels(const Foon& foon) {
+void check_all(const Foon& foon) {
   // Every string the FOON holds, as a comment may (tabs allowed) ...
   const LabelTable& labels = foon.labels();
   for (LabelId id = 0; id < labels.size(); ++id) check(labels[id], true);
@@ -45,8 +48,10 @@ void check_labels(const Foon& foon) {
   // ... and then the fields of nodes, which are separated by tabs in a text line; an
   // object, a state and a motion have a label that is not blank.
   const auto named = [&](LabelId id, const char* what) {
-    if (id == no_label || trim(foon.text(id)).empty())
-      throw WriteError(std::string("cannot write ") + what + " without a label");
+    if (id == no_label || trim(foon.text(id)).empty()) throw Fault{std::string(what) + " without a label"};
+  };
+  const auto not_empty = [&](LabelId id, const char* what) {
+    if (id != no_label && trim(foon.text(id)).empty()) throw Fault{std::string("an empty ") + what};
   };
   const auto no_tab = [&](LabelId id) {
     if (id != no_label && foon.text(id).find('\t') != std::string_view::npos) check(foon.text(id), false);
@@ -59,8 +64,12 @@ void check_labels(const Foon& foon) {
     for (const StateRecord& state : foon.states(node)) {
       named(state.label, "a state");
       no_tab(state.label);
+      not_empty(state.related, "related object");
       no_tab(state.related);
-      for (const LabelId ingredient : foon.ingredients(state)) no_tab(ingredient);
+      for (const LabelId ingredient : foon.ingredients(state)) {
+        not_empty(ingredient, "ingredient");
+        no_tab(ingredient);
+      }
     }
   }
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
@@ -71,6 +80,21 @@ void check_labels(const Foon& foon) {
     no_tab(motion.actor);
     no_tab(motion.success_rate);
   }
+}
+
+}  // namespace
+
+std::optional<std::string> label_fault(const Foon& foon) {
+  try {
+    check_all(foon);
+  } catch (const Fault& fault) {
+    return fault.what;
+  }
+  return std::nullopt;
+}
+
+void check_labels(const Foon& foon) {
+  if (const auto fault = label_fault(foon)) throw WriteError("cannot write " + *fault);
 }
 
 void check_composite_markers(const Foon& foon, const std::string& in) {

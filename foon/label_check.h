@@ -3,12 +3,19 @@
 /// holds what a reader refuses. A FOON read by this toolchain always passes; one built by
 /// a program (through add_unit) may not.
 
+#include <optional>
+#include <string>
+
 #include "foon/graph.h"
 
 namespace foon {
 
-/// Throws WriteError naming the first label the rule refuses, and why. Comments may hold
-/// tabs; no other label may.
+/// The first label the rule refuses, and why ("the label \"kni<U+0085>fe\": it holds the
+/// control character U+0085 (NEL) at character 4, ..."; "an object without a label";
+/// "an empty ingredient"), or nullopt. Comments may hold tabs; no other label may. The
+/// pack reader asks it of what it maps.
+std::optional<std::string> label_fault(const Foon& foon);
+/// Throws WriteError with label_fault's answer: "cannot write ...".
 void check_labels(const Foon& foon);
 
 /// Throws WriteError for a motion that FOON text and annotations, where a '*' ending a

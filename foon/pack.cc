@@ -397,6 +397,9 @@ class Pack {
       for (const SourceRecord& source : f.sources_) {
         if (!label_ok(source.file) || !label_ok(source.video)) return error("a source is out of bounds");
       }
+      // Every index is in bounds: what the labels say is checked by the rule every reader and
+      // writer keeps (a blank object label, say, which no text could have given).
+      if (const auto fault = label_fault(f)) return error("it holds " + *fault);
       return true;
     }
 

@@ -152,7 +152,7 @@ TEST(Pack, TheFuzzersFindingsReadBackOrAreRefused) {
     EXPECT_EQ(count_errors(second.diagnostics), 0u) << entry.path() << ": " << second.diagnostics.at(0).message;
     EXPECT_EQ(write_foon(second.foon, Format::lab), write_foon(first.foon, Format::lab)) << entry.path();
   }
-  EXPECT_EQ(cases, 3u);
+  EXPECT_EQ(cases, 4u);
 }
 
 TEST(Pack, AMergeWithUnusedNodesPacksAndReadsBack) {
