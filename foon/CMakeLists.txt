@@ -20,6 +20,7 @@ add_library(foon STATIC
   search/problem.cc
   search/hitting_set.cc
   search/minimal_tree.cc
+  search/pddl.cc
   search/search.cc
   search/task_tree.cc
   text_reader.cc

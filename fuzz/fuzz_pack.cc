@@ -1,6 +1,8 @@
 // libFuzzer target: the pack reader. The input's checksum is made right before it is
 // read (a fuzzer cannot find one by chance), so that the checks behind it are what is
-// fuzzed. Invariant: a pack that reads writes back as a pack that reads as the same FOON.
+// fuzzed. Invariant: a pack that reads writes back as a pack that reads as the same FOON
+// (compared as JSON, which holds whatever a pack does; FOON text may refuse some of it,
+// a ',' inside an ingredient say, with a WriteError).
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -20,12 +22,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)first.foon.consumers(object);
     (void)first.foon.object(object);
   }
-  const std::string text = foon::write_foon(first.foon, foon::Format::lab);
+  const std::string text = foon::write_foon(first.foon, foon::Format::json);
+  try {
+    (void)foon::write_foon(first.foon, foon::Format::lab);
+  } catch (const foon::WriteError&) {
+  }
   std::string again;
   foon::write_pack(first.foon, [&](std::string_view piece) { again += piece; });
   const foon::ReadResult second =
       foon::read_pack(foon::FileBytes::from_string(again), "again.foonpack", foon::ObjectModel::assignment);
-  if (foon::count_errors(second.diagnostics) > 0 || foon::write_foon(second.foon, foon::Format::lab) != text)
+  if (foon::count_errors(second.diagnostics) > 0 || foon::write_foon(second.foon, foon::Format::json) != text)
     std::abort();
   return 0;
 }

@@ -17,6 +17,7 @@
 #include "foon/cli.h"
 #include "foon/formats.h"
 #include "foon/kitchen.h"
+#include "foon/search/pddl.h"
 #include "foon/text_util.h"
 #include "retriever/report.h"
 
@@ -58,7 +59,12 @@ Searches:
 
 Outputs:
   -o, --output DIR     write output_<METHOD>_<goal>.<ext> files there (else: standard output)
-  --format F           text (the course's task-tree files; default), json, plan, dot
+  --format F           text (the course's task-tree files; default), json, plan, dot, pddl
+                       (a domain and a problem for classical planners: _domain.pddl and
+                       _problem.pddl files)
+  --pddl-form F        pddl: foon (default; one is_available fact per object, the form
+                       that replicates retrieval) or ocp (object-centred predicates)
+  --pddl-scope S       pddl: tree (default; the task tree's units) or foon (every unit)
   --order O            text: reference (default; as the course prints them) or execution
   --render png|svg     with --format dot and -o: also run Graphviz's dot on each file
   --summary            print the table of units per goal and method
@@ -82,6 +88,8 @@ struct Arguments {
   std::string format = "text";
   foon::retrieve::Order order = foon::retrieve::Order::reference;
   std::string render;
+  foon::search::PddlForm pddl_form = foon::search::PddlForm::foon;
+  bool pddl_whole_foon = false;
   bool summary = false;
   bool paper = false;
   bool quiet = false;
@@ -186,9 +194,19 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
     } else if (word == "--format") {
       arguments.format = value();
       if (arguments.format != "text" && arguments.format != "json" && arguments.format != "plan" &&
-          arguments.format != "dot") {
-        throw foon::UsageError{"unknown format '" + arguments.format + "'; expected text, json, plan or dot"};
+          arguments.format != "dot" && arguments.format != "pddl") {
+        throw foon::UsageError{"unknown format '" + arguments.format + "'; expected text, json, plan, dot or pddl"};
       }
+    } else if (word == "--pddl-form") {
+      const std::string form = value();
+      if (form != "foon" && form != "ocp")
+        throw foon::UsageError{"unknown PDDL form '" + form + "'; expected foon or ocp"};
+      arguments.pddl_form = form == "foon" ? foon::search::PddlForm::foon : foon::search::PddlForm::ocp;
+    } else if (word == "--pddl-scope") {
+      const std::string scope = value();
+      if (scope != "tree" && scope != "foon")
+        throw foon::UsageError{"unknown PDDL scope '" + scope + "'; expected tree or foon"};
+      arguments.pddl_whole_foon = scope == "foon";
     } else if (word == "--order") {
       const std::string order = value();
       if (order == "reference") {
@@ -321,17 +339,31 @@ int run(const Arguments& arguments) {
     }
     // No tree, nothing to write (the verdict above says why); an empty tree is written.
     if (answer.result.outcome != foon::search::SearchResult::Outcome::found) continue;
+    std::string upper = name;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    const std::string stem = arguments.output_folder + "/output_" + upper + "_" + file_name_part(goal_label);
+    if (arguments.format == "pddl") {
+      std::vector<std::size_t> units = answer.check.executable ? answer.check.execution_order : answer.result.units;
+      if (arguments.pddl_whole_foon) {
+        units.resize(problem.foon().unit_count());
+        for (std::size_t unit = 0; unit < units.size(); ++unit) units[unit] = unit;
+      }
+      const auto pddl = foon::search::write_pddl(problem, *answer.goal->object, units, arguments.pddl_form, goal_label);
+      if (arguments.output_folder.empty()) {
+        std::cout << "; " << name << ": " << goal_label << ": domain\n" << pddl.domain << "; problem\n" << pddl.problem;
+      } else {
+        files.emplace_back(stem + "_domain.pddl", pddl.domain);
+        files.emplace_back(stem + "_problem.pddl", pddl.problem);
+      }
+      continue;
+    }
     const std::string text = render(problem, answer, arguments);
     if (arguments.output_folder.empty()) {
       if (arguments.format == "text") std::cout << "# " << name << ": " << goal_label << "\n";
       std::cout << text;
       continue;
     }
-    std::string upper = name;
-    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    const std::string path =
-        arguments.output_folder + "/output_" + upper + "_" + file_name_part(goal_label) + extension(arguments.format);
-    files.emplace_back(path, text);
+    files.emplace_back(stem + extension(arguments.format), text);
   }
   foon::write_files_atomically(files);
   if (!arguments.render.empty()) {

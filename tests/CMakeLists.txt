@@ -5,6 +5,7 @@ add_executable(foon_unit_tests
   unit/atomic_file_test.cc
   unit/graph_test.cc
   unit/pack_test.cc
+  unit/pddl_test.cc
   unit/identity_test.cc
   unit/json_test.cc
   unit/label_round_trip_test.cc
@@ -28,6 +29,7 @@ add_executable(foon_dataset_tests
   dataset/dataset_support.cc
   dataset/lab_formats_dataset_test.cc
   dataset/merge_dataset_test.cc
+  dataset/pddl_dataset_test.cc
   dataset/read_dataset_test.cc
   dataset/retrieve_dataset_test.cc
 )

@@ -150,9 +150,9 @@ TEST(Pack, TheFuzzersFindingsReadBackOrAreRefused) {
     if (count_errors(first.diagnostics) > 0) continue;
     const ReadResult second = unpack(pack_of(first.foon), ObjectModel::assignment);
     EXPECT_EQ(count_errors(second.diagnostics), 0u) << entry.path() << ": " << second.diagnostics.at(0).message;
-    EXPECT_EQ(write_foon(second.foon, Format::lab), write_foon(first.foon, Format::lab)) << entry.path();
+    EXPECT_EQ(write_foon(second.foon, Format::json), write_foon(first.foon, Format::json)) << entry.path();
   }
-  EXPECT_EQ(cases, 4u);
+  EXPECT_EQ(cases, 5u);
 }
 
 TEST(Pack, AMergeWithUnusedNodesPacksAndReadsBack) {

@@ -1,0 +1,239 @@
+#include "foon/search/pddl.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "foon/identity.h"
+#include "foon/text_util.h"
+
+namespace foon::search {
+
+namespace {
+
+const std::set<std::string> physical_states = {"whole", "diced",  "chopped", "sliced",
+                                               "mixed", "ground", "juiced",  "spread"};
+
+/// Printable ASCII for a comment: anything else is a '?'.
+std::string comment_text(std::string_view text) {
+  std::string out;
+  for (const char c : text) out += c >= 0x20 && c < 0x7F ? c : '?';
+  return out;
+}
+
+/// An object in the retrieval's model, as words: label, states, ingredients, container.
+std::string object_words(const ObjectNode& node) {
+  const AssignmentObject object = to_assignment_object(node);
+  std::string words = object.label;
+  for (const auto& state : object.states) words += " " + state;
+  for (const auto& ingredient : object.ingredients) words += " " + ingredient;
+  if (object.container) words += " in " + *object.container;
+  return words;
+}
+
+/// A name that starts with a letter, as PDDL wants.
+std::string starting_with_a_letter(std::string name, const char* prefix) {
+  if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z')) name = prefix + name;
+  return name;
+}
+
+/// The atoms of one side of a domain: "(is_available onion_3)", in order, each once.
+class Atoms {
+ public:
+  void add(std::string atom) {
+    if (seen_.insert(atom).second) list_.push_back(std::move(atom));
+  }
+  bool has(const std::string& atom) const { return seen_.count(atom) > 0; }
+  const std::vector<std::string>& list() const { return list_; }
+
+ private:
+  std::set<std::string> seen_;
+  std::vector<std::string> list_;
+};
+
+/// What a form says of objects: the constants it declares and the atoms of an object.
+class Form {
+ public:
+  Form(const Problem& problem, PddlForm form) : problem_(problem), form_(form) {
+    if (form_ == PddlForm::ocp) {
+      constant("air");
+      constant("table");
+    }
+  }
+
+  /// The atoms true of object i; its constants are declared.
+  std::vector<std::string> atoms(std::size_t object) {
+    if (form_ == PddlForm::foon) return {"(is_available " + object_constant(object) + ")"};
+    const ObjectNode node = problem_.foon().object(object);
+    const std::string self = label_constant(node.label);
+    std::vector<std::string> out;
+    bool placed = false;
+    for (const auto& state : node.states) {
+      if (state.related_object) {
+        const std::string& relation = state.label;
+        const std::string other =
+            to_lower(*state.related_object) == "nothing" ? "air" : label_constant(*state.related_object);
+        if (relation == "in") {
+          out.push_back("(in " + other + " " + self + ")");
+          placed = true;
+        } else if (relation == "on") {
+          out.push_back("(on " + other + " " + self + ")");
+          out.push_back("(under " + self + " " + other + ")");
+          placed = true;
+        } else if (relation == "under") {
+          out.push_back("(under " + self + " " + other + ")");
+          placed = true;
+        }
+      } else if (physical_states.count(state.label)) {
+        out.push_back("(is-" + state.label + " " + self + ")");
+      }
+    }
+    if (!placed) {
+      out.push_back("(on table " + self + ")");
+      out.push_back("(under " + self + " table)");
+    }
+    return out;
+  }
+
+  const std::vector<std::string>& constants() const { return constants_; }
+
+ private:
+  std::string constant(std::string name) {
+    constants_.push_back(name);
+    return name;
+  }
+
+  std::string object_constant(std::size_t object) {
+    if (const auto found = object_names_.find(object); found != object_names_.end()) return found->second;
+    const std::string name = starting_with_a_letter(pddl_name(object_words(problem_.foon().object(object))), "o_") +
+                             "_" + std::to_string(object);
+    object_names_.emplace(object, name);
+    return constant(name);
+  }
+
+  /// One constant per label; two labels that give the same name get distinct ones.
+  std::string label_constant(const std::string& label) {
+    if (const auto found = label_names_.find(label); found != label_names_.end()) return found->second;
+    std::string base = starting_with_a_letter(pddl_name(label), "o_");
+    std::string name = base;
+    for (int n = 2; taken_.count(name) || name == "air" || name == "table"; ++n) {
+      if (name == "air" || name == "table") break;  // the label "table" is FOON's table
+      name = base + "_" + std::to_string(n);
+    }
+    label_names_.emplace(label, name);
+    if (!taken_.insert(name).second || name == "air" || name == "table") return name;
+    return constant(name);
+  }
+
+  const Problem& problem_;
+  PddlForm form_;
+  std::vector<std::string> constants_;
+  std::map<std::size_t, std::string> object_names_;
+  std::map<std::string, std::string> label_names_;
+  std::set<std::string> taken_;
+};
+
+void write_atoms(std::string& out, const std::vector<std::string>& atoms, const char* margin) {
+  for (const auto& atom : atoms) out += std::string(margin) + atom + "\n";
+}
+
+}  // namespace
+
+std::string pddl_name(std::string_view label) {
+  std::string name;
+  bool gap = false;
+  for (const char c : label) {
+    const char lower = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+    if ((lower >= 'a' && lower <= 'z') || (lower >= '0' && lower <= '9')) {
+      if (gap && !name.empty()) name += '_';
+      name += lower;
+      gap = false;
+    } else {
+      gap = true;
+    }
+  }
+  return name;
+}
+
+Pddl write_pddl(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units, PddlForm form,
+                const std::string& name) {
+  const Foon& foon = problem.foon();
+  const std::string domain_name = starting_with_a_letter(pddl_name(name), "foon_");
+  Form objects(problem, form);
+  std::string actions;
+  for (const auto unit : units) {
+    Atoms pre, post;
+    std::set<std::string> changed;  // ocp: the constants of the outputs, whose old facts go
+    for (const auto input : problem.explored_inputs(unit)) {
+      for (auto& atom : objects.atoms(input)) pre.add(std::move(atom));
+    }
+    for (const auto output : foon.unit_outputs(unit)) {
+      if (problem.bare(output)) continue;  // retrieval never makes a bare object
+      for (auto& atom : objects.atoms(output)) post.add(std::move(atom));
+      if (form == PddlForm::ocp) changed.insert(pddl_name(foon.object(output).label));
+    }
+    const FunctionalUnit expanded = foon.unit(unit);
+    std::vector<std::string> inputs, outputs;
+    for (const auto& input : expanded.inputs) inputs.push_back(input.label);
+    for (const auto& output : expanded.outputs) outputs.push_back(output.label);
+    const std::string description = join(inputs, ", ") + " -> " + expanded.motion.label + " -> " + join(outputs, ", ");
+    const std::string action = form == PddlForm::foon ? "functional_unit_" + std::to_string(unit)
+                                                      : starting_with_a_letter(pddl_name(expanded.motion.label), "m_") +
+                                                            "_" + std::to_string(unit);
+    actions += "\n(:action " + action + "\n\t; " + comment_text(description) + "\n\t:parameters ()\n";
+    actions += "\t:precondition (and\n";
+    write_atoms(actions, pre.list(), "\t\t");
+    actions += "\t)\n\t:effect (and\n";
+    write_atoms(actions, post.list(), "\t\t");
+    if (form == PddlForm::ocp) {
+      // What the unit changed about its outputs no longer holds; inputs that are not among
+      // the outputs (tools, say) keep what was true of them.
+      for (const auto& atom : pre.list()) {
+        if (post.has(atom)) continue;
+        const auto object = atom.substr(atom.rfind(' ') + 1, atom.size() - atom.rfind(' ') - 2);
+        const auto first = atom.substr(atom.find(' ') + 1, atom.find(' ', atom.find(' ') + 1) - atom.find(' ') - 1);
+        const bool about_output = changed.count(object) || (atom.rfind("(under ", 0) == 0 && changed.count(first));
+        if (about_output) actions += "\t\t(not " + atom + ")\n";
+      }
+    }
+    actions += "\t)\n)\n";
+  }
+  std::vector<std::string> goal_atoms = objects.atoms(goal);
+  // The kitchen: what of it the steps take (and the goal, when the kitchen holds it).
+  std::set<std::size_t> taken;
+  for (const auto unit : units) {
+    for (const auto input : problem.explored_inputs(unit)) taken.insert(input);
+  }
+  taken.insert(goal);
+  Atoms init;
+  for (const auto object : taken) {
+    if (!problem.in_kitchen(object)) continue;
+    for (auto& atom : objects.atoms(object)) init.add(std::move(atom));
+  }
+  Pddl pddl;
+  std::string& d = pddl.domain;
+  d = "; written by foon-retrieve --format pddl (" + std::string(form == PddlForm::foon ? "foon" : "ocp") +
+      " form)\n(define (domain " + domain_name + ")\n(:requirements :strips :typing)\n";
+  d += form == PddlForm::foon ? "(:types object_node)\n(:constants\n" : "(:types item)\n(:constants\n";
+  const char* type = form == PddlForm::foon ? " - object_node\n" : " - item\n";
+  for (const auto& constant : objects.constants()) d += "\t" + constant + type;
+  d += ")\n(:predicates\n";
+  d += form == PddlForm::foon
+           ? "\t(is_available ?obj - object_node)\n"
+           : "\t(in ?a - item ?b - item)\n\t(on ?a - item ?b - item)\n\t(under ?a - item ?b - item)\n";
+  if (form == PddlForm::ocp) {
+    for (const auto& state : {"whole", "diced", "chopped", "sliced", "mixed", "ground", "juiced", "spread"}) {
+      d += std::string("\t(is-") + state + " ?a - item)\n";
+    }
+  }
+  d += ")\n" + actions + ")\n";
+  std::string& p = pddl.problem;
+  p = "(define (problem " + domain_name + "_problem)\n(:domain " + domain_name + ")\n(:init\n";
+  write_atoms(p, init.list(), "\t");
+  p += ")\n(:goal (and\n";
+  write_atoms(p, goal_atoms, "\t");
+  p += "))\n)\n";
+  return pddl;
+}
+
+}  // namespace foon::search
