@@ -118,6 +118,7 @@ class TextReader {
       }
     }
     finish_unit();
+    report_carried_at_end();
     result_.foon.trailing_comments = std::move(pending_comments_);
     result_.foon.leading_separator = saw_leading_separator_ || result_.foon.unit_count() == 0;
     if (saw_ids_) {
@@ -182,11 +183,43 @@ class TextReader {
 
   bool in_unit() const { return unit_started_; }
 
+  /// Keeps the draft's nodes from `first` on (with their lines) for the next unit's inputs.
+  void carry_nodes(std::size_t first) {
+    finish_node();
+    std::size_t states_before = 0;
+    for (std::size_t i = 0; i < first; ++i) states_before += result_.foon.node(draft_.nodes[i]).state_count;
+    carried_.nodes.assign(draft_.nodes.begin() + static_cast<std::ptrdiff_t>(first), draft_.nodes.end());
+    carried_.node_lines.assign(draft_.node_lines.begin() + static_cast<std::ptrdiff_t>(first), draft_.node_lines.end());
+    carried_.state_lines.assign(draft_.state_lines.begin() + static_cast<std::ptrdiff_t>(states_before),
+                                draft_.state_lines.end());
+  }
+
+  /// Objects of a block without a motion line that no unit took: said at the end.
+  void report_carried_at_end() {
+    if (carried_from_ == 0 || carried_.nodes.empty()) return;
+    warn(carried_from_, 0,
+         "functional unit has no motion line; its " + std::to_string(carried_.nodes.size()) +
+             " object(s) are not read: no unit follows to take them as inputs");
+    carried_.clear();
+    carried_from_ = 0;
+  }
+
   void start_unit_if_needed(std::size_t number) {
     if (unit_started_) return;
     unit_started_ = true;
     started_any_unit_ = true;
     draft_.clear();
+    if (carried_from_ != 0) {
+      warn(carried_from_, 0,
+           "functional unit has no motion line; its " + std::to_string(carried_.nodes.size()) +
+               " object(s) are read as inputs of the next unit (line " + std::to_string(number) +
+               "), as the lab's tools read them");
+      carried_from_ = 0;
+    }
+    draft_.nodes = std::move(carried_.nodes);
+    draft_.node_lines = std::move(carried_.node_lines);
+    draft_.state_lines = std::move(carried_.state_lines);
+    carried_.clear();
     for (const auto& comment : pending_comments_) draft_.comments.push_back(result_.foon.intern(comment));
     pending_comments_.clear();
     draft_.sources.push_back({file_label_, video_label_, number});
@@ -328,11 +361,16 @@ class TextReader {
     start_unit_if_needed(number);
     finish_node();
     if (has_motion_) {
+      // A '//' is missing (0032). Read as two units, nothing lost: the objects between the
+      // motions are the outputs of the first and the inputs of the second. (The lab's
+      // merge keeps only the second motion, with every object before it as an input.)
       warn(number, 1,
            "second motion line in one functional unit (the first is on line " + std::to_string(motion_line_) +
-               "); a '//' is probably missing: this line is not read and the objects after it are outputs "
-               "of the first motion");
-      return;
+               "); a '//' is probably missing: read as two units, the objects between the motions being the "
+               "outputs of the first and the inputs of the second");
+      carry_nodes(draft_.input_count);
+      finish_unit();
+      start_unit_if_needed(number);
     }
     has_motion_ = true;
     motion_line_ = number;
@@ -404,9 +442,10 @@ class TextReader {
     unit_started_ = false;
     const std::size_t line = draft_.sources.front().line;
     if (!has_motion_) {
-      warn(
-          line, 0,
-          "functional unit has no motion line; its " + std::to_string(draft_.nodes.size()) + " object(s) are not read");
+      // A motion line is missing (0083): its objects become inputs of the next unit, as
+      // FGA and the lab's merge read them; said when that unit starts (or the file ends).
+      carry_nodes(0);
+      carried_from_ = line;
       return;
     }
     if (draft_.input_count == 0) warn(line, 0, "functional unit has no input object");
@@ -419,8 +458,10 @@ class TextReader {
   Fields fields_;  // reused from line to line
   ReadResult result_;
   LabelId file_label_ = 0, video_label_ = 0;
-  UnitDraft draft_;  // the unit being read
-  NodeDraft node_;   // the object being read
+  UnitDraft draft_;               // the unit being read
+  UnitDraft carried_;             // objects for the next unit's inputs (see carry_nodes)
+  std::size_t carried_from_ = 0;  // the line of a unit without a motion whose objects are carried
+  NodeDraft node_;                // the object being read
   bool has_node_ = false;
   bool unit_started_ = false;
   std::size_t errors_ = 0;

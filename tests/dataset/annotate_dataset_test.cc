@@ -78,7 +78,7 @@ TEST(ImportPublicData, TheRevisedSubgraphsComeBackAsTheyWere) {
   const RoundTrip trip = round_trip("foon-lab/task-tree-generation/subgraphs/TXT");
   EXPECT_EQ(trip.files, 111u);
   EXPECT_EQ(trip.failed, (std::vector<std::string>{"0018-barbecue-style_country_ribs.txt"}));
-  EXPECT_EQ(trip.units, 2465u);
+  EXPECT_EQ(trip.units, 2466u);
   EXPECT_EQ(trip.units - trip.units_with_kept_times, 47u);
 }
 

@@ -3,6 +3,7 @@
 #include "foon/formats.h"
 #include "foon/label_rule.h"
 #include "foon/text_util.h"
+#include "foon/writers.h"
 #include "test_support.h"
 
 namespace foon {
@@ -148,15 +149,24 @@ TEST(ReadText, IncompleteUnitsAreWarnedAbout) {
   EXPECT_EQ(
       messages(result),
       (std::vector<std::string>{
-          "test: warning: w.txt:1: functional unit has no motion line; its 1 object(s) are not read",
+          "test: warning: w.txt:1: functional unit has no motion line; its 1 object(s) are read as inputs of the "
+          "next unit (line 3), as the lab's tools read them",
           "test: warning: w.txt:3: functional unit has no output object",
           "test: warning: w.txt:6: functional unit has no input object",
           "test: warning: w.txt:12:1: second motion line in one functional unit (the first is on line 10); a '//' is "
-          "probably missing: this line is not read and the objects after it are outputs of the first motion",
+          "probably missing: read as two units, the objects between the motions being the outputs of the first and "
+          "the inputs of the second",
           "test: warning: w.txt:13:9: the motion identifier '00' is read as 0",
       }));
-  ASSERT_EQ(result.foon.unit_count(), 3u);
-  EXPECT_EQ(result.foon.unit(2).outputs.size(), 2u);
+  // Nothing is lost: the onion is an input of the pour, and both stir and serve are read.
+  ASSERT_EQ(result.foon.unit_count(), 4u);
+  EXPECT_EQ(write_foon(result.foon, Format::idless),
+            "O\tonion\t0\nO\tbowl\t0\nM\tpour\t<Assumed>\n//\nM\tstir\t<Assumed>\nO\tpot\t0\n//\n"
+            "O\tpot\t0\nM\tstir\t<Assumed>\nO\tpot\t0\n//\nO\tpot\t0\nM\tserve\t<Assumed>\nO\tplate\t0\n//\n");
+  // A block without a motion at the end of a file has no unit to go to.
+  EXPECT_EQ(messages(read_text("O\tpot\t0\nM\tstir\nO\tpot\t0\n//\nO\tonion\t0\n", "e.txt")),
+            std::vector<std::string>{"test: warning: e.txt:5: functional unit has no motion line; its 1 object(s) "
+                                     "are not read: no unit follows to take them as inputs"});
 }
 
 TEST(ReadText, AnEmptyFileIsAWarning) {
