@@ -87,6 +87,12 @@ class Form {
       } else if (physical_states.count(state.label)) {
         out.push_back("(is-" + state.label + " " + self + ")");
       }
+      // What an object contains is in it: "bowl contains {water}" is (in bowl water), the
+      // fact "water in [bowl]" gives, so that a goal such as a full bowl can be said.
+      if (state.label == "contains" && state.ingredients) {
+        for (const auto& ingredient : *state.ingredients)
+          out.push_back("(in " + self + " " + label_constant(ingredient) + ")");
+      }
     }
     if (!placed) {
       out.push_back("(on table " + self + ")");

@@ -7,9 +7,10 @@
 ///     its outputs, nothing deleted: a plan is a task tree, as retrieval finds one;
 ///   - ocp: object-centred predicates (Agostini et al. 2021): one constant per object
 ///     label, plus air and table; (in ?container ?obj), (on ?surface ?obj) and
-///     (under ?obj ?surface) from the relation states, (is-<state> ?obj) for the physical
-///     states whole, diced, chopped, sliced, mixed, ground, juiced and spread; an object
-///     with no in/on/under state stands on the table. Other states are not said.
+///     (under ?obj ?surface) from the relation states, (in ?obj ?ingredient) for what a
+///     "contains" state lists, (is-<state> ?obj) for the physical states whole, diced,
+///     chopped, sliced, mixed, ground, juiced and spread; an object with no in/on/under
+///     state stands on the table. Other states are not said.
 /// Every name is made of [a-z0-9_] and starts with a letter, whatever the labels hold: a
 /// label becomes a name by keeping its ASCII letters and digits (lower-cased) and writing
 /// every other run of characters as one '_', and an object's name ends with its index, so
