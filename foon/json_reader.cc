@@ -66,7 +66,10 @@ class JsonReader {
     for (const auto& item : object.items()) {
       const std::string& key = item.key();
       if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) == known.end()) {
-        report(pointer + "/" + key, Severity::warning, "unknown key \"" + key + "\" is ignored");
+        std::string at = pointer;
+        at += '/';
+        at += key;
+        report(at, Severity::warning, "unknown key \"" + key + "\" is ignored");
       }
     }
   }
@@ -97,7 +100,7 @@ class JsonReader {
   }
 
   /// A label or comment becomes one field of a FOON text line.
-  bool is_text(const std::string& value, const std::string& pointer, bool comment = false) {
+  bool is_text(std::string_view value, const std::string& pointer, bool comment = false) {
     const auto fault = field_fault(value, comment);
     if (!fault) return true;
     error(pointer, "the string " + *fault);
@@ -199,7 +202,7 @@ class JsonReader {
       } else {
         ok = false;
       }
-      if (ok) result_.foon.add_unit(std::move(unit));
+      if (ok) result_.foon.add_unit(unit);
     }
   }
 
@@ -272,7 +275,7 @@ class JsonReader {
       }
     }
     if (unit.sources.empty()) unit.sources.push_back({file_, locator_->find(pointer).line, video_});
-    if (ok) result_.foon.add_unit(std::move(unit));
+    if (ok) result_.foon.add_unit(unit);
   }
 
   std::optional<ObjectNode> read_object(const json& value, const std::string& pointer) {

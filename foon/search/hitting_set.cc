@@ -29,18 +29,17 @@ void HittingSetSearch::add_landmark(std::vector<int> landmark) {
 }
 
 void HittingSetSearch::choose(int action, int delta) {
-  chosen_[action] = delta > 0;
+  chosen_[action] = static_cast<char>(delta > 0);
   for (const int landmark : landmarks_of_[action]) hits_[landmark] += delta;
 }
 
-std::optional<std::vector<char>> HittingSetSearch::solve(double bound, double floor) {
+std::optional<std::vector<char>> HittingSetSearch::solve(double bound) {
   by_size_.resize(landmarks_.size());
   for (std::size_t i = 0; i < by_size_.size(); ++i) by_size_[i] = static_cast<int>(i);
   std::stable_sort(by_size_.begin(), by_size_.end(),
                    [&](int a, int b) { return landmarks_[a].size() < landmarks_[b].size(); });
   best_.reset();
   best_cost_ = bound;
-  floor_ = floor;
   timed_out_ = false;
   search(0);
   return timed_out_ ? std::nullopt : best_;

@@ -16,11 +16,12 @@ class HittingSetSearch {
   void add_landmark(std::vector<int> landmark);
   std::size_t landmark_count() const { return landmarks_.size(); }
 
+  /// A cost known to be no more than the cheapest set's (the last answer, before a
+  /// landmark was added): a set that costs it ends the next search.
+  void set_floor(double floor) { floor_ = floor; }
   /// The cheapest set (as a flag per action) that hits every landmark and costs less than
-  /// bound; nullopt when none does, or when the deadline passed (see timed_out()). floor is
-  /// known to be no more than the cheapest (the last answer, before a landmark was added):
-  /// a set that costs it ends the search.
-  std::optional<std::vector<char>> solve(double bound, double floor);
+  /// bound; nullopt when none does, or when the deadline passed (see timed_out()).
+  std::optional<std::vector<char>> solve(double bound);
   bool timed_out() const { return timed_out_; }
 
  private:

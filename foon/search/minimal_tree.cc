@@ -263,7 +263,8 @@ MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::ve
   HittingSetSearch hitting(actions, part.cost, deadline);
   double lower_bound = 0;
   while (true) {
-    const auto chosen = hitting.solve(best_cost, lower_bound);
+    hitting.set_floor(lower_bound);
+    const auto chosen = hitting.solve(best_cost);
     if (hitting.timed_out()) break;
     if (!chosen) {  // nothing hitting every landmark is cheaper than the best tree
       result.proved = true;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <string_view>
 
 #include "foon/identity.h"
 #include "foon/text_util.h"
@@ -29,6 +30,20 @@ std::string object_words(const ObjectNode& node) {
   for (const auto& ingredient : object.ingredients) words += " " + ingredient;
   if (object.container) words += " in " + *object.container;
   return words;
+}
+
+/// "(in bowl water)": a predicate applied to one or two constants.
+std::string atom(std::string_view predicate, std::string_view a, std::string_view b = {}) {
+  std::string out = "(";
+  out += predicate;
+  out += ' ';
+  out += a;
+  if (!b.empty()) {
+    out += ' ';
+    out += b;
+  }
+  out += ')';
+  return out;
 }
 
 /// A name that starts with a letter, as PDDL wants.
@@ -63,7 +78,7 @@ class Form {
 
   /// The atoms true of object i; its constants are declared.
   std::vector<std::string> atoms(std::size_t object) {
-    if (form_ == PddlForm::foon) return {"(is_available " + object_constant(object) + ")"};
+    if (form_ == PddlForm::foon) return {atom("is_available", object_constant(object))};
     const ObjectNode node = problem_.foon().object(object);
     const std::string self = label_constant(node.label);
     std::vector<std::string> out;
@@ -74,29 +89,28 @@ class Form {
         const std::string other =
             to_lower(*state.related_object) == "nothing" ? "air" : label_constant(*state.related_object);
         if (relation == "in") {
-          out.push_back("(in " + other + " " + self + ")");
+          out.push_back(atom("in", other, self));
           placed = true;
         } else if (relation == "on") {
-          out.push_back("(on " + other + " " + self + ")");
-          out.push_back("(under " + self + " " + other + ")");
+          out.push_back(atom("on", other, self));
+          out.push_back(atom("under", self, other));
           placed = true;
         } else if (relation == "under") {
-          out.push_back("(under " + self + " " + other + ")");
+          out.push_back(atom("under", self, other));
           placed = true;
         }
       } else if (physical_states.count(state.label)) {
-        out.push_back("(is-" + state.label + " " + self + ")");
+        out.push_back(atom("is-" + state.label, self));
       }
       // What an object contains is in it: "bowl contains {water}" is (in bowl water), the
       // fact "water in [bowl]" gives, so that a goal such as a full bowl can be said.
       if (state.label == "contains" && state.ingredients) {
-        for (const auto& ingredient : *state.ingredients)
-          out.push_back("(in " + self + " " + label_constant(ingredient) + ")");
+        for (const auto& ingredient : *state.ingredients) out.push_back(atom("in", self, label_constant(ingredient)));
       }
     }
     if (!placed) {
-      out.push_back("(on table " + self + ")");
-      out.push_back("(under " + self + " table)");
+      out.push_back(atom("on", "table", self));
+      out.push_back(atom("under", self, "table"));
     }
     return out;
   }
