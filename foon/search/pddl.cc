@@ -1,6 +1,7 @@
 #include "foon/search/pddl.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <set>
 #include <string_view>
@@ -12,8 +13,19 @@ namespace foon::search {
 
 namespace {
 
-const std::set<std::string> physical_states = {"whole", "diced",  "chopped", "sliced",
-                                               "mixed", "ground", "juiced",  "spread"};
+// The physical states that have a predicate of their own, in foon_to_pddl's order.
+constexpr std::array<const char*, 8> physical_states = {"whole", "diced",  "chopped", "sliced",
+                                                        "mixed", "ground", "juiced",  "spread"};
+
+bool is_physical_state(const std::string& state) {
+  return std::any_of(physical_states.begin(), physical_states.end(), [&](const char* s) { return state == s; });
+}
+
+/// The constant an atom says something about: the first of (under x s), else the last.
+std::string subject_of(const std::string& atom) {
+  const auto words = split(std::string_view(atom).substr(1, atom.size() - 2), ' ');
+  return words[0] == "under" ? words.at(1) : words.back();
+}
 
 /// Printable ASCII for a comment: anything else is a '?'.
 std::string comment_text(std::string_view text) {
@@ -99,7 +111,7 @@ class Form {
           out.push_back(atom("under", self, other));
           placed = true;
         }
-      } else if (physical_states.count(state.label)) {
+      } else if (is_physical_state(state.label)) {
         out.push_back(atom("is-" + state.label, self));
       }
       // What an object contains is in it: "bowl contains {water}" is (in bowl water), the
@@ -117,6 +129,21 @@ class Form {
 
   const std::vector<std::string>& constants() const { return constants_; }
 
+  /// One constant per label; two labels that give the same name get distinct ones.
+  /// "table" and "air" are the table and the air of the form, whatever label gives them.
+  std::string label_constant(const std::string& label) {
+    if (const auto found = label_names_.find(label); found != label_names_.end()) return found->second;
+    const std::string base = starting_with_a_letter(pddl_name(label), "o_");
+    std::string name = base;
+    if (name != "air" && name != "table") {
+      for (int n = 2; taken_.count(name); ++n) name = base + "_" + std::to_string(n);
+      taken_.insert(name);
+      constant(name);
+    }
+    label_names_.emplace(label, name);
+    return name;
+  }
+
  private:
   std::string constant(std::string name) {
     constants_.push_back(name);
@@ -128,20 +155,6 @@ class Form {
     const std::string name = starting_with_a_letter(pddl_name(object_words(problem_.foon().object(object))), "o_") +
                              "_" + std::to_string(object);
     object_names_.emplace(object, name);
-    return constant(name);
-  }
-
-  /// One constant per label; two labels that give the same name get distinct ones.
-  std::string label_constant(const std::string& label) {
-    if (const auto found = label_names_.find(label); found != label_names_.end()) return found->second;
-    std::string base = starting_with_a_letter(pddl_name(label), "o_");
-    std::string name = base;
-    for (int n = 2; taken_.count(name) || name == "air" || name == "table"; ++n) {
-      if (name == "air" || name == "table") break;  // the label "table" is FOON's table
-      name = base + "_" + std::to_string(n);
-    }
-    label_names_.emplace(label, name);
-    if (!taken_.insert(name).second || name == "air" || name == "table") return name;
     return constant(name);
   }
 
@@ -190,7 +203,7 @@ Pddl write_pddl(const Problem& problem, std::size_t goal, const std::vector<std:
     for (const auto output : foon.unit_outputs(unit)) {
       if (problem.bare(output)) continue;  // retrieval never makes a bare object
       for (auto& atom : objects.atoms(output)) post.add(std::move(atom));
-      if (form == PddlForm::ocp) changed.insert(pddl_name(foon.object(output).label));
+      if (form == PddlForm::ocp) changed.insert(objects.label_constant(foon.object(output).label));
     }
     const FunctionalUnit expanded = foon.unit(unit);
     std::vector<std::string> inputs, outputs;
@@ -210,10 +223,7 @@ Pddl write_pddl(const Problem& problem, std::size_t goal, const std::vector<std:
       // the outputs (tools, say) keep what was true of them.
       for (const auto& atom : pre.list()) {
         if (post.has(atom)) continue;
-        const auto object = atom.substr(atom.rfind(' ') + 1, atom.size() - atom.rfind(' ') - 2);
-        const auto first = atom.substr(atom.find(' ') + 1, atom.find(' ', atom.find(' ') + 1) - atom.find(' ') - 1);
-        const bool about_output = changed.count(object) || (atom.rfind("(under ", 0) == 0 && changed.count(first));
-        if (about_output) actions += "\t\t(not " + atom + ")\n";
+        if (changed.count(subject_of(atom))) actions += "\t\t(not " + atom + ")\n";
       }
     }
     actions += "\t)\n)\n";
@@ -242,7 +252,7 @@ Pddl write_pddl(const Problem& problem, std::size_t goal, const std::vector<std:
            ? "\t(is_available ?obj - object_node)\n"
            : "\t(in ?a - item ?b - item)\n\t(on ?a - item ?b - item)\n\t(under ?a - item ?b - item)\n";
   if (form == PddlForm::ocp) {
-    for (const auto& state : {"whole", "diced", "chopped", "sliced", "mixed", "ground", "juiced", "spread"}) {
+    for (const char* state : physical_states) {
       d += std::string("\t(is-") + state + " ?a - item)\n";
     }
   }

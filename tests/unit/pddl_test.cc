@@ -120,6 +120,22 @@ TEST(Pddl, TheOcpFormSaysWhereEachObjectIsAndWhatChanged) {
   EXPECT_TRUE(reaches_goal(task, {task.actions[0].name, task.actions[1].name}));
 }
 
+// The deletes find an output by its constant, also where the name is not the label's own
+// ("7up" starts with a digit: its constant is o_7up).
+TEST(Pddl, TheOcpFormDeletesWhereAnOutputWasWhateverItsName) {
+  const Foon foon = read_text("O\t7up\t1\nS\tin\t[bottle]\nM\tpour\nO\t7up\t0\nS\tin\t[glass]\n//\n", "p.txt",
+                              ObjectModel::assignment)
+                        .foon;
+  const Problem problem(foon, {{"7up", {}, {}, "bottle"}}, {}, {});
+  const std::size_t goal = *foon.find_object(AssignmentObject{"7up", {}, {}, "glass"});
+  const Pddl pddl = write_pddl(problem, goal, {0}, PddlForm::ocp, "7up");
+  const PddlTask task = read_pddl(pddl.domain, pddl.problem);
+  expect_well_formed(task);
+  ASSERT_EQ(task.actions.size(), 1u);
+  EXPECT_EQ(task.actions[0].del, (std::vector<std::string>{"(in bottle o_7up)"}));
+  EXPECT_TRUE(reaches_goal(task, {task.actions[0].name}));
+}
+
 TEST(Pddl, NamesAreMadeOfLettersDigitsAndUnderscores) {
   EXPECT_EQ(pddl_name("drinking glass"), "drinking_glass");
   EXPECT_EQ(pddl_name("<script>alert(\"x\")</script>"), "script_alert_x_script");
