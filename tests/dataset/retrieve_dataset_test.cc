@@ -63,17 +63,18 @@ TEST(RetrieveAssignment, EachMethodFindsTreesOfTheDocumentedSizes) {
   REQUIRE_DATASET();
   const Assignment data;
   const Problem problem = data.problem();
+  // The size of each goal's tree by a method.
+  const auto sizes_by = [&](Method method, const Options& options) {
+    std::vector<std::size_t> found;
+    for (std::size_t i = 0; i < data.goals.size(); ++i)
+      found.push_back(find_task_tree(problem, data.goal(i), method, options).units.size());
+    return found;
+  };
   const std::map<Method, std::vector<std::size_t>> sizes = {
       {Method::bfs, {10, 28, 7, 3, 1}},          {Method::ids, {10, 28, 5, 3, 1}},
       {Method::success_rate, {10, 35, 7, 3, 1}}, {Method::fewest_inputs, {15, 28, 8, 3, 1}},
       {Method::optimal, {0, 25, 5, 3, 1}},       {Method::knuth, {0, 30, 5, 3, 1}},
   };
-  for (const auto& [method, expected] : sizes) {
-    std::vector<std::size_t> found;
-    for (std::size_t i = 0; i < data.goals.size(); ++i)
-      found.push_back(find_task_tree(problem, data.goal(i), method).units.size());
-    EXPECT_EQ(found, expected) << method_info(method).name;
-  }
   // Pruned, the paper's methods lose the steps nothing needs (greek salad by success rate
   // makes lemon juice twice, by two units).
   const std::map<Method, std::vector<std::size_t>> pruned = {
@@ -81,11 +82,9 @@ TEST(RetrieveAssignment, EachMethodFindsTreesOfTheDocumentedSizes) {
       {Method::success_rate, {10, 28, 7, 3, 1}}, {Method::fewest_inputs, {10, 28, 8, 3, 1}},
       {Method::optimal, {0, 25, 5, 3, 1}},       {Method::knuth, {0, 25, 5, 3, 1}},
   };
+  for (const auto& [method, expected] : sizes) EXPECT_EQ(sizes_by(method, {}), expected) << method_info(method).name;
   for (const auto& [method, expected] : pruned) {
-    std::vector<std::size_t> found;
-    for (std::size_t i = 0; i < data.goals.size(); ++i)
-      found.push_back(find_task_tree(problem, data.goal(i), method, {.prune = true}).units.size());
-    EXPECT_EQ(found, expected) << method_info(method).name << " --prune";
+    EXPECT_EQ(sizes_by(method, {.prune = true}), expected) << method_info(method).name << " --prune";
   }
 }
 
