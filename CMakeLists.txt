@@ -34,6 +34,11 @@ find_library(LIBYAML_LIBRARY yaml REQUIRED)
 # the hash tables of a pack file can be stored in it.
 find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 find_library(XXHASH_LIBRARY xxhash REQUIRED)
+# WordNet's C library (Debian's wordnet-dev), linked in: the meaning of labels, for the
+# merger's suggestions and the retriever's substitutes (foon/wordnet.h). Its database
+# (wordnet-base) is read at run time and may be missing.
+find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
+find_library(WORDNET_LIBRARY wordnet REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(FOON_FUZZ)

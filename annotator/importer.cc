@@ -7,6 +7,7 @@
 #include "annotator/annotation.h"
 #include "foon/label_check.h"
 #include "foon/text_util.h"
+#include "foon/yaml_scalar.h"
 
 namespace foon::annotate {
 
@@ -85,25 +86,6 @@ void write_object(std::ostringstream& out, const ObjectNode& object) {
 }
 
 }  // namespace
-
-std::string yaml_scalar(const std::string& text) {
-  static const std::set<std::string> words = {"y", "n", "yes", "no", "on", "off", "true", "false", "null", "~"};
-  bool plain = !text.empty() && text == std::string(trim(text)) && !words.count(to_lower(text)) &&
-               text.find_first_of(":#{}[],&*!|>'\"%@`\t\\") == std::string::npos &&
-               text.find_first_not_of("0123456789.+-eE") != std::string::npos && text.front() != '-' &&
-               text.front() != '?';
-  if (plain) return text;
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    if (c == '\t') {
-      quoted += "\\t";
-      continue;
-    }
-    quoted += c;
-  }
-  return quoted + "\"";
-}
 
 std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id, const std::string& file,
                                std::vector<Diagnostic>& diagnostics) {

@@ -17,8 +17,4 @@ namespace foon::annotate {
 std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id, const std::string& file,
                                std::vector<Diagnostic>& diagnostics);
 
-/// A text as a YAML scalar: plain when YAML reads it back as the same text, else quoted
-/// (and always quoted for the words YAML 1.1 reads as booleans or null: on, off, yes, no, ...).
-std::string yaml_scalar(const std::string& text);
-
 }  // namespace foon::annotate

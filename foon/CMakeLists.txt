@@ -8,6 +8,7 @@ add_library(foon STATIC
   formats.cc
   graph.cc
   label_check.cc
+  label_meaning.cc
   label_rule.cc
   label_table.cc
   identity.cc
@@ -27,7 +28,9 @@ add_library(foon STATIC
   text_util.cc
   text_writer.cc
   vocabulary.cc
+  wordnet.cc
+  yaml_scalar.cc
   yaml_tree.cc
 )
-target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBYAML_INCLUDE_DIR})
-target_link_libraries(foon PUBLIC Boost::headers Threads::Threads PRIVATE nlohmann_json::nlohmann_json ${LIBYAML_LIBRARY} ${XXHASH_LIBRARY})
+target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBYAML_INCLUDE_DIR} ${WORDNET_INCLUDE_DIR})
+target_link_libraries(foon PUBLIC Boost::headers Threads::Threads PRIVATE nlohmann_json::nlohmann_json ${LIBYAML_LIBRARY} ${XXHASH_LIBRARY} ${WORDNET_LIBRARY})

@@ -2,8 +2,10 @@
 add_library(foon_merge STATIC
   id_check.cc
   labels.cc
+  label_judgement.cc
   likely_duplicates.cc
   merge.cc
+  suggestions.cc
 )
 target_link_libraries(foon_merge PUBLIC foon)
 

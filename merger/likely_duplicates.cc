@@ -2,19 +2,16 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
+#include <optional>
 
+#include "foon/label_meaning.h"
 #include "foon/text_util.h"
+#include "merger/label_judgement.h"
 
 namespace foon::merge {
 
 namespace {
-
-std::size_t allowed_edits(std::size_t length) {
-  return length >= 10 ? 2 : 1;
-}
-
-/// Labels shorter than this are too short to tell a typo from another word ("pan", "pot").
-constexpr std::size_t shortest_compared = 4;
 
 using VariantIndex = std::vector<std::pair<std::size_t, std::size_t>>;  // (hash of a variant, label)
 
@@ -38,72 +35,92 @@ void index_deletions(const std::string& word, std::size_t edits, std::size_t lab
   }
 }
 
-bool has_digit(const std::string& word) {
-  return std::any_of(word.begin(), word.end(), [](unsigned char c) { return std::isdigit(c); });
-}
-
-/// "tomatoes" → "tomato", "berries" → "berry", "tongs" → "tong"; "" when not plural-looking.
-std::string singular(const std::string& word) {
-  auto ends = [&](std::string_view tail) { return word.size() > tail.size() + 2 && word.ends_with(tail); };
-  if (ends("ies")) return word.substr(0, word.size() - 3) + "y";
-  if (ends("oes") || ends("ches") || ends("shes") || ends("sses") || ends("xes"))
-    return word.substr(0, word.size() - 2);
-  if (ends("s") && !ends("ss")) return word.substr(0, word.size() - 1);
-  return "";
-}
-
-/// The letters alone: "table spoon", "table-spoon" and "tablespoon" are one word.
-std::string letters_only(const std::string& word) {
-  std::string letters;
-  for (char c : word) {
-    if (c != ' ' && c != '-' && c != '_') letters += c;
+/// Every key under which a label meets the labels it may be the same as: its deletion
+/// variants, its singular, its letters alone and, by meaning, its base forms and its
+/// kitchen sense. Keys of the last four start with a byte no label holds.
+void index_label(const std::string& label, std::size_t at, LabelKind kind, bool by_meaning, VariantIndex& index) {
+  const std::hash<std::string_view> hash;
+  const std::string one = singular(label);
+  if (!one.empty()) index.emplace_back(hash("\x1f" + one), at);
+  index.emplace_back(hash("\x1f" + label), at);
+  index.emplace_back(hash("\x1e" + letters_only(label)), at);
+  // Labels with digits ("step 1", "spice 12") are numbered things, never misspelt words;
+  // longer labels are sentences, whose deletion variants would be many.
+  const bool numbered = std::any_of(label.begin(), label.end(), [](unsigned char c) { return std::isdigit(c); });
+  if (numbered || label.size() > WordNet::longest_word) return;
+  if (label.size() >= shortest_compared) {
+    index_deletions(label, by_meaning ? most_edits : allowed_edits(label.size()), at, index);
   }
-  return letters;
+  if (!by_meaning || !wordnet_can_look_up(label)) return;
+  for (const auto& form : base_forms(label, kind)) index.emplace_back(hash("\x1f" + form), at);
+  if (kind != LabelKind::object) return;
+  for (const auto& sense : kitchen_senses(label)) index.emplace_back(hash("\x1d" + std::to_string(sense.id.offset)), at);
 }
 
-/// A misspelling is rare beside the right spelling; two real words that differ by a
-/// letter ("fried", "dried") are both common.
-constexpr std::size_t typo_rarity = 4;
+/// Whether two labels name nodes in one file: an annotator who wrote both, "jigger" and
+/// "shot glass", told two things apart, whatever WordNet says.
+bool named_in_one_file(const std::vector<LabelId>& a, const std::vector<LabelId>& b) {
+  std::vector<LabelId> x = a, y = b;
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  std::vector<LabelId> both;
+  std::set_intersection(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(both));
+  return !both.empty();
+}
 
-bool likely_same(const std::string& a, std::size_t a_uses, const std::string& b, std::size_t b_uses) {
-  if (singular(a) == b || singular(b) == a) return true;
-  if (letters_only(a) == letters_only(b)) return true;
-  const std::size_t shorter = std::min(a.size(), b.size());
-  if (shorter < shortest_compared) return false;
-  if (std::min(a_uses, b_uses) * typo_rarity > std::max(a_uses, b_uses)) return false;
-  // Labels with digits ("step 1", "step 2") are numbered things, not misspellings.
-  if (has_digit(a) || has_digit(b)) return false;
-  const std::size_t edits = allowed_edits(shorter);
-  return edit_distance(a, b, edits) <= edits;
+/// A misspelling is of one word: of the words it is near, the nearest ("scrapper" is
+/// "scraper", not "wrapper"), then the most used. Pairs come sorted by kind and variant.
+std::vector<LabelCensus::Pair> nearest_spellings(std::vector<LabelCensus::Pair> pairs) {
+  std::vector<LabelCensus::Pair> kept;
+  for (std::size_t first = 0; first < pairs.size();) {
+    std::size_t last = first;
+    while (last < pairs.size() && pairs[last].kind == pairs[first].kind && pairs[last].variant == pairs[first].variant)
+      ++last;
+    std::optional<std::size_t> best;
+    auto distance = [&](std::size_t i) { return edit_distance(pairs[i].variant, pairs[i].canonical, most_edits * 2); };
+    for (std::size_t i = first; i < last; ++i) {
+      if (pairs[i].reason != SameBecause::misspelling) {
+        kept.push_back(pairs[i]);
+      } else if (!best || std::make_pair(distance(i), pairs[*best].canonical_uses) <
+                              std::make_pair(distance(*best), pairs[i].canonical_uses)) {
+        best = i;
+      }
+    }
+    if (best) kept.push_back(pairs[*best]);
+    first = last;
+  }
+  return kept;
 }
 
 }  // namespace
 
-std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates() const {
+std::unordered_map<LabelId, std::vector<std::string>> LabelCensus::objects_of_states() const {
+  std::unordered_map<LabelId, std::vector<std::string>> objects;
+  for (const std::uint64_t pair : state_objects_) {
+    objects[static_cast<LabelId>(pair >> 32)].emplace_back(labels_[static_cast<LabelId>(pair & 0xffffffffU)]);
+  }
+  for (auto& [state, names] : objects) std::sort(names.begin(), names.end());
+  return objects;
+}
+
+std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates(bool by_meaning) const {
   std::vector<Pair> pairs;
+  const auto said_of = objects_of_states();
   for (int k = 0; k < 3; ++k) {
+    const auto kind = static_cast<LabelKind>(k);
     std::unordered_map<std::string, Use> uses;
     for (LabelId id = 0; id < by_id_[k].size(); ++id) {
       const IdUse& use = by_id_[k][id];
-      if (use.count > 0) uses.emplace(labels_[id], Use{use.count, std::string(labels_[use.file]), use.line});
+      if (use.count == 0) continue;
+      const auto objects = kind == LabelKind::state ? said_of.find(id) : said_of.end();
+      uses.emplace(labels_[id], Use{use.count, std::string(labels_[use.file]), use.line, &use.node_files,
+                                    objects == said_of.end() ? nullptr : &objects->second});
     }
     std::vector<const std::string*> labels;
     for (const auto& [label, use] : uses) labels.push_back(&label);
     std::sort(labels.begin(), labels.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
-    // Index each label by its deletion variants, its singular form and its letters alone.
     VariantIndex index;
-    const std::hash<std::string_view> hash;
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      const std::string& label = *labels[i];
-      if (label.size() >= shortest_compared && !has_digit(label)) {
-        index_deletions(label, allowed_edits(label.size()), i, index);
-      }
-      // Plural and blank-free forms meet under keys that no deletion variant can take.
-      const std::string one = singular(label);
-      if (!one.empty()) index.emplace_back(hash("\x1f" + one), i);
-      index.emplace_back(hash("\x1f" + label), i);
-      index.emplace_back(hash("\x1e" + letters_only(label)), i);
-    }
+    for (std::size_t i = 0; i < labels.size(); ++i) index_label(*labels[i], i, kind, by_meaning, index);
     std::sort(index.begin(), index.end());
     index.erase(std::unique(index.begin(), index.end()), index.end());
     std::vector<std::pair<std::size_t, std::size_t>> candidates;
@@ -122,27 +139,33 @@ std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates() const {
       const std::string& b = *labels[j];
       const Use& use_a = uses.at(a);
       const Use& use_b = uses.at(b);
-      if (!likely_same(a, use_a.count, b, use_b.count)) continue;
-      const bool a_rarer = use_a.count < use_b.count || (use_a.count == use_b.count && a < b);
-      const auto& [rarer, commoner] = a_rarer ? std::tie(a, b) : std::tie(b, a);
-      const Use& r = uses.at(rarer);
-      const Use& c = uses.at(commoner);
-      pairs.push_back({static_cast<LabelKind>(k), rarer, commoner, r.count, c.count, r.file, c.file, r.line, c.line});
+      const auto judgement =
+          judge_labels({a, use_a.count, use_a.said_of}, {b, use_b.count, use_b.said_of}, kind, by_meaning);
+      if (!judgement) continue;
+      if (judgement->reason == SameBecause::synonym && named_in_one_file(*use_a.node_files, *use_b.node_files)) continue;
+      const bool a_variant = judgement->first_is_variant.value_or(
+          use_a.count < use_b.count || (use_a.count == use_b.count && a > b));
+      const auto& [variant, canonical] = a_variant ? std::tie(a, b) : std::tie(b, a);
+      const Use& v = uses.at(variant);
+      const Use& c = uses.at(canonical);
+      pairs.push_back({kind, variant, canonical, v.count, c.count, v.file, c.file, v.line, c.line, judgement->reason,
+                       judgement->evidence});
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
-    return std::tie(x.kind, x.rarer, x.commoner) < std::tie(y.kind, y.rarer, y.commoner);
+    return std::tie(x.kind, x.variant, x.canonical) < std::tie(y.kind, y.variant, y.canonical);
   });
-  return pairs;
+  return nearest_spellings(std::move(pairs));
 }
 
 Diagnostic LabelCensus::warning(const Pair& pair) {
   auto uses = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " use" : " uses"); };
-  std::string message = vocabulary_kind_name(pair.kind) + " labels '" + pair.rarer + "' (" + uses(pair.rarer_uses) +
-                        ") and '" + pair.commoner + "' (" + uses(pair.commoner_uses) + ", first at " +
-                        pair.commoner_file + ":" + std::to_string(pair.commoner_line) +
-                        ") are probably the same; if so, map one to the other in a reconciliation file (--labels)";
-  return {pair.rarer_file, pair.rarer_line, 0, Severity::warning, std::move(message)};
+  std::string message = vocabulary_kind_name(pair.kind) + " labels '" + pair.variant + "' (" +
+                        uses(pair.variant_uses) + ") and '" + pair.canonical + "' (" + uses(pair.canonical_uses) +
+                        ", first at " + pair.canonical_file + ":" + std::to_string(pair.canonical_line) +
+                        ") are probably the same (" + same_because_name(pair.reason) + ": " + pair.evidence +
+                        "); if so, map one to the other in a reconciliation file (--labels, or --suggest-labels)";
+  return {pair.variant_file, pair.variant_line, 0, Severity::warning, std::move(message)};
 }
 
 }  // namespace foon::merge

@@ -1,16 +1,20 @@
 #pragma once
-/// Labels that are probably one word spelt two ways ("drinking glas" and "drinking glass",
-/// "tongs" and "tong"), found without comparing every pair: labels are indexed by the
-/// strings left after deleting one or two letters, and only labels that share one are
-/// compared. Linear in the number of distinct labels.
+/// Labels that are probably one label written two ways ("drinking glas" and "drinking
+/// glass", "tongs" and "tong", "cilantro" and "coriander"), found without comparing every
+/// pair: labels are indexed by the strings left after deleting one or two letters, by
+/// their base forms and by their kitchen sense, and only labels that share a key are
+/// judged. Linear in the number of distinct labels.
 
 #include <string>
 #include <tuple>
+#include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "foon/diagnostics.h"
 #include "foon/label_table.h"
+#include "merger/label_judgement.h"
 #include "merger/labels.h"
 
 namespace foon::merge {
@@ -20,8 +24,9 @@ class LabelCensus {
   /// The census counts labels of this table by id; file names are its labels too.
   explicit LabelCensus(const LabelTable& labels) : labels_(labels) {}
 
-  /// Counts one use of a label; the first use is its place.
-  void count(LabelKind kind, LabelId label, LabelId file, std::size_t line) {
+  /// Counts one use of a label; the first use is its place. names_node: an object node's
+  /// own label, whose files are kept (two labels of nodes in one file name two things).
+  void count(LabelKind kind, LabelId label, LabelId file, std::size_t line, bool names_node) {
     auto& uses = by_id_[static_cast<int>(kind)];
     if (uses.size() <= label) uses.resize(label + 1);
     IdUse& use = uses[label];
@@ -29,20 +34,27 @@ class LabelCensus {
       use.file = file;
       use.line = line;
     }
+    if (names_node && (use.node_files.empty() || use.node_files.back() != file)) use.node_files.push_back(file);
+  }
+  /// Counts that a state is said of an object (by their labels).
+  void count_state_of(LabelId state, LabelId object) {
+    state_objects_.insert(static_cast<std::uint64_t>(state) << 32 | object);
   }
 
+  /// Two labels judged one: the variant (the misspelt or the rarer) and the canonical label.
   struct Pair {
     LabelKind kind;
-    std::string rarer, commoner;
-    std::size_t rarer_uses = 0, commoner_uses = 0;
-    std::string rarer_file, commoner_file;
-    std::size_t rarer_line = 0, commoner_line = 0;
+    std::string variant, canonical;
+    std::size_t variant_uses = 0, canonical_uses = 0;
+    std::string variant_file, canonical_file;
+    std::size_t variant_line = 0, canonical_line = 0;
+    SameBecause reason = SameBecause::spacing;
+    std::string evidence;
   };
 
-  /// Pairs of the same kind that differ by a plural ending or by blanks and hyphens, or by
-  /// one edit (two for labels of 10 letters or more) when the rarer is used at most a
-  /// quarter as often as the other; in a fixed order: by kind, then by label.
-  std::vector<Pair> likely_duplicates() const;
+  /// Pairs of the same kind that merger/label_judgement.h judges one label, by meaning
+  /// (WordNet) or by spelling alone; in a fixed order: by kind, then by label.
+  std::vector<Pair> likely_duplicates(bool by_meaning) const;
 
   static Diagnostic warning(const Pair& pair);
 
@@ -51,14 +63,21 @@ class LabelCensus {
     std::size_t count = 0;
     std::string file;
     std::size_t line = 0;
+    const std::vector<LabelId>* node_files = nullptr;
+    const std::vector<std::string>* said_of = nullptr;  ///< for a state: its objects
   };
   struct IdUse {
     std::size_t count = 0;
     LabelId file = no_label;
     std::size_t line = 0;
+    std::vector<LabelId> node_files;  ///< the files where it names a node, each once (files come in turn)
   };
+  /// The objects each state is said of, as names sorted, built for the judgement.
+  std::unordered_map<LabelId, std::vector<std::string>> objects_of_states() const;
+
   const LabelTable& labels_;
   std::vector<IdUse> by_id_[3];
+  std::unordered_set<std::uint64_t> state_objects_;  ///< state << 32 | object, each pair once
 };
 
 }  // namespace foon::merge

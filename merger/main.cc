@@ -13,7 +13,9 @@
 #include "foon/cli.h"
 #include "foon/diagnostics.h"
 #include "foon/writers.h"
+#include "foon/wordnet.h"
 #include "merger/merge.h"
+#include "merger/suggestions.h"
 
 namespace {
 
@@ -41,6 +43,11 @@ Options:
                          level3 (+ ingredients; the default) or assignment
       --labels FILE      reconciliation file (YAML) with the maps objects, states and
                          motions of variant label to canonical label, e.g. "tongs: tong"
+      --suggest-labels FILE
+                         write a draft reconciliation file (the --labels format) of the
+                         labels judged probably one, by meaning (WordNet) and spelling,
+                         each group commented with its evidence; without -o, the merged
+                         FOON itself is then not written
       --index DIR        vocabulary index (FOON-object_index.txt, FOON-state_index.txt,
                          FOON-motion_index.txt) to check ids against; lab output takes
                          its ids from it
@@ -69,6 +76,7 @@ struct Arguments {
   foon::ObjectModel pack_index = foon::ObjectModel::assignment;
   foon::ObjectModel model = foon::ObjectModel::level3;
   std::string labels_file;
+  std::string suggest_labels_file;
   std::string index_folder;
   std::string write_index_folder;
   bool normalise = true;
@@ -134,6 +142,8 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.pack_index = *model;
     } else if (word == "--labels") {
       arguments.labels_file = value(word);
+    } else if (word == "--suggest-labels") {
+      arguments.suggest_labels_file = value(word);
     } else if (word == "--index") {
       arguments.index_folder = value(word);
     } else if (word == "--write-index") {
@@ -158,7 +168,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
     throw foon::UsageError{"standard input ('-') can be read only once"};
   }
-  if (arguments.outputs.empty()) arguments.outputs.push_back("-");
+  if (arguments.outputs.empty() && arguments.suggest_labels_file.empty()) arguments.outputs.push_back("-");
   if (arguments.outputs.size() > 1 && arguments.format) {
     throw foon::UsageError{"--format goes with one output; with several, each takes the format its name ends in"};
   }
@@ -207,6 +217,8 @@ int run(const Arguments& arguments) {
     return foon::exit_code::bad_input;
   }
 
+  const foon::WordNet& wordnet = foon::WordNet::instance();
+  if (!wordnet.available()) std::cerr << tool << ": note: " << wordnet.missing_note() << "\n";
   foon::merge::MergeResult merged = foon::merge::merge_files(arguments.files, options);
   merged.diagnostics.insert(merged.diagnostics.begin(), setup.begin(), setup.end());
   for (auto& d : merged.diagnostics) {
@@ -244,6 +256,12 @@ int run(const Arguments& arguments) {
     }
   }
   if (!arguments.write_index_folder.empty()) vocabulary.write_folder(arguments.write_index_folder);
+  if (!arguments.suggest_labels_file.empty()) {
+    foon::AtomicFile suggestions(arguments.suggest_labels_file);
+    suggestions.write(
+        foon::merge::suggestion_file(merged.likely_duplicates, merged.stats.files_read, wordnet.available()));
+    suggestions.commit();
+  }
   return foon::exit_code::success;
 }
 

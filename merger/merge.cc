@@ -6,6 +6,7 @@
 
 #include "foon/text_util.h"
 #include "merger/id_check.h"
+#include "foon/wordnet.h"
 #include "merger/likely_duplicates.h"
 #include "merger/read_ahead.h"
 
@@ -32,13 +33,15 @@ class DistinctLines {
 /// One label somewhere in a unit, in the order they are written: each object's label,
 /// then each of its states' label, related object and ingredients; the motion after the
 /// inputs. `id` is the node's id for labels written on their own line (objects, states,
-/// motions); has_id is false for related objects and ingredients.
+/// motions); has_id is false for related objects and ingredients. names_node: the label
+/// of an object node (not a related object or an ingredient).
 struct LabelUse {
   LabelKind kind;
   LabelId label;
   bool has_id;
   std::int64_t id;
   std::size_t line;
+  bool names_node = false;
 };
 
 template <class Visit>
@@ -50,7 +53,7 @@ void for_each_label(const Foon& foon, std::size_t unit, Visit visit) {
     const NodeRecord& node = foon.node(index);
     const std::size_t line = node_index < node_lines.size() ? node_lines[node_index] : 0;
     ++node_index;
-    visit(LabelUse{LabelKind::object, node.label, node.id != no_id, node.id, line});
+    visit(LabelUse{LabelKind::object, node.label, node.id != no_id, node.id, line, true});
     for (const StateRecord& state : foon.states(node)) {
       const std::size_t at = state_index < state_lines.size() ? state_lines[state_index] : 0;
       ++state_index;
@@ -97,12 +100,14 @@ class Merger {
   }
 
   MergeResult finish(std::vector<Diagnostic> input_diagnostics) {
-    MergeResult result{Foon(options_.model), std::move(input_diagnostics), {}, {}};
+    MergeResult result{Foon(options_.model), std::move(input_diagnostics), {}, {}, {}};
     auto notes = changes_.notes();
     result.diagnostics.insert(result.diagnostics.end(), notes.begin(), notes.end());
     result.diagnostics.insert(result.diagnostics.end(), ids_.conflicts().begin(), ids_.conflicts().end());
     if (options_.find_likely_duplicates) {
-      for (const auto& pair : census_.likely_duplicates()) result.diagnostics.push_back(LabelCensus::warning(pair));
+      const bool by_meaning = options_.by_meaning && WordNet::instance().available();
+      result.likely_duplicates = census_.likely_duplicates(by_meaning);
+      for (const auto& pair : result.likely_duplicates) result.diagnostics.push_back(LabelCensus::warning(pair));
     }
     for (int k = 0; k < 3; ++k) result.ids_seen[k] = ids_.seen(static_cast<LabelKind>(k));
     result_.header_comments = header_.release();
@@ -227,8 +232,12 @@ class Merger {
       });
     }
     if (options_.find_likely_duplicates) {
+      LabelId object = no_label;  // the object whose states come next
       for_each_label(read, unit, [&](const LabelUse& use) {
-        census_.count(use.kind, fate(use.kind, use.label).merged, place_label, line_of(use));
+        const LabelId merged = fate(use.kind, use.label).merged;
+        census_.count(use.kind, merged, place_label, line_of(use), use.names_node);
+        if (use.names_node) object = merged;
+        if (use.kind == LabelKind::state && object != no_label) census_.count_state_of(merged, object);
       });
     }
 

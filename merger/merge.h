@@ -10,6 +10,7 @@
 #include "foon/formats.h"
 #include "foon/vocabulary.h"
 #include "merger/labels.h"
+#include "merger/likely_duplicates.h"
 
 namespace foon::merge {
 
@@ -20,6 +21,8 @@ struct MergeOptions {
   Vocabulary index;                         ///< ids to check against (may be empty)
   std::string index_folder;                 ///< where index came from, for messages
   bool find_likely_duplicates = true;
+  /// Judge likely duplicates by meaning (WordNet) when its database is there, else by spelling.
+  bool by_meaning = true;
 };
 
 struct MergeStats {
@@ -38,6 +41,8 @@ struct MergeResult {
   MergeStats stats;
   /// The ids the inputs carried, checked: a written index keeps them.
   std::vector<std::pair<long, std::string>> ids_seen[3];
+  /// The labels judged probably one, as warned: what --suggest-labels writes.
+  std::vector<LabelCensus::Pair> likely_duplicates;
 };
 
 /// Merges the files in order ("-" is standard input). Files that cannot be read are

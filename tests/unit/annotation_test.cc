@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "annotator/importer.h"
+#include "foon/yaml_scalar.h"
 #include "foon/writers.h"
 #include "test_support.h"
 
