@@ -105,7 +105,7 @@ std::optional<Judgement> judge_misspelling(const CountedLabel& a, const CountedL
   if (!near) return std::nullopt;
   // The label that is no word is the misspelt one; of two, the rarer.
   const bool a_misspelt = !a_no_word.empty() && (b_no_word.empty() || a.uses < b.uses ||
-                                                 (a.uses == b.uses && a.label > b.label));
+                                                 (a.uses == b.uses && a.label < b.label));
   return Judgement{SameBecause::misspelling, a_misspelt ? a_no_word : b_no_word, a_misspelt};
 }
 

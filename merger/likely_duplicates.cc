@@ -144,7 +144,7 @@ std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates(bool by_meaning) c
       if (!judgement) continue;
       if (judgement->reason == SameBecause::synonym && named_in_one_file(*use_a.node_files, *use_b.node_files)) continue;
       const bool a_variant = judgement->first_is_variant.value_or(
-          use_a.count < use_b.count || (use_a.count == use_b.count && a > b));
+          use_a.count < use_b.count || (use_a.count == use_b.count && a < b));
       const auto& [variant, canonical] = a_variant ? std::tie(a, b) : std::tie(b, a);
       const Use& v = uses.at(variant);
       const Use& c = uses.at(canonical);

@@ -10,7 +10,9 @@ add_executable(foon_unit_tests
   unit/json_test.cc
   unit/label_round_trip_test.cc
   unit/label_rule_test.cc
+  unit/label_judgement_test.cc
   unit/merge_test.cc
+  unit/suggestions_test.cc
   unit/minimal_tree_test.cc
   unit/robustness_test.cc
   unit/search_test.cc
@@ -27,6 +29,7 @@ gtest_discover_tests(foon_unit_tests)
 add_executable(foon_dataset_tests
   dataset/annotate_dataset_test.cc
   dataset/dataset_support.cc
+  dataset/label_suggestions_dataset_test.cc
   dataset/lab_formats_dataset_test.cc
   dataset/merge_dataset_test.cc
   dataset/pddl_dataset_test.cc

@@ -101,25 +101,6 @@ TEST(MergePublicData, TheLabIdsAreConsistentOnceTheStarIsAFlag) {
   }
 }
 
-TEST(MergePublicData, TheLikelyDuplicateLabelsOfTheLabFilesAreReported) {
-  REQUIRE_DATASET();
-  const MergeResult merged = merge(files_in(lab_with_ids, ".txt"), ObjectModel::level3);
-  std::set<std::pair<std::string, std::string>> pairs;
-  for (const auto& d : merged.diagnostics) {
-    const auto first = d.message.find("labels '");
-    if (first == std::string::npos) continue;
-    const auto a_end = d.message.find('\'', first + 8);
-    const auto b_start = d.message.find(" and '", a_end) + 6;
-    pairs.emplace(d.message.substr(first + 8, a_end - first - 8),
-                  d.message.substr(b_start, d.message.find('\'', b_start) - b_start));
-  }
-  EXPECT_TRUE(pairs.count({"baking try", "baking tray"}));
-  EXPECT_TRUE(pairs.count({"choocolate", "chocolate"}));
-  EXPECT_TRUE(pairs.count({"scrapper", "scraper"}));
-  EXPECT_TRUE(pairs.count({"cube", "cubed"}));
-  EXPECT_EQ(pairs.size(), 11u);
-}
-
 TEST(MergePublicData, TheAssignmentFoonDiffersFromTheMergedSubgraphsByTheLabsRenames) {
   REQUIRE_DATASET();
   const auto files = files_in(revised_txt, ".txt");

@@ -131,25 +131,48 @@ TEST(MergeSubgraphs, OneLabelWithTwoIdsAndDisagreementsWithTheIndexAreReported) 
             }));
 }
 
-TEST(MergeSubgraphs, ReportsLabelsThatAreProbablyTheSameWord) {
+TEST(MergeSubgraphs, ReportsLabelsThatAreProbablyTheSameWordAndWhy) {
   std::string text;
   for (int i = 0; i < 4; ++i) text += "O\tdrinking glass\t0\nM\tfill\t<Assumed>\nO\tdrinking glass\t0\nS\tfull\n//\n";
   text += "O\tdrinking glas\t0\nO\ttongs\t1\nM\tfill\t<Assumed>\nO\tdrinking glas\t0\nS\tfull\nO\ttong\t1\n//\n";
-  const MergeResult merged = merge_texts({{"a.txt", text}});
-  EXPECT_EQ(messages(merged.diagnostics, Severity::warning),
-            (std::vector<std::string>{
-                "test: warning: a.txt:21: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first "
-                "at a.txt:1) "
-                "are probably the same; if so, map one to the other in a reconciliation file (--labels)",
-                "test: warning: a.txt:26: object labels 'tong' (1 use) and 'tongs' (1 use, first at a.txt:22) "
-                "are probably the same; if so, map one to the other in a reconciliation file (--labels)",
-            }));
+  const std::string tail = "; if so, map one to the other in a reconciliation file (--labels, or --suggest-labels)";
+  const std::vector<std::string> by_meaning = {
+      "test: warning: a.txt:21: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first at a.txt:1) "
+      "are probably the same (misspelling: 'glas' is not a kitchen noun in WordNet)" + tail,
+      "test: warning: a.txt:26: object labels 'tong' (1 use) and 'tongs' (1 use, first at a.txt:22) are probably the "
+      "same (inflection: one is the plural of the other)" + tail};
+  EXPECT_EQ(messages(merge_texts({{"a.txt", text}}).diagnostics, Severity::warning), by_meaning);
+  MergeOptions spelling;
+  spelling.by_meaning = false;
+  const std::vector<std::string> by_spelling = {
+      "test: warning: a.txt:21: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first at a.txt:1) "
+      "are probably the same (misspelling: one edit apart, and one is used a quarter as often)" + tail,
+      "test: warning: a.txt:26: object labels 'tong' (1 use) and 'tongs' (1 use, first at a.txt:22) are probably the "
+      "same (inflection: one is the plural of the other)" + tail};
+  EXPECT_EQ(messages(merge_texts({{"a.txt", text}}, spelling).diagnostics, Severity::warning), by_spelling);
 }
 
 TEST(MergeSubgraphs, TwoCommonWordsOneLetterApartAreNotReported) {
   std::string text;
   for (int i = 0; i < 3; ++i) text += "O\tbowl\t0\nS\tfried\nM\tfill\t<Assumed>\nO\tbowl\t0\nS\tdried\n//\n";
   EXPECT_TRUE(messages(merge_texts({{"a.txt", text}}).diagnostics, Severity::warning).empty());
+  // Two words by meaning, however rare one is: "batter" is no misspelling of "butter".
+  text = "O\tbatter\t0\nM\tmix\t<Assumed>\nO\tbutter\t0\n//\n";
+  for (int i = 0; i < 5; ++i) text += "O\tbutter\t0\nM\tmelt\t<Assumed>\nO\tbutter\t0\nS\tmelted\n//\n";
+  EXPECT_TRUE(messages(merge_texts({{"a.txt", text}}).diagnostics, Severity::warning).empty());
+}
+
+TEST(MergeSubgraphs, SynonymsAreReportedUnlessBothNameNodesOfOneFile) {
+  const std::string a = "O\tskillet\t1\nO\tegg\t0\nM\tfry\t<Assumed>\nO\tegg\t0\nS\tfried\n//\n";
+  const std::string b = "O\tfrying pan\t1\nO\tegg\t0\nM\tfry\t<Assumed>\nO\tegg\t0\nS\tfried\n//\n";
+  const auto warnings = messages(merge_texts({{"a.txt", a}, {"b.txt", b}}).diagnostics, Severity::warning);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("object labels 'frying pan' (1 use) and 'skillet' (1 use, first at a.txt:1) are probably "
+                             "the same (synonym: one sense in WordNet (noun.artifact: frying pan, frypan, skillet))"),
+            std::string::npos)
+      << warnings[0];
+  // An annotator who wrote both in one video told two things apart.
+  EXPECT_TRUE(messages(merge_texts({{"a.txt", a + b}}).diagnostics, Severity::warning).empty());
 }
 
 TEST(MergeSubgraphs, VocabularyOfKeepsTheIdsTheInputsCarried) {
