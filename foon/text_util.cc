@@ -103,4 +103,13 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
   return best;
 }
 
+std::string singular(const std::string& label) {
+  auto ends = [&](std::string_view tail) { return label.size() > tail.size() + 2 && label.ends_with(tail); };
+  if (ends("ies")) return label.substr(0, label.size() - 3) + "y";
+  if (ends("oes") || ends("ches") || ends("shes") || ends("sses") || ends("xes"))
+    return label.substr(0, label.size() - 2);
+  if (ends("s") && !ends("ss")) return label.substr(0, label.size() - 1);
+  return "";
+}
+
 }  // namespace foon

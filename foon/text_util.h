@@ -22,4 +22,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t li
 /// The closest of candidates to word within a small edit distance, for "did you mean".
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
 
+/// A plural label's singular by its spelling ("berries" → "berry", "tomatoes" → "tomato",
+/// "tongs" → "tong"); "" when the label does not look plural.
+std::string singular(const std::string& label);
+
 }  // namespace foon

@@ -151,14 +151,6 @@ std::string letters_only(const std::string& label) {
   return letters;
 }
 
-std::string singular(const std::string& label) {
-  auto ends = [&](std::string_view tail) { return label.size() > tail.size() + 2 && label.ends_with(tail); };
-  if (ends("ies")) return label.substr(0, label.size() - 3) + "y";
-  if (ends("oes") || ends("ches") || ends("shes") || ends("sses") || ends("xes"))
-    return label.substr(0, label.size() - 2);
-  if (ends("s") && !ends("ss")) return label.substr(0, label.size() - 1);
-  return "";
-}
 
 std::optional<Judgement> judge_labels(const CountedLabel& a, const CountedLabel& b, VocabularyKind kind, bool by_meaning) {
   if (letters_only(a.label) == letters_only(b.label)) {

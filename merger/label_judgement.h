@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "foon/text_util.h"
 #include "foon/vocabulary.h"
 
 namespace foon::merge {
@@ -45,10 +46,8 @@ struct Judgement {
 /// by_meaning: WordNet's database is there.
 std::optional<Judgement> judge_labels(const CountedLabel& a, const CountedLabel& b, VocabularyKind kind, bool by_meaning);
 
-/// The blank-free letters ("table spoon" → "tablespoon") and a plural's singular
-/// ("berries" → "berry"; "" when the label does not look plural): index keys for candidates.
+/// The blank-free letters ("table spoon" → "tablespoon"): an index key for candidates.
 std::string letters_only(const std::string& label);
-std::string singular(const std::string& label);
 
 /// Edits allowed between two labels whose shorter has this length, and the most any pair gets.
 std::size_t allowed_edits(std::size_t length);

@@ -5,6 +5,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "foon/label_meaning.h"
 #include "foon/text_util.h"
 
 namespace foon::retrieve {
@@ -13,6 +14,29 @@ namespace {
 
 std::string object_text(const std::string& label, const std::vector<std::string>& parts) {
   return parts.empty() ? label : label + " (" + join(parts, ", ") + ")";
+}
+
+/// A label of the FOON with the goal label's meaning, and how it is related; nullopt when
+/// none is (or WordNet is not there).
+std::optional<std::pair<std::string, std::string>> label_by_meaning(const std::string& goal,
+                                                                     const std::set<std::string>& labels) {
+  if (!WordNet::instance().available() || !wordnet_can_look_up(goal)) return std::nullopt;
+  const auto forms = base_forms(goal, VocabularyKind::object);
+  for (const auto& label : labels) {
+    if (!wordnet_can_look_up(label)) continue;
+    const auto label_forms = base_forms(label, VocabularyKind::object);
+    const bool inflection = std::any_of(forms.begin(), forms.end(), [&](const std::string& form) {
+      return form == label || std::find(label_forms.begin(), label_forms.end(), form) != label_forms.end();
+    });
+    if (inflection) return std::make_pair(label, std::string("another form of it in WordNet"));
+    if (singular(goal) == label) return std::make_pair(label, std::string("its singular"));
+  }
+  for (const auto& label : labels) {
+    if (wordnet_can_look_up(label) && synonym_sense(goal, label)) {
+      return std::make_pair(label, std::string("its synonym in WordNet"));
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -36,7 +60,7 @@ std::string describe(const AssignmentObject& object) {
 }
 
 ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
-  ResolvedGoal resolved{request, std::nullopt, "", request.object.label};
+  ResolvedGoal resolved{request, std::nullopt, "", request.object.label, ""};
   if (!request.label_only) {
     resolved.object = foon.find_object(request.object);
     if (resolved.object) return resolved;
@@ -60,6 +84,16 @@ ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
     return resolved;
   }
   if (same_label.empty()) {
+    if (const auto meaning = label_by_meaning(request.object.label, labels)) {
+      GoalRequest by_meaning = request;
+      by_meaning.object.label = meaning->first;
+      ResolvedGoal found = resolve_goal(foon, by_meaning);
+      found.request = request;
+      found.name = request.object.label;
+      found.note = "the goal '" + request.object.label + "' is not in the FOON; '" + meaning->first + "', " +
+                   meaning->second + ", is used";
+      return found;
+    }
     // The nearest labels, for a typo or another word for the same dish.
     std::vector<std::pair<std::size_t, std::string>> nearest;
     for (const auto& label : labels) nearest.emplace_back(edit_distance(request.object.label, label, 64), label);

@@ -22,8 +22,14 @@ struct ResolvedGoal {
   std::string problem;                ///< why there is none: not in the FOON, or ambiguous
   /// What outputs call it: the label, or the label and states when two goals share a label.
   std::string name;
+  /// When the label was not in the FOON and another label of the same meaning was used
+  /// instead: "the goal 'omelet' is not in the FOON; 'omelette', its synonym, is used".
+  std::string note;
 };
 
+/// The goal's object node. A label not in the FOON is looked up by meaning first (a
+/// WordNet base form or synonym, foon/label_meaning.h: "omelet" finds "omelette"), and only
+/// then reported with the nearest labels.
 ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request);
 /// Resolves every goal and names each (see ResolvedGoal::name).
 std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests);

@@ -19,6 +19,7 @@
 #include "foon/kitchen.h"
 #include "foon/search/pddl.h"
 #include "foon/text_util.h"
+#include "foon/wordnet.h"
 #include "retriever/report.h"
 
 namespace {
@@ -56,6 +57,11 @@ Searches:
   --prune              drop every step the goal does not need from each tree (one whose
                        outputs are unused, or all made by another step); optimal's trees
                        never hold one
+  --substitute         when no executable tree makes a goal, swap what the kitchen lacks
+                       for what it has: a WordNet synonym, the hypernym, or a sibling
+                       ("vegetable oil" or "sesame oil" for "olive oil"), renamed through
+                       the whole tree and the goal; the fewest substitutions win (at most
+                       two), and every output says which were made
 
 Outputs:
   -o, --output DIR     write output_<METHOD>_<goal>.<ext> files there (else: standard output)
@@ -90,6 +96,7 @@ struct Arguments {
   std::string render;
   foon::search::PddlForm pddl_form = foon::search::PddlForm::foon;
   bool pddl_whole_foon = false;
+  bool substitute = false;
   bool summary = false;
   bool paper = false;
   bool quiet = false;
@@ -180,6 +187,8 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.options.grounded = true;
     } else if (word == "--prune") {
       arguments.options.prune = true;
+    } else if (word == "--substitute") {
+      arguments.substitute = true;
     } else if (word == "--cost") {
       const std::string cost = value();
       if (cost == "steps") {
@@ -301,8 +310,14 @@ int run(const Arguments& arguments) {
 
   const foon::search::Problem problem(read.foon, kitchen, utensils, rates);
   const std::vector<foon::retrieve::ResolvedGoal> goals = foon::retrieve::resolve_goals(read.foon, requests);
+  const bool goal_not_found =
+      std::any_of(goals.begin(), goals.end(), [](const foon::retrieve::ResolvedGoal& goal) { return !goal.object; });
+  if ((arguments.substitute || goal_not_found) && !foon::WordNet::instance().available()) {
+    std::cerr << tool << ": note: " << foon::WordNet::instance().missing_note() << "\n";
+  }
   bool ambiguous = false;
   for (const auto& goal : goals) {
+    if (!goal.note.empty()) std::cerr << tool << ": note: " << goal.request.place << ": " << goal.note << "\n";
     if (!goal.object) {
       std::cerr << tool << ": error: " << goal.request.place << ": " << goal.problem << "\n";
       ambiguous = ambiguous || goal.problem.find("not in the FOON") == std::string::npos;
@@ -320,8 +335,17 @@ int run(const Arguments& arguments) {
       answer.cost = arguments.options.cost;
       const auto start = std::chrono::steady_clock::now();
       answer.result = foon::search::find_task_tree(problem, *goal.object, method, arguments.options);
-      answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       answer.check = foon::search::check_tree(problem, *goal.object, answer.result.units);
+      answer.substitutes_allowed = arguments.substitute;
+      if (arguments.substitute && !answer.executable()) {
+        const foon::retrieve::SearchInputs inputs{kitchen, utensils, rates};
+        if (auto tree = foon::retrieve::search_with_substitutes(problem, goal, inputs, method, arguments.options)) {
+          answer.substituted = tree->world;
+          answer.result = tree->result;
+          answer.check = tree->check;
+        }
+      }
+      answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       answers.push_back(std::move(answer));
     }
   }
@@ -330,12 +354,13 @@ int run(const Arguments& arguments) {
   if (!arguments.output_folder.empty()) foon::make_folders(arguments.output_folder);
   std::vector<std::pair<std::string, std::string>> files;  // written together, with one sync
   for (const auto& answer : answers) {
+    const foon::search::Problem& tree_problem = answer.problem_in(problem);
     const std::string& name = foon::search::method_info(answer.method).name;
     const std::string& goal_label = answer.goal->name;
     all_executable = all_executable && answer.executable();
     if (!answer.executable() || !arguments.quiet) {
       std::cerr << tool << ": " << (answer.executable() ? "note" : "warning") << ": " << goal_label << " by " << name
-                << ": " << answer.verdict(problem) << "\n";
+                << ": " << answer.verdict(tree_problem) << "\n";
     }
     // No tree, nothing to write (the verdict above says why); an empty tree is written.
     if (answer.result.outcome != foon::search::SearchResult::Outcome::found) continue;
@@ -345,10 +370,11 @@ int run(const Arguments& arguments) {
     if (arguments.format == "pddl") {
       std::vector<std::size_t> units = answer.check.executable ? answer.check.execution_order : answer.result.units;
       if (arguments.pddl_whole_foon) {
-        units.resize(problem.foon().unit_count());
+        units.resize(tree_problem.foon().unit_count());
         for (std::size_t unit = 0; unit < units.size(); ++unit) units[unit] = unit;
       }
-      const auto pddl = foon::search::write_pddl(problem, *answer.goal->object, units, arguments.pddl_form, goal_label);
+      const auto pddl =
+          foon::search::write_pddl(tree_problem, answer.goal_object(), units, arguments.pddl_form, goal_label);
       if (arguments.output_folder.empty()) {
         std::cout << "; " << name << ": " << goal_label << ": domain\n" << pddl.domain << "; problem\n" << pddl.problem;
       } else {
@@ -357,7 +383,7 @@ int run(const Arguments& arguments) {
       }
       continue;
     }
-    const std::string text = render(problem, answer, arguments);
+    const std::string text = render(tree_problem, answer, arguments);
     if (arguments.output_folder.empty()) {
       if (arguments.format == "text") std::cout << "# " << name << ": " << goal_label << "\n";
       std::cout << text;

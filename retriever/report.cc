@@ -45,6 +45,20 @@ const char* outcome_name(Outcome outcome) {
 
 }  // namespace
 
+const std::vector<Substitution>& Answer::substitutions() const {
+  static const std::vector<Substitution> none;
+  return substituted ? substituted->substitutions : none;
+}
+
+namespace {
+
+/// "'vegetable oil' for 'olive oil' (hypernym)".
+std::string substitution_text(const Substitution& substitution) {
+  return "'" + substitution.used + "' for '" + substitution.needed + "' (" + relation_name(substitution.relation) + ")";
+}
+
+}  // namespace
+
 bool Answer::executable() const {
   return result.outcome == Outcome::found && check.executable;
 }
@@ -54,7 +68,7 @@ std::string Answer::verdict(const search::Problem& problem) const {
   if (result.outcome == Outcome::depth_limit) return "no tree within the depth limit (--max-depth)";
   if (result.outcome == Outcome::time_limit) return "no tree within the time limit (--time-limit)";
   if (result.outcome == Outcome::no_tree) {
-    const auto lacking = what_the_kitchen_lacks(problem, *goal->object);
+    const auto lacking = what_the_kitchen_lacks(problem, goal_object());
     if (lacking.empty()) return "no tree: every way to the goal leans on a loop";
     auto names = described(problem, lacking);
     const std::size_t count = names.size();
@@ -80,18 +94,24 @@ std::string Answer::verdict(const search::Problem& problem) const {
     verdict += result.proved ? std::string(", ") + best + " (proved)"
                              : std::string(", ") + best + " found before the time limit (not proved)";
   }
+  std::vector<std::string> made;
+  for (const auto& substitution : substitutions()) made.push_back(substitution_text(substitution));
+  if (!made.empty()) verdict += ", with " + join(made, " and ");
   return verdict;
 }
 
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order) {
   const bool by_execution = order == Order::execution && answer.check.executable;
-  return search::write_task_tree(problem, by_execution ? answer.check.execution_order : answer.result.units);
+  std::string lines;
+  for (const auto& substitution : answer.substitutions()) lines += "# substitute: " + substitution_text(substitution) + "\n";
+  return lines + search::write_task_tree(problem, by_execution ? answer.check.execution_order : answer.result.units);
 }
 
 std::string plan_text(const search::Problem& problem, const Answer& answer) {
   std::ostringstream out;
-  out << "# " << describe(problem.foon().object(*answer.goal->object)) << " by "
+  out << "# " << describe(problem.foon().object(answer.goal_object())) << " by "
       << search::method_info(answer.method).name << ": " << answer.verdict(problem) << "\n";
+  for (const auto& substitution : answer.substitutions()) out << "# substitute: " << substitution_text(substitution) << "\n";
   const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
   std::size_t number = 0;
   for (const auto unit_index : steps) {
@@ -110,13 +130,19 @@ std::string plan_text(const search::Problem& problem, const Answer& answer) {
 
 std::string json_text(const search::Problem& problem, const Answer& answer) {
   nlohmann::ordered_json tree;
-  tree["goal"] = object_json(to_assignment_object(problem.foon().object(*answer.goal->object)));
+  tree["goal"] = object_json(to_assignment_object(problem.foon().object(answer.goal_object())));
   tree["method"] = search::method_info(answer.method).name;
   tree["outcome"] = outcome_name(answer.result.outcome);
   tree["complete"] = answer.check.complete;
   tree["executable"] = answer.executable();
   tree["verdict"] = answer.verdict(problem);
   if (answer.method == Method::optimal) tree["proved"] = answer.result.proved;
+  if (answer.substitutes_allowed) {
+    tree["substitutions"] = nlohmann::ordered_json::array();
+    for (const auto& s : answer.substitutions()) {
+      tree["substitutions"].push_back({{"needed", s.needed}, {"used", s.used}, {"relation", relation_name(s.relation)}});
+    }
+  }
   nlohmann::ordered_json units = nlohmann::ordered_json::array();
   for (const auto unit_index : answer.result.units) {
     const FunctionalUnit unit = problem.foon().unit(unit_index);

@@ -8,6 +8,7 @@
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "retriever/goals.h"
+#include "retriever/substitutes.h"
 
 namespace foon::retrieve {
 
@@ -18,6 +19,17 @@ struct Answer {
   search::Cost cost = search::Cost::steps;
   search::TreeCheck check;
   double seconds = 0;
+  bool substitutes_allowed = false;  ///< --substitute: the outputs say which were made, if any
+  /// The FOON with substitutions made, when the tree needed them; else null.
+  std::shared_ptr<const SubstitutedWorld> substituted;
+
+  /// The problem the tree is in: the substituted one, or the original.
+  const search::Problem& problem_in(const search::Problem& original) const {
+    return substituted ? *substituted->problem : original;
+  }
+  /// The goal's object node in that problem.
+  std::size_t goal_object() const { return substituted ? *substituted->goal.object : *goal->object; }
+  const std::vector<Substitution>& substitutions() const;
 
   /// A tree whose steps can be done in order from the kitchen.
   bool executable() const;

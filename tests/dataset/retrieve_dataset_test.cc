@@ -219,7 +219,7 @@ TEST(RetrieveAssignment, TheSummaryShowsThePapersTableOneBeside) {
   const Problem problem = data.problem();
   std::vector<retrieve::ResolvedGoal> goals;
   for (std::size_t i = 0; i < data.goals.size(); ++i)
-    goals.push_back({{data.goals[i], false, "goal_nodes.json"}, data.goal(i), "", data.goals[i].label});
+    goals.push_back({{data.goals[i], false, "goal_nodes.json"}, data.goal(i), "", data.goals[i].label, ""});
   const std::vector<Method> methods = {Method::ids, Method::success_rate, Method::fewest_inputs};
   std::vector<retrieve::Answer> answers;
   for (const auto& goal : goals) {
