@@ -12,6 +12,7 @@ add_executable(foon_unit_tests
   unit/label_rule_test.cc
   unit/label_judgement_test.cc
   unit/merge_test.cc
+  unit/substitutes_test.cc
   unit/suggestions_test.cc
   unit/minimal_tree_test.cc
   unit/robustness_test.cc
@@ -35,6 +36,7 @@ add_executable(foon_dataset_tests
   dataset/pddl_dataset_test.cc
   dataset/read_dataset_test.cc
   dataset/retrieve_dataset_test.cc
+  dataset/substitutes_dataset_test.cc
 )
 target_link_libraries(foon_dataset_tests PRIVATE foon foon_annotate foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_dataset_tests PRIVATE
