@@ -7,9 +7,9 @@ namespace foon {
 
 namespace {
 
-constexpr std::array<std::string_view, 9> kitchen_topics = {
-    "noun.food", "noun.artifact", "noun.plant", "noun.substance", "noun.animal",
-    "noun.body", "noun.object",   "noun.quantity", "noun.shape"};
+constexpr std::array<std::string_view, 9> kitchen_topics = {"noun.food",      "noun.artifact", "noun.plant",
+                                                            "noun.substance", "noun.animal",   "noun.body",
+                                                            "noun.object",    "noun.quantity", "noun.shape"};
 
 std::vector<PartOfSpeech> parts_of_speech(VocabularyKind kind) {
   switch (kind) {
@@ -60,7 +60,7 @@ Inflection inflection_of(std::string_view label, VocabularyKind kind) {
     if (base == label) continue;
     if (label.ends_with("ing")) return Inflection::progressive;
     if (label.ends_with("s")) return Inflection::plain;  // "contains", "leaves"
-    return Inflection::past;                              // "cubed", "ground", "frozen"
+    return Inflection::past;                             // "cubed", "ground", "frozen"
   }
   return Inflection::plain;
 }
@@ -109,16 +109,18 @@ bool only_another_name(std::string_view label, const Sense& sense, const std::ve
 std::optional<Sense> synonym_sense(std::string_view a, std::string_view b) {
   const auto senses_a = kitchen_senses(a);
   const auto senses_b = kitchen_senses(b);
-  if (senses_a.empty() || senses_b.empty() || senses_a.front().lexicographer_file != senses_b.front().lexicographer_file)
+  if (senses_a.empty() || senses_b.empty() ||
+      senses_a.front().lexicographer_file != senses_b.front().lexicographer_file)
     return std::nullopt;
   // "tin can" and "can": a compound named by its last word.
   const auto last_word_is = [](std::string_view compound, std::string_view word) {
-    return compound.size() > word.size() && compound.ends_with(word) && compound[compound.size() - word.size() - 1] == ' ';
+    return compound.size() > word.size() && compound.ends_with(word) &&
+           compound[compound.size() - word.size() - 1] == ' ';
   };
   const bool compound = last_word_is(a, b) || last_word_is(b, a);
   for (const Sense& sense : senses_a) {
-    const bool shared = std::any_of(senses_b.begin(), senses_b.end(),
-                                    [&](const Sense& other) { return other.id == sense.id; });
+    const bool shared =
+        std::any_of(senses_b.begin(), senses_b.end(), [&](const Sense& other) { return other.id == sense.id; });
     if (!shared) continue;
     if (compound || only_another_name(a, sense, senses_a) || only_another_name(b, sense, senses_b)) return sense;
   }

@@ -32,9 +32,9 @@ struct SenseId {
 
 struct Sense {
   SenseId id;
-  std::string lexicographer_file;     ///< its topic: "noun.food", "noun.artifact", "verb.contact"...
-  std::vector<std::string> words;     ///< its synonyms, lower case, with spaces ("frying pan")
-  std::vector<SenseId> hypernyms;     ///< the senses it is a kind of
+  std::string lexicographer_file;  ///< its topic: "noun.food", "noun.artifact", "verb.contact"...
+  std::vector<std::string> words;  ///< its synonyms, lower case, with spaces ("frying pan")
+  std::vector<SenseId> hypernyms;  ///< the senses it is a kind of
 };
 
 class WordNet {

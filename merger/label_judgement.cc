@@ -104,8 +104,8 @@ std::optional<Judgement> judge_misspelling(const CountedLabel& a, const CountedL
                     (shorter >= two_edits_for_non_words && indel_distance(a.label, b.label, most_edits) <= most_edits);
   if (!near) return std::nullopt;
   // The label that is no word is the misspelt one; of two, the rarer.
-  const bool a_misspelt = !a_no_word.empty() && (b_no_word.empty() || a.uses < b.uses ||
-                                                 (a.uses == b.uses && a.label < b.label));
+  const bool a_misspelt =
+      !a_no_word.empty() && (b_no_word.empty() || a.uses < b.uses || (a.uses == b.uses && a.label < b.label));
   return Judgement{SameBecause::misspelling, a_misspelt ? a_no_word : b_no_word, a_misspelt};
 }
 
@@ -151,8 +151,8 @@ std::string letters_only(const std::string& label) {
   return letters;
 }
 
-
-std::optional<Judgement> judge_labels(const CountedLabel& a, const CountedLabel& b, VocabularyKind kind, bool by_meaning) {
+std::optional<Judgement> judge_labels(const CountedLabel& a, const CountedLabel& b, VocabularyKind kind,
+                                      bool by_meaning) {
   if (letters_only(a.label) == letters_only(b.label)) {
     return Judgement{SameBecause::spacing, "the same letters but for blanks and hyphens", std::nullopt};
   }

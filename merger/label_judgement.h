@@ -44,7 +44,8 @@ struct Judgement {
 
 /// The judgement on two distinct labels of one kind; nullopt when they look different.
 /// by_meaning: WordNet's database is there.
-std::optional<Judgement> judge_labels(const CountedLabel& a, const CountedLabel& b, VocabularyKind kind, bool by_meaning);
+std::optional<Judgement> judge_labels(const CountedLabel& a, const CountedLabel& b, VocabularyKind kind,
+                                      bool by_meaning);
 
 /// The blank-free letters ("table spoon" → "tablespoon"): an index key for candidates.
 std::string letters_only(const std::string& label);

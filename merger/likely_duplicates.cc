@@ -54,7 +54,8 @@ void index_label(const std::string& label, std::size_t at, LabelKind kind, bool 
   if (!by_meaning || !wordnet_can_look_up(label)) return;
   for (const auto& form : base_forms(label, kind)) index.emplace_back(hash("\x1f" + form), at);
   if (kind != LabelKind::object) return;
-  for (const auto& sense : kitchen_senses(label)) index.emplace_back(hash("\x1d" + std::to_string(sense.id.offset)), at);
+  for (const auto& sense : kitchen_senses(label))
+    index.emplace_back(hash("\x1d" + std::to_string(sense.id.offset)), at);
 }
 
 /// Whether two labels name nodes in one file: an annotator who wrote both, "jigger" and
@@ -142,9 +143,10 @@ std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates(bool by_meaning) c
       const auto judgement =
           judge_labels({a, use_a.count, use_a.said_of}, {b, use_b.count, use_b.said_of}, kind, by_meaning);
       if (!judgement) continue;
-      if (judgement->reason == SameBecause::synonym && named_in_one_file(*use_a.node_files, *use_b.node_files)) continue;
-      const bool a_variant = judgement->first_is_variant.value_or(
-          use_a.count < use_b.count || (use_a.count == use_b.count && a < b));
+      if (judgement->reason == SameBecause::synonym && named_in_one_file(*use_a.node_files, *use_b.node_files))
+        continue;
+      const bool a_variant =
+          judgement->first_is_variant.value_or(use_a.count < use_b.count || (use_a.count == use_b.count && a < b));
       const auto& [variant, canonical] = a_variant ? std::tie(a, b) : std::tie(b, a);
       const Use& v = uses.at(variant);
       const Use& c = uses.at(canonical);
@@ -160,10 +162,10 @@ std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates(bool by_meaning) c
 
 Diagnostic LabelCensus::warning(const Pair& pair) {
   auto uses = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " use" : " uses"); };
-  std::string message = vocabulary_kind_name(pair.kind) + " labels '" + pair.variant + "' (" +
-                        uses(pair.variant_uses) + ") and '" + pair.canonical + "' (" + uses(pair.canonical_uses) +
-                        ", first at " + pair.canonical_file + ":" + std::to_string(pair.canonical_line) +
-                        ") are probably the same (" + same_because_name(pair.reason) + ": " + pair.evidence +
+  std::string message = vocabulary_kind_name(pair.kind) + " labels '" + pair.variant + "' (" + uses(pair.variant_uses) +
+                        ") and '" + pair.canonical + "' (" + uses(pair.canonical_uses) + ", first at " +
+                        pair.canonical_file + ":" + std::to_string(pair.canonical_line) + ") are probably the same (" +
+                        same_because_name(pair.reason) + ": " + pair.evidence +
                         "); if so, map one to the other in a reconciliation file (--labels, or --suggest-labels)";
   return {pair.variant_file, pair.variant_line, 0, Severity::warning, std::move(message)};
 }

@@ -5,9 +5,9 @@
 /// their base forms and by their kitchen sense, and only labels that share a key are
 /// judged. Linear in the number of distinct labels.
 
+#include <cstdint>
 #include <string>
 #include <tuple>
-#include <cstdint>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>

@@ -12,8 +12,8 @@
 #include "foon/atomic_file.h"
 #include "foon/cli.h"
 #include "foon/diagnostics.h"
-#include "foon/writers.h"
 #include "foon/wordnet.h"
+#include "foon/writers.h"
 #include "merger/merge.h"
 #include "merger/suggestions.h"
 

@@ -5,8 +5,8 @@
 #include <unordered_set>
 
 #include "foon/text_util.h"
-#include "merger/id_check.h"
 #include "foon/wordnet.h"
+#include "merger/id_check.h"
 #include "merger/likely_duplicates.h"
 #include "merger/read_ahead.h"
 

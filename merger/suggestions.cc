@@ -62,7 +62,8 @@ std::vector<Group> groups_of(const std::vector<LabelCensus::Pair>& pairs) {
     for (const auto& entry : group.labels) {
       const bool eligible = !misspelt.count({group.kind, entry.first});
       const bool best_eligible = best != nullptr && !misspelt.count({group.kind, best->first});
-      if (best == nullptr || std::make_tuple(eligible, entry.second.uses) > std::make_tuple(best_eligible, best->second.uses)) {
+      if (best == nullptr ||
+          std::make_tuple(eligible, entry.second.uses) > std::make_tuple(best_eligible, best->second.uses)) {
         best = &entry;
       }
     }

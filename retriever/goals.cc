@@ -19,7 +19,7 @@ std::string object_text(const std::string& label, const std::vector<std::string>
 /// A label of the FOON with the goal label's meaning, and how it is related; nullopt when
 /// none is (or WordNet is not there).
 std::optional<std::pair<std::string, std::string>> label_by_meaning(const std::string& goal,
-                                                                     const std::set<std::string>& labels) {
+                                                                    const std::set<std::string>& labels) {
   if (!WordNet::instance().available() || !wordnet_can_look_up(goal)) return std::nullopt;
   const auto forms = base_forms(goal, VocabularyKind::object);
   for (const auto& label : labels) {

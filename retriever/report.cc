@@ -103,7 +103,8 @@ std::string Answer::verdict(const search::Problem& problem) const {
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order) {
   const bool by_execution = order == Order::execution && answer.check.executable;
   std::string lines;
-  for (const auto& substitution : answer.substitutions()) lines += "# substitute: " + substitution_text(substitution) + "\n";
+  for (const auto& substitution : answer.substitutions())
+    lines += "# substitute: " + substitution_text(substitution) + "\n";
   return lines + search::write_task_tree(problem, by_execution ? answer.check.execution_order : answer.result.units);
 }
 
@@ -111,7 +112,8 @@ std::string plan_text(const search::Problem& problem, const Answer& answer) {
   std::ostringstream out;
   out << "# " << describe(problem.foon().object(answer.goal_object())) << " by "
       << search::method_info(answer.method).name << ": " << answer.verdict(problem) << "\n";
-  for (const auto& substitution : answer.substitutions()) out << "# substitute: " << substitution_text(substitution) << "\n";
+  for (const auto& substitution : answer.substitutions())
+    out << "# substitute: " << substitution_text(substitution) << "\n";
   const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
   std::size_t number = 0;
   for (const auto unit_index : steps) {
@@ -140,7 +142,8 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
   if (answer.substitutes_allowed) {
     tree["substitutions"] = nlohmann::ordered_json::array();
     for (const auto& s : answer.substitutions()) {
-      tree["substitutions"].push_back({{"needed", s.needed}, {"used", s.used}, {"relation", relation_name(s.relation)}});
+      tree["substitutions"].push_back(
+          {{"needed", s.needed}, {"used", s.used}, {"relation", relation_name(s.relation)}});
     }
   }
   nlohmann::ordered_json units = nlohmann::ordered_json::array();

@@ -92,9 +92,9 @@ std::vector<Substitution> substitutes_for(const std::string& needed, const std::
       continue;
     }
     const auto& kind_of = senses.front().hypernyms;  // the label's kitchen sense is of the same kind
-    const bool sibling = std::any_of(needed_sense->hypernyms.begin(), needed_sense->hypernyms.end(), [&](const SenseId& id) {
-      return std::find(kind_of.begin(), kind_of.end(), id) != kind_of.end();
-    });
+    const bool sibling =
+        std::any_of(needed_sense->hypernyms.begin(), needed_sense->hypernyms.end(),
+                    [&](const SenseId& id) { return std::find(kind_of.begin(), kind_of.end(), id) != kind_of.end(); });
     if (sibling) found.push_back({needed, label, Relation::sibling});
   }
   std::stable_sort(found.begin(), found.end(), [](const Substitution& x, const Substitution& y) {
@@ -158,7 +158,8 @@ std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& pr
     auto world = std::make_shared<SubstitutedWorld>();
     world->substitutions = substitutions;
     world->foon = renamed(problem.foon(), names);
-    world->problem = std::make_unique<search::Problem>(world->foon, inputs.kitchen, inputs.utensils, inputs.motion_rates);
+    world->problem =
+        std::make_unique<search::Problem>(world->foon, inputs.kitchen, inputs.utensils, inputs.motion_rates);
     GoalRequest request = goal.request;
     request.object = renamed(goal.request.object, names);
     world->goal = resolve_goal(world->foon, request);

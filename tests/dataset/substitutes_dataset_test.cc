@@ -31,8 +31,7 @@ struct WithoutOliveOil {
     rates = read_motion_rates(folder + "motion.txt", diagnostics);
     // Every item that is or holds olive oil.
     std::erase_if(kitchen, [](const AssignmentObject& item) {
-      return item.label == "olive oil" ||
-             std::count(item.ingredients.begin(), item.ingredients.end(), "olive oil") > 0;
+      return item.label == "olive oil" || std::count(item.ingredients.begin(), item.ingredients.end(), "olive oil") > 0;
     });
   }
   GoalRequest greek_salad() const {
@@ -57,7 +56,8 @@ TEST(SubstitutesOnTheCourseData, AKitchenWithoutOliveOilMakesTheGreekSaladWithAn
   plain.method = Method::optimal;
   plain.result = search::find_task_tree(problem, *goal.object, Method::optimal);
   EXPECT_EQ(plain.result.outcome, search::SearchResult::Outcome::no_tree);
-  EXPECT_EQ(plain.verdict(problem), "no tree: the kitchen lacks, and no unit makes, olive oil (liquid, in bottle) (1 in all)");
+  EXPECT_EQ(plain.verdict(problem),
+            "no tree: the kitchen lacks, and no unit makes, olive oil (liquid, in bottle) (1 in all)");
 
   // With them, by every method: an executable tree with one oil of the kitchen for olive oil.
   std::set<std::string> kitchen_labels;

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "annotator/importer.h"
-#include "foon/yaml_scalar.h"
 #include "foon/writers.h"
+#include "foon/yaml_scalar.h"
 #include "test_support.h"
 
 namespace foon::annotate {

@@ -22,15 +22,13 @@ std::string verdict(const std::string& a, const std::string& b, LabelKind kind =
 
 class LabelJudgement : public ::testing::Test {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(WordNet::instance().available()) << WordNet::instance().missing_note();
-  }
+  void SetUp() override { ASSERT_TRUE(WordNet::instance().available()) << WordNet::instance().missing_note(); }
 };
 
 TEST_F(LabelJudgement, AMisspellingIsNoWordOfItsKind) {
   EXPECT_EQ(verdict("baking try", "baking tray"), "misspelling");
   EXPECT_EQ(verdict("choocolate", "chocolate"), "misspelling");
-  EXPECT_EQ(verdict("scrapper", "scraper"), "misspelling");  // a scrapper is a fighter, no kitchen noun
+  EXPECT_EQ(verdict("scrapper", "scraper"), "misspelling");   // a scrapper is a fighter, no kitchen noun
   EXPECT_EQ(verdict("cinammon", "cinnamon"), "misspelling");  // two letters moved
   EXPECT_EQ(verdict("choppped", "chopped", LabelKind::state), "misspelling");
   EXPECT_EQ(verdict("uncook", "uncooked", LabelKind::state), "misspelling");
@@ -47,7 +45,7 @@ TEST_F(LabelJudgement, TwoWordsAreNotMisspellingsOfEachOther) {
   EXPECT_EQ(verdict("broil", "boil", LabelKind::motion), "different");
   EXPECT_EQ(verdict("shave", "shape", LabelKind::motion), "different");
   EXPECT_EQ(verdict("unpeeled", "peeled", LabelKind::state), "different");  // opposites
-  EXPECT_EQ(verdict("scrapper", "wrapper"), "different");                    // a changed letter is two
+  EXPECT_EQ(verdict("scrapper", "wrapper"), "different");                   // a changed letter is two
 }
 
 TEST_F(LabelJudgement, InflectionsShareABaseFormAndAForm) {
@@ -81,13 +79,13 @@ TEST_F(LabelJudgement, SynonymsShareAKitchenSenseAsAnotherNameOfIt) {
 }
 
 TEST_F(LabelJudgement, NoSynonymsBySlangByAnotherSenseOrByHypernym) {
-  EXPECT_EQ(verdict("bread", "dough"), "different");    // only the slang "money"
-  EXPECT_EQ(verdict("can", "pot"), "different");        // only "toilet"
-  EXPECT_EQ(verdict("cake", "patty"), "different");     // "cake" heads its own sense
+  EXPECT_EQ(verdict("bread", "dough"), "different");  // only the slang "money"
+  EXPECT_EQ(verdict("can", "pot"), "different");      // only "toilet"
+  EXPECT_EQ(verdict("cake", "patty"), "different");   // "cake" heads its own sense
   EXPECT_EQ(verdict("biscuit", "cookie"), "different");
   EXPECT_EQ(verdict("jalapeno", "chili pepper"), "different");  // a kind of chili pepper
   EXPECT_EQ(verdict("olive oil", "vegetable oil"), "different");
-  EXPECT_EQ(verdict("black pepper", "white pepper"), "different");  // one plant, two spices
+  EXPECT_EQ(verdict("black pepper", "white pepper"), "different");     // one plant, two spices
   EXPECT_EQ(verdict("blend", "mix", LabelKind::motion), "different");  // no synonyms among motions
 }
 

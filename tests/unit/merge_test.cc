@@ -138,17 +138,21 @@ TEST(MergeSubgraphs, ReportsLabelsThatAreProbablyTheSameWordAndWhy) {
   const std::string tail = "; if so, map one to the other in a reconciliation file (--labels, or --suggest-labels)";
   const std::vector<std::string> by_meaning = {
       "test: warning: a.txt:21: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first at a.txt:1) "
-      "are probably the same (misspelling: 'glas' is not a kitchen noun in WordNet)" + tail,
+      "are probably the same (misspelling: 'glas' is not a kitchen noun in WordNet)" +
+          tail,
       "test: warning: a.txt:26: object labels 'tong' (1 use) and 'tongs' (1 use, first at a.txt:22) are probably the "
-      "same (inflection: one is the plural of the other)" + tail};
+      "same (inflection: one is the plural of the other)" +
+          tail};
   EXPECT_EQ(messages(merge_texts({{"a.txt", text}}).diagnostics, Severity::warning), by_meaning);
   MergeOptions spelling;
   spelling.by_meaning = false;
   const std::vector<std::string> by_spelling = {
       "test: warning: a.txt:21: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first at a.txt:1) "
-      "are probably the same (misspelling: one edit apart, and one is used a quarter as often)" + tail,
+      "are probably the same (misspelling: one edit apart, and one is used a quarter as often)" +
+          tail,
       "test: warning: a.txt:26: object labels 'tong' (1 use) and 'tongs' (1 use, first at a.txt:22) are probably the "
-      "same (inflection: one is the plural of the other)" + tail};
+      "same (inflection: one is the plural of the other)" +
+          tail};
   EXPECT_EQ(messages(merge_texts({{"a.txt", text}}, spelling).diagnostics, Severity::warning), by_spelling);
 }
 

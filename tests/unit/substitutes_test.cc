@@ -25,8 +25,8 @@ class Substitutes : public ::testing::Test {
 };
 
 TEST_F(Substitutes, ASynonymTheHypernymOrASiblingAndNothingFurther) {
-  const std::set<std::string> kitchen = {"skillet", "vegetable oil", "sesame oil", "canola oil", "edible fat",
-                                         "butter",  "tomato",        "oil"};
+  const std::set<std::string> kitchen = {"skillet",    "vegetable oil", "sesame oil", "canola oil",
+                                         "edible fat", "butter",        "tomato",     "oil"};
   EXPECT_EQ(used(substitutes_for("frying pan", kitchen), Relation::synonym), std::vector<std::string>{"skillet"});
   const auto for_olive_oil = substitutes_for("olive oil", kitchen);
   EXPECT_EQ(used(for_olive_oil, Relation::hypernym), (std::vector<std::string>{"oil", "vegetable oil"}));
@@ -98,9 +98,10 @@ TEST_F(Substitutes, NoTreeWhenTheKitchenHasNothingOfItsKind) {
 }
 
 TEST_F(Substitutes, AGoalNotInTheFoonIsFoundByMeaningAndSaysSo) {
-  const Foon foon = read_text("O\tegg\t0\nM\tfry\t<Assumed>\nO\tomelette\t0\nS\tcooked\n//\n"
-                              "O\tlettuce\t0\nM\ttoss\t<Assumed>\nO\tgreek salad\t0\nS\tmixed\n//\n",
-                              "t.txt", ObjectModel::assignment)
+  const Foon foon = read_text(
+                        "O\tegg\t0\nM\tfry\t<Assumed>\nO\tomelette\t0\nS\tcooked\n//\n"
+                        "O\tlettuce\t0\nM\ttoss\t<Assumed>\nO\tgreek salad\t0\nS\tmixed\n//\n",
+                        "t.txt", ObjectModel::assignment)
                         .foon;
   const auto by_label = [&](const std::string& label) {
     return resolve_goal(foon, {{label, {}, {}, {}}, true, "--goal"});

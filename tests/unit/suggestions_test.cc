@@ -4,18 +4,18 @@
 #include "merger/suggestions.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 namespace foon::merge {
 namespace {
 
 LabelCensus::Pair pair(LabelKind kind, std::string variant, std::string canonical, SameBecause reason,
                        std::size_t variant_uses, std::size_t canonical_uses, std::string file = "a.txt") {
-  return {kind, std::move(variant), std::move(canonical), variant_uses, canonical_uses, file, file, 3, 1, reason,
-          "the evidence"};
+  return {kind,   std::move(variant), std::move(canonical), variant_uses, canonical_uses, file, file, 3, 1,
+          reason, "the evidence"};
 }
 
 TEST(SuggestionFile, GroupsPairsAndMapsEveryLabelStraightToTheMostUsedWord) {
@@ -74,7 +74,8 @@ TEST(SuggestionFile, HostileLabelsAndFileNamesStayInTheirPlaceAndReadBack) {
   ASSERT_TRUE(diagnostics.empty()) << diagnostics.front().message;
   EXPECT_EQ(rules.objects, (std::map<std::string, std::string>{{script, "tongs"}, {"yes", "no: # not a comment"}}));
   EXPECT_EQ(rules.motions, (std::map<std::string, std::string>{{"say \"hi\"", "pick-and-place"}}));
-  EXPECT_EQ(rules.states, (std::map<std::string, std::string>{{std::string(1100, 'a') + " b", std::string(1100, 'a') + "b"}}));
+  EXPECT_EQ(rules.states,
+            (std::map<std::string, std::string>{{std::string(1100, 'a') + " b", std::string(1100, 'a') + "b"}}));
 }
 
 }  // namespace
