@@ -60,7 +60,11 @@ std::string why_no_word(const std::string& label, const std::string& other, Voca
       const std::string what = kind == VocabularyKind::object   ? "a kitchen noun"
                                : kind == VocabularyKind::motion ? "a verb"
                                                                 : "a word";
-      return "'" + word + "' is not " + what + " in WordNet";
+      std::string why = "'";
+      why += word;
+      why += "' is not ";
+      why += what;
+      return why + " in WordNet";
     }
   }
   return "";

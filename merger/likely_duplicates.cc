@@ -18,6 +18,7 @@ using VariantIndex = std::vector<std::pair<std::size_t, std::size_t>>;  // (hash
 /// Indexes the label under the hash of itself and of every string left by deleting up to
 /// `edits` of its letters. Two labels within `edits` edits share one of these. Hashes that
 /// collide only add candidates, which are all checked.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): named at every call
 void index_deletions(const std::string& word, std::size_t edits, std::size_t label, VariantIndex& index) {
   const std::hash<std::string_view> hash;
   index.emplace_back(hash(word), label);
@@ -60,6 +61,7 @@ void index_label(const std::string& label, std::size_t at, LabelKind kind, bool 
 
 /// Whether two labels name nodes in one file: an annotator who wrote both, "jigger" and
 /// "shot glass", told two things apart, whatever WordNet says.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the question is symmetric
 bool named_in_one_file(const std::vector<LabelId>& a, const std::vector<LabelId>& b) {
   std::vector<LabelId> x = a, y = b;
   std::sort(x.begin(), x.end());
@@ -118,6 +120,7 @@ std::vector<LabelCensus::Pair> LabelCensus::likely_duplicates(bool by_meaning) c
                                     objects == said_of.end() ? nullptr : &objects->second});
     }
     std::vector<const std::string*> labels;
+    labels.reserve(uses.size());
     for (const auto& [label, use] : uses) labels.push_back(&label);
     std::sort(labels.begin(), labels.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
     VariantIndex index;

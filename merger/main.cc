@@ -150,12 +150,10 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.write_index_folder = value(word);
     } else if (word == "--no-normalise" || word == "--no-normalize") {
       arguments.normalise = false;
-    } else if (word == "--stats") {
+    } else if (word == "--stats" || word == "--stats=text") {
       arguments.stats = true;
     } else if (word == "--stats=json") {
       arguments.stats = arguments.stats_json = true;
-    } else if (word == "--stats=text") {
-      arguments.stats = true;
     } else if (word == "--strict") {
       arguments.strict = true;
     } else if (word == "-q" || word == "--quiet") {

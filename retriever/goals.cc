@@ -96,6 +96,7 @@ ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
     }
     // The nearest labels, for a typo or another word for the same dish.
     std::vector<std::pair<std::size_t, std::string>> nearest;
+    nearest.reserve(labels.size());
     for (const auto& label : labels) nearest.emplace_back(edit_distance(request.object.label, label, 64), label);
     std::sort(nearest.begin(), nearest.end());
     std::vector<std::string> names;

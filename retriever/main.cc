@@ -125,8 +125,10 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       char* end = nullptr;
       const double parsed = std::strtod(text.c_str(), &end);
       if (end == text.c_str() || *end != '\0' || parsed < smallest) {
-        throw foon::UsageError{"option " + word + " needs a number of at least " +
-                               std::to_string(static_cast<int>(smallest)) + ", not '" + text + "'"};
+        std::string message = "option " + word;
+        message += " needs a number of at least " + std::to_string(static_cast<int>(smallest));
+        message += ", not '" + text + "'";
+        throw foon::UsageError{message};
       }
       return parsed;
     };

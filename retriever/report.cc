@@ -17,6 +17,7 @@ using Outcome = search::SearchResult::Outcome;
 
 std::vector<std::string> described(const search::Problem& problem, const std::vector<std::size_t>& objects) {
   std::vector<std::string> names;
+  names.reserve(objects.size());
   for (const auto object : objects) names.push_back(describe(problem.foon().object(object)));
   return names;
 }

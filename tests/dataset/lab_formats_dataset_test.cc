@@ -81,7 +81,9 @@ void expect_fga_object(const nlohmann::json& node) {
   for (const auto& state : node["object_states"]) {
     EXPECT_TRUE(state["state_id"].is_number_integer());
     EXPECT_TRUE(state["state_label"].is_string());
-    if (state.contains("relative_object")) EXPECT_TRUE(state["relative_object"].is_string());
+    if (state.contains("relative_object")) {
+      EXPECT_TRUE(state["relative_object"].is_string());
+    }
   }
 }
 
