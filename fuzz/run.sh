@@ -31,7 +31,11 @@ seed kitchen "$root"/tests/golden/retrieve/*/kitchen.json "$root"/tests/golden/r
 # Pack seeds: the bad-input corpus's packs (binary, made by this toolchain, so made here).
 "$build/make_bad_packs" "$work/packs"
 seed pack "$work/packs"/pack/*
-targets=${FUZZ_TARGETS:-"text_reader json_reader annotation kitchen pack"}  # FUZZ_TARGETS picks some
+# Label seeds: the judged pairs, one pair a file ("label<LF>label").
+mkdir -p "$work/label-pairs"
+grep -v '^#' "$root/tests/data/lab-label-pairs.tsv" | cut -f2,3 | tr '\t' '\n' | split -l 2 - "$work/label-pairs/pair-"
+seed labels "$work/label-pairs"/*
+targets=${FUZZ_TARGETS:-"text_reader json_reader annotation kitchen pack labels"}  # FUZZ_TARGETS picks some
 for target in $targets; do
   seed "$target" "$root"/fuzz/corpus/"$target"/* "$root"/fuzz/regressions/"$target"/*
 done
