@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "foon/kitchen.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
+#include "foon/wordnet.h"
 #include "foon/writers.h"
 #include "merger/merge.h"
 #include "synthetic_foon.h"
@@ -80,6 +82,34 @@ void BM_MergeRevisedSubgraphs(benchmark::State& state) {
   state.counters["units"] = 2487;
 }
 BENCHMARK(BM_MergeRevisedSubgraphs)->Unit(benchmark::kMillisecond);
+
+/// The merge's label census by meaning (WordNet) over n distinct labels that are real
+/// nouns (from WordNet's own index, read once), each run on words not looked up before, so
+/// that WordNet's answers are not yet kept: what a merge pays for each new label.
+void BM_LabelCensusByMeaning(benchmark::State& state) {
+  std::ifstream index("/usr/share/wordnet/index.noun");
+  if (!index || !foon::WordNet::instance().available()) {
+    state.SkipWithError("WordNet's database is missing");
+    return;
+  }
+  static std::size_t skip = 0;  // each run starts where the last one stopped
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::string text, line;
+  std::size_t taken = 0, seen = 0;
+  while (taken < n && std::getline(index, line)) {
+    if (line.empty() || line[0] == ' ' || seen++ < skip) continue;
+    std::string word = line.substr(0, line.find(' '));
+    std::replace(word.begin(), word.end(), '_', ' ');
+    if (!foon::wordnet_can_look_up(word)) continue;
+    text += "O\t" + word + "\t0\nM\tmix\t<Assumed>\nO\t" + word + "\t0\nS\tmixed\n//\n";
+    ++taken;
+  }
+  skip = seen;
+  const foon::Foon foon = foon::read_text(text, "nouns.txt").foon;
+  for (auto _ : state) benchmark::DoNotOptimize(foon::merge::merge_foons({&foon}, {"nouns.txt"}, {}));
+  state.counters["labels"] = static_cast<double>(taken);
+}
+BENCHMARK(BM_LabelCensusByMeaning)->Arg(1'000)->Arg(10'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 /// Merges synthetic subgraphs already read; with_census: also look for likely-duplicate
 /// labels (foon-merge does, by default).

@@ -3,9 +3,12 @@
 #include <wn.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <string>
+#include <vector>
 
 namespace foon {
 
@@ -51,6 +54,27 @@ bool in_index(const std::string& word, int pos) {
   return true;
 }
 
+/// The library finds a word by a binary search over its index file, each probe a seek and
+/// a read of the file. Each index is read once into memory instead (6 MB in all), and the
+/// library is handed a stream over that memory: a lookup then makes no system call.
+void read_indexes_whole() {
+  static std::vector<std::string> contents(NUMPARTS + 1);
+  for (int pos = 1; pos <= NUMPARTS; ++pos) {
+    FILE* index = indexfps[pos];
+    if (index == nullptr) continue;
+    std::string text;
+    char buffer[1 << 16];
+    std::rewind(index);
+    for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, index)) > 0;) text.append(buffer, got);
+    if (std::ferror(index) || text.empty()) continue;  // the library keeps reading the file itself
+    contents[pos] = std::move(text);
+    FILE* in_memory = fmemopen(contents[pos].data(), contents[pos].size(), "r");
+    if (in_memory == nullptr) continue;
+    std::fclose(index);
+    indexfps[pos] = in_memory;
+  }
+}
+
 }  // namespace
 
 bool wordnet_can_look_up(std::string_view label) {
@@ -69,6 +93,7 @@ WordNet::WordNet() {
   const std::lock_guard lock(library_lock);
   display_message = quiet;
   available_ = wninit() == 0;
+  if (available_) read_indexes_whole();
   if (!available_) {
     const char* folder = std::getenv("WNSEARCHDIR");
     missing_note_ = std::string("WordNet's database is not installed (nothing in ") +
