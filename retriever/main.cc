@@ -57,6 +57,12 @@ Searches:
   --prune              drop every step the goal does not need from each tree (one whose
                        outputs are unused, or all made by another step); optimal's trees
                        never hold one
+  --assist N           with optimal and --cost success (which it implies): for each M
+                       from 0 to N, the tree and the M steps to hand to a person that
+                       give the robot's remaining steps the highest chance of all
+                       succeeding, over every tree; outputs mark each step robot or
+                       human, output_OPTIMAL_<goal>_assist<M> files hold M >= 1, and
+                       --summary prints the table M -> probability -> steps handed over
   --substitute         when no executable tree makes a goal, swap what the kitchen lacks
                        for what it has: a WordNet synonym, the hypernym, or a sibling
                        ("vegetable oil" or "sesame oil" for "olive oil"), renamed through
@@ -97,6 +103,8 @@ struct Arguments {
   foon::search::PddlForm pddl_form = foon::search::PddlForm::foon;
   bool pddl_whole_foon = false;
   bool substitute = false;
+  std::optional<std::size_t> assist;
+  bool cost_given = false;
   bool summary = false;
   bool paper = false;
   bool quiet = false;
@@ -191,7 +199,10 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.options.prune = true;
     } else if (word == "--substitute") {
       arguments.substitute = true;
+    } else if (word == "--assist") {
+      arguments.assist = static_cast<std::size_t>(number(0));
     } else if (word == "--cost") {
+      arguments.cost_given = true;
       const std::string cost = value();
       if (cost == "steps") {
         arguments.options.cost = foon::search::Cost::steps;
@@ -250,6 +261,19 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
     throw foon::UsageError{"--render needs --format dot and -o DIR"};
   }
   if (arguments.paper && !arguments.summary) throw foon::UsageError{"--paper goes with --summary"};
+  if (arguments.assist) {
+    const bool only_optimal = std::all_of(arguments.methods.begin(), arguments.methods.end(),
+                                          [](foon::search::Method m) { return m == foon::search::Method::optimal; });
+    if (!only_optimal) throw foon::UsageError{"--assist goes with --method optimal only"};
+    if (arguments.cost_given && arguments.options.cost != foon::search::Cost::success) {
+      throw foon::UsageError{"--assist goes with --cost success (the chance that the robot's steps succeed)"};
+    }
+    if (arguments.format == "pddl" || arguments.format == "dot") {
+      throw foon::UsageError{"--assist writes text, plan or json, not " + arguments.format};
+    }
+    arguments.methods = {foon::search::Method::optimal};
+    arguments.options.cost = foon::search::Cost::success;
+  }
   if (arguments.methods.empty()) {
     for (const auto& info : foon::search::methods()) arguments.methods.push_back(info.method);
   }
@@ -339,6 +363,21 @@ int run(const Arguments& arguments) {
       answer.result = foon::search::find_task_tree(problem, *goal.object, method, arguments.options);
       answer.check = foon::search::check_tree(problem, *goal.object, answer.result.units);
       answer.substitutes_allowed = arguments.substitute;
+      if (arguments.assist) {
+        answer.assist_mode = true;
+        for (std::size_t m = 0; m <= *arguments.assist; ++m) {
+          foon::search::Options with_assists = arguments.options;
+          with_assists.assists = m;
+          foon::retrieve::AssistedTree tree;
+          tree.human_steps = m;
+          tree.result = foon::search::find_task_tree(problem, *goal.object, method, with_assists);
+          tree.check = foon::search::check_tree(problem, *goal.object, tree.result.units);
+          tree.success = foon::search::robot_success(problem, tree.result.units, tree.result.handed);
+          answer.assisted.push_back(std::move(tree));
+        }
+        answer.result = answer.assisted.front().result;
+        answer.check = answer.assisted.front().check;
+      }
       if (arguments.substitute && !answer.executable()) {
         const foon::retrieve::SearchInputs inputs{kitchen, utensils, rates};
         if (auto tree = foon::retrieve::search_with_substitutes(problem, goal, inputs, method, arguments.options)) {
@@ -392,6 +431,13 @@ int run(const Arguments& arguments) {
       continue;
     }
     files.emplace_back(stem + extension(arguments.format), text);
+    // --assist: a file for each number of steps handed over beyond none (JSON holds all).
+    if (arguments.format == "json") continue;
+    for (std::size_t m = 1; m < answer.assisted.size(); ++m) {
+      const auto one = foon::retrieve::with_assisted_tree(answer, answer.assisted[m]);
+      files.emplace_back(stem + "_assist" + std::to_string(m) + extension(arguments.format),
+                         render(tree_problem, one, arguments));
+    }
   }
   foon::write_files_atomically(files);
   if (!arguments.render.empty()) {
@@ -399,6 +445,7 @@ int run(const Arguments& arguments) {
   }
   if (arguments.summary) {
     std::cout << foon::retrieve::summary_table(answers, arguments.methods, goals, arguments.paper);
+    if (arguments.assist) std::cout << foon::retrieve::assist_table(problem, answers);
   }
   return all_executable ? foon::exit_code::success : foon::exit_code::no_result;
 }

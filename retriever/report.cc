@@ -60,6 +60,37 @@ std::string substitution_text(const Substitution& substitution) {
 
 }  // namespace
 
+namespace {
+
+bool handed(const Answer& answer, std::size_t unit) {
+  const auto& steps = answer.result.handed;
+  return std::find(steps.begin(), steps.end(), unit) != steps.end();
+}
+
+std::string rate_text(double rate) {
+  std::ostringstream out;
+  out << std::setprecision(3) << rate;
+  return out.str();
+}
+
+/// Who does the step, and why: "robot (success rate 0.95)", "human (handed over; the
+/// robot's success rate 0.35)", "human (a person's step)".
+std::string actor_text(const search::Problem& problem, const Answer& answer, std::size_t unit) {
+  if (problem.by_human(unit)) return "human (a person's step)";
+  if (handed(answer, unit)) return "human (handed over; the robot's success rate " + rate_text(problem.success_rate(unit)) + ")";
+  return "robot (success rate " + rate_text(problem.success_rate(unit)) + ")";
+}
+
+}  // namespace
+
+Answer with_assisted_tree(const Answer& answer, const AssistedTree& tree) {
+  Answer one = answer;
+  one.result = tree.result;
+  one.check = tree.check;
+  one.assisted.clear();
+  return one;
+}
+
 bool Answer::executable() const {
   return result.outcome == Outcome::found && check.executable;
 }
@@ -98,15 +129,31 @@ std::string Answer::verdict(const search::Problem& problem) const {
   std::vector<std::string> made;
   for (const auto& substitution : substitutions()) made.push_back(substitution_text(substitution));
   if (!made.empty()) verdict += ", with " + join(made, " and ");
+  if (assist_mode) {
+    const std::size_t people = result.handed.size();
+    verdict += ", " + std::to_string(people) + (people == 1 ? " step" : " steps") +
+               " handed to a person: the robot's steps all succeed with probability " +
+               rate_text(search::robot_success(problem, result.units, result.handed));
+  }
   return verdict;
 }
 
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order) {
   const bool by_execution = order == Order::execution && answer.check.executable;
   std::string lines;
-  for (const auto& substitution : answer.substitutions())
+  for (const auto& substitution : answer.substitutions()) {
     lines += "# substitute: " + substitution_text(substitution) + "\n";
-  return lines + search::write_task_tree(problem, by_execution ? answer.check.execution_order : answer.result.units);
+  }
+  const auto& units = by_execution ? answer.check.execution_order : answer.result.units;
+  if (!answer.assist_mode) return lines + search::write_task_tree(problem, units);
+  // Each step preceded by who does it, as a comment the FOON readers keep.
+  Foon tree(ObjectModel::assignment);
+  for (const auto unit : units) {
+    FunctionalUnit step = problem.foon().unit(unit);
+    step.comments_before.push_back("# " + actor_text(problem, answer, unit));
+    tree.add_unit(step);
+  }
+  return lines + write_foon(tree, Format::assignment);
 }
 
 std::string plan_text(const search::Problem& problem, const Answer& answer) {
@@ -124,12 +171,37 @@ std::string plan_text(const search::Problem& problem, const Answer& answer) {
     for (const auto& output : unit.outputs) {
       if (!output.states.empty()) made.push_back(describe(output));
     }
-    out << ++number << ". " << unit.motion.label << ": " << join(things, ", ");
+    out << ++number << ". ";
+    if (answer.assist_mode) out << "[" << (problem.by_human(unit_index) || handed(answer, unit_index) ? "human" : "robot") << "] ";
+    out << unit.motion.label << ": " << join(things, ", ");
     if (!tools.empty()) out << (things.empty() ? "" : " ") << "with " << join(tools, ", ");
     out << " \u2192 " << (made.empty() ? std::string("done") : join(made, ", ")) << "\n";
   }
   return out.str();
 }
+
+namespace {
+
+nlohmann::ordered_json units_json(const search::Problem& problem, const Answer& answer) {
+  nlohmann::ordered_json units = nlohmann::ordered_json::array();
+  for (const auto unit_index : answer.result.units) {
+    const FunctionalUnit unit = problem.foon().unit(unit_index);
+    nlohmann::ordered_json entry;
+    entry["input_nodes"] = nlohmann::ordered_json::array();
+    for (const auto& input : unit.inputs) entry["input_nodes"].push_back(object_json(to_assignment_object(input)));
+    entry["motion_node"] = unit.motion.label;
+    entry["output_nodes"] = nlohmann::ordered_json::array();
+    for (const auto& output : unit.outputs) entry["output_nodes"].push_back(object_json(to_assignment_object(output)));
+    if (answer.assist_mode) {
+      entry["actor"] = problem.by_human(unit_index) || handed(answer, unit_index) ? "human" : "robot";
+      entry["success_rate"] = problem.success_rate(unit_index);
+    }
+    units.push_back(std::move(entry));
+  }
+  return units;
+}
+
+}  // namespace
 
 std::string json_text(const search::Problem& problem, const Answer& answer) {
   nlohmann::ordered_json tree;
@@ -147,18 +219,17 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
           {{"needed", s.needed}, {"used", s.used}, {"relation", relation_name(s.relation)}});
     }
   }
-  nlohmann::ordered_json units = nlohmann::ordered_json::array();
-  for (const auto unit_index : answer.result.units) {
-    const FunctionalUnit unit = problem.foon().unit(unit_index);
-    nlohmann::ordered_json entry;
-    entry["input_nodes"] = nlohmann::ordered_json::array();
-    for (const auto& input : unit.inputs) entry["input_nodes"].push_back(object_json(to_assignment_object(input)));
-    entry["motion_node"] = unit.motion.label;
-    entry["output_nodes"] = nlohmann::ordered_json::array();
-    for (const auto& output : unit.outputs) entry["output_nodes"].push_back(object_json(to_assignment_object(output)));
-    units.push_back(std::move(entry));
+  tree["units"] = units_json(problem, answer);
+  if (!answer.assisted.empty()) {
+    tree["assist"] = nlohmann::ordered_json::array();
+    for (const auto& assisted : answer.assisted) {
+      const Answer one = with_assisted_tree(answer, assisted);
+      tree["assist"].push_back({{"human_steps", assisted.human_steps},
+                                {"success", assisted.success},
+                                {"proved", assisted.result.proved},
+                                {"units", units_json(problem, one)}});
+    }
   }
-  tree["units"] = std::move(units);
   std::vector<std::size_t> order;
   for (const auto unit : answer.check.execution_order) {
     order.push_back(static_cast<std::size_t>(std::find(answer.result.units.begin(), answer.result.units.end(), unit) -
@@ -176,6 +247,27 @@ std::string dot_text(const search::Problem& problem, const Answer& answer) {
   Foon tree(ObjectModel::assignment);
   for (const auto unit : answer.result.units) tree.add_unit(problem.foon().unit(unit));
   return write_dot(tree);
+}
+
+std::string assist_table(const search::Problem& problem, const std::vector<Answer>& answers) {
+  std::ostringstream out;
+  for (const auto& answer : answers) {
+    if (answer.assisted.empty()) continue;
+    out << answer.goal->name << ":\n  human steps  success  steps handed to a person\n";
+    for (const auto& assisted : answer.assisted) {
+      std::vector<std::string> steps;
+      const search::Problem& in = answer.problem_in(problem);
+      for (const auto unit : assisted.result.handed) {
+        steps.push_back(in.foon().unit(unit).motion.label + " (" + rate_text(in.success_rate(unit)) + ")");
+      }
+      std::ostringstream row;
+      row << "  " << std::left << std::setw(13) << assisted.human_steps << std::setw(9)
+          << (assisted.result.outcome == Outcome::found ? rate_text(assisted.success) : "-")
+          << (steps.empty() ? "none" : join(steps, ", ")) << (assisted.result.proved ? "" : " (not proved)");
+      out << row.str() << "\n";
+    }
+  }
+  return out.str();
 }
 
 std::string summary_table(const std::vector<Answer>& answers, const std::vector<Method>& methods,

@@ -12,6 +12,15 @@
 
 namespace foon::retrieve {
 
+/// One tree of --assist: the tree and the steps handed to a person that give the robot's
+/// part the highest chance of success, with human_steps steps at most.
+struct AssistedTree {
+  std::size_t human_steps = 0;
+  search::SearchResult result;  ///< result.handed: the steps handed over
+  search::TreeCheck check;
+  double success = 0;  ///< the chance that every step left to the robot succeeds
+};
+
 struct Answer {
   const ResolvedGoal* goal = nullptr;
   search::Method method = search::Method::bfs;
@@ -22,6 +31,10 @@ struct Answer {
   bool substitutes_allowed = false;  ///< --substitute: the outputs say which were made, if any
   /// The FOON with substitutions made, when the tree needed them; else null.
   std::shared_ptr<const SubstitutedWorld> substituted;
+  /// --assist: the trees for 0, 1, ... steps handed to a person; the outputs then mark each
+  /// step robot or human (by result.handed).
+  std::vector<AssistedTree> assisted;
+  bool assist_mode = false;
 
   /// The problem the tree is in: the substituted one, or the original.
   const search::Problem& problem_in(const search::Problem& original) const {
@@ -44,6 +57,12 @@ std::string course_text(const search::Problem& problem, const Answer& answer, Or
 std::string plan_text(const search::Problem& problem, const Answer& answer);
 std::string json_text(const search::Problem& problem, const Answer& answer);
 std::string dot_text(const search::Problem& problem, const Answer& answer);
+
+/// The answer for one entry of --assist: its tree in place of the answer's own.
+Answer with_assisted_tree(const Answer& answer, const AssistedTree& tree);
+
+/// Per goal, for each number of steps handed over: the chance of success and the steps.
+std::string assist_table(const search::Problem& problem, const std::vector<Answer>& answers);
 
 /// Units per goal (rows) and method (columns); "!" marks a tree that is not executable,
 /// "-" no tree. With paper, the paper's Table I beside it, "=" on matching cells.

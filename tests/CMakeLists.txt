@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(foon_unit_tests
   unit/annotation_test.cc
+  unit/assist_test.cc
   unit/atomic_file_test.cc
   unit/graph_test.cc
   unit/pack_test.cc

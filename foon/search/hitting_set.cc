@@ -1,6 +1,7 @@
 #include "foon/search/hitting_set.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 
 namespace foon::search {
@@ -10,9 +11,11 @@ namespace {
 constexpr double epsilon = 1e-9;
 }  // namespace
 
-HittingSetSearch::HittingSetSearch(std::size_t actions, const std::vector<double>& cost, Deadline& deadline)
+HittingSetSearch::HittingSetSearch(std::size_t actions, const std::vector<double>& cost, Deadline& deadline,
+                                   std::size_t assists)
     : cost_(cost),
       deadline_(deadline),
+      assists_(assists),
       landmarks_of_(actions),
       chosen_(actions, 0),
       forbidden_(actions, 0),
@@ -31,6 +34,26 @@ void HittingSetSearch::add_landmark(std::vector<int> landmark) {
 void HittingSetSearch::choose(int action, int delta) {
   chosen_[action] = static_cast<char>(delta > 0);
   for (const int landmark : landmarks_of_[action]) hits_[landmark] += delta;
+  if (delta > 0) {
+    chosen_costs_.push_back(cost_[action]);
+  } else {
+    chosen_costs_.pop_back();  // choices are undone in the reverse order
+  }
+}
+
+double HittingSetSearch::assisted_cost(const std::vector<double>& extra) const {
+  std::vector<double> costs = chosen_costs_;
+  costs.insert(costs.end(), extra.begin(), extra.end());
+  double sum = 0;
+  for (const double cost : costs) {
+    if (cost == std::numeric_limits<double>::infinity()) return cost;  // no set at all
+    sum += cost;
+  }
+  const std::size_t handed = std::min(assists_, costs.size());
+  std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(handed), costs.end(),
+                    std::greater<>());
+  for (std::size_t i = 0; i < handed; ++i) sum -= costs[i];
+  return std::max(sum, 0.0);
 }
 
 std::optional<std::vector<char>> HittingSetSearch::solve(double bound) {
@@ -45,9 +68,10 @@ std::optional<std::vector<char>> HittingSetSearch::solve(double bound) {
   return timed_out_ ? std::nullopt : best_;
 }
 
-double HittingSetSearch::lower_bound() {
+double HittingSetSearch::lower_bound(double cost) {
   ++stamp_;
   double bound = 0;
+  bound_costs_.clear();
   for (const int landmark : by_size_) {
     if (hits_[landmark] > 0) continue;
     double cheapest = std::numeric_limits<double>::infinity();
@@ -63,8 +87,11 @@ double HittingSetSearch::lower_bound() {
     if (!disjoint) continue;
     for (const int action : landmarks_[landmark]) used_[action] = stamp_;
     bound += cheapest;  // infinite when every action of it is forbidden: no set below
+    bound_costs_.push_back(cheapest);
   }
-  return bound;
+  // With assists, each packed landmark adds an action that costs at least its cheapest,
+  // and the costliest of all may be handed over: all but the largest of those costs.
+  return assists_ == 0 ? cost + bound : assisted_cost(bound_costs_);
 }
 
 void HittingSetSearch::search(double cost) {
@@ -87,19 +114,21 @@ void HittingSetSearch::search(double cost) {
     if (allowed <= 1) break;
   }
   if (branch < 0) {  // every landmark is hit
+    if (assists_ > 0) cost = assisted_cost({});
     if (cost < best_cost_ - epsilon) {
       best_cost_ = cost;
       best_ = chosen_;
     }
     return;
   }
-  if (cost + lower_bound() >= best_cost_ - epsilon) return;
+  if (lower_bound(cost) >= best_cost_ - epsilon) return;
   // Each action of the landmark in turn; once tried, it is forbidden in the branches after
   // it, so that no set is looked at twice.
   std::vector<int> tried;
   for (const int action : landmarks_[branch]) {
     if (forbidden_[action]) continue;
-    if (cost + cost_[action] < best_cost_ - epsilon) {
+    const double with_it = assists_ == 0 ? cost + cost_[action] : assisted_cost({cost_[action]});
+    if (with_it < best_cost_ - epsilon) {
       choose(action, +1);
       search(cost + cost_[action]);
       choose(action, -1);

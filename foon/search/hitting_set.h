@@ -1,6 +1,8 @@
 #pragma once
 /// The cheapest set of actions that holds at least one action of every landmark: an exact
-/// depth-first branch and bound (minimal_tree.h says what it is for).
+/// depth-first branch and bound (minimal_tree.h says what it is for). A set's cost is the
+/// sum of its actions' costs but the `assists` costliest, which a person takes over: with
+/// none, a plain sum.
 
 #include <optional>
 #include <vector>
@@ -11,7 +13,8 @@ namespace foon::search {
 
 class HittingSetSearch {
  public:
-  HittingSetSearch(std::size_t actions, const std::vector<double>& cost, Deadline& deadline);
+  HittingSetSearch(std::size_t actions, const std::vector<double>& cost, Deadline& deadline,
+                   std::size_t assists = 0);
 
   void add_landmark(std::vector<int> landmark);
   std::size_t landmark_count() const { return landmarks_.size(); }
@@ -25,14 +28,19 @@ class HittingSetSearch {
   bool timed_out() const { return timed_out_; }
 
  private:
+  /// The cost of chosen_costs_ and the extra costs: all but the assists_ largest.
+  double assisted_cost(const std::vector<double>& extra) const;
   void search(double cost);
   /// Of the landmarks no chosen action hits, a greedy packing of pairwise disjoint ones:
   /// each costs at least its cheapest action still allowed.
-  double lower_bound();
+  double lower_bound(double cost);
   void choose(int action, int delta);
 
   std::vector<double> cost_;
   Deadline& deadline_;
+  std::size_t assists_ = 0;
+  std::vector<double> chosen_costs_;  // of the chosen actions, in the order chosen
+  std::vector<double> bound_costs_;   // lower_bound's cheapest action of each landmark packed
   std::vector<std::vector<int>> landmarks_;
   std::vector<std::vector<int>> landmarks_of_;  // action -> the landmarks holding it
   std::vector<int> hits_;                       // landmark -> chosen actions in it

@@ -1,6 +1,7 @@
 #include "foon/search/minimal_tree.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <queue>
 
@@ -167,10 +168,28 @@ std::vector<int> completed_tree(const Relevant& part, const std::vector<char>& c
   return tree_of(part, in_tree);
 }
 
-double cost_of(const Relevant& part, const std::vector<int>& actions) {
+/// The actions' cost: the sum of theirs but the `assists` costliest.
+double cost_of(const Relevant& part, const std::vector<int>& actions, std::size_t assists) {
+  std::vector<double> costs;
+  costs.reserve(actions.size());
   double sum = 0;
-  for (const int action : actions) sum += part.cost[action];
-  return sum;
+  for (const int action : actions) {
+    costs.push_back(part.cost[action]);
+    sum += part.cost[action];
+  }
+  const std::size_t handed = std::min(assists, costs.size());
+  std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(handed), costs.end(),
+                    std::greater<>());
+  for (std::size_t i = 0; i < handed; ++i) sum -= costs[i];
+  return std::max(sum, 0.0);
+}
+
+/// The `assists` costliest of the actions, those with a cost (a person's step is free).
+std::vector<int> handed_over(const Relevant& part, std::vector<int> actions, std::size_t assists) {
+  std::stable_sort(actions.begin(), actions.end(), [&](int a, int b) { return part.cost[a] > part.cost[b]; });
+  std::erase_if(actions, [&](int action) { return part.cost[action] <= 0; });
+  if (actions.size() > assists) actions.resize(assists);
+  return actions;
 }
 
 /// A landmark that the chosen actions do not hit: from what they reach, every other action
@@ -245,7 +264,7 @@ std::vector<int> new_landmark(const Relevant& part, const std::vector<char>& cho
 }  // namespace
 
 MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::vector<double>& unit_cost,
-                         Deadline& deadline) {
+                         Deadline& deadline, std::size_t assists) {
   MinimalTree result;
   if (problem.in_kitchen(goal)) {
     result.found = result.proved = true;
@@ -259,8 +278,8 @@ MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::ve
     result.proved = true;
     return result;
   }
-  double best_cost = cost_of(part, best);
-  HittingSetSearch hitting(actions, part.cost, deadline);
+  double best_cost = cost_of(part, best, assists);
+  HittingSetSearch hitting(actions, part.cost, deadline, assists);
   double lower_bound = 0;
   while (true) {
     hitting.set_floor(lower_bound);
@@ -270,17 +289,20 @@ MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::ve
       result.proved = true;
       break;
     }
-    lower_bound = 0;
-    for (std::size_t action = 0; action < actions; ++action) lower_bound += (*chosen)[action] ? part.cost[action] : 0;
+    std::vector<int> chosen_actions;
+    for (std::size_t action = 0; action < actions; ++action) {
+      if ((*chosen)[action]) chosen_actions.push_back(static_cast<int>(action));
+    }
+    lower_bound = cost_of(part, chosen_actions, assists);
     if (auto tree = tree_of(part, *chosen); !tree.empty()) {
       best = std::move(tree);  // as cheap as the lower bound: the cheapest
-      best_cost = cost_of(part, best);
+      best_cost = cost_of(part, best, assists);
       result.proved = true;
       break;
     }
-    if (auto tree = completed_tree(part, *chosen); cost_of(part, tree) < best_cost - epsilon) {
+    if (auto tree = completed_tree(part, *chosen); cost_of(part, tree, assists) < best_cost - epsilon) {
       best = std::move(tree);
-      best_cost = cost_of(part, best);
+      best_cost = cost_of(part, best, assists);
     }
     auto landmark = new_landmark(part, *chosen);
     if (landmark.empty()) break;  // cannot happen (the goal is reachable); never loop on it
@@ -290,6 +312,7 @@ MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::ve
   result.cost = best_cost;
   result.landmarks = hitting.landmark_count();
   for (const int action : best) result.units.push_back(part.unit_of[action]);
+  for (const int action : handed_over(part, best, assists)) result.handed.push_back(part.unit_of[action]);
   return result;
 }
 

@@ -27,7 +27,8 @@ struct MinimalTree {
   bool found = false;              ///< a tree exists, and units holds the cheapest one known
   bool proved = false;             ///< no tree costs less (false: the deadline passed first)
   std::vector<std::size_t> units;  ///< in an execution order: inputs are made before they are used
-  double cost = 0;                 ///< the sum of the units' costs
+  double cost = 0;                 ///< the sum of the units' costs, but the handed ones
+  std::vector<std::size_t> handed;  ///< with assists: the costliest units, a person's to do
   std::size_t landmarks = 0;       ///< how many were needed: the size of the proof
   std::size_t relevant_objects = 0;
 };
@@ -35,7 +36,11 @@ struct MinimalTree {
 /// unit_cost gives each FOON unit's cost (1 for the fewest steps; -log of its success
 /// rate for the most likely tree), and must not be negative. A goal in the kitchen needs
 /// the empty tree.
+///
+/// With assists, a tree costs the sum of its units' costs but the `assists` costliest, which
+/// a person takes over: the tree found is the cheapest so counted, over every tree (the
+/// best tree for two assists need not be the best for none), with the units handed over.
 MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::vector<double>& unit_cost,
-                         Deadline& deadline);
+                         Deadline& deadline, std::size_t assists = 0);
 
 }  // namespace foon::search

@@ -1,6 +1,9 @@
 #include "foon/search/problem.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <optional>
+#include <string>
 #include <unordered_map>
 
 #include "foon/text_util.h"
@@ -92,6 +95,20 @@ const std::vector<char>& Problem::reachable_units() const {
   return *reachable_;
 }
 
+namespace {
+
+/// A unit's own success rate as written ("0.9"), when it is a number from 0 to 1.
+std::optional<double> unit_rate(std::string_view text) {
+  if (text.empty()) return std::nullopt;
+  const std::string copy(text);
+  char* end = nullptr;
+  const double rate = std::strtod(copy.c_str(), &end);
+  if (end != copy.c_str() + copy.size() || !(rate >= 0 && rate <= 1)) return std::nullopt;
+  return rate;
+}
+
+}  // namespace
+
 Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen, const std::set<std::string>& utensils,
                  const std::map<std::string, double>& motion_rates)
     : foon_(foon) {
@@ -112,12 +129,23 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit)
     motions = std::max<std::size_t>(motions, foon.unit_record(unit).motion + 1);
   motion_rates_.assign(motions, 0.0);
+  by_human_.assign(motions, 0);
   std::vector<char> rated(motions, 0);
-  for (std::size_t unit = 0; unit < foon.unit_count() && !rate_of.empty(); ++unit) {
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
     const std::uint32_t motion = foon.unit_record(unit).motion;
     if (rated[motion]) continue;
     rated[motion] = 1;
-    const auto found = rate_of.find(foon.lowered(foon.motion(unit).label));
+    const MotionRecord& record = foon.motion(unit);
+    if (record.actor != no_label && foon.text(record.actor) == "human") {
+      by_human_[motion] = 1;
+      motion_rates_[motion] = 1.0;
+      continue;
+    }
+    if (const auto own = unit_rate(foon.text(record.success_rate))) {
+      motion_rates_[motion] = *own;
+      continue;
+    }
+    const auto found = rate_of.find(foon.lowered(record.label));
     if (found != rate_of.end()) motion_rates_[motion] = found->second;
   }
 

@@ -33,8 +33,12 @@ class Problem {
   /// and that holds exactly one ingredient X is skipped when another input of the same
   /// unit is X inside that utensil ("bowl contains {onion}" beside "onion in [bowl]").
   Ids explored_inputs(std::size_t unit) const;
-  /// The success rate of the unit's motion (motion.txt); 0 for a motion without one.
+  /// The unit's success rate: its own (an M line's rate, FGA's weight_success, an
+  /// annotation's success_rate) if it has one, else its motion's (motion.txt), else 0; 1
+  /// for a step a person does.
   double success_rate(std::size_t unit) const { return motion_rates_[foon_.unit_record(unit).motion]; }
+  /// The unit is marked as a person's step (actor "human"): it needs no robot, nor an assist.
+  bool by_human(std::size_t unit) const { return by_human_[foon_.unit_record(unit).motion] != 0; }
   /// All inputs of the unit, before the utensil rule.
   std::size_t input_count(std::size_t unit) const { return foon_.unit_inputs(unit).size(); }
   /// The units that have the object among their explored inputs.
@@ -47,6 +51,7 @@ class Problem {
   const Foon& foon_;
   std::vector<char> in_kitchen_, bare_;
   std::vector<double> motion_rates_;  // by motion node
+  std::vector<char> by_human_;        // by motion node
   // Where the utensil rule skips an input, a range of its own: for each unit (object), the
   // index of its range in own_ranges_, or none for the FOON's; empty when nothing is
   // skipped. Looked up in the searches' inner loops, hence a vector, not a map.

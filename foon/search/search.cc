@@ -225,12 +225,13 @@ SearchResult optimal_tree(const Problem& problem, std::size_t goal, const Option
   std::vector<double> unit_cost(problem.foon().unit_count());
   for (std::size_t unit = 0; unit < unit_cost.size(); ++unit) unit_cost[unit] = step_cost(problem, unit, options.cost);
   Deadline deadline(options.time_limit);
-  const MinimalTree tree = minimal_tree(problem, goal, unit_cost, deadline);
+  const MinimalTree tree = minimal_tree(problem, goal, unit_cost, deadline, options.assists);
   SearchResult result;
   result.outcome = tree.found    ? SearchResult::Outcome::found
                    : tree.proved ? SearchResult::Outcome::no_tree
                                  : SearchResult::Outcome::time_limit;
   result.units = tree.units;
+  result.handed = tree.handed;
   result.proved = tree.proved;
   result.landmarks = tree.landmarks;
   result.expanded = tree.relevant_objects;
@@ -258,7 +259,19 @@ SearchResult search(const Problem& problem, std::size_t goal, Method method, con
 }  // namespace
 
 double step_cost(const Problem& problem, std::size_t unit, Cost cost) {
-  return cost == Cost::steps ? 1.0 : -std::log(std::max(problem.success_rate(unit), 0.01));
+  if (cost == Cost::steps) return 1.0;
+  if (problem.by_human(unit)) return 0.0;
+  return -std::log(std::max(problem.success_rate(unit), 0.01));
+}
+
+double robot_success(const Problem& problem, const std::vector<std::size_t>& units,
+                     const std::vector<std::size_t>& handed) {
+  double success = 1.0;
+  for (const auto unit : units) {
+    if (problem.by_human(unit) || std::find(handed.begin(), handed.end(), unit) != handed.end()) continue;
+    success *= problem.success_rate(unit);
+  }
+  return success;
 }
 
 const std::vector<MethodInfo>& methods() {

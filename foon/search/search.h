@@ -39,6 +39,10 @@ struct Options {
   /// Drops every step the goal does not need (prune_tree in task_tree.h); optimal's trees
   /// never hold one.
   bool prune = false;
+  /// optimal: this many steps may be handed to a person, and the tree is the cheapest of
+  /// the steps left to the robot (minimal_tree.h); with Cost::success, the tree and the
+  /// steps handed over that give the robot's part the highest chance of success.
+  std::size_t assists = 0;
 };
 
 /// What a search found.
@@ -54,11 +58,18 @@ struct SearchResult {
   /// gives the cheapest tree it found.
   bool proved = false;
   std::size_t landmarks = 0;  ///< optimal: the landmarks the proof needed
+  /// optimal with assists: the steps handed to a person (the costliest of the tree).
+  std::vector<std::size_t> handed;
 };
 
 /// What one step costs under the cost kind: 1, or -log of its motion's success rate (a
 /// motion without a rate is taken as rarely succeeding, 0.01, not as impossible).
 double step_cost(const Problem& problem, std::size_t unit, Cost cost);
+
+/// The chance that every step of the tree left to the robot succeeds: the product of the
+/// success rates of the units but those handed over and those a person does anyway.
+double robot_success(const Problem& problem, const std::vector<std::size_t>& units,
+                     const std::vector<std::size_t>& handed);
 
 /// Searches for a tree that makes object `goal`. An object already in the kitchen needs
 /// none: the tree is empty.
