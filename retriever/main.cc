@@ -403,6 +403,11 @@ int run(const Arguments& arguments) {
       std::cerr << tool << ": " << (answer.executable() ? "note" : "warning") << ": " << goal_label << " by " << name
                 << ": " << answer.verdict(tree_problem) << "\n";
     }
+    for (std::size_t m = 1; m < answer.assisted.size() && !arguments.quiet; ++m) {
+      const auto one = foon::retrieve::with_assisted_tree(answer, answer.assisted[m]);
+      std::cerr << tool << ": note: " << goal_label << " by " << name << " with up to " << m << " assist"
+                << (m == 1 ? "" : "s") << ": " << one.verdict(tree_problem) << "\n";
+    }
     // No tree, nothing to write (the verdict above says why); an empty tree is written.
     if (answer.result.outcome != foon::search::SearchResult::Outcome::found) continue;
     std::string upper = name;

@@ -77,7 +77,8 @@ std::string rate_text(double rate) {
 /// robot's success rate 0.35)", "human (a person's step)".
 std::string actor_text(const search::Problem& problem, const Answer& answer, std::size_t unit) {
   if (problem.by_human(unit)) return "human (a person's step)";
-  if (handed(answer, unit)) return "human (handed over; the robot's success rate " + rate_text(problem.success_rate(unit)) + ")";
+  if (handed(answer, unit))
+    return "human (handed over; the robot's success rate " + rate_text(problem.success_rate(unit)) + ")";
   return "robot (success rate " + rate_text(problem.success_rate(unit)) + ")";
 }
 
@@ -172,7 +173,8 @@ std::string plan_text(const search::Problem& problem, const Answer& answer) {
       if (!output.states.empty()) made.push_back(describe(output));
     }
     out << ++number << ". ";
-    if (answer.assist_mode) out << "[" << (problem.by_human(unit_index) || handed(answer, unit_index) ? "human" : "robot") << "] ";
+    if (answer.assist_mode)
+      out << "[" << (problem.by_human(unit_index) || handed(answer, unit_index) ? "human" : "robot") << "] ";
     out << unit.motion.label << ": " << join(things, ", ");
     if (!tools.empty()) out << (things.empty() ? "" : " ") << "with " << join(tools, ", ");
     out << " \u2192 " << (made.empty() ? std::string("done") : join(made, ", ")) << "\n";

@@ -20,6 +20,7 @@ add_executable(foon_unit_tests
   unit/search_test.cc
   unit/text_reader_test.cc
   unit/vocabulary_test.cc
+  unit/weighted_round_trip_test.cc
   unit/writer_test.cc
 )
 target_link_libraries(foon_unit_tests PRIVATE foon foon_annotate foon_merge foon_retrieve GTest::gtest_main)
@@ -30,6 +31,7 @@ gtest_discover_tests(foon_unit_tests)
 # FOON_REQUIRE_DATASET=1 is set (as CI does), when they fail.
 add_executable(foon_dataset_tests
   dataset/annotate_dataset_test.cc
+  dataset/assist_dataset_test.cc
   dataset/dataset_support.cc
   dataset/label_suggestions_dataset_test.cc
   dataset/lab_formats_dataset_test.cc

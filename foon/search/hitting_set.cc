@@ -50,8 +50,7 @@ double HittingSetSearch::assisted_cost(const std::vector<double>& extra) const {
     sum += cost;
   }
   const std::size_t handed = std::min(assists_, costs.size());
-  std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(handed), costs.end(),
-                    std::greater<>());
+  std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(handed), costs.end(), std::greater<>());
   for (std::size_t i = 0; i < handed; ++i) sum -= costs[i];
   return std::max(sum, 0.0);
 }

@@ -13,8 +13,7 @@ namespace foon::search {
 
 class HittingSetSearch {
  public:
-  HittingSetSearch(std::size_t actions, const std::vector<double>& cost, Deadline& deadline,
-                   std::size_t assists = 0);
+  HittingSetSearch(std::size_t actions, const std::vector<double>& cost, Deadline& deadline, std::size_t assists = 0);
 
   void add_landmark(std::vector<int> landmark);
   std::size_t landmark_count() const { return landmarks_.size(); }

@@ -178,8 +178,7 @@ double cost_of(const Relevant& part, const std::vector<int>& actions, std::size_
     sum += part.cost[action];
   }
   const std::size_t handed = std::min(assists, costs.size());
-  std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(handed), costs.end(),
-                    std::greater<>());
+  std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(handed), costs.end(), std::greater<>());
   for (std::size_t i = 0; i < handed; ++i) sum -= costs[i];
   return std::max(sum, 0.0);
 }
