@@ -372,7 +372,7 @@ int run(const Arguments& arguments) {
           tree.human_steps = m;
           tree.result = foon::search::find_task_tree(problem, *goal.object, method, with_assists);
           tree.check = foon::search::check_tree(problem, *goal.object, tree.result.units);
-          tree.success = foon::search::robot_success(problem, tree.result.units, tree.result.handed);
+          tree.success = foon::search::robot_success(problem, tree.result);
           answer.assisted.push_back(std::move(tree));
         }
         answer.result = answer.assisted.front().result;

@@ -134,7 +134,7 @@ std::string Answer::verdict(const search::Problem& problem) const {
     const std::size_t people = result.handed.size();
     verdict += ", " + std::to_string(people) + (people == 1 ? " step" : " steps") +
                " handed to a person: the robot's steps all succeed with probability " +
-               rate_text(search::robot_success(problem, result.units, result.handed));
+               rate_text(search::robot_success(problem, result));
   }
   return verdict;
 }

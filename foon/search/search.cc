@@ -264,11 +264,10 @@ double step_cost(const Problem& problem, std::size_t unit, Cost cost) {
   return -std::log(std::max(problem.success_rate(unit), 0.01));
 }
 
-double robot_success(const Problem& problem, const std::vector<std::size_t>& units,
-                     const std::vector<std::size_t>& handed) {
+double robot_success(const Problem& problem, const SearchResult& tree) {
   double success = 1.0;
-  for (const auto unit : units) {
-    if (problem.by_human(unit) || std::find(handed.begin(), handed.end(), unit) != handed.end()) continue;
+  for (const auto unit : tree.units) {
+    if (problem.by_human(unit) || std::count(tree.handed.begin(), tree.handed.end(), unit) > 0) continue;
     success *= problem.success_rate(unit);
   }
   return success;

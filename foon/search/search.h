@@ -67,9 +67,8 @@ struct SearchResult {
 double step_cost(const Problem& problem, std::size_t unit, Cost cost);
 
 /// The chance that every step of the tree left to the robot succeeds: the product of the
-/// success rates of the units but those handed over and those a person does anyway.
-double robot_success(const Problem& problem, const std::vector<std::size_t>& units,
-                     const std::vector<std::size_t>& handed);
+/// success rates of its units but those handed over and those a person does anyway.
+double robot_success(const Problem& problem, const SearchResult& tree);
 
 /// Searches for a tree that makes object `goal`. An object already in the kitchen needs
 /// none: the tree is empty.

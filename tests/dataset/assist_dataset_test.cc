@@ -47,7 +47,7 @@ TEST(AssistOnTheCourseData, NeverWorseThanFgasRuleAndBetterWhereAnotherTreeWins)
       ASSERT_EQ(result.outcome, SearchResult::Outcome::found);
       EXPECT_TRUE(result.proved);
       EXPECT_TRUE(check_tree(problem, goal, result.units).executable);
-      const double success = robot_success(problem, result.units, result.handed);
+      const double success = robot_success(problem, result);
       auto& series = success_by_goal[goal_object.label];
       if (!series.empty()) {
         EXPECT_GE(success, series.back() - 1e-15);

@@ -68,7 +68,7 @@ TEST(Assist, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
         EXPECT_TRUE(result.proved);
         EXPECT_LE(result.handed.size(), assists);
         for (const auto unit : result.handed) EXPECT_NE(std::count(result.units.begin(), result.units.end(), unit), 0);
-        const double success = robot_success(problem, result.units, result.handed);
+        const double success = robot_success(problem, result);
         EXPECT_NEAR(success, expected, 1e-9);
         EXPECT_GE(success, previous - 1e-12);  // one more person's step never hurts
         previous = success;
@@ -122,14 +122,14 @@ TEST(Assist, TheBestTreeChangesWithTheStepsHandedOver) {
   const auto none = find_task_tree(problem, salad, Method::optimal, assisted(0));
   EXPECT_EQ(motions(problem, none.units), (std::vector<std::string>{"wash", "toss"}));
   EXPECT_TRUE(none.handed.empty());
-  EXPECT_NEAR(robot_success(problem, none.units, none.handed), 0.64, 1e-12);
+  EXPECT_NEAR(robot_success(problem, none), 0.64, 1e-12);
   const auto one = find_task_tree(problem, salad, Method::optimal, assisted(1));
   EXPECT_EQ(motions(problem, one.units), (std::vector<std::string>{"shred", "mix"}));
   EXPECT_EQ(motions(problem, one.handed), std::vector<std::string>{"shred"});
-  EXPECT_NEAR(robot_success(problem, one.units, one.handed), 0.95, 1e-12);
+  EXPECT_NEAR(robot_success(problem, one), 0.95, 1e-12);
   EXPECT_NEAR(best_by_enumeration(problem, salad, 1), 0.95, 1e-12);
   const auto two = find_task_tree(problem, salad, Method::optimal, assisted(2));
-  EXPECT_NEAR(robot_success(problem, two.units, two.handed), 1.0, 1e-12);
+  EXPECT_NEAR(robot_success(problem, two), 1.0, 1e-12);
 }
 
 TEST(Assist, AStepMarkedHumanIsAPersonsAlreadyAndTakesNoAssist) {
@@ -144,11 +144,11 @@ TEST(Assist, AStepMarkedHumanIsAPersonsAlreadyAndTakesNoAssist) {
   // With nothing handed over, the person's shredding and the robot's mixing: 0.95.
   const auto none = find_task_tree(problem, salad, Method::optimal, assisted(0));
   EXPECT_EQ(motions(problem, none.units), (std::vector<std::string>{"shred", "mix"}));
-  EXPECT_NEAR(robot_success(problem, none.units, none.handed), 0.95, 1e-12);
+  EXPECT_NEAR(robot_success(problem, none), 0.95, 1e-12);
   // One assist goes to the robot's weakest step, not to the person's.
   const auto one = find_task_tree(problem, salad, Method::optimal, assisted(1));
   EXPECT_EQ(motions(problem, one.handed), std::vector<std::string>{"mix"});
-  EXPECT_NEAR(robot_success(problem, one.units, one.handed), 1.0, 1e-12);
+  EXPECT_NEAR(robot_success(problem, one), 1.0, 1e-12);
 }
 
 }  // namespace
