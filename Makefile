@@ -31,7 +31,7 @@ TREES      := $(BUILD)/trees
 FUZZ_SECONDS ?= 60
 KEEP_CORPUS  ?= 0
 
-.PHONY: all deps build pipeline universal test test-quick test-sanitize fuzz fuzz-long bench bench-report clean
+.PHONY: all deps build pipeline universal vocabulary test test-quick test-sanitize fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -87,6 +87,12 @@ $(UNIVERSAL): $(BATCHES) $(MERGE)
 
 $(basename $(UNIVERSAL)).json: $(UNIVERSAL) $(MERGE)
 	$(MERGE) -q $(basename $@).foonpack -o $@
+
+# The labels editors complete in annotations: schemas/vocabulary.schema.json, from the
+# pipeline's universal FOON, or from FOON=file (any FOON: make vocabulary FOON=lab.json).
+FOON ?=
+vocabulary: build $(if $(FOON),,$(UNIVERSAL))
+	$(MERGE) -q $(if $(FOON),$(FOON),$(basename $(UNIVERSAL)).foonpack) --write-vocabulary-schema schemas/vocabulary.schema.json
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.

@@ -5,14 +5,17 @@
 // others; library errors are caught once here.
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
+#include "annotator/skeleton.h"
 #include "foon/atomic_file.h"
 #include "foon/cli.h"
 #include "foon/formats.h"
@@ -25,6 +28,7 @@ constexpr const char* tool = "foon-annotate";
 constexpr const char* usage_text =
     R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
        foon-annotate --import FILE [-o OUT.yaml]
+       foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
 
 Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
 validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
@@ -40,6 +44,13 @@ Options:
       --check          validate only; write nothing
       --render png|svg with --format dot and -o or -d: also draw each file with Graphviz's dot
       --import FILE    write FILE (any FOON dialect) as annotation YAML
+      --new ID         write the skeleton of a new video's annotation (the editor's
+                       modeline, the video block, one unit with every key), valid as it
+                       stands; -o never replaces an existing file
+      --source URL     --new: where the video is (a YouTube page, a video file)
+      --title T        --new: the video's title
+      --schema PATH    --new: the schema the modeline names (default:
+                       ../schemas/annotation.schema.json, as from videos_annotations/)
   -h, --help           print this help and exit
       --version        print the version and exit
 
@@ -47,11 +58,13 @@ Exit status:
   0  written (warnings allowed)
   2  usage error
   3  an annotation is invalid: nothing is written for that file; the others are
+  4  an output could not be written (--new: the file exists), and nothing was
 )";
 
 struct Arguments {
   std::vector<std::string> files;
   std::string output, folder, index_folder, import_file, render;
+  std::optional<foon::annotate::NewVideo> new_video;
   foon::Format format = foon::Format::idless;
   bool check_only = false;
 };
@@ -93,9 +106,25 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       if (arguments.render != "png" && arguments.render != "svg") throw foon::UsageError{"--render takes png or svg"};
     } else if (word == "--import") {
       arguments.import_file = value();
+    } else if (word == "--new") {
+      if (!arguments.new_video) arguments.new_video.emplace();
+      arguments.new_video->id = value();
+    } else if (word == "--source" || word == "--title" || word == "--schema") {
+      if (!arguments.new_video) throw foon::UsageError{word + " goes with --new, which must come first"};
+      std::string& field = word == "--source"  ? arguments.new_video->source
+                           : word == "--title" ? arguments.new_video->title
+                                               : arguments.new_video->schema;
+      field = value();
     } else {
       throw foon::UsageError{"unknown option '" + word + "'"};
     }
+  }
+  if (arguments.new_video) {
+    if (!arguments.files.empty() || !arguments.import_file.empty()) {
+      throw foon::UsageError{"--new writes a new annotation and reads nothing"};
+    }
+    if (const auto problem = foon::annotate::new_video_problem(*arguments.new_video)) throw foon::UsageError{*problem};
+    return arguments;
   }
   if (!arguments.import_file.empty()) {
     if (!arguments.files.empty()) throw foon::UsageError{"--import takes one FOON file and no annotations"};
@@ -144,7 +173,18 @@ int import_foon(const Arguments& arguments) {
   return foon::exit_code::success;
 }
 
+int new_annotation(const Arguments& arguments) {
+  const std::string& path = arguments.output.empty() ? std::string("-") : arguments.output;
+  if (path != "-" && std::filesystem::exists(path)) {
+    std::cerr << tool << ": error: " << path << ": the file exists; --new never replaces an annotation\n";
+    return foon::exit_code::write_failed;
+  }
+  foon::write_file_atomically(path, foon::annotate::skeleton_annotation(*arguments.new_video));
+  return foon::exit_code::success;
+}
+
 int run(const Arguments& arguments) {
+  if (arguments.new_video) return new_annotation(arguments);
   if (!arguments.import_file.empty()) return import_foon(arguments);
   std::vector<foon::Diagnostic> setup;
   foon::Vocabulary vocabulary;

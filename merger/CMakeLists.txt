@@ -6,6 +6,7 @@ add_library(foon_merge STATIC
   likely_duplicates.cc
   merge.cc
   suggestions.cc
+  vocabulary_schema.cc
 )
 target_link_libraries(foon_merge PUBLIC foon)
 

@@ -16,6 +16,7 @@
 #include "foon/writers.h"
 #include "merger/merge.h"
 #include "merger/suggestions.h"
+#include "merger/vocabulary_schema.h"
 
 namespace {
 
@@ -47,12 +48,15 @@ Options:
                          write a draft reconciliation file (the --labels format) of the
                          labels judged probably one, by meaning (WordNet) and spelling,
                          each group commented with its evidence; without -o, the merged
-                         FOON itself is then not written
+                         FOON itself is then not written (nor with the next option)
       --index DIR        vocabulary index (FOON-object_index.txt, FOON-state_index.txt,
                          FOON-motion_index.txt) to check ids against; lab output takes
                          its ids from it
       --write-index DIR  write the merged FOON's vocabulary index files to DIR; a label
                          that had an id keeps it
+      --write-vocabulary-schema FILE
+                         write the merged FOON's labels as a JSON Schema for editors to
+                         complete labels in annotations (schemas/vocabulary.schema.json)
       --no-normalise     keep labels exactly as written (no trimming, no lower-casing)
       --stats[=json]     print counts to stderr, as text or as one JSON object
       --strict           treat every warning as an error
@@ -79,6 +83,7 @@ struct Arguments {
   std::string suggest_labels_file;
   std::string index_folder;
   std::string write_index_folder;
+  std::string vocabulary_schema_file;
   bool normalise = true;
   bool stats = false;
   bool stats_json = false;
@@ -148,6 +153,8 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       arguments.index_folder = value(word);
     } else if (word == "--write-index") {
       arguments.write_index_folder = value(word);
+    } else if (word == "--write-vocabulary-schema") {
+      arguments.vocabulary_schema_file = value(word);
     } else if (word == "--no-normalise" || word == "--no-normalize") {
       arguments.normalise = false;
     } else if (word == "--stats" || word == "--stats=text") {
@@ -166,7 +173,9 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
     throw foon::UsageError{"standard input ('-') can be read only once"};
   }
-  if (arguments.outputs.empty() && arguments.suggest_labels_file.empty()) arguments.outputs.push_back("-");
+  if (arguments.outputs.empty() && arguments.suggest_labels_file.empty() && arguments.vocabulary_schema_file.empty()) {
+    arguments.outputs.push_back("-");
+  }
   if (arguments.outputs.size() > 1 && arguments.format) {
     throw foon::UsageError{"--format goes with one output; with several, each takes the format its name ends in"};
   }
@@ -254,6 +263,12 @@ int run(const Arguments& arguments) {
     }
   }
   if (!arguments.write_index_folder.empty()) vocabulary.write_folder(arguments.write_index_folder);
+  if (!arguments.vocabulary_schema_file.empty()) {
+    foon::AtomicFile schema(arguments.vocabulary_schema_file);
+    schema.write(foon::merge::vocabulary_schema(
+        merged.foon, "a FOON of " + std::to_string(merged.foon.unit_count()) + " functional units"));
+    schema.commit();
+  }
   if (!arguments.suggest_labels_file.empty()) {
     foon::AtomicFile suggestions(arguments.suggest_labels_file);
     suggestions.write(

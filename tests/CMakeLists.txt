@@ -72,6 +72,25 @@ add_test(NAME schema.annotation
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/annotation_agreement.py $<TARGET_FILE:foon-annotate>
           ${PROJECT_SOURCE_DIR}/schemas/annotation.schema.json ${annotation_files})
 
+# The vocabulary schema foon-merge writes lists the FOON's labels, and every shipped
+# annotation validates with it: made from the golden cases' FOONs, and from the lab's 111
+# revised subgraphs.
+file(GLOB vocabulary_foons "${CMAKE_CURRENT_SOURCE_DIR}/golden/merge/dedup-two-videos/*.txt"
+  "${CMAKE_CURRENT_SOURCE_DIR}/golden/merge/suggest-labels/*.txt"  # a hostile label among them
+  "${CMAKE_CURRENT_SOURCE_DIR}/golden/retrieve/substitute/foon.txt" "${CMAKE_CURRENT_SOURCE_DIR}/golden/retrieve/tea-json/foon.txt")
+set(shipped_annotations ${annotation_files})
+list(FILTER shipped_annotations INCLUDE REGEX "/videos_annotations/")
+add_test(NAME schema.vocabulary
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/vocabulary_schema.py $<TARGET_FILE:foon-merge>
+          ${PROJECT_SOURCE_DIR}/schemas/annotation.schema.json ${vocabulary_foons} -- ${shipped_annotations})
+set_tests_properties(schema.vocabulary PROPERTIES ENVIRONMENT FOON_ANNOTATE=$<TARGET_FILE:foon-annotate>)
+file(GLOB lab_subgraphs "${FOON_DATA_DIR}/foon-lab/task-tree-generation/subgraphs/TXT/*.txt")
+if(lab_subgraphs)
+  add_test(NAME schema.vocabulary_of_the_lab_data
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/vocabulary_schema.py $<TARGET_FILE:foon-merge>
+            ${PROJECT_SOURCE_DIR}/schemas/annotation.schema.json ${lab_subgraphs} -- ${shipped_annotations})
+endif()
+
 # The shipped corpus: valid, merged, and every demo goal retrieved.
 add_test(NAME corpus.shipped_annotations
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/shipped_annotations.sh

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The annotations that ship validate with no error and no warning, their subgraphs merge
 # with the corpus's reconciliation file, and every demo goal gets an executable tree by
-# every method: the pipeline `make` runs, end to end.
+# every method: the pipeline `make` runs, end to end; and the committed vocabulary schema
+# is theirs.
 # Usage: shipped_annotations.sh FOON-ANNOTATE FOON-MERGE FOON-RETRIEVE
 set -euo pipefail
 annotate=$1 merge=$2 retrieve=$3
@@ -19,4 +20,8 @@ if [ -s "$work/annotate.err" ]; then cat "$work/annotate.err"; exit 1; fi
 grep -q '"duplicates_removed":[1-9]' "$work/stats.json" || { echo "merging removed no duplicate"; cat "$work/stats.json"; exit 1; }
 grep -q '"labels_reconciled":[1-9]' "$work/stats.json" || { echo "nothing was reconciled"; exit 1; }
 "$retrieve" -q --foon "$work/universal.txt" --kitchen "$corpus/kitchen.json" --goals "$corpus/goals.json" -o "$work/trees"
-echo "${#videos[@]} videos: valid, merged, every goal retrieved"
+# The committed vocabulary schema is the one these videos make (make vocabulary).
+"$merge" -q "$work/universal.txt" --write-vocabulary-schema "$work/vocabulary.schema.json"
+diff -u "$corpus/../schemas/vocabulary.schema.json" "$work/vocabulary.schema.json" ||
+  { echo "schemas/vocabulary.schema.json is not the shipped videos' vocabulary: run make vocabulary"; exit 1; }
+echo "${#videos[@]} videos: valid, merged, every goal retrieved, their vocabulary committed"

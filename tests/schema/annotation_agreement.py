@@ -8,6 +8,7 @@ checked by the tool alone: files that break only those are listed in TOOL_ONLY.
 Usage: annotation_agreement.py FOON-ANNOTATE SCHEMA FILE...
 """
 import json
+import pathlib
 import os
 import re
 import subprocess
@@ -32,7 +33,11 @@ Yaml12Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:tr
 
 def main(tool, schema_path, paths):
     with open(schema_path, encoding="utf-8") as f:
-        validator = jsonschema.Draft7Validator(json.load(f))
+        schema = json.load(f)
+    # A $ref to another file (vocabulary.schema.json) is found beside the schema, as an
+    # editor finds it.
+    resolver = jsonschema.RefResolver(base_uri=pathlib.Path(schema_path).resolve().as_uri(), referrer=schema)
+    validator = jsonschema.Draft7Validator(schema, resolver=resolver)
     disagreements = 0
     for path in paths:
         case = os.path.basename(os.path.dirname(path))

@@ -3,6 +3,7 @@
 Usage: validate.py SCHEMA FILE...
 """
 import json
+import pathlib
 import sys
 
 import jsonschema
@@ -10,7 +11,11 @@ import jsonschema
 
 def main(schema_path, paths):
     with open(schema_path, encoding="utf-8") as f:
-        validator = jsonschema.Draft7Validator(json.load(f))
+        schema = json.load(f)
+    # A $ref to another file (vocabulary.schema.json) is found beside the schema, as an
+    # editor finds it.
+    resolver = jsonschema.RefResolver(base_uri=pathlib.Path(schema_path).resolve().as_uri(), referrer=schema)
+    validator = jsonschema.Draft7Validator(schema, resolver=resolver)
     failures = 0
     for path in paths:
         with open(path, encoding="utf-8") as f:
