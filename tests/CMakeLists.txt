@@ -66,8 +66,11 @@ add_test(NAME schema.task_tree
 # foon-annotate and schemas/annotation.schema.json agree on every YAML annotation in the repo.
 file(GLOB annotation_files
   "${PROJECT_SOURCE_DIR}/videos_annotations/*.yaml"
-  "${CMAKE_CURRENT_SOURCE_DIR}/golden/annotate/*/video.yaml")
+  "${CMAKE_CURRENT_SOURCE_DIR}/golden/annotate/*/video.yaml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/bad_input/annotation/*.yaml")
 list(FILTER annotation_files EXCLUDE REGEX "/labels\\.yaml$")  # the reconciliation file, not a video
+# Its aliases nest a billion deep: a schema validator walks every one (the tool does not).
+list(FILTER annotation_files EXCLUDE REGEX "/billion-laughs\\.yaml$")
 add_test(NAME schema.annotation
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/annotation_agreement.py $<TARGET_FILE:foon-annotate>
           ${PROJECT_SOURCE_DIR}/schemas/annotation.schema.json ${annotation_files})

@@ -40,13 +40,16 @@ def main(tool, schema_path, paths):
     validator = jsonschema.Draft7Validator(schema, resolver=resolver)
     disagreements = 0
     for path in paths:
+        # A golden case is its folder; a bad-input case its file name.
         case = os.path.basename(os.path.dirname(path))
+        if case == "annotation":
+            case = os.path.splitext(os.path.basename(path))[0]
         try:
             with open(path, encoding="utf-8") as f:
                 document = yaml.load(f, Loader=Yaml12Loader)
             schema_valid = not list(validator.iter_errors(document))
-        except yaml.YAMLError:
-            schema_valid = False
+        except (yaml.YAMLError, UnicodeDecodeError, RecursionError):
+            schema_valid = False  # not YAML 1.2 a schema can be applied to (bad bytes, too deep)
         tool_valid = subprocess.run([tool, "--check", path], capture_output=True).returncode == 0
         if case in TOOL_ONLY:
             agree = not tool_valid  # the tool must catch what the schema cannot
