@@ -10,18 +10,23 @@ namespace {
 
 using Counts = std::map<std::string, std::size_t>;
 
-/// Most used first, then by label; each a const with its count, then any string.
+/// Most used first, then by label, with how often each is used, and then any string. An
+/// enum, not a list of consts: yaml-language-server offers an enum's values in every place,
+/// a sequence's items among them (1.15 offers consts only as a mapping's values), and shows
+/// enumDescriptions beside them.
 nlohmann::ordered_json labels_definition(const Counts& counts, const std::string& what) {
   std::vector<std::pair<std::string, std::size_t>> sorted(counts.begin(), counts.end());
   std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  nlohmann::ordered_json choices = nlohmann::ordered_json::array();
-  for (const auto& [label, uses] : sorted) {
-    choices.push_back({{"const", label},
-                       {"description", what + ", used " + std::to_string(uses) + (uses == 1 ? " time" : " times")}});
+  nlohmann::ordered_json labels = nlohmann::ordered_json::array(), uses = nlohmann::ordered_json::array();
+  for (const auto& [label, count] : sorted) {
+    labels.push_back(label);
+    uses.push_back(what + ", used " + std::to_string(count) + (count == 1 ? " time" : " times"));
   }
-  choices.push_back({{"type", "string"}, {"description", "a label the FOON does not have yet"}});
-  return {{"description", "a known " + what + " (" + std::to_string(counts.size()) + " in all), or a new one"},
-          {"anyOf", std::move(choices)}};
+  nlohmann::ordered_json known = {{"enum", std::move(labels)}, {"enumDescriptions", std::move(uses)}};
+  // $comments, not descriptions: an editor shows the annotation schema's on hover.
+  nlohmann::ordered_json any = {{"type", "string"}, {"$comment", "a label the FOON does not have yet"}};
+  return {{"$comment", "a known " + what + " (" + std::to_string(counts.size()) + " in all), or a new one"},
+          {"anyOf", nlohmann::ordered_json::array({std::move(known), std::move(any)})}};
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ def index_labels(folder, kind):
 
 
 def consts(schema, definition):
-    return [choice["const"] for choice in schema["definitions"][definition]["anyOf"] if "const" in choice]
+    return schema["definitions"][definition]["anyOf"][0]["enum"]
 
 
 def main(merge, annotation_schema, foons, annotations):
@@ -57,8 +57,10 @@ def main(merge, annotation_schema, foons, annotations):
             # Objects include the related objects and ingredients, which the index leaves out.
             if (kind == "object" and not known <= set(listed)) or (kind != "object" and known != set(listed)):
                 problems.append(f"{definition}: the labels differ from the FOON's: {sorted(known ^ set(listed))[:5]}")
-        counts = [int(choice["description"].split("used ")[1].split(" ")[0])
-                  for choice in schema["definitions"]["object"]["anyOf"] if "const" in choice]
+        known = schema["definitions"]["object"]["anyOf"][0]
+        if len(known["enumDescriptions"]) != len(known["enum"]):
+            problems.append("object labels: not one description each")
+        counts = [int(use.split("used ")[1].split(" ")[0]) for use in known["enumDescriptions"]]
         if counts != sorted(counts, reverse=True):
             problems.append("object labels are not listed most used first")
         # Beside a copy of the annotation schema, as an editor finds it.
