@@ -31,7 +31,7 @@ TREES      := $(BUILD)/trees
 FUZZ_SECONDS ?= 60
 KEEP_CORPUS  ?= 0
 
-.PHONY: all deps build pipeline universal vocabulary test test-quick test-sanitize fuzz fuzz-long bench bench-report clean
+.PHONY: all deps build pipeline universal vocabulary review test test-quick test-sanitize fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -93,6 +93,16 @@ $(basename $(UNIVERSAL)).json: $(UNIVERSAL) $(MERGE)
 FOON ?=
 vocabulary: build $(if $(FOON),,$(UNIVERSAL))
 	$(MERGE) -q $(if $(FOON),$(FOON),$(basename $(UNIVERSAL)).foonpack) --write-vocabulary-schema schemas/vocabulary.schema.json
+
+# A review page for every video of the corpus, its index, and a screenshot of one page.
+REVIEW := $(BUILD)/review
+review: build
+	@rm -rf $(REVIEW)
+	$(ANNOTATE) --format html -d $(REVIEW) $(ANNOTATIONS)
+	chromium --headless --no-sandbox --disable-gpu --user-data-dir=$(REVIEW)/.profile --window-size=1400,900 \
+	  --screenshot=$(REVIEW)/greek-salad.png file://$(abspath $(REVIEW))/greek-salad.html 2>/dev/null
+	@rm -rf $(REVIEW)/.profile
+	@echo "Review pages: $(REVIEW)/index.html (and a screenshot: $(REVIEW)/greek-salad.png)"
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.

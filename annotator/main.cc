@@ -15,10 +15,12 @@
 
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
+#include "annotator/review_page.h"
 #include "annotator/skeleton.h"
 #include "foon/atomic_file.h"
 #include "foon/cli.h"
 #include "foon/formats.h"
+#include "foon/graphviz.h"
 #include "foon/writers.h"
 
 namespace {
@@ -38,7 +40,11 @@ Options:
   -o, --output OUT     write the subgraph to OUT (one input file only); default: stdout
   -d, --dir DIR        write DIR/<video id>.<txt|json|dot>, one file a video
   -f, --format F       idless (default; the revised lab subgraphs' dialect), lab (ids from
-                       --index; new labels get new ids, reported), json or dot
+                       --index; new labels get new ids, reported), json, dot, or html: a
+                       review page (the subgraph drawn by Graphviz's dot, each motion
+                       linked to the video at its time, every problem marked on its node),
+                       written for an invalid annotation too, its problems listed;
+                       with -d, also DIR/index.html, the pages' index
       --index DIR      vocabulary index: labels not in it are warned about, with the
                        nearest known ones; lab output takes its ids from it
       --check          validate only; write nothing
@@ -67,6 +73,7 @@ struct Arguments {
   std::optional<foon::annotate::NewVideo> new_video;
   foon::Format format = foon::Format::idless;
   bool check_only = false;
+  bool html = false;  ///< a review page instead of the subgraph
 };
 
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
@@ -93,8 +100,12 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
     } else if (word == "-f" || word == "--format") {
       const std::string name = value();
       const auto format = foon::parse_format(name);
+      if (name == "html") {
+        arguments.html = true;
+        continue;
+      }
       if (!format || *format == foon::Format::assignment || *format == foon::Format::json_lab) {
-        throw foon::UsageError{"unknown format '" + name + "'; expected idless, lab, json or dot"};
+        throw foon::UsageError{"unknown format '" + name + "'; expected idless, lab, json, dot or html"};
       }
       arguments.format = *format;
     } else if (word == "--index") {
@@ -194,6 +205,7 @@ int run(const Arguments& arguments) {
   const foon::Vocabulary known = vocabulary;
 
   bool any_invalid = false;
+  std::vector<foon::annotate::ReviewEntry> reviewed;  // --format html -d: the index page's lines
   if (!arguments.folder.empty() && !arguments.check_only) foon::make_folders(arguments.folder);
   for (const auto& file : arguments.files) {
     const std::string shown = file == "-" ? "<stdin>" : file;
@@ -205,6 +217,28 @@ int run(const Arguments& arguments) {
     }
     const auto result = foon::annotate::read_annotation(text, shown, vocabulary);
     for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+    if (arguments.html && !arguments.check_only) {
+      const std::string page =
+          foon::annotate::review_page(result.annotation, result.diagnostics, shown, foon::draw_svg);
+      const std::string id = result.annotation ? result.annotation->video_id : foon::video_id_of(file);
+      if (!arguments.folder.empty() && id == "index") {
+        std::cerr << tool << ": error: " << shown << ": a video id 'index' would name the index page; rename it\n";
+        any_invalid = true;
+        continue;
+      }
+      foon::write_file_atomically(arguments.folder.empty() ? (arguments.output.empty() ? "-" : arguments.output)
+                                                           : arguments.folder + "/" + id + ".html",
+                                  page);
+      foon::annotate::ReviewEntry entry{id + ".html", id, 0, foon::count_errors(result.diagnostics),
+                                        foon::count_warnings(result.diagnostics)};
+      if (result.annotation) {
+        entry.units = result.annotation->units.size();
+        if (!result.annotation->title.empty()) entry.title = result.annotation->title;
+      }
+      reviewed.push_back(std::move(entry));
+      any_invalid = any_invalid || !result.annotation;
+      continue;
+    }
     if (!result.annotation) {
       any_invalid = true;
       continue;
@@ -219,6 +253,9 @@ int run(const Arguments& arguments) {
       path = arguments.folder + "/" + result.annotation->video_id + extension(arguments.format);
     foon::write_file_atomically(path, written);
     if (!arguments.render.empty()) foon::render_with_graphviz(path, arguments.render);
+  }
+  if (arguments.html && !arguments.folder.empty() && !reviewed.empty()) {
+    foon::write_file_atomically(arguments.folder + "/index.html", foon::annotate::review_index(reviewed));
   }
   if (arguments.format == foon::Format::lab) {
     // New labels got new ids: say which, so that the index can be updated.

@@ -7,6 +7,8 @@ add_library(foon STATIC
   foon_index.cc
   formats.cc
   graph.cc
+  graphviz.cc
+  html.cc
   label_check.cc
   label_meaning.cc
   label_rule.cc

@@ -94,6 +94,18 @@ if(lab_subgraphs)
             ${PROJECT_SOURCE_DIR}/schemas/annotation.schema.json ${lab_subgraphs} -- ${shipped_annotations})
 endif()
 
+# The review pages of the shipped videos and of hostile and warned-about annotations, opened
+# in headless Chromium: nodes, links at their times, problems on their nodes, escaping.
+file(GLOB review_fixtures "${CMAKE_CURRENT_SOURCE_DIR}/review/*.yaml")
+add_test(NAME review.pages_in_a_browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/review_pages.py $<TARGET_FILE:foon-annotate>
+          ${review_fixtures} ${shipped_annotations})
+
+if(lab_subgraphs)
+  add_test(NAME review.pages_of_the_lab_data
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/review/lab_pages.sh $<TARGET_FILE:foon-annotate> ${FOON_DATA_DIR})
+endif()
+
 # The shipped corpus: valid, merged, and every demo goal retrieved.
 add_test(NAME corpus.shipped_annotations
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/shipped_annotations.sh

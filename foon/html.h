@@ -1,0 +1,29 @@
+#pragma once
+/// Texts put into HTML pages (the review pages): everything from a file anyone may write
+/// is escaped, and only links that cannot run code are made links.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace foon {
+
+/// Text for an HTML element or a quoted attribute: & < > " ' escaped.
+std::string html_escape(std::string_view text);
+
+/// JSON for a <script type="application/json"> island: "</" written "<\/", so that no
+/// label ends the script.
+std::string json_for_script(const std::string& json);
+
+/// The URL when it is safe as a link's href (http, https, or a relative path with no
+/// scheme), else nullopt: "javascript:", "data:" and the like are never links.
+std::optional<std::string> safe_link(std::string_view url);
+
+/// A link to the video at a time: a YouTube page gets t=SECONDS; a video file, the media
+/// fragment #t=START,END. nullopt when the source is no safe link.
+std::optional<std::string> video_link_at(std::string_view source, double start, std::optional<double> end);
+
+/// Whether the source is a video file a page can play (.mp4, .webm, .ogv, .ogg, .mov, .m4v).
+bool is_video_file(std::string_view source);
+
+}  // namespace foon

@@ -1,0 +1,177 @@
+"""Review pages, opened in a real browser: foon-annotate --format html writes a page for each
+annotation; headless Chromium loads it and runs its scripts; the DOM after them must have
+one focusable element per object node and per motion node, each motion's link at its time
+(worked out here from the YAML, not from the page), each diagnostic marked on the node it
+concerns, no element made of a label, and a screenshot that is not blank.
+
+Usage: review_pages.py FOON-ANNOTATE ANNOTATION.yaml...   (Chromium: $CHROMIUM or chromium)
+"""
+import html.parser
+import json
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import zlib
+
+import yaml
+
+
+class Yaml12Loader(yaml.SafeLoader):
+    """SafeLoader without YAML 1.1's yes/no/on/off booleans."""
+
+
+Yaml12Loader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+Yaml12Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|false)$"), list("tf"))
+
+
+class Dom(html.parser.HTMLParser):
+    """The elements of the DOM Chromium dumped: (tag, attributes), and the JSON island."""
+
+    def __init__(self):
+        super().__init__()
+        self.elements, self.data, self._in_data = [], "", False
+
+    def handle_starttag(self, tag, attrs):
+        attributes = dict(attrs)
+        self.elements.append((tag, attributes))
+        self._in_data = tag == "script" and attributes.get("id") == "review-data"
+
+    def handle_endtag(self, tag):
+        self._in_data = False
+
+    def handle_data(self, data):
+        if self._in_data:
+            self.data += data
+
+
+def seconds(text):
+    parts = [float(p) for p in str(text).split(":")]
+    total = 0.0
+    for part in parts:
+        total = total * 60 + part
+    return total
+
+
+def expected_link(source, start, end):
+    """What the page must link to: YouTube at t=, a video file with a media fragment."""
+    if not re.match(r"^(https?://|[^:]*$|[^:]*[/?#])", source) or source.lower().startswith("javascript:"):
+        return None
+    if "youtube.com/" in source or "youtu.be/" in source:
+        return source + ("&" if "?" in source else "?") + f"t={int(start)}"
+    if re.search(r"\.(mp4|webm|ogv|ogg|mov|m4v)$", source, re.I):
+        fragment = f"#t={start:.3g}" + (f",{end:.3g}" if end is not None else "")
+        return source + fragment
+    return source
+
+
+def not_blank(png_path):
+    """Whether the PNG holds more than one colour (it is decoded here, without a library)."""
+    with open(png_path, "rb") as f:
+        data = f.read()
+    position, chunks = 8, b""
+    width = height = 0
+    while position < len(data):
+        length, kind = struct.unpack(">I4s", data[position:position + 8])
+        body = data[position + 8:position + 8 + length]
+        if kind == b"IHDR":
+            width, height = struct.unpack(">II", body[:8])
+        elif kind == b"IDAT":
+            chunks += body
+        position += 12 + length
+    pixels = zlib.decompress(chunks)
+    row = len(pixels) // height
+    # Every scanline's bytes but its filter byte; a blank page has one colour everywhere.
+    colours = {pixels[y * row + 1 + x * 4:y * row + 5 + x * 4] for y in range(0, height, 7) for x in range(0, width, 7)}
+    return len(colours) > 20
+
+
+def main(annotate, files):
+    chromium = os.environ.get("CHROMIUM", "chromium")
+    work = tempfile.mkdtemp()
+    failures = []
+    try:
+        subprocess.run([annotate, "--format", "html", "-d", work, *files], capture_output=True)
+        for path in files:
+            with open(path, encoding="utf-8") as f:
+                document = yaml.load(f, Loader=Yaml12Loader)
+            page = os.path.join(work, document["video"]["id"] + ".html")
+            name = os.path.basename(path)
+            if not os.path.exists(page):
+                failures.append(f"{name}: no page")
+                continue
+            browser = [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--user-data-dir=" + work + "/profile"]
+            dumped = subprocess.run([*browser, "--dump-dom", "file://" + page], capture_output=True, text=True,
+                                    timeout=120).stdout
+            dom = Dom()
+            dom.feed(dumped)
+            data = json.loads(dom.data)
+            by_id = {a.get("id"): (t, a) for t, a in dom.elements if a.get("id")}
+            if not any(a.get("data-ready") == "true" for t, a in dom.elements if t == "body"):
+                failures.append(f"{name}: the page's script did not run to its end")
+            nodes = [(t, a) for t, a in dom.elements if t == "g" and a.get("data-kind")]
+            objects = [a for t, a in nodes if a["data-kind"] == "object"]
+            motions = [a for t, a in nodes if a["data-kind"] == "motion"]
+            if len(motions) != len(document["units"]):
+                failures.append(f"{name}: {len(motions)} motion nodes for {len(document['units'])} units")
+            if len(objects) != len(data["objects"]) or not objects:
+                failures.append(f"{name}: {len(objects)} object elements for {len(data['objects'])} object nodes")
+            for attributes in objects + motions:
+                if attributes.get("tabindex") != "0" or not attributes.get("aria-label"):
+                    failures.append(f"{name}: node {attributes.get('id')} cannot be reached with Tab or has no label")
+            source = document["video"].get("source", "")
+            source = source[0] if isinstance(source, list) else source
+            for index, unit in enumerate(document["units"]):
+                links = [a for t, a in dom.elements if t == "a" and a.get("data-unit") == f"u{index}"]
+                if "start" not in unit:
+                    if links:
+                        failures.append(f"{name}: unit {index} has no time but a link")
+                    continue
+                end = seconds(unit["end"]) if "end" in unit else None
+                want = expected_link(source, seconds(unit["start"]), end)
+                got = links[0].get("href") if links else None
+                if got != want:
+                    failures.append(f"{name}: unit {index} links to {got!r}, not {want!r}")
+            with open(path, encoding="utf-8") as f:
+                yaml_lines = f.read().split("\n")
+            labels = {o["id"]: o["label"] for o in data["objects"]}
+            for problem in data["problems"]:
+                target = problem["target"]
+                if not target:
+                    continue
+                # The right node: the object written on the problem's line, or its unit.
+                if target.startswith("o") and labels[target] not in yaml_lines[problem["line"] - 1]:
+                    failures.append(f"{name}: the problem on line {problem['line']} is put on {labels[target]!r}")
+                attributes = by_id.get(target, ("", {}))[1]
+                if "has-problem" not in attributes.get("class", "") or not attributes.get("data-problems"):
+                    failures.append(f"{name}: the problem on line {problem['line']} is not marked on {target}")
+            scripts = [a for t, a in dom.elements if t == "script"]
+            if len(scripts) != 2 or any(t in ("img",) for t, a in dom.elements):
+                failures.append(f"{name}: a label made an element ({len(scripts)} scripts)")
+            if any(t == "a" and a.get("href", "").lower().startswith("javascript:") for t, a in dom.elements):
+                failures.append(f"{name}: a javascript: link")
+            if is_video_file := bool(re.search(r"\.(mp4|webm|ogv|ogg|mov|m4v)$", source, re.I)):
+                if "player" not in by_id or by_id["player"][0] != "video":
+                    failures.append(f"{name}: a video file's page has no player")
+            shot = os.path.join(work, document["video"]["id"] + ".png")
+            subprocess.run([*browser, "--screenshot=" + shot, "--window-size=1200,900", "file://" + page],
+                           capture_output=True, timeout=120)
+            if not os.path.exists(shot) or not not_blank(shot):
+                failures.append(f"{name}: the screenshot is blank")
+            print(f"{name}: {len(objects)} objects, {len(motions)} motions, {len(data['problems'])} problems"
+                  f"{', plays the file' if is_video_file else ''}")
+    finally:
+        shutil.rmtree(work)
+    for failure in failures:
+        print("FAIL", failure)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2:]))
