@@ -6,6 +6,7 @@
 
 #include "foon/html.h"
 #include "foon/text_util.h"
+#include "foon/writers.h"
 
 namespace foon::annotate {
 
@@ -43,14 +44,37 @@ std::string time_text(const AnnotatedUnit& unit) {
 struct Layout {
   Foon subgraph;
   std::vector<std::vector<std::size_t>> inputs, outputs;  // by unit
+  std::vector<std::size_t> text_lines;                    // by unit: its line in the subgraph's text
 };
 
+/// The line of each unit's first object in the subgraph foon-annotate writes (id-less
+/// text): what a FOON merged from those files names as the unit's source.
+std::vector<std::size_t> text_lines(const Foon& subgraph) {
+  std::vector<std::size_t> lines;
+  const std::string text = write_foon(subgraph, Format::idless);
+  std::size_t line = 1;
+  bool unit_started = false;
+  for (std::size_t at = 0; at < text.size(); ++line) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view row(text.data() + at, end - at);
+    if (row == "//") {
+      unit_started = false;
+    } else if (!unit_started && row.size() > 1 && row[0] == 'O' && row[1] == '\t') {
+      lines.push_back(line);
+      unit_started = true;
+    }
+    at = end + 1;
+  }
+  return lines;
+}
+
 Layout layout_of(const Annotation& annotation) {
-  Layout layout{to_subgraph(annotation), {}, {}};
+  Layout layout{to_subgraph(annotation), {}, {}, {}};
   for (std::size_t u = 0; u < layout.subgraph.unit_count(); ++u) {
     layout.inputs.push_back(to_vector(layout.subgraph.unit_inputs(u)));
     layout.outputs.push_back(to_vector(layout.subgraph.unit_outputs(u)));
   }
+  layout.text_lines = text_lines(layout.subgraph);
   return layout;
 }
 
@@ -83,7 +107,8 @@ Json page_data(const Annotation& annotation, const Layout& layout, const std::ve
                   {"motion", unit.motion + (unit.composite ? "*" : "")},
                   {"time", time_text(unit)},
                   {"assumed", unit.start.assumed()},
-                  {"line", unit.line}};
+                  {"line", unit.line},
+                  {"text_line", u < layout.text_lines.size() ? layout.text_lines[u] : 0}};
     if (!unit.start.assumed()) {
       const std::optional<double> end = unit.end.assumed() ? std::nullopt : std::optional<double>(unit.end.seconds);
       if (const auto link = video_link_at(source, unit.start.seconds, end)) {
@@ -296,7 +321,10 @@ std::string review_page(const std::optional<Annotation>& annotation, const std::
     for (const auto& id : ins) in_labels.push_back(html_escape(label_of(id)));
     for (const auto& id : outs) out_labels.push_back(html_escape(label_of(id)));
     const std::string id = unit["id"];
-    out << "<li id=\"step-" << id << "\"><b>" << html_escape(unit["motion"].get<std::string>()) << "</b> ";
+    // Anchors for a task tree page: by the YAML line, and by the line in the subgraph's text.
+    out << "<li id=\"step-" << id << "\"><span id=\"line-" << unit["line"].get<std::size_t>()
+        << "\"></span><span id=\"txt-line-" << unit["text_line"].get<std::size_t>() << "\"></span><b>"
+        << html_escape(unit["motion"].get<std::string>()) << "</b> ";
     if (unit.contains("link")) {
       out << "<a data-unit=\"" << id << "\" href=\"" << html_escape(unit["link"].get<std::string>()) << "\">"
           << html_escape(unit["time"].get<std::string>()) << "</a>";

@@ -21,6 +21,7 @@
 #include "foon/text_util.h"
 #include "foon/wordnet.h"
 #include "retriever/report.h"
+#include "retriever/tree_page.h"
 
 namespace {
 
@@ -71,13 +72,17 @@ Searches:
 
 Outputs:
   -o, --output DIR     write output_<METHOD>_<goal>.<ext> files there (else: standard output)
-  --format F           text (the course's task-tree files; default), json, plan, dot, pddl
+  --format F           text (the course's task-tree files; default), json, plan, dot, html
+                       (a page: the tree drawn, the steps in order, what the kitchen gave,
+                       the videos each step was seen in), pddl
                        (a domain and a problem for classical planners: _domain.pddl and
                        _problem.pddl files)
   --pddl-form F        pddl: foon (default; one is_available fact per object, the form
                        that replicates retrieval) or ocp (object-centred predicates)
   --pddl-scope S       pddl: tree (default; the task tree's units) or foon (every unit)
   --order O            text: reference (default; as the course prints them) or execution
+  --review-pages DIR/  html: where the videos' review pages are (make review's), relative
+                       to the page: each step's sources link to their step there
   --render png|svg     with --format dot and -o: also run Graphviz's dot on each file
   --summary            print the table of units per goal and method
   --paper              with --summary: the paper's Table I beside it
@@ -100,6 +105,7 @@ struct Arguments {
   std::string format = "text";
   foon::retrieve::Order order = foon::retrieve::Order::reference;
   std::string render;
+  std::string review_pages;
   foon::search::PddlForm pddl_form = foon::search::PddlForm::foon;
   bool pddl_whole_foon = false;
   bool substitute = false;
@@ -216,8 +222,9 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
     } else if (word == "--format") {
       arguments.format = value();
       if (arguments.format != "text" && arguments.format != "json" && arguments.format != "plan" &&
-          arguments.format != "dot" && arguments.format != "pddl") {
-        throw foon::UsageError{"unknown format '" + arguments.format + "'; expected text, json, plan, dot or pddl"};
+          arguments.format != "dot" && arguments.format != "pddl" && arguments.format != "html") {
+        throw foon::UsageError{"unknown format '" + arguments.format +
+                               "'; expected text, json, plan, dot, html or pddl"};
       }
     } else if (word == "--pddl-form") {
       const std::string form = value();
@@ -238,6 +245,9 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
       } else {
         throw foon::UsageError{"unknown order '" + order + "'; expected reference or execution"};
       }
+    } else if (word == "--review-pages") {
+      arguments.review_pages = value();
+      if (!arguments.review_pages.empty() && arguments.review_pages.back() != '/') arguments.review_pages += '/';
     } else if (word == "--render") {
       arguments.render = value();
       if (arguments.render != "png" && arguments.render != "svg") {
@@ -268,7 +278,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
     if (arguments.cost_given && arguments.options.cost != foon::search::Cost::success) {
       throw foon::UsageError{"--assist goes with --cost success (the chance that the robot's steps succeed)"};
     }
-    if (arguments.format == "pddl" || arguments.format == "dot") {
+    if (arguments.format == "pddl" || arguments.format == "dot" || arguments.format == "html") {
       throw foon::UsageError{"--assist writes text, plan or json, not " + arguments.format};
     }
     arguments.methods = {foon::search::Method::optimal};
@@ -301,6 +311,7 @@ std::string extension(const std::string& format) {
   if (format == "json") return ".json";
   if (format == "plan") return ".plan.txt";
   if (format == "dot") return ".dot";
+  if (format == "html") return ".html";
   return ".txt";
 }
 
@@ -309,6 +320,7 @@ std::string render(const foon::search::Problem& problem, const foon::retrieve::A
   if (arguments.format == "json") return foon::retrieve::json_text(problem, answer);
   if (arguments.format == "plan") return foon::retrieve::plan_text(problem, answer);
   if (arguments.format == "dot") return foon::retrieve::dot_text(problem, answer);
+  if (arguments.format == "html") return foon::retrieve::tree_page(problem, answer, arguments.review_pages);
   return foon::retrieve::course_text(problem, answer, arguments.order);
 }
 

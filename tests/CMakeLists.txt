@@ -101,6 +101,9 @@ add_test(NAME review.pages_in_a_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/review_pages.py $<TARGET_FILE:foon-annotate>
           ${review_fixtures} ${shipped_annotations})
 
+add_test(NAME review.tree_pages_in_a_browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/tree_pages.py $<TARGET_FILE:foon-retrieve>
+          ${CMAKE_CURRENT_SOURCE_DIR}/review/hostile-tree ${CMAKE_CURRENT_SOURCE_DIR}/golden/retrieve/tea-json)
 if(lab_subgraphs)
   add_test(NAME review.pages_of_the_lab_data
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/review/lab_pages.sh $<TARGET_FILE:foon-annotate> ${FOON_DATA_DIR})

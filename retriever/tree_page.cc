@@ -1,0 +1,85 @@
+#include "retriever/tree_page.h"
+
+#include <set>
+#include <sstream>
+
+#include "foon/graphviz.h"
+#include "foon/html.h"
+#include "foon/text_util.h"
+#include "foon/writers.h"
+
+namespace foon::retrieve {
+
+namespace {
+
+std::string object_list(const search::Problem& problem, const std::vector<std::size_t>& objects) {
+  std::string out = "<ul>\n";
+  for (const auto object : objects) out += "<li>" + html_escape(describe(problem.foon().object(object))) + "</li>\n";
+  if (objects.empty()) out += "<li>none</li>\n";
+  return out + "</ul>\n";
+}
+
+/// "chop: knife, cucumber → cucumber (chopped)", as text.
+std::string step_text(const FunctionalUnit& unit) {
+  std::vector<std::string> ins, outs;
+  for (const auto& input : unit.inputs) ins.push_back(html_escape(describe(input)));
+  for (const auto& output : unit.outputs) outs.push_back(html_escape(describe(output)));
+  return "<b>" + html_escape(unit.motion.label) + "</b>: " + join(ins, ", ") + " \u2192 " + join(outs, ", ");
+}
+
+}  // namespace
+
+std::string tree_page(const search::Problem& problem, const Answer& answer, const std::string& review_pages) {
+  const Foon& foon = problem.foon();
+  std::ostringstream out;
+  const std::string goal = describe(foon.object(answer.goal_object()));
+  const std::string method = search::method_info(answer.method).name;
+  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(goal) << " by "
+      << html_escape(method) << " \u2014 FOON task tree</title>\n"
+      << "<style>body{font:15px/1.45 system-ui,sans-serif;margin:1rem 1.5rem}figure{margin:0;overflow:auto;"
+         "max-height:70vh;border:1px solid #eee}ol li{margin:.3rem 0}.sources{color:#555}</style>\n"
+      << "</head>\n<body>\n<main>\n<h1>" << html_escape(goal) << " by " << html_escape(method)
+      << "</h1>\n<p id=\"verdict\">" << html_escape(answer.verdict(problem)) << "</p>\n";
+  const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
+  if (!steps.empty()) {
+    Foon tree(ObjectModel::assignment);
+    for (const auto unit : steps) tree.add_unit(foon.unit(unit));
+    out << "<figure aria-label=\"the task tree\">\n" << draw_svg(write_dot(tree)) << "</figure>\n";
+  }
+  out << "<h2>" << (answer.check.executable ? "Steps, in the order to do them" : "Steps")
+      << "</h2>\n<ol class=\"steps\">\n";
+  std::set<std::size_t> made;
+  for (const auto unit : steps) {
+    for (const auto output : foon.unit_outputs(unit)) made.insert(output);
+  }
+  std::vector<std::size_t> provided;
+  std::set<std::size_t> seen;
+  for (const auto unit : steps) {
+    out << "<li class=\"step\">" << step_text(foon.unit(unit));
+    std::vector<std::string> sources;
+    for (const auto& source : foon.sources(unit)) {
+      const std::string video(foon.text(source.video));
+      const std::string place = html_escape(video) + " (line " + std::to_string(source.line) + ")";
+      // Read from the annotation, the line is its YAML line; from the subgraph's text, that.
+      const std::string file(foon.text(source.file));
+      const std::string anchor =
+          (file.ends_with(".yaml") || file.ends_with(".yml") ? "#line-" : "#txt-line-") + std::to_string(source.line);
+      const auto link = review_pages.empty() ? std::nullopt : safe_link(review_pages + video + ".html" + anchor);
+      sources.push_back(link ? "<a class=\"source\" href=\"" + html_escape(*link) + "\">" + place + "</a>" : place);
+    }
+    if (!sources.empty()) out << "<br><span class=\"sources\">seen in " << join(sources, ", ") << "</span>";
+    out << "</li>\n";
+    for (const auto input : problem.explored_inputs(unit)) {
+      if (problem.in_kitchen(input) && !made.count(input) && seen.insert(input).second) provided.push_back(input);
+    }
+  }
+  out << "</ol>\n<h2>From the kitchen</h2>\n" << object_list(problem, provided);
+  if (!answer.check.executable) {
+    out << "<h2>Missing</h2>\n" << object_list(problem, answer.check.missing);
+    out << "<h2>Waiting on each other (a loop)</h2>\n" << object_list(problem, answer.check.loop);
+  }
+  out << "</main>\n</body>\n</html>\n";
+  return out.str();
+}
+
+}  // namespace foon::retrieve
