@@ -221,6 +221,7 @@ for (const p of data.problems) {
 }
 for (const a of document.querySelectorAll('a[data-unit]')) a.onclick = e => seek(units[a.dataset.unit], e);
 document.body.dataset.ready = 'true';
+document.body.dataset.readyMs = Math.round(performance.now()).toString();  // since the page was asked for
 )";
 
 }  // namespace

@@ -10,7 +10,9 @@
 
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
+#include "annotator/review_page.h"
 #include "foon/formats.h"
+#include "foon/graphviz.h"
 #include "foon/kitchen.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
@@ -246,6 +248,30 @@ void BM_AnnotateThousandUnits(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * yaml.size()));
 }
 BENCHMARK(BM_AnnotateThousandUnits)->Unit(benchmark::kMillisecond);
+
+// The review page of a 100-unit annotation, its drawing laid out by Graphviz's dot
+// (foon-annotate --format html): what a reviewer waits for before the browser opens it.
+void BM_ReviewPageHundredUnits(benchmark::State& state) {
+  foon::Foon subgraph;
+  for (const auto& video : foon::bench::synthetic_videos(100)) {
+    for (auto& unit : foon::read_text(video.text, video.name).foon.all_units()) subgraph.add_unit(std::move(unit));
+  }
+  std::vector<foon::Diagnostic> diagnostics;
+  const std::string yaml = foon::annotate::to_annotation_yaml(subgraph, "synthetic", "synthetic.txt", diagnostics);
+  const auto result = foon::annotate::read_annotation(yaml, "synthetic.yaml");
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    try {
+      bytes =
+          foon::annotate::review_page(result.annotation, result.diagnostics, "synthetic.yaml", foon::draw_svg).size();
+    } catch (const foon::WriteError& error) {
+      state.SkipWithError(error.what());
+      return;
+    }
+  }
+  state.counters["page_bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_ReviewPageHundredUnits)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
