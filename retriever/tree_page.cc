@@ -64,7 +64,11 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
       const std::string file(foon.text(source.file));
       const std::string anchor =
           (file.ends_with(".yaml") || file.ends_with(".yml") ? "#line-" : "#txt-line-") + std::to_string(source.line);
-      const auto link = review_pages.empty() ? std::nullopt : safe_link(review_pages + video + ".html" + anchor);
+      std::string target = review_pages;
+      target += video;
+      target += ".html";
+      target += anchor;
+      const auto link = review_pages.empty() ? std::nullopt : safe_link(target);
       sources.push_back(link ? "<a class=\"source\" href=\"" + html_escape(*link) + "\">" + place + "</a>" : place);
     }
     if (!sources.empty()) out << "<br><span class=\"sources\">seen in " << join(sources, ", ") << "</span>";
