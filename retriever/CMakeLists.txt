@@ -1,5 +1,5 @@
 # The retriever's own code is a library so that the tests use exactly what the tool runs.
-add_library(foon_retrieve STATIC goals.cc report.cc substitutes.cc tree_page.cc)
+add_library(foon_retrieve STATIC answer.cc goals.cc report.cc substitutes.cc tree_page.cc)
 target_link_libraries(foon_retrieve PUBLIC foon PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(foon-retrieve main.cc)

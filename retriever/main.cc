@@ -4,7 +4,6 @@
 // read, then every goal is searched with every method asked for; library errors are caught
 // once here and turned into one diagnostic and an exit code.
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +19,7 @@
 #include "foon/search/pddl.h"
 #include "foon/text_util.h"
 #include "foon/wordnet.h"
+#include "retriever/answer.h"
 #include "retriever/report.h"
 #include "retriever/tree_page.h"
 
@@ -364,42 +364,12 @@ int run(const Arguments& arguments) {
   if (ambiguous) return foon::exit_code::usage;
 
   std::vector<foon::retrieve::Answer> answers;
+  const foon::retrieve::SearchInputs inputs{kitchen, utensils, rates};
   for (const auto& goal : goals) {
     if (!goal.object) continue;
     for (const auto method : arguments.methods) {
-      foon::retrieve::Answer answer;
-      answer.goal = &goal;
-      answer.method = method;
-      answer.cost = arguments.options.cost;
-      const auto start = std::chrono::steady_clock::now();
-      answer.result = foon::search::find_task_tree(problem, *goal.object, method, arguments.options);
-      answer.check = foon::search::check_tree(problem, *goal.object, answer.result.units);
-      answer.substitutes_allowed = arguments.substitute;
-      if (arguments.assist) {
-        answer.assist_mode = true;
-        for (std::size_t m = 0; m <= *arguments.assist; ++m) {
-          foon::search::Options with_assists = arguments.options;
-          with_assists.assists = m;
-          foon::retrieve::AssistedTree tree;
-          tree.human_steps = m;
-          tree.result = foon::search::find_task_tree(problem, *goal.object, method, with_assists);
-          tree.check = foon::search::check_tree(problem, *goal.object, tree.result.units);
-          tree.success = foon::search::robot_success(problem, tree.result);
-          answer.assisted.push_back(std::move(tree));
-        }
-        answer.result = answer.assisted.front().result;
-        answer.check = answer.assisted.front().check;
-      }
-      if (arguments.substitute && !answer.executable()) {
-        const foon::retrieve::SearchInputs inputs{kitchen, utensils, rates};
-        if (auto tree = foon::retrieve::search_with_substitutes(problem, goal, inputs, method, arguments.options)) {
-          answer.substituted = tree->world;
-          answer.result = tree->result;
-          answer.check = tree->check;
-        }
-      }
-      answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      answers.push_back(std::move(answer));
+      answers.push_back(foon::retrieve::answer_goal(
+          problem, goal, {method, arguments.options, arguments.assist, arguments.substitute, inputs}));
     }
   }
 
