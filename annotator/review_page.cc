@@ -14,26 +14,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string dot_escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
-std::string severity_name(Severity severity) {
-  return severity == Severity::error ? "error" : severity == Severity::warning ? "warning" : "note";
-}
-
-std::string state_text(const State& state) {
-  std::string text = state.label;
-  if (state.related_object) text += " [" + *state.related_object + "]";
-  if (state.ingredients) text += " {" + join(*state.ingredients, ", ") + "}";
-  return text;
-}
-
 std::string time_text(const AnnotatedUnit& unit) {
   if (unit.start.assumed() && unit.end.assumed()) return "times assumed";
   const auto shown = [](const Time& time) { return time.assumed() ? std::string("assumed") : time.text; };

@@ -4,7 +4,6 @@
 
 namespace foon {
 
-namespace {
 const char* severity_name(Severity severity) {
   switch (severity) {
     case Severity::note:
@@ -16,7 +15,6 @@ const char* severity_name(Severity severity) {
   }
   return "error";
 }
-}  // namespace
 
 std::string format_diagnostic(const std::string& tool, const Diagnostic& d) {
   std::string text = tool + ": " + severity_name(d.severity) + ": ";

@@ -24,6 +24,8 @@ struct Diagnostic {
 
 /// "tool: error: file:line:col: message" (the location shrinks to what is known).
 std::string format_diagnostic(const std::string& tool, const Diagnostic& diagnostic);
+/// "note", "warning", "error".
+const char* severity_name(Severity severity);
 
 std::size_t count_errors(const std::vector<Diagnostic>& diagnostics);
 std::size_t count_warnings(const std::vector<Diagnostic>& diagnostics);

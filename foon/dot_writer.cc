@@ -6,9 +6,7 @@
 
 namespace foon {
 
-namespace {
-
-std::string escape(const std::string& text) {
+std::string dot_escape(const std::string& text) {
   std::string escaped;
   for (char c : text) {
     if (c == '"' || c == '\\') escaped += '\\';
@@ -17,9 +15,13 @@ std::string escape(const std::string& text) {
   return escaped;
 }
 
+namespace {
+
 bool is_assumed(std::string_view field) {
   return to_lower(trim(field)).rfind("assume", 0) == 0;
 }
+
+}  // namespace
 
 std::string state_text(const State& state) {
   std::string text = state.label;
@@ -27,8 +29,6 @@ std::string state_text(const State& state) {
   if (state.ingredients) text += " {" + join(*state.ingredients, ", ") + "}";
   return text;
 }
-
-}  // namespace
 
 std::string time_range_text(const MotionNode& motion) {
   if (motion.time_fields.size() == 2) {
@@ -61,14 +61,14 @@ std::string write_dot(const Foon& foon) {
     const NodeProperties& node = graph[*v];
     if (node.kind == NodeKind::object) {
       const ObjectNode object = foon.object(node.index);
-      std::string label = escape(object.label);
-      for (const auto& state : object.states) label += "\\n" + escape(state_text(state));
+      std::string label = dot_escape(object.label);
+      for (const auto& state : object.states) label += "\\n" + dot_escape(state_text(state));
       out << "  n" << *v << " [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"" << label << "\"];\n";
     } else {
       const MotionNode motion = foon.expand_motion(node.index);
-      std::string label = escape(motion.label) + (motion.composite ? "*" : "");
+      std::string label = dot_escape(motion.label) + (motion.composite ? "*" : "");
       const std::string time = time_range_text(motion);
-      if (!time.empty()) label += "\\n" + escape(time);
+      if (!time.empty()) label += "\\n" + dot_escape(time);
       out << "  n" << *v << " [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"" << label << "\"];\n";
     }
   }

@@ -38,5 +38,9 @@ std::string write_dot(const Foon& foon);
 
 /// A motion's time for people: "0:12–0:41", or "" when assumed.
 std::string time_range_text(const MotionNode& motion);
+/// A state as the drawings show it: "in [bowl]", "contains {salt, water}".
+std::string state_text(const State& state);
+/// A text inside a DOT string: '"' and '\\' escaped.
+std::string dot_escape(const std::string& text);
 
 }  // namespace foon

@@ -41,18 +41,22 @@ void HittingSetSearch::choose(int action, int delta) {
   }
 }
 
-double HittingSetSearch::assisted_cost(const std::vector<double>& extra) const {
-  std::vector<double> costs = chosen_costs_;
-  costs.insert(costs.end(), extra.begin(), extra.end());
+double sum_but_costliest(std::vector<double> costs, std::size_t handed) {
   double sum = 0;
   for (const double cost : costs) {
     if (cost == std::numeric_limits<double>::infinity()) return cost;  // no set at all
     sum += cost;
   }
-  const std::size_t handed = std::min(assists_, costs.size());
+  handed = std::min(handed, costs.size());
   std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(handed), costs.end(), std::greater<>());
   for (std::size_t i = 0; i < handed; ++i) sum -= costs[i];
   return std::max(sum, 0.0);
+}
+
+double HittingSetSearch::assisted_cost(const std::vector<double>& extra) const {
+  std::vector<double> costs = chosen_costs_;
+  costs.insert(costs.end(), extra.begin(), extra.end());
+  return sum_but_costliest(std::move(costs), assists_);
 }
 
 std::optional<std::vector<char>> HittingSetSearch::solve(double bound) {

@@ -11,6 +11,12 @@
 
 namespace foon::search {
 
+/// The sum of the costs but the `handed` largest (a person takes those steps over).
+double sum_but_costliest(std::vector<double> costs, std::size_t handed);
+
+/// The sum of the costs but the `handed` largest (a person takes those steps over).
+double sum_but_costliest(std::vector<double> costs, std::size_t handed);
+
 class HittingSetSearch {
  public:
   HittingSetSearch(std::size_t actions, const std::vector<double>& cost, Deadline& deadline, std::size_t assists = 0);

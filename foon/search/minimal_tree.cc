@@ -172,15 +172,8 @@ std::vector<int> completed_tree(const Relevant& part, const std::vector<char>& c
 double cost_of(const Relevant& part, const std::vector<int>& actions, std::size_t assists) {
   std::vector<double> costs;
   costs.reserve(actions.size());
-  double sum = 0;
-  for (const int action : actions) {
-    costs.push_back(part.cost[action]);
-    sum += part.cost[action];
-  }
-  const std::size_t handed = std::min(assists, costs.size());
-  std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(handed), costs.end(), std::greater<>());
-  for (std::size_t i = 0; i < handed; ++i) sum -= costs[i];
-  return std::max(sum, 0.0);
+  for (const int action : actions) costs.push_back(part.cost[action]);
+  return sum_but_costliest(std::move(costs), assists);
 }
 
 /// The `assists` costliest of the actions, those with a cost (a person's step is free).

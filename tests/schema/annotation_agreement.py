@@ -10,7 +10,6 @@ Usage: annotation_agreement.py FOON-ANNOTATE SCHEMA FILE...
 import json
 import pathlib
 import os
-import re
 import subprocess
 import sys
 
@@ -20,15 +19,7 @@ import yaml
 TOOL_ONLY = {"duplicate-key", "end-before-start", "yaml-syntax-error"}
 
 
-class Yaml12Loader(yaml.SafeLoader):
-    """SafeLoader without YAML 1.1's yes/no/on/off booleans."""
-
-
-Yaml12Loader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
-    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-Yaml12Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|false)$"), list("tf"))
+from yaml12 import Yaml12Loader
 
 
 def main(tool, schema_path, paths):

@@ -8,7 +8,6 @@ Prints what is wrong; exits 1 on any.
 import json
 import os
 import pathlib
-import re
 import shutil
 import subprocess
 import sys
@@ -18,15 +17,7 @@ import jsonschema
 import yaml
 
 
-class Yaml12Loader(yaml.SafeLoader):
-    """SafeLoader without YAML 1.1's yes/no/on/off booleans."""
-
-
-Yaml12Loader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
-    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-Yaml12Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|false)$"), list("tf"))
+from yaml12 import Yaml12Loader
 
 
 def index_labels(folder, kind):

@@ -249,7 +249,9 @@ TEST(LabelRoundTrip, EveryWriterRefusesOrIsReadBackTheSame) {
         continue;
       }
       // JSON and the pack hold any text: only the rule may stop them.
-      if (format == Format::json || format == Format::pack) ASSERT_TRUE(read) << "the writer refused";
+      if (format == Format::json || format == Format::pack) {
+        ASSERT_TRUE(read) << "the writer refused";
+      }
       if (!read) {
         EXPECT_TRUE(text_cannot_hold(label.text)) << "the text writer refused a label it can hold";
         continue;
