@@ -287,20 +287,16 @@ std::string review_page(const std::optional<Annotation>& annotation, const std::
     out << "<video id=\"player\" controls preload=\"metadata\" src=\"" << html_escape(*source_link) << "\"></video>\n";
   }
   out << "<figure aria-label=\"the video's subgraph\">\n" << draw(review_dot(*annotation)) << "</figure>\n";
+  std::map<std::string, std::string> label_of;  // object id -> label, for the steps' text
+  for (const auto& object : data["objects"]) label_of[object["id"].get<std::string>()] = object["label"];
   out << "<h2>Steps</h2>\n<ol class=\"steps\">\n";
   for (const auto& unit : data["units"]) {
     std::vector<std::string> ins, outs;
     for (const auto& id : unit["inputs"]) ins.push_back(id.get<std::string>());
     for (const auto& id : unit["outputs"]) outs.push_back(id.get<std::string>());
-    const auto label_of = [&](const std::string& id) {
-      for (const auto& object : data["objects"]) {
-        if (object["id"] == id) return object["label"].get<std::string>();
-      }
-      return id;
-    };
     std::vector<std::string> in_labels, out_labels;
-    for (const auto& id : ins) in_labels.push_back(html_escape(label_of(id)));
-    for (const auto& id : outs) out_labels.push_back(html_escape(label_of(id)));
+    for (const auto& id : ins) in_labels.push_back(html_escape(label_of.at(id)));
+    for (const auto& id : outs) out_labels.push_back(html_escape(label_of.at(id)));
     const std::string id = unit["id"];
     // Anchors for a task tree page: by the YAML line, and by the line in the subgraph's text.
     out << "<li id=\"step-" << id << "\"><span id=\"line-" << unit["line"].get<std::size_t>()
