@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(foon-toolchain LANGUAGES CXX)
+project(foon VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -52,6 +52,7 @@ if(FOON_SANITIZE)
 endif()
 
 add_subdirectory(foon)
+add_subdirectory(cli)
 add_subdirectory(annotator)
 add_subdirectory(merger)
 add_subdirectory(retriever)

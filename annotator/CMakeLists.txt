@@ -3,5 +3,5 @@ add_library(foon_annotate STATIC annotation_reader.cc importer.cc review_page.cc
 target_link_libraries(foon_annotate PUBLIC foon PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(foon-annotate main.cc)
-target_link_libraries(foon-annotate PRIVATE foon_annotate)
+target_link_libraries(foon-annotate PRIVATE foon_annotate foon_cli)
 target_link_options(foon-annotate PRIVATE ${FOON_TOOL_LINK_OPTIONS})

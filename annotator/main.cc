@@ -17,8 +17,9 @@
 #include "annotator/importer.h"
 #include "annotator/review_page.h"
 #include "annotator/skeleton.h"
+#include "cli/command_line.h"
+#include "cli/run_tool.h"
 #include "foon/atomic_file.h"
-#include "foon/cli.h"
 #include "foon/formats.h"
 #include "foon/graphviz.h"
 #include "foon/writers.h"
@@ -26,46 +27,6 @@
 namespace {
 
 constexpr const char* tool = "foon-annotate";
-
-constexpr const char* usage_text =
-    R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
-       foon-annotate --import FILE [-o OUT.yaml]
-       foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
-
-Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
-validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
-"-" reads standard input.
-
-Options:
-  -o, --output OUT     write the subgraph to OUT (one input file only); default: stdout
-  -d, --dir DIR        write DIR/<video id>.<txt|json|dot>, one file a video
-  -f, --format F       idless (default; the revised lab subgraphs' dialect), lab (ids from
-                       --index; new labels get new ids, reported), json, dot, or html: a
-                       review page (the subgraph drawn by Graphviz's dot, each motion
-                       linked to the video at its time, every problem marked on its node),
-                       written for an invalid annotation too, its problems listed;
-                       with -d, also DIR/index.html, the pages' index
-      --index DIR      vocabulary index: labels not in it are warned about, with the
-                       nearest known ones; lab output takes its ids from it
-      --check          validate only; write nothing
-      --render png|svg with --format dot and -o or -d: also draw each file with Graphviz's dot
-      --import FILE    write FILE (any FOON dialect) as annotation YAML
-      --new ID         write the skeleton of a new video's annotation (the editor's
-                       modeline, the video block, one unit with every key), valid as it
-                       stands; -o never replaces an existing file
-      --source URL     --new: where the video is (a YouTube page, a video file)
-      --title T        --new: the video's title
-      --schema PATH    --new: the schema the modeline names (default:
-                       ../schemas/annotation.schema.json, as from videos_annotations/)
-  -h, --help           print this help and exit
-      --version        print the version and exit
-
-Exit status:
-  0  written (warnings allowed)
-  2  usage error
-  3  an annotation is invalid: nothing is written for that file; the others are
-  4  an output could not be written (--new: the file exists), and nothing was
-)";
 
 struct Arguments {
   std::vector<std::string> files;
@@ -78,58 +39,69 @@ struct Arguments {
 
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;
-  std::vector<std::string> words(argv + 1, argv + argc);
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    const std::string& word = words[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= words.size()) throw foon::UsageError{"option " + word + " needs a value"};
-      return words[++i];
+  foon::cli::CommandLine command_line(
+      {tool,
+       R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
+       foon-annotate --import FILE [-o OUT.yaml]
+       foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
+)",
+       R"(Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
+validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
+"-" reads standard input.
+)",
+       R"(  0  written (warnings allowed)
+  2  usage error
+  3  an annotation is invalid: nothing is written for that file; the others are
+  4  an output could not be written (--new: the file exists), and nothing was
+)"});
+  command_line.operands("FILE", arguments.files);
+  command_line.option("-o,--output", "OUT", "write the subgraph to OUT (one input file only); default: stdout",
+                      arguments.output);
+  command_line.option("-d,--dir", "DIR", "write DIR/<video id>.<txt|json|dot>, one file a video", arguments.folder,
+                      foon::cli::Completes::folder);
+  command_line.option("-f,--format", "F",
+                      "idless (default; the revised lab subgraphs' dialect), lab (ids from --index; new labels get "
+                      "new ids, reported), json, dot, or html: a review page (the subgraph drawn by Graphviz's dot, "
+                      "each motion linked to the video at its time, every problem marked on its node), written for "
+                      "an invalid annotation too, its problems listed; with -d, also DIR/index.html, the pages' index",
+                      {"format", {"idless", "lab", "json", "dot", "html"}, ""}, [&](const std::string& name) {
+                        arguments.html = name == "html";
+                        if (!arguments.html) arguments.format = *foon::parse_format(name);
+                      });
+  command_line.option("--index", "DIR",
+                      "vocabulary index: labels not in it are warned about, with the nearest known ones; lab output "
+                      "takes its ids from it",
+                      arguments.index_folder, foon::cli::Completes::folder);
+  command_line.flag("--check", "validate only; write nothing", arguments.check_only);
+  command_line.option("--render", "png|svg", "with --format dot and -o or -d: also draw each file with Graphviz's dot",
+                      {"picture format", {"png", "svg"}, ""},
+                      [&](const std::string& name) { arguments.render = name; });
+  command_line.option("--import", "FILE", "write FILE (any FOON dialect) as annotation YAML", arguments.import_file);
+  command_line.option(
+      "--new", "ID",
+      "write the skeleton of a new video's annotation (the editor's modeline, the video block, one unit with every "
+      "key), valid as it stands; -o never replaces an existing file",
+      [&](const std::string& id) {
+        if (!arguments.new_video) arguments.new_video.emplace();
+        arguments.new_video->id = id;
+      },
+      foon::cli::Completes::nothing);
+  // --source, --title and --schema fill in the --new before them.
+  const auto new_field = [&](const char* option, std::string foon::annotate::NewVideo::*field) {
+    return [&arguments, option, field](const std::string& value) {
+      if (!arguments.new_video) throw foon::UsageError{std::string(option) + " goes with --new, which must come first"};
+      (*arguments.new_video).*field = value;
     };
-    if (word == "-" || word.empty() || word[0] != '-') {
-      arguments.files.push_back(word);
-    } else if (word == "-h" || word == "--help") {
-      std::cout << usage_text;
-      return std::nullopt;
-    } else if (word == "--version") {
-      std::cout << "foon-annotate 0.1.0\n";
-      return std::nullopt;
-    } else if (word == "-o" || word == "--output") {
-      arguments.output = value();
-    } else if (word == "-d" || word == "--dir") {
-      arguments.folder = value();
-    } else if (word == "-f" || word == "--format") {
-      const std::string name = value();
-      const auto format = foon::parse_format(name);
-      if (name == "html") {
-        arguments.html = true;
-        continue;
-      }
-      if (!format || *format == foon::Format::assignment || *format == foon::Format::json_lab) {
-        throw foon::UsageError{"unknown format '" + name + "'; expected idless, lab, json, dot or html"};
-      }
-      arguments.format = *format;
-    } else if (word == "--index") {
-      arguments.index_folder = value();
-    } else if (word == "--check") {
-      arguments.check_only = true;
-    } else if (word == "--render") {
-      arguments.render = value();
-      if (arguments.render != "png" && arguments.render != "svg") throw foon::UsageError{"--render takes png or svg"};
-    } else if (word == "--import") {
-      arguments.import_file = value();
-    } else if (word == "--new") {
-      if (!arguments.new_video) arguments.new_video.emplace();
-      arguments.new_video->id = value();
-    } else if (word == "--source" || word == "--title" || word == "--schema") {
-      if (!arguments.new_video) throw foon::UsageError{word + " goes with --new, which must come first"};
-      std::string& field = word == "--source"  ? arguments.new_video->source
-                           : word == "--title" ? arguments.new_video->title
-                                               : arguments.new_video->schema;
-      field = value();
-    } else {
-      throw foon::UsageError{"unknown option '" + word + "'"};
-    }
-  }
+  };
+  command_line.option("--source", "URL", "--new: where the video is (a YouTube page, a video file)",
+                      new_field("--source", &foon::annotate::NewVideo::source), foon::cli::Completes::nothing);
+  command_line.option("--title", "T", "--new: the video's title",
+                      new_field("--title", &foon::annotate::NewVideo::title), foon::cli::Completes::nothing);
+  command_line.option("--schema", "PATH",
+                      "--new: the schema the modeline names (default: ../schemas/annotation.schema.json, as from "
+                      "videos_annotations/)",
+                      new_field("--schema", &foon::annotate::NewVideo::schema));
+  if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.new_video) {
     if (!arguments.files.empty() || !arguments.import_file.empty()) {
       throw foon::UsageError{"--new writes a new annotation and reads nothing"};

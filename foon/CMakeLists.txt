@@ -1,6 +1,5 @@
 add_library(foon STATIC
   atomic_file.cc
-  cli.cc
   diagnostics.cc
   dot_writer.cc
   file_bytes.cc

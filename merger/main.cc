@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_line.h"
+#include "cli/run_tool.h"
 #include "foon/atomic_file.h"
-#include "foon/cli.h"
 #include "foon/diagnostics.h"
 #include "foon/wordnet.h"
 #include "foon/writers.h"
@@ -21,56 +22,6 @@
 namespace {
 
 constexpr const char* tool = "foon-merge";
-
-constexpr const char* usage_text = R"(Usage: foon-merge [options] FILE... [-o OUTPUT]
-
-Merges FOON subgraphs into one universal FOON: the union of their functional units,
-duplicates removed, labels normalised and reconciled, every change reported.
-Each FILE may be in any dialect (lab with ids, id-less, the assignment's, either JSON
-shape) or a pack file; "-" reads standard input. Units keep the order of their first
-appearance.
-
-Options:
-  -o, --output FILE      write the merged FOON to FILE (atomically) instead of stdout;
-                         given more than once, the one merge is written to each FILE,
-                         in the format its name ends in
-  -f, --format FORMAT    idless (default), lab, assignment, json, json-lab, dot or pack;
-                         without it, an OUTPUT ending in .json gets json, .dot gets dot,
-                         .foonpack gets pack (binary: read in place by every tool, with
-                         every unit's sources and an index for foon-retrieve)
-      --pack-index MODEL the object model of a pack's index (default: assignment, the
-                         model foon-retrieve searches in)
-  -m, --model MODEL      what makes two units the same: level1 (labels), level2 (+ states),
-                         level3 (+ ingredients; the default) or assignment
-      --labels FILE      reconciliation file (YAML) with the maps objects, states and
-                         motions of variant label to canonical label, e.g. "tongs: tong"
-      --suggest-labels FILE
-                         write a draft reconciliation file (the --labels format) of the
-                         labels judged probably one, by meaning (WordNet) and spelling,
-                         each group commented with its evidence; without -o, the merged
-                         FOON itself is then not written (nor with the next option)
-      --index DIR        vocabulary index (FOON-object_index.txt, FOON-state_index.txt,
-                         FOON-motion_index.txt) to check ids against; lab output takes
-                         its ids from it
-      --write-index DIR  write the merged FOON's vocabulary index files to DIR; a label
-                         that had an id keeps it
-      --write-vocabulary-schema FILE
-                         write the merged FOON's labels as a JSON Schema for editors to
-                         complete labels in annotations (schemas/vocabulary.schema.json)
-      --no-normalise     keep labels exactly as written (no trimming, no lower-casing)
-      --stats[=json]     print counts to stderr, as text or as one JSON object
-      --strict           treat every warning as an error
-  -q, --quiet            do not print the notes on changed labels
-  -h, --help             print this help and exit
-      --version          print the version and exit
-
-Exit status:
-  0  merged and written (warnings allowed)
-  2  usage error
-  3  bad input: a file is unreadable or malformed (with --strict, any warning);
-     nothing is written
-  4  the output could not be written; an existing output is left as it was
-)";
 
 struct Arguments {
   std::vector<std::string> files;
@@ -95,7 +46,6 @@ bool ends_with(const std::string& text, const std::string& tail) {
   return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-/// Returns nullopt when the run is over already (--help, --version).
 /// The format an output's name asks for: .json, .dot, .foonpack, else the id-less text.
 foon::Format format_of(const std::string& output) {
   return ends_with(output, ".json")       ? foon::Format::json
@@ -104,71 +54,77 @@ foon::Format format_of(const std::string& output) {
                                           : foon::Format::idless;
 }
 
+const foon::cli::Choice format_choice{"format", {"idless", "lab", "assignment", "json", "json-lab", "dot", "pack"}, ""};
+const foon::cli::Choice model_choice{"object model", {"level1", "level2", "level3", "assignment"}, ""};
+
+/// Returns nullopt when the run is over already (--help, --version).
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;
-  std::vector<std::string> words(argv + 1, argv + argc);
-  bool only_files = false;
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    const std::string& word = words[i];
-    auto value = [&](const std::string& option) -> std::string {
-      if (i + 1 >= words.size()) throw foon::UsageError{"option " + option + " needs a value"};
-      return words[++i];
-    };
-    if (only_files || word == "-" || word.empty() || word[0] != '-') {
-      arguments.files.push_back(word);
-    } else if (word == "--") {
-      only_files = true;
-    } else if (word == "-h" || word == "--help") {
-      std::cout << usage_text;
-      return std::nullopt;
-    } else if (word == "--version") {
-      std::cout << "foon-merge 0.1.0\n";
-      return std::nullopt;
-    } else if (word == "-o" || word == "--output") {
-      arguments.outputs.push_back(value(word));
-    } else if (word == "-f" || word == "--format") {
-      const std::string name = value(word);
-      arguments.format = foon::parse_format(name);
-      if (!arguments.format) {
-        throw foon::UsageError{"unknown format '" + name +
-                               "'; expected idless, lab, assignment, json, json-lab, dot or pack"};
-      }
-    } else if (word == "-m" || word == "--model") {
-      const std::string name = value(word);
-      const auto model = foon::parse_object_model(name);
-      if (!model)
-        throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
-      arguments.model = *model;
-    } else if (word == "--pack-index") {
-      const std::string name = value(word);
-      const auto model = foon::parse_object_model(name);
-      if (!model)
-        throw foon::UsageError{"unknown object model '" + name + "'; expected level1, level2, level3 or assignment"};
-      arguments.pack_index = *model;
-    } else if (word == "--labels") {
-      arguments.labels_file = value(word);
-    } else if (word == "--suggest-labels") {
-      arguments.suggest_labels_file = value(word);
-    } else if (word == "--index") {
-      arguments.index_folder = value(word);
-    } else if (word == "--write-index") {
-      arguments.write_index_folder = value(word);
-    } else if (word == "--write-vocabulary-schema") {
-      arguments.vocabulary_schema_file = value(word);
-    } else if (word == "--no-normalise" || word == "--no-normalize") {
-      arguments.normalise = false;
-    } else if (word == "--stats" || word == "--stats=text") {
-      arguments.stats = true;
-    } else if (word == "--stats=json") {
-      arguments.stats = arguments.stats_json = true;
-    } else if (word == "--strict") {
-      arguments.strict = true;
-    } else if (word == "-q" || word == "--quiet") {
-      arguments.quiet = true;
-    } else {
-      throw foon::UsageError{"unknown option '" + word + "'"};
-    }
-  }
+  foon::cli::CommandLine command_line(
+      {tool, "Usage: foon-merge [options] FILE... [-o OUTPUT]\n",
+       R"(Merges FOON subgraphs into one universal FOON: the union of their functional units,
+duplicates removed, labels normalised and reconciled, every change reported.
+Each FILE may be in any dialect (lab with ids, id-less, the assignment's, either JSON
+shape) or a pack file; "-" reads standard input. Units keep the order of their first
+appearance.
+)",
+       R"(  0  merged and written (warnings allowed)
+  2  usage error
+  3  bad input: a file is unreadable or malformed (with --strict, any warning);
+     nothing is written
+  4  the output could not be written; an existing output is left as it was
+)"});
+  command_line.operands("FILE", arguments.files);
+  command_line.option("-o,--output", "FILE",
+                      "write the merged FOON to FILE (atomically) instead of stdout; given more than once, the one "
+                      "merge is written to each FILE, in the format its name ends in",
+                      [&](const std::string& file) { arguments.outputs.push_back(file); });
+  command_line.option("-f,--format", "FORMAT",
+                      "idless (default), lab, assignment, json, json-lab, dot or pack; without it, an OUTPUT ending "
+                      "in .json gets json, .dot gets dot, .foonpack gets pack (binary: read in place by every tool, "
+                      "with every unit's sources and an index for foon-retrieve)",
+                      format_choice, [&](const std::string& name) { arguments.format = foon::parse_format(name); });
+  command_line.option("--pack-index", "MODEL",
+                      "the object model of a pack's index (default: assignment, the model foon-retrieve searches in)",
+                      model_choice,
+                      [&](const std::string& name) { arguments.pack_index = *foon::parse_object_model(name); });
+  command_line.option("-m,--model", "MODEL",
+                      "what makes two units the same: level1 (labels), level2 (+ states), level3 (+ ingredients; the "
+                      "default) or assignment",
+                      model_choice,
+                      [&](const std::string& name) { arguments.model = *foon::parse_object_model(name); });
+  command_line.option("--labels", "FILE",
+                      "reconciliation file (YAML) with the maps objects, states and motions of variant label to "
+                      "canonical label, e.g. \"tongs: tong\"",
+                      arguments.labels_file);
+  command_line.option("--suggest-labels", "FILE",
+                      "write a draft reconciliation file (the --labels format) of the labels judged probably one, by "
+                      "meaning (WordNet) and spelling, each group commented with its evidence; without -o, the "
+                      "merged FOON itself is then not written (nor with --write-vocabulary-schema)",
+                      arguments.suggest_labels_file);
+  command_line.option("--index", "DIR",
+                      "vocabulary index (FOON-object_index.txt, FOON-state_index.txt, FOON-motion_index.txt) to check "
+                      "ids against; lab output takes its ids from it",
+                      arguments.index_folder, foon::cli::Completes::folder);
+  command_line.option("--write-index", "DIR",
+                      "write the merged FOON's vocabulary index files to DIR; a label that had an id keeps it",
+                      arguments.write_index_folder, foon::cli::Completes::folder);
+  command_line.option("--write-vocabulary-schema", "FILE",
+                      "write the merged FOON's labels as a JSON Schema for editors to complete labels in annotations "
+                      "(schemas/vocabulary.schema.json)",
+                      arguments.vocabulary_schema_file);
+  command_line.flag("--no-normalise,--no-normalize", "keep labels exactly as written (no trimming, no lower-casing)",
+                    [&](const std::string&) { arguments.normalise = false; });
+  command_line.flag(
+      "--stats", "print counts to stderr, as text (the default) or as one JSON object",
+      [&](const std::string& form) {
+        arguments.stats = true;
+        arguments.stats_json = form == "json";
+      },
+      {"statistics form", {"text", "json"}, ""}, "text");
+  command_line.flag("--strict", "treat every warning as an error", arguments.strict);
+  command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
+  if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.files.empty()) throw foon::UsageError{"no input FILE given"};
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
     throw foon::UsageError{"standard input ('-') can be read only once"};

@@ -3,5 +3,5 @@ add_library(foon_retrieve STATIC answer.cc goals.cc report.cc substitutes.cc tre
 target_link_libraries(foon_retrieve PUBLIC foon PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(foon-retrieve main.cc)
-target_link_libraries(foon-retrieve PRIVATE foon_retrieve nlohmann_json::nlohmann_json)
+target_link_libraries(foon-retrieve PRIVATE foon_retrieve foon_cli nlohmann_json::nlohmann_json)
 target_link_options(foon-retrieve PRIVATE ${FOON_TOOL_LINK_OPTIONS})

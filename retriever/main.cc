@@ -12,8 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_line.h"
+#include "cli/run_tool.h"
 #include "foon/atomic_file.h"
-#include "foon/cli.h"
 #include "foon/formats.h"
 #include "foon/kitchen.h"
 #include "foon/search/pddl.h"
@@ -26,76 +27,6 @@
 namespace {
 
 constexpr const char* tool = "foon-retrieve";
-
-constexpr const char* usage_text =
-    R"(Usage: foon-retrieve --foon FOON --kitchen KITCHEN (--goals GOALS | --goal LABEL [qualifiers]) [options]
-
-Finds task trees: the functional units that, done in order, make each goal from what the
-kitchen holds. Every tree is checked: complete (every input is in the kitchen or made by a
-step), and executable (the steps can be put in an order where each follows the steps that
-make its inputs).
-
-Inputs:
-  --foon FILE          the FOON, in any dialect foon-merge reads
-  --kitchen FILE       JSON list of objects {"label", "states", "ingredients", "container"}
-  --goals FILE         the goals, in the same shape
-  --goal LABEL         a goal by label; qualify it with --state S, --ingredient I (each
-                       repeatable) and --container C; may be given more than once
-  --motions FILE       success rates, "motion<TAB>rate" lines (success-rate, --cost success);
-                       without it every motion's rate is 0
-  --utensils FILE      utensil labels, one a line (the utensil rule); without it, none
-
-Searches:
-  --method M           one of the methods below (repeatable; default: all of them);
-                       --method list prints them
-  --max-depth N        ids: the largest depth limit (default 100)
-  --time-limit S       seconds each goal may take, per method (default: none); optimal then
-                       gives the cheapest tree it found, and says it is not proved
-  --grounded           ids: an object already on the path is a dead end, not done, so only
-                       executable trees are found
-  --cost C             optimal and knuth: steps (default; each step counts 1) or success
-                       (the tree most likely to succeed, by the motions' success rates)
-  --prune              drop every step the goal does not need from each tree (one whose
-                       outputs are unused, or all made by another step); optimal's trees
-                       never hold one
-  --assist N           with optimal and --cost success (which it implies): for each M
-                       from 0 to N, the tree and the M steps to hand to a person that
-                       give the robot's remaining steps the highest chance of all
-                       succeeding, over every tree; outputs mark each step robot or
-                       human, output_OPTIMAL_<goal>_assist<M> files hold M >= 1, and
-                       --summary prints the table M -> probability -> steps handed over
-  --substitute         when no executable tree makes a goal, swap what the kitchen lacks
-                       for what it has: a WordNet synonym, the hypernym, or a sibling
-                       ("vegetable oil" or "sesame oil" for "olive oil"), renamed through
-                       the whole tree and the goal; the fewest substitutions win (at most
-                       two), and every output says which were made
-
-Outputs:
-  -o, --output DIR     write output_<METHOD>_<goal>.<ext> files there (else: standard output)
-  --format F           text (the course's task-tree files; default), json, plan, dot, html
-                       (a page: the tree drawn, the steps in order, what the kitchen gave,
-                       the videos each step was seen in), pddl
-                       (a domain and a problem for classical planners: _domain.pddl and
-                       _problem.pddl files)
-  --pddl-form F        pddl: foon (default; one is_available fact per object, the form
-                       that replicates retrieval) or ocp (object-centred predicates)
-  --pddl-scope S       pddl: tree (default; the task tree's units) or foon (every unit)
-  --order O            text: reference (default; as the course prints them) or execution
-  --review-pages DIR/  html: where the videos' review pages are (make review's), relative
-                       to the page: each step's sources link to their step there
-  --render png|svg     with --format dot and -o: also run Graphviz's dot on each file
-  --summary            print the table of units per goal and method
-  --paper              with --summary: the paper's Table I beside it
-  -q, --quiet          no note for the trees that are executable (problems are still told)
-  -h, --help           print this help and exit
-      --version        print the version and exit
-
-Exit status:
-  0  an executable tree for every goal, by every method
-  1  some goal has no tree, or only one that is not executable
-  2  usage error (also: a goal that matches several object nodes)
-  3  bad input data: a file is unreadable or malformed
-)";
 
 struct Arguments {
   std::string foon_file, kitchen_file, goals_file, motions_file, utensils_file, output_folder;
@@ -125,144 +56,190 @@ std::string method_list() {
   return text;
 }
 
+/// The number OPTION was given, which must be at least SMALLEST.
+double number(const char* option, const std::string& text, double smallest) {
+  char* end = nullptr;
+  const double parsed = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || parsed < smallest) {
+    throw foon::UsageError{std::string("option ") + option + " needs a number of at least " +
+                           std::to_string(static_cast<int>(smallest)) + ", not '" + text + "'"};
+  }
+  return parsed;
+}
+
+foon::cli::Choice method_choice() {
+  foon::cli::Choice choice{"method", {}, "--method list names them all"};
+  for (const auto& info : foon::search::methods()) {
+    choice.values.push_back(info.name);
+    if (!info.alias.empty()) choice.values.push_back(info.alias);
+  }
+  choice.values.emplace_back("list");
+  return choice;
+}
+
+void add_input_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
+  command_line.heading("Inputs");
+  command_line.option("--foon", "FILE", "the FOON, in any dialect foon-merge reads", arguments.foon_file);
+  command_line.option("--kitchen", "FILE",
+                      "JSON list of objects {\"label\", \"states\", \"ingredients\", \"container\"}",
+                      arguments.kitchen_file);
+  command_line.option("--goals", "FILE", "the goals, in the same shape", arguments.goals_file);
+  command_line.option(
+      "--goal", "LABEL",
+      "a goal by label; qualify it with --state S, --ingredient I (each repeatable) and --container C; may be given "
+      "more than once",
+      [&](const std::string& label) {
+        foon::retrieve::GoalRequest goal;
+        goal.object.label = foon::to_lower(foon::rtrim(label));
+        goal.label_only = true;
+        goal.place = "--goal";
+        arguments.goals.push_back(goal);
+      },
+      foon::cli::Completes::nothing);
+  // The qualifiers of the --goal before them.
+  const auto current_goal = [&arguments](const char* option) -> foon::retrieve::GoalRequest& {
+    if (arguments.goals.empty())
+      throw foon::UsageError{std::string(option) + " qualifies a --goal, which must come first"};
+    arguments.goals.back().label_only = false;
+    return arguments.goals.back();
+  };
+  command_line.option(
+      "--state", "S", "a state of the --goal before it",
+      [=](const std::string& state) {
+        current_goal("--state").object.states.push_back(foon::to_lower(foon::rtrim(state)));
+      },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--ingredient", "I", "an ingredient of the --goal before it",
+      [=](const std::string& ingredient) { current_goal("--ingredient").object.ingredients.push_back(ingredient); },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--container", "C", "the container of the --goal before it",
+      [=](const std::string& container) { current_goal("--container").object.container = container; },
+      foon::cli::Completes::nothing);
+  command_line.option("--motions", "FILE",
+                      "success rates, \"motion<TAB>rate\" lines (success-rate, --cost success); without it every "
+                      "motion's rate is 0",
+                      arguments.motions_file);
+  command_line.option("--utensils", "FILE", "utensil labels, one a line (the utensil rule); without it, none",
+                      arguments.utensils_file);
+}
+
+void add_search_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
+  command_line.heading("Searches");
+  command_line.option("--method", "M",
+                      "one of the methods below (repeatable; default: all of them); --method list prints them",
+                      method_choice(), [&](const std::string& name) {
+                        if (name == "list") foon::cli::CommandLine::answer(method_list());
+                        arguments.methods.push_back(*foon::search::parse_method(name));
+                      });
+  command_line.option(
+      "--max-depth", "N", "ids: the largest depth limit (default 100)",
+      [&](const std::string& text) {
+        arguments.options.max_depth = static_cast<std::size_t>(number("--max-depth", text, 1));
+      },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--time-limit", "S",
+      "seconds each goal may take, per method (default: none); optimal then gives the cheapest tree it found, and says "
+      "it is not proved",
+      [&](const std::string& text) { arguments.options.time_limit = number("--time-limit", text, 0); },
+      foon::cli::Completes::nothing);
+  command_line.flag("--grounded",
+                    "ids: an object already on the path is a dead end, not done, so only executable trees are found",
+                    arguments.options.grounded);
+  command_line.option("--cost", "C",
+                      "optimal and knuth: steps (default; each step counts 1) or success (the tree most likely to "
+                      "succeed, by the motions' success rates)",
+                      {"cost", {"steps", "success"}, ""}, [&](const std::string& cost) {
+                        arguments.cost_given = true;
+                        arguments.options.cost =
+                            cost == "steps" ? foon::search::Cost::steps : foon::search::Cost::success;
+                      });
+  command_line.flag("--prune",
+                    "drop every step the goal does not need from each tree (one whose outputs are unused, or all made "
+                    "by another step); optimal's trees never hold one",
+                    arguments.options.prune);
+  command_line.option(
+      "--assist", "N",
+      "with optimal and --cost success (which it implies): for each M from 0 to N, the tree and the M steps to hand "
+      "to a person that give the robot's remaining steps the highest chance of all succeeding, over every tree; "
+      "outputs mark each step robot or human, output_OPTIMAL_<goal>_assist<M> files hold M >= 1, and --summary "
+      "prints the table M -> probability -> steps handed over",
+      [&](const std::string& text) { arguments.assist = static_cast<std::size_t>(number("--assist", text, 0)); },
+      foon::cli::Completes::nothing);
+  command_line.flag("--substitute",
+                    "when no executable tree makes a goal, swap what the kitchen lacks for what it has: a WordNet "
+                    "synonym, the hypernym, or a sibling (\"vegetable oil\" or \"sesame oil\" for \"olive oil\"), "
+                    "renamed through the whole tree and the goal; the fewest substitutions win (at most two), and "
+                    "every output says which were made",
+                    arguments.substitute);
+}
+
+void add_output_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
+  command_line.heading("Outputs");
+  command_line.option("-o,--output", "DIR", "write output_<METHOD>_<goal>.<ext> files there (else: standard output)",
+                      arguments.output_folder, foon::cli::Completes::folder);
+  command_line.option(
+      "-f,--format", "F",
+      "text (the course's task-tree files; default), json, plan, dot, html (a page: the tree drawn, the steps in "
+      "order, what the kitchen gave, the videos each step was seen in), pddl (a domain and a problem for classical "
+      "planners: _domain.pddl and _problem.pddl files)",
+      {"format", {"text", "json", "plan", "dot", "html", "pddl"}, ""},
+      [&](const std::string& format) { arguments.format = format; });
+  command_line.option("--pddl-form", "F",
+                      "pddl: foon (default; one is_available fact per object, the form that replicates retrieval) "
+                      "or ocp (object-centred predicates)",
+                      {"PDDL form", {"foon", "ocp"}, ""}, [&](const std::string& form) {
+                        arguments.pddl_form =
+                            form == "foon" ? foon::search::PddlForm::foon : foon::search::PddlForm::ocp;
+                      });
+  command_line.option("--pddl-scope", "S", "pddl: tree (default; the task tree's units) or foon (every unit)",
+                      {"PDDL scope", {"tree", "foon"}, ""},
+                      [&](const std::string& scope) { arguments.pddl_whole_foon = scope == "foon"; });
+  command_line.option("--order", "O", "text: reference (default; as the course prints them) or execution",
+                      {"order", {"reference", "execution"}, ""}, [&](const std::string& order) {
+                        arguments.order =
+                            order == "reference" ? foon::retrieve::Order::reference : foon::retrieve::Order::execution;
+                      });
+  command_line.option(
+      "--review-pages", "DIR/",
+      "html: where the videos' review pages are (make review's), relative to the page: each step's sources link to "
+      "their step there",
+      [&](const std::string& folder) {
+        arguments.review_pages = folder;
+        if (!folder.empty() && folder.back() != '/') arguments.review_pages += '/';
+      },
+      foon::cli::Completes::folder);
+  command_line.option("--render", "png|svg", "with --format dot and -o: also run Graphviz's dot on each file",
+                      {"picture format", {"png", "svg"}, ""},
+                      [&](const std::string& name) { arguments.render = name; });
+  command_line.flag("--summary", "print the table of units per goal and method", arguments.summary);
+  command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.paper);
+  command_line.flag("-q,--quiet", "no note for the trees that are executable (problems are still told)",
+                    arguments.quiet);
+}
+
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;
-  std::vector<std::string> words(argv + 1, argv + argc);
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    const std::string& word = words[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= words.size()) throw foon::UsageError{"option " + word + " needs a value"};
-      return words[++i];
-    };
-    auto number = [&](double smallest) {
-      const std::string text = value();
-      char* end = nullptr;
-      const double parsed = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || parsed < smallest) {
-        std::string message = "option " + word;
-        message += " needs a number of at least " + std::to_string(static_cast<int>(smallest));
-        message += ", not '" + text + "'";
-        throw foon::UsageError{message};
-      }
-      return parsed;
-    };
-    auto current_goal = [&]() -> foon::retrieve::GoalRequest& {
-      if (arguments.goals.empty()) throw foon::UsageError{word + " qualifies a --goal, which must come first"};
-      arguments.goals.back().label_only = false;
-      return arguments.goals.back();
-    };
-    if (word == "-h" || word == "--help") {
-      std::cout << usage_text << "\nMethods:\n" << method_list();
-      return std::nullopt;
-    } else if (word == "--version") {
-      std::cout << "foon-retrieve 0.1.0\n";
-      return std::nullopt;
-    } else if (word == "--foon") {
-      arguments.foon_file = value();
-    } else if (word == "--kitchen") {
-      arguments.kitchen_file = value();
-    } else if (word == "--goals") {
-      arguments.goals_file = value();
-    } else if (word == "--goal") {
-      foon::retrieve::GoalRequest goal;
-      goal.object.label = foon::to_lower(foon::rtrim(value()));
-      goal.label_only = true;
-      goal.place = "--goal";
-      arguments.goals.push_back(goal);
-    } else if (word == "--state") {
-      current_goal().object.states.push_back(foon::to_lower(foon::rtrim(value())));
-    } else if (word == "--ingredient") {
-      current_goal().object.ingredients.push_back(value());
-    } else if (word == "--container") {
-      current_goal().object.container = value();
-    } else if (word == "--motions") {
-      arguments.motions_file = value();
-    } else if (word == "--utensils") {
-      arguments.utensils_file = value();
-    } else if (word == "--method") {
-      const std::string name = value();
-      if (name == "list") {
-        std::cout << method_list();
-        return std::nullopt;
-      }
-      const auto method = foon::search::parse_method(name);
-      if (!method) {
-        std::vector<std::string> names;
-        for (const auto& info : foon::search::methods()) names.push_back(info.name);
-        const std::string guess = foon::closest_match(name, names);
-        throw foon::UsageError{"unknown method '" + name + "'" +
-                               (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                               " (--method list names them all)"};
-      }
-      arguments.methods.push_back(*method);
-    } else if (word == "--max-depth") {
-      arguments.options.max_depth = static_cast<std::size_t>(number(1));
-    } else if (word == "--time-limit") {
-      arguments.options.time_limit = number(0);
-    } else if (word == "--grounded") {
-      arguments.options.grounded = true;
-    } else if (word == "--prune") {
-      arguments.options.prune = true;
-    } else if (word == "--substitute") {
-      arguments.substitute = true;
-    } else if (word == "--assist") {
-      arguments.assist = static_cast<std::size_t>(number(0));
-    } else if (word == "--cost") {
-      arguments.cost_given = true;
-      const std::string cost = value();
-      if (cost == "steps") {
-        arguments.options.cost = foon::search::Cost::steps;
-      } else if (cost == "success") {
-        arguments.options.cost = foon::search::Cost::success;
-      } else {
-        throw foon::UsageError{"unknown cost '" + cost + "'; expected steps or success"};
-      }
-    } else if (word == "-o" || word == "--output") {
-      arguments.output_folder = value();
-    } else if (word == "--format") {
-      arguments.format = value();
-      if (arguments.format != "text" && arguments.format != "json" && arguments.format != "plan" &&
-          arguments.format != "dot" && arguments.format != "pddl" && arguments.format != "html") {
-        throw foon::UsageError{"unknown format '" + arguments.format +
-                               "'; expected text, json, plan, dot, html or pddl"};
-      }
-    } else if (word == "--pddl-form") {
-      const std::string form = value();
-      if (form != "foon" && form != "ocp")
-        throw foon::UsageError{"unknown PDDL form '" + form + "'; expected foon or ocp"};
-      arguments.pddl_form = form == "foon" ? foon::search::PddlForm::foon : foon::search::PddlForm::ocp;
-    } else if (word == "--pddl-scope") {
-      const std::string scope = value();
-      if (scope != "tree" && scope != "foon")
-        throw foon::UsageError{"unknown PDDL scope '" + scope + "'; expected tree or foon"};
-      arguments.pddl_whole_foon = scope == "foon";
-    } else if (word == "--order") {
-      const std::string order = value();
-      if (order == "reference") {
-        arguments.order = foon::retrieve::Order::reference;
-      } else if (order == "execution") {
-        arguments.order = foon::retrieve::Order::execution;
-      } else {
-        throw foon::UsageError{"unknown order '" + order + "'; expected reference or execution"};
-      }
-    } else if (word == "--review-pages") {
-      arguments.review_pages = value();
-      if (!arguments.review_pages.empty() && arguments.review_pages.back() != '/') arguments.review_pages += '/';
-    } else if (word == "--render") {
-      arguments.render = value();
-      if (arguments.render != "png" && arguments.render != "svg") {
-        throw foon::UsageError{"--render takes png or svg, not '" + arguments.render + "'"};
-      }
-    } else if (word == "--summary") {
-      arguments.summary = true;
-    } else if (word == "--paper") {
-      arguments.paper = true;
-    } else if (word == "-q" || word == "--quiet") {
-      arguments.quiet = true;
-    } else {
-      throw foon::UsageError{"unknown option '" + word + "'"};
-    }
-  }
+  foon::cli::CommandLine command_line(
+      {tool,
+       "Usage: foon-retrieve --foon FOON --kitchen KITCHEN (--goals GOALS | --goal LABEL [qualifiers]) [options]\n",
+       R"(Finds task trees: the functional units that, done in order, make each goal from what the
+kitchen holds. Every tree is checked: complete (every input is in the kitchen or made by a
+step), and executable (the steps can be put in an order where each follows the steps that
+make its inputs).
+)",
+       R"(  0  an executable tree for every goal, by every method
+  1  some goal has no tree, or only one that is not executable
+  2  usage error (also: a goal that matches several object nodes)
+  3  bad input data: a file is unreadable or malformed
+)"});
+  add_input_options(command_line, arguments);
+  add_search_options(command_line, arguments);
+  add_output_options(command_line, arguments);
+  command_line.help_appendix([] { return "Methods:\n" + method_list(); });
+  if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.foon_file.empty()) throw foon::UsageError{"--foon FILE is required"};
   if (arguments.kitchen_file.empty()) throw foon::UsageError{"--kitchen FILE is required"};
   if (arguments.goals_file.empty() == arguments.goals.empty())

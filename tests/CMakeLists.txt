@@ -4,6 +4,7 @@ add_executable(foon_unit_tests
   unit/annotation_test.cc
   unit/assist_test.cc
   unit/atomic_file_test.cc
+  unit/command_line_test.cc
   unit/graph_test.cc
   unit/pack_test.cc
   unit/pddl_test.cc
@@ -23,7 +24,7 @@ add_executable(foon_unit_tests
   unit/weighted_round_trip_test.cc
   unit/writer_test.cc
 )
-target_link_libraries(foon_unit_tests PRIVATE foon foon_annotate foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_unit_tests PRIVATE foon foon_cli foon_annotate foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_unit_tests PRIVATE FOON_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
 gtest_discover_tests(foon_unit_tests)
 

@@ -1,4 +1,4 @@
-#include "foon/cli.h"
+#include "cli/run_tool.h"
 
 #include <csignal>
 #include <cstdlib>
