@@ -62,6 +62,7 @@ target_link_libraries(make_bad_packs PRIVATE foon)
 target_link_options(make_bad_packs PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 
 add_subdirectory(fuzz)
+include(cmake/install.cmake)
 
 if(FOON_BUILD_TESTS)
   enable_testing()

@@ -31,7 +31,7 @@ TREES      := $(BUILD)/trees
 FUZZ_SECONDS ?= 60
 KEEP_CORPUS  ?= 0
 
-.PHONY: all deps build pipeline universal vocabulary review test test-quick test-sanitize fuzz fuzz-long bench bench-report clean
+.PHONY: all deps build pipeline universal vocabulary review install deb test test-quick test-sanitize fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -114,6 +114,17 @@ pipeline: $(UNIVERSAL) $(basename $(UNIVERSAL)).json
 	@echo
 	@echo "Subgraphs: $(BUILD)/subgraphs/  universal FOON: $(UNIVERSAL) (and .json, with provenance; .foonpack, to query)"
 	@echo "Task trees: $(TREES)/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)"
+
+# The tools, their man pages and completions, the schemas and libfoon (headers, CMake
+# package, pkg-config file) under PREFIX; `make install PREFIX=$HOME/.local` needs no root.
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# The Debian packages foon (the tools) and libfoon-dev (the library), in $(BUILD)/packages.
+deb: build
+	cd $(BUILD) && cpack -G DEB -B packages
+	@ls $(BUILD)/packages/*.deb
 
 # One stage after the other, even under make -j: the fuzzers' hang limit and the kill
 # test's timing want the machine to themselves.

@@ -33,5 +33,11 @@ add_library(foon STATIC
   yaml_scalar.cc
   yaml_tree.cc
 )
-target_include_directories(foon PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBYAML_INCLUDE_DIR} ${WORDNET_INCLUDE_DIR})
-target_link_libraries(foon PUBLIC Boost::headers Threads::Threads PRIVATE nlohmann_json::nlohmann_json ${LIBYAML_LIBRARY} ${XXHASH_LIBRARY} ${WORDNET_LIBRARY})
+target_include_directories(foon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>
+  PRIVATE ${LIBYAML_INCLUDE_DIR} ${WORDNET_INCLUDE_DIR})
+# The libraries behind libfoon.a: those of this build (static, for the tools), and in an
+# installed libfoon the system's by name (-lyaml ...), found wherever the user's linker looks.
+target_link_libraries(foon PUBLIC Boost::headers Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+    $<BUILD_INTERFACE:${LIBYAML_LIBRARY}> $<BUILD_INTERFACE:${XXHASH_LIBRARY}> $<BUILD_INTERFACE:${WORDNET_LIBRARY}>
+    $<INSTALL_INTERFACE:yaml> $<INSTALL_INTERFACE:xxhash> $<INSTALL_INTERFACE:wordnet>)

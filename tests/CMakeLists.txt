@@ -162,3 +162,19 @@ set_tests_properties(bad_input.generate_packs PROPERTIES FIXTURES_SETUP bad_inpu
 add_test(NAME corpus.pack_round_trip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pack_round_trip.sh
           $<TARGET_FILE:foon-synthetic> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+
+# The packages, make install and examples/ against the installed library (not with the
+# sanitizers: the example would link a library built for them).
+if(NOT FOON_SANITIZE)
+  add_test(NAME install.packages_and_example
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${FOON_DATA_DIR})
+  set_tests_properties(install.packages_and_example PROPERTIES TIMEOUT 600)
+endif()
+
+# The man pages against --help, and the completion scripts, as built (cmake/install.cmake).
+foreach(tool annotate merge retrieve)
+  add_test(NAME man_page.foon-${tool}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/man_page_test.sh $<TARGET_FILE:foon-${tool}>
+      ${PROJECT_BINARY_DIR}/man/foon-${tool}.1.gz)
+endforeach()
+add_test(NAME completion.bash COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/completion_test.sh ${PROJECT_BINARY_DIR}/completions)

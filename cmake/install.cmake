@@ -1,0 +1,68 @@
+# What `cmake --install` puts where, and the Debian packages `make deb` builds (CPack):
+#   foon         the three tools, their man pages and bash completions, the schemas
+#   libfoon-dev  libfoon.a, its headers, the CMake package (find_package(foon), foon::foon)
+#                and the pkg-config file (pkg-config --cflags --libs foon)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(FOON_TOOLS foon-annotate foon-merge foon-retrieve)
+install(TARGETS ${FOON_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
+install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/foon/schemas COMPONENT tools)
+
+# The man pages are the tools' --help, made into pages by help2man (one source: the option
+# tables); the completion scripts are what each tool prints for --bash-completion.
+find_program(HELP2MAN help2man REQUIRED)
+set(foon-annotate_name "turn video annotations (YAML) into FOON subgraphs")
+set(foon-merge_name "merge FOON subgraphs into one universal FOON")
+set(foon-retrieve_name "find task trees for goals in a FOON")
+foreach(tool ${FOON_TOOLS})
+  set(page ${PROJECT_BINARY_DIR}/man/${tool}.1)
+  set(completion ${PROJECT_BINARY_DIR}/completions/${tool})
+  add_custom_command(OUTPUT ${page}.gz ${completion}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man ${PROJECT_BINARY_DIR}/completions
+    COMMAND ${HELP2MAN} --no-info --section=1 "--name=${${tool}_name}" --output=${page} $<TARGET_FILE:${tool}>
+    COMMAND gzip -n -9 -f ${page}
+    COMMAND sh -c "\"$1\" --bash-completion > \"$2\"" sh $<TARGET_FILE:${tool}> ${completion}
+    DEPENDS ${tool}
+    COMMENT "Man page and completion of ${tool}" VERBATIM)
+  add_custom_target(${tool}-docs ALL DEPENDS ${page}.gz ${completion})
+  install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT tools)
+  install(FILES ${completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions COMPONENT tools)
+endforeach()
+
+install(TARGETS foon EXPORT foon-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY foon/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foon COMPONENT dev FILES_MATCHING PATTERN "*.h")
+set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/foon)
+install(EXPORT foon-targets NAMESPACE foon:: DESTINATION ${config_dir} COMPONENT dev)
+configure_package_config_file(cmake/foon-config.cmake.in ${PROJECT_BINARY_DIR}/foon-config.cmake
+  INSTALL_DESTINATION ${config_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/foon-config-version.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/foon-config.cmake ${PROJECT_BINARY_DIR}/foon-config-version.cmake
+  DESTINATION ${config_dir} COMPONENT dev)
+# The .pc file finds its prefix from where it lies, so that the tree can be moved.
+file(RELATIVE_PATH FOON_PC_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+configure_file(cmake/foon.pc.in ${PROJECT_BINARY_DIR}/foon.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/foon.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME foon)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_CONTACT "FOON toolchain maintainers <foon-toolchain@users.noreply.github.com>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "FOON toolchain: annotate cooking videos, merge FOONs, retrieve task trees")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)  # the build keeps its debugging information; the package need not
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL tools dev)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME foon)
+set(CPACK_DEBIAN_TOOLS_DESCRIPTION "the FOON tools: foon-annotate, foon-merge, foon-retrieve")
+# The tools are linked statically; drawing needs dot, labels by meaning WordNet's database.
+set(CPACK_DEBIAN_TOOLS_PACKAGE_RECOMMENDS "graphviz, wordnet-base")
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME libfoon-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_DEV_DESCRIPTION "the FOON library (static), its headers, CMake and pkg-config files")
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libboost-graph-dev (>= 1.74), libyaml-dev, libxxhash-dev, wordnet-dev")
+set(CPACK_COMPONENT_TOOLS_DESCRIPTION "the FOON tools: foon-annotate, foon-merge, foon-retrieve")
+set(CPACK_COMPONENT_DEV_DESCRIPTION "the FOON library (static), its headers, CMake and pkg-config files")
+include(CPack)

@@ -1,0 +1,12 @@
+# Builds examples/retrieve_tree.cc against an installed FOON library:
+#   cmake -S examples -B build-example -DCMAKE_PREFIX_PATH=/usr/local   (where it is installed)
+#   cmake --build build-example && build-example/retrieve_tree examples/tea/foon.txt \
+#     examples/tea/kitchen.json examples/tea/goals.json
+cmake_minimum_required(VERSION 3.20)
+project(foon-example LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(foon 0.1 REQUIRED)
+add_executable(retrieve_tree retrieve_tree.cc)
+target_link_libraries(retrieve_tree PRIVATE foon::foon)

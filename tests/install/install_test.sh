@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Uses the toolchain as someone would who installs it: the Debian packages `make deb`
+# builds are unpacked into a scratch root, and from there the tools run, the man page opens,
+# and examples/ builds against the library (find_package, then pkg-config) and retrieves a
+# tree; then `cmake --install --prefix` (make install PREFIX=) is checked the same way.
+#   install_test.sh BUILD_DIR SOURCE_DIR DATA_DIR
+set -euo pipefail
+build=$1 source=$2 data=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "install test: $*" >&2; exit 1; }
+
+# The packages, built from this build tree (as make deb does, into a folder of their own).
+cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/packages" >"$work/cpack.log" 2>&1 ||
+  { cat "$work/cpack.log" >&2; fail "cpack failed"; }
+version=$(sed -n 's/^set(CPACK_PACKAGE_VERSION "\(.*\)")$/\1/p' "$build/CPackConfig.cmake")
+root=$work/root
+for package in foon libfoon-dev; do
+  deb=$work/packages/${package}_${version}_$(dpkg --print-architecture).deb
+  [ -f "$deb" ] || fail "no $deb"
+  [ "$(dpkg-deb -f "$deb" Package)" = "$package" ] || fail "$deb is not the package $package"
+  dpkg-deb -x "$deb" "$root"
+done
+
+# What the packages hold, and nothing of the build tree.
+for path in bin/foon-annotate bin/foon-merge bin/foon-retrieve share/man/man1/foon-merge.1.gz \
+  share/bash-completion/completions/foon-retrieve share/foon/schemas/annotation.schema.json \
+  include/foon/graph.h include/foon/search/search.h lib/libfoon.a lib/cmake/foon/foon-config.cmake \
+  lib/pkgconfig/foon.pc; do
+  [ -e "$root/usr/$path" ] || fail "the packages lack /usr/$path"
+done
+if grep -rqF "$build" "$root/usr/lib/cmake" "$root/usr/lib/pkgconfig"; then fail "an installed file names the build tree"; fi
+
+check_prefix() {  # PREFIX: the tools, the man page and the example, installed there
+  local prefix=$1 name=$2
+  "$prefix/bin/foon-merge" --help >"$work/help.txt"
+  "$build/merger/foon-merge" --help | cmp -s - "$work/help.txt" || fail "$name: foon-merge --help differs"
+  "$prefix/bin/foon-merge" --version | grep -qx "foon-merge $version" || fail "$name: foon-merge --version"
+  MANWIDTH=100 man -l "$prefix/share/man/man1/foon-merge.1.gz" >"$work/man.txt" 2>/dev/null ||
+    fail "$name: man -l foon-merge.1.gz failed"
+  grep -q -- '--suggest-labels FILE' "$work/man.txt" || fail "$name: the man page lacks --suggest-labels"
+
+  cmake -S "$source/examples" -B "$work/example-$name" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCMAKE_FIND_ROOT_PATH="" >"$work/cmake.log" 2>&1 || { cat "$work/cmake.log" >&2; fail "$name: cmake"; }
+  cmake --build "$work/example-$name" >"$work/build.log" 2>&1 || { cat "$work/build.log" >&2; fail "$name: build"; }
+  local example=$work/example-$name/retrieve_tree
+  (cd "$source/examples" && "$example" tea/foon.txt tea/kitchen.json tea/goals.json) >"$work/tea.txt"
+  diff -u "$source/examples/tea/expected.txt" "$work/tea.txt" || fail "$name: the example's tree differs"
+
+  # With pkg-config instead of CMake.
+  local pc_dir=$prefix/lib/pkgconfig
+  # shellcheck disable=SC2046
+  g++ -std=c++20 -o "$work/by-pkg-config" "$source/examples/retrieve_tree.cc" \
+    $(PKG_CONFIG_PATH=$pc_dir pkg-config --cflags --libs foon) || fail "$name: build with pkg-config"
+  (cd "$source/examples" && "$work/by-pkg-config" tea/foon.txt tea/kitchen.json tea/goals.json) |
+    diff -u "$source/examples/tea/expected.txt" - || fail "$name: the pkg-config build's tree differs"
+}
+check_prefix "$root/usr" deb
+
+# make install PREFIX=...: the same files, from cmake --install.
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+check_prefix "$work/prefix" install
+
+# The real data: the course's universal FOON, by the installed library.
+course=$data/foon-assignment
+if [ -f "$course/FOON.txt" ]; then
+  # (Exit 1: some goal has no tree from this kitchen without the utensils rule.)
+  status=0
+  "$work/example-deb/retrieve_tree" "$course/FOON.txt" "$course/kitchen.json" "$course/goal_nodes.json" \
+    >"$work/course.txt" 2>/dev/null || status=$?
+  [ "$status" -le 1 ] || fail "the example failed on the course's data (exit $status)"
+  # Each goal's tree as long as the installed foon-retrieve's optimal one.
+  awk '/^# goal: /{goal=substr($0, 9)} /^# [0-9]+ steps/{print goal ": " $2}' "$work/course.txt" >"$work/example-steps"
+  { "$root/usr/bin/foon-retrieve" --foon "$course/FOON.txt" --kitchen "$course/kitchen.json" \
+    --goals "$course/goal_nodes.json" --method optimal -o "$work/trees" 2>&1 || [ $? -eq 1 ]; } |
+    sed -n 's/^foon-retrieve: note: \(.*\) by optimal: executable, \([0-9]*\) steps\{0,1\},.*/\1: \2/p' >"$work/tool-steps"
+  [ -s "$work/tool-steps" ] || fail "foon-retrieve found no tree for the course's goals"
+  diff -u "$work/tool-steps" "$work/example-steps" || fail "the example's trees differ from foon-retrieve's"
+elif [ "${FOON_REQUIRE_DATASET:-0}" = 1 ]; then
+  fail "no dataset at $data"
+fi
+echo "install test: the packages, make install, the man page and the example all work"
