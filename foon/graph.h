@@ -55,6 +55,15 @@ inline std::vector<std::size_t> to_vector(Ids ids) {
   return {ids.begin(), ids.end()};
 }
 
+/// The counts of a run of merges (foon-merge's statistics), summed over its batches.
+struct MergeTally {
+  std::uint64_t subgraphs = 0;  ///< input files that were not themselves merges
+  std::uint64_t units_read = 0;
+  std::uint64_t duplicates_removed = 0;
+  std::uint64_t labels_reconciled = 0;
+  friend bool operator==(const MergeTally&, const MergeTally&) = default;
+};
+
 class Foon {
  public:
   explicit Foon(ObjectModel model = ObjectModel::level3) : model_(model) {}
@@ -169,6 +178,9 @@ class Foon {
   std::vector<std::string> header_comments;
   /// Comment lines after the last unit.
   std::vector<std::string> trailing_comments;
+  /// What the merges that made this FOON did, over every input they had: a pack keeps it,
+  /// so that the merge of merged batches reports the whole run. None: no merge made it.
+  std::optional<MergeTally> merge_tally;
   /// Whether a '//' line opens the units (most files have one; some start with an object).
   bool leading_separator = true;
 

@@ -58,6 +58,7 @@ enum Section : std::uint32_t {
   header_ends,
   trailing_bytes,
   trailing_ends,
+  merge_tally,  // optional: 4 u64, the MergeTally
   // The index, all or none.
   lowered = 20,
   node_objects,
@@ -191,6 +192,10 @@ class Pack {
     pack.add(header_ends, header_text_ends.data(), header_text_ends.size());
     pack.add(trailing_bytes, trailing_text.data(), trailing_text.size());
     pack.add(trailing_ends, trailing_text_ends.data(), trailing_text_ends.size());
+    const MergeTally tally = foon.merge_tally.value_or(MergeTally{});
+    const std::uint64_t tally_counts[4] = {tally.subgraphs, tally.units_read, tally.duplicates_removed,
+                                           tally.labels_reconciled};
+    if (foon.merge_tally) pack.add(merge_tally, tally_counts, 4);
     pack.add(lowered, foon.lowered_);
     pack.add(node_objects, foon.node_objects_);
     pack.add(object_nodes, foon.object_nodes_);
@@ -324,7 +329,16 @@ class Pack {
              map(ingredients, f.ingredients_) && map(motions, f.motions_) && map(units, f.units_) &&
              map(unit_nodes, f.unit_nodes_) && map(comments, f.comments_) && map(source_begin, f.source_begin_) &&
              map(sources, f.sources_) && strings(header_bytes, header_ends, f.header_comments) &&
-             strings(trailing_bytes, trailing_ends, f.trailing_comments);
+             strings(trailing_bytes, trailing_ends, f.trailing_comments) && map_tally();
+    }
+
+    bool map_tally() {
+      if (sections_.count(merge_tally) == 0) return true;
+      Column<std::uint64_t> counts;
+      if (!map(merge_tally, counts)) return false;
+      if (counts.size() != 4) return error("the merge tally does not hold 4 counts");
+      foon_.merge_tally = MergeTally{counts[0], counts[1], counts[2], counts[3]};
+      return true;
     }
 
     static bool within(std::uint64_t begin, std::uint64_t count, std::uint64_t size) {

@@ -147,6 +147,7 @@ appearance.
 void print_stats(const foon::merge::MergeStats& stats, bool as_json) {
   if (as_json) {
     nlohmann::ordered_json counts = {{"files_read", stats.files_read},
+                                     {"subgraphs", stats.subgraphs},
                                      {"units_read", stats.units_read},
                                      {"units_written", stats.units_written},
                                      {"duplicates_removed", stats.duplicates_removed},
@@ -157,6 +158,7 @@ void print_stats(const foon::merge::MergeStats& stats, bool as_json) {
     return;
   }
   std::cerr << "files read:             " << stats.files_read << "\n"
+            << "subgraphs merged:       " << stats.subgraphs << "\n"
             << "units read:             " << stats.units_read << "\n"
             << "distinct units written: " << stats.units_written << "\n"
             << "duplicates removed:     " << stats.duplicates_removed << "\n"

@@ -93,6 +93,12 @@ class Merger {
   /// Adds the units of one input, normalised and reconciled, each unit once.
   void add(const Foon& read, const std::string& file) {
     ++stats_.files_read;
+    // The run so far: what made this input, or the input itself.
+    const MergeTally made = read.merge_tally.value_or(MergeTally{1, read.unit_count(), 0, 0});
+    earlier_.subgraphs += made.subgraphs;
+    earlier_.units_read += made.units_read;
+    earlier_.duplicates_removed += made.duplicates_removed;
+    earlier_.labels_reconciled += made.labels_reconciled;
     header_.add(read.header_comments);
     trailing_.add(read.trailing_comments);
     start_file(read, file);
@@ -115,6 +121,14 @@ class Merger {
     result_.shrink();
     stats_.units_written = result_.unit_count();
     stats_.labels_reconciled = changes_.occurrences();
+    // This merge's removals and changes, added to those of the merges before it.
+    result_.merge_tally =
+        MergeTally{earlier_.subgraphs, earlier_.units_read, earlier_.duplicates_removed + stats_.duplicates_removed,
+                   earlier_.labels_reconciled + stats_.labels_reconciled};
+    stats_.subgraphs = result_.merge_tally->subgraphs;
+    stats_.units_read = result_.merge_tally->units_read;
+    stats_.duplicates_removed = result_.merge_tally->duplicates_removed;
+    stats_.labels_reconciled = result_.merge_tally->labels_reconciled;
     stats_.warnings = count_warnings(result.diagnostics);
     stats_.errors = count_errors(result.diagnostics);
     result.stats = stats_;
@@ -338,6 +352,7 @@ class Merger {
   Foon result_;
   LabelCensus census_;
   MergeStats stats_;
+  MergeTally earlier_;  // the run before this merge: its inputs, or the merges that made them
   DistinctLines header_, trailing_;
 
   // The input being added, and what its labels and nodes become.

@@ -25,12 +25,16 @@ struct MergeOptions {
   bool by_meaning = true;
 };
 
+/// The counts of a merge. Those marked "run" are of the whole run: an input that a merge
+/// made (a pack with its MergeTally, as the Makefile's batches are) counts with everything
+/// its merge read, so that the merge of the batches reports what a flat merge would.
 struct MergeStats {
-  std::size_t files_read = 0;
-  std::size_t units_read = 0;
+  std::size_t files_read = 0;  ///< this merge's inputs
+  std::size_t subgraphs = 0;   ///< run: the inputs that were not themselves merges
+  std::size_t units_read = 0;  ///< run
   std::size_t units_written = 0;
-  std::size_t duplicates_removed = 0;
-  std::size_t labels_reconciled = 0;  ///< label uses changed by normalising or the rules
+  std::size_t duplicates_removed = 0;  ///< run
+  std::size_t labels_reconciled = 0;   ///< run: label uses changed by normalising or the rules
   std::size_t warnings = 0;
   std::size_t errors = 0;
 };

@@ -178,3 +178,6 @@ foreach(tool annotate merge retrieve)
       ${PROJECT_BINARY_DIR}/man/foon-${tool}.1.gz)
 endforeach()
 add_test(NAME completion.bash COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/completion_test.sh ${PROJECT_BINARY_DIR}/completions)
+add_test(NAME corpus.readme_example
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/readme_example.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)

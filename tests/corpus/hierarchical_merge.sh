@@ -2,6 +2,9 @@
 # The Makefile's hierarchical merge (batches, then a merge of the batches) must give the
 # flat merge's universal FOON byte for byte, as text and as JSON with every unit's sources:
 # on the videos that ship (batches of 5) and on the lab's 111 subgraphs (batches of 10).
+# Its statistics (the last merge's --stats, which make prints) must be the flat merge's
+# too, but for "files read": subgraphs, units read, duplicates removed, labels reconciled
+# are counted over the whole run, from the tallies the batches keep.
 #   hierarchical_merge.sh FOON_ANNOTATE FOON_MERGE DATA_DIR
 set -u
 annotate=$1 merge=$2 data=$3
@@ -27,10 +30,23 @@ same() {
     fi
   done
   [ "$batches" -gt 1 ] || { echo "$name: only $batches batch: nothing was tested"; failed=1; }
+  # (Warnings are of each step's own reading: the batches warn, the last merge rarely.)
+  local counts='^(subgraphs merged|units read|distinct units written|duplicates removed|labels reconciled):'
+  "$merge" -q --stats "$@" -o "$folder/flat-again.txt" 2>&1 | grep -E "$counts" >"$folder/flat.stats"
+  grep -A7 '^files read:' "$folder/make.log" | grep -E "$counts" >"$folder/universal.stats"
+  if [ "$(wc -l <"$folder/flat.stats")" = 5 ] && cmp -s "$folder/flat.stats" "$folder/universal.stats"; then
+    echo "$name: the statistics are the flat merge's: $(grep '^units read' "$folder/flat.stats")"
+  else
+    echo "$name: the statistics differ from the flat merge's"
+    diff "$folder/flat.stats" "$folder/universal.stats"
+    failed=1
+  fi
 }
 
+mkdir -p "$work/shipped" "$work/lab"
 make -s -C "$root" BUILD="$work/shipped" ANNOTATE="$annotate" MERGE="$merge" BATCH_SIZE=5 \
-  "$work/shipped/universal.txt" "$work/shipped/universal.json" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
+  "$work/shipped/universal.txt" "$work/shipped/universal.json" >/dev/null 2>"$work/shipped/make.log" ||
+  { cat "$work/shipped/make.log"; exit 1; }
 same "shipped videos" "$work/shipped" --labels "$root/videos_annotations/labels.yaml" "$work"/shipped/subgraphs/*.txt
 
 lab="$data/foon-lab/foon_api-FOON-111"
@@ -41,6 +57,7 @@ if [ ! -d "$lab" ]; then
   exit $failed
 fi
 make -s -C "$root" BUILD="$work/lab" MERGE="$merge" BATCH_SIZE=10 LABELS= SUBGRAPH_DIR="$lab" \
-  "$work/lab/universal.txt" "$work/lab/universal.json" >/dev/null 2>"$work/make.log" || { cat "$work/make.log"; exit 1; }
+  "$work/lab/universal.txt" "$work/lab/universal.json" >/dev/null 2>"$work/lab/make.log" ||
+  { cat "$work/lab/make.log"; exit 1; }
 same "lab subgraphs" "$work/lab" $(LC_ALL=C; printf '%s\n' "$lab"/*.txt)  # make's order: bytes
 exit $failed

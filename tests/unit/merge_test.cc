@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 
+#include "foon/pack.h"
 #include "foon/writers.h"
 
 namespace foon::merge {
@@ -220,6 +221,44 @@ TEST(ReadLabelRules, ReportsProblemsWithLineAndColumn) {
                            ":2:10: 'tong' is itself mapped to 'pincers'; rules are applied once, not in chains",
                        "test: error: " + path + ":5:1: unknown key 'stats'; did you mean 'states'?",
                    }));
+}
+
+}  // namespace
+}  // namespace foon::merge
+
+namespace foon::merge {
+namespace {
+
+// A merge of merges counts the whole run: each pack brings the tally of the merge that
+// made it, so that batches merged give a flat merge's counts (but for files read).
+TEST(MergeTally, AMergeOfBatchesCountsWhatTheBatchesRead) {
+  const char* a = "//\nO\tegg\t0\nS\twhole\nM\tcrack\nO\tegg\t0\nS\tcracked\n//\n";
+  const char* b =
+      "//\nO\tegg\t0\nS\twhole\nM\tcrack\nO\tegg\t0\nS\tcracked\n//\nO\tEgg "
+      "\t0\nS\tcracked\nM\twhisk\nO\tegg\t0\nS\tbeaten\n//\n";
+  const ReadResult read_a = read_text(a, "a.txt");
+  const ReadResult read_b = read_text(b, "b.txt");
+  const MergeResult flat = merge_foons({&read_a.foon, &read_b.foon, &read_a.foon}, {"a.txt", "b.txt", "a2.txt"}, {});
+  EXPECT_EQ(flat.stats.subgraphs, 3u);
+  EXPECT_EQ(flat.stats.units_read, 4u);
+  EXPECT_EQ(flat.stats.duplicates_removed, 2u);
+  EXPECT_EQ(flat.stats.labels_reconciled, 1u);  // "Egg " normalised
+  ASSERT_TRUE(flat.foon.merge_tally);
+
+  // Batches {a, b} and {a2}, each through a pack, then merged.
+  const auto packed = [](const Foon& foon) {
+    std::string bytes;
+    write_pack(foon, [&](std::string_view piece) { bytes += piece; });
+    return read_pack(FileBytes::from_string(std::move(bytes)), "batch.foonpack", ObjectModel::level3);
+  };
+  const ReadResult batch_1 = packed(merge_foons({&read_a.foon, &read_b.foon}, {"a.txt", "b.txt"}, {}).foon);
+  const ReadResult batch_2 = packed(merge_foons({&read_a.foon}, {"a2.txt"}, {}).foon);
+  ASSERT_TRUE(batch_1.diagnostics.empty());
+  EXPECT_EQ(batch_1.foon.merge_tally, (MergeTally{2, 3, 1, 1}));
+  const MergeResult whole = merge_foons({&batch_1.foon, &batch_2.foon}, {"1.foonpack", "2.foonpack"}, {});
+  EXPECT_EQ(whole.stats.files_read, 2u);
+  EXPECT_EQ(*whole.foon.merge_tally, *flat.foon.merge_tally);
+  EXPECT_EQ(whole.stats.units_read - whole.stats.duplicates_removed, whole.stats.units_written);
 }
 
 }  // namespace
