@@ -19,6 +19,7 @@ add_library(foon STATIC
   kitchen.cc
   model.cc
   pack.cc
+  progress.cc
   search/problem.cc
   search/hitting_set.cc
   search/minimal_tree.cc

@@ -37,7 +37,7 @@ std::string format_name(Format format) {
   return "idless";
 }
 
-ReadResult read_file(const std::string& path, ObjectModel model) {
+ReadResult read_file(const std::string& path, ObjectModel model, const ProgressReport& progress) {
   const std::string shown = path == "-" ? "<stdin>" : path;
   std::string error;
   const auto bytes = FileBytes::open(path, error);
@@ -53,7 +53,7 @@ ReadResult read_file(const std::string& path, ObjectModel model) {
   if (!first.empty() && (first.front() == '[' || first.front() == '{')) {
     return read_json(text, shown, model);
   }
-  return read_text(text, shown, model);
+  return read_text(text, shown, model, progress);
 }
 
 }  // namespace foon

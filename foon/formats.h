@@ -8,6 +8,7 @@
 
 #include "foon/diagnostics.h"
 #include "foon/graph.h"
+#include "foon/progress.h"
 
 namespace foon {
 
@@ -33,13 +34,16 @@ struct ReadResult {
 
 /// Reads FOON text in any dialect; the dialect is detected from the lines themselves.
 /// Never throws on malformed content: every problem is a diagnostic and reading goes on.
-ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model = ObjectModel::level3);
+/// PROGRESS, when given, is told now and then how many bytes are read and units made.
+ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model = ObjectModel::level3,
+                     const ProgressReport& progress = {});
 
 /// Reads either JSON shape. Never throws on malformed content.
 ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model = ObjectModel::level3);
 
 /// Reads a file ("-" is standard input): a pack file by its magic bytes, else JSON or
 /// text by its first character.
-ReadResult read_file(const std::string& path, ObjectModel model = ObjectModel::level3);
+ReadResult read_file(const std::string& path, ObjectModel model = ObjectModel::level3,
+                     const ProgressReport& progress = {});
 
 }  // namespace foon

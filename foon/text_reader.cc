@@ -28,7 +28,7 @@ class TextReader {
     video_label_ = result_.foon.intern(video_);
   }
 
-  ReadResult read(std::string_view content) {
+  ReadResult read(std::string_view content, const ProgressReport& progress) {
     if (content.substr(0, 3) == "\xEF\xBB\xBF") content.remove_prefix(3);
     result_.foon.reserve_for_text(content.size());
     std::size_t line_number = 0;
@@ -49,6 +49,7 @@ class TextReader {
       }
       read_line(line, line_number);
       start = end + 1;
+      if (progress && line_number % 65536 == 0) progress(start, result_.foon.unit_count());
       if (errors_ >= max_errors) {
         error(line_number, 0, "too many errors: the rest of the file is not read");
         break;
@@ -414,8 +415,9 @@ class TextReader {
 
 }  // namespace
 
-ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model) {
-  return TextReader(file_name, model).read(content);
+ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model,
+                     const ProgressReport& progress) {
+  return TextReader(file_name, model).read(content, progress);
 }
 
 }  // namespace foon

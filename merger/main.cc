@@ -184,7 +184,11 @@ int run(const Arguments& arguments) {
 
   const foon::WordNet& wordnet = foon::WordNet::instance();
   if (!wordnet.available()) std::cerr << tool << ": note: " << wordnet.missing_note() << "\n";
-  foon::merge::MergeResult merged = foon::merge::merge_files(arguments.files, options);
+  foon::merge::MergeResult merged = [&] {
+    foon::Progress progress(tool, "files", arguments.files.size());
+    options.progress = progress.report();
+    return foon::merge::merge_files(arguments.files, options);
+  }();
   merged.diagnostics.insert(merged.diagnostics.begin(), setup.begin(), setup.end());
   for (auto& d : merged.diagnostics) {
     if (arguments.strict && d.severity == foon::Severity::warning) d.severity = foon::Severity::error;

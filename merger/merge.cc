@@ -386,10 +386,13 @@ MergeResult merge_files(const std::vector<std::string>& files, const MergeOption
   Merger merger(options);
   std::vector<Diagnostic> diagnostics;
   ReadAhead reader(files, options.model);
+  std::size_t done = 0, units = 0;
   for (const auto& file : files) {
     const ReadResult read = reader.next();
     diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
     merger.add(read.foon, file == "-" ? "<stdin>" : file);
+    units += read.foon.unit_count();
+    if (options.progress) options.progress(++done, units);
   }
   return merger.finish(std::move(diagnostics));
 }

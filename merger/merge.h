@@ -23,6 +23,8 @@ struct MergeOptions {
   bool find_likely_duplicates = true;
   /// Judge likely duplicates by meaning (WordNet) when its database is there, else by spelling.
   bool by_meaning = true;
+  /// Told after each file: the files merged so far, and the units read from them.
+  ProgressReport progress;
 };
 
 /// The counts of a merge. Those marked "run" are of the whole run: an input that a merge

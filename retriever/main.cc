@@ -303,7 +303,12 @@ std::string render(const foon::search::Problem& problem, const foon::retrieve::A
 
 int run(const Arguments& arguments) {
   std::vector<foon::Diagnostic> diagnostics;
-  foon::ReadResult read = foon::read_file(arguments.foon_file, foon::ObjectModel::assignment);
+  foon::ReadResult read = [&] {
+    std::error_code error;
+    const auto size = arguments.foon_file == "-" ? 0 : std::filesystem::file_size(arguments.foon_file, error);
+    foon::Progress progress(tool, "bytes", error ? 0 : static_cast<std::size_t>(size));
+    return foon::read_file(arguments.foon_file, foon::ObjectModel::assignment, progress.report());
+  }();
   diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
   const auto kitchen = foon::read_object_list(arguments.kitchen_file, diagnostics);
   std::vector<foon::retrieve::GoalRequest> requests = arguments.goals;

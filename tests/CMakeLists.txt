@@ -8,6 +8,7 @@ add_executable(foon_unit_tests
   unit/graph_test.cc
   unit/pack_test.cc
   unit/pddl_test.cc
+  unit/progress_test.cc
   unit/identity_test.cc
   unit/json_test.cc
   unit/label_round_trip_test.cc
@@ -181,3 +182,6 @@ add_test(NAME completion.bash COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/comple
 add_test(NAME corpus.readme_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/readme_example.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+add_test(NAME corpus.progress
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/progress.sh
+          $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve> $<TARGET_FILE:foon-synthetic> ${FOON_DATA_DIR})
