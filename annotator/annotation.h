@@ -2,8 +2,9 @@
 /// The YAML annotation of one cooking video, and its FOON subgraph.
 ///
 /// The format (schemas/annotation.schema.json makes it exact):
-///   video: {id, title?, source?}            source: a string or a list of strings
-///   units: [{motion, start?, end?, actor?, success_rate?, inputs: [...], outputs: [...]}]
+///   video: {id, title?, source?, notes?}    source: a string or a list of strings
+///   units: [{motion, start?, end?, actor?, success_rate?, notes?, inputs: [...], outputs: [...]}]
+///   notes: a text or a list of texts, kept as the subgraph's comment lines
 ///   an object: {object, in_motion?, goal?, states?: [plain | {relation: object} | {state: [ingredients]}]}
 ///   ({contains: [salt]}, {greased: [butter]}); a relation word (in, on, with, ...) takes one
 ///   object, contains a list. FOON text also holds "on {salt}" and "contains [bowl]": their
@@ -42,6 +43,8 @@ struct AnnotatedUnit {
   std::string actor;
   std::string success_rate;
   std::vector<AnnotatedObject> inputs, outputs;
+  /// Free text kept with the unit: in the subgraph, comment lines before it ("# ...").
+  std::vector<std::string> notes;
   std::size_t line = 0, column = 0;
 };
 
@@ -49,6 +52,8 @@ struct Annotation {
   std::string video_id;
   std::string title;
   std::vector<std::string> sources;
+  /// Free text kept with the video: in the subgraph, comment lines after "# Source:".
+  std::vector<std::string> notes;
   std::vector<AnnotatedUnit> units;
 };
 

@@ -14,8 +14,9 @@ namespace foon::annotate {
 namespace {
 
 const std::vector<std::string> top_keys = {"video", "units"};
-const std::vector<std::string> video_keys = {"id", "title", "source"};
-const std::vector<std::string> unit_keys = {"motion", "start", "end", "actor", "success_rate", "inputs", "outputs"};
+const std::vector<std::string> video_keys = {"id", "title", "source", "notes"};
+const std::vector<std::string> unit_keys = {"motion",       "start",  "end",     "actor",
+                                            "success_rate", "inputs", "outputs", "notes"};
 const std::vector<std::string> object_keys = {"object", "in_motion", "goal", "states"};
 /// Relations to one other object: a list after them is a mistake. Other states may take a
 /// list of ingredients ({greased: [butter]}), as FOON text allows.
@@ -105,6 +106,22 @@ class Reader {
     return node.scalar;
   }
 
+  /// 'notes': a text or a list of texts, each a comment line of the subgraph.
+  std::vector<std::string> notes(const YamlNode& node) {
+    std::vector<std::string> kept;
+    const auto one = [&](const YamlNode& item) {
+      if (auto note = text(item, "each note")) kept.emplace_back(trim(*note));
+    };
+    if (node.is_sequence()) {
+      for (const auto& item : node.items) one(item);
+    } else if (node.is_scalar()) {
+      one(node);
+    } else {
+      error(node, "'notes' must be a text or a list of texts, not " + describe_kind(node));
+    }
+    return kept;
+  }
+
   /// YAML escapes ("\t", "\x01") and block scalars can hold what a FOON line cannot.
   bool fits_a_field(const YamlNode& node, const std::string& what) {
     const auto fault = field_fault(node.scalar);
@@ -147,6 +164,7 @@ class Reader {
       }
     }
     if (keys.count("title")) annotation.title = text(keys.at("title"), "'title'").value_or("");
+    if (keys.count("notes")) annotation.notes = notes(keys.at("notes"));
     if (keys.count("source")) {
       const auto& source = keys.at("source");
       if (source.is_sequence()) {
@@ -210,6 +228,7 @@ class Reader {
         unit.motion.pop_back();
       }
     }
+    if (keys.count("notes")) unit.notes = notes(keys.at("notes"));
     if (keys.count("start")) unit.start = read_time(keys.at("start"), "start");
     if (keys.count("end")) unit.end = read_time(keys.at("end"), "end");
     if (!unit.start.assumed() && !unit.end.assumed() && unit.end.seconds < unit.start.seconds) {

@@ -2,12 +2,11 @@
 
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "annotator/annotation.h"
 #include "foon/label_check.h"
 #include "foon/text_util.h"
-#include "foon/yaml_scalar.h"
+#include "foon/yaml_writer.h"
 
 namespace foon::annotate {
 
@@ -57,32 +56,103 @@ Times times_of(const MotionNode& motion) {
 const std::set<std::string> relation_words = {"in",   "on",     "with", "under",     "attached to", "below",
                                               "over", "inside", "from", "on top of", "next to"};
 
-std::string state_yaml(const State& state) {
+void write_state(YamlWriter& yaml, const State& state) {
   if (state.ingredients) {
-    std::vector<std::string> items;
-    for (const auto& ingredient : *state.ingredients) items.push_back(yaml_scalar(ingredient));
-    const std::string list = "[" + join(items, ", ") + "]";
+    const auto write_list = [&] {
+      yaml.begin_list(/*flow=*/true);
+      for (const auto& ingredient : *state.ingredients) yaml.text(ingredient);
+      yaml.end_list();
+    };
+    yaml.begin_map(/*flow=*/true);
+    yaml.text(state.label);
     // A relation with ingredients ("on {salt}") takes the long form; see annotation.h.
-    if (relation_words.count(state.label)) return "{" + yaml_scalar(state.label) + ": {ingredients: " + list + "}}";
-    return "{" + yaml_scalar(state.label) + ": " + list + "}";
-  }
-  if (state.related_object) {
+    if (relation_words.count(state.label)) {
+      yaml.begin_map(/*flow=*/true);
+      yaml.text("ingredients");
+      write_list();
+      yaml.end_map();
+    } else {
+      write_list();
+    }
+    yaml.end_map();
+  } else if (state.related_object) {
+    yaml.begin_map(/*flow=*/true);
+    yaml.text(state.label);
     // "contains [x]" (one related object) takes the long form: the short form of contains is a list.
-    if (state.label == "contains") return "{contains: {object: " + yaml_scalar(*state.related_object) + "}}";
-    return "{" + yaml_scalar(state.label) + ": " + yaml_scalar(*state.related_object) + "}";
+    if (state.label == "contains") {
+      yaml.begin_map(/*flow=*/true);
+      yaml.text("object");
+      yaml.text(*state.related_object);
+      yaml.end_map();
+    } else {
+      yaml.text(*state.related_object);
+    }
+    yaml.end_map();
+  } else {
+    yaml.text(state.label);
   }
-  return yaml_scalar(state.label);
 }
 
-void write_object(std::ostringstream& out, const ObjectNode& object) {
-  out << "      - object: " << yaml_scalar(object.label) << "\n";
-  if (object.in_motion()) out << "        in_motion: true\n";
-  if (object.is_goal()) out << "        goal: true\n";
-  if (!object.states.empty()) {
-    std::vector<std::string> states;
-    for (const auto& state : object.states) states.push_back(state_yaml(state));
-    out << "        states: [" << join(states, ", ") << "]\n";
+void write_object(YamlWriter& yaml, const ObjectNode& object) {
+  yaml.begin_map();
+  yaml.text("object");
+  yaml.text(object.label);
+  for (const auto& [flag, set] : {std::pair{"in_motion", object.in_motion()}, std::pair{"goal", object.is_goal()}}) {
+    if (!set) continue;
+    yaml.text(flag);
+    yaml.plain("true");
   }
+  if (!object.states.empty()) {
+    yaml.text("states");
+    yaml.begin_list(/*flow=*/true);
+    for (const auto& state : object.states) write_state(yaml, state);
+    yaml.end_list();
+  }
+  yaml.end_map();
+}
+
+/// A comment line's text: without the '#' and the blanks around it.
+std::string comment_text(const std::string& comment) {
+  return std::string(trim(std::string_view(comment).substr(comment.empty() ? 0 : 1)));
+}
+
+void write_notes(YamlWriter& yaml, const std::vector<std::string>& notes) {
+  if (notes.empty()) return;
+  yaml.text("notes");
+  yaml.begin_list();
+  for (const auto& note : notes) yaml.text(note);
+  yaml.end_list();
+}
+
+void write_video(YamlWriter& yaml, const Foon& subgraph, const std::string& video_id) {
+  std::vector<std::string> sources, notes;
+  std::string title;
+  for (const auto& comment : subgraph.header_comments) {
+    const std::string text = comment_text(comment);
+    if (text.rfind("Source:", 0) == 0) {
+      sources.emplace_back(trim(text.substr(7)));
+    } else if (text.rfind("Title:", 0) == 0 && title.empty() && !trim(text.substr(6)).empty()) {
+      title = trim(text.substr(6));
+    } else if (!text.empty()) {
+      notes.push_back(text);
+    }
+  }
+  yaml.text("video");
+  yaml.begin_map();
+  yaml.text("id");
+  yaml.text(video_id);
+  if (!title.empty()) {
+    yaml.text("title");
+    yaml.text(title);
+  }
+  if (!sources.empty()) {
+    yaml.text("source");
+    if (sources.size() > 1) yaml.begin_list();
+    for (const auto& source : sources) yaml.text(source);
+    if (sources.size() > 1) yaml.end_list();
+  }
+  write_notes(yaml, notes);
+  yaml.end_map();
 }
 
 }  // namespace
@@ -91,54 +161,63 @@ std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id
                                std::vector<Diagnostic>& diagnostics) {
   check_labels(subgraph);
   check_composite_markers(subgraph, "an annotation");
-  std::ostringstream out;
-  out << "# yaml-language-server: $schema=../schemas/annotation.schema.json\n"
-      << "# Imported from " << file << " by foon-annotate --import.\n";
-  std::vector<std::string> sources, other_comments;
-  for (const auto& comment : subgraph.header_comments) {
-    const std::string text(trim(std::string_view(comment).substr(1)));
-    if (text.rfind("Source:", 0) == 0) {
-      sources.push_back(std::string(trim(text.substr(7))));
-    } else if (!text.empty()) {
-      other_comments.push_back(text);
-    }
-  }
-  for (const auto& comment : other_comments) out << "# " << comment << "\n";
-  out << "video:\n  id: " << yaml_scalar(video_id) << "\n";
-  if (sources.size() == 1) out << "  source: " << yaml_scalar(sources[0]) << "\n";
-  if (sources.size() > 1) {
-    out << "  source:\n";
-    for (const auto& source : sources) out << "    - " << yaml_scalar(source) << "\n";
-  }
-  out << "units:\n";
+  YamlWriter yaml;
+  yaml.begin_map();
+  write_video(yaml, subgraph, video_id);
+  yaml.text("units");
+  yaml.begin_list();
   for (const auto& unit : subgraph.all_units()) {
+    yaml.begin_map();
+    yaml.text("motion");
+    yaml.text(unit.motion.label + (unit.motion.composite ? "*" : ""));
     const Times times = times_of(unit.motion);
+    if (times.valid && !times.start.empty()) {
+      yaml.text("start");
+      yaml.text(times.start);
+    }
+    if (times.valid && !times.end.empty()) {
+      yaml.text("end");
+      yaml.text(times.end);
+    }
+    if (!unit.motion.actor.empty()) {
+      yaml.text("actor");
+      yaml.text(unit.motion.actor);
+    }
+    if (!unit.motion.success_rate.empty()) {
+      yaml.text("success_rate");
+      yaml.plain(unit.motion.success_rate);
+    }
+    std::vector<std::string> notes;
+    for (const auto& comment : unit.comments_before) {
+      if (const std::string text = comment_text(comment); !text.empty()) notes.push_back(text);
+    }
     if (!times.valid) {
-      std::string written = join(unit.motion.time_fields, " ");
-      out << "  # time as written: " << written << "\n";
+      const std::string written = join(unit.motion.time_fields, " ");
+      notes.push_back("time as written: " + written);
       const std::size_t line = unit.sources.empty() ? 0 : unit.sources.front().line;
       diagnostics.push_back({file, unit.motion.line ? unit.motion.line : line, 0, Severity::warning,
                              "the time '" + written +
-                                 "' is not an annotation time (or ends before it starts); "
-                                 "it is kept in a comment"});
+                                 "' is not an annotation time (or ends before it starts); it is kept in the "
+                                 "unit's notes"});
     }
-    out << "  - motion: " << yaml_scalar(unit.motion.label + (unit.motion.composite ? "*" : "")) << "\n";
-    if (times.valid && !times.start.empty()) out << "    start: \"" << times.start << "\"\n";
-    if (times.valid && !times.end.empty()) out << "    end: \"" << times.end << "\"\n";
-    if (!unit.motion.actor.empty()) out << "    actor: " << yaml_scalar(unit.motion.actor) << "\n";
-    if (!unit.motion.success_rate.empty()) out << "    success_rate: " << unit.motion.success_rate << "\n";
+    write_notes(yaml, notes);
     for (const auto& [side, objects] : {std::pair{"inputs", &unit.inputs}, std::pair{"outputs", &unit.outputs}}) {
+      yaml.text(side);
+      yaml.begin_list(/*flow=*/objects->empty());
+      for (const auto& object : *objects) write_object(yaml, object);
+      yaml.end_list();
       if (objects->empty()) {
-        out << "    " << side << ": []\n";
         diagnostics.push_back({file, unit.motion.line, 0, Severity::warning,
                                std::string("this unit has no ") + side + "; an annotation needs at least one"});
-        continue;
       }
-      out << "    " << side << ":\n";
-      for (const auto& object : *objects) write_object(out, object);
     }
+    yaml.end_map();
   }
-  return out.str();
+  yaml.end_list();
+  yaml.end_map();
+  // The editor's modeline and where it came from: comments, before the document.
+  return "# yaml-language-server: $schema=../schemas/annotation.schema.json\n# Imported from " +
+         yaml_comment_text(file) + " by foon-annotate --import.\n" + yaml.finish();
 }
 
 }  // namespace foon::annotate

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "foon/label_rule.h"
-#include "foon/yaml_scalar.h"
+#include "foon/yaml_writer.h"
 
 namespace foon::annotate {
 

@@ -41,6 +41,7 @@ Foon to_subgraph(const Annotation& annotation) {
   Foon foon;
   for (const auto& source : annotation.sources) foon.header_comments.push_back("# Source:\t" + source);
   if (!annotation.title.empty()) foon.header_comments.push_back("# Title:\t" + annotation.title);
+  for (const auto& note : annotation.notes) foon.header_comments.push_back("# " + note);
   for (const auto& annotated : annotation.units) {
     FunctionalUnit unit;
     for (const auto& input : annotated.inputs) unit.inputs.push_back(input.node);
@@ -57,6 +58,7 @@ Foon to_subgraph(const Annotation& annotation) {
     unit.motion.actor = annotated.actor;
     unit.motion.success_rate = annotated.success_rate;
     unit.sources.push_back({"", annotated.line, annotation.video_id});
+    for (const auto& note : annotated.notes) unit.comments_before.push_back("# " + note);
     foon.add_unit(std::move(unit));
   }
   return foon;

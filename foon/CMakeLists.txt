@@ -31,7 +31,7 @@ add_library(foon STATIC
   text_writer.cc
   vocabulary.cc
   wordnet.cc
-  yaml_scalar.cc
+  yaml_writer.cc
   yaml_tree.cc
 )
 target_include_directories(foon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>

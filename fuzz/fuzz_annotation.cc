@@ -1,5 +1,6 @@
 // libFuzzer target: the annotation reader and validator; a valid annotation becomes a
-// subgraph, and its import reads back as a valid annotation.
+// subgraph, and its import (YAML written by libyaml's emitter) reads back as an annotation
+// of the same subgraph.
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
@@ -13,9 +14,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto result = foon::annotate::read_annotation(text, "fuzz.yaml");
   if (!result.annotation) return 0;
   const foon::Foon subgraph = foon::annotate::to_subgraph(*result.annotation);
-  (void)foon::write_foon(subgraph, foon::Format::idless);
+  const std::string text_before = foon::write_foon(subgraph, foon::Format::idless);
   std::vector<foon::Diagnostic> diagnostics;
   const std::string yaml = foon::annotate::to_annotation_yaml(subgraph, "fuzz", "fuzz.txt", diagnostics);
-  if (!foon::annotate::read_annotation(yaml, "again.yaml").annotation) std::abort();
+  const auto again = foon::annotate::read_annotation(yaml, "again.yaml");
+  if (!again.annotation) std::abort();
+  if (foon::write_foon(foon::annotate::to_subgraph(*again.annotation), foon::Format::idless) != text_before)
+    std::abort();
   return 0;
 }

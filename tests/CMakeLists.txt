@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 add_executable(foon_unit_tests
+  unit/annotation_round_trip_test.cc
   unit/annotation_test.cc
   unit/assist_test.cc
   unit/atomic_file_test.cc

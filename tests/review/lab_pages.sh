@@ -28,7 +28,7 @@ for yaml in "$work"/yaml/*.yaml; do
     pages=$((pages + 1))
     continue
   fi
-  units=$(grep -c '^  - motion:' "$yaml")
+  units=$(grep -c '^- motion:' "$yaml")
   drawn=$(grep -o '<g id="u[0-9]*" class="node"' "$page" | wc -l)
   [ "$units" -eq "$drawn" ] || { echo "$id: $drawn motion nodes drawn for $units units"; exit 1; }
   pages=$((pages + 1))

@@ -4,7 +4,7 @@
 
 #include "annotator/importer.h"
 #include "foon/writers.h"
-#include "foon/yaml_scalar.h"
+#include "foon/yaml_writer.h"
 #include "test_support.h"
 
 namespace foon::annotate {
@@ -74,8 +74,13 @@ TEST(YamlScalar, QuotesWhatYamlWouldReadOtherwise) {
   EXPECT_EQ(yaml_scalar("Yes"), "\"Yes\"");
   EXPECT_EQ(yaml_scalar("0:12"), "\"0:12\"");
   EXPECT_EQ(yaml_scalar("42"), "\"42\"");
-  EXPECT_EQ(yaml_scalar(" peanut butter"), "\" peanut butter\"");
-  EXPECT_EQ(yaml_scalar("say \"hi\""), "\"say \\\"hi\\\"\"");
+  // The rest as libyaml's emitter quotes it.
+  EXPECT_EQ(yaml_scalar(" peanut butter"), "' peanut butter'");
+  EXPECT_EQ(yaml_scalar("say \"hi\""), "say \"hi\"");
+  EXPECT_EQ(yaml_scalar("salt, pepper"), "salt, pepper");
+  EXPECT_EQ(yaml_scalar("a: b"), "'a: b'");
+  EXPECT_EQ(yaml_scalar("tab\there"), "\"tab\\there\"");
+  EXPECT_EQ(yaml_scalar(""), "\"\"");
 }
 
 }  // namespace
