@@ -83,13 +83,17 @@ class Reader {
         continue;
       }
       if (values.count(key)) {
-        error(pair.first, "duplicate key '" + key + "' in " + what);
+        std::string message = "duplicate key '" + key;
+        message += "' in " + what;
+        error(pair.first, message);
         continue;
       }
       if (std::find(known.begin(), known.end(), key) == known.end()) {
         const std::string guess = closest_match(key, known);
-        error(pair.first, "unknown key '" + key + "' in " + what +
-                              (guess.empty() ? "; expected " + join(known, ", ") : "; did you mean '" + guess + "'?"));
+        std::string message = "unknown key '" + key;
+        message += "' in " + what;
+        message += guess.empty() ? "; expected " + join(known, ", ") : "; did you mean '" + guess + "'?";
+        error(pair.first, message);
         continue;
       }
       values.emplace(key, pair.second);

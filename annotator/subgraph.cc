@@ -59,7 +59,7 @@ Foon to_subgraph(const Annotation& annotation) {
     unit.motion.success_rate = annotated.success_rate;
     unit.sources.push_back({"", annotated.line, annotation.video_id});
     for (const auto& note : annotated.notes) unit.comments_before.push_back("# " + note);
-    foon.add_unit(std::move(unit));
+    foon.add_unit(unit);
   }
   return foon;
 }
