@@ -113,8 +113,15 @@ class Reader {
   /// 'notes': a text or a list of texts, each a comment line of the subgraph.
   std::vector<std::string> notes(const YamlNode& node) {
     std::vector<std::string> kept;
+    // A note is a comment line, where a tab may stand (FOON's "# Source:<TAB>url").
     const auto one = [&](const YamlNode& item) {
-      if (auto note = text(item, "each note")) kept.emplace_back(trim(*note));
+      if (!item.is_scalar() || trim(item.scalar).empty()) {
+        error(item, "each note must be a word or words, not " + describe_kind(item));
+      } else if (const auto fault = field_fault(item.scalar, /*tabs_allowed=*/true)) {
+        error(item, "each note " + *fault);
+      } else {
+        kept.emplace_back(trim(item.scalar));
+      }
     };
     if (node.is_sequence()) {
       for (const auto& item : node.items) one(item);

@@ -64,6 +64,9 @@ const std::vector<std::string> labels = {"onion",
 // Related objects and ingredients: FOON text keeps no ',', '[', ']', '{' or '}' there.
 const std::vector<std::string> plain_labels = {"bowl", "on",         "yes",         "0:12", "42",    "a: b", "#hash",
                                                "it's", "say \"hi\"", "<b>bold</b>", "../x", "crème", " lead"};
+// Notes are comment lines: a tab may stand in them.
+const std::vector<std::string> notes = {"Date created:\t2019-01-01", "tab\tinside", "on", "0:12", "a: b", "it's",
+                                        "<script>alert(1)</script>", "crème brûlée"};
 const std::vector<std::string> relations = {"in", "on", "with", "under", "contains", "next to"};
 
 class Generator {
@@ -76,7 +79,7 @@ class Generator {
     if (coin()) a.title = trimmed(pick(labels));
     for (int i = number(3); i > 0; --i)
       a.sources.push_back("https://example.org/watch?v=" + std::to_string(i) + "&t=1#x");
-    for (int i = number(3); i > 0; --i) a.notes.push_back(trimmed(pick(labels)));
+    for (int i = number(3); i > 0; --i) a.notes.push_back(pick(notes));
     for (int i = 1 + number(4); i > 0; --i) a.units.push_back(unit());
     return a;
   }
@@ -96,7 +99,7 @@ class Generator {
       u.actor = coin() ? "robot" : "human";
       if (coin()) u.success_rate = "0." + std::to_string(number(100));
     }
-    for (int i = number(2); i > 0; --i) u.notes.push_back(trimmed(pick(labels)));
+    for (int i = number(2); i > 0; --i) u.notes.push_back(pick(notes));
     for (int i = 1 + number(3); i > 0; --i) u.inputs.push_back(object());
     for (int i = 1 + number(2); i > 0; --i) u.outputs.push_back(object());
     return u;
