@@ -1,0 +1,236 @@
+#include "retriever/options.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "cli/command_line.h"
+#include "cli/run_tool.h"
+#include "foon/text_util.h"
+
+namespace foon::retrieve {
+
+namespace {
+
+std::string method_list() {
+  std::string text;
+  for (const auto& info : foon::search::methods()) {
+    std::string name = info.name + (info.alias.empty() ? "" : " (" + info.alias + ")");
+    text += "  " + name + std::string(name.size() < 22 ? 22 - name.size() : 1, ' ') + info.help + "\n";
+  }
+  return text;
+}
+
+/// The number OPTION was given, which must be at least SMALLEST.
+double number(const char* option, const std::string& text, double smallest) {
+  char* end = nullptr;
+  const double parsed = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || parsed < smallest) {
+    throw foon::UsageError{std::string("option ") + option + " needs a number of at least " +
+                           std::to_string(static_cast<int>(smallest)) + ", not '" + text + "'"};
+  }
+  return parsed;
+}
+
+foon::cli::Choice method_choice() {
+  foon::cli::Choice choice{"method", {}, "--method list names them all"};
+  for (const auto& info : foon::search::methods()) {
+    choice.values.push_back(info.name);
+    if (!info.alias.empty()) choice.values.push_back(info.alias);
+  }
+  choice.values.emplace_back("list");
+  return choice;
+}
+
+void add_input_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
+  command_line.heading("Inputs");
+  command_line.option("--foon", "FILE", "the FOON, in any dialect foon-merge reads", arguments.foon_file);
+  command_line.option("--kitchen", "FILE",
+                      "JSON list of objects {\"label\", \"states\", \"ingredients\", \"container\"}",
+                      arguments.kitchen_file);
+  command_line.option("--goals", "FILE", "the goals, in the same shape", arguments.goals_file);
+  command_line.option(
+      "--goal", "LABEL",
+      "a goal by label; qualify it with --state S, --ingredient I (each repeatable) and --container C; may be given "
+      "more than once",
+      [&](const std::string& label) {
+        foon::retrieve::GoalRequest goal;
+        goal.object.label = foon::to_lower(foon::rtrim(label));
+        goal.label_only = true;
+        goal.place = "--goal";
+        arguments.goals.push_back(goal);
+      },
+      foon::cli::Completes::nothing);
+  // The qualifiers of the --goal before them.
+  const auto current_goal = [&arguments](const char* option) -> foon::retrieve::GoalRequest& {
+    if (arguments.goals.empty())
+      throw foon::UsageError{std::string(option) + " qualifies a --goal, which must come first"};
+    arguments.goals.back().label_only = false;
+    return arguments.goals.back();
+  };
+  command_line.option(
+      "--state", "S", "a state of the --goal before it",
+      [=](const std::string& state) {
+        current_goal("--state").object.states.push_back(foon::to_lower(foon::rtrim(state)));
+      },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--ingredient", "I", "an ingredient of the --goal before it",
+      [=](const std::string& ingredient) { current_goal("--ingredient").object.ingredients.push_back(ingredient); },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--container", "C", "the container of the --goal before it",
+      [=](const std::string& container) { current_goal("--container").object.container = container; },
+      foon::cli::Completes::nothing);
+  command_line.option("--motions", "FILE",
+                      "success rates, \"motion<TAB>rate\" lines (success-rate, --cost success); without it every "
+                      "motion's rate is 0",
+                      arguments.motions_file);
+  command_line.option("--utensils", "FILE", "utensil labels, one a line (the utensil rule); without it, none",
+                      arguments.utensils_file);
+}
+
+void add_search_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
+  command_line.heading("Searches");
+  command_line.option("--method", "M",
+                      "one of the methods below (repeatable; default: all of them); --method list prints them",
+                      method_choice(), [&](const std::string& name) {
+                        if (name == "list") foon::cli::CommandLine::answer(method_list());
+                        arguments.methods.push_back(*foon::search::parse_method(name));
+                      });
+  command_line.option(
+      "--max-depth", "N", "ids: the largest depth limit (default 100)",
+      [&](const std::string& text) {
+        arguments.options.max_depth = static_cast<std::size_t>(number("--max-depth", text, 1));
+      },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--time-limit", "S",
+      "seconds each goal may take, per method (default: none); optimal then gives the cheapest tree it found, and says "
+      "it is not proved",
+      [&](const std::string& text) { arguments.options.time_limit = number("--time-limit", text, 0); },
+      foon::cli::Completes::nothing);
+  command_line.flag("--grounded",
+                    "ids: an object already on the path is a dead end, not done, so only executable trees are found",
+                    arguments.options.grounded);
+  command_line.option("--cost", "C",
+                      "optimal and knuth: steps (default; each step counts 1) or success (the tree most likely to "
+                      "succeed, by the motions' success rates)",
+                      {"cost", {"steps", "success"}, ""}, [&](const std::string& cost) {
+                        arguments.cost_given = true;
+                        arguments.options.cost =
+                            cost == "steps" ? foon::search::Cost::steps : foon::search::Cost::success;
+                      });
+  command_line.flag("--prune",
+                    "drop every step the goal does not need from each tree (one whose outputs are unused, or all made "
+                    "by another step); optimal's trees never hold one",
+                    arguments.options.prune);
+  command_line.option(
+      "--assist", "N",
+      "with optimal and --cost success (which it implies): for each M from 0 to N, the tree and the M steps to hand "
+      "to a person that give the robot's remaining steps the highest chance of all succeeding, over every tree; "
+      "outputs mark each step robot or human, output_OPTIMAL_<goal>_assist<M> files hold M >= 1, and --summary "
+      "prints the table M -> probability -> steps handed over",
+      [&](const std::string& text) { arguments.assist = static_cast<std::size_t>(number("--assist", text, 0)); },
+      foon::cli::Completes::nothing);
+  command_line.flag("--substitute",
+                    "when no executable tree makes a goal, swap what the kitchen lacks for what it has: a WordNet "
+                    "synonym, the hypernym, or a sibling (\"vegetable oil\" or \"sesame oil\" for \"olive oil\"), "
+                    "renamed through the whole tree and the goal; the fewest substitutions win (at most two), and "
+                    "every output says which were made",
+                    arguments.substitute);
+}
+
+void add_output_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
+  command_line.heading("Outputs");
+  command_line.option("-o,--output", "DIR", "write output_<METHOD>_<goal>.<ext> files there (else: standard output)",
+                      arguments.output_folder, foon::cli::Completes::folder);
+  command_line.option(
+      "-f,--format", "F",
+      "text (the course's task-tree files; default), json, plan, dot, html (a page: the tree drawn, the steps in "
+      "order, what the kitchen gave, the videos each step was seen in), pddl (a domain and a problem for classical "
+      "planners: _domain.pddl and _problem.pddl files)",
+      {"format", {"text", "json", "plan", "dot", "html", "pddl"}, ""},
+      [&](const std::string& format) { arguments.format = format; });
+  command_line.option("--pddl-form", "F",
+                      "pddl: foon (default; one is_available fact per object, the form that replicates retrieval) "
+                      "or ocp (object-centred predicates)",
+                      {"PDDL form", {"foon", "ocp"}, ""}, [&](const std::string& form) {
+                        arguments.pddl_form =
+                            form == "foon" ? foon::search::PddlForm::foon : foon::search::PddlForm::ocp;
+                      });
+  command_line.option("--pddl-scope", "S", "pddl: tree (default; the task tree's units) or foon (every unit)",
+                      {"PDDL scope", {"tree", "foon"}, ""},
+                      [&](const std::string& scope) { arguments.pddl_whole_foon = scope == "foon"; });
+  command_line.option("--order", "O", "text: reference (default; as the course prints them) or execution",
+                      {"order", {"reference", "execution"}, ""}, [&](const std::string& order) {
+                        arguments.order =
+                            order == "reference" ? foon::retrieve::Order::reference : foon::retrieve::Order::execution;
+                      });
+  command_line.option(
+      "--review-pages", "DIR/",
+      "html: where the videos' review pages are (make review's), relative to the page: each step's sources link to "
+      "their step there",
+      [&](const std::string& folder) {
+        arguments.review_pages = folder;
+        if (!folder.empty() && folder.back() != '/') arguments.review_pages += '/';
+      },
+      foon::cli::Completes::folder);
+  command_line.option("--render", "png|svg", "with --format dot and -o: also run Graphviz's dot on each file",
+                      {"picture format", {"png", "svg"}, ""},
+                      [&](const std::string& name) { arguments.render = name; });
+  command_line.flag("--summary", "print the table of units per goal and method", arguments.summary);
+  command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.paper);
+  command_line.flag("-q,--quiet", "no note for the trees that are executable (problems are still told)",
+                    arguments.quiet);
+}
+
+}  // namespace
+
+std::optional<Arguments> parse_arguments(int argc, char** argv) {
+  Arguments arguments;
+  foon::cli::CommandLine command_line(
+      {tool,
+       "Usage: foon-retrieve --foon FOON --kitchen KITCHEN (--goals GOALS | --goal LABEL [qualifiers]) [options]\n",
+       R"(Finds task trees: the functional units that, done in order, make each goal from what the
+kitchen holds. Every tree is checked: complete (every input is in the kitchen or made by a
+step), and executable (the steps can be put in an order where each follows the steps that
+make its inputs).
+)",
+       R"(  0  an executable tree for every goal, by every method
+  1  some goal has no tree, or only one that is not executable
+  2  usage error (also: a goal that matches several object nodes)
+  3  bad input data: a file is unreadable or malformed
+)"});
+  add_input_options(command_line, arguments);
+  add_search_options(command_line, arguments);
+  add_output_options(command_line, arguments);
+  command_line.help_appendix([] { return "Methods:\n" + method_list(); });
+  if (!command_line.parse(argc, argv)) return std::nullopt;
+  if (arguments.foon_file.empty()) throw foon::UsageError{"--foon FILE is required"};
+  if (arguments.kitchen_file.empty()) throw foon::UsageError{"--kitchen FILE is required"};
+  if (arguments.goals_file.empty() == arguments.goals.empty())
+    throw foon::UsageError{"give either --goals FILE or --goal LABEL"};
+  if (!arguments.render.empty() && (arguments.format != "dot" || arguments.output_folder.empty())) {
+    throw foon::UsageError{"--render needs --format dot and -o DIR"};
+  }
+  if (arguments.paper && !arguments.summary) throw foon::UsageError{"--paper goes with --summary"};
+  if (arguments.assist) {
+    const bool only_optimal = std::all_of(arguments.methods.begin(), arguments.methods.end(),
+                                          [](foon::search::Method m) { return m == foon::search::Method::optimal; });
+    if (!only_optimal) throw foon::UsageError{"--assist goes with --method optimal only"};
+    if (arguments.cost_given && arguments.options.cost != foon::search::Cost::success) {
+      throw foon::UsageError{"--assist goes with --cost success (the chance that the robot's steps succeed)"};
+    }
+    if (arguments.format == "pddl" || arguments.format == "dot" || arguments.format == "html") {
+      throw foon::UsageError{"--assist writes text, plan or json, not " + arguments.format};
+    }
+    arguments.methods = {foon::search::Method::optimal};
+    arguments.options.cost = foon::search::Cost::success;
+  }
+  if (arguments.methods.empty()) {
+    for (const auto& info : foon::search::methods()) arguments.methods.push_back(info.method);
+  }
+  return arguments;
+}
+
+}  // namespace foon::retrieve

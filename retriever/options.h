@@ -1,0 +1,41 @@
+#pragma once
+/// foon-retrieve's command line: its option table (cli/command_line.h) and what it asks for.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foon/search/pddl.h"
+#include "foon/search/search.h"
+#include "retriever/goals.h"
+#include "retriever/report.h"
+
+namespace foon::retrieve {
+
+inline constexpr const char* tool = "foon-retrieve";
+
+/// What the command line asks for.
+struct Arguments {
+  std::string foon_file, kitchen_file, goals_file, motions_file, utensils_file, output_folder;
+  std::vector<GoalRequest> goals;
+  std::vector<search::Method> methods;
+  search::Options options;
+  std::string format = "text";
+  Order order = Order::reference;
+  std::string render;
+  std::string review_pages;
+  search::PddlForm pddl_form = search::PddlForm::foon;
+  bool pddl_whole_foon = false;
+  bool substitute = false;
+  std::optional<std::size_t> assist;
+  bool cost_given = false;
+  bool summary = false;
+  bool paper = false;
+  bool quiet = false;
+};
+
+/// The command line, checked (nothing is opened); nullopt when it was answered already
+/// (--help, --version, --method list). Throws UsageError.
+std::optional<Arguments> parse_arguments(int argc, char** argv);
+
+}  // namespace foon::retrieve
