@@ -18,7 +18,8 @@ add_library(foon STATIC
   json_writer.cc
   kitchen.cc
   model.cc
-  pack.cc
+  pack_reader.cc
+  pack_writer.cc
   progress.cc
   search/problem.cc
   search/hitting_set.cc
