@@ -101,41 +101,40 @@ class Reader {
     return values;
   }
 
-  std::optional<std::string> text(const YamlNode& node, const std::string& what) {
+  /// TABS_ALLOWED: for a text that becomes a comment line, where a tab may stand ("notes").
+  std::optional<std::string> text(const YamlNode& node, const std::string& what, bool tabs_allowed = false) {
     if (!node.is_scalar() || trim(node.scalar).empty()) {
       error(node, what + " must be a word or words, not " + describe_kind(node));
       return std::nullopt;
     }
-    if (!fits_a_field(node, what)) return std::nullopt;
+    if (!fits_a_field(node, what, tabs_allowed)) return std::nullopt;
     return node.scalar;
   }
 
-  /// 'notes': a text or a list of texts, each a comment line of the subgraph.
-  std::vector<std::string> notes(const YamlNode& node) {
+  /// A text or a list of texts ('source', 'notes'): EACH names an item, WHOLE the one text.
+  std::vector<std::string> texts(const YamlNode& node, const std::string& each, const std::string& whole,
+                                 bool tabs_allowed = false) {
     std::vector<std::string> kept;
-    // A note is a comment line, where a tab may stand (FOON's "# Source:<TAB>url").
-    const auto one = [&](const YamlNode& item) {
-      if (!item.is_scalar() || trim(item.scalar).empty()) {
-        error(item, "each note must be a word or words, not " + describe_kind(item));
-      } else if (const auto fault = field_fault(item.scalar, /*tabs_allowed=*/true)) {
-        error(item, "each note " + *fault);
-      } else {
-        kept.emplace_back(trim(item.scalar));
-      }
-    };
     if (node.is_sequence()) {
-      for (const auto& item : node.items) one(item);
-    } else if (node.is_scalar()) {
-      one(node);
-    } else {
-      error(node, "'notes' must be a text or a list of texts, not " + describe_kind(node));
+      for (const auto& item : node.items) {
+        if (auto one = text(item, each, tabs_allowed)) kept.push_back(std::move(*one));
+      }
+    } else if (auto one = text(node, whole, tabs_allowed)) {
+      kept.push_back(std::move(*one));
     }
     return kept;
   }
 
+  /// 'notes': each becomes a comment line of the subgraph, where a tab may stand.
+  std::vector<std::string> notes(const YamlNode& node) {
+    auto kept = texts(node, "each note", "'notes' (a text or a list of texts)", /*tabs_allowed=*/true);
+    for (auto& note : kept) note = std::string(trim(note));
+    return kept;
+  }
+
   /// YAML escapes ("\t", "\x01") and block scalars can hold what a FOON line cannot.
-  bool fits_a_field(const YamlNode& node, const std::string& what) {
-    const auto fault = field_fault(node.scalar);
+  bool fits_a_field(const YamlNode& node, const std::string& what, bool tabs_allowed = false) {
+    const auto fault = field_fault(node.scalar, tabs_allowed);
     if (fault) error(node, what + " " + *fault);
     return !fault;
   }
@@ -177,14 +176,7 @@ class Reader {
     if (keys.count("title")) annotation.title = text(keys.at("title"), "'title'").value_or("");
     if (keys.count("notes")) annotation.notes = notes(keys.at("notes"));
     if (keys.count("source")) {
-      const auto& source = keys.at("source");
-      if (source.is_sequence()) {
-        for (const auto& item : source.items) {
-          if (auto url = text(item, "each source")) annotation.sources.push_back(*url);
-        }
-      } else if (auto url = text(source, "'source' (a string or a list of strings)")) {
-        annotation.sources.push_back(*url);
-      }
+      annotation.sources = texts(keys.at("source"), "each source", "'source' (a string or a list of strings)");
     }
   }
 

@@ -106,10 +106,21 @@ struct CommandLine::Table {
     return entries.back();
   }
 
+  /// Every option: the tool's, then --help and --version (the constructor's), last under
+  /// the last heading.
+  std::vector<OptionEntry> all_entries() const {
+    std::vector<OptionEntry> all = entries;
+    for (OptionEntry built_in : {OptionEntry{{"-h", "--help"}, "", "print this help and exit"},
+                                 OptionEntry{{"--version"}, "", "print the version and exit"}}) {
+      built_in.heading = current_heading;
+      all.push_back(std::move(built_in));
+    }
+    return all;
+  }
+
   std::vector<std::string> option_names() const {
     std::vector<std::string> names;
-    for (const auto& entry : entries) names.insert(names.end(), entry.names.begin(), entry.names.end());
-    for (const char* name : {"-h", "--help", "--version"}) names.emplace_back(name);
+    for (const auto& entry : all_entries()) names.insert(names.end(), entry.names.begin(), entry.names.end());
     return names;
   }
 };
@@ -254,13 +265,7 @@ std::string CommandLine::help() const {
     if (entry.optional_value) line += "[=" + join(entry.choice.values, "|") + "]";
     return line;
   };
-  std::vector<OptionEntry> entries = table_->entries;
-  OptionEntry help_entry{{"-h", "--help"}, "", "print this help and exit", "", {}, Completes::nothing, false};
-  OptionEntry version_entry{{"--version"}, "", "print the version and exit", "", {}, Completes::nothing, false};
-  help_entry.heading = version_entry.heading = entries.empty() ? "Options" : entries.back().heading;
-  entries.push_back(help_entry);
-  entries.push_back(version_entry);
-  for (const auto& entry : entries) {
+  for (const auto& entry : table_->all_entries()) {
     if (entry.heading != heading) {
       heading = entry.heading;
       out += "\n" + heading + ":\n";
@@ -283,7 +288,7 @@ std::string CommandLine::bash_completion() const {
   std::replace(function.begin(), function.end(), '-', '_');
   std::string choices, files, folders, words;
   std::string optional_values;
-  for (const auto& entry : table_->entries) {
+  for (const auto& entry : table_->all_entries()) {
     const std::string pattern = join(entry.names, "|");
     for (const auto& name : entry.names) {
       if (name.size() > 2) words += (words.empty() ? "" : " ") + name;
@@ -304,7 +309,6 @@ std::string CommandLine::bash_completion() const {
       choices += "    " + pattern + ") COMPREPLY=(); return ;;\n";
     }
   }
-  words += " --help --version";
   std::string script = "# bash completion for " + table_->text.name + " (written by " + table_->text.name +
                        " --bash-completion)\n" + function + "() {\n" +
                        "  local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD-1]} optional=\n";

@@ -49,7 +49,7 @@ class TextReader {
       }
       read_line(line, line_number);
       start = end + 1;
-      if (progress && line_number % 65536 == 0) progress(start, result_.foon.unit_count());
+      if (line_number % 65536 == 0 && progress) progress(start, result_.foon.unit_count());
       if (errors_ >= max_errors) {
         error(line_number, 0, "too many errors: the rest of the file is not read");
         break;

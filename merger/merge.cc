@@ -213,7 +213,6 @@ class Merger {
   }
 
   void add_unit(const Foon& read, std::size_t unit) {
-    ++stats_.units_read;
     // Where a label is reported: its line, or for an input that keeps no lines (a pack),
     // the place its unit was first read.
     const bool has_lines = read.motion_line(unit) != 0 || !read.node_lines(unit).empty();
