@@ -5,6 +5,7 @@
 #include <set>
 
 #include "annotator/annotation.h"
+#include "annotator/yaml_values.h"
 #include "foon/label_rule.h"
 #include "foon/text_util.h"
 #include "foon/yaml_tree.h"
@@ -23,28 +24,21 @@ const std::vector<std::string> object_keys = {"object", "in_motion", "goal", "st
 const std::set<std::string> relation_words = {"in",   "on",     "with", "under",     "attached to", "below",
                                               "over", "inside", "from", "on top of", "next to"};
 
-std::string describe_kind(const YamlNode& node) {
-  if (node.is_map()) return "a map";
-  if (node.is_sequence()) return "a list";
-  if (node.is_null()) return "nothing";
-  return "'" + node.scalar + "'";
-}
-
-class Reader {
+class Reader : YamlValues {
  public:
-  Reader(const std::string& file, const Vocabulary& vocabulary) : file_(file), vocabulary_(vocabulary) {}
+  Reader(const std::string& file, const Vocabulary& vocabulary) : YamlValues(file), vocabulary_(vocabulary) {}
 
   AnnotationResult read(std::string_view text) {
     auto parsed = parse_yaml(text);
     if (const auto* problem = std::get_if<YamlError>(&parsed)) {
-      result_.diagnostics.push_back({file_, problem->line, problem->column, Severity::error, problem->sentence()});
-      return std::move(result_);
+      diagnostics().push_back({file(), problem->line, problem->column, Severity::error, problem->sentence()});
+      return {std::nullopt, std::move(diagnostics())};
     }
     const YamlNode& document = std::get<YamlNode>(parsed);
     Annotation annotation;
     if (!document.is_map()) {
       error(document, "an annotation is a map with the keys 'video' and 'units'");
-      return std::move(result_);
+      return {std::nullopt, std::move(diagnostics())};
     }
     const auto keys = check_keys(document, top_keys, "the annotation");
     if (keys.count("video")) {
@@ -57,104 +51,18 @@ class Reader {
     } else {
       error(document, "missing 'units', the functional units of the video");
     }
-    if (count_errors(result_.diagnostics) == 0) {
-      const auto warnings = check_sequence(annotation, file_);
-      result_.diagnostics.insert(result_.diagnostics.end(), warnings.begin(), warnings.end());
-      result_.annotation = std::move(annotation);
-    }
-    return std::move(result_);
+    if (count_errors(diagnostics()) > 0) return {std::nullopt, std::move(diagnostics())};
+    const auto warnings = check_sequence(annotation, file());
+    diagnostics().insert(diagnostics().end(), warnings.begin(), warnings.end());
+    return {std::move(annotation), std::move(diagnostics())};
   }
 
  private:
-  void report(const YamlNode& node, Severity severity, std::string message) {
-    result_.diagnostics.push_back({file_, node.line, node.column, severity, std::move(message)});
-  }
-  void error(const YamlNode& node, std::string message) { report(node, Severity::error, std::move(message)); }
-
-  /// The map's values by key; reports duplicate keys (the tree keeps both; a map would keep one silently) and
-  /// unknown keys, with the nearest known one.
-  std::map<std::string, YamlNode> check_keys(const YamlNode& map, const std::vector<std::string>& known,
-                                             const std::string& what) {
-    std::map<std::string, YamlNode> values;
-    for (const auto& pair : map.pairs) {
-      const std::string key = pair.first.is_scalar() ? pair.first.scalar : "";
-      if (!pair.first.is_scalar()) {
-        error(pair.first, "a key of " + what + " must be a word");
-        continue;
-      }
-      if (values.count(key)) {
-        std::string message = "duplicate key '" + key;
-        message += "' in " + what;
-        error(pair.first, message);
-        continue;
-      }
-      if (std::find(known.begin(), known.end(), key) == known.end()) {
-        const std::string guess = closest_match(key, known);
-        std::string message = "unknown key '" + key;
-        message += "' in " + what;
-        message += guess.empty() ? "; expected " + join(known, ", ") : "; did you mean '" + guess + "'?";
-        error(pair.first, message);
-        continue;
-      }
-      values.emplace(key, pair.second);
-    }
-    return values;
-  }
-
-  /// TABS_ALLOWED: for a text that becomes a comment line, where a tab may stand ("notes").
-  std::optional<std::string> text(const YamlNode& node, const std::string& what, bool tabs_allowed = false) {
-    if (!node.is_scalar() || trim(node.scalar).empty()) {
-      error(node, what + " must be a word or words, not " + describe_kind(node));
-      return std::nullopt;
-    }
-    if (!fits_a_field(node, what, tabs_allowed)) return std::nullopt;
-    return node.scalar;
-  }
-
-  /// A text or a list of texts ('source', 'notes'): EACH names an item, WHOLE the one text.
-  std::vector<std::string> texts(const YamlNode& node, const std::string& each, const std::string& whole,
-                                 bool tabs_allowed = false) {
-    std::vector<std::string> kept;
-    if (node.is_sequence()) {
-      for (const auto& item : node.items) {
-        if (auto one = text(item, each, tabs_allowed)) kept.push_back(std::move(*one));
-      }
-    } else if (auto one = text(node, whole, tabs_allowed)) {
-      kept.push_back(std::move(*one));
-    }
-    return kept;
-  }
-
   /// 'notes': each becomes a comment line of the subgraph, where a tab may stand.
   std::vector<std::string> notes(const YamlNode& node) {
     auto kept = texts(node, "each note", "'notes' (a text or a list of texts)", /*tabs_allowed=*/true);
     for (auto& note : kept) note = std::string(trim(note));
     return kept;
-  }
-
-  /// YAML escapes ("\t", "\x01") and block scalars can hold what a FOON line cannot.
-  bool fits_a_field(const YamlNode& node, const std::string& what, bool tabs_allowed = false) {
-    const auto fault = field_fault(node.scalar, tabs_allowed);
-    if (fault) error(node, what + " " + *fault);
-    return !fault;
-  }
-
-  /// An ingredient or a related object: a blank one is a warning, and not kept (callers
-  /// leave it out), as FOON text's "{salt,,pepper}" and "on\t[]" are: no label is empty.
-  std::optional<std::string> name_or_blank(const YamlNode& node, const std::string& what) {
-    if (!node.is_scalar()) {
-      error(node, what + " must be a word or words, not " + describe_kind(node));
-      return std::nullopt;
-    }
-    if (!fits_a_field(node, what)) return std::nullopt;
-    if (trim(node.scalar).empty()) report(node, Severity::warning, what + " is blank and not kept");
-    return node.scalar;
-  }
-
-  std::optional<bool> flag(const YamlNode& node, const std::string& what) {
-    if (node.is_scalar() && (node.scalar == "true" || node.scalar == "false")) return node.scalar == "true";
-    error(node, what + " must be true or false, not " + describe_kind(node));
-    return std::nullopt;
   }
 
   void read_video(const YamlNode& node, Annotation& annotation) {
@@ -217,7 +125,7 @@ class Reader {
       error(node, "a functional unit must be a map with 'motion', 'inputs' and 'outputs'");
       return std::nullopt;
     }
-    const std::size_t errors_before = count_errors(result_.diagnostics);
+    const std::size_t errors_before = count_errors(diagnostics());
     AnnotatedUnit unit;
     unit.line = node.line;
     unit.column = node.column;
@@ -274,7 +182,7 @@ class Reader {
         if (auto object = read_object(item)) objects.push_back(std::move(*object));
       }
     }
-    if (count_errors(result_.diagnostics) > errors_before) return std::nullopt;
+    if (count_errors(diagnostics()) > errors_before) return std::nullopt;
     return unit;
   }
 
@@ -405,9 +313,7 @@ class Reader {
                join(names, ", "));
   }
 
-  std::string file_;
   const Vocabulary& vocabulary_;
-  AnnotationResult result_;
 };
 
 }  // namespace
