@@ -17,8 +17,8 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/diagnostics.h"
 #include "foon/graph.h"
+#include "foon/util/diagnostics.h"
 #include "foon/vocabulary.h"
 
 namespace foon::annotate {

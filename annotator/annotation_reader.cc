@@ -7,7 +7,7 @@
 #include "annotator/annotation.h"
 #include "annotator/yaml_values.h"
 #include "foon/label_rule.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/yaml_tree.h"
 
 namespace foon::annotate {

@@ -5,7 +5,7 @@
 
 #include "annotator/annotation.h"
 #include "foon/label_check.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/yaml_writer.h"
 
 namespace foon::annotate {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "foon/diagnostics.h"
 #include "foon/graph.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon::annotate {
 

@@ -19,9 +19,9 @@
 #include "annotator/skeleton.h"
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
-#include "foon/atomic_file.h"
 #include "foon/formats.h"
 #include "foon/graphviz.h"
+#include "foon/util/atomic_file.h"
 #include "foon/writers.h"
 
 namespace {

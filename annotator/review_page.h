@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "annotator/annotation.h"
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon::annotate {
 

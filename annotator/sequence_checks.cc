@@ -4,7 +4,7 @@
 #include <set>
 
 #include "annotator/annotation.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::annotate {
 

@@ -1,7 +1,7 @@
 // Times, and an annotation as the FOON subgraph of its video.
 
 #include "annotator/annotation.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::annotate {
 

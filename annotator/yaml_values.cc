@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "foon/label_rule.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::annotate {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 #include "foon/yaml_tree.h"
 
 namespace foon::annotate {

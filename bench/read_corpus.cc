@@ -6,8 +6,8 @@
 #include <cstring>
 #include <iostream>
 
-#include "foon/diagnostics.h"
 #include "foon/formats.h"
+#include "foon/util/diagnostics.h"
 
 int main(int argc, char** argv) {
   std::size_t units = 0, errors = 0;

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "cli/run_tool.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::cli {
 

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon {
 

@@ -5,11 +5,11 @@
 //   retrieve_tree FOON KITCHEN.json GOALS.json
 //   retrieve_tree tea/foon.txt tea/kitchen.json tea/goals.json
 
-#include <foon/diagnostics.h>
 #include <foon/formats.h>
 #include <foon/kitchen.h>
 #include <foon/search/search.h>
 #include <foon/search/task_tree.h>
+#include <foon/util/diagnostics.h>
 
 #include <iostream>
 

@@ -1,8 +1,8 @@
 add_library(foon STATIC
-  atomic_file.cc
-  diagnostics.cc
+  util/atomic_file.cc
+  util/diagnostics.cc
   dot_writer.cc
-  file_bytes.cc
+  util/file_bytes.cc
   foon_index.cc
   formats.cc
   graph.cc
@@ -20,7 +20,7 @@ add_library(foon STATIC
   model.cc
   pack_reader.cc
   pack_writer.cc
-  progress.cc
+  util/progress.cc
   search/problem.cc
   search/hitting_set.cc
   search/minimal_tree.cc
@@ -28,7 +28,7 @@ add_library(foon STATIC
   search/search.cc
   search/task_tree.cc
   text_reader.cc
-  text_util.cc
+  util/text_util.cc
   text_writer.cc
   vocabulary.cc
   wordnet.cc

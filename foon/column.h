@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "foon/huge_allocator.h"
+#include "foon/util/huge_allocator.h"
 
 namespace foon {
 

@@ -1,7 +1,7 @@
 #include <sstream>
 
 #include "foon/label_check.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/writers.h"
 
 namespace foon {

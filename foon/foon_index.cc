@@ -7,7 +7,7 @@
 
 #include "foon/graph.h"
 #include "foon/hash_tables.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

@@ -1,8 +1,8 @@
 #include "foon/formats.h"
 
-#include "foon/file_bytes.h"
 #include "foon/pack.h"
-#include "foon/text_util.h"
+#include "foon/util/file_bytes.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

@@ -6,9 +6,9 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/diagnostics.h"
 #include "foon/graph.h"
-#include "foon/progress.h"
+#include "foon/util/diagnostics.h"
+#include "foon/util/progress.h"
 
 namespace foon {
 

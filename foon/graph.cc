@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "foon/hash_tables.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 extern char** environ;
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

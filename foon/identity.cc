@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

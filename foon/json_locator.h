@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon {
 

@@ -2,7 +2,7 @@
 
 #include "foon/identity.h"
 #include "foon/label_check.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/vocabulary.h"
 #include "foon/writers.h"
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "foon/diagnostics.h"
 #include "foon/identity.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon {
 

@@ -1,8 +1,8 @@
 #include "foon/label_check.h"
 
-#include "foon/diagnostics.h"
 #include "foon/label_rule.h"
-#include "foon/text_util.h"
+#include "foon/util/diagnostics.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <string_view>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon {
 

@@ -16,8 +16,8 @@
 #include <string>
 #include <string_view>
 
-#include "foon/file_bytes.h"
 #include "foon/formats.h"
+#include "foon/util/file_bytes.h"
 #include "foon/writers.h"
 
 namespace foon {

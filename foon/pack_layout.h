@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "foon/file_bytes.h"
 #include "foon/formats.h"
+#include "foon/util/file_bytes.h"
 #include "foon/writers.h"
 
 namespace foon::pack_layout {

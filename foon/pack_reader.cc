@@ -9,7 +9,7 @@
 #include "foon/label_rule.h"
 #include "foon/pack.h"
 #include "foon/pack_layout.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

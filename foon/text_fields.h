@@ -8,7 +8,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::detail {
 

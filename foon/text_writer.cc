@@ -3,7 +3,7 @@
 #include "foon/identity.h"
 #include "foon/label_check.h"
 #include "foon/pack.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/writers.h"
 
 namespace foon {

@@ -3,9 +3,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "foon/atomic_file.h"
 #include "foon/label_rule.h"
-#include "foon/text_util.h"
+#include "foon/util/atomic_file.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon {
 

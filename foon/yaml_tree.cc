@@ -8,7 +8,7 @@
 
 #include "foon/json_locator.h"
 #include "foon/label_rule.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

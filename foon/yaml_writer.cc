@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "foon/label_rule.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 #include "foon/vocabulary.h"
 #include "merger/labels.h"
 

@@ -5,7 +5,7 @@
 #include <iterator>
 
 #include "foon/label_meaning.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/wordnet.h"
 
 namespace foon::merge {

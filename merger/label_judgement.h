@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/vocabulary.h"
 
 namespace foon::merge {

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "foon/label_rule.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/yaml_tree.h"
 
 namespace foon::merge {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "foon/diagnostics.h"
 #include "foon/model.h"
+#include "foon/util/diagnostics.h"
 #include "foon/vocabulary.h"
 
 namespace foon::merge {

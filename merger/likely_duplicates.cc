@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "foon/label_meaning.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "merger/label_judgement.h"
 
 namespace foon::merge {

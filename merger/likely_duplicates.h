@@ -12,8 +12,8 @@
 #include <unordered_set>
 #include <vector>
 
-#include "foon/diagnostics.h"
 #include "foon/label_table.h"
+#include "foon/util/diagnostics.h"
 #include "merger/label_judgement.h"
 #include "merger/labels.h"
 

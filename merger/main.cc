@@ -11,8 +11,8 @@
 
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
-#include "foon/atomic_file.h"
-#include "foon/diagnostics.h"
+#include "foon/util/atomic_file.h"
+#include "foon/util/diagnostics.h"
 #include "foon/wordnet.h"
 #include "foon/writers.h"
 #include "merger/merge.h"

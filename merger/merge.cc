@@ -4,7 +4,7 @@
 #include <optional>
 #include <unordered_set>
 
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/wordnet.h"
 #include "merger/id_check.h"
 #include "merger/label_uses.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "foon/diagnostics.h"
 #include "foon/formats.h"
+#include "foon/util/diagnostics.h"
 #include "foon/vocabulary.h"
 #include "merger/labels.h"
 #include "merger/likely_duplicates.h"

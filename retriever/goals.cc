@@ -6,7 +6,7 @@
 #include <unordered_set>
 
 #include "foon/label_meaning.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::retrieve {
 

@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "cli/run_tool.h"
-#include "foon/atomic_file.h"
 #include "foon/formats.h"
 #include "foon/kitchen.h"
 #include "foon/search/pddl.h"
-#include "foon/text_util.h"
+#include "foon/util/atomic_file.h"
+#include "foon/util/text_util.h"
 #include "foon/wordnet.h"
 #include "retriever/answer.h"
 #include "retriever/options.h"

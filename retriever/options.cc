@@ -5,7 +5,7 @@
 
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::retrieve {
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/writers.h"
 
 namespace foon::retrieve {

@@ -5,7 +5,7 @@
 
 #include "foon/graphviz.h"
 #include "foon/html.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/writers.h"
 
 namespace foon::retrieve {

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "foon/identity.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::search {
 

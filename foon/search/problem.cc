@@ -6,7 +6,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 namespace foon::search {
 

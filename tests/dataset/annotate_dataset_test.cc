@@ -5,7 +5,7 @@
 #include "annotator/importer.h"
 #include "dataset_support.h"
 #include "foon/formats.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/writers.h"
 
 namespace foon::annotate {

@@ -5,7 +5,7 @@
 
 #include "dataset_support.h"
 #include "foon/formats.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/vocabulary.h"
 #include "foon/writers.h"
 #include "merger/merge.h"

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "dataset_support.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/wordnet.h"
 #include "merger/merge.h"
 #include "merger/suggestions.h"

@@ -1,4 +1,4 @@
-#include "foon/atomic_file.h"
+#include "foon/util/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon {
 namespace {

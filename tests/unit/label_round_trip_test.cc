@@ -10,9 +10,9 @@
 
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
-#include "foon/file_bytes.h"
 #include "foon/formats.h"
 #include "foon/pack.h"
+#include "foon/util/file_bytes.h"
 #include "foon/writers.h"
 
 namespace foon {

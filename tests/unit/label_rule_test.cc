@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "annotator/annotation.h"
-#include "foon/file_bytes.h"
 #include "foon/formats.h"
 #include "foon/kitchen.h"
 #include "foon/label_check.h"
 #include "foon/pack.h"
+#include "foon/util/file_bytes.h"
 #include "foon/vocabulary.h"
 #include "foon/writers.h"
 #include "merger/labels.h"

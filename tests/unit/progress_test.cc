@@ -1,6 +1,6 @@
 // The progress line of long runs: what it says, and that it stays silent when told to.
 
-#include "foon/progress.h"
+#include "foon/util/progress.h"
 
 #include <gtest/gtest.h>
 

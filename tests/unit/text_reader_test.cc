@@ -2,7 +2,7 @@
 
 #include "foon/formats.h"
 #include "foon/label_rule.h"
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 #include "foon/writers.h"
 #include "test_support.h"
 

@@ -4,10 +4,10 @@
 
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
-#include "foon/file_bytes.h"
 #include "foon/formats.h"
 #include "foon/pack.h"
 #include "foon/search/problem.h"
+#include "foon/util/file_bytes.h"
 #include "foon/writers.h"
 
 namespace foon {

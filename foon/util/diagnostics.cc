@@ -1,4 +1,4 @@
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 #include <algorithm>
 

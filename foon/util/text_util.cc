@@ -1,4 +1,4 @@
-#include "foon/text_util.h"
+#include "foon/util/text_util.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "foon/file_bytes.h"
+#include "foon/util/file_bytes.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>

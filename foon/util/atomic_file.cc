@@ -1,4 +1,4 @@
-#include "foon/atomic_file.h"
+#include "foon/util/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "foon/diagnostics.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon {
 

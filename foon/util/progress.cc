@@ -1,4 +1,4 @@
-#include "foon/progress.h"
+#include "foon/util/progress.h"
 
 #include <unistd.h>
 
