@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/graph.h"
+#include "foon/core/foon.h"
 #include "foon/util/diagnostics.h"
 #include "foon/vocabulary.h"
 

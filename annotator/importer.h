@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/graph.h"
+#include "foon/core/foon.h"
 #include "foon/util/diagnostics.h"
 
 namespace foon::annotate {

@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "foon/core/identity.h"
 #include "foon/formats.h"
-#include "foon/identity.h"
 #include "synthetic_foon.h"
 
 namespace {

@@ -3,21 +3,21 @@ add_library(foon STATIC
   util/diagnostics.cc
   dot_writer.cc
   util/file_bytes.cc
-  foon_index.cc
+  core/index.cc
   formats.cc
-  graph.cc
+  core/foon.cc
   graphviz.cc
   html.cc
   label_check.cc
   label_meaning.cc
   label_rule.cc
-  label_table.cc
-  identity.cc
+  core/label_table.cc
+  core/identity.cc
   json_locator.cc
   json_reader.cc
   json_writer.cc
   kitchen.cc
-  model.cc
+  core/model.cc
   pack_reader.cc
   pack_writer.cc
   util/progress.cc

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/graph.h"
+#include "foon/core/foon.h"
 #include "foon/util/diagnostics.h"
 #include "foon/util/progress.h"
 

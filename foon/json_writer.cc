@@ -1,6 +1,6 @@
 #include <nlohmann/json.hpp>
 
-#include "foon/identity.h"
+#include "foon/core/identity.h"
 #include "foon/label_check.h"
 #include "foon/util/text_util.h"
 #include "foon/vocabulary.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/identity.h"
+#include "foon/core/identity.h"
 #include "foon/util/diagnostics.h"
 
 namespace foon {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "foon/graph.h"
+#include "foon/core/foon.h"
 
 namespace foon {
 

@@ -1,6 +1,6 @@
 // The FOON text writer: every dialect, from the compact arrays (nothing is expanded).
 
-#include "foon/identity.h"
+#include "foon/core/identity.h"
 #include "foon/label_check.h"
 #include "foon/pack.h"
 #include "foon/util/text_util.h"

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "foon/graph.h"
+#include "foon/core/foon.h"
 #include "merger/labels.h"  // LabelKind
 
 namespace foon::merge {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/model.h"
+#include "foon/core/model.h"
 #include "foon/util/diagnostics.h"
 #include "foon/vocabulary.h"
 

@@ -12,7 +12,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "foon/label_table.h"
+#include "foon/core/label_table.h"
 #include "foon/util/diagnostics.h"
 #include "merger/label_judgement.h"
 #include "merger/labels.h"

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "foon/graph.h"
+#include "foon/core/foon.h"
 
 namespace foon::merge {
 

@@ -6,7 +6,7 @@
 #include <set>
 #include <string_view>
 
-#include "foon/identity.h"
+#include "foon/core/identity.h"
 #include "foon/util/text_util.h"
 
 namespace foon::search {

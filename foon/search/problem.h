@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "foon/graph.h"
-#include "foon/identity.h"
+#include "foon/core/foon.h"
+#include "foon/core/identity.h"
 
 namespace foon::search {
 

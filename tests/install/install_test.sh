@@ -25,7 +25,7 @@ done
 # What the packages hold, and nothing of the build tree.
 for path in bin/foon-annotate bin/foon-merge bin/foon-retrieve share/man/man1/foon-merge.1.gz \
   share/bash-completion/completions/foon-retrieve share/foon/schemas/annotation.schema.json \
-  include/foon/graph.h include/foon/search/search.h lib/libfoon.a lib/cmake/foon/foon-config.cmake \
+  include/foon/core/foon.h include/foon/search/search.h lib/libfoon.a lib/cmake/foon/foon-config.cmake \
   lib/pkgconfig/foon.pc; do
   [ -e "$root/usr/$path" ] || fail "the packages lack /usr/$path"
 done

@@ -1,4 +1,4 @@
-#include "foon/identity.h"
+#include "foon/core/identity.h"
 
 #include <gtest/gtest.h>
 

@@ -1,15 +1,15 @@
 #pragma once
 /// The open-addressing hash tables of a compact FOON (its nodes, motions and objects), and
-/// the checks on its sizes: shared by graph.cc (building) and foon_index.cc (objects).
+/// the checks on its sizes: shared by foon.cc (building) and index.cc (objects).
 
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
 
-#include "foon/column.h"
-#include "foon/label_table.h"
-#include "foon/records.h"
+#include "foon/core/column.h"
+#include "foon/core/label_table.h"
+#include "foon/core/records.h"
 
 namespace foon::detail {
 

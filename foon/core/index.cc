@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cstring>
 
-#include "foon/graph.h"
-#include "foon/hash_tables.h"
+#include "foon/core/detail/hash_tables.h"
+#include "foon/core/foon.h"
 #include "foon/util/text_util.h"
 
 namespace foon {

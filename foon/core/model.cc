@@ -1,4 +1,4 @@
-#include "foon/model.h"
+#include "foon/core/model.h"
 
 namespace foon {
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/model.h"
+#include "foon/core/model.h"
 
 namespace foon {
 

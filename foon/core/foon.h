@@ -23,11 +23,11 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/column.h"
-#include "foon/identity.h"
-#include "foon/label_table.h"
-#include "foon/model.h"
-#include "foon/records.h"
+#include "foon/core/column.h"
+#include "foon/core/identity.h"
+#include "foon/core/label_table.h"
+#include "foon/core/model.h"
+#include "foon/core/records.h"
 
 namespace foon {
 
@@ -222,7 +222,7 @@ class Foon {
   // Where each part was read (when keep_lines_).
   Column<std::uint32_t> motion_lines_, node_lines_, state_line_begin_, state_lines_;
 
-  // Hash tables for interning nodes and motions (see probe() in graph.cc).
+  // Hash tables for interning nodes and motions (see probe() in detail/hash_tables.h).
   Column<std::uint64_t> node_slots_, motion_slots_;
   std::vector<std::uint64_t> node_hashes_;                             // the hash of each node's content
   std::vector<std::pair<std::uint64_t, std::uint32_t>> recent_nodes_;  // by hash: see intern_node

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "foon/column.h"
+#include "foon/core/column.h"
 
 namespace foon {
 

@@ -1,10 +1,10 @@
-#include "foon/graph.h"
+#include "foon/core/foon.h"
 
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
-#include "foon/hash_tables.h"
+#include "foon/core/detail/hash_tables.h"
 #include "foon/util/text_util.h"
 
 namespace foon {

@@ -1,4 +1,4 @@
-#include "foon/label_table.h"
+#include "foon/core/label_table.h"
 
 #include <stdexcept>
 #include <string>

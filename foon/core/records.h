@@ -1,13 +1,13 @@
 #pragma once
 /// The records of a compact FOON: fixed-size, plain structs that refer to labels by id and
-/// to each other by index. They are laid out in flat arrays (graph.h) and, byte for byte,
+/// to each other by index. They are laid out in flat arrays (foon.h) and, byte for byte,
 /// in a pack file (pack.h, docs/pack-format.md): every field has a fixed width, and
 /// padding is spelt out as a field.
 
 #include <cstdint>
 #include <vector>
 
-#include "foon/label_table.h"
+#include "foon/core/label_table.h"
 
 namespace foon {
 
