@@ -27,7 +27,7 @@ endif()
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-# libyaml (Debian's libyaml-dev) reads every YAML input (foon/yaml_tree.h says why not yaml-cpp).
+# libyaml (Debian's libyaml-dev) reads every YAML input (foon/formats/yaml_tree.h says why not yaml-cpp).
 find_path(LIBYAML_INCLUDE_DIR yaml.h REQUIRED)
 find_library(LIBYAML_LIBRARY yaml REQUIRED)
 # xxHash (Debian's libxxhash-dev): a fast hash that is the same on every machine, so that

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "foon/core/foon.h"
+#include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
-#include "foon/vocabulary.h"
 
 namespace foon::annotate {
 

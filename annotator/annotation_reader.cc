@@ -6,9 +6,9 @@
 
 #include "annotator/annotation.h"
 #include "annotator/yaml_values.h"
-#include "foon/label_rule.h"
+#include "foon/formats/label_rule.h"
+#include "foon/formats/yaml_tree.h"
 #include "foon/util/text_util.h"
-#include "foon/yaml_tree.h"
 
 namespace foon::annotate {
 

@@ -4,9 +4,9 @@
 #include <set>
 
 #include "annotator/annotation.h"
-#include "foon/label_check.h"
+#include "foon/formats/label_check.h"
+#include "foon/formats/yaml_writer.h"
 #include "foon/util/text_util.h"
-#include "foon/yaml_writer.h"
 
 namespace foon::annotate {
 

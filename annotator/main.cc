@@ -19,10 +19,10 @@
 #include "annotator/skeleton.h"
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 #include "foon/graphviz.h"
 #include "foon/util/atomic_file.h"
-#include "foon/writers.h"
 
 namespace {
 

@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "foon/formats/writers.h"
 #include "foon/html.h"
 #include "foon/util/text_util.h"
-#include "foon/writers.h"
 
 namespace foon::annotate {
 

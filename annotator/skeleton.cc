@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "foon/label_rule.h"
-#include "foon/yaml_writer.h"
+#include "foon/formats/label_rule.h"
+#include "foon/formats/yaml_writer.h"
 
 namespace foon::annotate {
 

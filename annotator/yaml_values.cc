@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "foon/label_rule.h"
+#include "foon/formats/label_rule.h"
 #include "foon/util/text_util.h"
 
 namespace foon::annotate {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "foon/formats/yaml_tree.h"
 #include "foon/util/diagnostics.h"
-#include "foon/yaml_tree.h"
 
 namespace foon::annotate {
 

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "foon/core/identity.h"
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 #include "synthetic_foon.h"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <iostream>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 #include "foon/util/diagnostics.h"
 
 int main(int argc, char** argv) {

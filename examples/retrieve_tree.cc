@@ -5,8 +5,8 @@
 //   retrieve_tree FOON KITCHEN.json GOALS.json
 //   retrieve_tree tea/foon.txt tea/kitchen.json tea/goals.json
 
-#include <foon/formats.h>
-#include <foon/kitchen.h>
+#include <foon/formats/formats.h>
+#include <foon/formats/kitchen.h>
 #include <foon/search/search.h>
 #include <foon/search/task_tree.h>
 #include <foon/util/diagnostics.h>

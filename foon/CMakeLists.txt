@@ -1,22 +1,22 @@
 add_library(foon STATIC
   util/atomic_file.cc
   util/diagnostics.cc
-  dot_writer.cc
+  formats/dot_writer.cc
   util/file_bytes.cc
   core/index.cc
-  formats.cc
+  formats/formats.cc
   core/foon.cc
   graphviz.cc
   html.cc
-  label_check.cc
+  formats/label_check.cc
   label_meaning.cc
-  label_rule.cc
+  formats/label_rule.cc
   core/label_table.cc
   core/identity.cc
-  json_locator.cc
-  json_reader.cc
-  json_writer.cc
-  kitchen.cc
+  formats/json_locator.cc
+  formats/json_reader.cc
+  formats/json_writer.cc
+  formats/kitchen.cc
   core/model.cc
   pack_reader.cc
   pack_writer.cc
@@ -27,13 +27,13 @@ add_library(foon STATIC
   search/pddl.cc
   search/search.cc
   search/task_tree.cc
-  text_reader.cc
+  formats/text_reader.cc
   util/text_util.cc
-  text_writer.cc
-  vocabulary.cc
+  formats/text_writer.cc
+  formats/vocabulary.cc
   wordnet.cc
-  yaml_writer.cc
-  yaml_tree.cc
+  formats/yaml_writer.cc
+  formats/yaml_tree.cc
 )
 target_include_directories(foon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>
   PRIVATE ${LIBYAML_INCLUDE_DIR} ${WORDNET_INCLUDE_DIR})

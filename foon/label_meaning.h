@@ -26,7 +26,7 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/vocabulary.h"
+#include "foon/formats/vocabulary.h"
 #include "foon/wordnet.h"
 
 namespace foon {

@@ -16,9 +16,9 @@
 #include <string>
 #include <string_view>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 #include "foon/util/file_bytes.h"
-#include "foon/writers.h"
 
 namespace foon {
 

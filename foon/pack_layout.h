@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 #include "foon/util/file_bytes.h"
-#include "foon/writers.h"
 
 namespace foon::pack_layout {
 

@@ -5,8 +5,8 @@
 #include <map>
 #include <optional>
 
-#include "foon/label_check.h"
-#include "foon/label_rule.h"
+#include "foon/formats/label_check.h"
+#include "foon/formats/label_rule.h"
 #include "foon/pack.h"
 #include "foon/pack_layout.h"
 #include "foon/util/text_util.h"

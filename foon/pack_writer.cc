@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <cstring>
 
-#include "foon/label_check.h"
+#include "foon/formats/label_check.h"
 #include "foon/pack.h"
 #include "foon/pack_layout.h"
 

@@ -7,7 +7,7 @@
 
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
-#include "foon/writers.h"
+#include "foon/formats/writers.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "foon/formats.h"
-#include "foon/writers.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
-#include "foon/vocabulary.h"
 #include "merger/labels.h"
 
 namespace foon::merge {

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "foon/formats/vocabulary.h"
 #include "foon/util/text_util.h"
-#include "foon/vocabulary.h"
 
 namespace foon::merge {
 

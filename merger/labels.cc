@@ -4,9 +4,9 @@
 #include <iterator>
 #include <set>
 
-#include "foon/label_rule.h"
+#include "foon/formats/label_rule.h"
+#include "foon/formats/yaml_tree.h"
 #include "foon/util/text_util.h"
-#include "foon/yaml_tree.h"
 
 namespace foon::merge {
 

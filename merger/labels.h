@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "foon/core/model.h"
+#include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
-#include "foon/vocabulary.h"
 
 namespace foon::merge {
 

@@ -11,10 +11,10 @@
 
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
+#include "foon/formats/writers.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/diagnostics.h"
 #include "foon/wordnet.h"
-#include "foon/writers.h"
 #include "merger/merge.h"
 #include "merger/suggestions.h"
 #include "merger/vocabulary_schema.h"

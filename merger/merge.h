@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
-#include "foon/vocabulary.h"
 #include "merger/labels.h"
 #include "merger/likely_duplicates.h"
 

@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 
 namespace foon::merge {
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "foon/yaml_writer.h"
+#include "foon/formats/yaml_writer.h"
 
 namespace foon::merge {
 

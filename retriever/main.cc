@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "cli/run_tool.h"
-#include "foon/formats.h"
-#include "foon/kitchen.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/kitchen.h"
 #include "foon/search/pddl.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/text_util.h"

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "foon/writers.h"
 
 namespace foon::retrieve {
 

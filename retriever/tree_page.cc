@@ -3,10 +3,10 @@
 #include <set>
 #include <sstream>
 
+#include "foon/formats/writers.h"
 #include "foon/graphviz.h"
 #include "foon/html.h"
 #include "foon/util/text_util.h"
-#include "foon/writers.h"
 
 namespace foon::retrieve {
 

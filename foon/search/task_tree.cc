@@ -4,7 +4,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "foon/writers.h"
+#include "foon/formats/writers.h"
 
 namespace foon::search {
 

@@ -4,9 +4,9 @@
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
 #include "dataset_support.h"
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "foon/writers.h"
 
 namespace foon::annotate {
 namespace {

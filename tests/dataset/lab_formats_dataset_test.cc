@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "dataset_support.h"
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/vocabulary.h"
+#include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "foon/vocabulary.h"
-#include "foon/writers.h"
 #include "merger/merge.h"
 
 namespace foon {

@@ -4,8 +4,8 @@
 #include <set>
 
 #include "dataset_support.h"
-#include "foon/formats.h"
-#include "foon/writers.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 #include "merger/merge.h"
 
 namespace foon::merge {

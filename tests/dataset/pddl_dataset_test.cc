@@ -3,8 +3,8 @@
 
 #include "../unit/pddl_support.h"
 #include "dataset_support.h"
-#include "foon/formats.h"
-#include "foon/kitchen.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/kitchen.h"
 #include "foon/search/pddl.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"

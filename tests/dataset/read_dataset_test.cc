@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "dataset_support.h"
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 #include "foon/pack.h"
-#include "foon/writers.h"
 
 namespace foon {
 namespace {

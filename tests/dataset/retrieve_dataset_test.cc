@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "dataset_support.h"
-#include "foon/formats.h"
-#include "foon/kitchen.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/kitchen.h"
 #include "foon/pack.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"

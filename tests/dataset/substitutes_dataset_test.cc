@@ -4,8 +4,8 @@
 #include <algorithm>
 
 #include "dataset_support.h"
-#include "foon/formats.h"
-#include "foon/kitchen.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/kitchen.h"
 #include "foon/wordnet.h"
 #include "retriever/report.h"
 #include "retriever/substitutes.h"

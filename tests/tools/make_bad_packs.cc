@@ -9,7 +9,7 @@
 #include <iostream>
 #include <string>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 #include "foon/pack.h"
 
 namespace {

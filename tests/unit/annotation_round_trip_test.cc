@@ -11,7 +11,7 @@
 
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
-#include "foon/writers.h"
+#include "foon/formats/writers.h"
 #include "test_support.h"
 
 namespace foon::annotate {

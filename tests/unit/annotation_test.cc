@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "annotator/importer.h"
-#include "foon/writers.h"
-#include "foon/yaml_writer.h"
+#include "foon/formats/writers.h"
+#include "foon/formats/yaml_writer.h"
 #include "test_support.h"
 
 namespace foon::annotate {

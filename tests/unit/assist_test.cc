@@ -8,7 +8,7 @@
 #include <functional>
 #include <limits>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "generated_foon.h"

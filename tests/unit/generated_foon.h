@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 
 namespace foon::search {
 

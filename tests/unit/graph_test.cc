@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 
 namespace foon {
 namespace {

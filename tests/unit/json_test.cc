@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "foon/formats.h"
-#include "foon/json_locator.h"
-#include "foon/writers.h"
+#include "foon/formats/detail/json_locator.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 #include "test_support.h"
 
 namespace foon {

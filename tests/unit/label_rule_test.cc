@@ -1,6 +1,6 @@
-// The label rule (foon/label_rule.h) in every reader: each character of the rule, written
+// The label rule (foon/formats/label_rule.h) in every reader: each character of the rule, written
 // as each format writes it, is refused with its code point, line and column.
-#include "foon/label_rule.h"
+#include "foon/formats/label_rule.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "annotator/annotation.h"
-#include "foon/formats.h"
-#include "foon/kitchen.h"
-#include "foon/label_check.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/kitchen.h"
+#include "foon/formats/label_check.h"
+#include "foon/formats/vocabulary.h"
+#include "foon/formats/writers.h"
 #include "foon/pack.h"
 #include "foon/util/file_bytes.h"
-#include "foon/vocabulary.h"
-#include "foon/writers.h"
 #include "merger/labels.h"
 #include "test_support.h"
 

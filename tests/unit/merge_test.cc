@@ -6,8 +6,8 @@
 #include <fstream>
 #include <set>
 
+#include "foon/formats/writers.h"
 #include "foon/pack.h"
-#include "foon/writers.h"
 
 namespace foon::merge {
 namespace {

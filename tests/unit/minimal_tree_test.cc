@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "generated_foon.h"

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 #include "foon/search/search.h"
-#include "foon/writers.h"
 
 namespace foon {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <map>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "pddl_support.h"

@@ -5,8 +5,8 @@
 #include <random>
 
 #include "annotator/annotation.h"
-#include "foon/formats.h"
-#include "foon/kitchen.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/kitchen.h"
 
 namespace foon {
 namespace {

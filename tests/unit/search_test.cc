@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 #include "foon/search/task_tree.h"
 
 namespace foon::search {

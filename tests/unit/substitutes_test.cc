@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 #include "foon/wordnet.h"
 
 namespace foon::retrieve {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 
 namespace foon::testing {
 

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "foon/formats.h"
-#include "foon/label_rule.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/label_rule.h"
+#include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "foon/writers.h"
 #include "test_support.h"
 
 namespace foon {

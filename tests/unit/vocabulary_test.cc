@@ -1,4 +1,4 @@
-#include "foon/vocabulary.h"
+#include "foon/formats/vocabulary.h"
 
 #include <gtest/gtest.h>
 

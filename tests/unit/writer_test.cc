@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "foon/formats.h"
-#include "foon/writers.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
 
 namespace foon {
 namespace {

@@ -1,4 +1,4 @@
-#include "foon/label_rule.h"
+#include "foon/formats/label_rule.h"
 
 #include <algorithm>
 #include <array>

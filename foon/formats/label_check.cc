@@ -1,6 +1,6 @@
-#include "foon/label_check.h"
+#include "foon/formats/label_check.h"
 
-#include "foon/label_rule.h"
+#include "foon/formats/label_rule.h"
 #include "foon/util/diagnostics.h"
 #include "foon/util/text_util.h"
 

@@ -1,10 +1,10 @@
 #include <nlohmann/json.hpp>
 
 #include "foon/core/identity.h"
-#include "foon/label_check.h"
+#include "foon/formats/label_check.h"
+#include "foon/formats/vocabulary.h"
+#include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "foon/vocabulary.h"
-#include "foon/writers.h"
 
 namespace foon {
 

@@ -3,9 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "foon/formats.h"
-#include "foon/json_locator.h"
-#include "foon/label_rule.h"
+#include "foon/formats/detail/json_locator.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/label_rule.h"
 #include "foon/util/text_util.h"
 
 namespace foon {

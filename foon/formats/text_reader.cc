@@ -4,9 +4,9 @@
 #include <cctype>
 #include <cstdlib>
 
-#include "foon/formats.h"
-#include "foon/label_rule.h"
-#include "foon/text_fields.h"
+#include "foon/formats/detail/text_fields.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/label_rule.h"
 #include "foon/util/text_util.h"
 
 namespace foon {

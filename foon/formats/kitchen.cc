@@ -1,4 +1,4 @@
-#include "foon/kitchen.h"
+#include "foon/formats/kitchen.h"
 
 #include <fstream>
 #include <map>
@@ -6,10 +6,10 @@
 #include <optional>
 #include <sstream>
 
-#include "foon/json_locator.h"
-#include "foon/label_rule.h"
+#include "foon/formats/detail/json_locator.h"
+#include "foon/formats/label_rule.h"
+#include "foon/formats/yaml_tree.h"
 #include "foon/util/text_util.h"
-#include "foon/yaml_tree.h"
 
 namespace foon {
 

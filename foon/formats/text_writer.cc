@@ -1,10 +1,10 @@
 // The FOON text writer: every dialect, from the compact arrays (nothing is expanded).
 
 #include "foon/core/identity.h"
-#include "foon/label_check.h"
+#include "foon/formats/label_check.h"
+#include "foon/formats/writers.h"
 #include "foon/pack.h"
 #include "foon/util/text_util.h"
-#include "foon/writers.h"
 
 namespace foon {
 

@@ -1,8 +1,8 @@
 #include <sstream>
 
-#include "foon/label_check.h"
+#include "foon/formats/label_check.h"
+#include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "foon/writers.h"
 
 namespace foon {
 

@@ -1,4 +1,4 @@
-#include "foon/json_locator.h"
+#include "foon/formats/detail/json_locator.h"
 
 #include <algorithm>
 

@@ -1,9 +1,9 @@
-#include "foon/vocabulary.h"
+#include "foon/formats/vocabulary.h"
 
 #include <fstream>
 #include <sstream>
 
-#include "foon/label_rule.h"
+#include "foon/formats/label_rule.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/text_util.h"
 

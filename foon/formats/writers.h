@@ -5,8 +5,8 @@
 #include <string>
 #include <string_view>
 
-#include "foon/formats.h"
-#include "foon/vocabulary.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/vocabulary.h"
 
 namespace foon {
 

@@ -1,4 +1,4 @@
-#include "foon/formats.h"
+#include "foon/formats/formats.h"
 
 #include "foon/pack.h"
 #include "foon/util/file_bytes.h"

@@ -1,11 +1,11 @@
-#include "foon/yaml_writer.h"
+#include "foon/formats/yaml_writer.h"
 
 #include <yaml.h>
 
 #include <set>
 #include <stdexcept>
 
-#include "foon/label_rule.h"
+#include "foon/formats/label_rule.h"
 #include "foon/util/text_util.h"
 
 namespace foon {

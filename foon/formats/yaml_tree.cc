@@ -1,4 +1,4 @@
-#include "foon/yaml_tree.h"
+#include "foon/formats/yaml_tree.h"
 
 #include <yaml.h>
 
@@ -6,8 +6,8 @@
 #include <map>
 #include <optional>
 
-#include "foon/json_locator.h"
-#include "foon/label_rule.h"
+#include "foon/formats/detail/json_locator.h"
+#include "foon/formats/label_rule.h"
 #include "foon/util/text_util.h"
 
 namespace foon {
