@@ -18,8 +18,8 @@ add_library(foon STATIC
   formats/json_writer.cc
   formats/kitchen.cc
   core/model.cc
-  pack_reader.cc
-  pack_writer.cc
+  formats/pack/pack_reader.cc
+  formats/pack/pack_writer.cc
   util/progress.cc
   search/problem.cc
   search/hitting_set.cc

@@ -1,6 +1,6 @@
 #include "foon/formats/formats.h"
 
-#include "foon/pack.h"
+#include "foon/formats/pack/pack.h"
 #include "foon/util/file_bytes.h"
 #include "foon/util/text_util.h"
 

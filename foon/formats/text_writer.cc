@@ -2,8 +2,8 @@
 
 #include "foon/core/identity.h"
 #include "foon/formats/label_check.h"
+#include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
-#include "foon/pack.h"
 #include "foon/util/text_util.h"
 
 namespace foon {

@@ -5,8 +5,8 @@
 
 #include "dataset_support.h"
 #include "foon/formats/formats.h"
+#include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
-#include "foon/pack.h"
 
 namespace foon {
 namespace {

@@ -7,7 +7,7 @@
 #include "dataset_support.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
-#include "foon/pack.h"
+#include "foon/formats/pack/pack.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "retriever/report.h"

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "foon/formats/formats.h"
-#include "foon/pack.h"
+#include "foon/formats/pack/pack.h"
 
 namespace {
 

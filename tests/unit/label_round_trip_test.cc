@@ -11,8 +11,8 @@
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
 #include "foon/formats/formats.h"
+#include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
-#include "foon/pack.h"
 #include "foon/util/file_bytes.h"
 
 namespace foon {

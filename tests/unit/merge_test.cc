@@ -6,8 +6,8 @@
 #include <fstream>
 #include <set>
 
+#include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
-#include "foon/pack.h"
 
 namespace foon::merge {
 namespace {

@@ -1,4 +1,4 @@
-#include "foon/pack.h"
+#include "foon/formats/pack/pack.h"
 
 #include <gtest/gtest.h>
 

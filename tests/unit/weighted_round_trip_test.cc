@@ -5,8 +5,8 @@
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
 #include "foon/formats/formats.h"
+#include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
-#include "foon/pack.h"
 #include "foon/search/problem.h"
 #include "foon/util/file_bytes.h"
 

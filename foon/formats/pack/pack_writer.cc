@@ -4,8 +4,8 @@
 #include <cstring>
 
 #include "foon/formats/label_check.h"
-#include "foon/pack.h"
-#include "foon/pack_layout.h"
+#include "foon/formats/pack/detail/pack_layout.h"
+#include "foon/formats/pack/pack.h"
 
 namespace foon {
 

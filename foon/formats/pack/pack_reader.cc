@@ -7,8 +7,8 @@
 
 #include "foon/formats/label_check.h"
 #include "foon/formats/label_rule.h"
-#include "foon/pack.h"
-#include "foon/pack_layout.h"
+#include "foon/formats/pack/detail/pack_layout.h"
+#include "foon/formats/pack/pack.h"
 #include "foon/util/text_util.h"
 
 namespace foon {
