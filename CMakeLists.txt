@@ -35,7 +35,7 @@ find_library(LIBYAML_LIBRARY yaml REQUIRED)
 find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 find_library(XXHASH_LIBRARY xxhash REQUIRED)
 # WordNet's C library (Debian's wordnet-dev), linked in: the meaning of labels, for the
-# merger's suggestions and the retriever's substitutes (foon/wordnet.h). Its database
+# merger's suggestions and the retriever's substitutes (foon/meaning/wordnet.h). Its database
 # (wordnet-base) is read at run time and may be missing.
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 find_library(WORDNET_LIBRARY wordnet REQUIRED)

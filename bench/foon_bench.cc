@@ -15,9 +15,9 @@
 #include "foon/formats/kitchen.h"
 #include "foon/formats/writers.h"
 #include "foon/graphviz.h"
+#include "foon/meaning/wordnet.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "foon/wordnet.h"
 #include "merger/merge.h"
 #include "synthetic_foon.h"
 

@@ -9,7 +9,7 @@ add_library(foon STATIC
   graphviz.cc
   html.cc
   formats/label_check.cc
-  label_meaning.cc
+  meaning/label_meaning.cc
   formats/label_rule.cc
   core/label_table.cc
   core/identity.cc
@@ -31,7 +31,7 @@ add_library(foon STATIC
   util/text_util.cc
   formats/text_writer.cc
   formats/vocabulary.cc
-  wordnet.cc
+  meaning/wordnet.cc
   formats/yaml_writer.cc
   formats/yaml_tree.cc
 )

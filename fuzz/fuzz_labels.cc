@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "foon/label_meaning.h"
+#include "foon/meaning/label_meaning.h"
 #include "merger/label_judgement.h"
 #include "retriever/substitutes.h"
 

@@ -4,9 +4,9 @@
 #include <cctype>
 #include <iterator>
 
-#include "foon/label_meaning.h"
+#include "foon/meaning/label_meaning.h"
+#include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
-#include "foon/wordnet.h"
 
 namespace foon::merge {
 

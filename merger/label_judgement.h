@@ -2,7 +2,7 @@
 /// Whether two labels of one kind are probably one label written two ways, and why: the
 /// judgement behind the merger's warnings and its suggested reconciliation file.
 ///
-/// With WordNet (foon/label_meaning.h says which senses count):
+/// With WordNet (foon/meaning/label_meaning.h says which senses count):
 /// - spacing: the same letters once blanks and hyphens are left out ("table spoon");
 /// - inflection: a base form in common and the same inflection ("ribs" and "rib",
 ///   "sauted" and "sauteed"; not "boiling" and "boiled"); a bare state and a past

@@ -5,7 +5,7 @@
 #include <iterator>
 #include <optional>
 
-#include "foon/label_meaning.h"
+#include "foon/meaning/label_meaning.h"
 #include "foon/util/text_util.h"
 #include "merger/label_judgement.h"
 

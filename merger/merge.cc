@@ -4,8 +4,8 @@
 #include <optional>
 #include <unordered_set>
 
+#include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
-#include "foon/wordnet.h"
 #include "merger/id_check.h"
 #include "merger/label_uses.h"
 #include "merger/likely_duplicates.h"

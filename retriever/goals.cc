@@ -5,7 +5,7 @@
 #include <set>
 #include <unordered_set>
 
-#include "foon/label_meaning.h"
+#include "foon/meaning/label_meaning.h"
 #include "foon/util/text_util.h"
 
 namespace foon::retrieve {

@@ -28,7 +28,7 @@ struct ResolvedGoal {
 };
 
 /// The goal's object node. A label not in the FOON is looked up by meaning first (a
-/// WordNet base form or synonym, foon/label_meaning.h: "omelet" finds "omelette"), and only
+/// WordNet base form or synonym, foon/meaning/label_meaning.h: "omelet" finds "omelette"), and only
 /// then reported with the nearest labels.
 ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request);
 /// Resolves every goal and names each (see ResolvedGoal::name).

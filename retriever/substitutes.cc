@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <tuple>
 
-#include "foon/label_meaning.h"
+#include "foon/meaning/label_meaning.h"
 #include "foon/search/task_tree.h"
 
 namespace foon::retrieve {

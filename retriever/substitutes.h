@@ -3,7 +3,7 @@
 /// it has, as a cook would (foon-retrieve --substitute).
 ///
 /// A label may stand for a needed one when the kitchen lacks the needed label (no kitchen
-/// object has it) and it is, in a sense that fits a kitchen (foon/label_meaning.h):
+/// object has it) and it is, in a sense that fits a kitchen (foon/meaning/label_meaning.h):
 ///   - a synonym ("skillet" for "frying pan"), by the merger's rule;
 ///   - the immediate hypernym of its kitchen sense ("vegetable oil" for "olive oil");
 ///   - a sibling: another kind under that hypernym ("sesame oil" for "olive oil").

@@ -6,8 +6,8 @@
 #include <set>
 
 #include "dataset_support.h"
+#include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
-#include "foon/wordnet.h"
 #include "merger/merge.h"
 #include "merger/suggestions.h"
 

@@ -6,7 +6,7 @@
 #include "dataset_support.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
-#include "foon/wordnet.h"
+#include "foon/meaning/wordnet.h"
 #include "retriever/report.h"
 #include "retriever/substitutes.h"
 

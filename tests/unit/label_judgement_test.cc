@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "foon/label_meaning.h"
-#include "foon/wordnet.h"
+#include "foon/meaning/label_meaning.h"
+#include "foon/meaning/wordnet.h"
 
 namespace foon::merge {
 namespace {

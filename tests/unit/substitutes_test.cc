@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "foon/formats/formats.h"
-#include "foon/wordnet.h"
+#include "foon/meaning/wordnet.h"
 
 namespace foon::retrieve {
 namespace {

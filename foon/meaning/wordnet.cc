@@ -1,4 +1,4 @@
-#include "foon/wordnet.h"
+#include "foon/meaning/wordnet.h"
 
 #include <wn.h>
 

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "foon/formats/vocabulary.h"
-#include "foon/wordnet.h"
+#include "foon/meaning/wordnet.h"
 
 namespace foon {
 

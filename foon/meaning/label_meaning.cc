@@ -1,4 +1,4 @@
-#include "foon/label_meaning.h"
+#include "foon/meaning/label_meaning.h"
 
 #include <algorithm>
 #include <array>
