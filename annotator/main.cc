@@ -21,8 +21,8 @@
 #include "cli/run_tool.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
-#include "foon/graphviz.h"
 #include "foon/util/atomic_file.h"
+#include "present/graphviz.h"
 
 namespace {
 

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "foon/formats/writers.h"
-#include "foon/html.h"
 #include "foon/util/text_util.h"
+#include "present/html.h"
 
 namespace foon::annotate {
 

@@ -17,7 +17,7 @@
 
 namespace foon::annotate {
 
-/// Lays out DOT text as SVG (foon/graphviz.h's draw_svg; a test may pass another).
+/// Lays out DOT text as SVG (present/graphviz.h's draw_svg; a test may pass another).
 using DrawSvg = std::function<std::string(const std::string& dot)>;
 
 /// The page. annotation: none when the file has errors (the page then lists them alone).

@@ -14,11 +14,11 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/formats/writers.h"
-#include "foon/graphviz.h"
 #include "foon/meaning/wordnet.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "merger/merge.h"
+#include "present/graphviz.h"
 #include "synthetic_foon.h"
 
 namespace {

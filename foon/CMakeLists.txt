@@ -6,8 +6,6 @@ add_library(foon STATIC
   core/index.cc
   formats/formats.cc
   core/foon.cc
-  graphviz.cc
-  html.cc
   formats/label_check.cc
   meaning/label_meaning.cc
   formats/label_rule.cc

@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "foon/formats/writers.h"
-#include "foon/graphviz.h"
-#include "foon/html.h"
 #include "foon/util/text_util.h"
+#include "present/graphviz.h"
+#include "present/html.h"
 
 namespace foon::retrieve {
 

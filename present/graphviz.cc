@@ -1,4 +1,4 @@
-#include "foon/graphviz.h"
+#include "present/graphviz.h"
 
 #include <spawn.h>
 #include <sys/wait.h>

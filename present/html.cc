@@ -1,4 +1,4 @@
-#include "foon/html.h"
+#include "present/html.h"
 
 #include <cmath>
 #include <cstdio>
