@@ -30,8 +30,11 @@ foreach(tool ${FOON_TOOLS})
   install(FILES ${completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions COMPONENT tools)
 endforeach()
 
-install(TARGETS foon EXPORT foon-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
-install(DIRECTORY foon/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foon COMPONENT dev FILES_MATCHING PATTERN "*.h")
+# The library's layers (foon/CMakeLists.txt) and their public headers: a detail/ folder
+# holds what is not part of the interface, and is left out.
+install(TARGETS ${FOON_LIBRARIES} EXPORT foon-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY foon/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foon COMPONENT dev FILES_MATCHING PATTERN "*.h"
+  PATTERN detail EXCLUDE)
 set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/foon)
 install(EXPORT foon-targets NAMESPACE foon:: DESTINATION ${config_dir} COMPONENT dev)
 configure_package_config_file(cmake/foon-config.cmake.in ${PROJECT_BINARY_DIR}/foon-config.cmake

@@ -1,43 +1,80 @@
-add_library(foon STATIC
+# The FOON library, in layers, each a static library that declares what it needs; a layer
+# uses only the ones below it:
+#
+#   search    task-tree retrieval (foon/search/)
+#   meaning   what labels mean: WordNet (foon/meaning/), the one layer that links it
+#   formats   reading and writing every format, the pack file in pack/ (foon/formats/)
+#   core      the compact FOON: labels, records, the store, its index and its network
+#   util      diagnostics, whole-file bytes, atomic outputs, progress, text helpers
+#
+# `foon` (foon::foon when installed) is all of them. Headers under a detail/ folder are not
+# part of the interface and are not installed. The libraries behind a layer are this
+# build's (static, for the tools) while building and, once installed, the system's by name
+# (-lyaml ...), found wherever the user's linker looks.
+
+add_library(foon_util STATIC
   util/atomic_file.cc
   util/diagnostics.cc
-  formats/dot_writer.cc
   util/file_bytes.cc
-  core/index.cc
-  formats/formats.cc
+  util/progress.cc
+  util/text_util.cc
+)
+target_include_directories(foon_util PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+target_link_libraries(foon_util PUBLIC Threads::Threads)
+
+add_library(foon_core STATIC
   core/foon.cc
-  formats/label_check.cc
-  meaning/label_meaning.cc
-  formats/label_rule.cc
-  core/label_table.cc
   core/identity.cc
+  core/index.cc
+  core/label_table.cc
+  core/model.cc
+)
+target_include_directories(foon_core PRIVATE ${XXHASH_INCLUDE_DIR})
+target_link_libraries(foon_core PUBLIC foon_util Boost::headers
+  PRIVATE $<BUILD_INTERFACE:${XXHASH_LIBRARY}> $<INSTALL_INTERFACE:xxhash>)
+
+add_library(foon_formats STATIC
+  formats/dot_writer.cc
+  formats/formats.cc
   formats/json_locator.cc
   formats/json_reader.cc
   formats/json_writer.cc
   formats/kitchen.cc
-  core/model.cc
+  formats/label_check.cc
+  formats/label_rule.cc
+  formats/text_reader.cc
+  formats/text_writer.cc
+  formats/vocabulary.cc
+  formats/yaml_tree.cc
+  formats/yaml_writer.cc
   formats/pack/pack_reader.cc
   formats/pack/pack_writer.cc
-  util/progress.cc
-  search/problem.cc
+)
+target_include_directories(foon_formats PRIVATE ${LIBYAML_INCLUDE_DIR} ${XXHASH_INCLUDE_DIR})
+target_link_libraries(foon_formats PUBLIC foon_core
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+    $<BUILD_INTERFACE:${LIBYAML_LIBRARY}> $<BUILD_INTERFACE:${XXHASH_LIBRARY}>
+    $<INSTALL_INTERFACE:yaml> $<INSTALL_INTERFACE:xxhash>)
+
+add_library(foon_meaning STATIC
+  meaning/label_meaning.cc
+  meaning/wordnet.cc
+)
+target_include_directories(foon_meaning PRIVATE ${WORDNET_INCLUDE_DIR})
+target_link_libraries(foon_meaning PUBLIC foon_formats
+  PRIVATE $<BUILD_INTERFACE:${WORDNET_LIBRARY}> $<INSTALL_INTERFACE:wordnet>)
+
+add_library(foon_search STATIC
   search/hitting_set.cc
   search/minimal_tree.cc
   search/pddl.cc
+  search/problem.cc
   search/search.cc
   search/task_tree.cc
-  formats/text_reader.cc
-  util/text_util.cc
-  formats/text_writer.cc
-  formats/vocabulary.cc
-  meaning/wordnet.cc
-  formats/yaml_writer.cc
-  formats/yaml_tree.cc
 )
-target_include_directories(foon PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>
-  PRIVATE ${LIBYAML_INCLUDE_DIR} ${WORDNET_INCLUDE_DIR})
-# The libraries behind libfoon.a: those of this build (static, for the tools), and in an
-# installed libfoon the system's by name (-lyaml ...), found wherever the user's linker looks.
-target_link_libraries(foon PUBLIC Boost::headers Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-    $<BUILD_INTERFACE:${LIBYAML_LIBRARY}> $<BUILD_INTERFACE:${XXHASH_LIBRARY}> $<BUILD_INTERFACE:${WORDNET_LIBRARY}>
-    $<INSTALL_INTERFACE:yaml> $<INSTALL_INTERFACE:xxhash> $<INSTALL_INTERFACE:wordnet>)
+target_link_libraries(foon_search PUBLIC foon_formats)
+
+add_library(foon INTERFACE)
+target_link_libraries(foon INTERFACE foon_search foon_meaning)
+
+set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon PARENT_SCOPE)

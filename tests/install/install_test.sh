@@ -25,10 +25,12 @@ done
 # What the packages hold, and nothing of the build tree.
 for path in bin/foon-annotate bin/foon-merge bin/foon-retrieve share/man/man1/foon-merge.1.gz \
   share/bash-completion/completions/foon-retrieve share/foon/schemas/annotation.schema.json \
-  include/foon/core/foon.h include/foon/search/search.h lib/libfoon.a lib/cmake/foon/foon-config.cmake \
+  include/foon/core/foon.h include/foon/search/search.h lib/libfoon_core.a lib/libfoon_search.a lib/cmake/foon/foon-config.cmake \
   lib/pkgconfig/foon.pc; do
   [ -e "$root/usr/$path" ] || fail "the packages lack /usr/$path"
 done
+detail=$(find "$root/usr/include/foon" -name detail -o -name '*layout*' -o -name 'hash_tables.h')
+[ -z "$detail" ] || fail "the packages install detail headers: $detail"
 if grep -rqF "$build" "$root/usr/lib/cmake" "$root/usr/lib/pkgconfig"; then fail "an installed file names the build tree"; fi
 
 check_prefix() {  # PREFIX: the tools, the man page and the example, installed there
