@@ -62,6 +62,7 @@ add_executable(make_bad_packs tests/tools/make_bad_packs.cc)
 target_link_libraries(make_bad_packs PRIVATE foon)
 target_link_options(make_bad_packs PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 
+add_subdirectory(tests/support)
 add_subdirectory(fuzz)
 include(cmake/install.cmake)
 

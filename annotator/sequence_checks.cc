@@ -4,6 +4,7 @@
 #include <set>
 
 #include "annotator/annotation.h"
+#include "foon/core/identity.h"
 #include "foon/util/text_util.h"
 
 namespace foon::annotate {
@@ -23,10 +24,10 @@ std::string states_text(const ObjectNode& object) {
   return "(" + join(parts, ", ") + ")";
 }
 
-bool same_objects(const std::vector<AnnotatedObject>& a, const std::vector<AnnotatedObject>& b) {
-  std::set<std::string> left, right;
-  for (const auto& object : a) left.insert(object_key(object.node, ObjectModel::level3));
-  for (const auto& object : b) right.insert(object_key(object.node, ObjectModel::level3));
+bool same_objects(const std::vector<AnnotatedObject>& a, const std::vector<AnnotatedObject>& b, ObjectKeys& keys) {
+  std::set<std::vector<std::uint32_t>> left, right;
+  for (const auto& object : a) left.insert(keys.key(object.node));
+  for (const auto& object : b) right.insert(keys.key(object.node));
   return left == right;
 }
 
@@ -36,6 +37,7 @@ std::vector<Diagnostic> check_sequence(const Annotation& annotation, const std::
   std::vector<Diagnostic> warnings;
   const AnnotatedUnit* previous_timed = nullptr;
   std::map<std::string, const AnnotatedObject*> last_made;  // by label: the latest output
+  ObjectKeys keys(ObjectModel::level3);
   for (const auto& unit : annotation.units) {
     if (!unit.start.assumed()) {
       if (previous_timed && unit.start.seconds < previous_timed->start.seconds) {
@@ -49,15 +51,14 @@ std::vector<Diagnostic> check_sequence(const Annotation& annotation, const std::
       const auto made = last_made.find(input.node.label);
       if (made == last_made.end()) continue;
       const ObjectNode& before = made->second->node;
-      if (object_key(before, ObjectModel::level3) != object_key(input.node, ObjectModel::level3) &&
-          !before.states.empty()) {
+      if (keys.key(before) != keys.key(input.node) && !before.states.empty()) {
         warnings.push_back({file, input.line, input.column, Severity::warning,
                             "'" + input.node.label + "' comes in as " + states_text(input.node) +
                                 " but the unit on line " + std::to_string(made->second->line) + " left it " +
                                 states_text(before)});
       }
     }
-    if (same_objects(unit.inputs, unit.outputs)) {
+    if (same_objects(unit.inputs, unit.outputs, keys)) {
       warnings.push_back(
           {file, unit.line, unit.column, Severity::warning, "this unit changes nothing: its outputs equal its inputs"});
     }

@@ -61,6 +61,7 @@ Foon to_subgraph(const Annotation& annotation) {
     for (const auto& note : annotated.notes) unit.comments_before.push_back("# " + note);
     foon.add_unit(unit);
   }
+  foon.build_index();
   return foon;
 }
 

@@ -206,6 +206,7 @@ void retrieve_synthetic(benchmark::State& state, foon::search::Method method) {
       foon.add_unit(std::move(unit));
     }
   }
+  foon.build_index();
   std::vector<foon::AssignmentObject> kitchen;
   for (std::size_t i = 0; i < foon.object_count(); ++i) {
     if (foon.producers(i).empty()) kitchen.push_back(foon::to_assignment_object(foon.object(i)));

@@ -37,15 +37,15 @@ int main(int argc, char** argv) {
   const std::size_t units = std::stoul(argv[1]);
   const std::filesystem::path folder = argv[2];
   std::filesystem::create_directories(folder);
-  const auto key = [](const foon::ObjectNode& object) {
-    return foon::object_key(object, foon::ObjectModel::assignment);
-  };
-  std::map<std::string, foon::ObjectNode> start;  // the last video's starting inputs
+  foon::ObjectKeys keys(foon::ObjectModel::assignment);
+  const auto key = [&](const foon::ObjectNode& object) { return keys.key(object); };
+  using Key = std::vector<std::uint32_t>;
+  std::map<Key, foon::ObjectNode> start;  // the last video's starting inputs
   foon::ObjectNode goal;
   for (const auto& video : foon::bench::synthetic_videos(units)) {
     std::ofstream(folder / video.name, std::ios::binary) << video.text;
     const auto read = foon::read_text(video.text, video.name, foon::ObjectModel::assignment);
-    std::map<std::string, std::size_t> depth_here;  // objects made in this video: steps to make them
+    std::map<Key, std::size_t> depth_here;  // objects made in this video: steps to make them
     std::size_t deepest = 0;
     start.clear();
     for (const auto& unit : read.foon.all_units()) {

@@ -9,6 +9,7 @@
 
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
+#include "tests/support/string_keys.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -23,8 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < first.foon.unit_count(); ++i) {
     const auto& a = first.foon.unit(i);
     const auto& b = second.foon.unit(i);
-    if (foon::unit_key(a, model) != foon::unit_key(b, model) || a.motion.time_fields != b.motion.time_fields ||
-        a.motion.composite != b.motion.composite) {
+    if (foon::reference::unit_key(a, model) != foon::reference::unit_key(b, model) ||
+        a.motion.time_fields != b.motion.time_fields || a.motion.composite != b.motion.composite) {
       std::abort();
     }
   }

@@ -80,6 +80,7 @@ class Merger {
     result_.header_comments = header_.release();
     result_.trailing_comments = trailing_.release();
     result_.shrink();
+    result_.build_index();
     stats_.units_written = result_.unit_count();
     stats_.labels_reconciled = changes_.occurrences();
     // This merge's removals and changes, added to those of the merges before it.
@@ -232,7 +233,7 @@ class Merger {
       draft_.sources.push_back({raw(source.file), raw(source.video), source.line});
     }
 
-    unit_key(draft_, key_);
+    result_.unit_key(draft_, key_);  // identity.h's rule, on the merged FOON's objects
     const std::uint64_t hash = stable_hash(key_.data(), key_.size() * sizeof(std::uint32_t));
     if (const auto kept = find_kept(hash)) {
       ++stats_.duplicates_removed;
@@ -244,23 +245,6 @@ class Merger {
     insert_kept(result_.add_unit(draft_));
   }
 
-  /// Same motion label, same set of input objects, same set of output objects under the
-  /// model (order and repetition ignored). The composite marker and the times are not
-  /// part of it.
-  void unit_key(const UnitDraft& unit, std::vector<std::uint32_t>& key) {
-    key.clear();
-    key.push_back(options_.model == ObjectModel::assignment ? result_.lowered(unit.motion.label) : unit.motion.label);
-    const auto side = [&](std::size_t begin, std::size_t end) {
-      const std::size_t from = key.size();
-      for (std::size_t i = begin; i < end; ++i) key.push_back(result_.object_of_node(unit.nodes[i]));
-      std::sort(key.begin() + static_cast<std::ptrdiff_t>(from), key.end());
-      key.erase(std::unique(key.begin() + static_cast<std::ptrdiff_t>(from), key.end()), key.end());
-      key.push_back(none);
-    };
-    side(0, unit.input_count);
-    side(unit.input_count, unit.nodes.size());
-  }
-
   void kept_key(std::size_t unit, std::vector<std::uint32_t>& key) {
     UnitDraft& draft = kept_draft_;
     draft.nodes.assign(result_.input_nodes(unit).begin(), result_.input_nodes(unit).end());
@@ -268,7 +252,7 @@ class Merger {
     const auto outputs = result_.output_nodes(unit);
     draft.nodes.insert(draft.nodes.end(), outputs.begin(), outputs.end());
     draft.motion = result_.motion(unit);
-    unit_key(draft, key);
+    result_.unit_key(draft, key);
   }
 
   /// The kept unit with the same key as key_, if any. The table holds units and their

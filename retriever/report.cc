@@ -154,6 +154,7 @@ std::string course_text(const search::Problem& problem, const Answer& answer, Or
     step.comments_before.push_back("# " + actor_text(problem, answer, unit));
     tree.add_unit(step);
   }
+  tree.build_index();
   return lines + write_foon(tree, Format::assignment);
 }
 
@@ -248,6 +249,7 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
 std::string dot_text(const search::Problem& problem, const Answer& answer) {
   Foon tree(ObjectModel::assignment);
   for (const auto unit : answer.result.units) tree.add_unit(problem.foon().unit(unit));
+  tree.build_index();
   return write_dot(tree);
 }
 

@@ -126,6 +126,7 @@ Foon renamed(const Foon& foon, const std::map<std::string, std::string>& names) 
     for (auto& node : unit.outputs) node = renamed_node(std::move(node), names);
     result.add_unit(unit);
   }
+  result.build_index();
   return result;
 }
 

@@ -44,6 +44,7 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
   if (!steps.empty()) {
     Foon tree(ObjectModel::assignment);
     for (const auto unit : steps) tree.add_unit(foon.unit(unit));
+    tree.build_index();
     out << "<figure aria-label=\"the task tree\">\n" << draw_svg(write_dot(tree)) << "</figure>\n";
   }
   out << "<h2>" << (answer.check.executable ? "Steps, in the order to do them" : "Steps")

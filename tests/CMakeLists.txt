@@ -26,7 +26,7 @@ add_executable(foon_unit_tests
   unit/weighted_round_trip_test.cc
   unit/writer_test.cc
 )
-target_link_libraries(foon_unit_tests PRIVATE foon foon_cli foon_annotate foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_unit_tests PRIVATE foon foon_reference foon_cli foon_annotate foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_unit_tests PRIVATE FOON_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
 gtest_discover_tests(foon_unit_tests)
 
@@ -44,7 +44,7 @@ add_executable(foon_dataset_tests
   dataset/retrieve_dataset_test.cc
   dataset/substitutes_dataset_test.cc
 )
-target_link_libraries(foon_dataset_tests PRIVATE foon foon_annotate foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_dataset_tests PRIVATE foon foon_reference foon_annotate foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_dataset_tests PRIVATE
   FOON_DATA_DIR="${FOON_DATA_DIR}"
   FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

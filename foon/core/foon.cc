@@ -48,6 +48,7 @@ std::uint64_t hash_of(const MotionRecord& motion) {
 // ---- Building ----
 
 std::uint32_t Foon::intern_node(const NodeDraft& draft) {
+  changed();
   if (node_hashes_.size() != nodes_.size()) {  // loaded from a pack: the hashes are made again
     node_hashes_.clear();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
@@ -103,6 +104,7 @@ std::uint32_t Foon::intern_node(const NodeDraft& draft) {
 }
 
 std::uint32_t Foon::intern_motion(const MotionRecord& motion) {
+  changed();
   if (needs_growth(motion_slots_, motions_.size())) {
     regrow(motion_slots_, motions_.size(), [&](std::size_t i) { return hash_of(motions_[i]); });
   }
@@ -117,6 +119,7 @@ std::uint32_t Foon::intern_motion(const MotionRecord& motion) {
 }
 
 std::size_t Foon::add_unit(const UnitDraft& draft) {
+  changed();
   UnitRecord unit;
   unit.motion = intern_motion(draft.motion);
   unit.nodes_begin = checked_index(unit_nodes_.size());
@@ -193,10 +196,11 @@ std::size_t Foon::add_unit(const FunctionalUnit& unit) {
 }
 
 void Foon::add_source(std::size_t unit, const SourceRecord& source) {
+  changed();
   extra_sources_.emplace_back(checked_index(unit), source);
 }
 
-void Foon::merge_extra_sources() const {
+void Foon::fold_extra_sources() {
   if (extra_sources_.empty()) return;
   std::stable_sort(extra_sources_.begin(), extra_sources_.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -218,12 +222,14 @@ void Foon::merge_extra_sources() const {
 }
 
 std::span<const SourceRecord> Foon::sources(std::size_t unit) const {
-  merge_extra_sources();
+  if (!extra_sources_.empty()) {
+    throw std::logic_error("a unit's sources were added to: call Foon::shrink() or build_index() before reading them");
+  }
   return sources_.span(source_begin_[unit], source_begin_[unit + 1] - source_begin_[unit]);
 }
 
 void Foon::shrink() {
-  merge_extra_sources();
+  fold_extra_sources();
   nodes_.shrink();
   states_.shrink();
   ingredients_.shrink();
@@ -235,26 +241,6 @@ void Foon::shrink() {
   sources_.shrink();
   labels_.bytes_.shrink();
   labels_.ends_.shrink();
-}
-
-void Foon::set_model(ObjectModel model) {
-  if (model == model_) return;
-  model_ = model;
-  node_objects_.clear();
-  object_nodes_.clear();
-  object_slots_.clear();
-  object_hashes_.clear();
-  identified_units_ = 0;
-  unit_object_begin_.clear();
-  unit_objects_.clear();
-  producer_begin_.clear();
-  producers_.clear();
-  consumer_begin_.clear();
-  consumers_.clear();
-  indexed_ = false;
-  indexed_units_ = 0;
-  graph_.reset();
-  graphed_units_ = 0;
 }
 
 void Foon::reserve_for_text(std::size_t bytes) {

@@ -1,19 +1,24 @@
 #pragma once
-/// Foon: a functional object-oriented network, compact, on Boost.Graph.
+/// Foon: a functional object-oriented network, compact.
 ///
-/// A FOON is kept in flat arrays (records.h): every string once in a label table, every
-/// distinct object node and motion node once, and each functional unit as a motion and a
-/// range of node indices. Nothing is lost: ids, markers, flags, times as written, the order
-/// of states, comments and sources are all kept, and unit(i) gives a unit back as read.
+/// The store: flat arrays (records.h), every string once in a label table, every distinct
+/// object node and motion node once, and each functional unit as a motion and a range of
+/// node indices. Nothing is lost: ids, markers, flags, times as written, the order of
+/// states, comments and sources are all kept, and unit(i) gives a unit back as read.
 ///
-/// On top of the arrays, the index: distinct objects under the FOON's object model (nodes
-/// equal under the model share one object), and, built in one pass when first asked for,
-/// the producers and consumers of every object and the distinct inputs and outputs of
-/// every unit as contiguous ranges, and the Boost.Graph network of them. A FOON loaded
-/// from a pack file (pack.h) has its arrays and its index mapped from the file as they are.
+/// The index, on top of the store: the distinct objects under the FOON's object model
+/// (nodes equal under the model share one object, by the rule of identity.h), the
+/// producers and consumers of every object and the distinct inputs and outputs of every
+/// unit as contiguous ranges, which are also the adjacency of the Boost.Graph network
+/// (network.h).
+///
+/// A FOON is built, then shared. Readers and builders fill it through the non-const
+/// methods, then build_index() makes the index in one pass (every reader of formats.h does
+/// it before it returns; a pack file (pack.h) maps store and index as they are). After
+/// that nothing changes it: no const method writes anything, there is no cache, so a
+/// `const Foon&` may be read by any number of threads at once. Asking for the index of a
+/// FOON changed since its last build_index() throws std::logic_error.
 
-#include <array>
-#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -27,26 +32,10 @@
 #include "foon/core/identity.h"
 #include "foon/core/label_table.h"
 #include "foon/core/model.h"
+#include "foon/core/network.h"
 #include "foon/core/records.h"
 
 namespace foon {
-
-enum class NodeKind : std::uint32_t { object, motion };
-
-/// Bundled vertex property: what the vertex is and where its data lives.
-struct NodeProperties {
-  NodeKind kind = NodeKind::object;
-  std::uint32_t index = 0;  ///< into Foon::object(i) for objects, the units for motions
-};
-
-/// Vertices are numbered as they first appear, unit by unit: the motion, then the new
-/// objects among its inputs, then among its outputs (so a drawing reads in FOON order).
-using Graph = boost::compressed_sparse_row_graph<boost::bidirectionalS, NodeProperties, boost::no_property,
-                                                 boost::no_property, std::uint32_t, std::uint32_t>;
-using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
-
-/// Indices into a FOON's units or objects, contiguous in memory.
-using Ids = std::span<const std::uint32_t>;
 
 class Pack;
 
@@ -69,7 +58,7 @@ class Foon {
   explicit Foon(ObjectModel model = ObjectModel::level3) : model_(model) {}
 
   ObjectModel model() const { return model_; }
-  /// Makes objects equal under another model: the index is made again when next used.
+  /// Makes objects equal under another model: the index, if there was one, is made again.
   void set_model(ObjectModel model);
 
   // ---- Building ----
@@ -78,22 +67,43 @@ class Foon {
   std::size_t add_unit(const FunctionalUnit& unit);
   /// Appends a unit of stored nodes (the readers' fast path). Returns its index.
   std::size_t add_unit(const UnitDraft& unit);
-  LabelId intern(std::string_view text) { return labels_.intern(text); }
+  LabelId intern(std::string_view text) {
+    changed();
+    return labels_.intern(text);
+  }
   /// The index of a node with this content, stored when new.
   std::uint32_t intern_node(const NodeDraft& node);
   std::uint32_t intern_motion(const MotionRecord& motion);
-  /// Adds one more place a unit was read (a merger's duplicate).
+  /// Adds one more place a unit was read (a merger's duplicate); build_index() or shrink()
+  /// folds it into the unit's sources.
   void add_source(std::size_t unit, const SourceRecord& source);
   /// Readers keep where every node and state was read (unit(i) gives the lines back); a
   /// merged FOON does not.
   void keep_lines(bool keep) { keep_lines_ = keep; }
-  /// Gives back the room the arrays keep beyond their size (after building).
+  /// Folds in the added sources and gives back the room the arrays keep beyond their size.
   void shrink();
   /// Makes room for a FOON read from this many bytes of text, so that the arrays do not
   /// grow (and copy) as it is read; a guess, from the public data's density.
   void reserve_for_text(std::size_t bytes);
 
-  // ---- The compact form ----
+  /// While building: the object a stored node is under the model (new objects are
+  /// numbered in the order asked; build_index() numbers the rest in unit order).
+  std::uint32_t identify_node(std::uint32_t node);
+  /// While building: the label lower-cased and right-trimmed (the assignment model's
+  /// spelling), interned.
+  LabelId lower(LabelId label);
+  /// While building: the key of a unit of stored nodes under the model (identity.h); equal
+  /// keys, same unit.
+  void unit_key(const UnitDraft& unit, std::vector<std::uint32_t>& key);
+
+  /// Makes the index of everything added so far, in one pass: every label's lowered
+  /// spelling, every object, the ranges. Then every const method may be called, from any
+  /// number of threads.
+  void build_index();
+  /// Whether the index is there and covers every unit.
+  bool indexed() const { return indexed_; }
+
+  // ---- The store ----
 
   const LabelTable& labels() const { return labels_; }
   /// The text of a label; "" for no_label.
@@ -120,6 +130,7 @@ class Foon {
   std::span<const LabelId> comments(std::size_t unit) const {
     return comments_.span(units_[unit].comments_begin, units_[unit].comment_count);
   }
+  /// Where the unit was read; needs the added sources folded in (build_index, shrink).
   std::span<const SourceRecord> sources(std::size_t unit) const;
   /// Where the unit's motion, nodes (inputs, then outputs) and their states (in order)
   /// were read; 0 and empty ranges when lines are not kept.
@@ -143,17 +154,14 @@ class Foon {
   ObjectNode expand_node(std::uint32_t node) const;
   MotionNode expand_motion(std::size_t unit) const;
 
-  // ---- Objects under the model, and the graph ----
+  // ---- The index (needs indexed(); std::logic_error otherwise) ----
 
-  std::size_t object_count() const;
+  std::size_t object_count() const { return index().object_nodes.size(); }
   /// The first node seen of distinct object i, expanded.
   ObjectNode object(std::size_t i) const { return expand_node(object_node(i)); }
-  std::uint32_t object_node(std::size_t i) const {
-    identify_all();
-    return object_nodes_[i];
-  }
-  /// The distinct object a stored node is (new objects are numbered in the order asked).
-  std::uint32_t object_of_node(std::uint32_t node) const;
+  std::uint32_t object_node(std::size_t i) const { return index().object_nodes[i]; }
+  /// The distinct object a stored node is; none for a node no unit uses.
+  std::uint32_t object_of_node(std::uint32_t node) const { return index().node_objects[node]; }
   std::optional<std::size_t> find_object(const ObjectNode& object) const;
   /// An object given in the assignment's model (kitchens, goals).
   std::optional<std::size_t> find_object(const AssignmentObject& object) const;
@@ -166,13 +174,11 @@ class Foon {
   /// Units that take object i as an input, in FOON order.
   Ids consumers(std::size_t object) const;
 
-  /// The Boost.Graph network: input object → motion → output object.
-  const Graph& graph() const;
-  Vertex object_vertex(std::size_t object) const;
-  Vertex motion_vertex(std::size_t unit) const;
+  /// The network as Boost.Graph sees it (network.h): a view of the index, nothing copied.
+  Network network() const;
 
-  /// The label lower-cased and right-trimmed (the assignment model's spelling), interned.
-  LabelId lowered(LabelId label) const;
+  /// The label lower-cased and right-trimmed (the assignment model's spelling).
+  LabelId lowered(LabelId label) const { return index().lowered[label]; }
 
   /// Comment lines before the first unit ("# Source:\t<url>", "# Date created:\t...").
   std::vector<std::string> header_comments;
@@ -191,23 +197,40 @@ class Foon {
  private:
   friend class Pack;
 
-  /// The ids of a range, copied (for comparing in tests, or keeping).
-  inline std::vector<std::size_t> to_vector(Ids ids) { return {ids.begin(), ids.end()}; }
+  /// The index's arrays (index.cc builds them; a pack file holds them as they are).
+  struct Index {
+    Column<LabelId> lowered;              // label -> its lowered label
+    Column<std::uint32_t> node_objects;   // node -> object, or none
+    Column<std::uint32_t> object_nodes;   // object -> its first node
+    Column<std::uint64_t> object_slots;   // hash table of objects by key
+    Column<std::uint64_t> object_hashes;  // the hash of each object's key
+    // The ranges: a unit's inputs at 2u, its outputs at 2u+1; producers and consumers by
+    // object (network.h reads them as Boost.Graph's adjacency).
+    Column<std::uint32_t> unit_object_begin, unit_objects;
+    Column<std::uint32_t> producer_begin, producers;
+    Column<std::uint32_t> consumer_begin, consumers;
+  };
 
-  /// The key of a node under the model, as integers; equal keys, equal objects.
-  void object_key_of(const NodeRecord& node, std::span<const StateRecord> states, const LabelId* ingredients,
-                     std::vector<std::uint32_t>& key) const;
-  std::optional<std::size_t> find_object_by_key(const std::vector<std::uint32_t>& key, std::uint64_t hash) const;
-  void hash_objects() const;
-  void identify_all() const;
-  void build_index() const;
-  void merge_extra_sources() const;
+  const Index& index() const {
+    if (!indexed_) throw_not_indexed();
+    return index_;
+  }
+  [[noreturn]] static void throw_not_indexed();
+
+  void object_key_of(std::uint32_t node, std::vector<std::uint32_t>& key, KeyScratch& scratch) const;
+  std::optional<std::size_t> find_object_by_key(const std::vector<std::uint32_t>& key, std::uint64_t hash,
+                                                std::vector<std::uint32_t>& other_key, KeyScratch& scratch) const;
+  void lower_every_label();
+  void hash_objects();
+  void build_ranges();
+  void fold_extra_sources();
+  void changed() { indexed_ = false; }
 
   ObjectModel model_;
   bool keep_lines_ = false;
 
-  // The FOON itself.
-  mutable LabelTable labels_;  // mutable: lowered() adds lower-cased spellings
+  // The store.
+  LabelTable labels_;
   Column<NodeRecord> nodes_;
   Column<StateRecord> states_;
   Column<LabelId> ingredients_;
@@ -215,39 +238,24 @@ class Foon {
   Column<UnitRecord> units_;
   Column<std::uint32_t> unit_nodes_;
   Column<LabelId> comments_;
-  mutable Column<std::uint32_t> source_begin_;  // a unit's sources: [begin[u], begin[u+1])
-  mutable Column<SourceRecord> sources_;
-  mutable std::vector<std::pair<std::uint32_t, SourceRecord>> extra_sources_;  // added to kept units
+  Column<std::uint32_t> source_begin_;  // a unit's sources: [begin[u], begin[u+1])
+  Column<SourceRecord> sources_;
+  std::vector<std::pair<std::uint32_t, SourceRecord>> extra_sources_;  // added to kept units, not yet folded in
 
   // Where each part was read (when keep_lines_).
   Column<std::uint32_t> motion_lines_, node_lines_, state_line_begin_, state_lines_;
 
-  // Hash tables for interning nodes and motions (see probe() in detail/hash_tables.h).
+  // Building: hash tables for interning nodes and motions (see probe() in
+  // detail/hash_tables.h), and buffers reused from key to key.
   Column<std::uint64_t> node_slots_, motion_slots_;
   std::vector<std::uint64_t> node_hashes_;                             // the hash of each node's content
   std::vector<std::pair<std::uint64_t, std::uint32_t>> recent_nodes_;  // by hash: see intern_node
-  mutable Column<std::uint64_t> object_hashes_;                        // the hash of each object's key
+  std::vector<std::uint32_t> key_, other_key_, input_objects_, output_objects_;
+  KeyScratch scratch_;
+  std::size_t identified_units_ = 0;  // units whose nodes all have an object
 
-  // The index: distinct objects.
-  mutable Column<LabelId> lowered_;             // label -> its lowered label, or none
-  mutable Column<std::uint32_t> node_objects_;  // node -> object, or none
-  mutable Column<std::uint32_t> object_nodes_;  // object -> its first node
-  mutable Column<std::uint64_t> object_slots_;  // hash table of objects by key
-  mutable std::size_t identified_units_ = 0;
-  mutable std::vector<std::uint32_t> key_, other_key_, object_key_, parts_;  // reused buffers
-  mutable std::vector<std::size_t> part_begin_, order_;
-
-  // The index: ranges, built in one pass (for indexed_units_ units).
-  mutable Column<std::uint32_t> unit_object_begin_;  // 2 a unit: inputs at 2u, outputs at 2u+1
-  mutable Column<std::uint32_t> unit_objects_;
-  mutable Column<std::uint32_t> producer_begin_, producers_;
-  mutable Column<std::uint32_t> consumer_begin_, consumers_;
-  mutable std::size_t indexed_units_ = 0;
-  mutable bool indexed_ = false;
-
-  mutable std::shared_ptr<const Graph> graph_;
-  mutable std::vector<Vertex> object_vertices_, motion_vertices_;
-  mutable std::size_t graphed_units_ = 0;
+  Index index_;
+  bool indexed_ = false;
 
   std::shared_ptr<const void> mapping_;  // the pack file the views point into
 };

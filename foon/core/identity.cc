@@ -1,7 +1,6 @@
 #include "foon/core/identity.h"
 
 #include <algorithm>
-#include <cctype>
 
 #include "foon/util/text_util.h"
 
@@ -9,109 +8,8 @@ namespace foon {
 
 namespace {
 
-// Separators that never occur in FOON text: unit, record and group separators.
-constexpr char field_separator = '\x1f';
-constexpr char item_separator = '\x1e';
-constexpr char group_separator = '\x1d';
-
-/// Buffers reused from key to key, so that building a key allocates only while they grow:
-/// keys are built for every object read, and this is the reader's hot path.
-struct Scratch {
-  std::vector<std::string> parts;
-  std::vector<std::size_t> order;
-  std::vector<std::string_view> words;
-};
-thread_local Scratch object_scratch;
-thread_local Scratch unit_scratch;
-
-std::string_view lower_rtrim_view(std::string_view text, std::string& buffer) {
-  buffer.assign(rtrim(text));
-  for (char& c : buffer) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return buffer;
-}
-
 std::string lower_rtrim(std::string_view text) {
   return to_lower(rtrim(text));
-}
-
-/// Appends the words sorted, each followed by item_separator.
-void append_sorted(std::string& out, std::vector<std::string_view>& words) {
-  std::sort(words.begin(), words.end());
-  for (const auto word : words) {
-    out += word;
-    out += item_separator;
-  }
-}
-
-void append_sorted_ingredients(std::string& out, const std::vector<std::string>& ingredients, Scratch& scratch) {
-  scratch.words.assign(ingredients.begin(), ingredients.end());
-  append_sorted(out, scratch.words);
-}
-
-/// Appends parts[0..count) in sorted order, each followed by item_separator.
-void append_sorted_parts(std::string& out, Scratch& scratch, std::size_t count) {
-  scratch.order.resize(count);
-  for (std::size_t i = 0; i < count; ++i) scratch.order[i] = i;
-  std::sort(scratch.order.begin(), scratch.order.end(),
-            [&](std::size_t a, std::size_t b) { return scratch.parts[a] < scratch.parts[b]; });
-  for (const auto i : scratch.order) {
-    out += scratch.parts[i];
-    out += item_separator;
-  }
-}
-
-/// Makes parts hold at least count strings (their buffers are kept for the next key).
-void reserve_parts(Scratch& scratch, std::size_t count) {
-  if (scratch.parts.size() < count) scratch.parts.resize(count);
-}
-
-void append_assignment_key(std::string& out, const ObjectNode& object) {
-  Scratch& scratch = object_scratch;
-  reserve_parts(scratch, object.states.size() + 1);
-  std::string& label = scratch.parts[object.states.size()];
-  out += lower_rtrim_view(object.label, label);
-  out += group_separator;
-  std::size_t plain = 0;
-  for (const auto& state : object.states) {
-    if (state.is_plain()) lower_rtrim_view(state.label, scratch.parts[plain++]);
-  }
-  append_sorted_parts(out, scratch, plain);
-  out += group_separator;
-  const AssignmentExtras extras = assignment_extras(object);
-  if (extras.ingredients) append_sorted_ingredients(out, *extras.ingredients, scratch);
-  out += group_separator;
-  if (extras.container) {
-    out += '[';
-    out += *extras.container;
-  }
-}
-
-void append_object_key(std::string& out, const ObjectNode& object, ObjectModel model) {
-  if (model == ObjectModel::assignment) {
-    append_assignment_key(out, object);
-    return;
-  }
-  out += object.label;
-  if (model == ObjectModel::level1) return;
-  Scratch& scratch = object_scratch;
-  reserve_parts(scratch, object.states.size());
-  for (std::size_t i = 0; i < object.states.size(); ++i) {
-    const State& state = object.states[i];
-    std::string& part = scratch.parts[i];
-    part.assign(state.label);
-    if (state.related_object) {
-      part += field_separator;
-      part += '[';
-      part += *state.related_object;
-    }
-    if (state.ingredients && model == ObjectModel::level3) {
-      part += field_separator;
-      part += '{';
-      append_sorted_ingredients(part, *state.ingredients, scratch);
-    }
-  }
-  out += group_separator;
-  append_sorted_parts(out, scratch, object.states.size());
 }
 
 }  // namespace
@@ -175,50 +73,120 @@ ObjectNode from_assignment_object(const AssignmentObject& object) {
   return node;
 }
 
-std::string object_key(const AssignmentObject& object) {
-  return object_key(from_assignment_object(object), ObjectModel::assignment);
-}
-
-void append_object_key(const ObjectNode& object, ObjectModel model, std::string& out) {
-  append_object_key(out, object, model);
-}
-
-std::string object_key(const ObjectNode& object, ObjectModel model) {
-  std::string key;
-  append_object_key(key, object, model);
-  return key;
-}
-
-void append_unit_key(const FunctionalUnit& unit, ObjectModel model, std::string& out) {
-  Scratch& scratch = unit_scratch;
-  std::string motion_buffer;
-  out += model == ObjectModel::assignment ? lower_rtrim_view(unit.motion.label, motion_buffer)
-                                          : std::string_view(unit.motion.label);
-  for (const auto* side : {&unit.inputs, &unit.outputs}) {
-    out += '\t';
-    reserve_parts(scratch, side->size());
-    for (std::size_t i = 0; i < side->size(); ++i) {
-      scratch.parts[i].clear();
-      append_object_key(scratch.parts[i], (*side)[i], model);
+void object_key(ObjectModel model, const NodeRecord& node, std::span<const StateRecord> states,
+                const LabelId* ingredients, std::span<const LabelId> lowered, KeyScratch& scratch,
+                std::vector<std::uint32_t>& key) {
+  key.clear();
+  if (model == ObjectModel::assignment) {
+    const StateRecord* with_ingredients = nullptr;
+    LabelId container = none;
+    key.push_back(lowered[node.label]);
+    const std::size_t count_at = key.size();
+    key.push_back(0);
+    for (const auto& state : states) {
+      if (state.ingredient_count != none) {
+        with_ingredients = &state;
+      } else if (state.related != no_label) {
+        container = state.related;
+      } else {
+        key.push_back(lowered[state.label]);
+      }
     }
-    // Sorted, each distinct key once: order and repetition do not matter.
-    scratch.order.resize(side->size());
-    for (std::size_t i = 0; i < side->size(); ++i) scratch.order[i] = i;
-    std::sort(scratch.order.begin(), scratch.order.end(),
-              [&](std::size_t a, std::size_t b) { return scratch.parts[a] < scratch.parts[b]; });
-    const std::string* previous = nullptr;
-    for (const auto i : scratch.order) {
-      if (previous && *previous == scratch.parts[i]) continue;
-      previous = &scratch.parts[i];
-      out += scratch.parts[i];
-      out += '\n';  // objects never hold a newline
+    key[count_at] = static_cast<std::uint32_t>(key.size() - count_at - 1);
+    std::sort(key.begin() + static_cast<std::ptrdiff_t>(count_at + 1), key.end());
+    const std::size_t ingredients_at = key.size();
+    key.push_back(0);
+    if (with_ingredients) {
+      key.insert(key.end(), ingredients + with_ingredients->ingredients_begin,
+                 ingredients + with_ingredients->ingredients_begin + with_ingredients->ingredient_count);
+      std::sort(key.begin() + static_cast<std::ptrdiff_t>(ingredients_at + 1), key.end());
+      key[ingredients_at] = static_cast<std::uint32_t>(key.size() - ingredients_at - 1);
     }
+    key.push_back(container);
+    return;
+  }
+  key.push_back(node.label);
+  if (model == ObjectModel::level1) return;
+  // Each state a part: label, related object, and at level 3 its sorted ingredients; the
+  // parts sorted, so that the order of states does not matter.
+  key.push_back(static_cast<std::uint32_t>(states.size()));
+  auto& parts = scratch.parts;
+  auto& part_begin = scratch.part_begin;
+  parts.clear();
+  part_begin.clear();
+  for (const auto& state : states) {
+    part_begin.push_back(parts.size());
+    parts.push_back(state.label);
+    parts.push_back(state.related);
+    const bool with_ingredients = state.ingredient_count != none && model == ObjectModel::level3;
+    parts.push_back(with_ingredients ? state.ingredient_count : none);
+    if (with_ingredients) {
+      const std::size_t from = parts.size();
+      parts.insert(parts.end(), ingredients + state.ingredients_begin,
+                   ingredients + state.ingredients_begin + state.ingredient_count);
+      std::sort(parts.begin() + static_cast<std::ptrdiff_t>(from), parts.end());
+    }
+  }
+  part_begin.push_back(parts.size());
+  auto& order = scratch.order;
+  order.resize(states.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto part = [&](std::size_t i) {
+    return std::span<const std::uint32_t>(parts.data() + part_begin[i], part_begin[i + 1] - part_begin[i]);
+  };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const auto x = part(a), y = part(b);
+    return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end());
+  });
+  for (const auto i : order) {
+    const auto p = part(i);
+    key.insert(key.end(), p.begin(), p.end());
   }
 }
 
-std::string unit_key(const FunctionalUnit& unit, ObjectModel model) {
-  std::string key;
-  append_unit_key(unit, model, key);
+void unit_key(LabelId motion_label, std::span<const std::uint32_t> input_objects,
+              std::span<const std::uint32_t> output_objects, std::vector<std::uint32_t>& key) {
+  key.clear();
+  key.push_back(motion_label);
+  for (const auto side : {input_objects, output_objects}) {
+    const std::size_t from = key.size();
+    key.insert(key.end(), side.begin(), side.end());
+    std::sort(key.begin() + static_cast<std::ptrdiff_t>(from), key.end());
+    key.erase(std::unique(key.begin() + static_cast<std::ptrdiff_t>(from), key.end()), key.end());
+    key.push_back(none);
+  }
+}
+
+LabelId ObjectKeys::intern(std::string_view text) {
+  const LabelId id = labels_.intern(text);
+  if (lowered_.size() <= id) lowered_.resize(id + 1, none);
+  if (lowered_[id] == none && model_ == ObjectModel::assignment) {
+    const LabelId lower = labels_.intern(lower_rtrim(text));
+    lowered_.resize(std::max<std::size_t>(lowered_.size(), lower + 1), none);
+    lowered_[id] = lower;
+    lowered_[lower] = lower;
+  }
+  return id;
+}
+
+std::vector<std::uint32_t> ObjectKeys::key(const ObjectNode& object) {
+  NodeRecord node;
+  node.label = intern(object.label);
+  std::vector<StateRecord> states;
+  std::vector<LabelId> ingredients;
+  for (const State& state : object.states) {
+    StateRecord record;
+    record.label = intern(state.label);
+    if (state.related_object) record.related = intern(*state.related_object);
+    if (state.ingredients) {
+      record.ingredients_begin = static_cast<std::uint32_t>(ingredients.size());
+      record.ingredient_count = static_cast<std::uint32_t>(state.ingredients->size());
+      for (const auto& ingredient : *state.ingredients) ingredients.push_back(intern(ingredient));
+    }
+    states.push_back(record);
+  }
+  std::vector<std::uint32_t> key;
+  object_key(model_, node, states, ingredients.data(), lowered_, scratch_, key);
   return key;
 }
 

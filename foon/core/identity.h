@@ -1,16 +1,21 @@
 #pragma once
 /// When are two objects, or two functional units, the same?
 ///
-/// Keys are strings built so that equal keys mean equal objects under the chosen model;
-/// they hash with std::hash and make the graph's index and the merger's duplicate check
-/// a hash lookup instead of a pairwise comparison.
+/// One rule, on label ids: object_key and unit_key below give keys (lists of integers)
+/// that are equal exactly when the objects, or the units, are the same under the chosen
+/// object model. The compact FOON's index, the merger's duplicate check and the checks of
+/// an annotation all use them, so that identity is decided in one place.
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "foon/core/label_table.h"
 #include "foon/core/model.h"
+#include "foon/core/records.h"
 
 namespace foon {
 
@@ -51,14 +56,48 @@ AssignmentObject to_assignment_object(const ObjectNode& object);
 /// The assignment's objects back as nodes: plain states, then "contains {..}", then "in [c]".
 ObjectNode from_assignment_object(const AssignmentObject& object);
 
-std::string object_key(const ObjectNode& object, ObjectModel model);
-std::string object_key(const AssignmentObject& object);
-/// object_key appended to out: with a reused buffer, a key costs no allocation.
-void append_object_key(const ObjectNode& object, ObjectModel model, std::string& out);
+/// Buffers an object key reuses, so that making a key allocates only while they grow.
+struct KeyScratch {
+  std::vector<std::uint32_t> parts;
+  std::vector<std::size_t> part_begin, order;
+};
 
-/// Same motion label, same set of input keys, same set of output keys (order and
-/// repetition ignored). The composite marker and the times are not part of it.
-std::string unit_key(const FunctionalUnit& unit, ObjectModel model);
-void append_unit_key(const FunctionalUnit& unit, ObjectModel model, std::string& out);
+/// The key of an object node under the model, appended to nothing (key is cleared):
+///   level1      its label;
+///   level2      its label and its states (label and related object), in any order;
+///   level3      level 2 with each state's ingredients, in any order;
+///   assignment  the course's: its lowered label, its lowered plain states in any order, the
+///               ingredients of its last state with some (any order), the related object of
+///               its last state with one.
+/// `ingredients` is what the states' ingredient ranges index; `lowered` maps a label id to
+/// the id of its lowered spelling (lower-cased, right-trimmed) and must cover every label
+/// the node uses under the assignment model (the other models do not read it).
+void object_key(ObjectModel model, const NodeRecord& node, std::span<const StateRecord> states,
+                const LabelId* ingredients, std::span<const LabelId> lowered, KeyScratch& scratch,
+                std::vector<std::uint32_t>& key);
+
+/// The key of a functional unit: its motion's label (lowered, under the assignment model),
+/// then the set of its input objects and the set of its output objects, each sorted, each
+/// object once (order and repetition do not matter). The composite marker and the times
+/// are not part of it.
+void unit_key(LabelId motion_label, std::span<const std::uint32_t> input_objects,
+              std::span<const std::uint32_t> output_objects, std::vector<std::uint32_t>& key);
+
+/// Keys by the same rule for objects given as strings (an annotation's, a generator's):
+/// their labels are interned into a table of this object's own.
+class ObjectKeys {
+ public:
+  explicit ObjectKeys(ObjectModel model) : model_(model) {}
+  std::vector<std::uint32_t> key(const ObjectNode& object);
+  std::vector<std::uint32_t> key(const AssignmentObject& object) { return key(from_assignment_object(object)); }
+
+ private:
+  LabelId intern(std::string_view text);
+
+  ObjectModel model_;
+  LabelTable labels_;
+  std::vector<LabelId> lowered_;
+  KeyScratch scratch_;
+};
 
 }  // namespace foon

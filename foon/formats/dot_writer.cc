@@ -1,4 +1,5 @@
 #include <sstream>
+#include <vector>
 
 #include "foon/formats/label_check.h"
 #include "foon/formats/writers.h"
@@ -56,30 +57,45 @@ std::string write_dot(const Foon& foon) {
   out << "digraph foon {\n"
          "  rankdir=LR;\n"
          "  node [fontname=\"Helvetica\", fontsize=11];\n";
-  const Graph& graph = foon.graph();
-  for (auto [v, end] = boost::vertices(graph); v != end; ++v) {
-    const NodeProperties& node = graph[*v];
+  // Nodes are drawn in FOON order, as they first appear unit by unit: the motion, then its
+  // new inputs, then its new outputs; so that a drawing reads as the file does.
+  const Network network = foon.network();
+  std::vector<std::uint32_t> drawn(num_vertices(network), none);  // vertex -> its number in the drawing
+  std::vector<Network::vertex_descriptor> order;
+  const auto draw = [&](Network::vertex_descriptor v) {
+    if (drawn[v] != none) return;
+    drawn[v] = static_cast<std::uint32_t>(order.size());
+    order.push_back(v);
+  };
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    const auto motion = network.motion_vertex(unit);
+    draw(motion);
+    for (auto [e, end] = in_edges(motion, network); e != end; ++e) draw(source(*e, network));
+    for (auto [e, end] = out_edges(motion, network); e != end; ++e) draw(target(*e, network));
+  }
+  for (const auto v : order) {
+    const NodeProperties node = network[v];
     if (node.kind == NodeKind::object) {
       const ObjectNode object = foon.object(node.index);
       std::string label = dot_escape(object.label);
       for (const auto& state : object.states) label += "\\n" + dot_escape(state_text(state));
-      out << "  n" << *v << " [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"" << label << "\"];\n";
+      out << "  n" << drawn[v] << " [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"" << label << "\"];\n";
     } else {
       const MotionNode motion = foon.expand_motion(node.index);
       std::string label = dot_escape(motion.label) + (motion.composite ? "*" : "");
       const std::string time = time_range_text(motion);
       if (!time.empty()) label += "\\n" + dot_escape(time);
-      out << "  n" << *v << " [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"" << label << "\"];\n";
+      out << "  n" << drawn[v] << " [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"" << label << "\"];\n";
     }
   }
-  // Edges unit by unit, as they were added: the inputs into the motion, the motion into
-  // its outputs.
+  // Edges unit by unit: the inputs into the motion, the motion into its outputs.
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    const Vertex motion = foon.motion_vertex(unit);
-    for (const auto input : foon.unit_inputs(unit))
-      out << "  n" << foon.object_vertex(input) << " -> n" << motion << ";\n";
-    for (const auto output : foon.unit_outputs(unit)) {
-      out << "  n" << motion << " -> n" << foon.object_vertex(output) << ";\n";
+    const auto motion = network.motion_vertex(unit);
+    for (auto [e, end] = in_edges(motion, network); e != end; ++e) {
+      out << "  n" << drawn[source(*e, network)] << " -> n" << drawn[motion] << ";\n";
+    }
+    for (auto [e, end] = out_edges(motion, network); e != end; ++e) {
+      out << "  n" << drawn[motion] << " -> n" << drawn[target(*e, network)] << ";\n";
     }
   }
   out << "}\n";

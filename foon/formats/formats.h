@@ -26,6 +26,8 @@ enum class Format {
 std::optional<Format> parse_format(std::string_view name);
 std::string format_name(Format format);
 
+/// What a reader read. Every reader builds the FOON's index before it returns: the FOON
+/// is ready to share between threads (foon.h).
 struct ReadResult {
   Foon foon;
   Format format = Format::idless;  ///< the dialect detected

@@ -430,7 +430,9 @@ class JsonReader {
 }  // namespace
 
 ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model) {
-  return JsonReader(content, file_name, model).read();
+  ReadResult result = JsonReader(content, file_name, model).read();
+  result.foon.build_index();
+  return result;
 }
 
 }  // namespace foon

@@ -417,7 +417,9 @@ class TextReader {
 
 ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model,
                      const ProgressReport& progress) {
-  return TextReader(file_name, model).read(content, progress);
+  ReadResult result = TextReader(file_name, model).read(content, progress);
+  result.foon.build_index();
+  return result;
 }
 
 }  // namespace foon

@@ -7,6 +7,7 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
+#include "tests/support/string_keys.h"
 
 namespace foon::annotate {
 namespace {
@@ -53,7 +54,7 @@ RoundTrip round_trip(const std::string& folder) {
       const auto& a = original.foon.unit(i);
       const auto& b = again.unit(i);
       ++trip.units;
-      same = unit_key(a, ObjectModel::level3) == unit_key(b, ObjectModel::level3) &&
+      same = reference::unit_key(a, ObjectModel::level3) == reference::unit_key(b, ObjectModel::level3) &&
              a.motion.composite == b.motion.composite;
       for (std::size_t k = 0; same && k < a.inputs.size(); ++k)
         same = a.inputs[k].in_motion() == b.inputs[k].in_motion();

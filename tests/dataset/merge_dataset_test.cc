@@ -7,6 +7,7 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
 #include "merger/merge.h"
+#include "tests/support/string_keys.h"
 
 namespace foon::merge {
 namespace {
@@ -20,7 +21,7 @@ const char* lab_with_ids = "foon-lab/foon_api-FOON-111";
 
 std::multiset<std::string> keys_of(const Foon& foon, ObjectModel model) {
   std::multiset<std::string> keys;
-  for (const auto& unit : foon.all_units()) keys.insert(unit_key(unit, model));
+  for (const auto& unit : foon.all_units()) keys.insert(reference::unit_key(unit, model));
   return keys;
 }
 

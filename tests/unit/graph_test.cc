@@ -16,8 +16,8 @@ TEST(Foon, ObjectsEqualUnderTheModelShareOneVertex) {
   const Foon foon = read_text(text, "g.txt").foon;
   EXPECT_EQ(foon.unit_count(), 3u);
   EXPECT_EQ(foon.object_count(), 5u);  // onion whole, knife, onion chopped, pan, onion fried
-  EXPECT_EQ(boost::num_vertices(foon.graph()), 8u);
-  EXPECT_EQ(boost::num_edges(foon.graph()), 9u);
+  EXPECT_EQ(num_vertices(foon.network()), 8u);
+  EXPECT_EQ(num_edges(foon.network()), 9u);
   const Foon by_label = read_text(text, "g.txt", ObjectModel::level1).foon;
   EXPECT_EQ(by_label.object_count(), 3u);  // onion, knife, pan
 }

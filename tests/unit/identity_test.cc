@@ -2,8 +2,37 @@
 
 #include <gtest/gtest.h>
 
+#include "foon/core/foon.h"
+#include "tests/support/string_keys.h"
+
 namespace foon {
 namespace {
+
+/// Whether the library's rule (identity.h) makes the objects one; the string keys of the
+/// reference, written from the models' definitions, must say the same.
+bool same_object(const ObjectNode& a, const ObjectNode& b, ObjectModel model) {
+  ObjectKeys keys(model);
+  const bool same = keys.key(a) == keys.key(b);
+  EXPECT_EQ(same, reference::object_key(a, model) == reference::object_key(b, model)) << "the reference disagrees";
+  return same;
+}
+
+/// The same for units, by the keys of a FOON's index holding both.
+bool same_unit(const FunctionalUnit& a, const FunctionalUnit& b, ObjectModel model) {
+  Foon foon(model);
+  foon.add_unit(a);
+  foon.add_unit(b);
+  foon.build_index();
+  std::vector<std::uint32_t> keys[2];
+  for (std::size_t unit = 0; unit < 2; ++unit) {
+    const LabelId motion = foon.motion(unit).label;
+    unit_key(model == ObjectModel::assignment ? foon.lowered(motion) : motion, foon.unit_inputs(unit),
+             foon.unit_outputs(unit), keys[unit]);
+  }
+  const bool same = keys[0] == keys[1];
+  EXPECT_EQ(same, reference::unit_key(a, model) == reference::unit_key(b, model)) << "the reference disagrees";
+  return same;
+}
 
 ObjectNode onion_in_bowl() {
   ObjectNode onion;
@@ -16,16 +45,16 @@ ObjectNode onion_in_bowl() {
 TEST(ObjectKey, LevelOneIsTheLabelAlone) {
   ObjectNode whole = onion_in_bowl();
   whole.states = {State{.label = "whole"}};
-  EXPECT_EQ(object_key(whole, ObjectModel::level1), object_key(onion_in_bowl(), ObjectModel::level1));
+  EXPECT_TRUE(same_object(whole, onion_in_bowl(), ObjectModel::level1));
 }
 
 TEST(ObjectKey, LevelTwoComparesStatesAsASetWithTheirRelatedObjects) {
   ObjectNode reordered = onion_in_bowl();
   std::swap(reordered.states[0], reordered.states[1]);
-  EXPECT_EQ(object_key(reordered, ObjectModel::level2), object_key(onion_in_bowl(), ObjectModel::level2));
+  EXPECT_TRUE(same_object(reordered, onion_in_bowl(), ObjectModel::level2));
   ObjectNode on_board = onion_in_bowl();
   on_board.states[1].related_object = "cutting board";
-  EXPECT_NE(object_key(on_board, ObjectModel::level2), object_key(onion_in_bowl(), ObjectModel::level2));
+  EXPECT_FALSE(same_object(on_board, onion_in_bowl(), ObjectModel::level2));
 }
 
 TEST(ObjectKey, LevelTwoIgnoresIngredientsAndLevelThreeDoesNot) {
@@ -34,18 +63,18 @@ TEST(ObjectKey, LevelTwoIgnoresIngredientsAndLevelThreeDoesNot) {
   salad.states = {State{.label = "contains", .ingredients = std::vector<std::string>{"tomato", "onion"}}};
   ObjectNode other = salad;
   other.states[0].ingredients = std::vector<std::string>{"cucumber"};
-  EXPECT_EQ(object_key(salad, ObjectModel::level2), object_key(other, ObjectModel::level2));
-  EXPECT_NE(object_key(salad, ObjectModel::level3), object_key(other, ObjectModel::level3));
+  EXPECT_TRUE(same_object(salad, other, ObjectModel::level2));
+  EXPECT_FALSE(same_object(salad, other, ObjectModel::level3));
   ObjectNode reordered = salad;
   reordered.states[0].ingredients = std::vector<std::string>{"onion", "tomato"};
-  EXPECT_EQ(object_key(salad, ObjectModel::level3), object_key(reordered, ObjectModel::level3));
+  EXPECT_TRUE(same_object(salad, reordered, ObjectModel::level3));
 }
 
 TEST(ObjectKey, TheMotionFlagIsNotPartOfAnyLevel) {
   ObjectNode still = onion_in_bowl();
   still.motion_flag = 0;
   for (auto model : {ObjectModel::level1, ObjectModel::level2, ObjectModel::level3, ObjectModel::assignment}) {
-    EXPECT_EQ(object_key(still, model), object_key(onion_in_bowl(), model)) << object_model_name(model);
+    EXPECT_TRUE(same_object(still, onion_in_bowl(), model)) << object_model_name(model);
   }
 }
 
@@ -66,8 +95,8 @@ TEST(AssignmentObject, TheRelationOfTheContainerDoesNotMatter) {
   ObjectNode in_bowl = onion_in_bowl();
   ObjectNode on_bowl = onion_in_bowl();
   on_bowl.states[1].label = "on";
-  EXPECT_EQ(object_key(in_bowl, ObjectModel::assignment), object_key(on_bowl, ObjectModel::assignment));
-  EXPECT_NE(object_key(in_bowl, ObjectModel::level3), object_key(on_bowl, ObjectModel::level3));
+  EXPECT_TRUE(same_object(in_bowl, on_bowl, ObjectModel::assignment));
+  EXPECT_FALSE(same_object(in_bowl, on_bowl, ObjectModel::level3));
 }
 
 TEST(AssignmentObject, FromAssignmentObjectWritesPlainStatesThenContainsThenIn) {
@@ -89,13 +118,13 @@ TEST(UnitKey, InputOrderAndRepetitionDoNotMatter) {
   b.inputs = {knife, onion_in_bowl(), knife};
   b.motion.time_fields = {"0:12", "0:41"};
   b.motion.composite = true;
-  EXPECT_EQ(unit_key(a, ObjectModel::level3), unit_key(b, ObjectModel::level3));
+  EXPECT_TRUE(same_unit(a, b, ObjectModel::level3));
   FunctionalUnit c = a;
   c.motion.label = "dice";
-  EXPECT_NE(unit_key(a, ObjectModel::level3), unit_key(c, ObjectModel::level3));
+  EXPECT_FALSE(same_unit(a, c, ObjectModel::level3));
   FunctionalUnit swapped = a;
   std::swap(swapped.inputs, swapped.outputs);
-  EXPECT_NE(unit_key(a, ObjectModel::level3), unit_key(swapped, ObjectModel::level3));
+  EXPECT_FALSE(same_unit(a, swapped, ObjectModel::level3));
 }
 
 TEST(ObjectModelNames, ParseTheirOwnNames) {

@@ -176,6 +176,7 @@ Foon foon_holding(const std::string& label) {
   unit.motion.time_fields = {"<0:12,0:41>"};
   Foon foon;
   foon.add_unit(unit);
+  foon.build_index();
   return foon;
 }
 

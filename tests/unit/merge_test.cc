@@ -8,6 +8,7 @@
 
 #include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
+#include "tests/support/string_keys.h"
 
 namespace foon::merge {
 namespace {
@@ -34,7 +35,7 @@ MergeResult merge_texts(const std::vector<std::pair<std::string, std::string>>& 
 
 std::set<std::string> unit_keys(const Foon& foon, ObjectModel model = ObjectModel::level3) {
   std::set<std::string> keys;
-  for (const auto& unit : foon.all_units()) keys.insert(unit_key(unit, model));
+  for (const auto& unit : foon.all_units()) keys.insert(reference::unit_key(unit, model));
   return keys;
 }
 

@@ -23,7 +23,9 @@ constexpr const char* tea =
     "O11\ttea\t0\nS12\tbrewed\nS3\tin\t[cup]\nS13\ton\t[saucer]\n//\n"
     "# the end\n";
 
-std::string pack_of(const Foon& foon) {
+/// The FOON as a pack (its index built first, if it was built here by hand).
+std::string pack_of(Foon foon) {
+  foon.build_index();
   std::string bytes;
   write_pack(foon, [&](std::string_view piece) { bytes += piece; });
   return bytes;

@@ -85,9 +85,9 @@ class Pack::Reader {
   /// The lowered spellings hold for any model.
   bool map_lowered() {
     Foon& f = foon_;
-    if (!map(lowered, f.lowered_)) return false;
-    if (f.lowered_.size() != f.labels_.size()) return error("the lowered labels do not match the labels");
-    for (const LabelId label : f.lowered_) {
+    if (!map(lowered, f.index_.lowered)) return false;
+    if (f.index_.lowered.size() != f.labels_.size()) return error("the lowered labels do not match the labels");
+    for (const LabelId label : f.index_.lowered) {
       if (label != none && label >= f.labels_.size()) return error("a lowered label is out of bounds");
     }
     return true;
@@ -227,55 +227,55 @@ class Pack::Reader {
 
   bool map_index() {
     Foon& f = foon_;
-    return map(node_objects, f.node_objects_) && map(object_nodes, f.object_nodes_) &&
-           map(object_slots, f.object_slots_) && map(object_hashes, f.object_hashes_) &&
-           map(unit_object_begin, f.unit_object_begin_) && map(unit_objects, f.unit_objects_) &&
-           map(producer_begin, f.producer_begin_) && map(producers, f.producers_) &&
-           map(consumer_begin, f.consumer_begin_) && map(consumers, f.consumers_);
+    return map(node_objects, f.index_.node_objects) && map(object_nodes, f.index_.object_nodes) &&
+           map(object_slots, f.index_.object_slots) && map(object_hashes, f.index_.object_hashes) &&
+           map(unit_object_begin, f.index_.unit_object_begin) && map(unit_objects, f.index_.unit_objects) &&
+           map(producer_begin, f.index_.producer_begin) && map(producers, f.index_.producers) &&
+           map(consumer_begin, f.index_.consumer_begin) && map(consumers, f.index_.consumers);
   }
 
   bool check_index() {
     Foon& f = foon_;
-    const std::uint64_t node_count = f.nodes_.size(), objects = f.object_nodes_.size();
+    const std::uint64_t node_count = f.nodes_.size(), objects = f.index_.object_nodes.size();
     const std::uint64_t unit_count = f.units_.size();
-    if (f.node_objects_.size() != node_count) return error("the index does not match the object nodes");
-    for (const std::uint32_t object : f.node_objects_) {
+    if (f.index_.node_objects.size() != node_count) return error("the index does not match the object nodes");
+    for (const std::uint32_t object : f.index_.node_objects) {
       if (object != none && object >= objects) return error("the index refers to an object out of bounds");
     }
     for (std::size_t unit = 0; unit < unit_count; ++unit) {
       const UnitRecord& record = f.units_[unit];
       for (std::uint32_t i = 0; i < record.input_count + record.output_count; ++i) {
-        if (f.node_objects_[f.unit_nodes_[record.nodes_begin + i]] == none) {
+        if (f.index_.node_objects[f.unit_nodes_[record.nodes_begin + i]] == none) {
           return error("the index leaves out an object node a unit uses");
         }
       }
     }
-    for (const std::uint32_t node : f.object_nodes_) {
+    for (const std::uint32_t node : f.index_.object_nodes) {
       if (node >= node_count) return error("an object refers to a node out of bounds");
     }
-    const std::uint64_t slots = f.object_slots_.size();
+    const std::uint64_t slots = f.index_.object_slots.size();
     if ((slots <= objects && !(slots == 0 && objects == 0)) || (slots & (slots - 1)) != 0 ||
-        f.object_hashes_.size() != objects) {
+        f.index_.object_hashes.size() != objects) {
       return error("the object table is malformed");
     }
-    for (const std::uint64_t entry : f.object_slots_) {
+    for (const std::uint64_t entry : f.index_.object_slots) {
       if (static_cast<std::uint32_t>(entry) > objects) return error("the object table points out of bounds");
     }
-    if (!check_offsets(f.unit_object_begin_, 2 * unit_count, f.unit_objects_.size(), "a unit's objects")) return false;
-    for (const std::uint32_t object : f.unit_objects_) {
+    if (!check_offsets(f.index_.unit_object_begin, 2 * unit_count, f.index_.unit_objects.size(), "a unit's objects"))
+      return false;
+    for (const std::uint32_t object : f.index_.unit_objects) {
       if (object >= objects) return error("a unit's object is out of bounds");
     }
-    if (!check_offsets(f.producer_begin_, objects, f.producers_.size(), "the producers") ||
-        !check_offsets(f.consumer_begin_, objects, f.consumers_.size(), "the consumers")) {
+    if (!check_offsets(f.index_.producer_begin, objects, f.index_.producers.size(), "the producers") ||
+        !check_offsets(f.index_.consumer_begin, objects, f.index_.consumers.size(), "the consumers")) {
       return false;
     }
-    for (const auto* list : {&f.producers_, &f.consumers_}) {
+    for (const auto* list : {&f.index_.producers, &f.index_.consumers}) {
       for (const std::uint32_t unit : *list) {
         if (unit >= unit_count) return error("a producer or consumer is out of bounds");
       }
     }
     f.identified_units_ = unit_count;
-    f.indexed_units_ = unit_count;
     f.indexed_ = true;
     return true;
   }
@@ -291,7 +291,10 @@ class Pack::Reader {
 ReadResult Pack::read(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model) {
   ReadResult result{Foon(model), Format::pack, {}};
   Reader reader(bytes->view(), file, result);
-  if (reader.load(model)) result.foon.mapping_ = std::move(bytes);
+  if (reader.load(model)) {
+    result.foon.mapping_ = std::move(bytes);
+    result.foon.build_index();  // when the pack has none in this model
+  }
   return result;
 }
 

@@ -90,13 +90,8 @@ void pack_strings(const std::vector<std::string>& strings, std::string& bytes, s
 }  // namespace
 
 void Pack::write(const Foon& foon, const Sink& sink) {
-  // Everything the index holds is made now, so that a reader does not have to.
-  for (LabelId label = 0; label < foon.labels_.size(); ++label) foon.lowered(label);
-  foon.build_index();
-  foon.hash_objects();
-  // Nodes no unit uses (a merge's dropped duplicates leave some) have no object.
-  if (foon.node_objects_.size() < foon.nodes_.size()) foon.node_objects_.mutate().resize(foon.nodes_.size(), none);
-  foon.merge_extra_sources();
+  // The index goes with the FOON, so that a reader does not have to make it.
+  const Foon::Index& index = foon.index();
   std::string header_text, trailing_text;
   std::vector<std::uint32_t> header_text_ends, trailing_text_ends;
   pack_strings(foon.header_comments, header_text, header_text_ends);
@@ -129,17 +124,17 @@ void Pack::write(const Foon& foon, const Sink& sink) {
   const std::uint64_t tally_counts[4] = {tally.subgraphs, tally.units_read, tally.duplicates_removed,
                                          tally.labels_reconciled};
   if (foon.merge_tally) pack.add(merge_tally, tally_counts, 4);
-  pack.add(lowered, foon.lowered_);
-  pack.add(node_objects, foon.node_objects_);
-  pack.add(object_nodes, foon.object_nodes_);
-  pack.add(object_slots, foon.object_slots_);
-  pack.add(object_hashes, foon.object_hashes_);
-  pack.add(unit_object_begin, foon.unit_object_begin_);
-  pack.add(unit_objects, foon.unit_objects_);
-  pack.add(producer_begin, foon.producer_begin_);
-  pack.add(producers, foon.producers_);
-  pack.add(consumer_begin, foon.consumer_begin_);
-  pack.add(consumers, foon.consumers_);
+  pack.add(lowered, index.lowered);
+  pack.add(node_objects, index.node_objects);
+  pack.add(object_nodes, index.object_nodes);
+  pack.add(object_slots, index.object_slots);
+  pack.add(object_hashes, index.object_hashes);
+  pack.add(unit_object_begin, index.unit_object_begin);
+  pack.add(unit_objects, index.unit_objects);
+  pack.add(producer_begin, index.producer_begin);
+  pack.add(producers, index.producers);
+  pack.add(consumer_begin, index.consumer_begin);
+  pack.add(consumers, index.consumers);
   pack.write(foon.model_, foon.leading_separator, sink);
 }
 
