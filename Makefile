@@ -162,7 +162,7 @@ bench: build
 	$(BUILD)/bench/foon_bench
 
 # The scale report: read, merge and retrieve at 10^4..10^6 units, time and memory, the
-# growth fitted; writes docs/scale.{md,dat,png} and the table into README.md.
+# growth fitted; writes docs/scale.{md,dat,png} and the table into docs/performance.md.
 bench-report: build
 	@scripts/install-deps report
 	bench/report.sh $(BUILD)

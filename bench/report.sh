@@ -2,7 +2,8 @@
 # The scale report: reads, merges and retrieves synthetic FOONs of 10^4, 10^5 and 10^6
 # units with the tools, measures each step's time and peak memory, fits the growth
 # exponent, and writes docs/scale.dat, docs/scale.md (the table), docs/scale.png (the
-# plot, with gnuplot) and the table into README.md between its scale-report markers.
+# plot, with gnuplot) and the table into docs/performance.md between its scale-report
+# markers.
 #   bench/report.sh BUILD_DIR
 #
 # read:     foon-read over the corpus's files (one a video, 20 units each)
@@ -114,16 +115,16 @@ if [ -d "$root/../shared/data/foon-assignment" ]; then
     >>"$docs/scale.md"
 fi
 
-# The table into the README, between its markers.
-python3 - "$root/README.md" "$docs/scale.md" <<'PY'
+# The table into docs/performance.md, between its markers.
+python3 - "$docs/performance.md" "$docs/scale.md" <<'PY'
 import sys
-readme, table = sys.argv[1], open(sys.argv[2]).read()
-text = open(readme).read()
+page, table = sys.argv[1], open(sys.argv[2]).read()
+text = open(page).read()
 begin, end = "<!-- scale-report:begin -->", "<!-- scale-report:end -->"
 if begin not in text or end not in text:
-    sys.exit("README.md has no scale-report markers")
+    sys.exit("docs/performance.md has no scale-report markers")
 head, rest = text.split(begin, 1)
 _, tail = rest.split(end, 1)
-open(readme, "w").write(head + begin + "\n" + table + end + tail)
+open(page, "w").write(head + begin + "\n" + table + end + tail)
 PY
 cat "$docs/scale.md"

@@ -4,7 +4,7 @@
 /// and the retriever's substitutes and goal lookup all judge labels through these rules,
 /// so that they agree.
 ///
-/// The rules, and why (tuned on the lab's 111 revised subgraphs; the README lists the
+/// The rules, and why (tuned on the lab's 111 revised subgraphs; docs/merging.md lists the
 /// pairs they were judged on):
 /// - An object label names a thing in a kitchen, so only noun senses whose topic fits a
 ///   kitchen count: food, plant, artifact, substance, animal, body, object, quantity,

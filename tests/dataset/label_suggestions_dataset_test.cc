@@ -1,5 +1,5 @@
 // The merger's label suggestions on the lab's 111 revised subgraphs, measured against the
-// pairs judged by hand in tests/data/lab-label-pairs.tsv (the README gives the figures).
+// pairs judged by hand in tests/data/lab-label-pairs.tsv (docs/merging.md gives the figures).
 
 #include <fstream>
 #include <map>
@@ -82,7 +82,7 @@ TEST(LabelSuggestionsOnTheLabData, AreRightNineTimesInTenAndFindMostOfTheJudgedP
   }
   const double precision = static_cast<double>(right) / static_cast<double>(made_one.size());
   const double recall = static_cast<double>(found) / static_cast<double>(same);
-  // The figures the README reports: 25 of 26 pairs right, 25 of the 29 judged the same.
+  // The figures docs/merging.md reports: 25 of 26 pairs right, 25 of the 29 judged the same.
   EXPECT_EQ(made_one.size(), 26u);
   EXPECT_EQ(right, 25u);
   EXPECT_EQ(same, 29u);
