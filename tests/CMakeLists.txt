@@ -180,6 +180,8 @@ foreach(tool annotate merge retrieve)
       ${PROJECT_BINARY_DIR}/man/foon-${tool}.1.gz)
 endforeach()
 add_test(NAME completion.bash COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/completion_test.sh ${PROJECT_BINARY_DIR}/completions)
+# Every relative link and anchor of README.md, docs/ and the other Markdown pages leads somewhere.
+add_test(NAME readme.docs_links COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py ${PROJECT_SOURCE_DIR})
 add_test(NAME corpus.readme_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/readme_example.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
