@@ -10,7 +10,9 @@ install(TARGETS ${FOON_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPON
 install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/foon/schemas COMPONENT tools)
 
 # The man pages are the tools' --help, made into pages by help2man (one source: the option
-# tables); the completion scripts are what each tool prints for --bash-completion.
+# tables), with what --help does not say from man/TOOL.h2m (examples, environment, files,
+# see also); the "Exit status:" list of --help becomes the page's EXIT STATUS section. The
+# completion scripts are what each tool prints for --bash-completion.
 find_program(HELP2MAN help2man REQUIRED)
 set(foon-annotate_name "turn video annotations (YAML) into FOON subgraphs")
 set(foon-merge_name "merge FOON subgraphs into one universal FOON")
@@ -20,10 +22,12 @@ foreach(tool ${FOON_TOOLS})
   set(completion ${PROJECT_BINARY_DIR}/completions/${tool})
   add_custom_command(OUTPUT ${page}.gz ${completion}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man ${PROJECT_BINARY_DIR}/completions
-    COMMAND ${HELP2MAN} --no-info --section=1 "--name=${${tool}_name}" --output=${page} $<TARGET_FILE:${tool}>
+    COMMAND ${HELP2MAN} --no-info --section=1 "--name=${${tool}_name}"
+            --include=${PROJECT_SOURCE_DIR}/man/${tool}.h2m --output=${page} $<TARGET_FILE:${tool}>
+    COMMAND sed -i "s/^\\.SS \"Exit status:\"$/.SH \"EXIT STATUS\"/" ${page}
     COMMAND gzip -n -9 -f ${page}
     COMMAND sh -c "\"$1\" --bash-completion > \"$2\"" sh $<TARGET_FILE:${tool}> ${completion}
-    DEPENDS ${tool}
+    DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/man/${tool}.h2m
     COMMENT "Man page and completion of ${tool}" VERBATIM)
   add_custom_target(${tool}-docs ALL DEPENDS ${page}.gz ${completion})
   install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT tools)
