@@ -51,7 +51,7 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
       << "</h2>\n<ol class=\"steps\">\n";
   std::set<std::size_t> made;
   for (const auto unit : steps) {
-    for (const auto output : foon.unit_outputs(unit)) made.insert(output);
+    for (const auto output : problem.outputs(unit)) made.insert(output);
   }
   std::vector<std::size_t> provided;
   std::set<std::size_t> seen;

@@ -58,7 +58,7 @@ Relevant relevant_part(const Problem& problem, std::size_t goal, const std::vect
       pre.push_back(fact_of[input]);
       part.needed_by[fact_of[input]].push_back(static_cast<int>(action));
     }
-    for (const auto output : foon.unit_outputs(unit)) {
+    for (const auto output : problem.outputs(unit)) {
       if (fact_of[output] >= 0 && !problem.bare(output)) add.push_back(fact_of[output]);
     }
     part.pre.push_back(std::move(pre));

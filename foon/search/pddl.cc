@@ -200,7 +200,7 @@ Pddl write_pddl(const Problem& problem, std::size_t goal, const std::vector<std:
     for (const auto input : problem.explored_inputs(unit)) {
       for (auto& atom : objects.atoms(input)) pre.add(std::move(atom));
     }
-    for (const auto output : foon.unit_outputs(unit)) {
+    for (const auto output : problem.outputs(unit)) {
       if (problem.bare(output)) continue;  // retrieval never makes a bare object
       for (auto& atom : objects.atoms(output)) post.add(std::move(atom));
       if (form == PddlForm::ocp) changed.insert(objects.label_constant(foon.object(output).label));

@@ -59,7 +59,7 @@ std::vector<char> reachable_units(const Problem& problem) {
   std::vector<std::size_t> queue;
   const auto fire = [&](std::size_t unit) {
     applicable[unit] = 1;
-    for (const auto output : foon.unit_outputs(unit)) {
+    for (const auto output : problem.outputs(unit)) {
       if (!reached[output] && !problem.bare(output)) {
         reached[output] = 1;
         queue.push_back(output);
@@ -67,7 +67,7 @@ std::vector<char> reachable_units(const Problem& problem) {
     }
   };
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    pending[unit] = static_cast<std::uint32_t>(problem.explored_inputs(unit).size());
+    pending[unit] = static_cast<std::uint32_t>(problem.explored_input_count(unit));
   }
   for (std::size_t object = 0; object < foon.object_count(); ++object) {
     if (problem.in_kitchen(object) && !reached[object]) {
@@ -90,11 +90,6 @@ std::vector<char> reachable_units(const Problem& problem) {
 
 }  // namespace
 
-const std::vector<char>& Problem::reachable_units() const {
-  if (!reachable_) reachable_ = foon::search::reachable_units(*this);
-  return *reachable_;
-}
-
 namespace {
 
 /// A unit's own success rate as written ("0.9"), when it is a number from 0 to 1.
@@ -111,7 +106,7 @@ std::optional<double> unit_rate(std::string_view text) {
 
 Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen, const std::set<std::string>& utensils,
                  const std::map<std::string, double>& motion_rates)
-    : foon_(foon) {
+    : foon_(foon), network_(foon.network()), graph_(network_, UtensilRule{this}) {
   const std::size_t objects = foon.object_count();
   in_kitchen_.assign(objects, 0);
   for (const auto& item : kitchen) {
@@ -149,8 +144,19 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
     if (found != rate_of.end()) motion_rates_[motion] = found->second;
   }
 
-  // The utensil rule, only where a unit has an input whose label is a utensil.
+  apply_utensil_rule(utensils);
+  explored_input_count_.resize(foon.unit_count());
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    const auto skipped = skip_begin_.empty() ? 0 : skip_begin_[unit + 1] - skip_begin_[unit];
+    explored_input_count_[unit] = in_degree(network_.motion_vertex(unit), network_) - skipped;
+  }
+  reachable_ = foon::search::reachable_units(*this);
+}
+
+void Problem::apply_utensil_rule(const std::set<std::string>& utensils) {
+  // Only where a unit has an input whose label is a utensil.
   if (utensils.empty()) return;
+  const Foon& foon = foon_;
   std::vector<char> utensil(foon.labels().size(), 0);
   for (const auto& label : utensils) {
     if (const auto id = foon.labels().find(label)) utensil[*id] = 1;
@@ -161,64 +167,25 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
     if (found == views.end()) found = views.emplace(object, utensil_view(foon, object)).first;
     return found->second;
   };
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> skipped;  // (object, unit)
+  std::vector<std::uint32_t> begin{0};
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    const auto inputs = foon.unit_inputs(unit);
-    const std::size_t begin = inputs_list_.size();
-    bool any = false;
-    for (const auto input : inputs) {
+    // A motion's in-edges come from its input objects, whose vertices are their indices.
+    const auto [first, last] = inv_adjacent_vertices(network_.motion_vertex(unit), network_);
+    for (auto at = first; at != last; ++at) {
+      const std::uint32_t input = *at;
       const LabelId label = foon.lowered(foon.node(foon.object_node(input)).label);
-      bool skip = false;
-      if (label < utensil.size() && utensil[label]) {
-        const UtensilView& candidate = view(input);
-        if (candidate.single_ingredient != no_label) {
-          for (const auto other : inputs) {
-            const UtensilView& o = view(other);
-            skip = skip || (o.label == candidate.single_ingredient && o.container == candidate.label);
-          }
-        }
-      }
-      if (skip) {
-        any = true;
-        skipped.emplace_back(input, static_cast<std::uint32_t>(unit));
-      } else {
-        inputs_list_.push_back(input);
-      }
+      if (label >= utensil.size() || !utensil[label]) continue;
+      const UtensilView& candidate = view(input);
+      if (candidate.single_ingredient == no_label) continue;
+      const bool skip = std::any_of(first, last, [&](std::uint32_t other) {
+        const UtensilView& o = view(other);
+        return o.label == candidate.single_ingredient && o.container == candidate.label;
+      });
+      if (skip) skipped_objects_.push_back(input);
     }
-    if (any) {
-      if (own_input_range_.empty()) own_input_range_.assign(foon.unit_count(), none);
-      own_input_range_[unit] = static_cast<std::uint32_t>(own_ranges_.size());
-      own_ranges_.emplace_back(begin, inputs_list_.size());
-    } else {
-      inputs_list_.resize(begin);
-    }
+    begin.push_back(static_cast<std::uint32_t>(skipped_objects_.size()));
   }
-  // An object skipped by some unit has, as explored consumers, its consumers but those.
-  std::sort(skipped.begin(), skipped.end());
-  for (std::size_t i = 0; i < skipped.size();) {
-    const std::uint32_t object = skipped[i].first;
-    const std::size_t begin = consumers_list_.size();
-    for (const auto unit : foon.consumers(object)) {
-      if (!std::binary_search(skipped.begin(), skipped.end(), std::make_pair(object, unit)))
-        consumers_list_.push_back(unit);
-    }
-    if (own_consumer_range_.empty()) own_consumer_range_.assign(objects, none);
-    own_consumer_range_[object] = static_cast<std::uint32_t>(own_ranges_.size());
-    own_ranges_.emplace_back(begin, consumers_list_.size());
-    while (i < skipped.size() && skipped[i].first == object) ++i;
-  }
-}
-
-Ids Problem::explored_inputs(std::size_t unit) const {
-  if (own_input_range_.empty() || own_input_range_[unit] == none) return foon_.unit_inputs(unit);
-  const auto [begin, end] = own_ranges_[own_input_range_[unit]];
-  return {inputs_list_.data() + begin, end - begin};
-}
-
-Ids Problem::explored_consumers(std::size_t object) const {
-  if (own_consumer_range_.empty() || own_consumer_range_[object] == none) return foon_.consumers(object);
-  const auto [begin, end] = own_ranges_[own_consumer_range_[object]];
-  return {consumers_list_.data() + begin, end - begin};
+  if (!skipped_objects_.empty()) skip_begin_ = std::move(begin);
 }
 
 }  // namespace foon::search

@@ -17,21 +17,21 @@ namespace foon::search {
 namespace {
 
 /// Picks one unit among an object's producers (never empty).
-using Choice = std::size_t (*)(const Problem&, Ids);
+using Choice = std::size_t (*)(const Problem&, const Sources&);
 
-std::size_t first_producer(const Problem&, Ids producers) {
+std::size_t first_producer(const Problem&, const Sources& producers) {
   return producers.front();
 }
 
 /// The paper's heuristic 1: the highest motion success rate; ties go to the first.
-std::size_t highest_success_rate(const Problem& problem, Ids producers) {
+std::size_t highest_success_rate(const Problem& problem, const Sources& producers) {
   return *std::max_element(producers.begin(), producers.end(), [&](std::size_t a, std::size_t b) {
     return problem.success_rate(a) < problem.success_rate(b);
   });
 }
 
 /// The paper's heuristic 2: the fewest input nodes; ties go to the first.
-std::size_t fewest_inputs(const Problem& problem, Ids producers) {
+std::size_t fewest_inputs(const Problem& problem, const Sources& producers) {
   return *std::min_element(producers.begin(), producers.end(), [&](std::size_t a, std::size_t b) {
     return problem.input_count(a) < problem.input_count(b);
   });
@@ -161,7 +161,7 @@ SearchResult knuth_tree(const Problem& problem, std::size_t goal, Cost cost_kind
   std::vector<std::size_t> best_unit(objects, SIZE_MAX);
   std::vector<bool> settled(objects, false);
   std::vector<std::size_t> pending(foon.unit_count());
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) pending[unit] = problem.explored_inputs(unit).size();
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) pending[unit] = problem.explored_input_count(unit);
   std::vector<double> unit_cost(foon.unit_count());
   for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) unit_cost[unit] = step_cost(problem, unit, cost_kind);
   using Entry = std::pair<double, std::size_t>;
@@ -182,7 +182,7 @@ SearchResult knuth_tree(const Problem& problem, std::size_t goal, Cost cost_kind
     for (const auto unit : problem.explored_consumers(object)) {
       unit_cost[unit] += object_cost;
       if (--pending[unit] > 0) continue;
-      for (const auto output : foon.unit_outputs(unit)) {
+      for (const auto output : problem.outputs(unit)) {
         if (settled[output] || problem.bare(output)) continue;
         if (unit_cost[unit] < cost[output]) {
           cost[output] = unit_cost[unit];
@@ -197,21 +197,18 @@ SearchResult knuth_tree(const Problem& problem, std::size_t goal, Cost cost_kind
   // (a post-order walk, with its own stack: trees can be deeper than the call stack).
   std::vector<bool> done(objects, false);
   std::unordered_set<std::size_t> in_tree;
-  std::vector<std::pair<std::size_t, std::size_t>> stack;  // (object, next input)
-  if (!problem.in_kitchen(goal)) {
-    stack.emplace_back(goal, 0);
-    done[goal] = true;
-  }
+  std::vector<std::pair<std::size_t, Sources::iterator>> stack;  // (object, its best unit's next input)
+  const auto visit = [&](std::size_t object) {
+    done[object] = true;
+    stack.emplace_back(object, problem.explored_inputs(best_unit[object]).begin());
+  };
+  if (!problem.in_kitchen(goal)) visit(goal);
   while (!stack.empty()) {
     auto& [object, next] = stack.back();
     const std::size_t unit = best_unit[object];
-    const auto& inputs = problem.explored_inputs(unit);
-    if (next < inputs.size()) {
-      const std::size_t input = inputs[next++];
-      if (!done[input] && !problem.in_kitchen(input)) {
-        done[input] = true;
-        stack.emplace_back(input, 0);
-      }
+    if (next != problem.explored_inputs(unit).end()) {
+      const std::size_t input = *next++;
+      if (!done[input] && !problem.in_kitchen(input)) visit(input);
       continue;
     }
     if (in_tree.insert(unit).second) result.units.push_back(unit);

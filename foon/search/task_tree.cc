@@ -22,7 +22,7 @@ std::vector<std::size_t> find_loop(const Problem& problem, const std::vector<std
     for (const auto input : problem.explored_inputs(unit)) {
       if (!problem.in_kitchen(input) && !available.count(input)) missing.push_back(input);
     }
-    for (const auto output : problem.foon().unit_outputs(unit)) {
+    for (const auto output : problem.outputs(unit)) {
       auto& edges = waits_on[output];
       edges.insert(edges.end(), missing.begin(), missing.end());
     }
@@ -69,7 +69,7 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
   const Foon& foon = problem.foon();
   std::unordered_set<std::size_t> made;
   for (const auto unit : units) {
-    for (const auto output : foon.unit_outputs(unit)) made.insert(output);
+    for (const auto output : problem.outputs(unit)) made.insert(output);
   }
   std::unordered_set<std::size_t> missing;
   for (const auto unit : units) {
@@ -95,7 +95,7 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
                          [&](std::size_t input) { return problem.in_kitchen(input) || available.count(input); });
     });
     if (ready == remaining.end()) break;
-    for (const auto output : foon.unit_outputs(*ready)) available.insert(output);
+    for (const auto output : problem.outputs(*ready)) available.insert(output);
     check.execution_order.push_back(*ready);
     remaining.erase(ready);
   }
