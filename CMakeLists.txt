@@ -12,6 +12,7 @@ option(FOON_BUILD_TESTS "Build the tests" ON)
 option(FOON_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(FOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOON_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
+option(FOON_TSAN "Build with ThreadSanitizer (make test-tsan)" OFF)
 # The public FOON data the dataset tests read; it is never copied into the project.
 set(FOON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared FOON data folder")
 
@@ -20,7 +21,7 @@ set(FOON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "The s
 # shared libraries at start-up costs as much again on this kind of machine.
 option(FOON_STATIC "Link the executables statically" ON)
 set(FOON_TOOL_LINK_OPTIONS "")
-if(FOON_STATIC AND NOT FOON_SANITIZE AND NOT FOON_FUZZ)
+if(FOON_STATIC AND NOT FOON_SANITIZE AND NOT FOON_FUZZ AND NOT FOON_TSAN)
   set(FOON_TOOL_LINK_OPTIONS -static)
   set(CMAKE_FIND_LIBRARY_SUFFIXES .a)  # libyaml.a, libxxhash.a
 endif()
@@ -44,6 +45,12 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 if(FOON_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
   set(FOON_SANITIZE ON)
+endif()
+if(FOON_TSAN)
+  # A FOON and a search Problem are shared by threads (foon/core/foon.h): any data race is
+  # a finding.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 if(FOON_SANITIZE)
   # Any finding stops the program, so that a test with one fails.

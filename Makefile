@@ -31,7 +31,7 @@ TREES      := $(BUILD)/trees
 FUZZ_SECONDS ?= 60
 KEEP_CORPUS  ?= 0
 
-.PHONY: all deps build pipeline universal vocabulary review install deb test test-quick test-sanitize fuzz fuzz-long bench bench-report clean
+.PHONY: all deps build pipeline universal vocabulary review install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -132,6 +132,7 @@ test: deps
 	@.ci/check-format
 	@$(MAKE) --no-print-directory test-quick
 	@$(MAKE) --no-print-directory test-sanitize
+	@$(MAKE) --no-print-directory test-tsan
 	@$(MAKE) --no-print-directory fuzz
 
 test-quick: build
@@ -143,6 +144,14 @@ test-sanitize: deps
 	  -DFOON_BUILD_BENCHMARKS=OFF
 	cmake --build $(BUILD)-sanitize -j $(JOBS)
 	cd $(BUILD)-sanitize && ctest --output-on-failure -j $(JOBS)
+
+# The unit and dataset tests built with ThreadSanitizer, among them the concurrency tests
+# (threads searching one shared FOON, from text and from a pack): any data race fails.
+test-tsan: deps
+	cmake -S . -B $(BUILD)-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOON_TSAN=ON -DFOON_BUILD_BENCHMARKS=OFF
+	cmake --build $(BUILD)-tsan -j $(JOBS) --target foon_unit_tests foon_dataset_tests
+	TSAN_OPTIONS=halt_on_error=1 $(BUILD)-tsan/tests/foon_unit_tests --gtest_brief=1
+	TSAN_OPTIONS=halt_on_error=1 $(BUILD)-tsan/tests/foon_dataset_tests --gtest_brief=1
 
 # The libFuzzer targets (clang), each for FUZZ_SECONDS.
 fuzz: deps
@@ -168,4 +177,4 @@ bench-report: build
 	bench/report.sh $(BUILD)
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-sanitize $(BUILD)-fuzz
+	rm -rf $(BUILD) $(BUILD)-sanitize $(BUILD)-tsan $(BUILD)-fuzz

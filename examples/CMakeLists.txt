@@ -1,4 +1,4 @@
-# Builds examples/retrieve_tree.cc against an installed FOON library:
+# Builds the examples (retrieve_tree.cc, loops.cc) against an installed FOON library:
 #   cmake -S examples -B build-example -DCMAKE_PREFIX_PATH=/usr/local   (where it is installed)
 #   cmake --build build-example && build-example/retrieve_tree examples/tea/foon.txt \
 #     examples/tea/kitchen.json examples/tea/goals.json
@@ -10,3 +10,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(foon 0.1 REQUIRED)
 add_executable(retrieve_tree retrieve_tree.cc)
 target_link_libraries(retrieve_tree PRIVATE foon::foon)
+
+# Boost.Graph's strong_components on a FOON's network: its loops.
+#   build-example/loops ../shared/data/foon-assignment/FOON.txt
+add_executable(loops loops.cc)
+target_link_libraries(loops PRIVATE foon::foon)

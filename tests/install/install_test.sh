@@ -78,6 +78,13 @@ if [ -f "$course/FOON.txt" ]; then
     sed -n 's/^foon-retrieve: note: \(.*\) by optimal: executable, \([0-9]*\) steps\{0,1\},.*/\1: \2/p' >"$work/tool-steps"
   [ -s "$work/tool-steps" ] || fail "foon-retrieve found no tree for the course's goals"
   diff -u "$work/tool-steps" "$work/example-steps" || fail "the example's trees differ from foon-retrieve's"
+  # Boost.Graph's strong_components on the installed library's network: every loop that
+  # makes one of foon-retrieve's trees not executable lies inside one it finds.
+  "$work/example-deb/loops" "$course/FOON.txt" >"$work/loops.txt" 2>/dev/null || fail "the loops example failed"
+  { "$root/usr/bin/foon-retrieve" --foon "$course/FOON.txt" --kitchen "$course/kitchen.json" \
+    --goals "$course/goal_nodes.json" --motions "$course/motion.txt" --utensils "$course/utensils.txt" \
+    -o "$work/trees-all" 2>&1 || [ $? -eq 1 ]; } >"$work/verdicts.txt"
+  "$source/tests/install/loops_agree.py" "$work/loops.txt" "$work/verdicts.txt" || fail "the loops disagree"
 elif [ "${FOON_REQUIRE_DATASET:-0}" = 1 ]; then
   fail "no dataset at $data"
 fi
