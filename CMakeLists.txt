@@ -66,7 +66,7 @@ add_subdirectory(merger)
 add_subdirectory(retriever)
 # The bad pack files of the bad-input corpus and the pack fuzzer's seeds (tests/tools/).
 add_executable(make_bad_packs tests/tools/make_bad_packs.cc)
-target_link_libraries(make_bad_packs PRIVATE foon)
+target_link_libraries(make_bad_packs PRIVATE foon foon_test_support)
 target_link_options(make_bad_packs PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 
 add_subdirectory(tests/support)

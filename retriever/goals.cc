@@ -59,7 +59,11 @@ std::string describe(const AssignmentObject& object) {
   return describe(from_assignment_object(object));
 }
 
-ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
+namespace {
+
+/// by_meaning: whether a label of the same meaning may be tried (once: the label found is
+/// the FOON's own, so that a second try could only go round in a circle).
+ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meaning) {
   ResolvedGoal resolved{request, std::nullopt, "", request.object.label, ""};
   if (!request.label_only) {
     resolved.object = foon.find_object(request.object);
@@ -84,10 +88,11 @@ ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
     return resolved;
   }
   if (same_label.empty()) {
-    if (const auto meaning = label_by_meaning(request.object.label, labels)) {
-      GoalRequest by_meaning = request;
-      by_meaning.object.label = meaning->first;
-      ResolvedGoal found = resolve_goal(foon, by_meaning);
+    const auto meaning = by_meaning ? label_by_meaning(request.object.label, labels) : std::nullopt;
+    if (meaning && meaning->first != request.object.label) {
+      GoalRequest renamed = request;
+      renamed.object.label = meaning->first;
+      ResolvedGoal found = resolve(foon, renamed, false);
       found.request = request;
       found.name = request.object.label;
       found.note = "the goal '" + request.object.label + "' is not in the FOON; '" + meaning->first + "', " +
@@ -114,6 +119,12 @@ ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
                      "; say which with --state, --ingredient and --container: " + join(options, "; ") +
                      (same_label.size() > 10 ? "; ..." : "");
   return resolved;
+}
+
+}  // namespace
+
+ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
+  return resolve(foon, request, true);
 }
 
 std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests) {

@@ -6,6 +6,8 @@ add_executable(foon_unit_tests
   unit/assist_test.cc
   unit/atomic_file_test.cc
   unit/command_line_test.cc
+  unit/file_bytes_test.cc
+  unit/forged_pack_test.cc
   unit/graph_test.cc
   unit/pack_test.cc
   unit/pddl_test.cc
@@ -26,7 +28,7 @@ add_executable(foon_unit_tests
   unit/weighted_round_trip_test.cc
   unit/writer_test.cc
 )
-target_link_libraries(foon_unit_tests PRIVATE foon foon_reference foon_cli foon_annotate foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_unit_tests PRIVATE foon foon_test_support foon_cli foon_annotate foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_unit_tests PRIVATE FOON_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
 gtest_discover_tests(foon_unit_tests)
 
@@ -35,6 +37,7 @@ gtest_discover_tests(foon_unit_tests)
 add_executable(foon_dataset_tests
   dataset/annotate_dataset_test.cc
   dataset/assist_dataset_test.cc
+  dataset/concurrency_dataset_test.cc
   dataset/dataset_support.cc
   dataset/label_suggestions_dataset_test.cc
   dataset/lab_formats_dataset_test.cc
@@ -44,7 +47,7 @@ add_executable(foon_dataset_tests
   dataset/retrieve_dataset_test.cc
   dataset/substitutes_dataset_test.cc
 )
-target_link_libraries(foon_dataset_tests PRIVATE foon foon_reference foon_annotate foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_dataset_tests PRIVATE foon foon_test_support foon_annotate foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_dataset_tests PRIVATE
   FOON_DATA_DIR="${FOON_DATA_DIR}"
   FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

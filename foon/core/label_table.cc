@@ -16,11 +16,14 @@ std::uint64_t stable_hash(const void* data, std::size_t size) {
 std::optional<LabelId> LabelTable::find(std::string_view text) const {
   if (slots_.empty()) return std::nullopt;
   const std::size_t mask = slots_.size() - 1;
-  for (std::size_t slot = stable_hash(text) & mask;; slot = (slot + 1) & mask) {
+  std::size_t slot = stable_hash(text) & mask;
+  // A table always has an empty slot (a pack's is checked for one); the bound is a second guard.
+  for (std::size_t tried = 0; tried < slots_.size(); ++tried, slot = (slot + 1) & mask) {
     const std::uint32_t entry = slots_[slot];
     if (entry == 0) return std::nullopt;
     if ((*this)[entry - 1] == text) return entry - 1;
   }
+  return std::nullopt;
 }
 
 LabelId LabelTable::intern(std::string_view text) {

@@ -47,6 +47,7 @@ ReadResult read_file(const std::string& path, ObjectModel model, const ProgressR
     return failed;
   }
   if (is_pack(bytes->view())) return read_pack(bytes, shown, model);
+  bytes->read_ahead();
   std::string_view text = bytes->view();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   const auto first = trim(text);

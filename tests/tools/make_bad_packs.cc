@@ -11,6 +11,7 @@
 
 #include "foon/formats/formats.h"
 #include "foon/formats/pack/pack.h"
+#include "tests/support/pack_forgery.h"
 
 namespace {
 
@@ -85,5 +86,31 @@ int main(int argc, char** argv) {
     foon::seal_pack(b);
   });
   write("empty.foonpack", [](std::string& b) { b.assign("FOONPACK"); });
+  // Forged to hang or crash a reader that trusted the index (each once did).
+  const auto each_slot = [](std::string& b, std::uint32_t section, std::size_t width, std::uint64_t empty_becomes) {
+    const foon::forgery::SectionSpan span = foon::forgery::sections(b).at(section);
+    for (std::size_t i = 0; i < span.count; ++i) {
+      const std::size_t slot = span.offset + i * width;
+      std::uint64_t entry = 0;
+      std::memcpy(&entry, b.data() + slot, width);
+      if (entry == 0) std::memcpy(b.data() + slot, &empty_becomes, width);
+    }
+    foon::seal_pack(b);
+  };
+  write("label-table-full.foonpack", [&](std::string& b) { each_slot(b, 3, 4, 1); });
+  // The index is checked when it is used: in the reader's model (foon-merge's level3).
+  std::string level3;
+  foon::write_pack(foon::read_text(small_foon, "tea.txt").foon, [&](std::string_view piece) { level3 += piece; });
+  const auto write_level3 = [&](const std::string& name, const std::function<void(std::string&)>& damage) {
+    std::string bytes = level3;
+    damage(bytes);
+    std::ofstream(out / name, std::ios::binary) << bytes;
+  };
+  write_level3("object-table-full.foonpack", [&](std::string& b) { each_slot(b, 23, 8, 0xDEADBEEF00000001ull); });
+  write_level3("consumer-of-another-object.foonpack", [](std::string& b) {
+    write32(b, section_offset(b, 30), 1);  // the first object's first consumer: unit 0 becomes unit 1
+    foon::seal_pack(b);
+  });
+  write("reserved-header-bytes.foonpack", [](std::string& b) { b[60] = 7; });
   return 0;
 }

@@ -1,5 +1,6 @@
 #include <xxhash.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <map>
@@ -18,8 +19,8 @@ using namespace pack_layout;
 /// Checks a pack and, when it is sound, makes the FOON's columns views into it.
 class Pack::Reader {
  public:
-  Reader(std::string_view bytes, const std::string& file, ReadResult& result)
-      : bytes_(bytes), file_(file), result_(result), foon_(result.foon) {}
+  Reader(const FileBytes& file_bytes, const std::string& file, ReadResult& result)
+      : file_bytes_(file_bytes), bytes_(file_bytes.view()), file_(file), result_(result), foon_(result.foon) {}
 
   bool load(ObjectModel model) {
     if (!read_header() || !read_table()) return false;
@@ -56,9 +57,14 @@ class Pack::Reader {
       return error("truncated or extended: the header says " + std::to_string(header_.file_size) +
                    " bytes, the file has " + std::to_string(bytes_.size()));
     }
+    file_bytes_.read_ahead();  // its size is right: every byte is read now
     const std::uint64_t checksum = XXH3_64bits(bytes_.data() + sizeof(Header), bytes_.size() - sizeof(Header));
     if (checksum != header_.checksum) return error("corrupted: its checksum does not match its content");
     if (header_.model > model_number(ObjectModel::assignment)) return error("unknown object model in the header");
+    if (header_.flags > 1 || std::any_of(std::begin(header_.reserved), std::end(header_.reserved),
+                                         [](std::uint8_t byte) { return byte != 0; })) {
+      return error("its header's reserved bits are not zero");
+    }
     return true;
   }
 
@@ -88,7 +94,7 @@ class Pack::Reader {
     if (!map(lowered, f.index_.lowered)) return false;
     if (f.index_.lowered.size() != f.labels_.size()) return error("the lowered labels do not match the labels");
     for (const LabelId label : f.index_.lowered) {
-      if (label != none && label >= f.labels_.size()) return error("a lowered label is out of bounds");
+      if (label >= f.labels_.size()) return error("a lowered label is out of bounds");
     }
     return true;
   }
@@ -165,9 +171,18 @@ class Pack::Reader {
     if ((slots <= label_count && !(slots == 0 && label_count == 0)) || (slots & (slots - 1)) != 0) {
       return error("the label table's hash table is malformed");
     }
+    // Every label in it once and nothing else: with more slots than labels, a lookup of a
+    // text the FOON lacks always ends at an empty slot.
+    std::vector<char> slotted(label_count, 0);
+    std::uint64_t filled = 0;
     for (const std::uint32_t entry : f.labels_.slots_) {
+      if (entry == 0) continue;
       if (entry > label_count) return error("the label table's hash table points out of bounds");
+      if (slotted[entry - 1]) return error("the label table's hash table holds a label twice");
+      slotted[entry - 1] = 1;
+      ++filled;
     }
+    if (filled != label_count) return error("the label table's hash table leaves out a label");
     for (const NodeRecord& node : f.nodes_) {
       if (!label_ok(node.label) || !optional_label_ok(node.marker) ||
           !within(node.states_begin, node.state_count, f.states_.size()) || node.motion_flag < -1 ||
@@ -250,17 +265,30 @@ class Pack::Reader {
         }
       }
     }
-    for (const std::uint32_t node : f.index_.object_nodes) {
+    for (std::size_t object = 0; object < objects; ++object) {
+      const std::uint32_t node = f.index_.object_nodes[object];
       if (node >= node_count) return error("an object refers to a node out of bounds");
+      if (f.index_.node_objects[node] != object) return error("an object's first node is another object's");
     }
     const std::uint64_t slots = f.index_.object_slots.size();
     if ((slots <= objects && !(slots == 0 && objects == 0)) || (slots & (slots - 1)) != 0 ||
         f.index_.object_hashes.size() != objects) {
       return error("the object table is malformed");
     }
+    // Each object once, each entry whole (its index, and its key's hash in the high half):
+    // with more slots than objects, a lookup always ends.
+    std::vector<char> slotted(objects, 0);
+    std::uint64_t filled = 0;
     for (const std::uint64_t entry : f.index_.object_slots) {
-      if (static_cast<std::uint32_t>(entry) > objects) return error("the object table points out of bounds");
+      if (entry == 0) continue;
+      const std::uint32_t low = static_cast<std::uint32_t>(entry);
+      if (low == 0 || low > objects) return error("the object table points out of bounds");
+      if (slotted[low - 1]) return error("the object table holds an object twice");
+      if ((entry ^ f.index_.object_hashes[low - 1]) >> 32 != 0) return error("the object table's hashes do not match");
+      slotted[low - 1] = 1;
+      ++filled;
     }
+    if (filled != objects) return error("the object table leaves out an object");
     if (!check_offsets(f.index_.unit_object_begin, 2 * unit_count, f.index_.unit_objects.size(), "a unit's objects"))
       return false;
     for (const std::uint32_t object : f.index_.unit_objects) {
@@ -275,11 +303,68 @@ class Pack::Reader {
         if (unit >= unit_count) return error("a producer or consumer is out of bounds");
       }
     }
+    if (!check_ranges()) return false;
     f.identified_units_ = unit_count;
     f.indexed_ = true;
     return true;
   }
 
+  /// The ranges are what the units say (the searches rely on it): each unit's inputs and
+  /// outputs are the distinct objects of its nodes in order, and the producers and
+  /// consumers of each object are exactly the units that have it as an output or an input,
+  /// in unit order. In place, without copying the ranges.
+  bool check_ranges() {
+    const Foon& f = foon_;
+    const auto& index = f.index_;
+    std::vector<std::uint32_t> distinct;
+    for (std::size_t unit = 0; unit < f.units_.size(); ++unit) {
+      const UnitRecord& record = f.units_[unit];
+      for (std::uint32_t side = 0; side < 2; ++side) {
+        distinct.clear();
+        const std::uint32_t first = record.nodes_begin + (side == 0 ? 0 : record.input_count);
+        const std::uint32_t count = side == 0 ? record.input_count : record.output_count;
+        for (std::uint32_t i = first; i < first + count; ++i) {
+          const std::uint32_t object = index.node_objects[f.unit_nodes_[i]];
+          if (std::find(distinct.begin(), distinct.end(), object) == distinct.end()) distinct.push_back(object);
+        }
+        const std::uint32_t begin = index.unit_object_begin[2 * unit + side];
+        const std::uint32_t end = index.unit_object_begin[2 * unit + side + 1];
+        if (end - begin != distinct.size() ||
+            !std::equal(distinct.begin(), distinct.end(), index.unit_objects.begin() + begin)) {
+          return error("a unit's objects in the index are not those of its nodes");
+        }
+      }
+    }
+    // The side of a unit an object is on.
+    const auto has = [&](std::uint32_t unit, std::uint32_t side, std::uint32_t object) {
+      const auto begin = index.unit_objects.begin() + index.unit_object_begin[2 * unit + side];
+      const auto end = index.unit_objects.begin() + index.unit_object_begin[2 * unit + side + 1];
+      return std::find(begin, end, object) != end;
+    };
+    const auto check_inverse = [&](const Column<std::uint32_t>& begin, const Column<std::uint32_t>& units,
+                                   std::uint32_t side) {
+      std::uint64_t pairs = 0;
+      for (std::size_t unit = 0; unit < f.units_.size(); ++unit) {
+        pairs += index.unit_object_begin[2 * unit + side + 1] - index.unit_object_begin[2 * unit + side];
+      }
+      if (units.size() != pairs) return false;  // with each pair real and listed once, all are there
+      for (std::uint32_t object = 0; object + 1 < begin.size(); ++object) {
+        for (std::uint32_t i = begin[object]; i < begin[object + 1]; ++i) {
+          if ((i > begin[object] && units[i] <= units[i - 1]) || !has(units[i], side, object)) return false;
+        }
+      }
+      return true;
+    };
+    if (!check_inverse(index.producer_begin, index.producers, 1)) {
+      return error("the producers in the index are not the units that make each object");
+    }
+    if (!check_inverse(index.consumer_begin, index.consumers, 0)) {
+      return error("the consumers in the index are not the units that take each object");
+    }
+    return true;
+  }
+
+  const FileBytes& file_bytes_;
   std::string_view bytes_;
   const std::string& file_;
   ReadResult& result_;
@@ -290,7 +375,7 @@ class Pack::Reader {
 
 ReadResult Pack::read(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model) {
   ReadResult result{Foon(model), Format::pack, {}};
-  Reader reader(bytes->view(), file, result);
+  Reader reader(*bytes, file, result);
   if (reader.load(model)) {
     result.foon.mapping_ = std::move(bytes);
     result.foon.build_index();  // when the pack has none in this model

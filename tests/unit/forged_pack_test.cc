@@ -1,0 +1,123 @@
+// Packs forged behind a valid checksum: the reader refuses each of the forgeries that once
+// hung or crashed a tool, and a pack that passes its checks, however its index was
+// changed within range, is safe for every search (tests/support/pack_forgery.h).
+
+#include <gtest/gtest.h>
+
+#include "foon/formats/pack/pack.h"
+#include "tests/support/pack_forgery.h"
+
+namespace foon::forgery {
+namespace {
+
+/// The error the reader gives the forged pack (sealed here), or "" when it reads.
+std::string error_of(std::string bytes) {
+  seal_pack(bytes);
+  const ReadResult read =
+      read_pack(FileBytes::from_string(std::move(bytes)), "forged.foonpack", ObjectModel::assignment);
+  return read.diagnostics.empty() ? "" : read.diagnostics.front().message;
+}
+
+/// The slots of a 64-bit (objects) or 32-bit (labels) hash table section, each changed by
+/// `change` (slot value -> new value).
+template <class Change>
+std::string with_slots(std::uint32_t section, bool wide, Change change) {
+  std::string bytes = valid_pack();
+  const SectionSpan span = sections(bytes).at(section);
+  for (std::size_t i = 0; i < span.count; ++i) {
+    const std::size_t at = span.offset + i * span.element_size;
+    if (wide) {
+      write64(bytes, at, change(read64(bytes, at)));
+    } else {
+      write32(bytes, at, static_cast<std::uint32_t>(change(read32(bytes, at))));
+    }
+  }
+  return bytes;
+}
+
+constexpr std::uint32_t label_slots = 3, object_slots = 23, consumers = 30;
+
+TEST(ForgedPack, ALabelTableWithoutAFreeSlotIsRefused) {
+  // Every empty slot pointing at label 0: a lookup of a label the FOON lacks never ended.
+  EXPECT_EQ(error_of(with_slots(label_slots, false, [](std::uint64_t e) -> std::uint64_t { return e == 0 ? 1 : e; })),
+            "pack file: the label table's hash table holds a label twice");
+}
+
+TEST(ForgedPack, ALabelLeftOutOfItsTableIsRefused) {
+  // The first label's slot emptied: the goal by meaning used to find the same label again
+  // and again, until the stack overflowed.
+  bool emptied = false;
+  EXPECT_EQ(error_of(with_slots(label_slots, false,
+                                [&](std::uint64_t e) -> std::uint64_t {
+                                  if (e == 1 && !emptied) {
+                                    emptied = true;
+                                    return std::uint64_t{0};
+                                  }
+                                  return e;
+                                })),
+            "pack file: the label table's hash table leaves out a label");
+}
+
+TEST(ForgedPack, AnObjectTableWithoutAFreeSlotIsRefused) {
+  EXPECT_EQ(error_of(with_slots(object_slots, true, [](std::uint64_t e) -> std::uint64_t { return e == 0 ? 0xDEADBEEF00000001 : e; })),
+            "pack file: the object table's hashes do not match");
+}
+
+TEST(ForgedPack, AnObjectSlotIsCheckedWhole) {
+  // The low half cleared: the old check let it through, and a lookup read object 0xFFFFFFFF.
+  bool cleared = false;
+  EXPECT_EQ(error_of(with_slots(object_slots, true,
+                                [&](std::uint64_t e) -> std::uint64_t {
+                                  if (e != 0 && !cleared) {
+                                    cleared = true;
+                                    return e & 0xFFFFFFFF00000000ull;
+                                  }
+                                  return e;
+                                })),
+            "pack file: the object table points out of bounds");
+}
+
+TEST(ForgedPack, ConsumersThatAreNotTheUnitsInputsAreRefused) {
+  std::string bytes = valid_pack();
+  const SectionSpan span = sections(bytes).at(consumers);
+  ASSERT_EQ(read32(bytes, span.offset), 0u);
+  write32(bytes, span.offset, 1);  // in range: once a crash in knuth
+  EXPECT_EQ(error_of(bytes), "pack file: the consumers in the index are not the units that take each object");
+}
+
+TEST(ForgedPack, ReservedHeaderBytesMustBeZero) {
+  std::string bytes = valid_pack();
+  bytes[56] = 1;  // the header's reserved bytes are 40..63
+  EXPECT_EQ(error_of(bytes), "pack file: its header's reserved bits are not zero");
+}
+
+TEST(ForgedPack, EveryInRangeChangeOfTheIndexIsRefusedOrSafe) {
+  // Each 32-bit word of each index section set to each value from 0 to a little past the
+  // largest in range: whatever reads must survive every search.
+  const std::string valid = valid_pack();
+  std::size_t refused = 0, read = 0;
+  for (std::uint32_t section = 20; section <= consumers; ++section) {
+    const SectionSpan span = sections(valid).at(section);
+    const std::size_t words = span.count * span.element_size / 4;
+    for (std::size_t word = 0; word < words; ++word) {
+      for (std::uint32_t value = 0; value < 12; ++value) {
+        std::string bytes = valid;
+        if (read32(bytes, span.offset + 4 * word) == value) continue;
+        write32(bytes, span.offset + 4 * word, value);
+        seal_pack(bytes);
+        const ReadResult pack = read_pack(FileBytes::from_string(bytes), "forged.foonpack", ObjectModel::assignment);
+        if (!pack.diagnostics.empty()) {
+          ++refused;
+          continue;
+        }
+        ++read;
+        use_every_way(pack.foon);
+      }
+    }
+  }
+  EXPECT_GT(refused, 500u);
+  EXPECT_GT(read, 0u);  // changes that keep the index what it was (a lowered label, say) read
+}
+
+}  // namespace
+}  // namespace foon::forgery
