@@ -2,6 +2,7 @@
 
 #include <yaml.h>
 
+#include <regex>
 #include <set>
 #include <stdexcept>
 
@@ -12,14 +13,27 @@ namespace foon {
 
 namespace {
 
-/// Whether a YAML 1.1 reader resolves the plain scalar as something other than text.
+/// Whether a YAML 1.1 reader (PyYAML's resolvers, which follow its type repository) or a
+/// YAML 1.2 core-schema reader resolves the plain scalar as something other than text.
 bool reads_as_other_than_text(std::string_view text) {
-  static const std::set<std::string> words = {"y",     "n",    "yes", "no",   "on",   "off",   "true",
-                                              "false", "null", "~",   ".nan", ".inf", "-.inf", "+.inf"};
+  // Booleans and nulls of both schemas, in any case ("y" and "n" are YAML 1.1's too), the
+  // merge key "<<" and the value key "=" (on which PyYAML's safe_load fails).
+  static const std::set<std::string> words = {"y",    "n", "yes",  "no",   "on",    "off",   "true", "false",
+                                              "null", "~", ".nan", ".inf", "-.inf", "+.inf", "<<",   "="};
   if (text.empty() || words.count(to_lower(text))) return true;  // an empty plain scalar is a null
-  // Numbers in every base and form, and sexagesimal times ("0:12", "1:02:03").
-  return !text.empty() && text.find_first_not_of("0123456789.+-eE_:xXoObB") == std::string_view::npos &&
-         text.find_first_of("0123456789") != std::string_view::npos;
+  // Numbers in every base and form, and sexagesimal times ("0:12", "1:02:03"), broadly.
+  if (text.find_first_not_of("0123456789.+-eE_:xXoObB") == std::string_view::npos &&
+      text.find_first_of("0123456789") != std::string_view::npos) {
+    return true;
+  }
+  // What holds other letters: hexadecimal integers (0x1f) and YAML 1.1 timestamps, both of
+  // which start with a digit or a sign.
+  if (!((text[0] >= '0' && text[0] <= '9') || text[0] == '+' || text[0] == '-')) return false;
+  static const std::regex other(
+      "[-+]?0x[0-9a-fA-F_]+|"
+      "[0-9]{4}-[0-9]{1,2}-[0-9]{1,2}(([Tt]|[ \\t]+)[0-9]{1,2}:[0-9]{2}:[0-9]{2}(\\.[0-9]*)?"
+      "([ \\t]*(Z|[-+][0-9]{1,2}(:[0-9]{2})?))?)?");
+  return std::regex_match(text.begin(), text.end(), other);
 }
 
 int append_output(void* data, unsigned char* buffer, std::size_t size) {

@@ -3,8 +3,10 @@
 /// as events (maps, lists, scalars) and libyaml lays it out and quotes every scalar that
 /// needs it (a ':', a '#', a leading blank, a tab, a line break, a control character).
 /// One rule is added: a text that a YAML 1.1 reader (the editors' schema validation, the
-/// lab's Python) would take for a boolean, a null, a number or a time ("on", "no", "42",
-/// "0:12") is double-quoted, so that it stays text everywhere.
+/// lab's Python) or a YAML 1.2 core-schema reader would take for anything but a text is
+/// double-quoted, so that it stays text everywhere: booleans and nulls of both schemas
+/// ("on", "no", "~"), integers in every base ("42", "0x1f", "0o17", "017", "1_000"), floats
+/// (".5", "1e3", ".inf"), sexagesimal numbers and times ("0:12"), dates, "<<" and "=".
 
 #include <memory>
 #include <string>

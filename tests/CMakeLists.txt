@@ -25,9 +25,11 @@ add_executable(foon_unit_tests
   unit/vocabulary_test.cc
   unit/weighted_round_trip_test.cc
   unit/writer_test.cc
+  unit/yaml_writers_test.cc
 )
 target_link_libraries(foon_unit_tests PRIVATE foon foon_cli foon_annotate foon_merge foon_retrieve GTest::gtest_main)
-target_compile_definitions(foon_unit_tests PRIVATE FOON_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
+target_compile_definitions(foon_unit_tests PRIVATE FOON_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions"
+  FOON_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(foon_unit_tests)
 
 # Dataset tests read the public FOON data beside the checkout. Without it they skip, unless

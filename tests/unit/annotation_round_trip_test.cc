@@ -1,7 +1,8 @@
 // The importer's YAML, written by libyaml's emitter, reads back as what was written: over
 // generated annotations whose labels YAML would misread if they were not quoted ("on",
-// "0:12", "a: b", "#", leading blanks, quotes, markup), every part of an annotation (video,
-// notes, times, actors, flags, states of every form) makes the same subgraph again.
+// "0:12", "0x1f", "a: b", "#", leading blanks, quotes, markup: hostile_labels.h), every
+// part of an annotation (video, notes, times, actors, flags, states of every form) makes
+// the same subgraph again.
 
 #include <gtest/gtest.h>
 
@@ -12,55 +13,13 @@
 #include "annotator/annotation.h"
 #include "annotator/importer.h"
 #include "foon/writers.h"
+#include "hostile_labels.h"
 #include "test_support.h"
 
 namespace foon::annotate {
 namespace {
 
-// Labels a YAML writer has to take care with, and ordinary ones.
-const std::vector<std::string> labels = {"onion",
-                                         "cutting board",
-                                         "on",
-                                         "Off",
-                                         "yes",
-                                         "NO",
-                                         "null",
-                                         "~",
-                                         "true",
-                                         "0:12",
-                                         "42",
-                                         "1e3",
-                                         "0x1F",
-                                         ".5",
-                                         "-",
-                                         "- dash",
-                                         "? question",
-                                         "a: b",
-                                         "a:b",
-                                         "#hash",
-                                         "salt # not a comment",
-                                         "it's",
-                                         "say \"hi\"",
-                                         "back\\slash",
-                                         "<script>alert(1)</script>",
-                                         "../../etc/passwd",
-                                         "a & b",
-                                         "50%",
-                                         "@home",
-                                         "`tick`",
-                                         "!tag",
-                                         "*star",
-                                         "&anchor",
-                                         "|pipe",
-                                         ">fold",
-                                         "{brace}",
-                                         "[bracket]",
-                                         "crème brûlée",
-                                         "鍋",
-                                         "x, y",
-                                         "  lead",
-                                         "trail  ",
-                                         "in"};
+const std::vector<std::string>& labels = testing::hostile_labels;
 // Related objects and ingredients: FOON text keeps no ',', '[', ']', '{' or '}' there.
 const std::vector<std::string> plain_labels = {"bowl", "on",         "yes",         "0:12", "42",    "a: b", "#hash",
                                                "it's", "say \"hi\"", "<b>bold</b>", "../x", "crème", " lead"};

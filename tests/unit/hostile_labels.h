@@ -1,0 +1,82 @@
+#pragma once
+// Labels a YAML writer has to take care with, and ordinary ones: what YAML 1.1 or the
+// YAML 1.2 core schema would read as something other than text if they were not quoted
+// (booleans, nulls, numbers in every base and form, times, dates, "<<", "="), YAML's
+// indicators, quotes and markup. Shared by the importer's property test and the test that
+// reads every YAML writer's output back with libyaml and with PyYAML.
+
+#include <string>
+#include <vector>
+
+namespace foon::testing {
+
+inline const std::vector<std::string> hostile_labels = {"onion",
+                                                        "cutting board",
+                                                        "on",
+                                                        "Off",
+                                                        "yes",
+                                                        "NO",
+                                                        "y",
+                                                        "N",
+                                                        "True",
+                                                        "FALSE",
+                                                        "null",
+                                                        "Null",
+                                                        "NULL",
+                                                        "~",
+                                                        "true",
+                                                        "0:12",
+                                                        "190:20:30",
+                                                        "1:20.5",
+                                                        "42",
+                                                        "+12",
+                                                        "-12",
+                                                        "017",
+                                                        "1_000",
+                                                        "1e3",
+                                                        "1.5e+3",
+                                                        "0x1F",
+                                                        "0x1f",
+                                                        "0o17",
+                                                        "0b101",
+                                                        ".5",
+                                                        "+.5",
+                                                        ".inf",
+                                                        "-.Inf",
+                                                        ".NaN",
+                                                        "2001-12-14",
+                                                        "2001-12-14t21:59:43.10-05:00",
+                                                        "2001-12-14 21:59:43.10 -5",
+                                                        "=",
+                                                        "<<",
+                                                        "-",
+                                                        "- dash",
+                                                        "? question",
+                                                        "a: b",
+                                                        "a:b",
+                                                        "#hash",
+                                                        "salt # not a comment",
+                                                        "it's",
+                                                        "say \"hi\"",
+                                                        "back\\slash",
+                                                        "<script>alert(1)</script>",
+                                                        "../../etc/passwd",
+                                                        "a & b",
+                                                        "50%",
+                                                        "@home",
+                                                        "`tick`",
+                                                        "!tag",
+                                                        "*star",
+                                                        "&anchor",
+                                                        "|pipe",
+                                                        ">fold",
+                                                        "{brace}",
+                                                        "[bracket]",
+                                                        "crème brûlée",
+                                                        "鍋",
+                                                        "x, y",
+                                                        "  lead",
+                                                        "trail  ",
+                                                        "in"};
+
+}  // namespace foon::testing
