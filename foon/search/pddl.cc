@@ -58,6 +58,23 @@ std::string atom(std::string_view predicate, std::string_view a, std::string_vie
   return out;
 }
 
+/// The words a name made of a label must not be: PDDL's keywords (those made of
+/// [a-z0-9_], the only names pddl_name makes) and the names of the domains' own types,
+/// predicates and constants. A label that gives one gets a suffix, as labels that give the
+/// same name do.
+const std::set<std::string>& reserved_names() {
+  static const std::set<std::string> names = {
+      // PDDL 1.2 to 3.1
+      "define", "domain", "problem", "requirements", "types", "constants", "predicates", "functions", "constraints",
+      "action", "parameters", "precondition", "effect", "derived", "objects", "init", "goal", "metric", "and", "or",
+      "not", "imply", "forall", "exists", "when", "either", "object", "number", "at", "over", "start", "end", "all",
+      "always", "sometime", "within", "preference", "minimize", "maximize", "increase", "decrease", "assign",
+      "duration", "condition",
+      // the domains'
+      "object_node", "is_available", "item", "in", "on", "under", "air", "table"};
+  return names;
+}
+
 /// A name that starts with a letter, as PDDL wants.
 std::string starting_with_a_letter(std::string name, const char* prefix) {
   if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z')) name = prefix + name;
@@ -129,17 +146,16 @@ class Form {
 
   const std::vector<std::string>& constants() const { return constants_; }
 
-  /// One constant per label; two labels that give the same name get distinct ones.
-  /// "table" and "air" are the table and the air of the form, whatever label gives them.
+  /// One constant per label; two labels that give the same name get distinct ones, and
+  /// none is the form's own air and table or a PDDL keyword: a label "table" is an object
+  /// of its own (table_2), not the table every object without a place stands on.
   std::string label_constant(const std::string& label) {
     if (const auto found = label_names_.find(label); found != label_names_.end()) return found->second;
     const std::string base = starting_with_a_letter(pddl_name(label), "o_");
     std::string name = base;
-    if (name != "air" && name != "table") {
-      for (int n = 2; taken_.count(name); ++n) name = base + "_" + std::to_string(n);
-      taken_.insert(name);
-      constant(name);
-    }
+    for (int n = 2; taken_.count(name) || reserved_names().count(name); ++n) name = base + "_" + std::to_string(n);
+    taken_.insert(name);
+    constant(name);
     label_names_.emplace(label, name);
     return name;
   }
@@ -191,7 +207,8 @@ std::string pddl_name(std::string_view label) {
 Pddl write_pddl(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units, PddlForm form,
                 const std::string& name) {
   const Foon& foon = problem.foon();
-  const std::string domain_name = starting_with_a_letter(pddl_name(name), "foon_");
+  std::string domain_name = starting_with_a_letter(pddl_name(name), "foon_");
+  if (reserved_names().count(domain_name)) domain_name = "foon_" + domain_name;
   Form objects(problem, form);
   std::string actions;
   for (const auto unit : units) {

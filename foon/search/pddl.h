@@ -14,7 +14,9 @@
 /// Every name is made of [a-z0-9_] and starts with a letter, whatever the labels hold: a
 /// label becomes a name by keeping its ASCII letters and digits (lower-cased) and writing
 /// every other run of characters as one '_', and an object's name ends with its index, so
-/// that no two objects share one. Comments hold printable ASCII only.
+/// that no two objects share one; a label whose name would be a PDDL keyword or one of the
+/// domain's own names ("and", "object", "air", "table") gets a suffix ("table_2"), as two
+/// labels with one name do. Comments hold printable ASCII only.
 
 #include <string>
 #include <vector>

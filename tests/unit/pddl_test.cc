@@ -136,6 +136,34 @@ TEST(Pddl, TheOcpFormDeletesWhereAnOutputWasWhateverItsName) {
   EXPECT_TRUE(reaches_goal(task, {task.actions[0].name}));
 }
 
+// Labels that name the ocp form's own constants (table, air) or PDDL keywords get names
+// of their own: a "table" object is not the table objects stand on, and no constant is
+// "and", "not", "either" or "object" (nor the domain, named after the goal).
+TEST(Pddl, NoLabelNamesAConstantOfTheFormOrAKeyword) {
+  const Foon foon =
+      read_text(
+          "O\ttable\t0\nS\tclean\nO\tair\t0\nS\tin\t[and]\nO\teither\t0\nS\tin\t[not]\nM\tand\t<Assumed>\n"
+          "O\tobject\t0\nS\tin\t[table]\n//\n",
+          "k.txt", ObjectModel::assignment)
+          .foon;
+  const Problem problem(foon, {{"table", {"clean"}, {}, {}}, {"air", {}, {}, "and"}, {"either", {}, {}, "not"}}, {},
+                        {});
+  const std::size_t goal = *foon.find_object(AssignmentObject{"object", {}, {}, "table"});
+  const Pddl pddl = write_pddl(problem, goal, {0}, PddlForm::ocp, "and");
+  const PddlTask task = read_pddl(pddl.domain, pddl.problem);
+  expect_well_formed(task);
+  EXPECT_EQ(task.constants,
+            (std::set<std::string>{"air", "table", "table_2", "air_2", "and_2", "not_2", "either_2", "object_2"}));
+  ASSERT_EQ(task.actions.size(), 1u);
+  EXPECT_EQ(task.actions[0].name, "and_0");
+  EXPECT_EQ(task.actions[0].pre, (std::vector<std::string>{"(on table table_2)", "(under table_2 table)",
+                                                           "(in and_2 air_2)", "(in not_2 either_2)"}));
+  EXPECT_EQ(task.goal, (std::vector<std::string>{"(in table_2 object_2)"}));
+  EXPECT_NE(pddl.domain.find("(define (domain foon_and)"), std::string::npos) << pddl.domain;
+  EXPECT_NE(pddl.problem.find("(define (problem foon_and_problem)"), std::string::npos) << pddl.problem;
+  EXPECT_TRUE(reaches_goal(task, {"and_0"}));
+}
+
 TEST(Pddl, NamesAreMadeOfLettersDigitsAndUnderscores) {
   EXPECT_EQ(pddl_name("drinking glass"), "drinking_glass");
   EXPECT_EQ(pddl_name("<script>alert(\"x\")</script>"), "script_alert_x_script");
