@@ -11,8 +11,10 @@ namespace foon {
 /// Text for an HTML element or a quoted attribute: & < > " ' escaped.
 std::string html_escape(std::string_view text);
 
-/// JSON for a <script type="application/json"> island: "</" written "<\/", so that no
-/// label ends the script.
+/// JSON for a <script type="application/json"> island: every '<' written \u003c, so that
+/// no label ends the script or opens a comment or a script inside it ("<!--<script>" would
+/// make the parser swallow the page's own script), and U+2028 and U+2029 written \u2028 and
+/// \u2029, which a JavaScript string literal cannot hold as they are.
 std::string json_for_script(const std::string& json);
 
 /// The URL when it is safe as a link's href (http, https, or a relative path with no

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foon/formats.h"
+#include "foon/html.h"
 #include "foon/writers.h"
 
 namespace foon {
@@ -109,6 +110,20 @@ TEST(TimeRangeText, ShowsStartAndEndOrNothingWhenAssumed) {
   EXPECT_EQ(time_range_text(motion), "");
   motion.time_fields = {"<1:06-1:10>"};
   EXPECT_EQ(time_range_text(motion), "1:06-1:10");
+}
+
+// JSON inside a <script>: no '<' at all, so that no label ends the script or opens a
+// comment or a script in it, and no U+2028 or U+2029; each escape reads back as the text.
+TEST(JsonForScript, EscapesEveryLessThanSignAndTheLineSeparators) {
+  const std::string json = nlohmann::json({"<!--<script>", "</script>",
+                                           "a\xE2\x80\xA8"
+                                           "b\xE2\x80\xA9"
+                                           "c",
+                                           "\\<"})
+                               .dump(-1, ' ', false);
+  const std::string escaped = json_for_script(json);
+  EXPECT_EQ(escaped, R"(["\u003c!--\u003cscript>","\u003c/script>","a\u2028b\u2029c","\\\u003c"])");
+  EXPECT_EQ(nlohmann::json::parse(escaped), nlohmann::json::parse(json));
 }
 
 }  // namespace
