@@ -2,7 +2,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdlib>
 #include <deque>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -326,6 +328,43 @@ std::string CommandLine::bash_completion() const {
   script += table_->operand_name.empty() ? "  COMPREPLY=()\n" : "  COMPREPLY=($(compgen -f -- \"$cur\"))\n";
   script += "}\ncomplete -o filenames -F " + function + " " + table_->text.name + "\n";
   return script;
+}
+
+std::size_t whole_number(const std::string& option, const std::string& text, std::size_t smallest,
+                         std::size_t largest) {
+  std::size_t value = 0;
+  bool fits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
+  for (std::size_t i = 0; fits && i < text.size(); ++i) {
+    const auto digit = static_cast<std::size_t>(text[i] - '0');
+    fits = value <= (largest - digit) / 10;  // value * 10 + digit <= largest, without overflow
+    value = value * 10 + digit;
+  }
+  if (!fits || value < smallest) {
+    throw UsageError{"option " + option + " needs a whole number from " + std::to_string(smallest) + " to " +
+                     std::to_string(largest) + ", not '" + text + "'"};
+  }
+  return value;
+}
+
+double seconds(const std::string& option, const std::string& text, double largest) {
+  const auto point = text.find('.');
+  const std::string whole = text.substr(0, point);
+  const std::string fraction = point == std::string::npos ? "" : text.substr(point + 1);
+  const auto digits_only = [](const std::string& part) {
+    return part.find_first_not_of("0123456789") == std::string::npos;
+  };
+  // Digits on at least one side of the point, and not so many before it that the value
+  // overflows a clock.
+  const bool decimal =
+      digits_only(whole) && digits_only(fraction) && !(whole.empty() && fraction.empty()) && whole.size() <= 9;
+  const double value = decimal ? std::strtod(text.c_str(), nullptr) : 0;
+  if (!decimal || value > largest) {
+    std::ostringstream most;
+    most << std::fixed << std::setprecision(0) << largest;
+    throw UsageError{"option " + option + " needs a number of seconds from 0 to " + most.str() +
+                     " in decimal digits, not '" + text + "'"};
+  }
+  return value;
 }
 
 const char* version() {

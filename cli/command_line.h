@@ -78,6 +78,15 @@ class CommandLine {
   std::unique_ptr<Table> table_;
 };
 
+/// An option's whole number: decimal digits only, from smallest to largest. Anything else
+/// (a sign, a fraction, hex, a number past largest, which would otherwise wrap around) is
+/// a UsageError that names the option.
+std::size_t whole_number(const std::string& option, const std::string& text, std::size_t smallest, std::size_t largest);
+/// An option's number of seconds: decimal digits with an optional fraction ("2", "0.5"),
+/// at most largest; no sign, exponent, "nan" or "inf". Else a UsageError that names the
+/// option.
+double seconds(const std::string& option, const std::string& text, double largest);
+
 /// The version every tool prints (the CMake project's).
 const char* version();
 

@@ -1,10 +1,13 @@
 #pragma once
 /// One goal answered by one method: the search, its check, and what the options add to it
 /// (--assist: a tree for each number of steps handed over; --substitute: a tree with
-/// substitutes when there is no executable one without).
+/// substitutes when there is no executable one without). Every search of one answer shares
+/// the one --time-limit (search::TimeBudget).
 
+#include <chrono>
 #include <optional>
 
+#include "foon/search/deadline.h"
 #include "retriever/report.h"
 #include "retriever/substitutes.h"
 
@@ -13,10 +16,15 @@ namespace foon::retrieve {
 struct AnswerRequest {
   search::Method method = search::Method::optimal;
   search::Options options;
-  std::optional<std::size_t> assist;  ///< --assist N
-  bool substitute = false;            ///< --substitute
-  const SearchInputs& inputs;         ///< what a substituted FOON is searched with
+  std::optional<std::size_t> assist;                                 ///< --assist N
+  bool substitute = false;                                           ///< --substitute
+  const SearchInputs& inputs;                                        ///< what a substituted FOON is searched with
+  search::TimeBudget::Clock clock = std::chrono::steady_clock::now;  ///< for --time-limit
 };
+
+/// --assist N asks for a tree for each number of steps handed over from 0 to N; past the
+/// number of steps of the tree found, every step is handed over already (the chance is 1)
+/// and more cannot change it, so the trees stop there: N costs no more than the tree does.
 
 Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, const AnswerRequest& request);
 

@@ -20,16 +20,11 @@ std::string method_list() {
   return text;
 }
 
-/// The number OPTION was given, which must be at least SMALLEST.
-double number(const char* option, const std::string& text, double smallest) {
-  char* end = nullptr;
-  const double parsed = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || parsed < smallest) {
-    throw foon::UsageError{std::string("option ") + option + " needs a number of at least " +
-                           std::to_string(static_cast<int>(smallest)) + ", not '" + text + "'"};
-  }
-  return parsed;
-}
+// The largest values the numbers take: far past any use, and small enough that a depth,
+// a count of steps or a clock never overflows.
+constexpr std::size_t most_depth = 1000000;
+constexpr std::size_t most_assists = 1000000;
+constexpr double most_seconds = 1e6;
 
 foon::cli::Choice method_choice() {
   foon::cli::Choice choice{"method", {}, "--method list names them all"};
@@ -100,14 +95,16 @@ void add_search_options(foon::cli::CommandLine& command_line, Arguments& argumen
   command_line.option(
       "--max-depth", "N", "ids: the largest depth limit (default 100)",
       [&](const std::string& text) {
-        arguments.options.max_depth = static_cast<std::size_t>(number("--max-depth", text, 1));
+        arguments.options.max_depth = foon::cli::whole_number("--max-depth", text, 1, most_depth);
       },
       foon::cli::Completes::nothing);
   command_line.option(
       "--time-limit", "S",
-      "seconds each goal may take, per method (default: none); optimal then gives the cheapest tree it found, and says "
-      "it is not proved",
-      [&](const std::string& text) { arguments.options.time_limit = number("--time-limit", text, 0); },
+      "seconds each goal may take, per method, for every search it needs (with --assist and --substitute too; "
+      "default and 0: no limit); optimal then gives the cheapest tree it found, and says it is not proved",
+      [&](const std::string& text) {
+        arguments.options.time_limit = foon::cli::seconds("--time-limit", text, most_seconds);
+      },
       foon::cli::Completes::nothing);
   command_line.flag("--grounded",
                     "ids: an object already on the path is a dead end, not done, so only executable trees are found",
@@ -129,8 +126,9 @@ void add_search_options(foon::cli::CommandLine& command_line, Arguments& argumen
       "with optimal and --cost success (which it implies): for each M from 0 to N, the tree and the M steps to hand "
       "to a person that give the robot's remaining steps the highest chance of all succeeding, over every tree; "
       "outputs mark each step robot or human, output_OPTIMAL_<goal>_assist<M> files hold M >= 1, and --summary "
-      "prints the table M -> probability -> steps handed over",
-      [&](const std::string& text) { arguments.assist = static_cast<std::size_t>(number("--assist", text, 0)); },
+      "prints the table M -> probability -> steps handed over; past the tree's number of steps (all handed over) "
+      "N adds nothing",
+      [&](const std::string& text) { arguments.assist = foon::cli::whole_number("--assist", text, 0, most_assists); },
       foon::cli::Completes::nothing);
   command_line.flag("--substitute",
                     "when no executable tree makes a goal, swap what the kitchen lacks for what it has: a WordNet "
@@ -142,7 +140,10 @@ void add_search_options(foon::cli::CommandLine& command_line, Arguments& argumen
 
 void add_output_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
   command_line.heading("Outputs");
-  command_line.option("-o,--output", "DIR", "write output_<METHOD>_<goal>.<ext> files there (else: standard output)",
+  command_line.option("-o,--output", "DIR",
+                      "write output_<METHOD>_<goal>.<ext> files there (else, and with '-': standard output), all "
+                      "replaced together once every one is written; a file there that is a FIFO or a device is "
+                      "written into, a symbolic link's file replaced",
                       arguments.output_folder, foon::cli::Completes::folder);
   command_line.option(
       "-f,--format", "F",
@@ -200,12 +201,14 @@ make its inputs).
   1  some goal has no tree, or only one that is not executable
   2  usage error (also: a goal that matches several object nodes)
   3  bad input data: a file is unreadable or malformed
+  4  an output could not be written; the outputs are left as they were
 )"});
   add_input_options(command_line, arguments);
   add_search_options(command_line, arguments);
   add_output_options(command_line, arguments);
   command_line.help_appendix([] { return "Methods:\n" + method_list(); });
   if (!command_line.parse(argc, argv)) return std::nullopt;
+  if (arguments.output_folder == "-") arguments.output_folder.clear();  // standard output, as without -o
   if (arguments.foon_file.empty()) throw foon::UsageError{"--foon FILE is required"};
   if (arguments.kitchen_file.empty()) throw foon::UsageError{"--kitchen FILE is required"};
   if (arguments.goals_file.empty() == arguments.goals.empty())

@@ -139,7 +139,8 @@ AssignmentObject renamed(const AssignmentObject& object, const std::map<std::str
 
 std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& problem, const ResolvedGoal& goal,
                                                        const SearchInputs& inputs, search::Method method,
-                                                       const search::Options& options) {
+                                                       const search::Options& options,
+                                                       const search::TimeBudget* budget) {
   if (!goal.object) return std::nullopt;
   std::set<std::string> kitchen_labels;
   for (const auto& item : inputs.kitchen) kitchen_labels.insert(item.label);
@@ -153,6 +154,12 @@ std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& pr
   double best_cost = 0;
   for (const auto& substitutions : choices(per_label)) {
     if (best && substitutions.size() > best->world->substitutions.size()) break;  // fewest first
+    search::Options timed = options;
+    if (budget) {
+      const auto limit = budget->for_next_search();
+      if (!limit) break;
+      timed.time_limit = *limit;
+    }
     std::map<std::string, std::string> names;
     for (const auto& s : substitutions) names[s.needed] = s.used;
     auto world = std::make_shared<SubstitutedWorld>();
@@ -165,7 +172,7 @@ std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& pr
     world->goal = resolve_goal(world->foon, request);
     world->goal.name = goal.name;
     if (!world->goal.object) continue;
-    SubstitutedTree tree{world, search::find_task_tree(*world->problem, *world->goal.object, method, options), {}};
+    SubstitutedTree tree{world, search::find_task_tree(*world->problem, *world->goal.object, method, timed), {}};
     if (tree.result.outcome != search::SearchResult::Outcome::found) continue;
     tree.check = search::check_tree(*world->problem, *world->goal.object, tree.result.units);
     if (!tree.check.executable) continue;

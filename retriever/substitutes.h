@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "foon/search/deadline.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "retriever/goals.h"
@@ -72,9 +73,12 @@ struct SubstitutedTree {
   search::TreeCheck check;
 };
 
-/// The best executable tree for the goal with substitutions (see above), or nullopt.
+/// The best executable tree for the goal with substitutions (see above), or nullopt. With
+/// a budget, each search gets the time left in it (not options.time_limit), and none
+/// starts once it is spent.
 std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& problem, const ResolvedGoal& goal,
                                                        const SearchInputs& inputs, search::Method method,
-                                                       const search::Options& options);
+                                                       const search::Options& options,
+                                                       const search::TimeBudget* budget = nullptr);
 
 }  // namespace foon::retrieve

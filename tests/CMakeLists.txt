@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(foon_unit_tests
   unit/annotation_round_trip_test.cc
   unit/annotation_test.cc
+  unit/answer_test.cc
   unit/assist_test.cc
   unit/atomic_file_test.cc
   unit/command_line_test.cc
