@@ -6,10 +6,8 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,6 +18,7 @@
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
 #include "foon/atomic_file.h"
+#include "foon/file_bytes.h"
 #include "foon/formats.h"
 #include "foon/graphviz.h"
 #include "foon/writers.h"
@@ -52,10 +51,13 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
        R"(  0  written (warnings allowed)
   2  usage error
   3  an annotation is invalid: nothing is written for that file; the others are
-  4  an output could not be written (--new: the file exists), and nothing was
+  4  an output could not be written (--new: the file exists), and none was
 )"});
   command_line.operands("FILE", arguments.files);
-  command_line.option("-o,--output", "OUT", "write the subgraph to OUT (one input file only); default: stdout",
+  command_line.option("-o,--output", "OUT",
+                      "write the subgraph to OUT (one input file only); default, and '-': stdout. Every output of "
+                      "a run (-o, -d's files) is replaced only once all are written, or none is; one that is a FIFO "
+                      "or a device is written into, a symbolic link's file replaced",
                       arguments.output);
   command_line.option("-d,--dir", "DIR", "write DIR/<video id>.<txt|json|dot>, one file a video", arguments.folder,
                       foon::cli::Completes::folder);
@@ -130,21 +132,6 @@ std::string extension(foon::Format format) {
   return ".txt";
 }
 
-bool read_input(const std::string& path, std::string& text) {
-  if (path == "-") {
-    std::ostringstream buffer;
-    buffer << std::cin.rdbuf();
-    text = buffer.str();
-    return true;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  text = buffer.str();
-  return true;
-}
-
 int import_foon(const Arguments& arguments) {
   const foon::ReadResult read = foon::read_file(arguments.import_file);
   std::vector<foon::Diagnostic> diagnostics = read.diagnostics;
@@ -178,16 +165,20 @@ int run(const Arguments& arguments) {
 
   bool any_invalid = false;
   std::vector<foon::annotate::ReviewEntry> reviewed;  // --format html -d: the index page's lines
+  // Every output of the run is replaced together once all are made, or none is.
+  foon::OutputSet outputs;
+  std::vector<std::string> to_draw;  // --render: the DOT files, drawn once written
   if (!arguments.folder.empty() && !arguments.check_only) foon::make_folders(arguments.folder);
   for (const auto& file : arguments.files) {
     const std::string shown = file == "-" ? "<stdin>" : file;
-    std::string text;
-    if (!read_input(file, text)) {
-      std::cerr << tool << ": error: " << shown << ": cannot open the file\n";
+    std::string error;
+    const auto text = foon::FileBytes::open(file, error, foon::FileBytes::most_small);
+    if (!text) {
+      std::cerr << tool << ": error: " << shown << ": " << error << "\n";
       any_invalid = true;
       continue;
     }
-    const auto result = foon::annotate::read_annotation(text, shown, vocabulary);
+    const auto result = foon::annotate::read_annotation(text->view(), shown, vocabulary);
     for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
     if (arguments.html && !arguments.check_only) {
       const std::string page =
@@ -198,9 +189,9 @@ int run(const Arguments& arguments) {
         any_invalid = true;
         continue;
       }
-      foon::write_file_atomically(arguments.folder.empty() ? (arguments.output.empty() ? "-" : arguments.output)
-                                                           : arguments.folder + "/" + id + ".html",
-                                  page);
+      outputs.add(arguments.folder.empty() ? (arguments.output.empty() ? "-" : arguments.output)
+                                           : arguments.folder + "/" + id + ".html",
+                  page);
       foon::annotate::ReviewEntry entry{id + ".html", id, 0, foon::count_errors(result.diagnostics),
                                         foon::count_warnings(result.diagnostics)};
       if (result.annotation) {
@@ -223,12 +214,14 @@ int run(const Arguments& arguments) {
     std::string path = arguments.output.empty() ? "-" : arguments.output;
     if (!arguments.folder.empty())
       path = arguments.folder + "/" + result.annotation->video_id + extension(arguments.format);
-    foon::write_file_atomically(path, written);
-    if (!arguments.render.empty()) foon::render_with_graphviz(path, arguments.render);
+    outputs.add(path, written);
+    if (!arguments.render.empty()) to_draw.push_back(path);
   }
   if (arguments.html && !arguments.folder.empty() && !reviewed.empty()) {
-    foon::write_file_atomically(arguments.folder + "/index.html", foon::annotate::review_index(reviewed));
+    outputs.add(arguments.folder + "/index.html", foon::annotate::review_index(reviewed));
   }
+  outputs.commit();
+  for (const auto& path : to_draw) foon::render_with_graphviz(path, arguments.render);
   if (arguments.format == foon::Format::lab) {
     // New labels got new ids: say which, so that the index can be updated.
     for (const auto kind : {foon::VocabularyKind::object, foon::VocabularyKind::state, foon::VocabularyKind::motion}) {

@@ -4,13 +4,16 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <climits>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
+#include <set>
 
 #include "foon/diagnostics.h"
 
@@ -22,48 +25,140 @@ namespace {
   throw WriteError("cannot write " + path + ": " + what + ": " + std::strerror(error_number));
 }
 
+[[noreturn]] void refuse(const std::string& path, const std::string& why) {
+  throw WriteError("cannot write " + path + ": " + why);
+}
+
 /// The temporary files being written, for the signal handler: a tool stopped by Ctrl-C
 /// or `kill` while writing removes them, as it does on any other failure. (SIGKILL cannot
-/// be caught: then a temporary file stays, and the output is still untouched.)
-constexpr std::size_t max_pending = 256;
-char pending_temporary[max_pending][4096] = {};
-volatile std::sig_atomic_t pending_in_use[max_pending] = {};
+/// be caught: then a temporary file stays, and the output is still untouched.) The slots
+/// come in blocks, chained as more are needed, so that every temporary file of a run is
+/// known however many there are; the handler only reads them (lock-free atomics and
+/// unlink are async-signal-safe).
+constexpr std::size_t slots_per_block = 64;
+struct PendingBlock {
+  char path[slots_per_block][PATH_MAX];
+  std::atomic<int> in_use[slots_per_block];
+  std::atomic<PendingBlock*> next;
+};
+PendingBlock first_block = {};
+std::mutex registering;
 
 extern "C" void remove_temporary_and_stop(int signal_number) {
-  for (std::size_t i = 0; i < max_pending; ++i) {
-    if (pending_in_use[i]) ::unlink(pending_temporary[i]);  // async-signal-safe
+  for (PendingBlock* block = &first_block; block; block = block->next.load(std::memory_order_acquire)) {
+    for (std::size_t i = 0; i < slots_per_block; ++i) {
+      if (block->in_use[i].load(std::memory_order_acquire)) ::unlink(block->path[i]);
+    }
   }
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
 }
 
-/// Registers a temporary file for the handler; the slot, or max_pending when none is free.
-std::size_t register_temporary(const std::string& temporary) {
+/// Registers a temporary file for the handler; its slot's flag, or null when the path is
+/// too long to hold (the file is then only removed on failures the tool sees).
+std::atomic<int>* register_temporary(const std::string& temporary) {
   static const bool installed = [] {
     for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT})
       std::signal(signal_number, remove_temporary_and_stop);
     return true;
   }();
   (void)installed;
-  if (temporary.size() >= sizeof pending_temporary[0]) return max_pending;
-  for (std::size_t i = 0; i < max_pending; ++i) {
-    if (pending_in_use[i]) continue;
-    std::memcpy(pending_temporary[i], temporary.c_str(), temporary.size() + 1);
-    pending_in_use[i] = 1;
-    return i;
+  if (temporary.size() >= PATH_MAX) return nullptr;
+  const std::lock_guard<std::mutex> lock(registering);
+  for (PendingBlock* block = &first_block;; block = block->next.load(std::memory_order_acquire)) {
+    for (std::size_t i = 0; i < slots_per_block; ++i) {
+      if (block->in_use[i].load(std::memory_order_relaxed)) continue;
+      std::memcpy(block->path[i], temporary.c_str(), temporary.size() + 1);
+      block->in_use[i].store(1, std::memory_order_release);
+      return &block->in_use[i];
+    }
+    if (!block->next.load(std::memory_order_acquire)) {
+      // Blocks are never freed: the handler may be walking them at any moment.
+      block->next.store(new PendingBlock{}, std::memory_order_release);  // NOLINT(cppcoreguidelines-owning-memory)
+    }
   }
-  return max_pending;
 }
 
-void unregister_temporary(std::size_t slot) {
-  if (slot < max_pending) pending_in_use[slot] = 0;
+void unregister_temporary(std::atomic<int>*& slot) {
+  if (slot) slot->store(0, std::memory_order_release);
+  slot = nullptr;
+}
+
+/// The file an output replaces: the path with its symbolic links followed, so that the
+/// link stays and the file it names is replaced (a dangling link names the file to make).
+std::string replaced_file(const std::string& path) {
+  std::string current = path;
+  for (int links = 0; links < 40; ++links) {
+    struct stat info {};
+    if (::lstat(current.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) {
+      // A link that names a file by something other than its path (/proc/self/fd/N of a
+      // deleted file, say) cannot be replaced by renaming onto what it says.
+      struct stat through_links {
+      }, found{};
+      if (current != path && ::stat(path.c_str(), &through_links) == 0 &&
+          (::stat(current.c_str(), &found) != 0 || found.st_dev != through_links.st_dev ||
+           found.st_ino != through_links.st_ino)) {
+        refuse(path, "it links to a file that cannot be replaced by its name; write to the file itself");
+      }
+      return current;
+    }
+    std::string target(PATH_MAX, '\0');
+    const ssize_t length = ::readlink(current.c_str(), target.data(), target.size());
+    if (length < 0) fail(path, "read the link", errno);
+    target.resize(static_cast<std::size_t>(length));
+    const auto slash = current.rfind('/');
+    if (!target.empty() && target.front() != '/' && slash != std::string::npos) {
+      target = current.substr(0, slash + 1) + target;
+    }
+    current = target;
+  }
+  fail(path, "follow its links", ELOOP);
+}
+
+/// Syncs the file systems the temporary files are on, each once.
+void sync_file_systems(const std::vector<std::unique_ptr<AtomicFile>>& files) {
+  std::set<dev_t> synced;
+  for (const auto& file : files) {
+    const std::string& temporary = file->temporary();
+    const auto slash = temporary.rfind('/');
+    const std::string folder = slash == std::string::npos ? "." : temporary.substr(0, slash + 1);
+    const int fd = ::open(folder.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat info {};
+    if (fd < 0 || ::fstat(fd, &info) != 0) {
+      if (fd >= 0) ::close(fd);
+      ::sync();
+      return;
+    }
+    if (synced.insert(info.st_dev).second && ::syncfs(fd) != 0) ::sync();
+    ::close(fd);
+  }
 }
 
 }  // namespace
 
+bool written_in_place(const std::string& path) {
+  if (path == "-") return true;
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode) && !S_ISBLK(info.st_mode);
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  if (path_ == "-") return;
-  temporary_ = path_ + ".tmp.XXXXXX";
+  if (path_ == "-") {
+    to_stdout_ = in_place_ = true;
+    return;
+  }
+  struct stat info {};
+  if (::stat(path_.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) {
+    if (S_ISDIR(info.st_mode)) refuse(path_, "it is a folder");
+    if (S_ISBLK(info.st_mode)) refuse(path_, "it is a block device (a disk); an output is never written onto one");
+    // A device, a FIFO (whose reader it waits for), a terminal: written into, as cp does.
+    in_place_ = true;
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd_ < 0) fail(path_, "open", errno);
+    return;
+  }
+  target_ = replaced_file(path_);
+  temporary_ = target_ + ".tmp.XXXXXX";
   fd_ = ::mkstemp(temporary_.data());
   if (fd_ < 0) fail(path_, "cannot create a temporary file beside it", errno);
   pending_ = register_temporary(temporary_);
@@ -75,16 +170,16 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::abandon() {
   done_ = true;
-  if (path_ == "-") return;
+  if (to_stdout_) return;
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
+  if (in_place_) return;
   ::unlink(temporary_.c_str());
   unregister_temporary(pending_);
-  pending_ = max_pending;
 }
 
 void AtomicFile::write(std::string_view bytes) {
-  if (path_ == "-") {
+  if (to_stdout_) {
     std::cout << bytes;
     if (!std::cout) throw WriteError("cannot write to standard output");
     return;
@@ -103,12 +198,13 @@ void AtomicFile::write(std::string_view bytes) {
 }
 
 void AtomicFile::close(bool sync) {
-  if (path_ == "-") {
+  if (to_stdout_) {
     std::cout.flush();
     if (!std::cout) throw WriteError("cannot write to standard output");
     return;
   }
-  if ((sync && ::fsync(fd_) != 0) || ::fchmod(fd_, 0644) != 0) {
+  // A file written in place keeps its mode and is not synced (a FIFO or a device cannot be).
+  if (!in_place_ && ((sync && ::fsync(fd_) != 0) || ::fchmod(fd_, 0644) != 0)) {
     const int saved = errno;
     abandon();
     fail(path_, "flush", saved);
@@ -124,21 +220,50 @@ void AtomicFile::close(bool sync) {
 
 void AtomicFile::rename() {
   done_ = true;
-  if (path_ == "-") return;
-  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+  if (in_place_) return;
+  if (std::rename(temporary_.c_str(), target_.c_str()) != 0) {
     const int saved = errno;
     ::unlink(temporary_.c_str());
     unregister_temporary(pending_);
-    pending_ = max_pending;
     fail(path_, "rename", saved);
   }
   unregister_temporary(pending_);
-  pending_ = max_pending;
 }
 
 void AtomicFile::commit(bool sync) {
   close(sync);
   rename();
+}
+
+void OutputSet::add(std::string path, Writer writer) {
+  outputs_.emplace_back(std::move(path), std::move(writer));
+}
+
+void OutputSet::add(std::string path, std::string content) {
+  add(std::move(path), [content = std::move(content)](const Sink& sink) { sink(content); });
+}
+
+void OutputSet::commit() {
+  std::vector<std::unique_ptr<AtomicFile>> replaced;
+  std::vector<const std::pair<std::string, Writer>*> in_place;
+  for (const auto& output : outputs_) {
+    if (written_in_place(output.first)) {
+      in_place.push_back(&output);
+      continue;
+    }
+    replaced.push_back(std::make_unique<AtomicFile>(output.first));
+    AtomicFile& file = *replaced.back();
+    output.second([&file](std::string_view piece) { file.write(piece); });
+    file.close(false);
+  }
+  sync_file_systems(replaced);
+  for (const auto* output : in_place) {
+    AtomicFile file(output->first);
+    output->second([&file](std::string_view piece) { file.write(piece); });
+    file.commit(false);
+  }
+  for (auto& file : replaced) file->rename();
+  outputs_.clear();
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
@@ -147,32 +272,12 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   file.commit();
 }
 
-void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& all) {
-  // In groups, so that the signal handler knows every temporary file that exists.
-  if (all.size() > max_pending / 2) {
-    for (std::size_t begin = 0; begin < all.size(); begin += max_pending / 2) {
-      const auto end = all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), begin + max_pending / 2));
-      write_files_atomically({all.begin() + static_cast<std::ptrdiff_t>(begin), end});
-    }
-    return;
-  }
-  const auto& files = all;
-  std::vector<std::unique_ptr<AtomicFile>> open;
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  OutputSet outputs;
   for (const auto& [path, content] : files) {
-    open.push_back(std::make_unique<AtomicFile>(path));
-    open.back()->write(content);
-    open.back()->close(false);
+    outputs.add(path, [&content = content](const OutputSet::Sink& sink) { sink(content); });
   }
-  if (!open.empty() && files.front().first != "-") {
-    // One sync for the set: syncfs on the file system of the first file (all of them
-    // are written into one folder by the tools), else a sync of everything.
-    const std::string& first = files.front().first;
-    const std::string folder = first.find('/') == std::string::npos ? "." : first.substr(0, first.rfind('/') + 1);
-    const int fd = ::open(folder.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0 || ::syncfs(fd) != 0) ::sync();
-    if (fd >= 0) ::close(fd);
-  }
-  for (auto& file : open) file->rename();
+  outputs.commit();
 }
 
 void make_folders(const std::string& folder) {

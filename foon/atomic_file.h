@@ -1,6 +1,15 @@
 #pragma once
 /// Writing outputs so that a failure never leaves a half-written or damaged file.
+///
+/// An output that is a regular file (or does not exist yet) is replaced whole: written to
+/// a temporary file beside it, then renamed over it. A symbolic link is followed and the
+/// file it names is replaced, so the link stays a link. An output that exists and is not a
+/// regular file (a character device such as /dev/null, a FIFO, /dev/stdout, a
+/// /proc/self/fd/N that names one) is written into, as cp does, and never replaced; a
+/// folder or a block device (a disk) is refused. "-" is standard output.
 
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -8,10 +17,16 @@
 
 namespace foon {
 
+/// Whether the output is written into in place (standard output, a device, a FIFO)
+/// rather than replaced by a rename: such an output cannot be left as it was once a byte
+/// is written to it.
+bool written_in_place(const std::string& path);
+
 /// An output written piece by piece into a temporary file beside its path, and put in
 /// place by commit(): flushed to disk, then renamed over the path. Destroyed without a
 /// commit (an exception, a failed write), the temporary file is removed and the path is
-/// untouched. Failures throw WriteError. A path of "-" writes to standard output.
+/// untouched. Failures throw WriteError. An output written in place (see above) is
+/// written as the pieces come.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -21,25 +36,48 @@ class AtomicFile {
 
   void write(std::string_view bytes);
   /// sync: flush to disk first (false: the caller syncs many files at once; see
-  /// write_files_atomically).
+  /// OutputSet).
   void commit(bool sync = true);
   /// Closes the temporary file, flushed or not, without renaming it yet.
   void close(bool sync);
   /// Renames the closed temporary file over the path.
   void rename();
+  /// The temporary file ("" for an output written in place).
+  const std::string& temporary() const { return temporary_; }
 
  private:
   void abandon();
-  std::string path_, temporary_;
+  std::string path_;    // as given, for messages
+  std::string target_;  // the file replaced: the path, its symbolic links followed
+  std::string temporary_;
   int fd_ = -1;
-  std::size_t pending_ = static_cast<std::size_t>(-1);  // its slot for the signal handler
+  bool to_stdout_ = false;
+  bool in_place_ = false;
+  std::atomic<int>* pending_ = nullptr;  // its slot for the signal handler
   bool done_ = false;
 };
 
-/// Writes several outputs so that each is replaced whole or not at all, with one flush to
-/// disk for them all: every file is written to its temporary file, the file system is
-/// synced once, then every temporary file is renamed over its path. (A sync a file costs
-/// a journal commit each.)
+/// Every output of one run, replaced all together or not at all. commit() writes each
+/// output that is replaced to its temporary file, then the outputs written in place, and
+/// only when every one is written whole syncs the temporary files to disk (once for them
+/// all: a sync a file costs a journal commit each) and renames each over its path. On any
+/// failure before the renames nothing is replaced and the temporary files are removed.
+class OutputSet {
+ public:
+  using Sink = std::function<void(std::string_view)>;
+  /// Writes an output's bytes, a piece at a time, to the sink it is given.
+  using Writer = std::function<void(const Sink&)>;
+
+  void add(std::string path, Writer writer);
+  void add(std::string path, std::string content);
+  bool empty() const { return outputs_.empty(); }
+  void commit();
+
+ private:
+  std::vector<std::pair<std::string, Writer>> outputs_;
+};
+
+/// The files of one run (path, content) written together: see OutputSet.
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Writes content to a temporary file beside path, flushes it to disk, then renames it

@@ -5,38 +5,72 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
 #include <iterator>
+#include <memory>
+#include <vector>
 
 namespace foon {
 
 namespace {
 
-/// Reads fd to its end.
-bool read_to_end(int fd, std::string& content) {
-  std::size_t done = 0;
-  content.resize(1 << 16);
+/// "64 MiB", "1 GiB".
+std::string size_text(std::size_t bytes) {
+  return bytes >= (std::size_t{1} << 30) ? std::to_string(bytes >> 30) + " GiB" : std::to_string(bytes >> 20) + " MiB";
+}
+
+/// Why an input of more than limit bytes is refused.
+std::string too_large(std::size_t limit) {
+  return limit == FileBytes::most_read ? "holds more than " + size_text(limit) +
+                                             ", the most read from standard input, a pipe or a device (a "
+                                             "larger FOON can be given as a file)"
+                                       : "holds more than " + size_text(limit) + ", the most this input may hold";
+}
+
+enum class Read { whole, failed, too_large };
+
+/// Reads fd to its end, or up to limit bytes and one more (then too_large). The bytes are
+/// read into blocks, not a string grown as they come: a growing string would write each
+/// byte several times (zeroed, then copied at each doubling).
+Read read_to_end(int fd, std::string& content, std::size_t limit) {
+  constexpr std::size_t block_size = std::size_t{1} << 24;
+  std::vector<std::unique_ptr<char[]>> blocks;
+  std::size_t total = 0, in_last = block_size;
   while (true) {
-    if (done == content.size()) content.resize(content.size() * 2);
-    const ssize_t got = ::read(fd, content.data() + done, content.size() - done);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) {
-      content.resize(done);
-      return got == 0;
+    if (in_last == block_size) {
+      if (total > limit) return Read::too_large;
+      blocks.emplace_back(new char[block_size]);  // not zeroed: every byte used is read into
+      in_last = 0;
     }
-    done += static_cast<std::size_t>(got);
+    const ssize_t got = ::read(fd, blocks.back().get() + in_last, block_size - in_last);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) return Read::failed;
+    if (got == 0) break;
+    in_last += static_cast<std::size_t>(got);
+    total += static_cast<std::size_t>(got);
   }
+  if (total > limit) return Read::too_large;
+  content.clear();
+  content.reserve(total);
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    content.append(blocks[i].get(), i + 1 == blocks.size() ? in_last : block_size);
+  }
+  return Read::whole;
 }
 
 }  // namespace
 
-std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::string& error) {
+std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::string& error, std::size_t limit) {
   std::shared_ptr<FileBytes> bytes(new FileBytes());
+  const std::size_t read_limit = std::min(limit, most_read);
   if (path == "-") {
-    if (!read_to_end(0, bytes->copy_)) {
-      error = std::string("cannot read standard input: ") + std::strerror(errno);
+    const Read read = read_to_end(0, bytes->copy_, read_limit);
+    if (read != Read::whole) {
+      error = read == Read::too_large ? "standard input " + too_large(read_limit)
+                                      : std::string("cannot read standard input: ") + std::strerror(errno);
       return nullptr;
     }
     return bytes;
@@ -49,7 +83,13 @@ std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::s
   struct stat info {};
   if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
     ::close(fd);
-    error = "is a folder; name the files in it (" + path + "/*.txt)";
+    // A folder of FOONs is a merge's likely mistake; of anything else, just a mistake.
+    error = limit == no_limit ? "is a folder; name the files in it (" + path + "/*.txt)" : "is a folder, not a file";
+    return nullptr;
+  }
+  if (S_ISREG(info.st_mode) && static_cast<std::size_t>(info.st_size) > limit) {
+    ::close(fd);
+    error = "the file " + too_large(limit);
     return nullptr;
   }
   if (S_ISREG(info.st_mode) && info.st_size > 0) {
@@ -65,10 +105,12 @@ std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::s
       return bytes;
     }
   }
-  const bool read = read_to_end(fd, bytes->copy_);
+  const Read read = read_to_end(fd, bytes->copy_, read_limit);
+  const int saved = errno;
   ::close(fd);
-  if (!read) {
-    error = std::string("cannot read the file: ") + std::strerror(errno);
+  if (read != Read::whole) {
+    error = read == Read::too_large ? "the file " + too_large(read_limit)
+                                    : std::string("cannot read the file: ") + std::strerror(saved);
     return nullptr;
   }
   return bytes;

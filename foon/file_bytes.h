@@ -1,7 +1,11 @@
 #pragma once
 /// The bytes of an input file: a regular file is mapped into memory (no copy; a pack file
-/// is then used in place), anything else (standard input, a pipe) is read to its end.
+/// is then used in place), anything else (standard input, a pipe, a device) is read to its
+/// end, up to a limit: an endless input (/dev/zero) is refused, not read until memory runs
+/// out.
 
+#include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -10,8 +14,20 @@ namespace foon {
 
 class FileBytes {
  public:
-  /// The file's bytes, or null with the reason in error. "-" is standard input.
-  static std::shared_ptr<const FileBytes> open(const std::string& path, std::string& error);
+  /// The most read from standard input, a pipe or a device (1 GiB): a larger FOON is given
+  /// as a regular file, which is mapped whatever its size.
+  static constexpr std::size_t most_read = std::size_t{1} << 30;
+  /// The most a small input may hold, a regular file or not (64 MiB): kitchens, goals,
+  /// rates, utensils, reconciliation files, vocabulary indexes and annotations, which are
+  /// parsed whole into trees.
+  static constexpr std::size_t most_small = std::size_t{64} << 20;
+  static constexpr std::size_t no_limit = std::numeric_limits<std::size_t>::max();
+
+  /// The file's bytes, or null with the reason in error. "-" is standard input. limit: the
+  /// most bytes the input may hold (a regular file's size is checked before it is mapped);
+  /// what is read rather than mapped never holds more than most_read.
+  static std::shared_ptr<const FileBytes> open(const std::string& path, std::string& error,
+                                               std::size_t limit = no_limit);
   /// Bytes already in memory (a test's, a fuzzer's).
   static std::shared_ptr<const FileBytes> from_string(std::string bytes);
   ~FileBytes();

@@ -1,11 +1,11 @@
 #include "foon/kitchen.h"
 
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
+#include "foon/file_bytes.h"
 #include "foon/json_locator.h"
 #include "foon/label_rule.h"
 #include "foon/text_util.h"
@@ -16,14 +16,13 @@ namespace foon {
 namespace {
 
 bool read_whole(const std::string& path, std::string& content, std::vector<Diagnostic>& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.push_back({path, 0, 0, Severity::error, "cannot open the file"});
+  std::string error;
+  const auto bytes = FileBytes::open(path, error, FileBytes::most_small);
+  if (!bytes) {
+    diagnostics.push_back({path, 0, 0, Severity::error, error});
     return false;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  content = std::move(buffer).str();
+  content = std::string(bytes->view());
   return true;
 }
 

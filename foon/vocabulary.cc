@@ -1,9 +1,12 @@
 #include "foon/vocabulary.h"
 
-#include <fstream>
+#include <unistd.h>
+
+#include <algorithm>
 #include <sstream>
 
 #include "foon/atomic_file.h"
+#include "foon/file_bytes.h"
 #include "foon/label_rule.h"
 #include "foon/text_util.h"
 
@@ -69,11 +72,19 @@ Vocabulary Vocabulary::read_folder(const std::string& folder, std::vector<Diagno
   Vocabulary vocabulary;
   for (const auto kind : all_kinds) {
     const std::string path = folder + "/" + vocabulary_file_name(kind);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) continue;
-    std::string line;
+    if (::access(path.c_str(), F_OK) != 0) continue;  // a missing file is an empty table
+    std::string error;
+    const auto bytes = FileBytes::open(path, error, FileBytes::most_small);
+    if (!bytes) {
+      diagnostics.push_back({path, 0, 0, Severity::error, error});
+      continue;
+    }
+    std::string_view rest = bytes->view();
     std::size_t number = 0;
-    while (std::getline(in, line)) {
+    while (!rest.empty()) {
+      const std::size_t end = std::min(rest.find('\n'), rest.size());
+      std::string line(rest.substr(0, end));
+      rest.remove_prefix(std::min(end + 1, rest.size()));
       ++number;
       if (!line.empty() && line.back() == '\r') line.pop_back();
       if (trim(line).empty() || line.rfind("//", 0) == 0) continue;
@@ -117,9 +128,15 @@ std::string Vocabulary::to_text(VocabularyKind kind) const {
   return out.str();
 }
 
+std::vector<std::pair<std::string, std::string>> Vocabulary::folder_files(const std::string& folder) const {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto kind : all_kinds) files.emplace_back(folder + "/" + vocabulary_file_name(kind), to_text(kind));
+  return files;
+}
+
 void Vocabulary::write_folder(const std::string& folder) const {
   make_folders(folder);
-  for (const auto kind : all_kinds) write_file_atomically(folder + "/" + vocabulary_file_name(kind), to_text(kind));
+  write_files_atomically(folder_files(folder));
 }
 
 }  // namespace foon

@@ -40,8 +40,11 @@ class Vocabulary {
 
   /// Reads the three files of a folder; a missing file is an empty table.
   static Vocabulary read_folder(const std::string& folder, std::vector<Diagnostic>& diagnostics);
-  /// Writes the three files atomically. Throws WriteError.
+  /// Writes the three files, replaced together (write_files_atomically). Throws WriteError.
   void write_folder(const std::string& folder) const;
+  /// The three files of the folder, as (path, content), for a caller that writes them with
+  /// its other outputs.
+  std::vector<std::pair<std::string, std::string>> folder_files(const std::string& folder) const;
   std::string to_text(VocabularyKind kind) const;
 
  private:

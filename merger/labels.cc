@@ -1,9 +1,8 @@
 #include "merger/labels.h"
 
-#include <fstream>
-#include <iterator>
 #include <set>
 
+#include "foon/file_bytes.h"
 #include "foon/label_rule.h"
 #include "foon/text_util.h"
 #include "foon/yaml_tree.h"
@@ -117,13 +116,13 @@ void read_rule_map(const YamlNode& node, const std::string& path, const std::str
 LabelRules read_label_rules(const std::string& path, std::vector<Diagnostic>& diagnostics) {
   LabelRules rules;
   rules.file = path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.push_back({path, 0, 0, Severity::error, "cannot open the file"});
+  std::string error;
+  const auto bytes = FileBytes::open(path, error, FileBytes::most_small);
+  if (!bytes) {
+    diagnostics.push_back({path, 0, 0, Severity::error, error});
     return rules;
   }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto parsed = parse_yaml(text);
+  const auto parsed = parse_yaml(bytes->view());
   if (const auto* problem = std::get_if<YamlError>(&parsed)) {
     diagnostics.push_back({path, problem->line, problem->column, Severity::error, problem->sentence()});
     return rules;

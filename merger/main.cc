@@ -72,12 +72,14 @@ appearance.
   2  usage error
   3  bad input: a file is unreadable or malformed (with --strict, any warning);
      nothing is written
-  4  the output could not be written; an existing output is left as it was
+  4  an output could not be written; every output is left as it was
 )"});
   command_line.operands("FILE", arguments.files);
   command_line.option("-o,--output", "FILE",
-                      "write the merged FOON to FILE (atomically) instead of stdout; given more than once, the one "
-                      "merge is written to each FILE, in the format its name ends in",
+                      "write the merged FOON to FILE instead of stdout ('-'); given more than once, the one merge is "
+                      "written to each FILE, in the format its name ends in. Every output (-o, --write-index, "
+                      "--write-vocabulary-schema, --suggest-labels) is replaced only once all are written, or none "
+                      "is; one that is a FIFO or a device is written into, a symbolic link's file replaced",
                       [&](const std::string& file) { arguments.outputs.push_back(file); });
   command_line.option("-f,--format", "FORMAT",
                       "idless (default), lab, assignment, json, json-lab, dot or pack; without it, an OUTPUT ending "
@@ -213,30 +215,35 @@ int run(const Arguments& arguments) {
   foon::Vocabulary vocabulary = needs_ids ? foon::merge::vocabulary_of(merged, options.index) : foon::Vocabulary{};
   foon::WriteOptions write_options;
   write_options.vocabulary = &vocabulary;
-  // Each output is replaced whole; packs last, as their index may be in another model.
+  // Every output is replaced together, or none is (an unwritable one among them leaves the
+  // others as they were); packs last, as their index may be in another model.
+  foon::OutputSet outputs;
   for (const bool packs : {false, true}) {
     for (std::size_t i = 0; i < arguments.outputs.size(); ++i) {
       const foon::Format format = arguments.formats[i];
       if ((format == foon::Format::pack) != packs) continue;
-      if (packs) merged.foon.set_model(arguments.pack_index);
-      foon::AtomicFile output(arguments.outputs[i]);
-      foon::write_foon(merged.foon, format, write_options, [&](std::string_view piece) { output.write(piece); });
-      output.commit();
+      outputs.add(arguments.outputs[i], [&, format, packs](const foon::OutputSet::Sink& sink) {
+        if (packs) merged.foon.set_model(arguments.pack_index);
+        foon::write_foon(merged.foon, format, write_options, sink);
+      });
     }
   }
-  if (!arguments.write_index_folder.empty()) vocabulary.write_folder(arguments.write_index_folder);
+  if (!arguments.write_index_folder.empty()) {
+    foon::make_folders(arguments.write_index_folder);
+    for (auto& [path, content] : vocabulary.folder_files(arguments.write_index_folder)) {
+      outputs.add(path, std::move(content));
+    }
+  }
   if (!arguments.vocabulary_schema_file.empty()) {
-    foon::AtomicFile schema(arguments.vocabulary_schema_file);
-    schema.write(foon::merge::vocabulary_schema(
-        merged.foon, "a FOON of " + std::to_string(merged.foon.unit_count()) + " functional units"));
-    schema.commit();
+    outputs.add(arguments.vocabulary_schema_file,
+                foon::merge::vocabulary_schema(
+                    merged.foon, "a FOON of " + std::to_string(merged.foon.unit_count()) + " functional units"));
   }
   if (!arguments.suggest_labels_file.empty()) {
-    foon::AtomicFile suggestions(arguments.suggest_labels_file);
-    suggestions.write(
-        foon::merge::suggestion_file(merged.likely_duplicates, merged.stats.files_read, wordnet.available()));
-    suggestions.commit();
+    outputs.add(arguments.suggest_labels_file,
+                foon::merge::suggestion_file(merged.likely_duplicates, merged.stats.files_read, wordnet.available()));
   }
+  outputs.commit();
   return foon::exit_code::success;
 }
 

@@ -139,12 +139,19 @@ foreach(expected ${bad_input_cases})
   endif()
 endforeach()
 
-# Nothing lost: a merge killed while writing, and tools stopped by a full disk, leave the
-# old outputs as they were.
+# Nothing lost: a merge killed while writing, tools stopped by a full disk or by one output
+# they cannot write, leave the old outputs as they were; devices, FIFOs and links given as
+# outputs are written into or through, never replaced.
 add_test(NAME nothing_lost.kill_during_write
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost/kill_during_write.py
           $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-synthetic>)
 set_tests_properties(nothing_lost.kill_during_write PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME nothing_lost.special_outputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost/special_outputs.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+add_test(NAME nothing_lost.all_or_nothing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost/all_or_nothing.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
 add_test(NAME nothing_lost.full_disk
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost/full_disk.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
@@ -162,6 +169,13 @@ foreach(target ${FOON_FUZZ_TARGETS})
   add_test(NAME fuzz_replay.${target} COMMAND $<TARGET_FILE:replay_${target}> ${replay_inputs})
 endforeach()
 
+# Endless inputs (/dev/zero for every kind of input) and inputs past their limit.
+add_test(NAME bad_input.endless_inputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/endless_inputs.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+if(FOON_SANITIZE)
+  set_tests_properties(bad_input.endless_inputs PROPERTIES ENVIRONMENT FOON_SANITIZED=1)
+endif()
 add_test(NAME bad_input.generate_packs COMMAND $<TARGET_FILE:make_bad_packs> ${bad_input_large})
 set_tests_properties(bad_input.generate_packs PROPERTIES FIXTURES_SETUP bad_input_large)
 add_test(NAME corpus.pack_round_trip
