@@ -58,7 +58,7 @@ fi
 through_fifo() {  # through_fifo NAME FIFO COMPLETE COMMAND...
   local name=$1 fifo=$2 complete=$3
   shift 3
-  cat "$fifo" >from-fifo &
+  timeout 120 cat "$fifo" >from-fifo &  # bounded: a FIFO replaced by a file is never written
   local reader=$!
   expect_status "$name" 0 "$@"
   # Opened for reading and writing (which never waits) and closed: a reader still waiting
