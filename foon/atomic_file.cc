@@ -108,7 +108,7 @@ std::string replaced_file(const std::string& path) {
     target.resize(static_cast<std::size_t>(length));
     const auto slash = current.rfind('/');
     if (!target.empty() && target.front() != '/' && slash != std::string::npos) {
-      target = current.substr(0, slash + 1) + target;
+      target.insert(0, current, 0, slash + 1);  // relative to the link's folder
     }
     current = target;
   }
