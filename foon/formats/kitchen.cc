@@ -1,6 +1,5 @@
 #include "foon/formats/kitchen.h"
 
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -9,6 +8,7 @@
 #include "foon/formats/detail/json_locator.h"
 #include "foon/formats/label_rule.h"
 #include "foon/formats/yaml_tree.h"
+#include "foon/util/file_bytes.h"
 #include "foon/util/text_util.h"
 
 namespace foon {
@@ -16,14 +16,13 @@ namespace foon {
 namespace {
 
 bool read_whole(const std::string& path, std::string& content, std::vector<Diagnostic>& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.push_back({path, 0, 0, Severity::error, "cannot open the file"});
+  std::string error;
+  const auto bytes = FileBytes::open(path, error, FileBytes::most_small);
+  if (!bytes) {
+    diagnostics.push_back({path, 0, 0, Severity::error, error});
     return false;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  content = std::move(buffer).str();
+  content = std::string(bytes->view());
   return true;
 }
 

@@ -1,15 +1,18 @@
 #pragma once
-/// The bytes of an input file. A regular file up to read_limit bytes is read into memory,
-/// so that a file changed while it is read cannot change what is read; a larger one is
-/// mapped into memory and read in place (a pack file is then used as it lies). Anything
-/// else (standard input, a pipe) is read to its end.
+/// The bytes of an input file. A regular file up to map_threshold bytes is read into
+/// memory, so that a file changed while it is read cannot change what is read; a larger
+/// one is mapped into memory and read in place (a pack file is then used as it lies).
+/// Anything else (standard input, a pipe, a device) is read to its end, up to a limit: an
+/// endless input (/dev/zero) is refused, not read until memory runs out.
 ///
 /// A mapped file must not be changed in place while it is read (our writers never do: they
 /// replace a file by renaming a new one over it). If it is truncated, the program ends
-/// with "error: FILE changed while it was read" and exit status 3 instead of a SIGBUS; if
-/// its bytes are rewritten in place, what is read is undefined, as for git's packs.
+/// with "error: FILE: the file changed while it was read" and exit status 3 instead of a
+/// SIGBUS; if its bytes are rewritten in place, what is read is undefined, as for git's
+/// packs.
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -18,11 +21,22 @@ namespace foon {
 
 class FileBytes {
  public:
-  /// Files up to this size are read, larger ones mapped.
-  static constexpr std::size_t read_limit = std::size_t{64} << 20;
+  /// Regular files up to this size are read, larger ones mapped.
+  static constexpr std::size_t map_threshold = std::size_t{64} << 20;
+  /// The most read from standard input, a pipe or a device (1 GiB): a larger FOON is given
+  /// as a regular file, which is mapped whatever its size.
+  static constexpr std::size_t most_read = std::size_t{1} << 30;
+  /// The most a small input may hold, a regular file or not (64 MiB): kitchens, goals,
+  /// rates, utensils, reconciliation files, vocabulary indexes and annotations, which are
+  /// parsed whole into trees.
+  static constexpr std::size_t most_small = std::size_t{64} << 20;
+  static constexpr std::size_t no_limit = std::numeric_limits<std::size_t>::max();
 
-  /// The file's bytes, or null with the reason in error. "-" is standard input.
-  static std::shared_ptr<const FileBytes> open(const std::string& path, std::string& error);
+  /// The file's bytes, or null with the reason in error. "-" is standard input. limit: the
+  /// most bytes the input may hold (a regular file's size is checked before it is read or
+  /// mapped); what is read from a stream never holds more than most_read.
+  static std::shared_ptr<const FileBytes> open(const std::string& path, std::string& error,
+                                               std::size_t limit = no_limit);
   /// Bytes already in memory (a test's, a fuzzer's).
   static std::shared_ptr<const FileBytes> from_string(std::string bytes);
   ~FileBytes();

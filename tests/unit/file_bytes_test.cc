@@ -30,14 +30,14 @@ TEST(FileBytes, ALargeFileTruncatedWhileItIsReadEndsTheProgramWithADiagnostic) {
   // bad-input status and says which file changed.
   const std::string path = scratch_file("large");
   std::ofstream(path, std::ios::binary) << "FOONPACK";
-  std::filesystem::resize_file(path, FileBytes::read_limit + 4096);  // sparse: made at once
+  std::filesystem::resize_file(path, FileBytes::map_threshold + 4096);  // sparse: made at once
   std::string error;
   const auto bytes = FileBytes::open(path, error);
   ASSERT_TRUE(bytes) << error;
   EXPECT_EQ(bytes->view().substr(0, 8), "FOONPACK");
   std::filesystem::resize_file(path, 0);
   const auto read_a_byte = [&] {
-    const volatile char byte = bytes->view()[FileBytes::read_limit];
+    const volatile char byte = bytes->view()[FileBytes::map_threshold];
     (void)byte;
   };
   EXPECT_EXIT(read_a_byte(), ::testing::ExitedWithCode(3),

@@ -59,7 +59,8 @@ TEST(ForgedPack, ALabelLeftOutOfItsTableIsRefused) {
 }
 
 TEST(ForgedPack, AnObjectTableWithoutAFreeSlotIsRefused) {
-  EXPECT_EQ(error_of(with_slots(object_slots, true, [](std::uint64_t e) -> std::uint64_t { return e == 0 ? 0xDEADBEEF00000001 : e; })),
+  EXPECT_EQ(error_of(with_slots(object_slots, true,
+                                [](std::uint64_t e) -> std::uint64_t { return e == 0 ? 0xDEADBEEF00000001 : e; })),
             "pack file: the object table's hashes do not match");
 }
 
