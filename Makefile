@@ -5,8 +5,9 @@
 #   make test   checks the C++ format (.clang-format), builds and runs every test (unit,
 #               golden, schema, bad-input corpus, nothing lost, and the dataset tests on
 #               ../shared/data), then all of them again
-#               built with AddressSanitizer and UndefinedBehaviorSanitizer, then each
-#               fuzzer for FUZZ_SECONDS (`make test-quick` runs the first part only)
+#               built with AddressSanitizer and UndefinedBehaviorSanitizer, then the
+#               concurrency tests under ThreadSanitizer, then each fuzzer for
+#               FUZZ_SECONDS (`make test-quick` runs the first part only)
 # Both install missing Debian packages first (see scripts/install-deps). Only the files
 # whose inputs changed are redone, and `make -j` annotates the videos in parallel.
 
@@ -145,13 +146,14 @@ test-sanitize: deps
 	cmake --build $(BUILD)-sanitize -j $(JOBS)
 	cd $(BUILD)-sanitize && ctest --output-on-failure -j $(JOBS)
 
-# The unit and dataset tests built with ThreadSanitizer, among them the concurrency tests
-# (threads searching one shared FOON, from text and from a pack): any data race fails.
+# The concurrency tests built with ThreadSanitizer: threads searching one shared FOON,
+# read from text and mapped from a pack, must find what one thread finds, and any data race
+# fails them. (Only they: the rest of the tests are single-threaded, and ten times slower
+# under TSan.)
 test-tsan: deps
 	cmake -S . -B $(BUILD)-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOON_TSAN=ON -DFOON_BUILD_BENCHMARKS=OFF
-	cmake --build $(BUILD)-tsan -j $(JOBS) --target foon_unit_tests foon_dataset_tests
-	TSAN_OPTIONS=halt_on_error=1 $(BUILD)-tsan/tests/foon_unit_tests --gtest_brief=1
-	TSAN_OPTIONS=halt_on_error=1 $(BUILD)-tsan/tests/foon_dataset_tests --gtest_brief=1
+	cmake --build $(BUILD)-tsan -j $(JOBS) --target foon_dataset_tests
+	TSAN_OPTIONS=halt_on_error=1 $(BUILD)-tsan/tests/foon_dataset_tests --gtest_filter='Concurrency.*'
 
 # The libFuzzer targets (clang), each for FUZZ_SECONDS.
 fuzz: deps
