@@ -36,6 +36,16 @@ struct Arguments {
   bool html = false;  ///< a review page instead of the subgraph
 };
 
+/// The formats a subgraph is written in (the library's names, formats.h), and the page.
+foon::cli::Choice subgraph_format_choice() {
+  std::vector<std::string> names;
+  for (const auto format : {foon::Format::idless, foon::Format::lab, foon::Format::json, foon::Format::dot}) {
+    names.push_back(foon::format_name(format));
+  }
+  names.emplace_back("html");
+  return {"format", names, ""};
+}
+
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;
   foon::cli::CommandLine command_line(
@@ -51,7 +61,9 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
        R"(  0  written (warnings allowed)
   2  usage error
   3  an annotation is invalid: nothing is written for that file; the others are
+     still turned into subgraphs
   4  an output could not be written (--new: the file exists), and none was
+ 70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
   command_line.operands("FILE", arguments.files);
   command_line.option("-o,--output", "OUT",
@@ -66,7 +78,7 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                       "new ids, reported), json, dot, or html: a review page (the subgraph drawn by Graphviz's dot, "
                       "each motion linked to the video at its time, every problem marked on its node), written for "
                       "an invalid annotation too, its problems listed; with -d, also DIR/index.html, the pages' index",
-                      {"format", {"idless", "lab", "json", "dot", "html"}, ""}, [&](const std::string& name) {
+                      subgraph_format_choice(), [&](const std::string& name) {
                         arguments.html = name == "html";
                         if (!arguments.html) arguments.format = *foon::parse_format(name);
                       });
@@ -127,9 +139,7 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
 }
 
 std::string extension(foon::Format format) {
-  if (format == foon::Format::json) return ".json";
-  if (format == foon::Format::dot) return ".dot";
-  return ".txt";
+  return foon::format_info(format).extension;
 }
 
 int import_foon(const Arguments& arguments) {
@@ -221,7 +231,7 @@ int run(const Arguments& arguments) {
     outputs.add(arguments.folder + "/index.html", foon::annotate::review_index(reviewed));
   }
   outputs.commit();
-  for (const auto& path : to_draw) foon::render_with_graphviz(path, arguments.render);
+  for (const auto& path : to_draw) foon::render_file(path, arguments.render);
   if (arguments.format == foon::Format::lab) {
     // New labels got new ids: say which, so that the index can be updated.
     for (const auto kind : {foon::VocabularyKind::object, foon::VocabularyKind::state, foon::VocabularyKind::motion}) {

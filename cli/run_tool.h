@@ -1,6 +1,6 @@
 #pragma once
-/// What the three tools' main() functions share: the usage error, the one place where
-/// errors become a diagnostic and an exit code, and drawing with Graphviz.
+/// What the three tools' main() functions share: the usage error, and the one place where
+/// errors become a diagnostic and an exit code.
 
 #include <functional>
 #include <optional>
@@ -17,7 +17,8 @@ struct UsageError {
 };
 
 /// Runs a tool's body and turns what it throws into one diagnostic and an exit code:
-/// UsageError 2, WriteError 4, InputError 3, anything else 3 as an internal error.
+/// UsageError 2, WriteError 4, InputError 3 (and running out of memory, or past one of a
+/// FOON's size limits), anything else 70 as an internal error: a bug, not bad input.
 int run_tool(const std::string& tool, const std::function<int()>& body);
 
 /// A tool's whole main(): parse the command line (nullopt when --help or --version was
@@ -30,9 +31,5 @@ int tool_main(const std::string& tool, int argc, char** argv, std::optional<Argu
     return arguments ? run(*arguments) : exit_code::success;
   });
 }
-
-/// Runs Graphviz's dot on a .dot file, writing the picture beside it (png or svg).
-/// Throws WriteError when dot is not installed or fails.
-void render_with_graphviz(const std::string& dot_path, const std::string& format);
 
 }  // namespace foon

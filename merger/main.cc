@@ -42,19 +42,12 @@ struct Arguments {
   bool quiet = false;
 };
 
-bool ends_with(const std::string& text, const std::string& tail) {
-  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+/// Every format of the library's table (formats.h).
+foon::cli::Choice format_choice() {
+  std::vector<std::string> names;
+  for (const auto& info : foon::formats()) names.emplace_back(info.name);
+  return {"format", names, ""};
 }
-
-/// The format an output's name asks for: .json, .dot, .foonpack, else the id-less text.
-foon::Format format_of(const std::string& output) {
-  return ends_with(output, ".json")       ? foon::Format::json
-         : ends_with(output, ".dot")      ? foon::Format::dot
-         : ends_with(output, ".foonpack") ? foon::Format::pack
-                                          : foon::Format::idless;
-}
-
-const foon::cli::Choice format_choice{"format", {"idless", "lab", "assignment", "json", "json-lab", "dot", "pack"}, ""};
 const foon::cli::Choice model_choice{"object model", {"level1", "level2", "level3", "assignment"}, ""};
 
 /// Returns nullopt when the run is over already (--help, --version).
@@ -73,6 +66,7 @@ appearance.
   3  bad input: a file is unreadable or malformed (with --strict, any warning);
      nothing is written
   4  an output could not be written; every output is left as it was
+ 70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
   command_line.operands("FILE", arguments.files);
   command_line.option("-o,--output", "FILE",
@@ -85,7 +79,7 @@ appearance.
                       "idless (default), lab, assignment, json, json-lab, dot or pack; without it, an OUTPUT ending "
                       "in .json gets json, .dot gets dot, .foonpack gets pack (binary: read in place by every tool, "
                       "with every unit's sources and an index for foon-retrieve)",
-                      format_choice, [&](const std::string& name) { arguments.format = foon::parse_format(name); });
+                      format_choice(), [&](const std::string& name) { arguments.format = foon::parse_format(name); });
   command_line.option("--pack-index", "MODEL",
                       "the object model of a pack's index (default: assignment, the model foon-retrieve searches in)",
                       model_choice,
@@ -141,7 +135,7 @@ appearance.
     throw foon::UsageError{"standard output ('-') can be written only once"};
   }
   for (const auto& output : arguments.outputs) {
-    arguments.formats.push_back(arguments.format ? *arguments.format : format_of(output));
+    arguments.formats.push_back(arguments.format ? *arguments.format : foon::format_for_path(output));
   }
   return arguments;
 }

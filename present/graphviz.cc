@@ -8,12 +8,29 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "foon/util/diagnostics.h"
 
 extern char** environ;
 
 namespace foon {
+
+namespace {
+
+/// Runs dot with these arguments, and waits for it: whether it ran and succeeded.
+bool run_dot(std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), "dot");
+  std::vector<char*> argv;
+  for (auto& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  pid_t child = 0;
+  int status = 0;
+  return posix_spawnp(&child, "dot", nullptr, nullptr, argv.data(), environ) == 0 &&
+         waitpid(child, &status, 0) == child && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+}  // namespace
 
 std::string draw_svg(const std::string& dot) {
   // The DOT and the SVG go through files of a private folder: dot reads all its input
@@ -23,24 +40,20 @@ std::string draw_svg(const std::string& dot) {
   const std::filesystem::path folder = folder_template;
   const std::string input = (folder / "in.dot").string(), output = (folder / "out.svg").string();
   std::ofstream(input, std::ios::binary) << dot;
-  std::string format = "-Tsvg", out_option = "-o";
-  std::string program = "dot";
-  char* argv[] = {program.data(),
-                  format.data(),
-                  const_cast<char*>(input.c_str()),
-                  out_option.data(),
-                  const_cast<char*>(output.c_str()),
-                  nullptr};
-  pid_t child = 0;
-  int status = 0;
-  const bool ran = posix_spawnp(&child, "dot", nullptr, nullptr, argv, environ) == 0 &&
-                   waitpid(child, &status, 0) == child && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  const bool ran = run_dot({"-Tsvg", input, "-o", output});
   std::ostringstream svg;
   if (ran) svg << std::ifstream(output, std::ios::binary).rdbuf();
   std::error_code ignored;
   std::filesystem::remove_all(folder, ignored);
   if (!ran) throw WriteError("drawing needs Graphviz's dot, which did not run (Debian's package graphviz)");
   return svg.str();
+}
+
+void render_file(const std::string& dot_path, const std::string& format) {
+  const std::string image = dot_path.substr(0, dot_path.size() - 4) + "." + format;
+  if (!run_dot({"-T" + format, dot_path, "-o", image})) {
+    throw WriteError("dot could not draw " + dot_path + " (drawing needs Graphviz's dot: Debian's package graphviz)");
+  }
 }
 
 }  // namespace foon

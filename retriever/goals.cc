@@ -112,6 +112,7 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
   }
   std::vector<std::string> options;
   for (std::size_t i = 0; i < same_label.size() && i < 10; ++i) options.push_back(describe(foon.object(same_label[i])));
+  resolved.ambiguous = true;
   resolved.problem = (request.label_only ? "the goal '" + request.object.label + "' matches " +
                                                std::to_string(same_label.size()) + " object nodes"
                                          : "no object node is " + describe(request.object) + "; the FOON has " +

@@ -25,6 +25,9 @@ struct ResolvedGoal {
   /// When the label was not in the FOON and another label of the same meaning was used
   /// instead: "the goal 'omelet' is not in the FOON; 'omelette', its synonym, is used".
   std::string note;
+  /// The goal matches several object nodes: the command line must say which (a usage
+  /// error), as opposed to a goal the FOON does not hold.
+  bool ambiguous = false;
 };
 
 /// The goal's object node. A label not in the FOON is looked up by meaning first (a

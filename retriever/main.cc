@@ -19,6 +19,7 @@
 #include "foon/search/pddl.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/text_util.h"
+#include "present/graphviz.h"
 #include "retriever/answer.h"
 #include "retriever/options.h"
 #include "retriever/report.h"
@@ -46,20 +47,22 @@ std::string file_name_part(const std::string& label) {
   return name;
 }
 
-std::string extension(const std::string& format) {
-  if (format == "json") return ".json";
-  if (format == "plan") return ".plan.txt";
-  if (format == "dot") return ".dot";
-  if (format == "html") return ".html";
-  return ".txt";
-}
-
 std::string render(const foon::search::Problem& problem, const foon::retrieve::Answer& answer,
                    const Arguments& arguments) {
-  if (arguments.format == "json") return foon::retrieve::json_text(problem, answer);
-  if (arguments.format == "plan") return foon::retrieve::plan_text(problem, answer);
-  if (arguments.format == "dot") return foon::retrieve::dot_text(problem, answer);
-  if (arguments.format == "html") return foon::retrieve::tree_page(problem, answer, arguments.review_pages);
+  using foon::retrieve::TreeFormat;
+  switch (arguments.format) {
+    case TreeFormat::json:
+      return foon::retrieve::json_text(problem, answer);
+    case TreeFormat::plan:
+      return foon::retrieve::plan_text(problem, answer);
+    case TreeFormat::dot:
+      return foon::retrieve::dot_text(problem, answer);
+    case TreeFormat::html:
+      return foon::retrieve::tree_page(problem, answer, arguments.review_pages);
+    case TreeFormat::text:
+    case TreeFormat::pddl:  // written on its own (write_pddl)
+      break;
+  }
   return foon::retrieve::course_text(problem, answer, arguments.order);
 }
 
@@ -102,7 +105,7 @@ int run(const Arguments& arguments) {
     if (!goal.note.empty()) std::cerr << tool << ": note: " << goal.request.place << ": " << goal.note << "\n";
     if (!goal.object) {
       std::cerr << tool << ": error: " << goal.request.place << ": " << goal.problem << "\n";
-      ambiguous = ambiguous || goal.problem.find("not in the FOON") == std::string::npos;
+      ambiguous = ambiguous || goal.ambiguous;
     }
   }
   if (ambiguous) return foon::exit_code::usage;
@@ -139,7 +142,7 @@ int run(const Arguments& arguments) {
     std::string upper = name;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const std::string stem = arguments.output_folder + "/output_" + upper + "_" + file_name_part(goal_label);
-    if (arguments.format == "pddl") {
+    if (arguments.format == foon::retrieve::TreeFormat::pddl) {
       std::vector<std::size_t> units = answer.check.executable ? answer.check.execution_order : answer.result.units;
       if (arguments.pddl_whole_foon) {
         units.resize(tree_problem.foon().unit_count());
@@ -157,22 +160,22 @@ int run(const Arguments& arguments) {
     }
     const std::string text = render(tree_problem, answer, arguments);
     if (arguments.output_folder.empty()) {
-      if (arguments.format == "text") std::cout << "# " << name << ": " << goal_label << "\n";
+      if (arguments.format == foon::retrieve::TreeFormat::text) std::cout << "# " << name << ": " << goal_label << "\n";
       std::cout << text;
       continue;
     }
-    files.emplace_back(stem + extension(arguments.format), text);
+    const std::string extension = foon::retrieve::tree_format_info(arguments.format).extension;
+    files.emplace_back(stem + extension, text);
     // --assist: a file for each number of steps handed over beyond none (JSON holds all).
-    if (arguments.format == "json") continue;
+    if (arguments.format == foon::retrieve::TreeFormat::json) continue;
     for (std::size_t m = 1; m < answer.assisted.size(); ++m) {
       const auto one = foon::retrieve::with_assisted_tree(answer, answer.assisted[m]);
-      files.emplace_back(stem + "_assist" + std::to_string(m) + extension(arguments.format),
-                         render(tree_problem, one, arguments));
+      files.emplace_back(stem + "_assist" + std::to_string(m) + extension, render(tree_problem, one, arguments));
     }
   }
   foon::write_files_atomically(files);
   if (!arguments.render.empty()) {
-    for (const auto& [path, text] : files) foon::render_with_graphviz(path, arguments.render);
+    for (const auto& [path, text] : files) foon::render_file(path, arguments.render);
   }
   if (arguments.summary) {
     std::cout << foon::retrieve::summary_table(answers, arguments.methods, goals, arguments.paper);

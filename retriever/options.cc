@@ -9,7 +9,28 @@
 
 namespace foon::retrieve {
 
+const std::vector<TreeFormatInfo>& tree_formats() {
+  static const std::vector<TreeFormatInfo> table = {
+      {TreeFormat::text, "text", ".txt"}, {TreeFormat::json, "json", ".json"}, {TreeFormat::plan, "plan", ".plan.txt"},
+      {TreeFormat::dot, "dot", ".dot"},   {TreeFormat::html, "html", ".html"}, {TreeFormat::pddl, "pddl", ".pddl"},
+  };
+  return table;
+}
+
+const TreeFormatInfo& tree_format_info(TreeFormat format) {
+  for (const auto& info : tree_formats()) {
+    if (info.format == format) return info;
+  }
+  return tree_formats().front();
+}
+
 namespace {
+
+std::vector<std::string> tree_format_names() {
+  std::vector<std::string> names;
+  for (const auto& info : tree_formats()) names.emplace_back(info.name);
+  return names;
+}
 
 std::string method_list() {
   std::string text;
@@ -150,8 +171,11 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
       "text (the course's task-tree files; default), json, plan, dot, html (a page: the tree drawn, the steps in "
       "order, what the kitchen gave, the videos each step was seen in), pddl (a domain and a problem for classical "
       "planners: _domain.pddl and _problem.pddl files)",
-      {"format", {"text", "json", "plan", "dot", "html", "pddl"}, ""},
-      [&](const std::string& format) { arguments.format = format; });
+      {"format", tree_format_names(), ""}, [&](const std::string& name) {
+        for (const auto& info : tree_formats()) {
+          if (name == info.name) arguments.format = info.format;
+        }
+      });
   command_line.option("--pddl-form", "F",
                       "pddl: foon (default; one is_available fact per object, the form that replicates retrieval) "
                       "or ocp (object-centred predicates)",
@@ -202,6 +226,7 @@ make its inputs).
   2  usage error (also: a goal that matches several object nodes)
   3  bad input data: a file is unreadable or malformed
   4  an output could not be written; the outputs are left as they were
+ 70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
   add_input_options(command_line, arguments);
   add_search_options(command_line, arguments);
@@ -213,7 +238,7 @@ make its inputs).
   if (arguments.kitchen_file.empty()) throw foon::UsageError{"--kitchen FILE is required"};
   if (arguments.goals_file.empty() == arguments.goals.empty())
     throw foon::UsageError{"give either --goals FILE or --goal LABEL"};
-  if (!arguments.render.empty() && (arguments.format != "dot" || arguments.output_folder.empty())) {
+  if (!arguments.render.empty() && (arguments.format != TreeFormat::dot || arguments.output_folder.empty())) {
     throw foon::UsageError{"--render needs --format dot and -o DIR"};
   }
   if (arguments.paper && !arguments.summary) throw foon::UsageError{"--paper goes with --summary"};
@@ -224,8 +249,10 @@ make its inputs).
     if (arguments.cost_given && arguments.options.cost != foon::search::Cost::success) {
       throw foon::UsageError{"--assist goes with --cost success (the chance that the robot's steps succeed)"};
     }
-    if (arguments.format == "pddl" || arguments.format == "dot" || arguments.format == "html") {
-      throw foon::UsageError{"--assist writes text, plan or json, not " + arguments.format};
+    if (arguments.format == TreeFormat::pddl || arguments.format == TreeFormat::dot ||
+        arguments.format == TreeFormat::html) {
+      throw foon::UsageError{std::string("--assist writes text, plan or json, not ") +
+                             tree_format_info(arguments.format).name};
     }
     arguments.methods = {foon::search::Method::optimal};
     arguments.options.cost = foon::search::Cost::success;

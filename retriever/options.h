@@ -14,13 +14,24 @@ namespace foon::retrieve {
 
 inline constexpr const char* tool = "foon-retrieve";
 
+/// What a task tree is written as (--format), its name and its files' extension.
+enum class TreeFormat { text, json, plan, dot, html, pddl };
+struct TreeFormatInfo {
+  TreeFormat format;
+  const char* name;
+  const char* extension;  ///< pddl writes two files of its own, _domain.pddl and _problem.pddl
+};
+/// Every format, in the order --help lists them.
+const std::vector<TreeFormatInfo>& tree_formats();
+const TreeFormatInfo& tree_format_info(TreeFormat format);
+
 /// What the command line asks for.
 struct Arguments {
   std::string foon_file, kitchen_file, goals_file, motions_file, utensils_file, output_folder;
   std::vector<GoalRequest> goals;
   std::vector<search::Method> methods;
   search::Options options;
-  std::string format = "text";
+  TreeFormat format = TreeFormat::text;
   Order order = Order::reference;
   std::string render;
   std::string review_pages;

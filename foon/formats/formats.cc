@@ -6,35 +6,43 @@
 
 namespace foon {
 
+const std::vector<FormatInfo>& formats() {
+  static const std::vector<FormatInfo> table = {
+      {Format::idless, "idless", ".txt", true},          {Format::lab, "lab", ".txt", false},
+      {Format::assignment, "assignment", ".txt", false}, {Format::json, "json", ".json", true},
+      {Format::json_lab, "json-lab", ".json", false},    {Format::dot, "dot", ".dot", true},
+      {Format::pack, "pack", ".foonpack", true},
+  };
+  return table;
+}
+
+const FormatInfo& format_info(Format format) {
+  for (const auto& info : formats()) {
+    if (info.format == format) return info;
+  }
+  return formats().front();
+}
+
 std::optional<Format> parse_format(std::string_view name) {
-  if (name == "lab") return Format::lab;
-  if (name == "idless") return Format::idless;
-  if (name == "assignment") return Format::assignment;
-  if (name == "json") return Format::json;
-  if (name == "json-lab") return Format::json_lab;
-  if (name == "dot") return Format::dot;
-  if (name == "pack") return Format::pack;
+  for (const auto& info : formats()) {
+    if (name == info.name) return info.format;
+  }
   return std::nullopt;
 }
 
 std::string format_name(Format format) {
-  switch (format) {
-    case Format::lab:
-      return "lab";
-    case Format::idless:
-      return "idless";
-    case Format::assignment:
-      return "assignment";
-    case Format::json:
-      return "json";
-    case Format::json_lab:
-      return "json-lab";
-    case Format::dot:
-      return "dot";
-    case Format::pack:
-      return "pack";
+  return format_info(format).name;
+}
+
+Format format_for_path(std::string_view path) {
+  for (const auto& info : formats()) {
+    const std::string_view extension = info.extension;
+    if (info.picked_by_extension && info.format != Format::idless && path.size() >= extension.size() &&
+        path.substr(path.size() - extension.size()) == extension) {
+      return info.format;
+    }
   }
-  return "idless";
+  return Format::idless;
 }
 
 ReadResult read_file(const std::string& path, ObjectModel model, const ProgressReport& progress) {

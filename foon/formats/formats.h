@@ -22,9 +22,23 @@ enum class Format {
   pack,        ///< the binary pack file (pack.h): read in place, with its index
 };
 
+/// A format's name (for --format), the extension of its files, and whether an output's
+/// extension picks it (.json picks json, not json-lab; .txt is the id-less text).
+struct FormatInfo {
+  Format format;
+  const char* name;
+  const char* extension;
+  bool picked_by_extension;
+};
+/// Every format, the default (idless) first: the one table of formats.
+const std::vector<FormatInfo>& formats();
+const FormatInfo& format_info(Format format);
 /// "lab", "idless", "assignment", "json", "json-lab", "dot", "pack".
 std::optional<Format> parse_format(std::string_view name);
 std::string format_name(Format format);
+/// The format an output's name asks for by its extension: .json, .dot, .foonpack, else
+/// the id-less text.
+Format format_for_path(std::string_view path);
 
 /// What a reader read. Every reader builds the FOON's index before it returns: the FOON
 /// is ready to share between threads (foon.h).

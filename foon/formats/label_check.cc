@@ -28,69 +28,68 @@ std::string shown(std::string_view label, bool tabs_allowed) {
   return out + std::string(label);
 }
 
-/// Thrown inside label_fault at the first fault, with what it is.
-struct Fault {
-  std::string what;
-};
-
-void check(std::string_view label, bool tabs_allowed) {
-  if (const auto why = field_fault(label, tabs_allowed)) {
-    throw Fault{"the label \"" + shown(label, tabs_allowed) + "\": it " + *why};
-  }
-}
-
-void check_all(const Foon& foon) {
-  // Every string the FOON holds, as a comment may (tabs allowed) ...
-  const LabelTable& labels = foon.labels();
-  for (LabelId id = 0; id < labels.size(); ++id) check(labels[id], true);
-  for (const auto& comment : foon.header_comments) check(comment, true);
-  for (const auto& comment : foon.trailing_comments) check(comment, true);
-  // ... and then the fields of nodes, which are separated by tabs in a text line; an
-  // object, a state and a motion have a label that is not blank.
-  const auto named = [&](LabelId id, const char* what) {
-    if (id == no_label || trim(foon.text(id)).empty()) throw Fault{std::string(what) + " without a label"};
-  };
-  const auto not_empty = [&](LabelId id, const char* what) {
-    if (id != no_label && trim(foon.text(id)).empty()) throw Fault{std::string("an empty ") + what};
-  };
-  const auto no_tab = [&](LabelId id) {
-    if (id != no_label && foon.text(id).find('\t') != std::string_view::npos) check(foon.text(id), false);
-  };
-  for (std::uint32_t n = 0; n < foon.node_count(); ++n) {
-    const NodeRecord& node = foon.node(n);
-    named(node.label, "an object");
-    no_tab(node.label);
-    no_tab(node.marker);
-    for (const StateRecord& state : foon.states(node)) {
-      named(state.label, "a state");
-      no_tab(state.label);
-      not_empty(state.related, "related object");
-      no_tab(state.related);
-      for (const LabelId ingredient : foon.ingredients(state)) {
-        not_empty(ingredient, "ingredient");
-        no_tab(ingredient);
-      }
+/// The first fault met, if any: once there is one, the other checks add nothing.
+class FirstFault {
+ public:
+  void label(std::string_view label, bool tabs_allowed) {
+    if (what_) return;
+    if (const auto why = field_fault(label, tabs_allowed)) {
+      what_ = "the label \"" + shown(label, tabs_allowed) + "\": it " + *why;
     }
   }
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    const MotionRecord& motion = foon.motion(unit);
-    if (!motion.composite) named(motion.label, "a motion");
-    no_tab(motion.label);
-    for (std::uint8_t t = 0; t < motion.time_count && t < 2; ++t) no_tab(motion.times[t]);
-    no_tab(motion.actor);
-    no_tab(motion.success_rate);
+  /// An object, a state and a motion have a label that is not blank.
+  void named(const Foon& foon, LabelId id, const char* what) {
+    if (!what_ && (id == no_label || trim(foon.text(id)).empty())) what_ = std::string(what) + " without a label";
   }
-}
+  void not_empty(const Foon& foon, LabelId id, const char* what) {
+    if (!what_ && id != no_label && trim(foon.text(id)).empty()) what_ = std::string("an empty ") + what;
+  }
+  /// The fields of nodes are separated by tabs in a text line.
+  void no_tab(const Foon& foon, LabelId id) {
+    if (id != no_label && foon.text(id).find('\t') != std::string_view::npos) label(foon.text(id), false);
+  }
+  explicit operator bool() const { return what_.has_value(); }
+  const std::optional<std::string>& what() const { return what_; }
+
+ private:
+  std::optional<std::string> what_;
+};
 
 }  // namespace
 
 std::optional<std::string> label_fault(const Foon& foon) {
-  try {
-    check_all(foon);
-  } catch (const Fault& fault) {
-    return fault.what;
+  FirstFault fault;
+  // Every string the FOON holds, as a comment may (tabs allowed) ...
+  const LabelTable& labels = foon.labels();
+  for (LabelId id = 0; id < labels.size() && !fault; ++id) fault.label(labels[id], true);
+  for (const auto& comment : foon.header_comments) fault.label(comment, true);
+  for (const auto& comment : foon.trailing_comments) fault.label(comment, true);
+  // ... and then the fields of nodes and motions.
+  for (std::uint32_t n = 0; n < foon.node_count() && !fault; ++n) {
+    const NodeRecord& node = foon.node(n);
+    fault.named(foon, node.label, "an object");
+    fault.no_tab(foon, node.label);
+    fault.no_tab(foon, node.marker);
+    for (const StateRecord& state : foon.states(node)) {
+      fault.named(foon, state.label, "a state");
+      fault.no_tab(foon, state.label);
+      fault.not_empty(foon, state.related, "related object");
+      fault.no_tab(foon, state.related);
+      for (const LabelId ingredient : foon.ingredients(state)) {
+        fault.not_empty(foon, ingredient, "ingredient");
+        fault.no_tab(foon, ingredient);
+      }
+    }
   }
-  return std::nullopt;
+  for (std::size_t unit = 0; unit < foon.unit_count() && !fault; ++unit) {
+    const MotionRecord& motion = foon.motion(unit);
+    if (!motion.composite) fault.named(foon, motion.label, "a motion");
+    fault.no_tab(foon, motion.label);
+    for (std::uint8_t t = 0; t < motion.time_count && t < 2; ++t) fault.no_tab(foon, motion.times[t]);
+    fault.no_tab(foon, motion.actor);
+    fault.no_tab(foon, motion.success_rate);
+  }
+  return fault.what();
 }
 
 void check_labels(const Foon& foon) {

@@ -57,6 +57,7 @@ inline constexpr int no_result = 1;     ///< retriever: no task tree (not a fail
 inline constexpr int usage = 2;         ///< bad command line
 inline constexpr int bad_input = 3;     ///< an input file is malformed; nothing was written
 inline constexpr int write_failed = 4;  ///< the output could not be written; the old one is intact
+inline constexpr int internal = 70;     ///< a bug of the tool's own (EX_SOFTWARE), not of its input
 }  // namespace exit_code
 
 /// Thrown by library code for a problem that stops the whole operation; each main()

@@ -148,4 +148,19 @@ TEST(CommandLine, CompletionKnowsOptionsChoicesAndFiles) {
   EXPECT_NE(script.find("complete -o filenames -F _foon_toy foon-toy"), std::string::npos);
 }
 
+TEST(RunTool, ABugIsAnInternalErrorWithItsOwnExitCodeNotBadInput) {
+  ::testing::internal::CaptureStderr();
+  const int status = foon::run_tool("foon-test", []() -> int { throw std::logic_error("the index is not built"); });
+  EXPECT_EQ(status, 70);
+  EXPECT_EQ(
+      ::testing::internal::GetCapturedStderr(),
+      "foon-test: error: internal error (a bug in foon-test, not in the input: please report it): the index is not "
+      "built\n");
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(
+      foon::run_tool("foon-test", []() -> int { throw std::length_error("a FOON may hold at most 4 GiB of labels"); }),
+      3);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "foon-test: error: a FOON may hold at most 4 GiB of labels\n");
+}
+
 }  // namespace
