@@ -159,7 +159,7 @@ test-tsan: deps
 fuzz: deps
 	cmake -S . -B $(BUILD)-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DFOON_FUZZ=ON -DFOON_BUILD_TESTS=OFF -DFOON_BUILD_BENCHMARKS=OFF
-	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_text_reader fuzz_json_reader fuzz_annotation fuzz_kitchen fuzz_pack fuzz_labels \
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_text_reader fuzz_json_reader fuzz_annotation fuzz_kitchen fuzz_pack fuzz_pack_structure fuzz_labels \
 	  make_bad_packs
 	KEEP_CORPUS=$(KEEP_CORPUS) fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
 

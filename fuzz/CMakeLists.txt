@@ -2,7 +2,7 @@
 # `make fuzz` (fuzz/run.sh). Always: replay_TARGET, the same target as a plain program that
 # the tests run on the target's seeds (fuzz/corpus/TARGET) and findings
 # (fuzz/regressions/TARGET).
-set(FOON_FUZZ_TARGETS text_reader json_reader annotation kitchen pack labels)
+set(FOON_FUZZ_TARGETS text_reader json_reader annotation kitchen pack pack_structure labels)
 foreach(target ${FOON_FUZZ_TARGETS})
   if(FOON_FUZZ)
     add_executable(fuzz_${target} fuzz_${target}.cc)

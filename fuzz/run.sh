@@ -35,7 +35,7 @@ seed pack "$work/packs"/pack/*
 mkdir -p "$work/label-pairs"
 grep -v '^#' "$root/tests/data/lab-label-pairs.tsv" | cut -f2,3 | tr '\t' '\n' | split -l 2 - "$work/label-pairs/pair-"
 seed labels "$work/label-pairs"/*
-targets=${FUZZ_TARGETS:-"text_reader json_reader annotation kitchen pack labels"}  # FUZZ_TARGETS picks some
+targets=${FUZZ_TARGETS:-"text_reader json_reader annotation kitchen pack pack_structure labels"}  # FUZZ_TARGETS picks some
 for target in $targets; do
   seed "$target" "$root"/fuzz/corpus/"$target"/* "$root"/fuzz/regressions/"$target"/*
 done
