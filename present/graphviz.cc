@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "foon/util/diagnostics.h"
+#include "foon/util/file_bytes.h"
 
 extern char** environ;
 
@@ -40,13 +40,17 @@ std::string draw_svg(const std::string& dot) {
   const std::filesystem::path folder = folder_template;
   const std::string input = (folder / "in.dot").string(), output = (folder / "out.svg").string();
   std::ofstream(input, std::ios::binary) << dot;
-  const bool ran = run_dot({"-Tsvg", input, "-o", output});
-  std::ostringstream svg;
-  if (ran) svg << std::ifstream(output, std::ios::binary).rdbuf();
+  bool ran = run_dot({"-Tsvg", input, "-o", output});
+  std::string error, svg;
+  if (ran) {
+    const auto bytes = FileBytes::open(output, error);
+    ran = bytes != nullptr;
+    if (ran) svg = bytes->view();
+  }
   std::error_code ignored;
   std::filesystem::remove_all(folder, ignored);
   if (!ran) throw WriteError("drawing needs Graphviz's dot, which did not run (Debian's package graphviz)");
-  return svg.str();
+  return svg;
 }
 
 void render_file(const std::string& dot_path, const std::string& format) {

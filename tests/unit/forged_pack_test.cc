@@ -3,7 +3,12 @@
 // changed within range, is safe for every search (tests/support/pack_forgery.h).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "foon/formats/formats.h"
 #include "foon/formats/pack/pack.h"
 #include "tests/support/pack_forgery.h"
 
@@ -118,6 +123,31 @@ TEST(ForgedPack, EveryInRangeChangeOfTheIndexIsRefusedOrSafe) {
   }
   EXPECT_GT(refused, 500u);
   EXPECT_GT(read, 0u);  // changes that keep the index what it was (a lowered label, say) read
+}
+
+/// Pages of this process in memory now (from /proc/self/statm).
+std::size_t resident_bytes() {
+  std::size_t size = 0, resident = 0;
+  std::ifstream("/proc/self/statm") >> size >> resident;
+  return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+TEST(ForgedPack, ASparsePackLargerThanItsHeaderSaysIsRefusedBeforeItIsRead) {
+  // 2 GiB of holes after a small pack: once mapped and read whole before its size was
+  // checked (seconds, and 2 GiB in memory).
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("sparse-" + std::to_string(::getpid()) + ".foonpack")).string();
+  const std::string pack = valid_pack();
+  std::ofstream(path, std::ios::binary) << pack;
+  std::filesystem::resize_file(path, std::uintmax_t{2} << 30);
+  const std::size_t before = resident_bytes();
+  const ReadResult read = read_file(path, ObjectModel::assignment);
+  const std::size_t grown = resident_bytes() - before;
+  std::filesystem::remove(path);
+  ASSERT_EQ(read.diagnostics.size(), 1u);
+  EXPECT_EQ(read.diagnostics[0].message, "pack file: truncated or extended: the header says " +
+                                             std::to_string(pack.size()) + " bytes, the file has 2147483648");
+  EXPECT_LT(grown, std::size_t{64} << 20);
 }
 
 }  // namespace
