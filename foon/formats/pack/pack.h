@@ -5,11 +5,12 @@
 /// docs/pack-format.md gives the layout, so that another program can read it.
 ///
 /// A pack is checked before it is used: its magic bytes, version, size, checksum (XXH3 of
-/// everything after the header), the bounds of every section, and every index it holds
-/// (a label, a node, a unit, an object out of range). A truncated, corrupted or hostile
-/// pack gets a diagnostic, never a crash. The checksum makes accidental damage certain to
-/// be seen; a pack made on purpose with a valid checksum and wrong but in-range indices
-/// can only give wrong answers, not a crash.
+/// everything after the header), the bounds of every section, every index it holds (a
+/// label, a node, a unit, an object out of range), its hash tables (each entry once, with
+/// a free slot) and its ranges (those of its units). A truncated, corrupted or hostile
+/// pack gets a diagnostic, never a crash or a hang. The checksum makes accidental damage
+/// certain to be seen; a pack made on purpose with a valid checksum that passes the checks
+/// can only give wrong answers (docs/pack-format.md, "What a reader checks").
 
 #include <cstdint>
 #include <memory>
@@ -39,8 +40,8 @@ void write_pack(const Foon& foon, const Sink& sink);
 void seal_pack(std::string& bytes);
 
 /// Reads a pack file's bytes (kept alive by the FOON, whose arrays are views into them).
-/// The index is used when the pack's model is `model`; otherwise it is made again when
-/// first needed.
+/// The index is used when the pack's model is `model`; otherwise it is made again before
+/// the FOON is returned.
 ReadResult read_pack(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model);
 
 }  // namespace foon
