@@ -7,6 +7,7 @@
 #include "foon/formats/pack/pack.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon::forgery {
 
@@ -78,7 +79,10 @@ void use_every_way(const Foon& foon) {
         options.assists = assists;
         const search::SearchResult result = search::find_task_tree(problem, goal, method.method, options);
         const search::TreeCheck check = search::check_tree(problem, goal, result.units);
-        (void)search::write_task_tree(problem, check.executable ? check.execution_order : result.units);
+        try {
+          (void)search::write_task_tree(problem, check.executable ? check.execution_order : result.units);
+        } catch (const WriteError&) {  // a label the text form refuses: the tool says so (exit 4)
+        }
       }
     }
   }

@@ -31,7 +31,8 @@ void write64(std::string& bytes, std::size_t at, std::uint64_t value);
 
 /// Every method of foon-retrieve on every object as the goal, from the kitchen of the
 /// objects no unit makes, with the tree checked and written; a goal and kitchen item the
-/// FOON lacks looked up. What a FOON that read must survive.
+/// FOON lacks looked up. What a FOON that read must survive (a writer may refuse a label,
+/// with a WriteError, as the tools report it; nothing else may go wrong).
 void use_every_way(const Foon& foon);
 
 }  // namespace foon::forgery
