@@ -177,7 +177,6 @@ int run(const Arguments& arguments) {
   std::vector<foon::annotate::ReviewEntry> reviewed;  // --format html -d: the index page's lines
   // Every output of the run is replaced together once all are made, or none is.
   foon::OutputSet outputs;
-  std::vector<std::string> to_draw;  // --render: the DOT files, drawn once written
   if (!arguments.folder.empty() && !arguments.check_only) foon::make_folders(arguments.folder);
   for (const auto& file : arguments.files) {
     const std::string shown = file == "-" ? "<stdin>" : file;
@@ -225,13 +224,14 @@ int run(const Arguments& arguments) {
     if (!arguments.folder.empty())
       path = arguments.folder + "/" + result.annotation->video_id + extension(arguments.format);
     outputs.add(path, written);
-    if (!arguments.render.empty()) to_draw.push_back(path);
+    // --render: the picture, one more output of the run (replaced with the others or not at all).
+    if (!arguments.render.empty())
+      outputs.add(foon::picture_path(path, arguments.render), foon::draw(written, arguments.render));
   }
   if (arguments.html && !arguments.folder.empty() && !reviewed.empty()) {
     outputs.add(arguments.folder + "/index.html", foon::annotate::review_index(reviewed));
   }
   outputs.commit();
-  for (const auto& path : to_draw) foon::render_file(path, arguments.render);
   if (arguments.format == foon::Format::lab) {
     // New labels got new ids: say which, so that the index can be updated.
     for (const auto kind : {foon::VocabularyKind::object, foon::VocabularyKind::state, foon::VocabularyKind::motion}) {

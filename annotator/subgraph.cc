@@ -1,5 +1,7 @@
 // Times, and an annotation as the FOON subgraph of its video.
 
+#include <cstdlib>
+
 #include "annotator/annotation.h"
 #include "foon/util/text_util.h"
 
@@ -19,14 +21,16 @@ std::optional<double> parse_time(std::string_view text) {
   if (const auto dot = text.find('.'); dot != std::string_view::npos) {
     const auto digits = text.substr(dot + 1);
     if (!all_digits(digits)) return std::nullopt;
-    fraction = std::stod("0." + std::string(digits));
+    fraction = std::strtod(("0." + std::string(digits)).c_str(), nullptr);  // never throws: 1e-400 is 0
     whole = text.substr(0, dot);
   }
   const auto parts = split(whole, ':');
   for (const auto& part : parts) {
     if (!all_digits(part)) return std::nullopt;
   }
-  if (parts.size() == 1) return std::stod(parts[0]) + fraction;  // seconds
+  // Seconds alone: at most 9 digits (31 years); more is not a time in a video.
+  if (parts.size() == 1)
+    return parts[0].size() <= 9 ? std::optional<double>(std::stod(parts[0]) + fraction) : std::nullopt;
   if (parts.size() == 2 && parts[0].size() <= 2 && parts[1].size() == 2 && std::stoi(parts[1]) < 60) {
     return std::stoi(parts[0]) * 60.0 + std::stoi(parts[1]) + fraction;
   }

@@ -11,6 +11,9 @@ int run_tool(const std::string& tool, const std::function<int()>& body) {
   // Past a file size limit (ulimit -f) a write fails with EFBIG and is reported like a
   // full disk, instead of the signal ending the tool with no word.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A pipe or FIFO whose reader has gone: the write fails with EPIPE and is reported (exit
+  // 4, temporaries removed), instead of the signal ending the tool with no word.
+  std::signal(SIGPIPE, SIG_IGN);
   try {
     return body();
   } catch (const UsageError& e) {

@@ -32,32 +32,29 @@ bool run_dot(std::vector<std::string> arguments) {
 
 }  // namespace
 
-std::string draw_svg(const std::string& dot) {
-  // The DOT and the SVG go through files of a private folder: dot reads all its input
+std::string draw(const std::string& dot, const std::string& format) {
+  // The DOT and the picture go through files of a private folder: dot reads all its input
   // before it writes, and no pipe can fill up.
   std::string folder_template = (std::filesystem::temp_directory_path() / "foon-dot-XXXXXX").string();
   if (mkdtemp(folder_template.data()) == nullptr) throw WriteError("cannot make a folder for Graphviz's dot");
   const std::filesystem::path folder = folder_template;
-  const std::string input = (folder / "in.dot").string(), output = (folder / "out.svg").string();
+  const std::string input = (folder / "in.dot").string(), output = (folder / "out").string();
   std::ofstream(input, std::ios::binary) << dot;
-  bool ran = run_dot({"-Tsvg", input, "-o", output});
-  std::string error, svg;
+  bool ran = run_dot({"-T" + format, input, "-o", output});
+  std::string error, picture;
   if (ran) {
     const auto bytes = FileBytes::open(output, error);
     ran = bytes != nullptr;
-    if (ran) svg = bytes->view();
+    if (ran) picture = bytes->view();
   }
   std::error_code ignored;
   std::filesystem::remove_all(folder, ignored);
   if (!ran) throw WriteError("drawing needs Graphviz's dot, which did not run (Debian's package graphviz)");
-  return svg;
+  return picture;
 }
 
-void render_file(const std::string& dot_path, const std::string& format) {
-  const std::string image = dot_path.substr(0, dot_path.size() - 4) + "." + format;
-  if (!run_dot({"-T" + format, dot_path, "-o", image})) {
-    throw WriteError("dot could not draw " + dot_path + " (drawing needs Graphviz's dot: Debian's package graphviz)");
-  }
+std::string picture_path(const std::string& dot_path, const std::string& format) {
+  return std::filesystem::path(dot_path).replace_extension(format).string();
 }
 
 }  // namespace foon

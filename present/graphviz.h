@@ -6,12 +6,15 @@
 
 namespace foon {
 
-/// The SVG dot makes of the DOT text. Throws WriteError when dot is not installed
-/// (Debian's graphviz) or fails.
-std::string draw_svg(const std::string& dot);
+/// The picture dot makes of the DOT text, in a format dot knows ("svg", "png"). Throws
+/// WriteError when dot is not installed (Debian's graphviz) or fails.
+std::string draw(const std::string& dot, const std::string& format);
+inline std::string draw_svg(const std::string& dot) {
+  return draw(dot, "svg");
+}
 
-/// Draws a .dot file into a picture beside it (FILE.png or FILE.svg, format "png" or
-/// "svg"). Throws WriteError when dot is not installed or fails.
-void render_file(const std::string& dot_path, const std::string& format);
+/// Where --render puts the picture of a DOT file: beside it, the extension the format's
+/// (b.dot -> b.png, out.gv -> out.png).
+std::string picture_path(const std::string& dot_path, const std::string& format);
 
 }  // namespace foon

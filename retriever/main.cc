@@ -173,10 +173,16 @@ int run(const Arguments& arguments) {
       files.emplace_back(stem + "_assist" + std::to_string(m) + extension, render(tree_problem, one, arguments));
     }
   }
-  foon::write_files_atomically(files);
+  // --render: each picture one more output of the run, replaced with the others or not at all.
   if (!arguments.render.empty()) {
-    for (const auto& [path, text] : files) foon::render_file(path, arguments.render);
+    const std::size_t drawings = files.size();
+    files.reserve(2 * drawings);
+    for (std::size_t i = 0; i < drawings; ++i) {
+      files.emplace_back(foon::picture_path(files[i].first, arguments.render),
+                         foon::draw(files[i].second, arguments.render));
+    }
   }
+  foon::write_files_atomically(files);
   if (arguments.summary) {
     std::cout << foon::retrieve::summary_table(answers, arguments.methods, goals, arguments.paper);
     if (arguments.assist) std::cout << foon::retrieve::assist_table(problem, answers);

@@ -102,9 +102,16 @@ class JsonReader {
   /// A label or comment becomes one field of a FOON text line.
   bool is_text(std::string_view value, const std::string& pointer, bool comment = false) {
     const auto fault = field_fault(value, comment);
-    if (!fault) return true;
-    error(pointer, "the string " + *fault);
-    return false;
+    if (fault) {
+      error(pointer, "the string " + *fault);
+      return false;
+    }
+    // A comment is a comment line of the text: written as it is, it must read as one.
+    if (comment && (value.empty() || value.front() != '#')) {
+      error(pointer, "a comment must start with '#' (it is a comment line of the FOON text)");
+      return false;
+    }
+    return true;
   }
 
   std::vector<std::string> strings_at(const json& object, const char* key, const std::string& pointer,

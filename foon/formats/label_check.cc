@@ -45,6 +45,12 @@ class FirstFault {
     if (!what_ && id != no_label && trim(foon.text(id)).empty()) what_ = std::string("an empty ") + what;
   }
   /// The fields of nodes are separated by tabs in a text line.
+  /// A comment is written as a line of its own, which must read back as a comment.
+  void comment(std::string_view text) {
+    if (!what_ && (text.empty() || text.front() != '#')) {
+      what_ = "the comment \"" + shown(text, true) + "\": it does not start with '#', so it would read as a FOON line";
+    }
+  }
   void no_tab(const Foon& foon, LabelId id) {
     if (id != no_label && foon.text(id).find('\t') != std::string_view::npos) label(foon.text(id), false);
   }
@@ -62,8 +68,15 @@ std::optional<std::string> label_fault(const Foon& foon) {
   // Every string the FOON holds, as a comment may (tabs allowed) ...
   const LabelTable& labels = foon.labels();
   for (LabelId id = 0; id < labels.size() && !fault; ++id) fault.label(labels[id], true);
-  for (const auto& comment : foon.header_comments) fault.label(comment, true);
-  for (const auto& comment : foon.trailing_comments) fault.label(comment, true);
+  for (const auto* comments : {&foon.header_comments, &foon.trailing_comments}) {
+    for (const auto& comment : *comments) {
+      fault.label(comment, true);
+      fault.comment(comment);
+    }
+  }
+  for (std::size_t unit = 0; unit < foon.unit_count() && !fault; ++unit) {
+    for (const LabelId comment : foon.comments(unit)) fault.comment(foon.text(comment));
+  }
   // ... and then the fields of nodes and motions.
   for (std::uint32_t n = 0; n < foon.node_count() && !fault; ++n) {
     const NodeRecord& node = foon.node(n);

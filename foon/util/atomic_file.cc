@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <random>
 #include <set>
 
 #include "foon/util/diagnostics.h"
@@ -58,8 +59,12 @@ extern "C" void remove_temporary_and_stop(int signal_number) {
 /// too long to hold (the file is then only removed on failures the tool sees).
 std::atomic<int>* register_temporary(const std::string& temporary) {
   static const bool installed = [] {
-    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT})
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+      // A signal the tool was started to ignore (nohup, a background job) stays ignored.
+      struct sigaction before {};
+      if (::sigaction(signal_number, nullptr, &before) == 0 && before.sa_handler == SIG_IGN) continue;
       std::signal(signal_number, remove_temporary_and_stop);
+    }
     return true;
   }();
   (void)installed;
@@ -82,6 +87,46 @@ std::atomic<int>* register_temporary(const std::string& temporary) {
 void unregister_temporary(std::atomic<int>*& slot) {
   if (slot) slot->store(0, std::memory_order_release);
   slot = nullptr;
+}
+
+/// The descriptor an output path names when it, or a link on the way to it, is one of the
+/// process's own (/dev/stdout, /dev/fd/N, /proc/self/fd/N): written into, as the shell set
+/// it up (appending to a log, say), never replaced; -1 otherwise.
+int own_descriptor(const std::string& path) {
+  const std::vector<std::string> prefixes = {"/proc/self/fd/", "/dev/fd/",
+                                             "/proc/" + std::to_string(::getpid()) + "/fd/"};
+  std::string current = path;
+  for (int links = 0; links < 40; ++links) {
+    for (const std::string& prefix : prefixes) {
+      if (current.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string number = current.substr(prefix.size());
+      if (number.empty() || number.size() > 9 || number.find_first_not_of("0123456789") != std::string::npos) break;
+      return std::stoi(number);
+    }
+    std::string target(PATH_MAX, '\0');
+    const ssize_t length = ::readlink(current.c_str(), target.data(), target.size());
+    if (length < 0) return -1;  // not a link: the end of the chain
+    target.resize(static_cast<std::size_t>(length));
+    const auto slash = current.rfind('/');
+    if (!target.empty() && target.front() != '/' && slash != std::string::npos) target.insert(0, current, 0, slash + 1);
+    current = target;
+  }
+  return -1;
+}
+
+/// A temporary file beside `target`, made as a new file is (0666 less the umask), so that
+/// a new output gets the permissions any new file would. Its name in `name`.
+int create_temporary(const std::string& target, std::string& name) {
+  static const char letters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  std::random_device random;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    name = target + ".tmp.";
+    for (int i = 0; i < 6; ++i) name += letters[random() % (sizeof letters - 1)];
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0 || errno != EEXIST) return fd;
+  }
+  errno = EEXIST;
+  return -1;
 }
 
 /// The file an output replaces: the path with its symbolic links followed, so that the
@@ -137,7 +182,7 @@ void sync_file_systems(const std::vector<std::unique_ptr<AtomicFile>>& files) {
 }  // namespace
 
 bool written_in_place(const std::string& path) {
-  if (path == "-") return true;
+  if (path == "-" || own_descriptor(path) >= 0) return true;
   struct stat info {};
   return ::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode) && !S_ISBLK(info.st_mode);
 }
@@ -145,6 +190,12 @@ bool written_in_place(const std::string& path) {
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_ == "-") {
     to_stdout_ = in_place_ = true;
+    return;
+  }
+  if (const int own = own_descriptor(path_); own >= 0) {
+    in_place_ = true;
+    fd_ = ::fcntl(own, F_DUPFD_CLOEXEC, 0);
+    if (fd_ < 0) fail(path_, "write to descriptor " + std::to_string(own), errno);
     return;
   }
   struct stat info {};
@@ -158,8 +209,9 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     return;
   }
   target_ = replaced_file(path_);
-  temporary_ = target_ + ".tmp.XXXXXX";
-  fd_ = ::mkstemp(temporary_.data());
+  struct stat replaced {};
+  if (::stat(target_.c_str(), &replaced) == 0) mode_ = static_cast<int>(replaced.st_mode & 07777);
+  fd_ = create_temporary(target_, temporary_);
   if (fd_ < 0) fail(path_, "cannot create a temporary file beside it", errno);
   pending_ = register_temporary(temporary_);
 }
@@ -203,8 +255,9 @@ void AtomicFile::close(bool sync) {
     if (!std::cout) throw WriteError("cannot write to standard output");
     return;
   }
-  // A file written in place keeps its mode and is not synced (a FIFO or a device cannot be).
-  if (!in_place_ && ((sync && ::fsync(fd_) != 0) || ::fchmod(fd_, 0644) != 0)) {
+  // A file written in place keeps its mode and is not synced (a FIFO or a device cannot be);
+  // a file replaced keeps the permissions it had.
+  if (!in_place_ && ((sync && ::fsync(fd_) != 0) || (mode_ >= 0 && ::fchmod(fd_, static_cast<mode_t>(mode_)) != 0))) {
     const int saved = errno;
     abandon();
     fail(path_, "flush", saved);

@@ -2,11 +2,14 @@
 /// Writing outputs so that a failure never leaves a half-written or damaged file.
 ///
 /// An output that is a regular file (or does not exist yet) is replaced whole: written to
-/// a temporary file beside it, then renamed over it. A symbolic link is followed and the
-/// file it names is replaced, so the link stays a link. An output that exists and is not a
-/// regular file (a character device such as /dev/null, a FIFO, /dev/stdout, a
-/// /proc/self/fd/N that names one) is written into, as cp does, and never replaced; a
-/// folder or a block device (a disk) is refused. "-" is standard output.
+/// a temporary file beside it, then renamed over it, keeping the permissions of the file
+/// it replaces (a new one gets 0666 less the umask, as any new file). A symbolic link is
+/// followed and the file it names is replaced, so the link stays a link. One of the
+/// process's own descriptors (/dev/stdout, /dev/fd/N, /proc/self/fd/N, or a link to one)
+/// is written into as the shell set it up (appending to a log, say). An output that exists
+/// and is not a regular file (a character device such as /dev/null, a FIFO) is written
+/// into, as cp does, and never replaced; a folder or a block device (a disk) is refused.
+/// "-" is standard output.
 
 #include <atomic>
 #include <functional>
@@ -51,6 +54,7 @@ class AtomicFile {
   std::string target_;  // the file replaced: the path, its symbolic links followed
   std::string temporary_;
   int fd_ = -1;
+  int mode_ = -1;  // the permissions of the file replaced, which the new one keeps; -1: a new file
   bool to_stdout_ = false;
   bool in_place_ = false;
   std::atomic<int>* pending_ = nullptr;  // its slot for the signal handler

@@ -76,12 +76,34 @@ mkdir fifo-trees && mkfifo "fifo-trees/$tree"
 through_fifo "foon-retrieve -o with a FIFO" "fifo-trees/$tree" "trees/$tree" \
   "$retrieve" -q --foon "$tea/foon.txt" "${lists[@]}" -o fifo-trees
 
-# /proc/self/fd/N: a pipe is written into; a file is replaced, as the file it names.
+# /proc/self/fd/N, /dev/fd/N, /dev/stdout: the tool's own descriptor, written into as the
+# shell set it up: a pipe, or a file opened to append to (a log keeps what it held).
 "$merge" -q "$tea/foon.txt" -o /proc/self/fd/1 2>stderr | cat >piped.txt
 cmp -s piped.txt merged.txt || fail "foon-merge -o /proc/self/fd/1 (a pipe): not the output"
 printf 'old\n' >fd3.txt
 expect_status "foon-merge -o /proc/self/fd/3" 0 "$merge" -q "$tea/foon.txt" -o /proc/self/fd/3 3>>fd3.txt
-cmp -s fd3.txt merged.txt || fail "foon-merge -o /proc/self/fd/3 (a file): not replaced by the output"
+{ printf 'old\n'; cat merged.txt; } >appended.txt
+cmp -s fd3.txt appended.txt || fail "foon-merge -o /proc/self/fd/3 (a file opened to append): not appended to"
+printf 'old\n' >log.txt
+"$merge" -q "$tea/foon.txt" -o /dev/stdout >>log.txt || fail "foon-merge -o /dev/stdout >>log.txt failed"
+cmp -s log.txt appended.txt || fail "foon-merge -o /dev/stdout >>log.txt: the log lost what it held"
+[ -f log.txt ] && [ ! -L log.txt ] || fail "foon-merge -o /dev/stdout: the log is no longer a plain file"
+
+# An output replaced keeps its permissions; a new one gets the umask's.
+printf 'old\n' >private.txt
+chmod 600 private.txt
+expect_status "foon-merge -o a 0600 file" 0 "$merge" -q "$tea/foon.txt" -o private.txt
+[ "$(stat -c %a private.txt)" = 600 ] || fail "foon-merge -o: a 0600 file became $(stat -c %a private.txt)"
+(umask 077 && "$merge" -q "$tea/foon.txt" -o new-private.txt) || fail "foon-merge -o under umask 077 failed"
+[ "$(stat -c %a new-private.txt)" = 600 ] || fail "foon-merge -o under umask 077 made $(stat -c %a new-private.txt)"
+
+# A FIFO whose reader leaves early: a write error (exit 4), no signal, no temporary left.
+for i in $(seq 1 10000); do printf 'O\tbowl %s\t0\nM\tstir\t<Assumed>\nO\tbowl %s\t0\nS\tstirred\n//\n' "$i" "$i"; done >large.txt
+mkfifo early
+(head -c 10 early >/dev/null &)
+expect_status "foon-merge -o a FIFO whose reader leaves" 4 "$merge" -q large.txt -o early-out.txt -o early
+[ ! -e early-out.txt ] || fail "foon-merge: an output was replaced although another could not be written"
+ls ./*.tmp.* >/dev/null 2>&1 && fail "a temporary file was left behind: $(ls ./*.tmp.*)"
 
 # A symbolic link stays, its file is replaced; a dangling one makes its file.
 printf 'old\n' >target.txt

@@ -97,6 +97,40 @@ TEST(ForgedPack, ReservedHeaderBytesMustBeZero) {
   EXPECT_EQ(error_of(bytes), "pack file: its header's reserved bits are not zero");
 }
 
+TEST(ForgedPack, ACommentThatWouldReadAsAFoonLineIsRefused) {
+  // Section 13: the header comments' bytes, "# Source:..." in the valid pack. Written out
+  // as text, "O Source:..." would read back as an object line.
+  std::string bytes = valid_pack();
+  const SectionSpan span = sections(bytes).at(13);
+  ASSERT_EQ(bytes[span.offset], '#');
+  bytes[span.offset] = 'O';
+  EXPECT_EQ(error_of(bytes),
+            "pack file: it holds the comment \"O Source:\thttps://example.org/tea\": it does not start with '#', so it "
+            "would read as a FOON line");
+}
+
+TEST(ForgedPack, AnIndexWithoutItsLoweredLabelsIsRefused) {
+  // Section 20 dropped from the table (its id made one no reader knows): the lowered
+  // labels the search reads were once read out of bounds.
+  std::string bytes = valid_pack();
+  const std::uint32_t count = read32(bytes, 12);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    if (read32(bytes, 64 + 24 * i) == 20) write32(bytes, 64 + 24 * i, 200);
+  }
+  EXPECT_EQ(error_of(bytes), "pack file: the index lacks its lowered labels");
+}
+
+TEST(ForgedPack, AMergeTallyThatDoesNotAddUpIsRefused) {
+  // Fewer units read than the pack holds (a merge writes no unit it did not read).
+  const std::string valid = valid_pack();
+  ReadResult read = read_pack(FileBytes::from_string(valid), "tea.foonpack", ObjectModel::assignment);
+  ASSERT_GT(read.foon.unit_count(), 1u);
+  read.foon.merge_tally = MergeTally{1, 1, 0, 0};
+  std::string bytes;
+  write_pack(read.foon, [&](std::string_view piece) { bytes += piece; });
+  EXPECT_EQ(error_of(bytes), "pack file: the merge tally does not add up");
+}
+
 TEST(ForgedPack, EveryInRangeChangeOfTheIndexIsRefusedOrSafe) {
   // Each 32-bit word of each index section set to each value from 0 to a little past the
   // largest in range: whatever reads must survive every search.

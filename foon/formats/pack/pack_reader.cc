@@ -25,6 +25,12 @@ class Pack::Reader {
   bool load(ObjectModel model) {
     if (!read_header() || !read_table()) return false;
     if (!map_foon() || !check_foon()) return fail_clean();
+    // The index is all or none: its lowered labels (section 20, the same in every model)
+    // and its ranges (21-30, in the header's model).
+    if (has_index() && !sections_.count(lowered)) {
+      error("the index lacks its lowered labels");
+      return fail_clean();
+    }
     if (sections_.count(lowered) && !map_lowered()) return fail_clean();
     if (header_.model == model_number(model) && has_index()) {
       if (!map_index() || !check_index()) return fail_clean();
@@ -140,9 +146,13 @@ class Pack::Reader {
     Column<std::uint64_t> counts;
     if (!map(merge_tally, counts)) return false;
     if (counts.size() != 4) return error("the merge tally does not hold 4 counts");
+    // Every unit was read at least once, and a duplicate removed was a unit read.
+    if (counts[1] < unit_count() || counts[2] > counts[1]) return error("the merge tally does not add up");
     foon_.merge_tally = MergeTally{counts[0], counts[1], counts[2], counts[3]};
     return true;
   }
+
+  std::uint64_t unit_count() const { return foon_.units_.size(); }
 
   static bool within(std::uint64_t begin, std::uint64_t count, std::uint64_t size) {
     return begin <= size && count <= size - begin;
