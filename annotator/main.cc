@@ -155,11 +155,13 @@ int import_foon(const Arguments& arguments) {
 
 int new_annotation(const Arguments& arguments) {
   const std::string& path = arguments.output.empty() ? std::string("-") : arguments.output;
-  if (path != "-" && std::filesystem::exists(path)) {
+  const std::string skeleton = foon::annotate::skeleton_annotation(*arguments.new_video);
+  if (path == "-") {
+    foon::write_file_atomically(path, skeleton);
+  } else if (!foon::write_new_file(path, skeleton)) {
     std::cerr << tool << ": error: " << path << ": the file exists; --new never replaces an annotation\n";
     return foon::exit_code::write_failed;
   }
-  foon::write_file_atomically(path, foon::annotate::skeleton_annotation(*arguments.new_video));
   return foon::exit_code::success;
 }
 

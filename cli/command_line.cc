@@ -336,7 +336,7 @@ std::size_t whole_number(const std::string& option, const std::string& text, std
   bool fits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
   for (std::size_t i = 0; fits && i < text.size(); ++i) {
     const auto digit = static_cast<std::size_t>(text[i] - '0');
-    fits = value <= (largest - digit) / 10;  // value * 10 + digit <= largest, without overflow
+    fits = digit <= largest && value <= (largest - digit) / 10;  // value * 10 + digit <= largest, no overflow
     value = value * 10 + digit;
   }
   if (!fits || value < smallest) {
@@ -353,10 +353,12 @@ double seconds(const std::string& option, const std::string& text, double larges
   const auto digits_only = [](const std::string& part) {
     return part.find_first_not_of("0123456789") == std::string::npos;
   };
-  // Digits on at least one side of the point, and not so many before it that the value
-  // overflows a clock.
+  // Digits on at least one side of the point, and not so many before it (leading zeros
+  // aside) that the value overflows a clock.
+  const auto significant = whole.find_first_not_of('0');
+  const std::size_t whole_digits = significant == std::string::npos ? 0 : whole.size() - significant;
   const bool decimal =
-      digits_only(whole) && digits_only(fraction) && !(whole.empty() && fraction.empty()) && whole.size() <= 9;
+      digits_only(whole) && digits_only(fraction) && !(whole.empty() && fraction.empty()) && whole_digits <= 9;
   const double value = decimal ? std::strtod(text.c_str(), nullptr) : 0;
   if (!decimal || value > largest) {
     std::ostringstream most;

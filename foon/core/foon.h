@@ -221,7 +221,6 @@ class Foon {
   std::optional<std::size_t> find_object_by_key(const std::vector<std::uint32_t>& key, std::uint64_t hash,
                                                 std::vector<std::uint32_t>& other_key, KeyScratch& scratch) const;
   void lower_every_label();
-  void hash_objects();
   void build_ranges();
   void fold_extra_sources();
   void changed() { indexed_ = false; }

@@ -55,7 +55,6 @@ std::uint32_t Foon::identify_node(std::uint32_t node) {
     lower(record.label);
     for (const StateRecord& state : states(record)) lower(state.label);
   }
-  hash_objects();
   object_key_of(node, key_, scratch_);
   const std::uint64_t hash = hash_of(key_);
   std::uint32_t object = 0;
@@ -74,16 +73,6 @@ std::uint32_t Foon::identify_node(std::uint32_t node) {
   }
   index_.node_objects.mutate()[node] = object;
   return object;
-}
-
-void Foon::hash_objects() {
-  // A pack's index may come without the hashes of its objects' keys: made again here.
-  if (index_.object_hashes.size() == index_.object_nodes.size()) return;
-  index_.object_hashes.clear();
-  for (const auto node : index_.object_nodes) {
-    object_key_of(node, other_key_, scratch_);
-    index_.object_hashes.push_back(hash_of(other_key_));
-  }
 }
 
 void Foon::unit_key(const UnitDraft& unit, std::vector<std::uint32_t>& key) {
@@ -108,7 +97,6 @@ void Foon::build_index() {
   }
   // Nodes no unit uses (a merge's dropped duplicates leave some) have no object.
   if (index_.node_objects.size() < nodes_.size()) index_.node_objects.mutate().resize(nodes_.size(), none);
-  hash_objects();
   build_ranges();
   indexed_ = true;
 }

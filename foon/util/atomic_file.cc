@@ -325,6 +325,33 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   file.commit();
 }
 
+bool write_new_file(const std::string& path, const std::string& content) {
+  std::string temporary;
+  const int fd = create_temporary(path, temporary);
+  if (fd < 0) fail(path, "cannot create a temporary file beside it", errno);
+  std::atomic<int>* pending = register_temporary(temporary);
+  const auto give_up = [&](const char* what, int error_number) {
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    unregister_temporary(pending);
+    fail(path, what, error_number);
+  };
+  for (std::size_t written = 0; written < content.size();) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) give_up("write", errno);
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) give_up("flush", errno);
+  ::close(fd);
+  const bool made = ::link(temporary.c_str(), path.c_str()) == 0;
+  const int saved = errno;
+  ::unlink(temporary.c_str());
+  unregister_temporary(pending);
+  if (!made && saved != EEXIST) fail(path, "name the new file", saved);
+  return made;
+}
+
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
   OutputSet outputs;
   for (const auto& [path, content] : files) {

@@ -84,6 +84,11 @@ class OutputSet {
 /// The files of one run (path, content) written together: see OutputSet.
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
+/// Writes a file that must not exist yet, and never replaces one, even one made a moment
+/// before (it is written beside, then linked to its name, which fails if the name is
+/// taken). False, with nothing written, when the path exists; WriteError on a failure.
+bool write_new_file(const std::string& path, const std::string& content);
+
 /// Writes content to a temporary file beside path, flushes it to disk, then renames it
 /// over path. On any failure the temporary file is removed, path is untouched, and
 /// WriteError is thrown. A path of "-" writes to standard output.

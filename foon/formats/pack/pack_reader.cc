@@ -196,7 +196,7 @@ class Pack::Reader {
     for (const NodeRecord& node : f.nodes_) {
       if (!label_ok(node.label) || !optional_label_ok(node.marker) ||
           !within(node.states_begin, node.state_count, f.states_.size()) || node.motion_flag < -1 ||
-          node.motion_flag > 1) {
+          node.motion_flag > 1 || node.reserved != 0) {
         return error("an object node is out of bounds");
       }
     }
@@ -211,7 +211,7 @@ class Pack::Reader {
       if (!label_ok(ingredient)) return error("an ingredient is out of bounds");
     }
     for (const MotionRecord& motion : f.motions_) {
-      bool ok = label_ok(motion.label) && motion.time_count <= 2 && motion.composite <= 1 &&
+      bool ok = label_ok(motion.label) && motion.time_count <= 2 && motion.composite <= 1 && motion.reserved == 0 &&
                 optional_label_ok(motion.actor) && optional_label_ok(motion.success_rate);
       for (std::size_t i = 0; i < 2 && ok; ++i) ok = i < motion.time_count ? label_ok(motion.times[i]) : true;
       if (!ok) return error("a motion node is out of bounds");
