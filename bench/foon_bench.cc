@@ -38,7 +38,9 @@ void BM_ReadAssignmentFoon(benchmark::State& state) {
     state.SkipWithError("the FOON data folder is missing");
     return;
   }
-  for (auto _ : state) benchmark::DoNotOptimize(foon::read_text(text, "FOON.txt"));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(foon::read_text(text, "FOON.txt", foon::ObjectModel::level3, {}, foon::Indexing::skip));
+  }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
 }
 BENCHMARK(BM_ReadAssignmentFoon)->Unit(benchmark::kMillisecond);
@@ -159,7 +161,10 @@ void BM_ReadSynthetic(benchmark::State& state) {
   std::size_t bytes = 0;
   for (const auto& video : videos) bytes += video.text.size();
   for (auto _ : state) {
-    for (const auto& video : videos) benchmark::DoNotOptimize(foon::read_text(video.text, video.name));
+    for (const auto& video : videos) {
+      benchmark::DoNotOptimize(
+          foon::read_text(video.text, video.name, foon::ObjectModel::level3, {}, foon::Indexing::skip));
+    }
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
   state.SetComplexityN(state.range(0));

@@ -48,7 +48,8 @@ class ReadAhead {
   void run() {
     try {
       for (const auto& file : files_) {
-        ReadResult read = read_file(file, model_);
+        // The merge copies the units of its inputs: their own indexes would go unused.
+        ReadResult read = read_file(file, model_, {}, Indexing::skip);
         std::unique_lock lock(mutex_);
         changed_.wait(lock, [&] { return ready_.size() < ahead || stopping_; });
         if (stopping_) return;

@@ -45,7 +45,7 @@ Format format_for_path(std::string_view path) {
   return Format::idless;
 }
 
-ReadResult read_file(const std::string& path, ObjectModel model, const ProgressReport& progress) {
+ReadResult read_file(const std::string& path, ObjectModel model, const ProgressReport& progress, Indexing indexing) {
   const std::string shown = path == "-" ? "<stdin>" : path;
   std::string error;
   const auto bytes = FileBytes::open(path, error);
@@ -54,15 +54,15 @@ ReadResult read_file(const std::string& path, ObjectModel model, const ProgressR
     failed.diagnostics.push_back({shown, 0, 0, Severity::error, error});
     return failed;
   }
-  if (is_pack(bytes->view())) return read_pack(bytes, shown, model);
+  if (is_pack(bytes->view())) return read_pack(bytes, shown, model, indexing);
   bytes->read_ahead();
   std::string_view text = bytes->view();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   const auto first = trim(text);
   if (!first.empty() && (first.front() == '[' || first.front() == '{')) {
-    return read_json(text, shown, model);
+    return read_json(text, shown, model, indexing);
   }
-  return read_text(text, shown, model, progress);
+  return read_text(text, shown, model, progress, indexing);
 }
 
 }  // namespace foon

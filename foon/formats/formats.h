@@ -40,8 +40,12 @@ std::string format_name(Format format);
 /// the id-less text.
 Format format_for_path(std::string_view path);
 
-/// What a reader read. Every reader builds the FOON's index before it returns: the FOON
-/// is ready to share between threads (foon.h).
+/// Whether a reader builds the FOON's index (foon.h) before it returns. A FOON read without
+/// it is a whole store, which any number of threads may read too, but it cannot be
+/// searched; a reader of many inputs that only copies their units (the merger) skips it.
+enum class Indexing { build, skip };
+
+/// What a reader read: with its index built unless Indexing::skip was asked.
 struct ReadResult {
   Foon foon;
   Format format = Format::idless;  ///< the dialect detected
@@ -52,14 +56,15 @@ struct ReadResult {
 /// Never throws on malformed content: every problem is a diagnostic and reading goes on.
 /// PROGRESS, when given, is told now and then how many bytes are read and units made.
 ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model = ObjectModel::level3,
-                     const ProgressReport& progress = {});
+                     const ProgressReport& progress = {}, Indexing indexing = Indexing::build);
 
 /// Reads either JSON shape. Never throws on malformed content.
-ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model = ObjectModel::level3);
+ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model = ObjectModel::level3,
+                     Indexing indexing = Indexing::build);
 
 /// Reads a file ("-" is standard input): a pack file by its magic bytes, else JSON or
 /// text by its first character.
 ReadResult read_file(const std::string& path, ObjectModel model = ObjectModel::level3,
-                     const ProgressReport& progress = {});
+                     const ProgressReport& progress = {}, Indexing indexing = Indexing::build);
 
 }  // namespace foon

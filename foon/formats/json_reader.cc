@@ -436,9 +436,9 @@ class JsonReader {
 
 }  // namespace
 
-ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model) {
+ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model, Indexing indexing) {
   ReadResult result = JsonReader(content, file_name, model).read();
-  result.foon.build_index();
+  if (indexing == Indexing::build) result.foon.build_index();
   return result;
 }
 

@@ -416,9 +416,9 @@ class TextReader {
 }  // namespace
 
 ReadResult read_text(std::string_view content, const std::string& file_name, ObjectModel model,
-                     const ProgressReport& progress) {
+                     const ProgressReport& progress, Indexing indexing) {
   ReadResult result = TextReader(file_name, model).read(content, progress);
-  result.foon.build_index();
+  if (indexing == Indexing::build) result.foon.build_index();
   return result;
 }
 

@@ -46,5 +46,16 @@ TEST(Foon, AnObjectListedTwiceOnOneSideGetsOneEdge) {
   EXPECT_EQ(foon.unit_inputs(0).size(), 1u);
 }
 
+TEST(Foon, AReaderAskedToSkipTheIndexLeavesAWholeStoreThatIndexesLater) {
+  Foon foon = read_text(text, "g.txt", ObjectModel::level3, {}, Indexing::skip).foon;
+  EXPECT_FALSE(foon.indexed());
+  EXPECT_EQ(foon.unit_count(), 3u);
+  EXPECT_THROW((void)foon.object_count(), std::logic_error);
+  foon.build_index();
+  const Foon indexed = read_text(text, "g.txt").foon;
+  EXPECT_EQ(foon.object_count(), indexed.object_count());
+  EXPECT_EQ(num_edges(foon.network()), num_edges(indexed.network()));
+}
+
 }  // namespace
 }  // namespace foon

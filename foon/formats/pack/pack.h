@@ -41,7 +41,8 @@ void seal_pack(std::string& bytes);
 
 /// Reads a pack file's bytes (kept alive by the FOON, whose arrays are views into them).
 /// The index is used when the pack's model is `model`; otherwise it is made again before
-/// the FOON is returned.
-ReadResult read_pack(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model);
+/// the FOON is returned (unless Indexing::skip).
+ReadResult read_pack(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model,
+                     Indexing indexing = Indexing::build);
 
 }  // namespace foon

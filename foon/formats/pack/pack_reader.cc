@@ -383,18 +383,20 @@ class Pack::Reader {
   std::map<std::uint32_t, SectionEntry> sections_;
 };
 
-ReadResult Pack::read(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model) {
+ReadResult Pack::read(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model,
+                      Indexing indexing) {
   ReadResult result{Foon(model), Format::pack, {}};
   Reader reader(*bytes, file, result);
   if (reader.load(model)) {
     result.foon.mapping_ = std::move(bytes);
-    result.foon.build_index();  // when the pack has none in this model
+    if (indexing == Indexing::build) result.foon.build_index();  // when the pack has none in this model
   }
   return result;
 }
 
-ReadResult read_pack(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model) {
-  return Pack::read(std::move(bytes), file, model);
+ReadResult read_pack(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model,
+                     Indexing indexing) {
+  return Pack::read(std::move(bytes), file, model, indexing);
 }
 
 }  // namespace foon

@@ -82,7 +82,8 @@ namespace foon {
 class Pack {
  public:
   static void write(const Foon& foon, const Sink& sink);
-  static ReadResult read(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model);
+  static ReadResult read(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model,
+                         Indexing indexing);
 
  private:
   class Reader;
