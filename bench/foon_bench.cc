@@ -71,13 +71,14 @@ void BM_MergeRevisedSubgraphs(benchmark::State& state) {
     files.emplace_back(entry.path().filename().string(), read_bytes(entry.path().string()));
   }
   for (auto _ : state) {
-    // Read and merge, as foon-merge does, from files already in memory.
+    // Read (without the index, which a merge does not use) and merge, as foon-merge does,
+    // from files already in memory.
     std::vector<foon::Foon> foons;
     std::vector<const foon::Foon*> pointers;
     std::vector<std::string> names;
     foons.reserve(files.size());
     for (const auto& [name, text] : files) {
-      foons.push_back(foon::read_text(text, name).foon);
+      foons.push_back(foon::read_text(text, name, foon::ObjectModel::level3, {}, foon::Indexing::skip).foon);
       names.push_back(name);
     }
     for (const auto& f : foons) pointers.push_back(&f);

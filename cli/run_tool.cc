@@ -3,7 +3,9 @@
 #include <csignal>
 #include <iostream>
 
+#include "foon/util/atomic_file.h"
 #include "foon/util/diagnostics.h"
+#include "foon/util/file_bytes.h"
 
 namespace foon {
 
@@ -14,6 +16,10 @@ int run_tool(const std::string& tool, const std::function<int()>& body) {
   // A pipe or FIFO whose reader has gone: the write fails with EPIPE and is reported (exit
   // 4, temporaries removed), instead of the signal ending the tool with no word.
   std::signal(SIGPIPE, SIG_IGN);
+  // Interrupted, a tool leaves no temporary file; a mapped input truncated under it is a
+  // diagnostic, not a SIGBUS (the library leaves both to its programs).
+  remove_temporaries_on_signals();
+  report_truncated_mappings();
   try {
     return body();
   } catch (const UsageError& e) {

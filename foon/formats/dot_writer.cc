@@ -31,6 +31,19 @@ std::string state_text(const State& state) {
   return text;
 }
 
+std::pair<std::string, std::string> motion_start_and_end(const MotionNode& motion) {
+  const auto& fields = motion.time_fields;
+  if (fields.size() == 2) return {fields[0], fields[1]};
+  if (fields.size() != 1) return {"Assumed", "Assumed"};
+  std::string inside = fields[0];
+  if (!inside.empty() && inside.front() == '<') inside.erase(0, 1);
+  if (!inside.empty() && inside.back() == '>') inside.pop_back();
+  auto cut = inside.find(',');
+  if (cut == std::string::npos) cut = inside.find('-');
+  if (cut == std::string::npos) return {inside, inside};
+  return {inside.substr(0, cut), inside.substr(cut + 1)};
+}
+
 std::string time_range_text(const MotionNode& motion) {
   if (motion.time_fields.size() == 2) {
     if (is_assumed(motion.time_fields[0]) && is_assumed(motion.time_fields[1])) return "";

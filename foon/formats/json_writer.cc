@@ -52,26 +52,13 @@ ordered_json object_json(const ObjectNode& node, IdSource& ids) {
   return object;
 }
 
-/// "<0:12,0:41>", "<0:12-0:41>", "0:12" "0:41", "<Assumed>": the start and the end.
-std::pair<std::string, std::string> start_and_end(const std::vector<std::string>& fields) {
-  if (fields.size() == 2) return {fields[0], fields[1]};
-  if (fields.size() != 1) return {"Assumed", "Assumed"};
-  std::string inside = fields[0];
-  if (!inside.empty() && inside.front() == '<') inside.erase(0, 1);
-  if (!inside.empty() && inside.back() == '>') inside.pop_back();
-  auto cut = inside.find(',');
-  if (cut == std::string::npos) cut = inside.find('-');
-  if (cut == std::string::npos) return {inside, inside};
-  return {inside.substr(0, cut), inside.substr(cut + 1)};
-}
-
 ordered_json motion_json(const MotionNode& node, IdSource& ids) {
   ordered_json motion;
   // FGA writes a composite unit's '*' as part of the label.
   const std::string label = node.label + (node.composite ? "*" : "");
   motion["motion_id"] = node.id ? *node.id : ids.of(VocabularyKind::motion, label);
   motion["motion_label"] = label;
-  const auto [start, end] = start_and_end(node.time_fields);
+  const auto [start, end] = motion_start_and_end(node);
   motion["start_time"] = start;
   motion["end_time"] = end;
   if (!node.actor.empty()) motion["robot_type"] = node.actor;

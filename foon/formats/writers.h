@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "foon/formats/formats.h"
 #include "foon/formats/vocabulary.h"
@@ -36,6 +37,9 @@ void write_json_lab(const Foon& foon, const Sink& sink);
 /// time), left to right, as in Fig. 2 of the FOON papers.
 std::string write_dot(const Foon& foon);
 
+/// A motion's start and end as written, from any of its time fields' forms ("<0:12,0:41>",
+/// "<0:12-0:41>", "0:12" "0:41"); "Assumed" for each when it has none (FGA's JSON does so).
+std::pair<std::string, std::string> motion_start_and_end(const MotionNode& motion);
 /// A motion's time for people: "0:12–0:41", or "" when assumed.
 std::string time_range_text(const MotionNode& motion);
 /// A state as the drawings show it: "in [bowl]", "contains {salt, water}".

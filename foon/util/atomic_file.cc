@@ -58,16 +58,6 @@ extern "C" void remove_temporary_and_stop(int signal_number) {
 /// Registers a temporary file for the handler; its slot's flag, or null when the path is
 /// too long to hold (the file is then only removed on failures the tool sees).
 std::atomic<int>* register_temporary(const std::string& temporary) {
-  static const bool installed = [] {
-    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
-      // A signal the tool was started to ignore (nohup, a background job) stays ignored.
-      struct sigaction before {};
-      if (::sigaction(signal_number, nullptr, &before) == 0 && before.sa_handler == SIG_IGN) continue;
-      std::signal(signal_number, remove_temporary_and_stop);
-    }
-    return true;
-  }();
-  (void)installed;
   if (temporary.size() >= PATH_MAX) return nullptr;
   const std::lock_guard<std::mutex> lock(registering);
   for (PendingBlock* block = &first_block;; block = block->next.load(std::memory_order_acquire)) {
@@ -180,6 +170,18 @@ void sync_file_systems(const std::vector<std::unique_ptr<AtomicFile>>& files) {
 }
 
 }  // namespace
+
+void remove_temporaries_on_signals() {
+  static std::once_flag installed;
+  std::call_once(installed, [] {
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+      // A signal the tool was started to ignore (nohup, a background job) stays ignored.
+      struct sigaction before {};
+      if (::sigaction(signal_number, nullptr, &before) == 0 && before.sa_handler == SIG_IGN) continue;
+      std::signal(signal_number, remove_temporary_and_stop);
+    }
+  });
+}
 
 bool written_in_place(const std::string& path) {
   if (path == "-" || own_descriptor(path) >= 0) return true;

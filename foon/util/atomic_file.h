@@ -20,6 +20,12 @@
 
 namespace foon {
 
+/// Installs handlers for SIGINT, SIGTERM, SIGHUP and SIGQUIT that remove the temporary
+/// files of outputs being written, then end the program as the signal would. For programs
+/// (the tools call it at start); a library user, such as the Python module, keeps its own
+/// handlers, and an interrupted write may then leave a temporary file beside its output.
+void remove_temporaries_on_signals();
+
 /// Whether the output is written into in place (standard output, a device, a FIFO)
 /// rather than replaced by a rename: such an output cannot be left as it was once a byte
 /// is written to it.

@@ -16,8 +16,8 @@ const char* severity_name(Severity severity) {
   return "error";
 }
 
-std::string format_diagnostic(const std::string& tool, const Diagnostic& d) {
-  std::string text = tool + ": " + severity_name(d.severity) + ": ";
+std::string located_message(const Diagnostic& d) {
+  std::string text;
   if (!d.file.empty()) {
     text += d.file;
     if (d.line > 0) {
@@ -27,6 +27,10 @@ std::string format_diagnostic(const std::string& tool, const Diagnostic& d) {
     text += ": ";
   }
   return text + d.message;
+}
+
+std::string format_diagnostic(const std::string& tool, const Diagnostic& d) {
+  return tool + ": " + severity_name(d.severity) + ": " + located_message(d);
 }
 
 std::size_t count_errors(const std::vector<Diagnostic>& diagnostics) {

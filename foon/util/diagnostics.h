@@ -24,6 +24,8 @@ struct Diagnostic {
 
 /// "tool: error: file:line:col: message" (the location shrinks to what is known).
 std::string format_diagnostic(const std::string& tool, const Diagnostic& diagnostic);
+/// "file:line:col: message": the diagnostic without the tool and the severity.
+std::string located_message(const Diagnostic& diagnostic);
 /// "note", "warning", "error".
 const char* severity_name(Severity severity);
 

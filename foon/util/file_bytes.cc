@@ -59,14 +59,6 @@ void on_bus_error(int, siginfo_t* info, void*) {
 }
 
 void guard(const void* map, std::size_t size, const std::string& path) {
-  static std::once_flag installed;
-  std::call_once(installed, [] {
-    struct sigaction action {};
-    action.sa_sigaction = on_bus_error;
-    action.sa_flags = SA_SIGINFO;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(SIGBUS, &action, nullptr);
-  });
   const std::lock_guard<std::mutex> lock(mappings_lock);
   for (Mapping& mapping : mappings) {
     if (mapping.begin.load() != nullptr) continue;
@@ -130,6 +122,17 @@ Read read_to_end(int fd, std::string& content, std::size_t limit) {
 }
 
 }  // namespace
+
+void report_truncated_mappings() {
+  static std::once_flag installed;
+  std::call_once(installed, [] {
+    struct sigaction action {};
+    action.sa_sigaction = on_bus_error;
+    action.sa_flags = SA_SIGINFO;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGBUS, &action, nullptr);
+  });
+}
 
 std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::string& error, std::size_t limit) {
   std::shared_ptr<FileBytes> bytes(new FileBytes());

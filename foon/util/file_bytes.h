@@ -9,7 +9,9 @@
 /// replace a file by renaming a new one over it). If it is truncated, the program ends
 /// with "error: FILE: the file changed while it was read" and exit status 3 instead of a
 /// SIGBUS; if its bytes are rewritten in place, what is read is undefined, as for git's
-/// packs.
+/// packs. That diagnostic is a program's choice, not the library's: it needs
+/// report_truncated_mappings() called once at start (the tools do, in cli/run_tool.cc);
+/// without it a truncated mapping gives the process its SIGBUS, as any mapping would.
 
 #include <cstddef>
 #include <limits>
@@ -18,6 +20,11 @@
 #include <string_view>
 
 namespace foon {
+
+/// Installs the SIGBUS handler that turns a mapped input truncated under the reader into
+/// the diagnostic above and exit status 3. For programs (the tools); a library user, such
+/// as the Python module, keeps its own handlers.
+void report_truncated_mappings();
 
 class FileBytes {
  public:

@@ -27,7 +27,8 @@ TEST(FileBytes, ASmallFileIsReadSoThatChangingItLaterChangesNothing) {
 
 TEST(FileBytes, ALargeFileTruncatedWhileItIsReadEndsTheProgramWithADiagnostic) {
   // A mapped file cut short under the reader: a SIGBUS, which ends the program with the
-  // bad-input status and says which file changed.
+  // bad-input status and says which file changed, once a program asks for it (the tools do).
+  report_truncated_mappings();
   const std::string path = scratch_file("large");
   std::ofstream(path, std::ios::binary) << "FOONPACK";
   std::filesystem::resize_file(path, FileBytes::map_threshold + 4096);  // sparse: made at once
