@@ -13,6 +13,7 @@ option(FOON_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(FOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOON_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 option(FOON_TSAN "Build with ThreadSanitizer (make test-tsan)" OFF)
+option(FOON_PYTHON "Build the Python module (python/; needs pybind11-dev and python3-dev)" ON)
 # The public FOON data the dataset tests read; it is never copied into the project.
 set(FOON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared FOON data folder")
 
@@ -40,6 +41,38 @@ find_library(XXHASH_LIBRARY xxhash REQUIRED)
 # (wordnet-base) is read at run time and may be missing.
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 find_library(WORDNET_LIBRARY wordnet REQUIRED)
+# The static tools link these three as archives (FOON_STATIC). A shared object, the Python
+# module, cannot hold Debian's libwordnet.a (not position-independent code): a target with
+# the property FOON_SHARED_DEPENDENCIES set links each one's shared library instead.
+foreach(dependency LIBYAML XXHASH WORDNET)
+  set(archive ${${dependency}_LIBRARY})
+  string(REGEX REPLACE "\\.a$" ".so" shared ${archive})
+  set(${dependency}_LIBRARY "$<IF:$<BOOL:$<TARGET_PROPERTY:FOON_SHARED_DEPENDENCIES>>,${shared},${archive}>")
+endforeach()
+
+# The Python module, when it is built, links the libraries into a shared object: they are
+# then position-independent code, and calls between them stay direct (no interposition,
+# which a program never uses), so that the tools are as fast.
+# (Not under a sanitizer: its run-time library would have to be loaded before Python.)
+if(FOON_PYTHON AND NOT FOON_FUZZ AND NOT FOON_SANITIZE AND NOT FOON_TSAN)
+  # Debian's Python, whose packages (python3-pytest) the tests use, before any other on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+  if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+    message(STATUS "Python module not built: pybind11-dev and python3-dev are needed (scripts/install-deps)")
+    set(FOON_PYTHON OFF)
+  endif()
+  math(EXPR FOON_PYTHON_NEXT_MINOR "${Python3_VERSION_MINOR} + 1")
+else()
+  set(FOON_PYTHON OFF)
+endif()
+if(FOON_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(FOON_FUZZ)
@@ -64,6 +97,9 @@ add_subdirectory(cli)
 add_subdirectory(annotator)
 add_subdirectory(merger)
 add_subdirectory(retriever)
+if(FOON_PYTHON)
+  add_subdirectory(python)
+endif()
 # The bad pack files of the bad-input corpus and the pack fuzzer's seeds (tests/tools/).
 add_executable(make_bad_packs tests/tools/make_bad_packs.cc)
 target_link_libraries(make_bad_packs PRIVATE foon foon_test_support)

@@ -171,6 +171,7 @@ fuzz-long:
 # The Google Benchmark figures.
 bench: build
 	$(BUILD)/bench/foon_bench
+	@if ls $(BUILD)/python/foon.*.so >/dev/null 2>&1; then PYTHONPATH=$(BUILD)/python bench/python_threads.py; fi
 
 # The scale report: read, merge and retrieve at 10^4..10^6 units, time and memory, the
 # growth fitted; writes docs/scale.{md,dat,png} and the table into docs/performance.md.

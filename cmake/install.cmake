@@ -2,6 +2,7 @@
 #   foon         the three tools, their man pages and bash completions, the schemas
 #   libfoon-dev  libfoon.a, its headers, the CMake package (find_package(foon), foon::foon)
 #                and the pkg-config file (pkg-config --cflags --libs foon)
+#   python3-foon the Python module (import foon), where Debian's Python finds it
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -51,6 +52,10 @@ file(RELATIVE_PATH FOON_PC_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 configure_file(cmake/foon.pc.in ${PROJECT_BINARY_DIR}/foon.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/foon.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
 
+if(FOON_PYTHON)
+  install(TARGETS foon_python LIBRARY DESTINATION lib/python3/dist-packages COMPONENT python)
+endif()
+
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME foon)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -60,6 +65,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)  # the build keeps its debugging information; the package need not
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL tools dev)
+if(FOON_PYTHON)
+  list(APPEND CPACK_COMPONENTS_ALL python)
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME foon)
@@ -70,6 +78,15 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME libfoon-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_DESCRIPTION "the FOON library (static), its headers, CMake and pkg-config files")
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libboost-graph-dev (>= 1.74), libyaml-dev, libxxhash-dev, wordnet-dev")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-foon)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+set(CPACK_DEBIAN_PYTHON_DESCRIPTION "the FOON library as a Python module: import foon")
+# The module is built for one Python (its ABI tag is in the file's name) and links the
+# shared libraries of what the tools hold statically.
+set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
+  "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${FOON_PYTHON_NEXT_MINOR}), libyaml-0-2, libxxhash0, wordnet, libstdc++6")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_RECOMMENDS "graphviz, wordnet-base")
+set(CPACK_COMPONENT_PYTHON_DESCRIPTION "the FOON library as a Python module: import foon")
 set(CPACK_COMPONENT_TOOLS_DESCRIPTION "the FOON tools: foon-annotate, foon-merge, foon-retrieve")
 set(CPACK_COMPONENT_DEV_DESCRIPTION "the FOON library (static), its headers, CMake and pkg-config files")
 include(CPack)

@@ -191,6 +191,9 @@ if(NOT FOON_SANITIZE)
   add_test(NAME install.packages_and_example
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${FOON_DATA_DIR})
   set_tests_properties(install.packages_and_example PROPERTIES TIMEOUT 600)
+  if(FOON_PYTHON)  # python3-foon too
+    set_property(TEST install.packages_and_example APPEND PROPERTY ENVIRONMENT FOON_PYTHON_MODULE=1)
+  endif()
 endif()
 
 # The man pages against --help, and the completion scripts, as built (cmake/install.cmake).
@@ -208,3 +211,11 @@ add_test(NAME corpus.readme_example
 add_test(NAME corpus.progress
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/progress.sh
           $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve> $<TARGET_FILE:foon-synthetic> ${FOON_DATA_DIR})
+
+# The Python module (python/), against the tools: pytest with Debian's Python.
+if(FOON_PYTHON)
+  add_test(NAME python.module
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:foon_python>;FOON_TOOLS=${PROJECT_BINARY_DIR};FOON_DATA_DIR=${FOON_DATA_DIR}")
+endif()

@@ -15,7 +15,9 @@ cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/packages" >"$work/cpa
   { cat "$work/cpack.log" >&2; fail "cpack failed"; }
 version=$(sed -n 's/^set(CPACK_PACKAGE_VERSION "\(.*\)")$/\1/p' "$build/CPackConfig.cmake")
 root=$work/root
-for package in foon libfoon-dev; do
+packages="foon libfoon-dev"
+[ -n "${FOON_PYTHON_MODULE:-}" ] && packages="$packages python3-foon"
+for package in $packages; do
   deb=$work/packages/${package}_${version}_$(dpkg --print-architecture).deb
   [ -f "$deb" ] || fail "no $deb"
   [ "$(dpkg-deb -f "$deb" Package)" = "$package" ] || fail "$deb is not the package $package"
@@ -85,6 +87,12 @@ if [ -f "$course/FOON.txt" ]; then
     --goals "$course/goal_nodes.json" --motions "$course/motion.txt" --utensils "$course/utensils.txt" \
     -o "$work/trees-all" 2>&1 || [ $? -eq 1 ]; } >"$work/verdicts.txt"
   "$source/tests/install/loops_agree.py" "$work/loops.txt" "$work/verdicts.txt" || fail "the loops disagree"
+  # The Python module from the unpacked python3-foon: the installed foon-retrieve's trees.
+  if [ -n "${FOON_PYTHON_MODULE:-}" ]; then
+    ls "$root/usr/lib/python3/dist-packages/"foon.*.so >/dev/null || fail "python3-foon lacks the module"
+    "$source/tests/install/python_agrees.py" "$root/usr/bin/foon-retrieve" "$course" \
+      "$root/usr/lib/python3/dist-packages" || fail "the Python module disagrees with foon-retrieve"
+  fi
 elif [ "${FOON_REQUIRE_DATASET:-0}" = 1 ]; then
   fail "no dataset at $data"
 fi

@@ -1,0 +1,42 @@
+#pragma once
+/// The Python module `foon` (docs/python.md): what its three parts share.
+///
+/// objects.cc binds the FOON and what it is made of (Foon, Unit, Object) and the readers
+/// and writers; retriever.cc binds retrieval (Retriever, TaskTree); module.cc the module
+/// itself and its errors. Every binding calls the library the tools call, so that Python
+/// and the command line give the same answers.
+///
+/// Threads: the GIL is released around every read, write, merge and search. What the
+/// released code touches is immutable once made (a Foon with its index, a search Problem:
+/// foon/core/foon.h), so any number of Python threads may use one Foon or one Retriever.
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "foon/core/foon.h"
+#include "foon/util/diagnostics.h"
+
+namespace foon::python {
+
+namespace py = pybind11;
+
+/// A FOON as Python holds it: shared, so that a Retriever, a TaskTree and the Python
+/// object keep it alive together, and const once read (its index built).
+using SharedFoon = std::shared_ptr<const Foon>;
+
+/// Raises foon.InputError when the diagnostics hold an error (its message the first
+/// error's, its .diagnostics every one); otherwise issues each warning through Python's
+/// warnings module (foon.FoonWarning). Needs the GIL.
+void report(const std::vector<Diagnostic>& diagnostics);
+
+/// A path given as str or os.PathLike, as a string.
+std::string path_of(const py::handle& path);
+
+void bind_errors(py::module_& module);
+void bind_objects(py::module_& module);
+void bind_retriever(py::module_& module);
+
+}  // namespace foon::python

@@ -1,0 +1,91 @@
+// The Python module `foon`: its errors and warnings, then its parts (bindings.h).
+
+#include <pybind11/stl.h>
+
+#include <new>
+
+#include "python/bindings.h"
+
+namespace foon::python {
+
+namespace {
+
+// Made once when the module is imported; the module keeps them alive.
+PyObject* input_error = nullptr;
+PyObject* foon_warning = nullptr;
+
+[[noreturn]] void raise_input_error(const std::vector<Diagnostic>& diagnostics, const Diagnostic& first) {
+  py::object error = py::reinterpret_borrow<py::object>(input_error)(located_message(first));
+  error.attr("diagnostics") = py::cast(diagnostics);
+  PyErr_SetObject(input_error, error.ptr());
+  throw py::error_already_set();
+}
+
+}  // namespace
+
+void report(const std::vector<Diagnostic>& diagnostics) {
+  for (const auto& d : diagnostics) {
+    if (d.severity == Severity::error) raise_input_error(diagnostics, d);
+  }
+  for (const auto& d : diagnostics) {
+    if (d.severity != Severity::warning) continue;
+    if (PyErr_WarnEx(foon_warning, located_message(d).c_str(), 1) != 0) throw py::error_already_set();
+  }
+}
+
+std::string path_of(const py::handle& path) {
+  if (py::isinstance<py::str>(path)) return path.cast<std::string>();
+  const py::module_ os = py::module_::import("os");
+  if (py::isinstance(path, os.attr("PathLike"))) return py::str(os.attr("fspath")(path)).cast<std::string>();
+  throw py::type_error("expected a path (str or os.PathLike), not " +
+                       py::str(py::type::of(path).attr("__name__")).cast<std::string>());
+}
+
+void bind_errors(py::module_& module) {
+  py::class_<Diagnostic>(module, "Diagnostic", "A problem found in an input, located 1-based (0: unknown).")
+      .def_readonly("file", &Diagnostic::file)
+      .def_readonly("line", &Diagnostic::line)
+      .def_readonly("column", &Diagnostic::column)
+      .def_property_readonly(
+          "severity", [](const Diagnostic& d) { return std::string(severity_name(d.severity)); },
+          "'note', 'warning' or 'error'")
+      .def_readonly("message", &Diagnostic::message)
+      .def("__str__", &located_message)
+      .def("__repr__", [](const Diagnostic& d) {
+        return "<foon.Diagnostic " + std::string(severity_name(d.severity)) + ": " + located_message(d) + ">";
+      });
+
+  input_error = PyErr_NewExceptionWithDoc(
+      "foon.InputError",
+      "An input is malformed. str() is its first error as the tools print it (file:line:col: sentence); "
+      ".diagnostics lists every problem found.",
+      PyExc_ValueError, nullptr);
+  module.add_object("InputError", py::handle(input_error));
+  foon_warning = PyErr_NewExceptionWithDoc("foon.FoonWarning", "A warning of a reader, a merge or a search.",
+                                           PyExc_UserWarning, nullptr);
+  module.add_object("FoonWarning", py::handle(foon_warning));
+
+  // The library's own exceptions, as Python's.
+  py::register_exception_translator([](std::exception_ptr thrown) {
+    try {
+      if (thrown) std::rethrow_exception(thrown);
+    } catch (const InputError& error) {
+      raise_input_error({error.diagnostic()}, error.diagnostic());
+    } catch (const WriteError& error) {
+      PyErr_SetString(PyExc_OSError, error.what());
+    } catch (const std::bad_alloc&) {
+      PyErr_SetString(PyExc_MemoryError, "out of memory");
+    }
+  });
+}
+
+}  // namespace foon::python
+
+PYBIND11_MODULE(foon, module) {
+  module.doc() =
+      "FOON, the functional object-oriented network: read, write, merge and annotate FOONs, and retrieve "
+      "task trees. The library of foon-annotate, foon-merge and foon-retrieve (docs/python.md).";
+  foon::python::bind_errors(module);
+  foon::python::bind_objects(module);
+  foon::python::bind_retriever(module);
+}

@@ -1,0 +1,249 @@
+// foon.Retriever and foon.TaskTree: foon-retrieve's searches, answers and outputs
+// (docs/python.md).
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "foon/formats/kitchen.h"
+#include "foon/search/search.h"
+#include "python/bindings.h"
+#include "python/objects.h"
+#include "retriever/answer.h"
+#include "retriever/report.h"
+#include "retriever/tree_page.h"
+
+namespace foon::python {
+
+namespace {
+
+/// What a Retriever holds, shared with the trees it gave: made once, then only read, so
+/// that any number of threads may search it at once (search::Problem).
+struct RetrieverState {
+  SharedFoon foon;  ///< in the assignment's object model, which kitchens and goals are in
+  std::vector<AssignmentObject> kitchen;
+  std::set<std::string> utensils;
+  std::map<std::string, double> motion_rates;
+  std::unique_ptr<const search::Problem> problem;
+};
+
+/// foon.TaskTree: an answer, with the goal it answers and the retriever it came from (the
+/// answer refers to both).
+struct PyTaskTree {
+  std::shared_ptr<const RetrieverState> state;
+  std::unique_ptr<retrieve::ResolvedGoal> goal;
+  retrieve::Answer answer;
+
+  const search::Problem& problem() const { return answer.problem_in(*state->problem); }
+  /// The steps in execution order when the tree has one, else in the method's order.
+  const std::vector<std::size_t>& steps() const {
+    return answer.check.executable ? answer.check.execution_order : answer.result.units;
+  }
+};
+
+/// foon.Retriever.
+struct PyRetriever {
+  std::shared_ptr<const RetrieverState> state;
+};
+
+/// A kitchen as a path or as a list of foon.Object.
+std::vector<AssignmentObject> kitchen_of(const py::handle& kitchen, std::vector<Diagnostic>& diagnostics) {
+  if (py::isinstance<py::str>(kitchen) || !py::isinstance<py::iterable>(kitchen)) {
+    const std::string path = path_of(kitchen);
+    const py::gil_scoped_release released;
+    return read_object_list(path, diagnostics);
+  }
+  std::vector<AssignmentObject> objects;
+  for (const auto& item : kitchen) {
+    if (!py::isinstance<PyObjectNode>(item)) throw py::type_error("kitchen: a path or a list of foon.Object");
+    objects.push_back(to_assignment_object(item.cast<const PyObjectNode&>().node));
+  }
+  return objects;
+}
+
+/// Motion success rates as a path (motion.txt) or a dict of motion -> rate.
+std::map<std::string, double> rates_of(const py::handle& motions, std::vector<Diagnostic>& diagnostics) {
+  if (motions.is_none()) return {};
+  if (py::isinstance<py::dict>(motions)) {
+    std::map<std::string, double> rates;
+    for (const auto& [motion, rate] : motions.cast<py::dict>()) {
+      const double value = rate.cast<double>();
+      if (!(value >= 0 && value <= 1)) {
+        throw py::value_error("motions: the rate of '" + motion.cast<std::string>() + "' is not between 0 and 1");
+      }
+      rates[motion.cast<std::string>()] = value;
+    }
+    return rates;
+  }
+  const std::string path = path_of(motions);
+  const py::gil_scoped_release released;
+  return read_motion_rates(path, diagnostics);
+}
+
+/// Utensils as a path (utensils.txt) or an iterable of labels.
+std::set<std::string> utensils_of(const py::handle& utensils, std::vector<Diagnostic>& diagnostics) {
+  if (utensils.is_none()) return {};
+  if (py::isinstance<py::str>(utensils) || !py::isinstance<py::iterable>(utensils)) {
+    const std::string path = path_of(utensils);
+    const py::gil_scoped_release released;
+    return read_utensils(path, diagnostics);
+  }
+  std::set<std::string> labels;
+  for (const auto& label : utensils) labels.insert(label.cast<std::string>());
+  return labels;
+}
+
+PyRetriever make_retriever(const PyFoon& foon, const py::handle& kitchen, const py::handle& motions,
+                           const py::handle& utensils) {
+  auto state = std::make_shared<RetrieverState>();
+  std::vector<Diagnostic> diagnostics;
+  state->kitchen = kitchen_of(kitchen, diagnostics);
+  state->motion_rates = rates_of(motions, diagnostics);
+  state->utensils = utensils_of(utensils, diagnostics);
+  report(diagnostics);
+  const py::gil_scoped_release released;
+  if (foon.foon->model() == ObjectModel::assignment) {
+    state->foon = foon.foon;
+  } else {  // a copy whose objects are the assignment's (set_model makes its index again)
+    auto copy = std::make_shared<Foon>(*foon.foon);
+    copy->set_model(ObjectModel::assignment);
+    state->foon = std::move(copy);
+  }
+  state->problem =
+      std::make_unique<const search::Problem>(*state->foon, state->kitchen, state->utensils, state->motion_rates);
+  return PyRetriever{std::move(state)};
+}
+
+search::Method method_named(const std::string& name) {
+  const auto method = search::parse_method(name);
+  if (method) return *method;
+  std::string names;
+  for (const auto& info : search::methods()) {
+    names += std::string(names.empty() ? "" : ", ") + info.name;
+    if (!info.alias.empty()) names += " (" + info.alias + ")";
+  }
+  throw py::value_error("method: '" + name + "' is not one of " + names);
+}
+
+PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const std::string& method_name,
+                         bool substitute, std::size_t assist, const std::optional<double>& time_limit,
+                         const std::string& cost) {
+  const auto& state = retriever.state;
+  retrieve::GoalRequest request;
+  request.place = "goal";
+  if (py::isinstance<py::str>(goal)) {
+    request.object.label = goal.cast<std::string>();
+    request.label_only = true;
+  } else if (py::isinstance<PyObjectNode>(goal)) {
+    request.object = to_assignment_object(goal.cast<const PyObjectNode&>().node);
+  } else {
+    throw py::type_error("goal: a label (str) or a foon.Object");
+  }
+  retrieve::AnswerRequest answer_request{
+      method_named(method_name), {}, std::nullopt, substitute, {state->kitchen, state->utensils, state->motion_rates}};
+  if (cost != "steps" && cost != "success") throw py::value_error("cost: 'steps' or 'success', not '" + cost + "'");
+  answer_request.options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
+  if (time_limit) {
+    if (!(*time_limit >= 0) || std::isinf(*time_limit)) throw py::value_error("time_limit: a number of seconds, >= 0");
+    answer_request.options.time_limit = *time_limit;
+  }
+  if (assist > 0) {  // as --assist: optimal only, and the chance of success is the cost
+    if (answer_request.method != search::Method::optimal) {
+      throw py::value_error("assist goes with method='optimal' only");
+    }
+    answer_request.assist = assist;
+    answer_request.options.cost = search::Cost::success;
+  }
+
+  PyTaskTree tree;
+  tree.state = state;
+  {
+    const py::gil_scoped_release released;
+    auto resolved = retrieve::resolve_goals(*state->foon, {request});
+    tree.goal = std::make_unique<retrieve::ResolvedGoal>(std::move(resolved.front()));
+    if (tree.goal->object) tree.answer = retrieve::answer_goal(*state->problem, *tree.goal, answer_request);
+  }
+  if (!tree.goal->object) throw py::value_error(tree.goal->problem);
+  if (!tree.goal->note.empty()) {
+    if (PyErr_WarnEx(PyExc_UserWarning, tree.goal->note.c_str(), 1) != 0) throw py::error_already_set();
+  }
+  return tree;
+}
+
+}  // namespace
+
+void bind_retriever(py::module_& module) {
+  py::class_<retrieve::Substitution>(module, "Substitution", "A label the kitchen lacks, and the one used instead.")
+      .def_readonly("needed", &retrieve::Substitution::needed)
+      .def_readonly("used", &retrieve::Substitution::used)
+      .def("__repr__",
+           [](const retrieve::Substitution& s) { return "<foon.Substitution " + s.used + " for " + s.needed + ">"; });
+
+  py::class_<PyTaskTree>(module, "TaskTree",
+                         "A task tree: the units that make a goal from the kitchen, as foon-retrieve gives it.")
+      .def("__len__", [](const PyTaskTree& t) { return t.answer.result.units.size(); })
+      .def_property_readonly(
+          "steps",
+          [](const PyTaskTree& t) {
+            std::vector<PyUnit> units;
+            for (const std::size_t unit : t.steps()) units.push_back(unit_of(t.problem().foon(), unit));
+            return units;
+          },
+          "Its units, in an order they can be done in (when it is executable).")
+      .def_property_readonly(
+          "found", [](const PyTaskTree& t) { return t.answer.result.outcome == search::SearchResult::Outcome::found; })
+      .def_property_readonly("executable", [](const PyTaskTree& t) { return t.answer.executable(); })
+      .def_property_readonly(
+          "proved", [](const PyTaskTree& t) { return t.answer.result.proved; },
+          "optimal: no tree is cheaper (False when the time limit stopped the search).")
+      .def_property_readonly("method", [](const PyTaskTree& t) { return search::method_info(t.answer.method).name; })
+      .def_property_readonly("goal", [](const PyTaskTree& t) { return t.goal->name; })
+      .def_property_readonly(
+          "verdict", [](const PyTaskTree& t) { return t.answer.verdict(t.problem()); },
+          "One line for people, as foon-retrieve's note: 'executable, 7 steps, the fewest (proved)'.")
+      .def_property_readonly("substitutions", [](const PyTaskTree& t) { return t.answer.substitutions(); })
+      .def(
+          "to_json", [](const PyTaskTree& t) { return retrieve::json_text(t.problem(), t.answer); },
+          py::call_guard<py::gil_scoped_release>(), "The document foon-retrieve --format json writes.")
+      .def(
+          "to_text",
+          [](const PyTaskTree& t) { return retrieve::course_text(t.problem(), t.answer, retrieve::Order::reference); },
+          "The course's task-tree text, as foon-retrieve writes it.")
+      .def(
+          "to_plan", [](const PyTaskTree& t) { return retrieve::plan_text(t.problem(), t.answer); },
+          "The steps for people, as foon-retrieve --format plan writes them.")
+      .def(
+          "_repr_html_", [](const PyTaskTree& t) { return retrieve::tree_page(t.problem(), t.answer, ""); },
+          "The tree page (foon-retrieve --format html), for notebooks.")
+      .def("__repr__", [](const PyTaskTree& t) {
+        return "<foon.TaskTree " + t.goal->name + " by " + search::method_info(t.answer.method).name + ": " +
+               t.answer.verdict(t.problem()) + ">";
+      });
+
+  py::class_<PyRetriever>(
+      module, "Retriever",
+      "Task trees from one FOON and one kitchen. Made once, it may answer any number of goals, from any "
+      "number of threads at once.")
+      .def(py::init(&make_retriever), py::arg("foon"), py::arg("kitchen"), py::arg("motions") = py::none(),
+           py::arg("utensils") = py::none(),
+           "kitchen: a path (JSON or YAML) or a list of foon.Object; motions: a path (motion.txt) or a dict of "
+           "success rates; utensils: a path (utensils.txt) or labels.")
+      .def("retrieve", &retrieve_goal, py::arg("goal"), py::arg("method") = "optimal", py::arg("substitute") = false,
+           py::arg("assist") = 0, py::arg("time_limit") = py::none(), py::arg("cost") = "steps",
+           "A task tree for the goal (a label, or a foon.Object with its states) by the method (any name or "
+           "alias foon-retrieve --method takes). Raises ValueError for a goal the FOON does not hold, or one "
+           "that matches several objects.");
+
+  module.def(
+      "methods",
+      [] {
+        std::vector<std::string> names;
+        for (const auto& info : search::methods()) names.push_back(info.name);
+        return names;
+      },
+      "Every method's name, in the order of the paper's Table I, then ours.");
+}
+
+}  // namespace foon::python

@@ -1,0 +1,282 @@
+"""The Python module against the tools: the same FOONs, trees and diagnostics.
+
+Run by ctest (python.module) with PYTHONPATH at the built module, FOON_TOOLS at the
+build folder (its foon-* tools) and FOON_DATA_DIR at ../shared/data; the tests that need
+the data are skipped without it unless FOON_REQUIRE_DATASET is set (.ci/run sets it).
+"""
+
+import json
+import os
+import subprocess
+import sys
+import threading
+import warnings
+from pathlib import Path
+
+import pytest
+
+import foon
+
+ROOT = Path(__file__).resolve().parents[2]
+TOOLS = Path(os.environ.get("FOON_TOOLS", ROOT / "build"))
+DATA = Path(os.environ.get("FOON_DATA_DIR", ROOT.parent / "shared" / "data"))
+COURSE = DATA / "foon-assignment"
+TEA = ROOT / "examples" / "tea"
+
+
+def tool(name):
+    folder = {"foon-annotate": "annotator", "foon-merge": "merger", "foon-retrieve": "retriever"}[name]
+    return str(TOOLS / folder / name)
+
+
+def need_course():
+    if not (COURSE / "FOON.txt").is_file():
+        if os.environ.get("FOON_REQUIRE_DATASET"):
+            pytest.fail(f"the course's data is missing: {COURSE}")
+        pytest.skip(f"the course's data is missing: {COURSE}")
+
+
+def without_seconds(document):
+    """A tree's JSON without the seconds its search took, which no two runs share."""
+    tree = json.loads(document)
+    tree["statistics"].pop("seconds")
+    return tree
+
+
+def goals_of(path):
+    """The goals of a goals file as the module takes them."""
+    return foon.read_objects(path)
+
+
+# ---- Reading and writing ----
+
+
+def test_a_foon_reads_as_its_units_with_their_objects():
+    f = foon.read(TEA / "foon.txt")
+    assert len(f) == 2
+    units = list(f.units())
+    assert [u.motion for u in units] == ["boil", "pour"]
+    boil = units[0]
+    assert [o.label for o in boil.inputs] == ["water", "stove"]
+    assert boil.inputs[0].states == ["cold", "in [kettle]"]
+    assert boil.inputs[0].container == "kettle"
+    assert units[1].inputs[1].states == ["contains {tea bag}"]
+    assert units[1].inputs[1].ingredients == ["tea bag"]
+    assert (boil.start, boil.end) == ("Assumed", "Assumed")
+    assert [s.file for s in boil.sources] == [str(TEA / "foon.txt")]
+    assert f[-1] == units[1]
+    with pytest.raises(IndexError):
+        f[2]
+
+
+@pytest.mark.parametrize("extension", [".json", ".foonpack", ".txt"])
+def test_every_format_written_reads_back_as_the_same_units(tmp_path, extension):
+    f = foon.read(TEA / "foon.txt")
+    path = tmp_path / ("tea" + extension)
+    f.write(path)
+    again = foon.read(path)
+    assert list(again.units()) == list(f.units())
+
+
+def test_a_format_named_wins_over_the_extension(tmp_path):
+    f = foon.read(TEA / "foon.txt")
+    f.write(tmp_path / "tea.txt", format="lab")
+    assert (tmp_path / "tea.txt").read_text().startswith("O0\twater\t0\nS0\tcold\n")
+    with pytest.raises(ValueError, match="format: 'pdf' is not one of idless, lab, assignment"):
+        f.write(tmp_path / "tea.x", format="pdf")
+
+
+def test_writing_the_same_foon_gives_the_tools_bytes(tmp_path):
+    foon.read(TEA / "foon.txt").write(tmp_path / "python.json")
+    subprocess.run([tool("foon-merge"), "-q", str(TEA / "foon.txt"), "-o", str(tmp_path / "tool.json")], check=True)
+    merged = foon.merge([TEA / "foon.txt"])
+    merged.write(tmp_path / "merged.json")
+    assert (tmp_path / "merged.json").read_bytes() == (tmp_path / "tool.json").read_bytes()
+
+
+def test_a_malformed_foon_raises_input_error_naming_the_file_and_line(tmp_path):
+    bad = tmp_path / "bad.txt"
+    bad.write_text("O\tonion\t0\nS\tchopped\nM\tslice\t<Assumed>\nO\tonion\nX\twhat\n//\n")
+    with pytest.raises(foon.InputError) as raised:
+        foon.read(bad)
+    error = raised.value
+    assert isinstance(error, ValueError)
+    assert str(error) == (f"{bad}:5:1: a line must start with O (object), S (state), M (motion), '//' (end of unit)"
+                          " or '#' (comment)")
+    assert [str(d) for d in error.diagnostics if d.severity == "error"] == [str(error)]
+
+
+def test_a_missing_file_raises_input_error():
+    with pytest.raises(foon.InputError, match="no-such-file.txt"):
+        foon.read("no-such-file.txt")
+
+
+def test_bad_arguments_raise_type_and_value_errors_in_the_options_words():
+    with pytest.raises(TypeError):
+        foon.read(42)
+    with pytest.raises(ValueError, match="model: 'level9' is not one of"):
+        foon.read(TEA / "foon.txt", model="level9")
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json")
+    with pytest.raises(ValueError, match=r"method: 'fastest' is not one of ids, success-rate \(h1\), fewest-inputs \(h2\), bfs, optimal, knuth"):
+        r.retrieve("tea", method="fastest")
+    with pytest.raises(ValueError, match="assist goes with method='optimal' only"):
+        r.retrieve("tea", method="bfs", assist=1)
+    with pytest.raises(TypeError, match="goal: a label"):
+        r.retrieve(3)
+
+
+def test_kitchens_and_goals_read_as_objects_and_objects_build_by_hand():
+    kitchen = foon.read_objects(TEA / "kitchen.json")
+    assert [o.label for o in kitchen] == ["water", "stove", "cup"]
+    assert kitchen[0] == foon.Object("water", states=["cold"], container="kettle")
+    assert kitchen[2].ingredients == ["tea bag"]
+    assert repr(foon.Object("tea", ["brewed"])) == "foon.Object('tea', states=['brewed'])"
+
+
+# ---- Retrieval ----
+
+
+def test_a_goal_by_label_or_by_object_gives_the_tools_tree(tmp_path):
+    f = foon.read(TEA / "foon.txt")
+    r = foon.Retriever(f, TEA / "kitchen.json")
+    by_label = r.retrieve("tea")
+    by_object = r.retrieve(foon.Object("tea", ["brewed"], container="cup"))
+    assert len(by_label) == len(by_object) == 2
+    assert by_label.executable and by_label.proved
+    assert [u.motion for u in by_label.steps] == ["boil", "pour"]
+    subprocess.run([tool("foon-retrieve"), "--foon", str(TEA / "foon.txt"), "--kitchen", str(TEA / "kitchen.json"),
+                    "--goal", "tea", "--method", "optimal", "-f", "json", "-q", "-o", str(tmp_path)], check=True)
+    assert without_seconds(by_label.to_json()) == without_seconds((tmp_path / "output_OPTIMAL_tea.json").read_text())
+
+
+def test_a_goal_the_foon_lacks_raises_value_error_with_the_tools_words():
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json")
+    with pytest.raises(ValueError, match="^the goal 'zzz' is not in the FOON; the nearest labels are 'cup', 'tea'"):
+        r.retrieve("zzz")
+
+
+def test_a_goal_the_kitchen_cannot_make_is_a_tree_not_found():
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), [foon.Object("stove", ["on"])])
+    tree = r.retrieve("tea", method="optimal")
+    assert not tree.found and not tree.executable and len(tree) == 0 and tree.steps == []
+    assert tree.verdict.startswith("no tree: the kitchen lacks, and no unit makes, water (cold, in kettle)")
+
+
+def test_a_hostile_label_is_escaped_in_the_tree_page(tmp_path):
+    text = (TEA / "foon.txt").read_text().replace("tea\t0", "<script>alert('x')</script>\t0")
+    path = tmp_path / "hostile.txt"
+    path.write_text(text)
+    r = foon.Retriever(foon.read(path), TEA / "kitchen.json")
+    tree = r.retrieve("<script>alert('x')</script>")
+    page = tree._repr_html_()
+    assert "<script>alert(" not in page
+    assert "&lt;script&gt;" in page
+    assert json.loads(tree.to_json())["goal"]["label"] == "<script>alert('x')</script>"
+
+
+@pytest.mark.filterwarnings("ignore::foon.FoonWarning")  # the course's FOON has a unit without outputs
+def test_every_method_on_the_course_gives_foon_retrieves_sizes_and_json(tmp_path):
+    need_course()
+    args = ["--foon", str(COURSE / "FOON.txt"), "--kitchen", str(COURSE / "kitchen.json"),
+            "--goals", str(COURSE / "goal_nodes.json"), "--motions", str(COURSE / "motion.txt"),
+            "--utensils", str(COURSE / "utensils.txt")]
+    subprocess.run([tool("foon-retrieve"), *args, "-f", "json", "-q", "-o", str(tmp_path)], check=False)
+    f = foon.read(COURSE / "FOON.txt", model="assignment")
+    r = foon.Retriever(f, COURSE / "kitchen.json", motions=COURSE / "motion.txt", utensils=COURSE / "utensils.txt")
+    compared = 0
+    for goal in goals_of(COURSE / "goal_nodes.json"):
+        for method in foon.methods():
+            tree = r.retrieve(goal, method=method)
+            written = tmp_path / f"output_{method.upper()}_{goal.label}.json"
+            if not tree.found:
+                assert not written.exists()
+                continue
+            assert without_seconds(tree.to_json()) == without_seconds(written.read_text()), (goal, method)
+            assert len(tree) == len(json.loads(written.read_text())["units"])
+            compared += 1
+    assert compared >= 25
+
+
+@pytest.mark.filterwarnings("ignore::foon.FoonWarning")
+def test_four_threads_on_one_retriever_give_one_threads_trees():
+    need_course()
+    f = foon.read(COURSE / "FOON.txt")  # level3: the Retriever makes its assignment copy once
+    r = foon.Retriever(f, COURSE / "kitchen.json", motions=COURSE / "motion.txt", utensils=COURSE / "utensils.txt")
+    goals = goals_of(COURSE / "goal_nodes.json")
+    methods = foon.methods()
+    work = [(goal, methods[i % len(methods)]) for i, goal in enumerate(goals * 20)][:100]
+    alone = [without_seconds(r.retrieve(goal, method=method).to_json()) for goal, method in work]
+    results = [None] * len(work)
+
+    def run(part):
+        for i in range(part, len(work), 4):
+            goal, method = work[i]
+            results[i] = without_seconds(r.retrieve(goal, method=method).to_json())
+
+    threads = [threading.Thread(target=run, args=(part,)) for part in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == alone
+
+
+def test_the_docs_first_example_runs_on_the_course(tmp_path):
+    need_course()
+    text = (ROOT / "docs" / "python.md").read_text()
+    example = text.split("```python\n", 1)[1].split("```", 1)[0]
+    assert len(example.splitlines()) == 5
+    env = dict(os.environ, PYTHONPATH=str(Path(foon.__file__).parent))
+    run = subprocess.run([sys.executable, "-W", "ignore", "-c", example], cwd=COURSE, env=env, capture_output=True,
+                         text=True, check=True)
+    lines = run.stdout.splitlines()
+    assert lines[0].startswith("executable, ") and lines[0].endswith(" (proved)")
+    assert len(lines) == 1 + int(lines[0].split()[1])
+
+
+# ---- Merging and annotating ----
+
+
+def test_merge_of_paths_and_of_foons_is_foon_merges(tmp_path):
+    annotations = sorted((ROOT / "videos_annotations").glob("*.yaml"))
+    annotations = [a for a in annotations if a.name != "labels.yaml"][:3]
+    subgraphs = []
+    for i, annotation in enumerate(annotations):
+        path = tmp_path / f"{i}.txt"
+        subprocess.run([tool("foon-annotate"), str(annotation), "-o", str(path)], check=True)
+        subgraphs.append(path)
+        assert list(foon.annotate(annotation).units()) == list(foon.read(path).units())
+    labels = ROOT / "videos_annotations" / "labels.yaml"
+    subprocess.run([tool("foon-merge"), "-q", "--labels", str(labels), *map(str, subgraphs), "-o",
+                    str(tmp_path / "tool.txt")], check=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", foon.FoonWarning)
+        by_path = foon.merge(subgraphs, labels=labels)
+        by_foon = foon.merge([foon.read(p) for p in subgraphs], labels=labels)
+    by_path.write(tmp_path / "by_path.txt")
+    by_foon.write(tmp_path / "by_foon.txt")
+    assert (tmp_path / "by_path.txt").read_bytes() == (tmp_path / "tool.txt").read_bytes()
+    assert (tmp_path / "by_foon.txt").read_bytes() == (tmp_path / "tool.txt").read_bytes()
+
+
+def test_a_bad_annotation_raises_input_error_with_every_diagnostic(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("video: {id: x}\nunits:\n  - motion: slice\n    inputs: [{object: onion}]\n    outputs: []\n"
+                   "  - motion: 3\n    inputs: [{object: onion}]\n    outputs: [{object: onion}]\n")
+    with pytest.raises(foon.InputError) as raised:
+        foon.annotate(bad)
+    errors = [d for d in raised.value.diagnostics if d.severity == "error"]
+    assert len(errors) >= 1
+    assert str(raised.value).startswith(f"{bad}:")
+
+
+def test_warnings_go_through_pythons_warnings_module(tmp_path):
+    no_output = tmp_path / "no-output.txt"
+    no_output.write_text("O\tonion\t0\nS\twhole\nM\tlook\t<Assumed>\n//\n")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        f = foon.read(no_output)
+    assert len(f) == 1
+    assert [(w.category, str(w.message)) for w in caught] == [
+        (foon.FoonWarning, f"{no_output}:1: functional unit has no output object")]
+    assert [d.severity for d in f.diagnostics] == ["warning"]
