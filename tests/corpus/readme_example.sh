@@ -9,7 +9,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-awk '/Besides the commands it runs/ {found = 1} found && /^```$/ {inside = !inside; if (!inside) exit; next}
+awk '/It prints the merge.s statistics/ {found = 1} found && /^```$/ {inside = !inside; if (!inside) exit; next}
      inside {print}' "$root/README.md" >"$work/readme.txt"
 [ "$(wc -l <"$work/readme.txt")" -ge 10 ] || { echo "no example output found in README.md"; exit 1; }
 
