@@ -29,10 +29,14 @@ using SharedFoon = std::shared_ptr<const Foon>;
 
 /// Raises foon.InputError when the diagnostics hold an error (its message the first
 /// error's, its .diagnostics every one); otherwise issues each warning through Python's
-/// warnings module (foon.FoonWarning). Needs the GIL.
+/// warnings module (foon.FoonWarning); notes are not told. Needs the GIL.
 void report(const std::vector<Diagnostic>& diagnostics);
 
-/// A path given as str or os.PathLike, as a string.
+/// Issues a warning through Python's warnings module, as foon.FoonWarning. Needs the GIL.
+void warn(const std::string& message);
+
+/// A path given as str, bytes or os.PathLike: its bytes, as os.fsencode gives them.
+/// TypeError for anything else, ValueError for a null byte (as open() does).
 std::string path_of(const py::handle& path);
 
 void bind_errors(py::module_& module);

@@ -29,16 +29,25 @@ void report(const std::vector<Diagnostic>& diagnostics) {
   }
   for (const auto& d : diagnostics) {
     if (d.severity != Severity::warning) continue;
-    if (PyErr_WarnEx(foon_warning, located_message(d).c_str(), 1) != 0) throw py::error_already_set();
+    warn(located_message(d));
   }
 }
 
 std::string path_of(const py::handle& path) {
-  if (py::isinstance<py::str>(path)) return path.cast<std::string>();
   const py::module_ os = py::module_::import("os");
-  if (py::isinstance(path, os.attr("PathLike"))) return py::str(os.attr("fspath")(path)).cast<std::string>();
-  throw py::type_error("expected a path (str or os.PathLike), not " +
-                       py::str(py::type::of(path).attr("__name__")).cast<std::string>());
+  if (!py::isinstance<py::str>(path) && !py::isinstance<py::bytes>(path) &&
+      !py::isinstance(path, os.attr("PathLike"))) {
+    throw py::type_error("expected a path (str, bytes or os.PathLike), not " +
+                         py::str(py::type::of(path).attr("__name__")).cast<std::string>());
+  }
+  // The file system's bytes, as open() takes them (a name that is not UTF-8 too).
+  std::string bytes = os.attr("fsencode")(path).cast<std::string>();
+  if (bytes.find('\0') != std::string::npos) throw py::value_error("embedded null byte");
+  return bytes;
+}
+
+void warn(const std::string& message) {
+  if (PyErr_WarnEx(foon_warning, message.c_str(), 1) != 0) throw py::error_already_set();
 }
 
 void bind_errors(py::module_& module) {
@@ -75,6 +84,8 @@ void bind_errors(py::module_& module) {
       PyErr_SetString(PyExc_OSError, error.what());
     } catch (const std::bad_alloc&) {
       PyErr_SetString(PyExc_MemoryError, "out of memory");
+    } catch (const py::cast_error& error) {  // a value of the wrong type inside a list or dict
+      PyErr_SetString(PyExc_TypeError, error.what());
     }
   });
 }

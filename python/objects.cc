@@ -8,6 +8,7 @@
 #include "annotator/annotation.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
+#include "foon/formats/label_rule.h"
 #include "foon/formats/writers.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
@@ -36,7 +37,8 @@ PyFoon read(const py::handle& path_given, const std::string& model_name) {
   return PyFoon{std::make_shared<const Foon>(std::move(read.foon)), path, std::move(read.diagnostics), nullptr};
 }
 
-void write(const PyFoon& foon, const py::handle& path_given, const std::optional<std::string>& format_name) {
+void write(const PyFoon& foon, const py::handle& path_given, const std::optional<std::string>& format_name,
+           const std::string& pack_index) {
   const std::string path = path_of(path_given);
   Format format = format_for_path(path);
   if (format_name) {
@@ -48,12 +50,22 @@ void write(const PyFoon& foon, const py::handle& path_given, const std::optional
     }
     format = *named;
   }
+  const ObjectModel index_model = model_named(pack_index);
   const py::gil_scoped_release released;
-  Vocabulary vocabulary = foon.vocabulary ? *foon.vocabulary : Vocabulary{};
+  // A pack holds its index, in the model asked for (foon-merge's --pack-index): the
+  // FOON's own, or a copy's made again in that model.
+  const Foon* written = foon.foon.get();
+  std::optional<Foon> in_index_model;
+  if (format == Format::pack && foon.foon->model() != index_model) {
+    in_index_model.emplace(*foon.foon);
+    in_index_model->set_model(index_model);
+    written = &*in_index_model;
+  }
+  Vocabulary vocabulary = foon.vocabulary ? *foon.vocabulary : Vocabulary{};  // the writers add to it
   WriteOptions options;
   options.vocabulary = &vocabulary;
   OutputSet outputs;
-  outputs.add(path, [&](const OutputSet::Sink& sink) { write_foon(*foon.foon, format, options, sink); });
+  outputs.add(path, [&](const OutputSet::Sink& sink) { write_foon(*written, format, options, sink); });
   outputs.commit();
 }
 
@@ -84,6 +96,9 @@ PyFoon merge(const py::sequence& inputs, const py::object& labels, const std::st
   }
   report(setup);
   // Paths are read by the merge itself; Foons given are merged as they are.
+  if (py::isinstance<py::str>(inputs) || py::isinstance<py::bytes>(inputs)) {
+    throw py::type_error("merge: inputs is a list of paths or foon.Foon objects, not one path");
+  }
   std::vector<std::string> paths, names;
   std::vector<SharedFoon> given;
   for (const auto& input : inputs) {
@@ -144,9 +159,19 @@ std::vector<std::string> state_texts(const ObjectNode& node) {
   return texts;
 }
 
+/// The call that builds the object: its plain states, then what it holds and what holds it
+/// (the course's rule, as the constructor takes them).
 std::string object_repr(const ObjectNode& node) {
-  std::string text = "foon.Object(" + py::repr(py::str(node.label)).cast<std::string>();
-  if (!node.states.empty()) text += ", states=" + py::repr(py::cast(state_texts(node))).cast<std::string>();
+  const auto quoted = [](const auto& value) { return py::repr(py::cast(value)).template cast<std::string>(); };
+  std::vector<std::string> plain;
+  for (const auto& state : node.states) {
+    if (state.is_plain()) plain.push_back(state.label);
+  }
+  const auto extras = assignment_extras(node);
+  std::string text = "foon.Object(" + quoted(node.label);
+  if (!plain.empty()) text += ", states=" + quoted(plain);
+  if (extras.ingredients && !extras.ingredients->empty()) text += ", ingredients=" + quoted(*extras.ingredients);
+  if (extras.container) text += ", container=" + quoted(*extras.container);
   if (node.in_motion()) text += ", in_motion=True";
   return text + ")";
 }
@@ -163,6 +188,13 @@ void bind_objects(py::module_& module) {
       .def(py::init([](const std::string& label, const std::vector<std::string>& states,
                        const std::vector<std::string>& ingredients, const std::optional<std::string>& container,
                        bool in_motion) {
+             const auto check = [](const char* what, const std::string& text) {
+               if (const auto fault = field_fault(text)) throw py::value_error(std::string(what) + ": " + *fault);
+             };
+             check("label", label);
+             for (const auto& state : states) check("states", state);
+             for (const auto& ingredient : ingredients) check("ingredients", ingredient);
+             if (container) check("container", *container);
              ObjectNode node = from_assignment_object({label, states, ingredients, container});
              if (in_motion) node.motion_flag = 1;
              return PyObjectNode{std::move(node)};
@@ -193,7 +225,8 @@ void bind_objects(py::module_& module) {
       .def_property_readonly("in_motion", [](const PyObjectNode& o) { return o.node.in_motion(); })
       .def_property_readonly(
           "goal", [](const PyObjectNode& o) { return o.node.is_goal(); }, "Marked as a goal ('!' in FOON text).")
-      .def("__eq__", [](const PyObjectNode& a, const PyObjectNode& b) { return a.node == b.node; })
+      .def(
+          "__eq__", [](const PyObjectNode& a, const PyObjectNode& b) { return a.node == b.node; }, py::is_operator())
       .def("__repr__", [](const PyObjectNode& o) { return object_repr(o.node); });
 
   py::class_<Provenance>(module, "Source", "Where a unit was read: a file, the line of its first object, a video.")
@@ -216,7 +249,8 @@ void bind_objects(py::module_& module) {
           "The end time as written ('0:41'), or 'Assumed'.")
       .def_property_readonly("actor", [](const PyUnit& u) { return u.unit.motion.actor; })
       .def_property_readonly("success_rate", [](const PyUnit& u) { return u.unit.motion.success_rate; })
-      .def("__eq__", [](const PyUnit& a, const PyUnit& b) { return a.unit.same_content(b.unit); })
+      .def(
+          "__eq__", [](const PyUnit& a, const PyUnit& b) { return a.unit.same_content(b.unit); }, py::is_operator())
       .def("__repr__", [](const PyUnit& u) {
         return "<foon.Unit " + u.unit.motion.label + ": " + std::to_string(u.unit.inputs.size()) + " inputs -> " +
                std::to_string(u.unit.outputs.size()) + " outputs>";
@@ -241,9 +275,10 @@ void bind_objects(py::module_& module) {
              if (i < 0 || i >= count) throw py::index_error("unit index out of range");
              return unit_of(*f.foon, static_cast<std::size_t>(i));
            })
-      .def("write", &write, py::arg("path"), py::arg("format") = py::none(),
+      .def("write", &write, py::arg("path"), py::arg("format") = py::none(), py::arg("pack_index") = "assignment",
            "Writes the FOON, in the format named (lab, idless, assignment, json, json-lab, dot, pack) or, "
-           "without one, the one its extension asks for. Replaces the file whole, or not at all.")
+           "without one, the one its extension asks for. Replaces the file whole, or not at all. A pack holds "
+           "its index in the pack_index model, as foon-merge --pack-index (retrieval reads the assignment's).")
       .def_property_readonly(
           "model", [](const PyFoon& f) { return object_model_name(f.foon->model()); },
           "The object model under which its objects are one.")

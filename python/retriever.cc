@@ -12,6 +12,7 @@
 #include "python/bindings.h"
 #include "python/objects.h"
 #include "retriever/answer.h"
+#include "retriever/options.h"
 #include "retriever/report.h"
 #include "retriever/tree_page.h"
 
@@ -48,9 +49,17 @@ struct PyRetriever {
   std::shared_ptr<const RetrieverState> state;
 };
 
+/// An object as a kitchen file's reader spells it (kitchen_spelling: "Water " is "water").
+AssignmentObject kitchen_spelled(AssignmentObject object) {
+  object.label = kitchen_spelling(object.label);
+  for (auto& state : object.states) state = kitchen_spelling(state);
+  return object;
+}
+
 /// A kitchen as a path or as a list of foon.Object.
 std::vector<AssignmentObject> kitchen_of(const py::handle& kitchen, std::vector<Diagnostic>& diagnostics) {
-  if (py::isinstance<py::str>(kitchen) || !py::isinstance<py::iterable>(kitchen)) {
+  if (py::isinstance<py::str>(kitchen) || py::isinstance<py::bytes>(kitchen) ||
+      !py::isinstance<py::iterable>(kitchen)) {
     const std::string path = path_of(kitchen);
     const py::gil_scoped_release released;
     return read_object_list(path, diagnostics);
@@ -58,7 +67,7 @@ std::vector<AssignmentObject> kitchen_of(const py::handle& kitchen, std::vector<
   std::vector<AssignmentObject> objects;
   for (const auto& item : kitchen) {
     if (!py::isinstance<PyObjectNode>(item)) throw py::type_error("kitchen: a path or a list of foon.Object");
-    objects.push_back(to_assignment_object(item.cast<const PyObjectNode&>().node));
+    objects.push_back(kitchen_spelled(to_assignment_object(item.cast<const PyObjectNode&>().node)));
   }
   return objects;
 }
@@ -73,7 +82,7 @@ std::map<std::string, double> rates_of(const py::handle& motions, std::vector<Di
       if (!(value >= 0 && value <= 1)) {
         throw py::value_error("motions: the rate of '" + motion.cast<std::string>() + "' is not between 0 and 1");
       }
-      rates[motion.cast<std::string>()] = value;
+      rates[kitchen_spelling(motion.cast<std::string>())] = value;
     }
     return rates;
   }
@@ -85,13 +94,14 @@ std::map<std::string, double> rates_of(const py::handle& motions, std::vector<Di
 /// Utensils as a path (utensils.txt) or an iterable of labels.
 std::set<std::string> utensils_of(const py::handle& utensils, std::vector<Diagnostic>& diagnostics) {
   if (utensils.is_none()) return {};
-  if (py::isinstance<py::str>(utensils) || !py::isinstance<py::iterable>(utensils)) {
+  if (py::isinstance<py::str>(utensils) || py::isinstance<py::bytes>(utensils) ||
+      !py::isinstance<py::iterable>(utensils)) {
     const std::string path = path_of(utensils);
     const py::gil_scoped_release released;
     return read_utensils(path, diagnostics);
   }
   std::set<std::string> labels;
-  for (const auto& label : utensils) labels.insert(label.cast<std::string>());
+  for (const auto& label : utensils) labels.insert(kitchen_spelling(label.cast<std::string>()));
   return labels;
 }
 
@@ -128,34 +138,43 @@ search::Method method_named(const std::string& name) {
 }
 
 PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const std::string& method_name,
-                         bool substitute, std::size_t assist, const std::optional<double>& time_limit,
-                         const std::string& cost) {
+                         bool substitute, const std::optional<std::size_t>& assist,
+                         const std::optional<double>& time_limit, const std::optional<std::string>& cost) {
   const auto& state = retriever.state;
+  // The goal as --goal takes a label, or as a goals file gives an object, spelled alike.
   retrieve::GoalRequest request;
   request.place = "goal";
   if (py::isinstance<py::str>(goal)) {
-    request.object.label = goal.cast<std::string>();
+    request.object.label = kitchen_spelling(goal.cast<std::string>());
     request.label_only = true;
   } else if (py::isinstance<PyObjectNode>(goal)) {
-    request.object = to_assignment_object(goal.cast<const PyObjectNode&>().node);
+    request.object = kitchen_spelled(to_assignment_object(goal.cast<const PyObjectNode&>().node));
   } else {
     throw py::type_error("goal: a label (str) or a foon.Object");
   }
-  retrieve::AnswerRequest answer_request{
-      method_named(method_name), {}, std::nullopt, substitute, {state->kitchen, state->utensils, state->motion_rates}};
-  if (cost != "steps" && cost != "success") throw py::value_error("cost: 'steps' or 'success', not '" + cost + "'");
-  answer_request.options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
+  // The checks of foon-retrieve's options (retriever/options.cc), in this call's words.
+  search::Options options;
+  if (cost && *cost != "steps" && *cost != "success") {
+    throw py::value_error("cost: 'steps' or 'success', not '" + *cost + "'");
+  }
+  options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
   if (time_limit) {
-    if (!(*time_limit >= 0) || std::isinf(*time_limit)) throw py::value_error("time_limit: a number of seconds, >= 0");
-    answer_request.options.time_limit = *time_limit;
-  }
-  if (assist > 0) {  // as --assist: optimal only, and the chance of success is the cost
-    if (answer_request.method != search::Method::optimal) {
-      throw py::value_error("assist goes with method='optimal' only");
+    if (!(*time_limit >= 0 && *time_limit <= retrieve::most_seconds)) {
+      throw py::value_error("time_limit: a number of seconds from 0 to 1000000");
     }
-    answer_request.assist = assist;
-    answer_request.options.cost = search::Cost::success;
+    options.time_limit = *time_limit;
   }
+  const search::Method method = method_named(method_name);
+  if (assist) {  // as --assist: optimal only, and the chance of success is the cost
+    if (*assist > retrieve::most_assists) throw py::value_error("assist: at most 1000000");
+    if (method != search::Method::optimal) throw py::value_error("assist goes with method='optimal' only");
+    if (cost && *cost != "success") {
+      throw py::value_error("assist goes with cost='success' (the chance that the robot's steps succeed)");
+    }
+    options.cost = search::Cost::success;
+  }
+  const retrieve::SearchInputs inputs{state->kitchen, state->utensils, state->motion_rates};
+  const retrieve::AnswerRequest answer_request{method, options, assist, substitute, inputs};
 
   PyTaskTree tree;
   tree.state = state;
@@ -166,9 +185,7 @@ PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, c
     if (tree.goal->object) tree.answer = retrieve::answer_goal(*state->problem, *tree.goal, answer_request);
   }
   if (!tree.goal->object) throw py::value_error(tree.goal->problem);
-  if (!tree.goal->note.empty()) {
-    if (PyErr_WarnEx(PyExc_UserWarning, tree.goal->note.c_str(), 1) != 0) throw py::error_already_set();
-  }
+  if (!tree.goal->note.empty()) warn(tree.goal->note);
   return tree;
 }
 
@@ -210,13 +227,18 @@ void bind_retriever(py::module_& module) {
       .def(
           "to_text",
           [](const PyTaskTree& t) { return retrieve::course_text(t.problem(), t.answer, retrieve::Order::reference); },
-          "The course's task-tree text, as foon-retrieve writes it.")
+          py::call_guard<py::gil_scoped_release>(), "The course's task-tree text, as foon-retrieve writes it.")
       .def(
           "to_plan", [](const PyTaskTree& t) { return retrieve::plan_text(t.problem(), t.answer); },
-          "The steps for people, as foon-retrieve --format plan writes them.")
+          py::call_guard<py::gil_scoped_release>(), "The steps for people, as foon-retrieve --format plan writes them.")
       .def(
-          "_repr_html_", [](const PyTaskTree& t) { return retrieve::tree_page(t.problem(), t.answer, ""); },
-          "The tree page (foon-retrieve --format html), for notebooks.")
+          "_repr_html_",
+          [](const PyTaskTree& t) -> std::optional<std::string> {
+            if (t.answer.assist_mode) return std::nullopt;  // as --assist: no page (a notebook shows repr)
+            const py::gil_scoped_release released;          // Graphviz draws the tree
+            return retrieve::tree_page(t.problem(), t.answer, "");
+          },
+          "The tree page (foon-retrieve --format html), for notebooks; None with assist, as the tool writes none.")
       .def("__repr__", [](const PyTaskTree& t) {
         return "<foon.TaskTree " + t.goal->name + " by " + search::method_info(t.answer.method).name + ": " +
                t.answer.verdict(t.problem()) + ">";
@@ -231,7 +253,7 @@ void bind_retriever(py::module_& module) {
            "kitchen: a path (JSON or YAML) or a list of foon.Object; motions: a path (motion.txt) or a dict of "
            "success rates; utensils: a path (utensils.txt) or labels.")
       .def("retrieve", &retrieve_goal, py::arg("goal"), py::arg("method") = "optimal", py::arg("substitute") = false,
-           py::arg("assist") = 0, py::arg("time_limit") = py::none(), py::arg("cost") = "steps",
+           py::arg("assist") = py::none(), py::arg("time_limit") = py::none(), py::arg("cost") = py::none(),
            "A task tree for the goal (a label, or a foon.Object with its states) by the method (any name or "
            "alias foon-retrieve --method takes). Raises ValueError for a goal the FOON does not hold, or one "
            "that matches several objects.");

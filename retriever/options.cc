@@ -5,6 +5,7 @@
 
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
+#include "foon/formats/kitchen.h"
 #include "foon/util/text_util.h"
 
 namespace foon::retrieve {
@@ -41,12 +42,6 @@ std::string method_list() {
   return text;
 }
 
-// The largest values the numbers take: far past any use, and small enough that a depth,
-// a count of steps or a clock never overflows.
-constexpr std::size_t most_depth = 1000000;
-constexpr std::size_t most_assists = 1000000;
-constexpr double most_seconds = 1e6;
-
 foon::cli::Choice method_choice() {
   foon::cli::Choice choice{"method", {}, "--method list names them all"};
   for (const auto& info : foon::search::methods()) {
@@ -70,7 +65,7 @@ void add_input_options(foon::cli::CommandLine& command_line, Arguments& argument
       "more than once",
       [&](const std::string& label) {
         foon::retrieve::GoalRequest goal;
-        goal.object.label = foon::to_lower(foon::rtrim(label));
+        goal.object.label = foon::kitchen_spelling(label);
         goal.label_only = true;
         goal.place = "--goal";
         arguments.goals.push_back(goal);
@@ -85,9 +80,7 @@ void add_input_options(foon::cli::CommandLine& command_line, Arguments& argument
   };
   command_line.option(
       "--state", "S", "a state of the --goal before it",
-      [=](const std::string& state) {
-        current_goal("--state").object.states.push_back(foon::to_lower(foon::rtrim(state)));
-      },
+      [=](const std::string& state) { current_goal("--state").object.states.push_back(foon::kitchen_spelling(state)); },
       foon::cli::Completes::nothing);
   command_line.option(
       "--ingredient", "I", "an ingredient of the --goal before it",

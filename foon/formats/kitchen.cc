@@ -13,6 +13,10 @@
 
 namespace foon {
 
+std::string kitchen_spelling(std::string_view text) {
+  return to_lower(rtrim(text));
+}
+
 namespace {
 
 bool read_whole(const std::string& path, std::string& content, std::vector<Diagnostic>& diagnostics) {
@@ -134,7 +138,7 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
     };
     AssignmentObject object;
     if (!fits(item["label"].get<std::string>(), pointer + "/label")) continue;
-    object.label = to_lower(rtrim(item["label"].get<std::string>()));
+    object.label = kitchen_spelling(item["label"].get<std::string>());
     auto strings = [&](const char* key, std::vector<std::string>& into, bool lower) {
       if (!item.contains(key)) return;
       const auto& values = item[key];
@@ -147,7 +151,7 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
       for (std::size_t k = 0; k < values.size(); ++k) {
         const std::string value = values[k].get<std::string>();
         if (fits(value, pointer + "/" + key + "/" + std::to_string(k)))
-          into.push_back(lower ? to_lower(rtrim(value)) : value);
+          into.push_back(lower ? kitchen_spelling(value) : value);
       }
     };
     strings("states", object.states, true);
@@ -199,7 +203,7 @@ std::map<std::string, double> read_motion_rates(const std::string& path, std::ve
                              "the success rate must be a number from 0 to 1, not '" + fields[1] + "'"});
       continue;
     }
-    rates[to_lower(rtrim(fields[0]))] = rate;
+    rates[kitchen_spelling(fields[0])] = rate;
   }
   return rates;
 }
@@ -216,7 +220,7 @@ std::set<std::string> read_utensils(const std::string& path, std::vector<Diagnos
     if (auto fault = text_line_error(path, number, line)) {
       diagnostics.push_back(std::move(*fault));
     } else if (!trim(line).empty()) {
-      utensils.insert(to_lower(rtrim(line)));
+      utensils.insert(kitchen_spelling(line));
     }
   }
   return utensils;

@@ -13,6 +13,11 @@
 
 namespace foon {
 
+/// How kitchens, goals, success rates and utensils spell a label or a state (the
+/// assignment's): lower-cased, trailing blanks dropped. Ingredients and containers are kept
+/// as written. Every reader here applies it, and so do --goal and the Python module.
+std::string kitchen_spelling(std::string_view text);
+
 /// A JSON list of {"label", "states", "ingredients", "container"} (kitchen.json,
 /// goal_nodes.json), or the same in YAML (a file ending .yaml or .yml). "states" and
 /// "ingredients" may be left out; "container" may be null.

@@ -69,13 +69,15 @@ def test_a_foon_reads_as_its_units_with_their_objects():
         f[2]
 
 
-@pytest.mark.parametrize("extension", [".json", ".foonpack", ".txt"])
-def test_every_format_written_reads_back_as_the_same_units(tmp_path, extension):
+@pytest.mark.parametrize("format", ["idless", "lab", "json", "pack"])
+def test_every_lossless_format_written_reads_back_as_the_same_units(tmp_path, format):
     f = foon.read(TEA / "foon.txt")
-    path = tmp_path / ("tea" + extension)
-    f.write(path)
+    path = tmp_path / "tea.out"
+    f.write(path, format=format)
     again = foon.read(path)
-    assert list(again.units()) == list(f.units())
+    # (Objects compared by repr: the lab text gives every node an id, which == compares.)
+    assert [(u.motion, repr(u.inputs), repr(u.outputs), u.start, u.end) for u in again.units()] == \
+        [(u.motion, repr(u.inputs), repr(u.outputs), u.start, u.end) for u in f.units()]
 
 
 def test_a_format_named_wins_over_the_extension(tmp_path):
@@ -86,12 +88,12 @@ def test_a_format_named_wins_over_the_extension(tmp_path):
         f.write(tmp_path / "tea.x", format="pdf")
 
 
-def test_writing_the_same_foon_gives_the_tools_bytes(tmp_path):
-    foon.read(TEA / "foon.txt").write(tmp_path / "python.json")
-    subprocess.run([tool("foon-merge"), "-q", str(TEA / "foon.txt"), "-o", str(tmp_path / "tool.json")], check=True)
-    merged = foon.merge([TEA / "foon.txt"])
-    merged.write(tmp_path / "merged.json")
-    assert (tmp_path / "merged.json").read_bytes() == (tmp_path / "tool.json").read_bytes()
+@pytest.mark.parametrize("extension", [".txt", ".json", ".foonpack", ".dot"])
+def test_a_merge_written_is_foon_merges_bytes(tmp_path, extension):
+    subprocess.run([tool("foon-merge"), "-q", str(TEA / "foon.txt"), "-o", str(tmp_path / ("tool" + extension))],
+                   check=True)
+    foon.merge([TEA / "foon.txt"]).write(tmp_path / ("python" + extension))
+    assert (tmp_path / ("python" + extension)).read_bytes() == (tmp_path / ("tool" + extension)).read_bytes()
 
 
 def test_a_malformed_foon_raises_input_error_naming_the_file_and_line(tmp_path):
@@ -123,6 +125,19 @@ def test_bad_arguments_raise_type_and_value_errors_in_the_options_words():
         r.retrieve("tea", method="bfs", assist=1)
     with pytest.raises(TypeError, match="goal: a label"):
         r.retrieve(3)
+    with pytest.raises(ValueError, match="time_limit: a number of seconds from 0 to 1000000"):
+        r.retrieve("tea", time_limit=1e10)
+    with pytest.raises(ValueError, match="assist goes with cost='success'"):
+        r.retrieve("tea", assist=1, cost="steps")
+    with pytest.raises(ValueError, match="embedded null byte"):
+        foon.read(str(TEA / "foon.txt") + "\0../x")
+    with pytest.raises(TypeError, match="not one path"):
+        foon.merge(str(TEA / "foon.txt"))
+    with pytest.raises(TypeError):
+        foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json", motions={"boil": "fast"})
+    with pytest.raises(ValueError, match=r"label: holds a line break \(FOON text cannot hold it\)"):
+        foon.Object("two\nlines")
+    assert foon.Object("tea") != None  # noqa: E711 (== with another type is False, not an error)
 
 
 def test_kitchens_and_goals_read_as_objects_and_objects_build_by_hand():
@@ -131,6 +146,9 @@ def test_kitchens_and_goals_read_as_objects_and_objects_build_by_hand():
     assert kitchen[0] == foon.Object("water", states=["cold"], container="kettle")
     assert kitchen[2].ingredients == ["tea bag"]
     assert repr(foon.Object("tea", ["brewed"])) == "foon.Object('tea', states=['brewed'])"
+    for item in kitchen:
+        assert eval(repr(item)) == item
+    assert repr(kitchen[0]) == "foon.Object('water', states=['cold'], container='kettle')"
 
 
 # ---- Retrieval ----
@@ -147,6 +165,16 @@ def test_a_goal_by_label_or_by_object_gives_the_tools_tree(tmp_path):
     subprocess.run([tool("foon-retrieve"), "--foon", str(TEA / "foon.txt"), "--kitchen", str(TEA / "kitchen.json"),
                     "--goal", "tea", "--method", "optimal", "-f", "json", "-q", "-o", str(tmp_path)], check=True)
     assert without_seconds(by_label.to_json()) == without_seconds((tmp_path / "output_OPTIMAL_tea.json").read_text())
+
+
+def test_labels_given_in_python_are_spelled_as_the_kitchen_files_are(tmp_path):
+    r = foon.Retriever(foon.read(TEA / "foon.txt"),
+                       [foon.Object("Water ", ["COLD"], container="kettle"), foon.Object("stove", ["on"]),
+                        foon.Object("cup", ingredients=["tea bag"])], motions={"Boil ": 0.5, "POUR": 0.25})
+    tree = r.retrieve("Tea", method="optimal", assist=0)
+    assert tree.executable
+    assert tree.verdict.endswith("the robot's steps all succeed with probability 0.125")
+    assert tree._repr_html_() is None  # as foon-retrieve --assist, which writes no page
 
 
 def test_a_goal_the_foon_lacks_raises_value_error_with_the_tools_words():
@@ -262,12 +290,24 @@ def test_merge_of_paths_and_of_foons_is_foon_merges(tmp_path):
 def test_a_bad_annotation_raises_input_error_with_every_diagnostic(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("video: {id: x}\nunits:\n  - motion: slice\n    inputs: [{object: onion}]\n    outputs: []\n"
-                   "  - motion: 3\n    inputs: [{object: onion}]\n    outputs: [{object: onion}]\n")
+                   "  - motion: dice\n    inputs: [{object: onion, colour: red}]\n    outputs: [{object: onion}]\n")
     with pytest.raises(foon.InputError) as raised:
         foon.annotate(bad)
-    errors = [d for d in raised.value.diagnostics if d.severity == "error"]
-    assert len(errors) >= 1
-    assert str(raised.value).startswith(f"{bad}:")
+    shown = subprocess.run([tool("foon-annotate"), "--check", str(bad)], capture_output=True, text=True)
+    assert shown.returncode == 3
+    assert [f"foon-annotate: {d.severity}: {d}" for d in raised.value.diagnostics] == shown.stderr.splitlines()
+    assert len([d for d in raised.value.diagnostics if d.severity == "error"]) == 2
+    assert str(raised.value) == str(raised.value.diagnostics[0])
+
+
+def test_a_write_leaves_pythons_own_signal_handlers():
+    import signal
+    before = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)}
+    path = Path(os.environ.get("TMPDIR", "/tmp")) / f"foon-signals-{os.getpid()}.json"
+    foon.read(TEA / "foon.txt").write(path)
+    path.unlink()
+    assert {s: signal.getsignal(s) for s in before} == before
+    assert before[signal.SIGINT] is signal.default_int_handler
 
 
 def test_warnings_go_through_pythons_warnings_module(tmp_path):
