@@ -66,7 +66,6 @@ std::vector<std::size_t> find_loop(const Problem& problem, const std::vector<std
 
 TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units) {
   TreeCheck check;
-  const Foon& foon = problem.foon();
   std::unordered_set<std::size_t> made;
   for (const auto unit : units) {
     for (const auto output : problem.outputs(unit)) made.insert(output);
