@@ -52,8 +52,25 @@ file(RELATIVE_PATH FOON_PC_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 configure_file(cmake/foon.pc.in ${PROJECT_BINARY_DIR}/foon.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/foon.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
 
+# The Python module goes where Debian's Python looks: /usr/lib/python3/dist-packages for
+# the package (and a /usr prefix), PREFIX/lib/python3.X/dist-packages for any other prefix
+# (/usr/local's is on Debian's path; another needs PYTHONPATH). The folder depends on the
+# prefix the install is made for, which only the install itself knows (cmake --install
+# --prefix, CPack's /usr), so the rule is code run then.
 if(FOON_PYTHON)
-  install(TARGETS foon_python LIBRARY DESTINATION lib/python3/dist-packages COMPONENT python)
+  set(python_version ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR})
+  install(CODE "
+    if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\")
+      set(foon_python_dir lib/python3/dist-packages)
+    else()
+      set(foon_python_dir lib/python${python_version}/dist-packages)
+    endif()
+    file(INSTALL \"$<TARGET_FILE:foon_python>\" DESTINATION \"\${CMAKE_INSTALL_PREFIX}/\${foon_python_dir}\")
+    if(CMAKE_INSTALL_DO_STRIP)
+      execute_process(COMMAND \"${CMAKE_STRIP}\" --strip-unneeded
+        \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/\${foon_python_dir}/$<TARGET_FILE_NAME:foon_python>\")
+    endif()
+  " COMPONENT python)
 endif()
 
 set(CPACK_GENERATOR DEB)

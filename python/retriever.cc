@@ -226,8 +226,17 @@ void bind_retriever(py::module_& module) {
           py::call_guard<py::gil_scoped_release>(), "The document foon-retrieve --format json writes.")
       .def(
           "to_text",
-          [](const PyTaskTree& t) { return retrieve::course_text(t.problem(), t.answer, retrieve::Order::reference); },
-          py::call_guard<py::gil_scoped_release>(), "The course's task-tree text, as foon-retrieve writes it.")
+          [](const PyTaskTree& t, const std::string& order) {
+            if (order != "reference" && order != "execution") {
+              throw py::value_error("order: 'reference' or 'execution', not '" + order + "'");
+            }
+            const py::gil_scoped_release released;
+            return retrieve::course_text(
+                t.problem(), t.answer, order == "execution" ? retrieve::Order::execution : retrieve::Order::reference);
+          },
+          py::arg("order") = "reference",
+          "The course's task-tree text, as foon-retrieve writes it (--order: the method's reference order, or an "
+          "order it can be done in).")
       .def(
           "to_plan", [](const PyTaskTree& t) { return retrieve::plan_text(t.problem(), t.answer); },
           py::call_guard<py::gil_scoped_release>(), "The steps for people, as foon-retrieve --format plan writes them.")

@@ -58,6 +58,20 @@ check_prefix() {  # PREFIX: the tools, the man page and the example, installed t
     $(PKG_CONFIG_PATH=$pc_dir pkg-config --cflags --libs foon) || fail "$name: build with pkg-config"
   (cd "$source/examples" && "$work/by-pkg-config" tea/foon.txt tea/kitchen.json tea/goals.json) |
     diff -u "$source/examples/tea/expected.txt" - || fail "$name: the pkg-config build's tree differs"
+
+  # The Python example, with the module installed there (the package's folder for /usr,
+  # python3.X's for another prefix) and nothing else on the path.
+  if [ -n "${FOON_PYTHON_MODULE:-}" ]; then
+    local modules
+    modules=$(dirname "$(ls "$prefix"/lib/python3*/dist-packages/foon.*.so)") || fail "$name: no Python module"
+    [ "$prefix" != "$root/usr" ] || [ "$modules" = "$root/usr/lib/python3/dist-packages" ] ||
+      fail "$name: the package's module is in $modules"
+    PYTHONPATH=$modules /usr/bin/python3 -c 'import foon; print(foon.__file__)' | grep -q "^$modules/" ||
+      fail "$name: foon is not imported from $modules"
+    (cd "$source/examples" && PYTHONPATH=$modules /usr/bin/python3 retrieve_tree.py tea/foon.txt tea/kitchen.json \
+      tea/goals.json) |
+      diff -u "$source/examples/tea/expected.txt" - || fail "$name: the Python example's tree differs"
+  fi
 }
 check_prefix "$root/usr" deb
 
