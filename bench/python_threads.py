@@ -1,12 +1,14 @@
 #!/usr/bin/python3
-"""Wall time of retrievals on one shared foon.Retriever, by one thread and by four.
+"""Wall time of retrievals on one shared foon.Retriever, by one thread and by several.
 
   PYTHONPATH=build/python bench/python_threads.py [COURSE_DIR]
 
 The course's FOON, kitchen, rates and utensils; its five goals by every method, 100 times
-over (3,000 retrievals). The GIL is released in every search, so four threads on two cores
-should take about half of one thread's time. Prints both times and the ratio; the trees
-of the threads are checked against one thread's.
+over (3,000 retrievals), by 1, 2 and 4 threads, each thread calling retrieve() once a goal,
+or retrieve_many() once a batch of goals (the GIL released once a batch). The GIL is
+released in every search, so on two cores two threads should take about half of one
+thread's time. Prints each time and the speedup over one thread; the trees of the threads
+are checked against one thread's.
 """
 
 import json
@@ -23,7 +25,8 @@ with warnings.catch_warnings():
     warnings.simplefilter("ignore", foon.FoonWarning)
     f = foon.read(course / "FOON.txt", model="assignment")
 r = foon.Retriever(f, course / "kitchen.json", motions=course / "motion.txt", utensils=course / "utensils.txt")
-work = [(goal, method) for goal in foon.read_objects(course / "goal_nodes.json") for method in foon.methods()] * 100
+goals = foon.read_objects(course / "goal_nodes.json") * 100
+methods = foon.methods()
 
 
 def tree_of(document):
@@ -32,13 +35,15 @@ def tree_of(document):
     return tree
 
 
-def timed(threads):
-    results = [None] * len(work)
+def timed(threads, batches):
+    """Seconds for every goal by every method, the goals dealt out to the threads."""
+    results = {}
 
     def run(part):
-        for i in range(part, len(work), threads):
-            goal, method = work[i]
-            results[i] = r.retrieve(goal, method=method)
+        mine = goals[part::threads]
+        for method in methods:
+            trees = r.retrieve_many(mine, method=method) if batches else [r.retrieve(g, method=method) for g in mine]
+            results[part, method] = trees
 
     start = time.perf_counter()
     pool = [threading.Thread(target=run, args=(part,)) for part in range(threads)]
@@ -46,11 +51,20 @@ def timed(threads):
         t.start()
     for t in pool:
         t.join()
-    return time.perf_counter() - start, [tree_of(tree.to_json()) for tree in results]
+    seconds = time.perf_counter() - start
+    by_goal = {}
+    for (part, method), trees in results.items():
+        for i, tree in enumerate(trees):
+            by_goal[part + i * threads, method] = tree_of(tree.to_json())
+    return seconds, by_goal
 
 
-one, alone = timed(1)
-four, together = timed(4)
-assert together == alone, "four threads gave other trees than one"
-print(f"{len(work)} retrievals on one Retriever: 1 thread {one:.3f} s, 4 threads {four:.3f} s "
-      f"({one / four:.2f}x)")
+print(f"{len(goals) * len(methods)} retrievals on one Retriever, on this machine's cores")
+for batches in (False, True):
+    one, alone = timed(1, batches)
+    line = [f"{'retrieve_many' if batches else 'retrieve':13}  1 thread {one:.3f} s"]
+    for threads in (2, 4):
+        seconds, trees = timed(threads, batches)
+        assert trees == alone, f"{threads} threads gave other trees than one"
+        line.append(f"{threads} threads {seconds:.3f} s ({one / seconds:.2f}x)")
+    print(", ".join(line))

@@ -137,11 +137,8 @@ search::Method method_named(const std::string& name) {
   throw py::value_error("method: '" + name + "' is not one of " + names);
 }
 
-PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const std::string& method_name,
-                         bool substitute, const std::optional<std::size_t>& assist,
-                         const std::optional<double>& time_limit, const std::optional<std::string>& cost) {
-  const auto& state = retriever.state;
-  // The goal as --goal takes a label, or as a goals file gives an object, spelled alike.
+/// A goal as --goal takes a label, or as a goals file gives an object, spelled alike.
+retrieve::GoalRequest goal_request(const py::handle& goal) {
   retrieve::GoalRequest request;
   request.place = "goal";
   if (py::isinstance<py::str>(goal)) {
@@ -152,41 +149,98 @@ PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, c
   } else {
     throw py::type_error("goal: a label (str) or a foon.Object");
   }
-  // The checks of foon-retrieve's options (retriever/options.cc), in this call's words.
+  return request;
+}
+
+/// How to search: retrieve()'s keyword arguments, checked as foon-retrieve checks its
+/// options (retriever/options.cc), in this call's words.
+struct SearchRequest {
+  search::Method method = search::Method::optimal;
   search::Options options;
+  std::optional<std::size_t> assist;
+  bool substitute = false;
+};
+
+SearchRequest search_request(const std::string& method_name, bool substitute, const std::optional<std::size_t>& assist,
+                             const std::optional<double>& time_limit, const std::optional<std::string>& cost) {
+  SearchRequest request;
+  request.method = method_named(method_name);
+  request.substitute = substitute;
   if (cost && *cost != "steps" && *cost != "success") {
     throw py::value_error("cost: 'steps' or 'success', not '" + *cost + "'");
   }
-  options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
+  request.options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
   if (time_limit) {
     if (!(*time_limit >= 0 && *time_limit <= retrieve::most_seconds)) {
       throw py::value_error("time_limit: a number of seconds from 0 to 1000000");
     }
-    options.time_limit = *time_limit;
+    request.options.time_limit = *time_limit;
   }
-  const search::Method method = method_named(method_name);
   if (assist) {  // as --assist: optimal only, and the chance of success is the cost
     if (*assist > retrieve::most_assists) throw py::value_error("assist: at most 1000000");
-    if (method != search::Method::optimal) throw py::value_error("assist goes with method='optimal' only");
+    if (request.method != search::Method::optimal) throw py::value_error("assist goes with method='optimal' only");
     if (cost && *cost != "success") {
       throw py::value_error("assist goes with cost='success' (the chance that the robot's steps succeed)");
     }
-    options.cost = search::Cost::success;
+    request.assist = assist;
+    request.options.cost = search::Cost::success;
   }
-  const retrieve::SearchInputs inputs{state->kitchen, state->utensils, state->motion_rates};
-  const retrieve::AnswerRequest answer_request{method, options, assist, substitute, inputs};
+  return request;
+}
 
+/// The goal resolved and answered: what runs without the GIL.
+PyTaskTree answer(const std::shared_ptr<const RetrieverState>& state, const retrieve::GoalRequest& goal,
+                  const SearchRequest& how) {
   PyTaskTree tree;
   tree.state = state;
-  {
-    const py::gil_scoped_release released;
-    auto resolved = retrieve::resolve_goals(*state->foon, {request});
-    tree.goal = std::make_unique<retrieve::ResolvedGoal>(std::move(resolved.front()));
-    if (tree.goal->object) tree.answer = retrieve::answer_goal(*state->problem, *tree.goal, answer_request);
+  auto resolved = retrieve::resolve_goals(*state->foon, {goal});
+  tree.goal = std::make_unique<retrieve::ResolvedGoal>(std::move(resolved.front()));
+  if (tree.goal->object) {
+    const retrieve::SearchInputs inputs{state->kitchen, state->utensils, state->motion_rates};
+    tree.answer = retrieve::answer_goal(*state->problem, *tree.goal,
+                                        {how.method, how.options, how.assist, how.substitute, inputs});
   }
+  return tree;
+}
+
+/// The tree handed to Python: a goal that has no object node raises, a note warns.
+PyTaskTree handed_over(PyTaskTree tree) {
   if (!tree.goal->object) throw py::value_error(tree.goal->problem);
   if (!tree.goal->note.empty()) warn(tree.goal->note);
   return tree;
+}
+
+PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const std::string& method_name,
+                         bool substitute, const std::optional<std::size_t>& assist,
+                         const std::optional<double>& time_limit, const std::optional<std::string>& cost) {
+  const retrieve::GoalRequest request = goal_request(goal);
+  const SearchRequest how = search_request(method_name, substitute, assist, time_limit, cost);
+  PyTaskTree tree;
+  {
+    const py::gil_scoped_release released;
+    tree = answer(retriever.state, request, how);
+  }
+  return handed_over(std::move(tree));
+}
+
+/// Many goals by one method: the GIL released once for them all, so that threads each
+/// answering a batch share little but the FOON.
+std::vector<PyTaskTree> retrieve_goals(const PyRetriever& retriever, const py::iterable& goals,
+                                       const std::string& method_name, bool substitute,
+                                       const std::optional<std::size_t>& assist,
+                                       const std::optional<double>& time_limit,
+                                       const std::optional<std::string>& cost) {
+  if (py::isinstance<py::str>(goals)) throw py::type_error("goals: a list of labels or foon.Object, not one label");
+  std::vector<retrieve::GoalRequest> requests;
+  for (const auto& goal : goals) requests.push_back(goal_request(goal));
+  const SearchRequest how = search_request(method_name, substitute, assist, time_limit, cost);
+  std::vector<PyTaskTree> trees(requests.size());
+  {
+    const py::gil_scoped_release released;
+    for (std::size_t i = 0; i < requests.size(); ++i) trees[i] = answer(retriever.state, requests[i], how);
+  }
+  for (auto& tree : trees) tree = handed_over(std::move(tree));
+  return trees;
 }
 
 }  // namespace
@@ -265,7 +319,12 @@ void bind_retriever(py::module_& module) {
            py::arg("assist") = py::none(), py::arg("time_limit") = py::none(), py::arg("cost") = py::none(),
            "A task tree for the goal (a label, or a foon.Object with its states) by the method (any name or "
            "alias foon-retrieve --method takes). Raises ValueError for a goal the FOON does not hold, or one "
-           "that matches several objects.");
+           "that matches several objects.")
+      .def("retrieve_many", &retrieve_goals, py::arg("goals"), py::arg("method") = "optimal",
+           py::arg("substitute") = false, py::arg("assist") = py::none(), py::arg("time_limit") = py::none(),
+           py::arg("cost") = py::none(),
+           "retrieve() for each goal, by one method, in one call (the GIL released once for them all); the time "
+           "limit is each goal's.");
 
   module.def(
       "methods",

@@ -262,6 +262,17 @@ def test_the_docs_first_example_runs_on_the_course(tmp_path):
     assert len(lines) == 1 + int(lines[0].split()[1])
 
 
+def test_retrieve_many_gives_retrieves_trees_and_errors():
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json")
+    goals = ["tea", foon.Object("tea", ["brewed"], container="cup")]
+    many = r.retrieve_many(goals, method="bfs")
+    assert [t.to_text() for t in many] == [r.retrieve(g, method="bfs").to_text() for g in goals]
+    with pytest.raises(ValueError, match="^the goal 'zzz' is not in the FOON"):
+        r.retrieve_many(["tea", "zzz"])
+    with pytest.raises(TypeError, match="not one label"):
+        r.retrieve_many("tea")
+
+
 # ---- Merging and annotating ----
 
 
