@@ -3,8 +3,8 @@
 
   PYTHONPATH=build/python bench/python_threads.py [COURSE_DIR]
 
-The course's FOON, kitchen, rates and utensils; its five goals by every method, 100 times
-over (3,000 retrievals), by 1, 2 and 4 threads, each thread calling retrieve() once a goal,
+The course's FOON, kitchen, rates and utensils; its five goals by every method, 300 times
+over (9,000 retrievals), by 1, 2 and 4 threads (the best of three runs each), each thread calling retrieve() once a goal,
 or retrieve_many() once a batch of goals (the GIL released once a batch). The GIL is
 released in every search, so on two cores two threads should take about half of one
 thread's time. Prints each time and the speedup over one thread; the trees of the threads
@@ -25,7 +25,7 @@ with warnings.catch_warnings():
     warnings.simplefilter("ignore", foon.FoonWarning)
     f = foon.read(course / "FOON.txt", model="assignment")
 r = foon.Retriever(f, course / "kitchen.json", motions=course / "motion.txt", utensils=course / "utensils.txt")
-goals = foon.read_objects(course / "goal_nodes.json") * 100
+goals = foon.read_objects(course / "goal_nodes.json") * 300
 methods = foon.methods()
 
 
@@ -36,6 +36,12 @@ def tree_of(document):
 
 
 def timed(threads, batches):
+    """The best of three runs' seconds, and the trees."""
+    runs = [timed_once(threads, batches) for _ in range(3)]
+    return min(seconds for seconds, _ in runs), runs[0][1]
+
+
+def timed_once(threads, batches):
     """Seconds for every goal by every method, the goals dealt out to the threads."""
     results = {}
 
@@ -60,6 +66,7 @@ def timed(threads, batches):
 
 
 print(f"{len(goals) * len(methods)} retrievals on one Retriever, on this machine's cores")
+timed_once(2, False)  # once before, untimed: the first run pays for warming caches and the allocator
 for batches in (False, True):
     one, alone = timed(1, batches)
     line = [f"{'retrieve_many' if batches else 'retrieve':13}  1 thread {one:.3f} s"]

@@ -274,6 +274,9 @@ void bind_retriever(py::module_& module) {
       .def_property_readonly(
           "verdict", [](const PyTaskTree& t) { return t.answer.verdict(t.problem()); },
           "One line for people, as foon-retrieve's note: 'executable, 7 steps, the fewest (proved)'.")
+      .def_property_readonly(
+          "seconds", [](const PyTaskTree& t) { return t.answer.seconds; },
+          "What the search and its checks took, in the library (the JSON's statistics.seconds).")
       .def_property_readonly("substitutions", [](const PyTaskTree& t) { return t.answer.substitutions(); })
       .def(
           "to_json", [](const PyTaskTree& t) { return retrieve::json_text(t.problem(), t.answer); },
