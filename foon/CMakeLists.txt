@@ -47,6 +47,7 @@ add_library(foon_formats STATIC
   formats/vocabulary.cc
   formats/yaml_tree.cc
   formats/yaml_writer.cc
+  formats/pack/pack_checks.cc
   formats/pack/pack_reader.cc
   formats/pack/pack_writer.cc
 )
