@@ -49,13 +49,6 @@ struct PyRetriever {
   std::shared_ptr<const RetrieverState> state;
 };
 
-/// An object as a kitchen file's reader spells it (kitchen_spelling: "Water " is "water").
-AssignmentObject kitchen_spelled(AssignmentObject object) {
-  object.label = kitchen_spelling(object.label);
-  for (auto& state : object.states) state = kitchen_spelling(state);
-  return object;
-}
-
 /// A kitchen as a path or as a list of foon.Object.
 std::vector<AssignmentObject> kitchen_of(const py::handle& kitchen, std::vector<Diagnostic>& diagnostics) {
   if (py::isinstance<py::str>(kitchen) || py::isinstance<py::bytes>(kitchen) ||

@@ -17,6 +17,12 @@ std::string kitchen_spelling(std::string_view text) {
   return to_lower(rtrim(text));
 }
 
+AssignmentObject kitchen_spelled(AssignmentObject object) {
+  object.label = kitchen_spelling(object.label);
+  for (auto& state : object.states) state = kitchen_spelling(state);
+  return object;
+}
+
 namespace {
 
 bool read_whole(const std::string& path, std::string& content, std::vector<Diagnostic>& diagnostics) {

@@ -17,6 +17,8 @@ namespace foon {
 /// assignment's): lower-cased, trailing blanks dropped. Ingredients and containers are kept
 /// as written. Every reader here applies it, and so do --goal and the Python module.
 std::string kitchen_spelling(std::string_view text);
+/// The object with its label and states so spelled.
+AssignmentObject kitchen_spelled(AssignmentObject object);
 
 /// A JSON list of {"label", "states", "ingredients", "container"} (kitchen.json,
 /// goal_nodes.json), or the same in YAML (a file ending .yaml or .yml). "states" and
