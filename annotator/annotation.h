@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "foon/core/foon.h"
+#include "foon/core/times.h"
 #include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
 
@@ -49,6 +50,7 @@ struct AnnotatedUnit {
 };
 
 struct Annotation {
+  std::string file;  ///< where it was read, as named to the reader: each unit's source
   std::string video_id;
   std::string title;
   std::vector<std::string> sources;
@@ -72,9 +74,5 @@ std::vector<Diagnostic> check_sequence(const Annotation& annotation, const std::
 
 /// The video's FOON subgraph: "# Source:" lines, then its units, times as "<start,end>".
 Foon to_subgraph(const Annotation& annotation);
-
-/// "m:ss", "mm:ss", "h:mm:ss", each with an optional ".fff", or a number of seconds; the
-/// seconds, or nullopt when the text is none of these.
-std::optional<double> parse_time(std::string_view text);
 
 }  // namespace foon::annotate

@@ -36,6 +36,7 @@ class Reader : YamlValues {
     }
     const YamlNode& document = std::get<YamlNode>(parsed);
     Annotation annotation;
+    annotation.file = file();
     if (!document.is_map()) {
       error(document, "an annotation is a map with the keys 'video' and 'units'");
       return {std::nullopt, std::move(diagnostics())};

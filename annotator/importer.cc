@@ -4,6 +4,7 @@
 #include <set>
 
 #include "annotator/annotation.h"
+#include "foon/core/times.h"
 #include "foon/formats/label_check.h"
 #include "foon/formats/yaml_writer.h"
 #include "foon/util/text_util.h"
@@ -11,47 +12,6 @@
 namespace foon::annotate {
 
 namespace {
-
-struct Times {
-  std::string start, end;  ///< empty: assumed
-  bool valid = true;
-};
-
-bool is_assumed(const std::string& text) {
-  return to_lower(trim(text)).rfind("assumed", 0) == 0;
-}
-
-/// The start and end of a motion's time fields, as written.
-Times times_of(const MotionNode& motion) {
-  Times times;
-  std::vector<std::string> parts;
-  if (motion.time_fields.size() == 2) {
-    parts = motion.time_fields;
-  } else if (motion.time_fields.size() == 1) {
-    std::string inside = motion.time_fields[0];
-    if (!inside.empty() && inside.front() == '<') inside.erase(0, 1);
-    if (!inside.empty() && inside.back() == '>') inside.pop_back();
-    parts = split(inside, inside.find(',') != std::string::npos ? ',' : '-');
-  }
-  if (parts.size() == 1 && is_assumed(parts[0])) return times;
-  if (parts.size() != 2) {
-    times.valid = parts.empty();
-    return times;
-  }
-  const std::pair<std::string*, std::string*> fields[] = {{&parts[0], &times.start}, {&parts[1], &times.end}};
-  std::optional<double> seconds[2];
-  for (std::size_t i = 0; i < 2; ++i) {
-    const auto& [part, into] = fields[i];
-    if (is_assumed(*part)) continue;
-    seconds[i] = parse_time(*part);
-    if (!seconds[i]) times.valid = false;
-    *into = *part;
-  }
-  // "4:21:50" beside "4:24" is minutes, seconds and hundredths, not hours: an annotation
-  // would read it as ending before it starts.
-  if (seconds[0] && seconds[1] && *seconds[1] < *seconds[0]) times.valid = false;
-  return times;
-}
 
 const std::set<std::string> relation_words = {"in",   "on",     "with", "under",     "attached to", "below",
                                               "over", "inside", "from", "on top of", "next to"};
@@ -170,14 +130,14 @@ std::string to_annotation_yaml(const Foon& subgraph, const std::string& video_id
     yaml.begin_map();
     yaml.text("motion");
     yaml.text(unit.motion.label + (unit.motion.composite ? "*" : ""));
-    const Times times = times_of(unit.motion);
-    if (times.valid && !times.start.empty()) {
+    const Times times = times_of(unit.motion.time_fields);
+    if (times.start) {
       yaml.text("start");
-      yaml.text(times.start);
+      yaml.text(*times.start);
     }
-    if (times.valid && !times.end.empty()) {
+    if (times.end) {
       yaml.text("end");
-      yaml.text(times.end);
+      yaml.text(*times.end);
     }
     if (!unit.motion.actor.empty()) {
       yaml.text("actor");

@@ -23,17 +23,20 @@ target_include_directories(foon_util PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_D
 target_link_libraries(foon_util PUBLIC Threads::Threads)
 
 add_library(foon_core STATIC
+  core/demonstration.cc
   core/foon.cc
   core/identity.cc
   core/index.cc
   core/label_table.cc
   core/model.cc
+  core/times.cc
 )
 target_include_directories(foon_core PRIVATE ${XXHASH_INCLUDE_DIR})
 target_link_libraries(foon_core PUBLIC foon_util Boost::headers
   PRIVATE $<BUILD_INTERFACE:${XXHASH_LIBRARY}> $<INSTALL_INTERFACE:xxhash>)
 
 add_library(foon_formats STATIC
+  formats/clips_writer.cc
   formats/dot_writer.cc
   formats/formats.cc
   formats/json_locator.cc

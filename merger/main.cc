@@ -76,9 +76,10 @@ appearance.
                       "is; one that is a FIFO or a device is written into, a symbolic link's file replaced",
                       [&](const std::string& file) { arguments.outputs.push_back(file); });
   command_line.option("-f,--format", "FORMAT",
-                      "idless (default), lab, assignment, json, json-lab, dot or pack; without it, an OUTPUT ending "
-                      "in .json gets json, .dot gets dot, .foonpack gets pack (binary: read in place by every tool, "
-                      "with every unit's sources and an index for foon-retrieve)",
+                      "idless (default), lab, assignment, json, json-lab, dot, pack or clips; without it, an OUTPUT "
+                      "ending in .json gets json, .dot gets dot, .foonpack gets pack (binary: read in place by every "
+                      "tool, with every unit's demonstrations and an index for foon-retrieve), .csv gets clips (CSV: "
+                      "a row for each unit and each video it was seen in, with the start and end seconds)",
                       format_choice(), [&](const std::string& name) { arguments.format = foon::parse_format(name); });
   command_line.option("--pack-index", "MODEL",
                       "the object model of a pack's index (default: assignment, the model foon-retrieve searches in)",

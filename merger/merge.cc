@@ -229,15 +229,22 @@ class Merger {
     for (std::size_t i = 0; i < motion.time_count; ++i) draft_.motion.times[i] = raw(motion.times[i]);
     draft_.motion.actor = raw(motion.actor);
     draft_.motion.success_rate = raw(motion.success_rate);
-    for (const auto& source : read.sources(unit)) {
-      draft_.sources.push_back({raw(source.file), raw(source.video), source.line});
+    const auto sources = read.sources(unit);
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+      draft_.sources.push_back({raw(sources[i].file), raw(sources[i].video), sources[i].line});
+      DemonstrationRecord seen = read.demonstration(unit, i);
+      seen.video = raw(seen.video);
+      for (std::size_t t = 0; t < seen.time_count; ++t) seen.times[t] = raw(seen.times[t]);
+      draft_.demonstrations.push_back(seen);
     }
 
     result_.unit_key(draft_, key_);  // identity.h's rule, on the merged FOON's objects
     const std::uint64_t hash = stable_hash(key_.data(), key_.size() * sizeof(std::uint32_t));
     if (const auto kept = find_kept(hash)) {
       ++stats_.duplicates_removed;
-      for (const auto& source : draft_.sources) result_.add_source(*kept, source);
+      for (std::size_t i = 0; i < draft_.sources.size(); ++i) {
+        result_.add_source(*kept, draft_.sources[i], draft_.demonstrations[i]);
+      }
       return;
     }
     for (const LabelId comment : read.comments(unit)) draft_.comments.push_back(raw(comment));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "foon/core/demonstration.h"
 #include "foon/util/text_util.h"
 
 namespace foon {
@@ -63,16 +64,6 @@ std::optional<std::string> safe_link(std::string_view url) {
   }
   return std::nullopt;
 }
-
-namespace {
-
-std::string seconds_text(double seconds) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", seconds);
-  return buffer;
-}
-
-}  // namespace
 
 bool is_video_file(std::string_view source) {
   std::string path = to_lower(source.substr(0, source.find_first_of("?#")));

@@ -12,10 +12,6 @@ namespace foon::retrieve {
 
 namespace {
 
-std::string object_text(const std::string& label, const std::vector<std::string>& parts) {
-  return parts.empty() ? label : label + " (" + join(parts, ", ") + ")";
-}
-
 /// A label of the FOON with the goal label's meaning, and how it is related; nullopt when
 /// none is (or WordNet is not there).
 std::optional<std::pair<std::string, std::string>> label_by_meaning(const std::string& goal,
@@ -40,20 +36,6 @@ std::optional<std::pair<std::string, std::string>> label_by_meaning(const std::s
 }
 
 }  // namespace
-
-std::string describe(const ObjectNode& object) {
-  std::vector<std::string> parts;
-  for (const auto& state : object.states) {
-    if (state.ingredients) {
-      parts.push_back(state.label + " " + join(*state.ingredients, ", "));
-    } else if (state.related_object) {
-      parts.push_back(state.label + " " + *state.related_object);
-    } else {
-      parts.push_back(state.label);
-    }
-  }
-  return object_text(object.label, parts);
-}
 
 std::string describe(const AssignmentObject& object) {
   return describe(from_assignment_object(object));

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "foon/formats/writers.h"
 #include "foon/search/problem.h"
 
 namespace foon::retrieve {
@@ -38,7 +39,7 @@ ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request);
 std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests);
 
 /// How an object is described to people: "sweet potato (sliced, in cutting board)".
-std::string describe(const ObjectNode& object);
+using foon::describe;
 std::string describe(const AssignmentObject& object);
 
 /// Why no tree makes the goal: the objects on the way that the kitchen lacks and no unit

@@ -59,6 +59,8 @@ std::string render(const foon::search::Problem& problem, const foon::retrieve::A
       return foon::retrieve::dot_text(problem, answer);
     case TreeFormat::html:
       return foon::retrieve::tree_page(problem, answer, arguments.review_pages);
+    case TreeFormat::clips:
+      return foon::retrieve::clips_text(problem, answer);
     case TreeFormat::text:
     case TreeFormat::pddl:  // written on its own (write_pddl)
       break;

@@ -14,6 +14,7 @@ const std::vector<TreeFormatInfo>& tree_formats() {
   static const std::vector<TreeFormatInfo> table = {
       {TreeFormat::text, "text", ".txt"}, {TreeFormat::json, "json", ".json"}, {TreeFormat::plan, "plan", ".plan.txt"},
       {TreeFormat::dot, "dot", ".dot"},   {TreeFormat::html, "html", ".html"}, {TreeFormat::pddl, "pddl", ".pddl"},
+      {TreeFormat::clips, "clips", ".clips.csv"},
   };
   return table;
 }
@@ -163,7 +164,8 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
       "-f,--format", "F",
       "text (the course's task-tree files; default), json, plan, dot, html (a page: the tree drawn, the steps in "
       "order, what the kitchen gave, the videos each step was seen in), pddl (a domain and a problem for classical "
-      "planners: _domain.pddl and _problem.pddl files)",
+      "planners: _domain.pddl and _problem.pddl files), clips (CSV: a row for each step and each video it was seen "
+      "in, in execution order, with the start and end seconds)",
       {"format", tree_format_names(), ""}, [&](const std::string& name) {
         for (const auto& info : tree_formats()) {
           if (name == info.name) arguments.format = info.format;
@@ -243,7 +245,7 @@ make its inputs).
       throw foon::UsageError{"--assist goes with --cost success (the chance that the robot's steps succeed)"};
     }
     if (arguments.format == TreeFormat::pddl || arguments.format == TreeFormat::dot ||
-        arguments.format == TreeFormat::html) {
+        arguments.format == TreeFormat::html || arguments.format == TreeFormat::clips) {
       throw foon::UsageError{std::string("--assist writes text, plan or json, not ") +
                              tree_format_info(arguments.format).name};
     }

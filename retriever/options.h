@@ -21,7 +21,7 @@ inline constexpr std::size_t most_assists = 1000000;
 inline constexpr double most_seconds = 1e6;
 
 /// What a task tree is written as (--format), its name and its files' extension.
-enum class TreeFormat { text, json, plan, dot, html, pddl };
+enum class TreeFormat { text, json, plan, dot, html, pddl, clips };
 struct TreeFormatInfo {
   TreeFormat format;
   const char* name;

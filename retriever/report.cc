@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "foon/core/demonstration.h"
+#include "foon/formats/detail/demonstration_json.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
 
@@ -158,6 +160,35 @@ std::string course_text(const search::Problem& problem, const Answer& answer, Or
   return lines + write_foon(tree, Format::assignment);
 }
 
+namespace {
+
+/// How many of a step's demonstrations a plan lists before it counts the rest.
+constexpr std::size_t demonstrations_listed = 3;
+
+/// "   seen in: VIDEO 0:12–0:41 (file:line)" a demonstration, the first few, then a count;
+/// nothing for a unit whose FOON knows neither its videos nor their times (a FOON text
+/// with no "# Source:" line and no times, as the course's).
+void write_seen_in(std::ostream& out, const FunctionalUnit& unit) {
+  std::vector<Demonstration> seen;
+  for (auto& demonstration : demonstrations_of(unit)) {
+    if (demonstration.video_known || demonstration.start || demonstration.end) seen.push_back(std::move(demonstration));
+  }
+  for (std::size_t i = 0; i < seen.size() && i < demonstrations_listed; ++i) {
+    const std::string span = time_span_text(seen[i]);
+    out << "   seen in: " << seen[i].video << (span == "?" ? "" : " " + span) << " (" << seen[i].at() << ")\n";
+  }
+  if (seen.size() > demonstrations_listed) {
+    const std::size_t more = seen.size() - demonstrations_listed;
+    out << "   and " << more << " more (--format json or clips lists every one)\n";
+  }
+}
+
+}  // namespace
+
+std::string clips_text(const search::Problem& problem, const Answer& answer) {
+  return write_clips(problem.foon(), answer.check.executable ? answer.check.execution_order : answer.result.units);
+}
+
 std::string plan_text(const search::Problem& problem, const Answer& answer) {
   std::ostringstream out;
   out << "# " << describe(problem.foon().object(answer.goal_object())) << " by "
@@ -179,6 +210,7 @@ std::string plan_text(const search::Problem& problem, const Answer& answer) {
     out << unit.motion.label << ": " << join(things, ", ");
     if (!tools.empty()) out << (things.empty() ? "" : " ") << "with " << join(tools, ", ");
     out << " \u2192 " << (made.empty() ? std::string("done") : join(made, ", ")) << "\n";
+    write_seen_in(out, unit);
   }
   return out.str();
 }
@@ -199,6 +231,7 @@ nlohmann::ordered_json units_json(const search::Problem& problem, const Answer& 
       entry["actor"] = problem.by_human(unit_index) || handed(answer, unit_index) ? "human" : "robot";
       entry["success_rate"] = problem.success_rate(unit_index);
     }
+    entry["demonstrations"] = detail::demonstrations_json(unit);
     units.push_back(std::move(entry));
   }
   return units;

@@ -55,6 +55,9 @@ enum class Order { reference, execution };
 /// The course's layout, units in the reference order or in execution order.
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order);
 std::string plan_text(const search::Problem& problem, const Answer& answer);
+/// --format clips: a row for each step (in execution order when there is one) and each of
+/// its demonstrations, as CSV (writers.h's write_clips).
+std::string clips_text(const search::Problem& problem, const Answer& answer);
 std::string json_text(const search::Problem& problem, const Answer& answer);
 std::string dot_text(const search::Problem& problem, const Answer& answer);
 

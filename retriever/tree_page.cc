@@ -3,6 +3,7 @@
 #include <set>
 #include <sstream>
 
+#include "foon/core/demonstration.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
 #include "present/graphviz.h"
@@ -25,6 +26,25 @@ std::string step_text(const FunctionalUnit& unit) {
   for (const auto& input : unit.inputs) ins.push_back(html_escape(describe(input)));
   for (const auto& output : unit.outputs) outs.push_back(html_escape(describe(output)));
   return "<b>" + html_escape(unit.motion.label) + "</b>: " + join(ins, ", ") + " \u2192 " + join(outs, ", ");
+}
+
+/// One demonstration of a step: the video at the step's start (a YouTube page at t=, a
+/// video file with the media fragment #t=start,end), and its step on the video's review
+/// page when review_pages says where those are.
+std::string seen_in(const Demonstration& seen, const std::string& review_pages) {
+  const std::string span = time_span_text(seen);
+  const std::string name = html_escape(seen.video_id.empty() ? seen.video : seen.video_id);
+  const std::string shown = name + (span == "?" ? "" : " " + html_escape(span));
+  const auto clip = seen.start_s ? video_link_at(seen.video, *seen.start_s, seen.end_s) : safe_link(seen.video);
+  // A video not known (a file read, not an annotation's source) is no link.
+  std::string text = clip && seen.video_known ? "<a class=\"clip\" href=\"" + html_escape(*clip) + "\">" + shown + "</a>" : shown;
+  // Read from the annotation, the line is its YAML line; from the subgraph's text, that.
+  const std::string anchor =
+      (seen.file.ends_with(".yaml") || seen.file.ends_with(".yml") ? "#line-" : "#txt-line-") + std::to_string(seen.line);
+  const auto review = review_pages.empty() ? std::nullopt : safe_link(review_pages + seen.video_id + ".html" + anchor);
+  const std::string line = "line " + std::to_string(seen.line);
+  text += " (" + (review ? "<a class=\"source\" href=\"" + html_escape(*review) + "\">" + line + "</a>" : line) + ")";
+  return text;
 }
 
 }  // namespace
@@ -56,21 +76,11 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
   std::vector<std::size_t> provided;
   std::set<std::size_t> seen;
   for (const auto unit : steps) {
-    out << "<li class=\"step\">" << step_text(foon.unit(unit));
+    const FunctionalUnit step = foon.unit(unit);
+    out << "<li class=\"step\">" << step_text(step);
     std::vector<std::string> sources;
-    for (const auto& source : foon.sources(unit)) {
-      const std::string video(foon.text(source.video));
-      const std::string place = html_escape(video) + " (line " + std::to_string(source.line) + ")";
-      // Read from the annotation, the line is its YAML line; from the subgraph's text, that.
-      const std::string file(foon.text(source.file));
-      const std::string anchor =
-          (file.ends_with(".yaml") || file.ends_with(".yml") ? "#line-" : "#txt-line-") + std::to_string(source.line);
-      std::string target = review_pages;
-      target += video;
-      target += ".html";
-      target += anchor;
-      const auto link = review_pages.empty() ? std::nullopt : safe_link(target);
-      sources.push_back(link ? "<a class=\"source\" href=\"" + html_escape(*link) + "\">" + place + "</a>" : place);
+    for (const Demonstration& demonstration : demonstrations_of(step)) {
+      sources.push_back(seen_in(demonstration, review_pages));
     }
     if (!sources.empty()) out << "<br><span class=\"sources\">seen in " << join(sources, ", ") << "</span>";
     out << "</li>\n";

@@ -132,9 +132,17 @@ std::size_t Foon::add_unit(const UnitDraft& draft) {
   auto& comments = comments_.mutate();
   comments.insert(comments.end(), draft.comments.begin(), draft.comments.end());
   if (source_begin_.empty()) source_begin_.push_back(0);
+  if (demonstrations_.size() != sources_.size()) fill_demonstrations();
   auto& sources = sources_.mutate();
   sources.insert(sources.end(), draft.sources.begin(), draft.sources.end());
   source_begin_.push_back(checked_index(sources.size()));
+  auto& demonstrations = demonstrations_.mutate();
+  demonstrations.insert(demonstrations.end(), draft.demonstrations.begin(),
+                        draft.demonstrations.begin() +
+                            static_cast<std::ptrdiff_t>(std::min(draft.demonstrations.size(), draft.sources.size())));
+  if (demonstrations.size() < sources.size()) {
+    demonstrations.resize(sources.size(), seen_at_times_of(draft.motion));
+  }
   if (keep_lines_) {
     // Lines start when the first unit is added with them kept.
     if (motion_lines_.size() == units_.size()) {
@@ -190,33 +198,49 @@ std::size_t Foon::add_unit(const FunctionalUnit& unit) {
   draft.motion.success_rate = optional_label(motion.success_rate);
   draft.motion_line = static_cast<std::uint32_t>(motion.line);
   for (const auto& comment : unit.comments_before) draft.comments.push_back(intern(comment));
-  for (const auto& source : unit.sources)
+  for (const auto& source : unit.sources) {
+    if (source.time_fields.size() > 2) throw std::invalid_argument("a demonstration has at most two time fields");
     draft.sources.push_back({intern(source.file), intern(source.video), source.line});
+    DemonstrationRecord seen;
+    seen.video = optional_label(source.video_source);
+    seen.time_count = static_cast<std::uint8_t>(source.time_fields.size());
+    for (std::size_t i = 0; i < source.time_fields.size(); ++i) seen.times[i] = intern(source.time_fields[i]);
+    draft.demonstrations.push_back(seen);
+  }
   return add_unit(draft);
 }
 
-void Foon::add_source(std::size_t unit, const SourceRecord& source) {
+void Foon::add_source(std::size_t unit, const SourceRecord& source, const DemonstrationRecord& seen) {
   changed();
-  extra_sources_.emplace_back(checked_index(unit), source);
+  extra_sources_.push_back({checked_index(unit), source, seen});
 }
 
 void Foon::fold_extra_sources() {
   if (extra_sources_.empty()) return;
   std::stable_sort(extra_sources_.begin(), extra_sources_.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+                   [](const ExtraSource& a, const ExtraSource& b) { return a.unit < b.unit; });
   Array<std::uint32_t> begin;
   Array<SourceRecord> merged;
+  Array<DemonstrationRecord> seen;
   begin.reserve(source_begin_.size());
   merged.reserve(sources_.size() + extra_sources_.size());
+  seen.reserve(merged.capacity());
   auto extra = extra_sources_.begin();
   for (std::size_t unit = 0; unit + 1 < source_begin_.size(); ++unit) {
     begin.push_back(checked_index(merged.size()));
-    merged.insert(merged.end(), sources_.begin() + source_begin_[unit], sources_.begin() + source_begin_[unit + 1]);
-    for (; extra != extra_sources_.end() && extra->first == unit; ++extra) merged.push_back(extra->second);
+    for (std::size_t i = 0; i < source_begin_[unit + 1] - source_begin_[unit]; ++i) {
+      merged.push_back(sources_[source_begin_[unit] + i]);
+      seen.push_back(demonstration(unit, i));
+    }
+    for (; extra != extra_sources_.end() && extra->unit == unit; ++extra) {
+      merged.push_back(extra->source);
+      seen.push_back(extra->seen);
+    }
   }
   begin.push_back(checked_index(merged.size()));
   source_begin_.mutate() = std::move(begin);
   sources_.mutate() = std::move(merged);
+  demonstrations_.mutate() = std::move(seen);
   extra_sources_.clear();
   extra_sources_.shrink_to_fit();
 }
@@ -226,6 +250,20 @@ std::span<const SourceRecord> Foon::sources(std::size_t unit) const {
     throw std::logic_error("a unit's sources were added to: call Foon::shrink() or build_index() before reading them");
   }
   return sources_.span(source_begin_[unit], source_begin_[unit + 1] - source_begin_[unit]);
+}
+
+void Foon::fill_demonstrations() {
+  Array<DemonstrationRecord> seen;
+  seen.reserve(sources_.size());
+  for (std::size_t unit = 0; unit + 1 < source_begin_.size(); ++unit) {
+    for (std::size_t i = 0; i < source_begin_[unit + 1] - source_begin_[unit]; ++i) seen.push_back(demonstration(unit, i));
+  }
+  demonstrations_.mutate() = std::move(seen);
+}
+
+DemonstrationRecord Foon::demonstration(std::size_t unit, std::size_t i) const {
+  if (demonstrations_.size() == sources_.size()) return demonstrations_[source_begin_[unit] + i];
+  return i == 0 ? seen_at_times_of(motion(unit)) : DemonstrationRecord{};
 }
 
 void Foon::shrink() {
@@ -239,6 +277,7 @@ void Foon::shrink() {
   comments_.shrink();
   source_begin_.shrink();
   sources_.shrink();
+  demonstrations_.shrink();
   labels_.bytes_.shrink();
   labels_.ends_.shrink();
 }
@@ -248,6 +287,7 @@ void Foon::reserve_for_text(std::size_t bytes) {
   units_.mutate().reserve(bytes / 160 + 1);
   source_begin_.mutate().reserve(bytes / 160 + 2);
   sources_.mutate().reserve(bytes / 160 + 1);
+  demonstrations_.mutate().reserve(bytes / 160 + 1);
   unit_nodes_.mutate().reserve(bytes / 35 + 1);
   if (keep_lines_) {
     motion_lines_.mutate().reserve(bytes / 160 + 1);
@@ -308,8 +348,14 @@ FunctionalUnit Foon::unit(std::size_t index) const {
   }
   unit.motion = expand_motion(index);
   for (const LabelId comment : comments(index)) unit.comments_before.emplace_back(text(comment));
-  for (const SourceRecord& source : sources(index)) {
-    unit.sources.push_back({std::string(text(source.file)), source.line, std::string(text(source.video))});
+  const auto unit_sources = sources(index);
+  for (std::size_t i = 0; i < unit_sources.size(); ++i) {
+    const SourceRecord& source = unit_sources[i];
+    const DemonstrationRecord seen = demonstration(index, i);
+    Provenance provenance{std::string(text(source.file)), source.line, std::string(text(source.video)),
+                          std::string(text(seen.video))};
+    for (std::size_t t = 0; t < seen.time_count; ++t) provenance.time_fields.emplace_back(text(seen.times[t]));
+    unit.sources.push_back(std::move(provenance));
   }
   return unit;
 }

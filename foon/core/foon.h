@@ -74,9 +74,9 @@ class Foon {
   /// The index of a node with this content, stored when new.
   std::uint32_t intern_node(const NodeDraft& node);
   std::uint32_t intern_motion(const MotionRecord& motion);
-  /// Adds one more place a unit was read (a merger's duplicate); build_index() or shrink()
-  /// folds it into the unit's sources.
-  void add_source(std::size_t unit, const SourceRecord& source);
+  /// Adds one more place a unit was read, and when it was seen there (a merger's
+  /// duplicate); build_index() or shrink() folds it into the unit's sources.
+  void add_source(std::size_t unit, const SourceRecord& source, const DemonstrationRecord& seen);
   /// Readers keep where every node and state was read (unit(i) gives the lines back); a
   /// merged FOON does not.
   void keep_lines(bool keep) { keep_lines_ = keep; }
@@ -132,6 +132,10 @@ class Foon {
   }
   /// Where the unit was read; needs the added sources folded in (build_index, shrink).
   std::span<const SourceRecord> sources(std::size_t unit) const;
+  /// When and in what video the unit was seen at its i-th source. A FOON that keeps none (a
+  /// pack written before they were kept) gives what the store knows: the first source at
+  /// the unit's own times, the others at times unknown, no video known.
+  DemonstrationRecord demonstration(std::size_t unit, std::size_t i) const;
   /// Where the unit's motion, nodes (inputs, then outputs) and their states (in order)
   /// were read; 0 and empty ranges when lines are not kept.
   std::uint32_t motion_line(std::size_t unit) const { return unit < motion_lines_.size() ? motion_lines_[unit] : 0; }
@@ -223,6 +227,7 @@ class Foon {
   void lower_every_label();
   void build_ranges();
   void fold_extra_sources();
+  void fill_demonstrations();  // an older pack's, as demonstration() gives them
   void changed() { indexed_ = false; }
 
   ObjectModel model_;
@@ -239,7 +244,13 @@ class Foon {
   Column<LabelId> comments_;
   Column<std::uint32_t> source_begin_;  // a unit's sources: [begin[u], begin[u+1])
   Column<SourceRecord> sources_;
-  std::vector<std::pair<std::uint32_t, SourceRecord>> extra_sources_;  // added to kept units, not yet folded in
+  Column<DemonstrationRecord> demonstrations_;  // one a source, or none at all (an older pack)
+  struct ExtraSource {
+    std::uint32_t unit;
+    SourceRecord source;
+    DemonstrationRecord seen;
+  };
+  std::vector<ExtraSource> extra_sources_;  // added to kept units, not yet folded in
 
   // Where each part was read (when keep_lines_).
   Column<std::uint32_t> motion_lines_, node_lines_, state_line_begin_, state_lines_;

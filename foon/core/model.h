@@ -68,11 +68,17 @@ struct MotionNode {
   }
 };
 
-/// Where a functional unit was read.
+/// Where a functional unit was read, and when in which video it was seen there: one
+/// demonstration of the unit (demonstration.h reads it for people).
 struct Provenance {
   std::string file;
   std::size_t line = 0;  ///< line of the unit's first object
   std::string video;     ///< the video id: the file name without folder and extension
+  /// The video itself (its URL or file), as the annotation's `video.source` or the
+  /// subgraph's one "# Source:" line gives it; empty: not known.
+  std::string video_source = {};
+  /// The unit's time fields in that video, as written (the motion's, in its own file).
+  std::vector<std::string> time_fields = {};
 
   friend bool operator==(const Provenance&, const Provenance&) = default;
 };

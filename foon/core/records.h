@@ -67,6 +67,23 @@ struct SourceRecord {
   std::uint64_t line = 0;
 };
 
+/// When and in what video a unit was seen at one of its sources (the SourceRecord at the
+/// same index): a demonstration of the unit.
+struct DemonstrationRecord {
+  LabelId video = no_label;                 ///< its URL or file, as the annotation gives it; no_label: unknown
+  LabelId times[2] = {no_label, no_label};  ///< the motion's time fields there, as written
+  std::uint8_t time_count = 0;
+  std::uint8_t reserved[3] = {0, 0, 0};
+};
+
+/// Seen at a motion's own times, in no video known.
+inline DemonstrationRecord seen_at_times_of(const MotionRecord& motion) {
+  DemonstrationRecord seen;
+  seen.time_count = motion.time_count;
+  for (std::uint8_t i = 0; i < motion.time_count && i < 2; ++i) seen.times[i] = motion.times[i];
+  return seen;
+}
+
 /// An object node being built, before it is stored: its states' ingredients_begin count
 /// from the start of its own ingredients.
 struct NodeDraft {
@@ -88,6 +105,8 @@ struct UnitDraft {
   std::uint32_t input_count = 0;
   std::vector<LabelId> comments;
   std::vector<SourceRecord> sources;
+  /// One a source; a source without one was seen at the unit's own times, in no video known.
+  std::vector<DemonstrationRecord> demonstrations;
   std::uint32_t motion_line = 0;
   std::vector<std::uint32_t> node_lines;   ///< one a node
   std::vector<std::uint32_t> state_lines;  ///< one a state of each node, in order
@@ -98,6 +117,7 @@ struct UnitDraft {
     input_count = 0;
     comments.clear();
     sources.clear();
+    demonstrations.clear();
     motion_line = 0;
     node_lines.clear();
     state_lines.clear();

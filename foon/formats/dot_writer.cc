@@ -31,6 +31,20 @@ std::string state_text(const State& state) {
   return text;
 }
 
+std::string describe(const ObjectNode& object) {
+  std::vector<std::string> parts;
+  for (const auto& state : object.states) {
+    if (state.ingredients) {
+      parts.push_back(state.label + " " + join(*state.ingredients, ", "));
+    } else if (state.related_object) {
+      parts.push_back(state.label + " " + *state.related_object);
+    } else {
+      parts.push_back(state.label);
+    }
+  }
+  return parts.empty() ? object.label : object.label + " (" + join(parts, ", ") + ")";
+}
+
 std::pair<std::string, std::string> motion_start_and_end(const MotionNode& motion) {
   const auto& fields = motion.time_fields;
   if (fields.size() == 2) return {fields[0], fields[1]};

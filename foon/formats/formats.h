@@ -20,6 +20,7 @@ enum class Format {
   json_lab,    ///< the lab's JSON list of units in the assignment's object model
   dot,         ///< Graphviz drawing (write only)
   pack,        ///< the binary pack file (pack.h): read in place, with its index
+  clips,       ///< every demonstration of every unit as CSV (write only: writers.h's write_clips)
 };
 
 /// A format's name (for --format), the extension of its files, and whether an output's
@@ -33,7 +34,7 @@ struct FormatInfo {
 /// Every format, the default (idless) first: the one table of formats.
 const std::vector<FormatInfo>& formats();
 const FormatInfo& format_info(Format format);
-/// "lab", "idless", "assignment", "json", "json-lab", "dot", "pack".
+/// "lab", "idless", "assignment", "json", "json-lab", "dot", "pack", "clips".
 std::optional<Format> parse_format(std::string_view name);
 std::string format_name(Format format);
 /// The format an output's name asks for by its extension: .json, .dot, .foonpack, else

@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "foon/core/demonstration.h"
+#include "foon/core/times.h"
 #include "foon/formats/detail/json_locator.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/label_rule.h"
@@ -200,7 +202,7 @@ class JsonReader {
       const auto& entry = units[i];
       check_keys(entry, pointer, {"input_nodes", "motion_node", "output_nodes"});
       FunctionalUnit unit;
-      unit.sources.push_back({file_, locator_->find(pointer).line, video_});
+      unit.sources.push_back({file_, locator_->find(pointer).line, video_});  // no times: seen at none
       bool ok = read_side(entry, "input_nodes", pointer, unit.inputs, &JsonReader::read_lab_object);
       ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_lab_object) && ok;
       if (auto motion = label_at(entry, "motion_node", pointer)) {
@@ -256,7 +258,8 @@ class JsonReader {
   }
 
   void read_unit(const json& entry, const std::string& pointer) {
-    check_keys(entry, pointer, {"input_nodes", "motion_node", "output_nodes", "sources", "comments_before"});
+    check_keys(entry, pointer,
+               {"input_nodes", "motion_node", "output_nodes", "sources", "demonstrations", "comments_before"});
     FunctionalUnit unit;
     bool ok = read_side(entry, "input_nodes", pointer, unit.inputs, &JsonReader::read_object);
     ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_object) && ok;
@@ -281,8 +284,85 @@ class JsonReader {
         unit.sources.push_back(std::move(provenance));
       }
     }
-    if (unit.sources.empty()) unit.sources.push_back({file_, locator_->find(pointer).line, video_});
+    if (entry.contains("demonstrations")) {
+      ok = read_demonstrations(entry["demonstrations"], pointer + "/demonstrations", unit) && ok;
+    } else {
+      if (unit.sources.empty()) unit.sources.push_back({file_, locator_->find(pointer).line, video_});
+      seen_at_own_times(unit);
+    }
     if (ok) result_.foon.add_unit(unit);
+  }
+
+  /// A file that keeps no demonstrations (the lab's JSON, or this library's before it kept
+  /// them) says what its store knows: the unit seen at its own times in the file's video.
+  void seen_at_own_times(FunctionalUnit& unit) {
+    unit.sources.front().video_source = video_source_of(result_.foon.header_comments);
+    unit.sources.front().time_fields = unit.motion.time_fields;
+  }
+
+  /// One a source, in order; with no "sources", the demonstrations' "at" and "video_id" say
+  /// where each was written down.
+  bool read_demonstrations(const json& list, const std::string& pointer, FunctionalUnit& unit) {
+    if (!list.is_array()) {
+      error(pointer, "\"demonstrations\" must be a list");
+      return false;
+    }
+    const bool sources_given = !unit.sources.empty();
+    if (sources_given && list.size() != unit.sources.size()) {
+      error(pointer, "the unit has " + std::to_string(unit.sources.size()) + " sources and " +
+                         std::to_string(list.size()) + " demonstrations: there is one demonstration a source");
+      return false;
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = pointer + "/" + std::to_string(i);
+      if (!require_object(list[i], at, "a demonstration")) {
+        ok = false;
+        continue;
+      }
+      const json& seen = list[i];
+      check_keys(seen, at, {"video", "video_id", "start", "end", "start_s", "end_s", "at", "time_fields"});
+      if (!sources_given) unit.sources.push_back(source_from_demonstration(seen, at));
+      if (i >= unit.sources.size()) continue;
+      Provenance& source = unit.sources[i];
+      source.video_source = string_at(seen, "video", at, false).value_or("");
+      if (seen.contains("time_fields")) {
+        source.time_fields = strings_at(seen, "time_fields", at);
+        if (source.time_fields.size() > 2) {
+          error(at + "/time_fields", "a demonstration has at most two time fields");
+          ok = false;
+        }
+        continue;
+      }
+      const auto start = time_at(seen, "start", at), end = time_at(seen, "end", at);
+      if (start || end) source.time_fields = {start.value_or("Assumed"), end.value_or("Assumed")};
+    }
+    return ok;
+  }
+
+  Provenance source_from_demonstration(const json& seen, const std::string& pointer) {
+    Provenance source{file_, locator_->find(pointer).line, video_};
+    if (const auto id = string_at(seen, "video_id", pointer, false)) source.video = *id;
+    if (const auto written = string_at(seen, "at", pointer, false)) {
+      // "file:line", or a file alone.
+      const auto colon = written->rfind(':');
+      const std::string digits = colon == std::string::npos ? "" : written->substr(colon + 1);
+      const bool has_line = !digits.empty() && digits.size() < 10 &&
+                            digits.find_first_not_of("0123456789") == std::string::npos;
+      source.file = has_line ? written->substr(0, colon) : *written;
+      source.line = has_line ? std::stoul(digits) : 0;
+    }
+    return source;
+  }
+
+  /// A demonstration's start or end: a time as written, or null.
+  std::optional<std::string> time_at(const json& seen, const char* key, const std::string& pointer) {
+    auto time = string_at(seen, key, pointer, false);
+    if (time && !parse_time(*time)) {
+      error(pointer + "/" + key, "\"" + *time + "\" is not a time: write m:ss, mm:ss, h:mm:ss or seconds, or null");
+      return std::nullopt;
+    }
+    return time;
   }
 
   std::optional<ObjectNode> read_object(const json& value, const std::string& pointer) {

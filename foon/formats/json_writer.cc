@@ -1,6 +1,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foon/core/identity.h"
+#include "foon/formats/detail/demonstration_json.h"
 #include "foon/formats/label_check.h"
 #include "foon/formats/vocabulary.h"
 #include "foon/formats/writers.h"
@@ -111,6 +112,7 @@ ordered_json unit_json(const FunctionalUnit& unit, IdSource& ids) {
     sources.push_back({{"file", source.file}, {"line", source.line}, {"video", source.video}});
   }
   entry["sources"] = std::move(sources);
+  entry["demonstrations"] = detail::demonstrations_json(unit);
   return entry;
 }
 

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdlib>
 
+#include "foon/core/demonstration.h"
 #include "foon/formats/detail/text_fields.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/label_rule.h"
@@ -144,6 +145,10 @@ class TextReader {
 
   void start_unit_if_needed(std::size_t number) {
     if (unit_started_) return;
+    if (!started_any_unit_) {
+      const std::string_view video = video_source_of(result_.foon.header_comments);
+      if (!video.empty()) video_source_ = intern(video);
+    }
     unit_started_ = true;
     started_any_unit_ = true;
     draft_.clear();
@@ -388,6 +393,9 @@ class TextReader {
     }
     if (draft_.input_count == 0) warn(line, 0, "functional unit has no input object");
     if (draft_.nodes.size() == draft_.input_count) warn(line, 0, "functional unit has no output object");
+    DemonstrationRecord seen = seen_at_times_of(draft_.motion);  // in the file's video
+    seen.video = video_source_;
+    draft_.demonstrations.assign(1, seen);
     result_.foon.add_unit(draft_);
   }
 
@@ -396,6 +404,7 @@ class TextReader {
   Fields fields_;  // reused from line to line
   ReadResult result_;
   LabelId file_label_ = 0, video_label_ = 0;
+  LabelId video_source_ = no_label;  // the video of a subgraph (its one "# Source:" line)
   UnitDraft draft_;               // the unit being read
   UnitDraft carried_;             // objects for the next unit's inputs (see carry_nodes)
   std::size_t carried_from_ = 0;  // the line of a unit without a motion whose objects are carried

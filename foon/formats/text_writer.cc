@@ -208,6 +208,8 @@ void write_foon(const Foon& foon, Format format, const WriteOptions& options, co
       return sink(write_dot(foon));
     case Format::pack:
       return write_pack(foon, sink);
+    case Format::clips:
+      return write_clips(foon, sink);
     default:
       return write_text(foon, format, options, sink);
   }

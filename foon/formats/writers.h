@@ -37,6 +37,19 @@ void write_json_lab(const Foon& foon, const Sink& sink);
 /// time), left to right, as in Fig. 2 of the FOON papers.
 std::string write_dot(const Foon& foon);
 
+/// Every demonstration of the units, as CSV (RFC 4180: a header, CRLF line ends, fields
+/// with a comma, quote or line break quoted): one row a (unit, demonstration), the units in
+/// the order given and numbered from 1 in the first column, named `numbered`:
+///   step,motion,inputs,outputs,video,video_id,start,end,start_s,end_s,at
+/// inputs and outputs are the objects as describe() writes them, joined by "; ".
+std::string write_clips(const Foon& foon, const std::vector<std::size_t>& units, std::string_view numbered = "step");
+/// Every unit of the FOON, in its order, numbered "unit".
+void write_clips(const Foon& foon, const Sink& sink);
+
+/// An object for people: "sweet potato (sliced, in cutting board)", "bowl (contains salt,
+/// pepper)".
+std::string describe(const ObjectNode& object);
+
 /// A motion's start and end as written, from any of its time fields' forms ("<0:12,0:41>",
 /// "<0:12-0:41>", "0:12" "0:41"); "Assumed" for each when it has none (FGA's JSON does so).
 std::pair<std::string, std::string> motion_start_and_end(const MotionNode& motion);

@@ -37,7 +37,7 @@ done
 expect "--method" foon-retrieve --meth
 expect "bfs fewest-inputs h1 h2 ids knuth list optimal success-rate" foon-retrieve --method ""
 expect "fewest-inputs" foon-retrieve --method f
-expect "dot html json pddl plan text" foon-retrieve --format ""
+expect "clips dot html json pddl plan text" foon-retrieve --format ""
 expect "dot html idless json lab" foon-annotate -f ""
 expect "json json-lab" foon-merge --format j
 expect "json json-lab" foon-merge --format = j

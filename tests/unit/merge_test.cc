@@ -51,7 +51,9 @@ TEST(MergeSubgraphs, DuplicateUnitsFromTwoVideosCollapseToOne) {
   EXPECT_EQ(merged.stats.duplicates_removed, 1u);
   const auto& unit = merged.foon.unit(0);
   EXPECT_EQ(unit.motion.time_fields, std::vector<std::string>{"<0:05,0:10>"});  // the first one's
-  EXPECT_EQ(unit.sources, (std::vector<Provenance>{{"a.txt", 1, "a"}, {"b.txt", 1, "b"}}));
+  // Each video's own times are kept with its source: both demonstrations of the unit.
+  EXPECT_EQ(unit.sources, (std::vector<Provenance>{{"a.txt", 1, "a", "", {"<0:05,0:10>"}},
+                                                   {"b.txt", 1, "b", "", {"<1:05,1:10>"}}}));
 }
 
 TEST(MergeSubgraphs, UnitsKeepTheOrderOfTheirFirstAppearance) {

@@ -54,11 +54,17 @@ TEST(Pack, AMergedFoonKeepsEverySourceOfAUnit) {
   Foon foon;
   FunctionalUnit unit = read_text(tea, "tea.txt").foon.unit(0);
   foon.add_unit(unit);
-  foon.add_source(0, {foon.intern("other.txt"), foon.intern("other"), 7});
+  DemonstrationRecord seen;
+  seen.video = foon.intern("https://example.org/other.mp4");
+  seen.times[0] = foon.intern("1:05");
+  seen.times[1] = foon.intern("1:20");
+  seen.time_count = 2;
+  foon.add_source(0, {foon.intern("other.txt"), foon.intern("other"), 7}, seen);
   const ReadResult again = unpack(pack_of(foon));
   ASSERT_EQ(again.foon.unit(0).sources.size(), 2u);
-  EXPECT_EQ(again.foon.unit(0).sources[1].file, "other.txt");
-  EXPECT_EQ(again.foon.unit(0).sources[1].line, 7u);
+  EXPECT_EQ(again.foon.unit(0).sources[0], unit.sources[0]);
+  const Provenance expected{"other.txt", 7, "other", "https://example.org/other.mp4", {"1:05", "1:20"}};
+  EXPECT_EQ(again.foon.unit(0).sources[1], expected);
 }
 
 TEST(Pack, TheIndexIsUsedAsStoredInItsModelAndMadeAgainInAnother) {

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the unit tests.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -20,3 +21,14 @@ inline std::vector<std::string> messages(const ReadResult& result) {
 }
 
 }  // namespace foon::testing
+
+namespace foon {
+
+/// A source as a failing test shows it: its file and line, video id, video and times.
+inline void PrintTo(const Provenance& source, std::ostream* out) {
+  *out << "{" << source.file << ":" << source.line << ", " << source.video << ", '" << source.video_source << "',";
+  for (const auto& field : source.time_fields) *out << " '" << field << "'";
+  *out << "}";
+}
+
+}  // namespace foon

@@ -43,7 +43,9 @@ TEST(ReadText, ReadsTheLabDialectWithIds) {
   ASSERT_EQ(unit.outputs.size(), 1u);
   EXPECT_TRUE(unit.outputs[0].is_goal());
   EXPECT_EQ(unit.outputs[0].states[1].ingredients, (std::vector<std::string>{"salt", " pepper"}));
-  EXPECT_EQ(unit.sources, (std::vector<Provenance>{{"a.txt", 3, "a"}}));
+  // Seen in the one video the header names, at the motion's times.
+  EXPECT_EQ(unit.sources,
+            (std::vector<Provenance>{{"a.txt", 3, "a", "https://www.youtube.com/watch?v=x", {"0:12", "0:41"}}}));
 }
 
 TEST(ReadText, CrlfLfBomMissingFinalNewlineAndTrailingBlanksAllReadAlike) {

@@ -95,6 +95,16 @@ bool Pack::Reader::check_foon() {
   for (const SourceRecord& source : f.sources_) {
     if (!label_ok(source.file) || !label_ok(source.video)) return error("a source is out of bounds");
   }
+  if (!f.demonstrations_.empty() && f.demonstrations_.size() != f.sources_.size()) {
+    return error("it holds " + std::to_string(f.demonstrations_.size()) + " demonstrations for " +
+                 std::to_string(f.sources_.size()) + " sources");
+  }
+  for (const DemonstrationRecord& seen : f.demonstrations_) {
+    bool ok = optional_label_ok(seen.video) && seen.time_count <= 2 && seen.reserved[0] == 0 &&
+              seen.reserved[1] == 0 && seen.reserved[2] == 0;
+    for (std::size_t i = 0; i < 2 && ok; ++i) ok = i < seen.time_count ? label_ok(seen.times[i]) : seen.times[i] == no_label;
+    if (!ok) return error("a demonstration is out of bounds");
+  }
   // Every index is in bounds: what the labels say is checked by the rule every reader and
   // writer keeps (a blank object label, say, which no text could have given).
   if (const auto fault = label_fault(f)) return error("it holds " + *fault);

@@ -113,7 +113,12 @@ bool Pack::Reader::map_foon() {
          map(motions, f.motions_) && map(units, f.units_) && map(unit_nodes, f.unit_nodes_) &&
          map(comments, f.comments_) && map(source_begin, f.source_begin_) && map(sources, f.sources_) &&
          strings(header_bytes, header_ends, f.header_comments) &&
-         strings(trailing_bytes, trailing_ends, f.trailing_comments) && map_tally();
+         strings(trailing_bytes, trailing_ends, f.trailing_comments) && map_tally() && map_demonstrations();
+}
+
+bool Pack::Reader::map_demonstrations() {
+  if (sections_.count(demonstrations) == 0) return true;  // an older pack: Foon::demonstration() says what it knows
+  return map(demonstrations, foon_.demonstrations_);
 }
 
 bool Pack::Reader::map_tally() {

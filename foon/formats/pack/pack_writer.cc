@@ -116,6 +116,7 @@ void Pack::write(const Foon& foon, const Sink& sink) {
     pack.add(source_begin, foon.source_begin_);
   }
   pack.add(sources, foon.sources_);
+  pack.add(demonstrations, foon.demonstrations_);
   pack.add(header_bytes, header_text.data(), header_text.size());
   pack.add(header_ends, header_text_ends.data(), header_text_ends.size());
   pack.add(trailing_bytes, trailing_text.data(), trailing_text.size());

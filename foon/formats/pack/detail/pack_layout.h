@@ -36,7 +36,7 @@ struct SectionEntry {
 static_assert(sizeof(SectionEntry) == 24);
 
 static_assert(sizeof(NodeRecord) == 32 && sizeof(StateRecord) == 24 && sizeof(MotionRecord) == 32 &&
-              sizeof(UnitRecord) == 24 && sizeof(SourceRecord) == 16);
+              sizeof(UnitRecord) == 24 && sizeof(SourceRecord) == 16 && sizeof(DemonstrationRecord) == 16);
 
 enum Section : std::uint32_t {
   label_bytes = 1,
@@ -55,7 +55,8 @@ enum Section : std::uint32_t {
   header_ends,
   trailing_bytes,
   trailing_ends,
-  merge_tally,  // optional: 4 u64, the MergeTally
+  merge_tally,     // optional: 4 u64, the MergeTally
+  demonstrations,  // optional (older packs have none): one a source
   // The index, all or none.
   lowered = 20,
   node_objects,

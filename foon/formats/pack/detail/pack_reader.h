@@ -58,6 +58,7 @@ class Pack::Reader {
   bool strings(Section bytes_id, Section ends_id, std::vector<std::string>& out);
   bool map_foon();
   bool map_tally();
+  bool map_demonstrations();
 
   std::uint64_t unit_count() const { return foon_.units_.size(); }
 

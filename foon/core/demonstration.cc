@@ -1,0 +1,66 @@
+// A unit's sources read as demonstrations.
+
+#include "foon/core/demonstration.h"
+
+#include <cstdio>
+
+#include "foon/core/times.h"
+#include "foon/util/text_util.h"
+
+namespace foon {
+
+std::string Demonstration::at() const {
+  return line == 0 ? file : file + ":" + std::to_string(line);
+}
+
+Demonstration demonstration_of(const Provenance& source) {
+  Demonstration seen;
+  seen.video = source.video_source.empty() ? source.file : source.video_source;
+  seen.video_known = !source.video_source.empty();
+  seen.video_id = source.video;
+  seen.file = source.file;
+  seen.line = source.line;
+  seen.time_fields = source.time_fields;
+  const Times times = times_of(source.time_fields);
+  seen.start = times.start;
+  seen.end = times.end;
+  seen.start_s = times.start_s;
+  seen.end_s = times.end_s;
+  seen.times_valid = times.valid;
+  return seen;
+}
+
+std::vector<Demonstration> demonstrations_of(const FunctionalUnit& unit) {
+  std::vector<Demonstration> seen;
+  seen.reserve(unit.sources.size());
+  for (const auto& source : unit.sources) seen.push_back(demonstration_of(source));
+  return seen;
+}
+
+std::string_view video_source_of(const std::vector<std::string>& header_comments) {
+  constexpr std::string_view tag = "# Source:";
+  std::string_view video;
+  std::size_t count = 0;
+  for (const std::string& line : header_comments) {
+    if (std::string_view(line).substr(0, tag.size()) != tag) continue;
+    video = trim(std::string_view(line).substr(tag.size()));
+    ++count;
+  }
+  return count == 1 ? video : std::string_view();
+}
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", seconds);
+  std::string shown = text;
+  while (shown.back() == '0') shown.pop_back();
+  if (shown.back() == '.') shown.pop_back();
+  return shown;
+}
+
+std::string time_span_text(const Demonstration& demonstration) {
+  if (!demonstration.start && !demonstration.end) return "?";
+  return demonstration.start.value_or("?") + "\u2013" + demonstration.end.value_or("?");
+}
+
+}  // namespace foon

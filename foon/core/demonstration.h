@@ -1,0 +1,44 @@
+#pragma once
+/// A demonstration: one time a functional unit was seen, in which video, from when to
+/// when, and where it was written down. Every source of a unit (model.h's Provenance) is
+/// one; the merge keeps them all, so that a step of a task tree leads back to every clip
+/// that shows it.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foon/core/model.h"
+
+namespace foon {
+
+struct Demonstration {
+  std::string video;     ///< the video's URL or file; the file read when no video is known
+  bool video_known = false;  ///< the annotation or the subgraph named the video
+  std::string video_id;  ///< the annotation's id, or the subgraph's file name without extension
+  std::optional<std::string> start, end;  ///< as written; none: assumed, or not a time
+  std::optional<double> start_s, end_s;   ///< in seconds
+  std::string file;                       ///< where it was written down: annotation or subgraph
+  std::size_t line = 0;
+  std::vector<std::string> time_fields;  ///< the motion's time fields there, as written
+  bool times_valid = true;               ///< the fields read as a start and an end (times.h)
+
+  /// "file:line" ("file" when the line is not known).
+  std::string at() const;
+};
+
+Demonstration demonstration_of(const Provenance& source);
+std::vector<Demonstration> demonstrations_of(const FunctionalUnit& unit);
+
+/// The video a subgraph's header names in its one "# Source:\tURL" line; "" for none, or
+/// for several (a merge of many videos names no one video).
+std::string_view video_source_of(const std::vector<std::string>& header_comments);
+
+/// Seconds as people write them: "12", "12.5", "1:05" never (the plain number, shortest).
+std::string seconds_text(double seconds);
+
+/// "0:12–0:41", "0:12–?", "?" : a demonstration's times for people.
+std::string time_span_text(const Demonstration& demonstration);
+
+}  // namespace foon
