@@ -12,8 +12,9 @@ namespace foon::retrieve {
 
 const std::vector<TreeFormatInfo>& tree_formats() {
   static const std::vector<TreeFormatInfo> table = {
-      {TreeFormat::text, "text", ".txt"}, {TreeFormat::json, "json", ".json"}, {TreeFormat::plan, "plan", ".plan.txt"},
-      {TreeFormat::dot, "dot", ".dot"},   {TreeFormat::html, "html", ".html"}, {TreeFormat::pddl, "pddl", ".pddl"},
+      {TreeFormat::text, "text", ".txt"},         {TreeFormat::json, "json", ".json"},
+      {TreeFormat::plan, "plan", ".plan.txt"},    {TreeFormat::dot, "dot", ".dot"},
+      {TreeFormat::html, "html", ".html"},        {TreeFormat::pddl, "pddl", ".pddl"},
       {TreeFormat::clips, "clips", ".clips.csv"},
   };
   return table;

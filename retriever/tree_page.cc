@@ -37,10 +37,11 @@ std::string seen_in(const Demonstration& seen, const std::string& review_pages) 
   const std::string shown = name + (span == "?" ? "" : " " + html_escape(span));
   const auto clip = seen.start_s ? video_link_at(seen.video, *seen.start_s, seen.end_s) : safe_link(seen.video);
   // A video not known (a file read, not an annotation's source) is no link.
-  std::string text = clip && seen.video_known ? "<a class=\"clip\" href=\"" + html_escape(*clip) + "\">" + shown + "</a>" : shown;
+  std::string text =
+      clip && seen.video_known ? "<a class=\"clip\" href=\"" + html_escape(*clip) + "\">" + shown + "</a>" : shown;
   // Read from the annotation, the line is its YAML line; from the subgraph's text, that.
-  const std::string anchor =
-      (seen.file.ends_with(".yaml") || seen.file.ends_with(".yml") ? "#line-" : "#txt-line-") + std::to_string(seen.line);
+  const std::string anchor = (seen.file.ends_with(".yaml") || seen.file.ends_with(".yml") ? "#line-" : "#txt-line-") +
+                             std::to_string(seen.line);
   const auto review = review_pages.empty() ? std::nullopt : safe_link(review_pages + seen.video_id + ".html" + anchor);
   const std::string line = "line " + std::to_string(seen.line);
   text += " (" + (review ? "<a class=\"source\" href=\"" + html_escape(*review) + "\">" + line + "</a>" : line) + ")";

@@ -14,9 +14,9 @@
 namespace foon {
 
 struct Demonstration {
-  std::string video;     ///< the video's URL or file; the file read when no video is known
-  bool video_known = false;  ///< the annotation or the subgraph named the video
-  std::string video_id;  ///< the annotation's id, or the subgraph's file name without extension
+  std::string video;                      ///< the video's URL or file; the file read when no video is known
+  bool video_known = false;               ///< the annotation or the subgraph named the video
+  std::string video_id;                   ///< the annotation's id, or the subgraph's file name without extension
   std::optional<std::string> start, end;  ///< as written; none: assumed, or not a time
   std::optional<double> start_s, end_s;   ///< in seconds
   std::string file;                       ///< where it was written down: annotation or subgraph

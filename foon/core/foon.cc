@@ -256,7 +256,8 @@ void Foon::fill_demonstrations() {
   Array<DemonstrationRecord> seen;
   seen.reserve(sources_.size());
   for (std::size_t unit = 0; unit + 1 < source_begin_.size(); ++unit) {
-    for (std::size_t i = 0; i < source_begin_[unit + 1] - source_begin_[unit]; ++i) seen.push_back(demonstration(unit, i));
+    for (std::size_t i = 0; i < source_begin_[unit + 1] - source_begin_[unit]; ++i)
+      seen.push_back(demonstration(unit, i));
   }
   demonstrations_.mutate() = std::move(seen);
 }

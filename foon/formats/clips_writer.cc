@@ -50,16 +50,16 @@ std::string optional_seconds(const std::optional<double>& seconds) {
 
 std::string write_clips(const Foon& foon, const std::vector<std::size_t>& units, std::string_view numbered) {
   std::string out;
-  append_row(out, {std::string(numbered), "motion", "inputs", "outputs", "video", "video_id", "start", "end",
-                   "start_s", "end_s", "at"});
+  append_row(out, {std::string(numbered), "motion", "inputs", "outputs", "video", "video_id", "start", "end", "start_s",
+                   "end_s", "at"});
   for (std::size_t n = 0; n < units.size(); ++n) {
     const FunctionalUnit unit = foon.unit(units[n]);
     const std::string number = std::to_string(n + 1), inputs = objects_text(unit.inputs),
                       outputs = objects_text(unit.outputs);
     for (const Demonstration& seen : demonstrations_of(unit)) {
-      append_row(out, {number, unit.motion.label, inputs, outputs, seen.video, seen.video_id, optional_text(seen.start),
-                       optional_text(seen.end), optional_seconds(seen.start_s), optional_seconds(seen.end_s),
-                       seen.at()});
+      append_row(out,
+                 {number, unit.motion.label, inputs, outputs, seen.video, seen.video_id, optional_text(seen.start),
+                  optional_text(seen.end), optional_seconds(seen.start_s), optional_seconds(seen.end_s), seen.at()});
     }
   }
   return out;

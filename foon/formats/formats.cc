@@ -11,7 +11,7 @@ const std::vector<FormatInfo>& formats() {
       {Format::idless, "idless", ".txt", true},          {Format::lab, "lab", ".txt", false},
       {Format::assignment, "assignment", ".txt", false}, {Format::json, "json", ".json", true},
       {Format::json_lab, "json-lab", ".json", false},    {Format::dot, "dot", ".dot", true},
-      {Format::pack, "pack", ".foonpack", true},          {Format::clips, "clips", ".csv", true},
+      {Format::pack, "pack", ".foonpack", true},         {Format::clips, "clips", ".csv", true},
   };
   return table;
 }

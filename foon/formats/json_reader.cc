@@ -347,8 +347,8 @@ class JsonReader {
       // "file:line", or a file alone.
       const auto colon = written->rfind(':');
       const std::string digits = colon == std::string::npos ? "" : written->substr(colon + 1);
-      const bool has_line = !digits.empty() && digits.size() < 10 &&
-                            digits.find_first_not_of("0123456789") == std::string::npos;
+      const bool has_line =
+          !digits.empty() && digits.size() < 10 && digits.find_first_not_of("0123456789") == std::string::npos;
       source.file = has_line ? written->substr(0, colon) : *written;
       source.line = has_line ? std::stoul(digits) : 0;
     }

@@ -405,10 +405,10 @@ class TextReader {
   ReadResult result_;
   LabelId file_label_ = 0, video_label_ = 0;
   LabelId video_source_ = no_label;  // the video of a subgraph (its one "# Source:" line)
-  UnitDraft draft_;               // the unit being read
-  UnitDraft carried_;             // objects for the next unit's inputs (see carry_nodes)
-  std::size_t carried_from_ = 0;  // the line of a unit without a motion whose objects are carried
-  NodeDraft node_;                // the object being read
+  UnitDraft draft_;                  // the unit being read
+  UnitDraft carried_;                // objects for the next unit's inputs (see carry_nodes)
+  std::size_t carried_from_ = 0;     // the line of a unit without a motion whose objects are carried
+  NodeDraft node_;                   // the object being read
   bool has_node_ = false;
   bool unit_started_ = false;
   std::size_t errors_ = 0;

@@ -52,8 +52,8 @@ TEST(MergeSubgraphs, DuplicateUnitsFromTwoVideosCollapseToOne) {
   const auto& unit = merged.foon.unit(0);
   EXPECT_EQ(unit.motion.time_fields, std::vector<std::string>{"<0:05,0:10>"});  // the first one's
   // Each video's own times are kept with its source: both demonstrations of the unit.
-  EXPECT_EQ(unit.sources, (std::vector<Provenance>{{"a.txt", 1, "a", "", {"<0:05,0:10>"}},
-                                                   {"b.txt", 1, "b", "", {"<1:05,1:10>"}}}));
+  EXPECT_EQ(unit.sources,
+            (std::vector<Provenance>{{"a.txt", 1, "a", "", {"<0:05,0:10>"}}, {"b.txt", 1, "b", "", {"<1:05,1:10>"}}}));
 }
 
 TEST(MergeSubgraphs, UnitsKeepTheOrderOfTheirFirstAppearance) {

@@ -14,9 +14,9 @@ inline nlohmann::ordered_json demonstration_json(const Demonstration& seen) {
   using nlohmann::ordered_json;
   const auto text = [](const std::optional<std::string>& t) { return t ? ordered_json(*t) : ordered_json(nullptr); };
   const auto number = [](const std::optional<double>& n) { return n ? ordered_json(*n) : ordered_json(nullptr); };
-  ordered_json entry = {{"video", seen.video},         {"video_id", seen.video_id}, {"start", text(seen.start)},
-                        {"end", text(seen.end)},       {"start_s", number(seen.start_s)},
-                        {"end_s", number(seen.end_s)}, {"at", seen.at()}};
+  ordered_json entry = {{"video", seen.video},   {"video_id", seen.video_id},       {"start", text(seen.start)},
+                        {"end", text(seen.end)}, {"start_s", number(seen.start_s)}, {"end_s", number(seen.end_s)},
+                        {"at", seen.at()}};
   if (!seen.times_valid) entry["time_fields"] = seen.time_fields;
   return entry;
 }

@@ -100,9 +100,10 @@ bool Pack::Reader::check_foon() {
                  std::to_string(f.sources_.size()) + " sources");
   }
   for (const DemonstrationRecord& seen : f.demonstrations_) {
-    bool ok = optional_label_ok(seen.video) && seen.time_count <= 2 && seen.reserved[0] == 0 &&
-              seen.reserved[1] == 0 && seen.reserved[2] == 0;
-    for (std::size_t i = 0; i < 2 && ok; ++i) ok = i < seen.time_count ? label_ok(seen.times[i]) : seen.times[i] == no_label;
+    bool ok = optional_label_ok(seen.video) && seen.time_count <= 2 && seen.reserved[0] == 0 && seen.reserved[1] == 0 &&
+              seen.reserved[2] == 0;
+    for (std::size_t i = 0; i < 2 && ok; ++i)
+      ok = i < seen.time_count ? label_ok(seen.times[i]) : seen.times[i] == no_label;
     if (!ok) return error("a demonstration is out of bounds");
   }
   // Every index is in bounds: what the labels say is checked by the rule every reader and
