@@ -1,7 +1,8 @@
 # The two commands of the README:
 #   make        builds the tools, then runs the pipeline on the annotations that ship here:
-#               videos_annotations/*.yaml --foon-annotate--> build/subgraphs/*.txt
+#               videos_annotations/*.yaml --foon-annotate--> build/subgraphs/*.json
 #               --foon-merge--> build/universal.txt --foon-retrieve--> build/trees/
+#               (and build/subgraphs/*.txt, each video's subgraph in the lab's text)
 #   make test   checks the C++ format (.clang-format), builds and runs every test (unit,
 #               golden, schema, bad-input corpus, nothing lost, and the dataset tests on
 #               ../shared/data), then all of them again
@@ -26,6 +27,7 @@ RETRIEVE   := $(BUILD)/retriever/foon-retrieve
 CORPUS     := videos_annotations
 ANNOTATIONS := $(filter-out $(CORPUS)/labels.yaml,$(wildcard $(CORPUS)/*.yaml))
 SUBGRAPHS  := $(patsubst $(CORPUS)/%.yaml,$(BUILD)/subgraphs/%.txt,$(ANNOTATIONS))
+SUBGRAPH_JSON := $(SUBGRAPHS:.txt=.json)
 UNIVERSAL  := $(BUILD)/universal.txt
 TREES      := $(BUILD)/trees
 
@@ -46,10 +48,17 @@ $(BUILD)/build.ninja: CMakeLists.txt | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-# One subgraph a video; a video whose annotation did not change is not redone.
+# One subgraph a video, in the lab's text to read and in JSON to merge: the JSON keeps
+# where each unit was annotated (the YAML file and line) with the video and its times, so
+# that every step of a task tree leads back to its clip. A video whose annotation did not
+# change is not redone.
 $(BUILD)/subgraphs/%.txt: $(CORPUS)/%.yaml $(ANNOTATE)
 	@mkdir -p $(@D)
 	$(ANNOTATE) $< -o $@
+
+$(BUILD)/subgraphs/%.json: $(CORPUS)/%.yaml $(ANNOTATE)
+	@mkdir -p $(@D)
+	$(ANNOTATE) --format json $< -o $@
 
 # The merge is hierarchical, so that `make -j` keeps every core busy on thousands of
 # videos: each batch of BATCH_SIZE subgraphs (in name order) is merged on its own, labels
@@ -62,7 +71,7 @@ BATCH_SIZE   ?= 50
 LABELS       ?= $(CORPUS)/labels.yaml
 SUBGRAPH_DIR ?=
 # (Expanded once: with thousands of videos, a list made again at every use costs seconds.)
-MERGE_INPUTS := $(if $(SUBGRAPH_DIR),$(sort $(wildcard $(SUBGRAPH_DIR)/*.txt)),$(SUBGRAPHS))
+MERGE_INPUTS := $(if $(SUBGRAPH_DIR),$(sort $(wildcard $(SUBGRAPH_DIR)/*.txt)),$(SUBGRAPH_JSON))
 # Each batch as "first:last" word numbers, from one shell (a shell a batch costs seconds).
 BATCH_RANGES := $(shell n=$(words $(MERGE_INPUTS)); i=1; while [ $$i -le $$n ]; do \
                   echo $$i:$$((i + $(BATCH_SIZE) - 1)); i=$$((i + $(BATCH_SIZE))); done)
@@ -107,7 +116,7 @@ review: build
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.
-pipeline: $(UNIVERSAL) $(basename $(UNIVERSAL)).json
+pipeline: $(UNIVERSAL) $(basename $(UNIVERSAL)).json $(SUBGRAPHS)
 	@rm -rf $(TREES)
 	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES)
 	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES) \

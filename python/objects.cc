@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "annotator/annotation.h"
+#include "foon/core/demonstration.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/formats/label_rule.h"
@@ -229,10 +230,24 @@ void bind_objects(py::module_& module) {
           "__eq__", [](const PyObjectNode& a, const PyObjectNode& b) { return a.node == b.node; }, py::is_operator())
       .def("__repr__", [](const PyObjectNode& o) { return object_repr(o.node); });
 
-  py::class_<Provenance>(module, "Source", "Where a unit was read: a file, the line of its first object, a video.")
+  py::class_<Provenance>(module, "Source",
+                         "One demonstration of a unit: where it was written down (a file, the line of its first "
+                         "object), the video it was seen in and when.")
       .def_readonly("file", &Provenance::file)
       .def_readonly("line", &Provenance::line)
-      .def_readonly("video", &Provenance::video)
+      .def_readonly("video", &Provenance::video, "The video id (the annotation's, or the file's name).")
+      .def_property_readonly(
+          "video_source", [](const Provenance& s) { return demonstration_of(s).video; },
+          "The video's URL or file, as the annotation or the subgraph's '# Source:' line gives it; else the file.")
+      .def_readonly("time_fields", &Provenance::time_fields, "The motion's time fields there, as written.")
+      .def_property_readonly(
+          "start", [](const Provenance& s) { return demonstration_of(s).start; }, "As written; None: not known.")
+      .def_property_readonly("end", [](const Provenance& s) { return demonstration_of(s).end; })
+      .def_property_readonly(
+          "start_s", [](const Provenance& s) { return demonstration_of(s).start_s; }, "In seconds; None: not known.")
+      .def_property_readonly("end_s", [](const Provenance& s) { return demonstration_of(s).end_s; })
+      .def_property_readonly(
+          "at", [](const Provenance& s) { return demonstration_of(s).at(); }, "'file:line'.")
       .def("__repr__",
            [](const Provenance& s) { return "<foon.Source " + s.file + ":" + std::to_string(s.line) + ">"; });
 
@@ -276,7 +291,7 @@ void bind_objects(py::module_& module) {
              return unit_of(*f.foon, static_cast<std::size_t>(i));
            })
       .def("write", &write, py::arg("path"), py::arg("format") = py::none(), py::arg("pack_index") = "assignment",
-           "Writes the FOON, in the format named (lab, idless, assignment, json, json-lab, dot, pack) or, "
+           "Writes the FOON, in the format named (lab, idless, assignment, json, json-lab, dot, pack, clips) or, "
            "without one, the one its extension asks for. Replaces the file whole, or not at all. A pack holds "
            "its index in the pack_index model, as foon-merge --pack-index (retrieval reads the assignment's).")
       .def_property_readonly(

@@ -275,6 +275,10 @@ void bind_retriever(py::module_& module) {
           "to_json", [](const PyTaskTree& t) { return retrieve::json_text(t.problem(), t.answer); },
           py::call_guard<py::gil_scoped_release>(), "The document foon-retrieve --format json writes.")
       .def(
+          "to_clips", [](const PyTaskTree& t) { return retrieve::clips_text(t.problem(), t.answer); },
+          py::call_guard<py::gil_scoped_release>(),
+          "The CSV foon-retrieve --format clips writes: a row for each step and each video it was seen in.")
+      .def(
           "to_text",
           [](const PyTaskTree& t, const std::string& order) {
             if (order != "reference" && order != "execution") {

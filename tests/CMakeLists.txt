@@ -181,6 +181,9 @@ if(FOON_SANITIZE)
 endif()
 add_test(NAME bad_input.generate_packs COMMAND $<TARGET_FILE:make_bad_packs> ${bad_input_large})
 set_tests_properties(bad_input.generate_packs PROPERTIES FIXTURES_SETUP bad_input_large)
+add_test(NAME corpus.demonstrations
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/demonstrations.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
 add_test(NAME corpus.pack_round_trip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pack_round_trip.sh
           $<TARGET_FILE:foon-synthetic> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)

@@ -47,7 +47,7 @@ mkdir -p "$work/shipped" "$work/lab"
 make -s -C "$root" BUILD="$work/shipped" ANNOTATE="$annotate" MERGE="$merge" BATCH_SIZE=5 \
   "$work/shipped/universal.txt" "$work/shipped/universal.json" >/dev/null 2>"$work/shipped/make.log" ||
   { cat "$work/shipped/make.log"; exit 1; }
-same "shipped videos" "$work/shipped" --labels "$root/videos_annotations/labels.yaml" "$work"/shipped/subgraphs/*.txt
+same "shipped videos" "$work/shipped" --labels "$root/videos_annotations/labels.yaml" "$work"/shipped/subgraphs/*.json
 
 lab="$data/foon-lab/foon_api-FOON-111"
 if [ ! -d "$lab" ]; then

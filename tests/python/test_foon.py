@@ -167,6 +167,46 @@ def test_a_goal_by_label_or_by_object_gives_the_tools_tree(tmp_path):
     assert without_seconds(by_label.to_json()) == without_seconds((tmp_path / "output_OPTIMAL_tea.json").read_text())
 
 
+def test_every_step_leads_back_to_its_videos_as_the_tools_clips_do(tmp_path):
+    videos = []
+    for name, start, end in [("first", "0:12", "0:41"), ("second", "1:02:05", "1:02:20")]:
+        path = tmp_path / f"{name}.yaml"
+        path.write_text(f"""video:
+  id: {name}
+  source: https://www.youtube.com/watch?v={name}
+units:
+  - motion: chop
+    start: "{start}"
+    end: "{end}"
+    inputs:
+      - object: onion
+        states: [whole]
+      - object: knife
+    outputs:
+      - object: onion
+        states: [chopped]
+""")
+        videos.append(foon.annotate(path))
+    merged = foon.merge(videos)
+    assert len(merged) == 1
+    first, second = merged[0].sources
+    assert (first.video_source, first.start, first.end, first.start_s, first.end_s, first.at) == \
+        ("https://www.youtube.com/watch?v=first", "0:12", "0:41", 12.0, 41.0, f"{tmp_path / 'first.yaml'}:5")
+    assert (second.video, second.start_s, second.end_s) == ("second", 3725.0, 3740.0)
+    merged.write(tmp_path / "u.json")
+    (tmp_path / "kitchen.json").write_text(
+        '[{"label": "onion", "states": ["whole"], "ingredients": [], "container": null},'
+        ' {"label": "knife", "states": [], "ingredients": [], "container": null}]')
+    tree = foon.Retriever(foon.read(tmp_path / "u.json"), tmp_path / "kitchen.json").retrieve(
+        foon.Object("onion", ["chopped"]))
+    subprocess.run([tool("foon-retrieve"), "--foon", str(tmp_path / "u.json"), "--kitchen",
+                    str(tmp_path / "kitchen.json"), "--goal", "onion", "--state", "chopped", "--method", "optimal",
+                    "-f", "clips", "-q", "-o", str(tmp_path / "trees")], check=True)
+    assert tree.to_clips() == (tmp_path / "trees" / "output_OPTIMAL_onion.clips.csv").read_bytes().decode()
+    assert [row.split(",")[4] for row in tree.to_clips().splitlines()[1:]] == \
+        ["https://www.youtube.com/watch?v=first", "https://www.youtube.com/watch?v=second"]
+
+
 def test_labels_given_in_python_are_spelled_as_the_kitchen_files_are(tmp_path):
     r = foon.Retriever(foon.read(TEA / "foon.txt"),
                        [foon.Object("Water ", ["COLD"], container="kettle"), foon.Object("stove", ["on"]),

@@ -66,6 +66,58 @@ TEST(ReadJson, AcceptsFoonApiStyleStartAndEndTimesAndObjectIngredients) {
   EXPECT_EQ(unit.inputs[0].states[0].ingredients, std::vector<std::string>{"salt"});
 }
 
+// A unit of this library's JSON, with what goes after its "output_nodes".
+std::string unit_with(const std::string& rest) {
+  return R"({"header_comments": ["# Source:\thttps://example.org/v.mp4"], "functional_units": [{
+    "input_nodes": [{"object_label": "onion"}],
+    "motion_node": {"motion_label": "chop", "time_fields": ["<0:12,0:41>"]},
+    "output_nodes": [{"object_label": "onion", "object_states": [{"state_label": "chopped"}]}])" +
+         rest + "}]}";
+}
+
+TEST(ReadJson, AFileWithoutDemonstrationsSeesItsUnitsAtTheirOwnTimesInItsOneVideo) {
+  const ReadResult result = read_json(unit_with(""), "old.json");
+  ASSERT_TRUE(result.diagnostics.empty()) << messages(result)[0];
+  EXPECT_EQ(result.foon.unit(0).sources,
+            (std::vector<Provenance>{{"old.json", 1, "old", "https://example.org/v.mp4", {"<0:12,0:41>"}}}));
+}
+
+TEST(ReadJson, DemonstrationsGiveEachSourceItsVideoAndTimes) {
+  const ReadResult result = read_json(unit_with(R"(,
+    "sources": [{"file": "a.yaml", "line": 5, "video": "a"}, {"file": "b.txt", "line": 9, "video": "b"}],
+    "demonstrations": [
+      {"video": "https://example.org/a", "video_id": "a", "start": "0:12", "end": null, "at": "a.yaml:5"},
+      {"video": "b.txt", "video_id": "b", "start": null, "end": null, "time_fields": ["<1-2,3-4>"], "at": "b.txt:9"}])"),
+                                      "new.json");
+  ASSERT_TRUE(result.diagnostics.empty()) << messages(result)[0];
+  EXPECT_EQ(result.foon.unit(0).sources,
+            (std::vector<Provenance>{{"a.yaml", 5, "a", "https://example.org/a", {"0:12", "Assumed"}},
+                                     {"b.txt", 9, "b", "b.txt", {"<1-2,3-4>"}}}));
+}
+
+TEST(ReadJson, DemonstrationsWithoutSourcesSayWhereTheyWereWrittenDown) {
+  const ReadResult result = read_json(unit_with(R"(,
+    "demonstrations": [{"video": "v", "video_id": "x", "start": "1:02:03.5", "end": "1:02:04", "at": "dir:a/x.yaml:12"}])"),
+                                      "d.json");
+  ASSERT_TRUE(result.diagnostics.empty()) << messages(result)[0];
+  EXPECT_EQ(result.foon.unit(0).sources,
+            (std::vector<Provenance>{{"dir:a/x.yaml", 12, "x", "v", {"1:02:03.5", "1:02:04"}}}));
+}
+
+TEST(ReadJson, DemonstrationsOneASourceAndTimesThatAreTimes) {
+  EXPECT_EQ(messages(read_json(unit_with(R"(,
+    "sources": [{"file": "a.yaml", "line": 5, "video": "a"}],
+    "demonstrations": [])"),
+                               "n.json")),
+            std::vector<std::string>{"test: error: n.json:6:23: the unit has 1 sources and 0 demonstrations: there is "
+                                     "one demonstration a source"});
+  EXPECT_EQ(messages(read_json(unit_with(R"(,
+    "demonstrations": [{"video": "v", "start": "soon"}])"),
+                               "t.json")),
+            std::vector<std::string>{"test: error: t.json:5:48: \"soon\" is not a time: write m:ss, mm:ss, h:mm:ss or "
+                                     "seconds, or null"});
+}
+
 TEST(ReadJson, SyntaxErrorsNameLineAndColumn) {
   EXPECT_EQ(messages(read_json("[\n  {\"a\": 1,,}\n]", "s.json")),
             std::vector<std::string>{"test: error: s.json:2:11: invalid JSON: syntax error while parsing object key - "

@@ -10,6 +10,7 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
 #include "foon/search/search.h"
+#include "test_support.h"
 
 namespace foon {
 namespace {
@@ -65,6 +66,39 @@ TEST(Pack, AMergedFoonKeepsEverySourceOfAUnit) {
   EXPECT_EQ(again.foon.unit(0).sources[0], unit.sources[0]);
   const Provenance expected{"other.txt", 7, "other", "https://example.org/other.mp4", {"1:05", "1:20"}};
   EXPECT_EQ(again.foon.unit(0).sources[1], expected);
+}
+
+TEST(Pack, AnOlderPackWithoutDemonstrationsSaysWhatItsStoreKnows) {
+  Foon foon;
+  foon.add_unit(read_text(tea, "tea.txt").foon.unit(0));
+  foon.add_source(0, {foon.intern("other.txt"), foon.intern("other"), 7}, {});
+  std::string bytes = pack_of(foon);
+  // A pack written before demonstrations were kept: its table has no such section (here,
+  // the section's id changed to one no reader knows).
+  std::uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 12, 4);
+  bool found = false;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    std::uint32_t id = 0;
+    std::memcpy(&id, bytes.data() + 64 + i * 24, 4);
+    if (id != 18) continue;
+    const std::uint32_t unknown = 200;
+    std::memcpy(bytes.data() + 64 + i * 24, &unknown, 4);
+    found = true;
+  }
+  ASSERT_TRUE(found);
+  seal_pack(bytes);
+  const ReadResult older = unpack(bytes);
+  ASSERT_TRUE(older.diagnostics.empty());
+  // The first source, the unit's own times; the other, none known; no video either.
+  const std::vector<Provenance> expected{{"tea.txt", 3, "tea", "", {"0:01", "0:05"}}, {"other.txt", 7, "other"}};
+  EXPECT_EQ(older.foon.unit(0).sources, expected);
+  // Added to, it keeps them so.
+  Foon grown = older.foon;
+  grown.add_unit(read_text(tea, "tea.txt").foon.unit(1));
+  grown.build_index();
+  EXPECT_EQ(grown.unit(0).sources, expected);
+  EXPECT_EQ(grown.unit(1).sources.at(0).time_fields, std::vector<std::string>{"<Assumed>"});
 }
 
 TEST(Pack, TheIndexIsUsedAsStoredInItsModelAndMadeAgainInAnother) {

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "foon/core/times.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
 #include "present/html.h"
@@ -124,6 +125,59 @@ TEST(JsonForScript, EscapesEveryLessThanSignAndTheLineSeparators) {
   const std::string escaped = json_for_script(json);
   EXPECT_EQ(escaped, R"(["\u003c!--\u003cscript>","\u003c/script>","a\u2028b\u2029c","\\\u003c"])");
   EXPECT_EQ(nlohmann::json::parse(escaped), nlohmann::json::parse(json));
+}
+
+}  // namespace
+}  // namespace foon
+
+namespace foon {
+namespace {
+
+TEST(Times, EveryFormOfTheFieldsReadsAsAStartAndAnEnd) {
+  const auto check = [](const std::vector<std::string>& fields, std::optional<std::string> start,
+                        std::optional<std::string> end, std::optional<double> start_s, std::optional<double> end_s,
+                        bool valid) {
+    const Times times = times_of(fields);
+    EXPECT_EQ(times.start, start);
+    EXPECT_EQ(times.end, end);
+    EXPECT_EQ(times.start_s, start_s);
+    EXPECT_EQ(times.end_s, end_s);
+    EXPECT_EQ(times.valid, valid);
+  };
+  check({"<0:12,0:41>"}, "0:12", "0:41", 12.0, 41.0, true);
+  check({"<0:12-0:41>"}, "0:12", "0:41", 12.0, 41.0, true);
+  check({"1:02:03.5", "1:02:04"}, "1:02:03.5", "1:02:04", 3723.5, 3724.0, true);
+  check({"<Assumed>"}, std::nullopt, std::nullopt, std::nullopt, std::nullopt, true);
+  check({"Assumed", "assumed"}, std::nullopt, std::nullopt, std::nullopt, std::nullopt, true);
+  check({"0:12", "Assumed"}, "0:12", std::nullopt, 12.0, std::nullopt, true);
+  check({}, std::nullopt, std::nullopt, std::nullopt, std::nullopt, true);
+  // Two ranges, a time that is none, an end before the start: nothing is made up.
+  check({"<1:00-1:05,2:00-2:05>"}, std::nullopt, std::nullopt, std::nullopt, std::nullopt, false);
+  check({"soon", "later"}, std::nullopt, std::nullopt, std::nullopt, std::nullopt, false);
+  check({"4:21:50", "4:24"}, std::nullopt, std::nullopt, std::nullopt, std::nullopt, false);
+}
+
+TEST(WriteClips, OneRowAUnitAndDemonstrationQuotedAsRfc4180Says) {
+  Foon foon;
+  FunctionalUnit unit;
+  unit.inputs.push_back({.label = "salt, \"fine\"\nsea", .states = {{.label = "dry"}}});
+  unit.inputs.push_back({.label = "bowl"});
+  unit.motion.label = "pour";
+  unit.motion.time_fields = {"<0:12,0:41>"};
+  unit.outputs.push_back({.label = "bowl", .states = {{.label = "contains", .ingredients = {{"salt"}}}}});
+  unit.sources = {{"a.yaml", 5, "a", "https://youtu.be/a", {"<0:12,0:41>"}}, {"b, \"c\".txt", 3, "b", "", {}}};
+  foon.add_unit(unit);
+  foon.build_index();
+  std::string csv;
+  write_foon(foon, Format::clips, {}, [&](std::string_view piece) { csv += piece; });
+  EXPECT_EQ(csv,
+            "unit,motion,inputs,outputs,video,video_id,start,end,start_s,end_s,at\r\n"
+            "1,pour,\"salt, \"\"fine\"\"\nsea (dry); bowl\",bowl (contains salt),https://youtu.be/a,a,0:12,0:41,12,41,"
+            "a.yaml:5\r\n"
+            "1,pour,\"salt, \"\"fine\"\"\nsea (dry); bowl\",bowl (contains salt),\"b, \"\"c\"\".txt\",b,,,,,"
+            "\"b, \"\"c\"\".txt:3\"\r\n");
+  EXPECT_EQ(write_clips(foon, {0, 0}, "step").substr(0, 5), "step,");
+  EXPECT_EQ(format_for_path("clips.csv"), Format::clips);
 }
 
 }  // namespace
