@@ -186,7 +186,7 @@ PyTaskTree answer(const std::shared_ptr<const RetrieverState>& state, const retr
                   const SearchRequest& how) {
   PyTaskTree tree;
   tree.state = state;
-  auto resolved = retrieve::resolve_goals(*state->foon, {goal});
+  auto resolved = retrieve::resolve_goals(*state->foon, {goal}, state->problem.get());
   tree.goal = std::make_unique<retrieve::ResolvedGoal>(std::move(resolved.front()));
   if (tree.goal->object) {
     const retrieve::SearchInputs inputs{state->kitchen, state->utensils, state->motion_rates};

@@ -1,6 +1,7 @@
 #include "retriever/answer.h"
 
 #include <chrono>
+#include <optional>
 
 namespace foon::retrieve {
 
@@ -52,6 +53,32 @@ Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, con
   }
   answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return answer;
+}
+
+namespace {
+
+/// Whether answer a is better than b (see answer_any).
+bool better(const Answer& a, const Answer& b) {
+  using Outcome = search::SearchResult::Outcome;
+  if (a.executable() != b.executable()) return a.executable();
+  const bool a_found = a.result.outcome == Outcome::found, b_found = b.result.outcome == Outcome::found;
+  if (a_found != b_found) return a_found;
+  return a.result.units.size() < b.result.units.size();
+}
+
+}  // namespace
+
+Answer answer_any(const search::Problem& problem, const ResolvedGoal& goal, const AnswerRequest& request) {
+  std::optional<Answer> best;
+  for (const auto candidate : goal.candidates) {
+    ResolvedGoal one = goal;
+    one.object = candidate;
+    Answer answer = answer_goal(problem, one, request);
+    answer.goal = &goal;  // (one ends here: the answer names the goal, and its node)
+    answer.chosen_object = candidate;
+    if (!best || better(answer, *best)) best = std::move(answer);
+  }
+  return best ? std::move(*best) : answer_goal(problem, goal, request);
 }
 
 }  // namespace foon::retrieve

@@ -27,5 +27,8 @@ struct AnswerRequest {
 /// and more cannot change it, so the trees stop there: N costs no more than the tree does.
 
 Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, const AnswerRequest& request);
+/// --any: the best of the answers for each of the goal's candidates (an executable tree
+/// before one that is not, a tree before none, then the fewest steps; the first of equals).
+Answer answer_any(const search::Problem& problem, const ResolvedGoal& goal, const AnswerRequest& request);
 
 }  // namespace foon::retrieve

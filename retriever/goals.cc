@@ -1,10 +1,12 @@
 #include "retriever/goals.h"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <set>
 #include <unordered_set>
 
+#include "foon/formats/kitchen.h"
 #include "foon/meaning/label_meaning.h"
 #include "foon/util/text_util.h"
 
@@ -43,9 +45,105 @@ std::string describe(const AssignmentObject& object) {
 
 namespace {
 
+/// Whether the object has every state and ingredient of the wanted one, and its container
+/// when one is wanted.
+bool has_at_least(const AssignmentObject& object, const AssignmentObject& wanted) {
+  const auto holds = [](const std::vector<std::string>& all, const std::vector<std::string>& some) {
+    return std::all_of(some.begin(), some.end(),
+                       [&](const std::string& one) { return std::find(all.begin(), all.end(), one) != all.end(); });
+  };
+  return holds(object.states, wanted.states) && holds(object.ingredients, wanted.ingredients) &&
+         (!wanted.container || object.container == wanted.container);
+}
+
+/// The objects some node of which is marked as the goal ('!' in FOON text, an
+/// annotation's `goal: true`).
+std::set<std::size_t> marked_goals(const Foon& foon) {
+  std::set<std::size_t> marked;
+  for (std::uint32_t node = 0; node < foon.node_count(); ++node) {
+    if (foon.text(foon.node(node).marker) == "!" && foon.object_of_node(node) != none) {
+      marked.insert(foon.object_of_node(node));
+    }
+  }
+  return marked;
+}
+
+/// Whether the kitchen holds the object or can make it (a unit that outputs it is reachable).
+bool makeable(const search::Problem& problem, std::size_t object) {
+  if (problem.in_kitchen(object)) return true;
+  const auto producers = problem.foon().producers(object);
+  return std::any_of(producers.begin(), producers.end(),
+                     [&](std::size_t unit) { return problem.reachable_units()[unit] != 0; });
+}
+
+/// The candidates as a short table, at most `rows` of them: label and states, how many
+/// units make each, whether the kitchen can (when the problem is known).
+std::string candidate_table(const Foon& foon, const std::vector<std::size_t>& objects, std::size_t rows,
+                            const search::Problem* problem, std::optional<std::size_t> taken = std::nullopt) {
+  constexpr std::size_t most_rows = 10;
+  std::vector<std::string> names;
+  std::size_t width = 6;
+  for (std::size_t i = 0; i < objects.size() && i < std::min(rows, most_rows); ++i) {
+    names.push_back(describe(foon.object(objects[i])));
+    width = std::max(width, names.back().size());
+  }
+  std::string table = "    " + std::string("object") + std::string(width - 6 + 2, ' ') + "made by   makeable\n";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::size_t makers = foon.producers(objects[i]).size();
+    std::string made = std::to_string(makers) + (makers == 1 ? " unit" : " units");
+    made.resize(std::max<std::size_t>(made.size() + 1, 10), ' ');
+    table += "    " + names[i] + std::string(width - names[i].size() + 2, ' ') + made +
+             (problem ? (makeable(*problem, objects[i]) ? "yes" : "no") : "?") +
+             (taken && objects[i] == *taken ? "   <- taken" : "") + "\n";
+  }
+  if (objects.size() > names.size())
+    table += "    ... and " + std::to_string(objects.size() - names.size()) + " more\n";
+  table.pop_back();
+  return table;
+}
+
+/// Several nodes match: the one marked as the goal wins, else one the kitchen can make;
+/// among equals, the first in the FOON. Said in a note, with the others.
+void choose(const Foon& foon, const std::vector<std::size_t>& matching, const search::Problem* problem,
+            ResolvedGoal& resolved) {
+  resolved.candidates = matching;
+  if (matching.size() == 1) {
+    resolved.object = matching.front();
+    return;
+  }
+  const std::set<std::size_t> marked = marked_goals(foon);
+  std::vector<std::size_t> best = matching;
+  std::string why = "the first in the FOON";
+  const auto keep = [&](auto&& test, const char* reason) {
+    std::vector<std::size_t> kept;
+    std::copy_if(best.begin(), best.end(), std::back_inserter(kept), test);
+    if (kept.empty() || kept.size() == best.size()) return;
+    best = std::move(kept);
+    why = reason;
+  };
+  keep([&](std::size_t object) { return marked.count(object) > 0; }, "marked as the goal");
+  if (problem) {
+    keep([&](std::size_t object) { return makeable(*problem, object); }, "the kitchen can make it");
+    // A node the kitchen holds already needs no tree: a person asking for it wants one made.
+    keep([&](std::size_t object) { return !problem->in_kitchen(object); }, "the kitchen can make it");
+  }
+  if (best.size() > 1 && why != "the first in the FOON") why += ", and the first in the FOON";
+  resolved.object = best.front();
+  if (resolved.request.any) {
+    resolved.note = "the goal '" + resolved.request.object.label + "' matches " + std::to_string(matching.size()) +
+                    " object nodes; --any takes, by each method, the one with the best tree:\n" +
+                    candidate_table(foon, matching, matching.size(), problem);
+    return;
+  }
+  resolved.note = "the goal '" + resolved.request.object.label + "' matches " + std::to_string(matching.size()) +
+                  " object nodes; " + describe(foon.object(best.front())) + " is taken (" + why +
+                  "; --state, --ingredient, --container say which, --any takes the one with the best tree):\n" +
+                  candidate_table(foon, matching, matching.size(), problem, best.front());
+}
+
 /// by_meaning: whether a label of the same meaning may be tried (once: the label found is
 /// the FOON's own, so that a second try could only go round in a circle).
-ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meaning) {
+ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meaning, const search::Problem* problem) {
   ResolvedGoal resolved{request, std::nullopt, "", request.object.label, ""};
   if (!request.label_only) {
     resolved.object = foon.find_object(request.object);
@@ -65,8 +163,8 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
     }
     if (wanted && label == *wanted) same_label.push_back(i);
   }
-  if (request.label_only && same_label.size() == 1) {
-    resolved.object = same_label.front();
+  if (request.label_only && !same_label.empty()) {
+    choose(foon, same_label, problem, resolved);
     return resolved;
   }
   if (same_label.empty()) {
@@ -74,7 +172,7 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
     if (meaning && meaning->first != request.object.label) {
       GoalRequest renamed = request;
       renamed.object.label = meaning->first;
-      ResolvedGoal found = resolve(foon, renamed, false);
+      ResolvedGoal found = resolve(foon, renamed, false, problem);
       found.request = request;
       found.name = request.object.label;
       found.note = "the goal '" + request.object.label + "' is not in the FOON; '" + meaning->first + "', " +
@@ -92,30 +190,36 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
         "the goal '" + request.object.label + "' is not in the FOON; the nearest labels are " + join(names, ", ");
     return resolved;
   }
-  std::vector<std::string> options;
-  for (std::size_t i = 0; i < same_label.size() && i < 10; ++i) options.push_back(describe(foon.object(same_label[i])));
-  resolved.ambiguous = true;
-  resolved.problem = (request.label_only ? "the goal '" + request.object.label + "' matches " +
-                                               std::to_string(same_label.size()) + " object nodes"
-                                         : "no object node is " + describe(request.object) + "; the FOON has " +
-                                               std::to_string(same_label.size()) + " with that label") +
-                     "; say which with --state, --ingredient and --container: " + join(options, "; ") +
-                     (same_label.size() > 10 ? "; ..." : "");
+  // A partial match: the nodes of that label with at least the states, ingredients and
+  // container asked for.
+  std::vector<std::size_t> matching;
+  for (const auto object : same_label) {
+    if (has_at_least(kitchen_spelled(to_assignment_object(foon.object(object))), request.object)) {
+      matching.push_back(object);
+    }
+  }
+  if (matching.empty()) {
+    resolved.problem = "no object node is " + describe(request.object) + "; the FOON has " +
+                       std::to_string(same_label.size()) + " with that label:\n" +
+                       candidate_table(foon, same_label, same_label.size(), problem);
+    return resolved;
+  }
+  choose(foon, matching, problem, resolved);
   return resolved;
 }
-
 }  // namespace
 
-ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request) {
-  return resolve(foon, request, true);
+ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request, const search::Problem* problem) {
+  return resolve(foon, request, true, problem);
 }
 
-std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests) {
+std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests,
+                                        const search::Problem* problem) {
   std::vector<ResolvedGoal> goals;
   std::map<std::string, std::size_t> uses;
   for (const auto& request : requests) ++uses[request.object.label];
   for (const auto& request : requests) {
-    goals.push_back(resolve_goal(foon, request));
+    goals.push_back(resolve_goal(foon, request, problem));
     goals.back().name = uses[request.object.label] > 1 ? describe(request.object) : request.object.label;
   }
   return goals;

@@ -15,6 +15,7 @@ struct GoalRequest {
   AssignmentObject object;
   bool label_only = false;  ///< --goal without --state/--ingredient/--container
   std::string place;        ///< "goal_nodes.json:12" or "--goal", for messages
+  bool any = false;         ///< --any: whichever matching node has the best tree
 };
 
 struct ResolvedGoal {
@@ -26,17 +27,22 @@ struct ResolvedGoal {
   /// When the label was not in the FOON and another label of the same meaning was used
   /// instead: "the goal 'omelet' is not in the FOON; 'omelette', its synonym, is used".
   std::string note;
-  /// The goal matches several object nodes: the command line must say which (a usage
-  /// error), as opposed to a goal the FOON does not hold.
-  bool ambiguous = false;
+  /// The object nodes that match the goal (its label, and at least the states, ingredients
+  /// and container asked for): object is the one chosen (see resolve_goal).
+  std::vector<std::size_t> candidates = {};
 };
 
-/// The goal's object node. A label not in the FOON is looked up by meaning first (a
-/// WordNet base form or synonym, foon/meaning/label_meaning.h: "omelet" finds "omelette"), and only
-/// then reported with the nearest labels.
-ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request);
+/// The goal's object node: the one equal to the goal, else every node of its label that
+/// has at least the states, ingredients and container asked for (a partial match). Of
+/// several, the one marked as the goal ('!', `goal: true`) wins, else one the kitchen can
+/// make and does not hold already (when problem is given), else the first in the FOON; a note says which was taken
+/// and lists the others as a short table. A label not in the FOON is looked up by meaning
+/// first (a WordNet base form or synonym, foon/meaning/label_meaning.h: "omelet" finds
+/// "omelette"), and only then reported with the nearest labels.
+ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request, const search::Problem* problem = nullptr);
 /// Resolves every goal and names each (see ResolvedGoal::name).
-std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests);
+std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests,
+                                        const search::Problem* problem = nullptr);
 
 /// How an object is described to people: "sweet potato (sliced, in cutting board)".
 using foon::describe;

@@ -47,6 +47,14 @@ std::string file_name_part(const std::string& label) {
   return name;
 }
 
+/// Whether any unit of the FOON carries its own success rate (a weighted FOON's).
+bool has_own_success_rates(const foon::Foon& foon) {
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    if (foon.motion(unit).success_rate != foon::no_label) return true;
+  }
+  return false;
+}
+
 std::string render(const foon::search::Problem& problem, const foon::retrieve::Answer& answer,
                    const Arguments& arguments) {
   using foon::retrieve::TreeFormat;
@@ -95,30 +103,34 @@ int run(const Arguments& arguments) {
   for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
   if (foon::count_errors(diagnostics) > 0) return foon::exit_code::bad_input;
 
+  if (arguments.assist && rates.empty() && !has_own_success_rates(read.foon)) {
+    std::cerr << tool
+              << ": error: --assist weighs each step by its success rate, and none is given: --motions FILE gives "
+                 "each motion's (motion<TAB>rate lines), or the FOON's own (an M line's rate, an annotation's "
+                 "success_rate); without any, every robot step would count as sure to fail\n";
+    return foon::exit_code::usage;
+  }
   const foon::search::Problem problem(read.foon, kitchen, utensils, rates);
-  const std::vector<foon::retrieve::ResolvedGoal> goals = foon::retrieve::resolve_goals(read.foon, requests);
+  const std::vector<foon::retrieve::ResolvedGoal> goals = foon::retrieve::resolve_goals(read.foon, requests, &problem);
   const bool goal_not_found =
       std::any_of(goals.begin(), goals.end(), [](const foon::retrieve::ResolvedGoal& goal) { return !goal.object; });
   if ((arguments.substitute || goal_not_found) && !foon::WordNet::instance().available()) {
     std::cerr << tool << ": note: " << foon::WordNet::instance().missing_note() << "\n";
   }
-  bool ambiguous = false;
   for (const auto& goal : goals) {
     if (!goal.note.empty()) std::cerr << tool << ": note: " << goal.request.place << ": " << goal.note << "\n";
-    if (!goal.object) {
-      std::cerr << tool << ": error: " << goal.request.place << ": " << goal.problem << "\n";
-      ambiguous = ambiguous || goal.ambiguous;
-    }
+    if (!goal.object) std::cerr << tool << ": error: " << goal.request.place << ": " << goal.problem << "\n";
   }
-  if (ambiguous) return foon::exit_code::usage;
 
   std::vector<foon::retrieve::Answer> answers;
   const foon::retrieve::SearchInputs inputs{kitchen, utensils, rates};
   for (const auto& goal : goals) {
     if (!goal.object) continue;
     for (const auto method : arguments.methods) {
-      answers.push_back(foon::retrieve::answer_goal(
-          problem, goal, {method, arguments.options, arguments.assist, arguments.substitute, inputs}));
+      const foon::retrieve::AnswerRequest request{method, arguments.options, arguments.assist, arguments.substitute,
+                                                  inputs};
+      answers.push_back(goal.request.any ? foon::retrieve::answer_any(problem, goal, request)
+                                         : foon::retrieve::answer_goal(problem, goal, request));
     }
   }
 
@@ -139,8 +151,12 @@ int run(const Arguments& arguments) {
       std::cerr << tool << ": note: " << goal_label << " by " << name << " with up to " << m << " assist"
                 << (m == 1 ? "" : "s") << ": " << one.verdict(tree_problem) << "\n";
     }
-    // No tree, nothing to write (the verdict above says why); an empty tree is written.
-    if (answer.result.outcome != foon::search::SearchResult::Outcome::found) continue;
+    // No tree, nothing to write (the verdict above says why) but a page, which says what
+    // is missing; an empty tree is written.
+    if (answer.result.outcome != foon::search::SearchResult::Outcome::found &&
+        arguments.format != foon::retrieve::TreeFormat::html) {
+      continue;
+    }
     std::string upper = name;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const std::string stem = arguments.output_folder + "/output_" + upper + "_" + file_name_part(goal_label);
@@ -161,18 +177,25 @@ int run(const Arguments& arguments) {
       continue;
     }
     const std::string text = render(tree_problem, answer, arguments);
+    const std::string extension = foon::retrieve::tree_format_info(arguments.format).extension;
     if (arguments.output_folder.empty()) {
       if (arguments.format == foon::retrieve::TreeFormat::text) std::cout << "# " << name << ": " << goal_label << "\n";
       std::cout << text;
-      continue;
+    } else {
+      files.emplace_back(stem + extension, text);
     }
-    const std::string extension = foon::retrieve::tree_format_info(arguments.format).extension;
-    files.emplace_back(stem + extension, text);
-    // --assist: a file for each number of steps handed over beyond none (JSON holds all).
+    // --assist: a file (or, on standard output, a tree) for each number of steps handed
+    // over beyond none (JSON holds all).
     if (arguments.format == foon::retrieve::TreeFormat::json) continue;
     for (std::size_t m = 1; m < answer.assisted.size(); ++m) {
       const auto one = foon::retrieve::with_assisted_tree(answer, answer.assisted[m]);
-      files.emplace_back(stem + "_assist" + std::to_string(m) + extension, render(tree_problem, one, arguments));
+      if (arguments.output_folder.empty()) {
+        std::cout << "# " << name << ": " << goal_label << " with up to " << m << (m == 1 ? " assist" : " assists")
+                  << "\n"
+                  << render(tree_problem, one, arguments);
+      } else {
+        files.emplace_back(stem + "_assist" + std::to_string(m) + extension, render(tree_problem, one, arguments));
+      }
     }
   }
   // --render: each picture one more output of the run, replaced with the others or not at all.

@@ -92,6 +92,15 @@ void add_input_options(foon::cli::CommandLine& command_line, Arguments& argument
       "--container", "C", "the container of the --goal before it",
       [=](const std::string& container) { current_goal("--container").object.container = container; },
       foon::cli::Completes::nothing);
+  command_line.flag("--any",
+                    "with the --goal before it: of the object nodes that match it, whichever has the best tree by each "
+                    "method (executable, then the fewest steps); without it, the one marked as the goal, else one the "
+                    "kitchen can make, else the first",
+                    [&](const std::string&) {
+                      if (arguments.goals.empty())
+                        throw foon::UsageError{"--any qualifies a --goal, which must come first"};
+                      arguments.goals.back().any = true;
+                    });
   command_line.option("--motions", "FILE",
                       "success rates, \"motion<TAB>rate\" lines (success-rate, --cost success); without it every "
                       "motion's rate is 0",

@@ -41,7 +41,11 @@ struct Answer {
     return substituted ? *substituted->problem : original;
   }
   /// The goal's object node in that problem.
-  std::size_t goal_object() const { return substituted ? *substituted->goal.object : *goal->object; }
+  std::size_t goal_object() const {
+    return substituted ? *substituted->goal.object : chosen_object.value_or(*goal->object);
+  }
+  /// --any: the node of the goal's candidates whose tree this is, when not goal->object.
+  std::optional<std::size_t> chosen_object;
   const std::vector<Substitution>& substitutions() const;
 
   /// A tree whose steps can be done in order from the kitchen.

@@ -28,6 +28,9 @@ std::string step_text(const FunctionalUnit& unit) {
   return "<b>" + html_escape(unit.motion.label) + "</b>: " + join(ins, ", ") + " \u2192 " + join(outs, ", ");
 }
 
+/// How many of a step's demonstrations its page links before it counts the rest.
+constexpr std::size_t demonstrations_shown = 10;
+
 /// One demonstration of a step: the video at the step's start (a YouTube page at t=, a
 /// video file with the media fragment #t=start,end), and its step on the video's review
 /// page when review_pages says where those are.
@@ -70,27 +73,35 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
   }
   out << "<h2>" << (answer.check.executable ? "Steps, in the order to do them" : "Steps")
       << "</h2>\n<ol class=\"steps\">\n";
+  // From the kitchen: what a step takes that the kitchen holds and no step before it made
+  // (a later step may make it again: an empty pan, washed, is still the kitchen's first).
   std::set<std::size_t> made;
-  for (const auto unit : steps) {
-    for (const auto output : problem.outputs(unit)) made.insert(output);
-  }
   std::vector<std::size_t> provided;
   std::set<std::size_t> seen;
   for (const auto unit : steps) {
     const FunctionalUnit step = foon.unit(unit);
     out << "<li class=\"step\">" << step_text(step);
     std::vector<std::string> sources;
-    for (const Demonstration& demonstration : demonstrations_of(step)) {
-      sources.push_back(seen_in(demonstration, review_pages));
+    const auto demonstrations = demonstrations_of(step);
+    for (std::size_t i = 0; i < demonstrations.size() && i < demonstrations_shown; ++i) {
+      sources.push_back(seen_in(demonstrations[i], review_pages));
+    }
+    if (demonstrations.size() > demonstrations_shown) {
+      sources.push_back("and " + std::to_string(demonstrations.size() - demonstrations_shown) +
+                        " more (--format json or clips lists every one)");
     }
     if (!sources.empty()) out << "<br><span class=\"sources\">seen in " << join(sources, ", ") << "</span>";
     out << "</li>\n";
     for (const auto input : problem.explored_inputs(unit)) {
       if (problem.in_kitchen(input) && !made.count(input) && seen.insert(input).second) provided.push_back(input);
     }
+    for (const auto output : problem.outputs(unit)) made.insert(output);
   }
   out << "</ol>\n<h2>From the kitchen</h2>\n" << object_list(problem, provided);
-  if (!answer.check.executable) {
+  if (answer.result.outcome != search::SearchResult::Outcome::found) {
+    // No tree: what stands between the kitchen and the goal (the verdict's list, whole).
+    out << "<h2>Missing</h2>\n" << object_list(problem, what_the_kitchen_lacks(problem, answer.goal_object()));
+  } else if (!answer.check.executable) {
     out << "<h2>Missing</h2>\n" << object_list(problem, answer.check.missing);
     out << "<h2>Waiting on each other (a loop)</h2>\n" << object_list(problem, answer.check.loop);
   }

@@ -2,7 +2,7 @@
 
 #include "foon/core/demonstration.h"
 
-#include <cstdio>
+#include <charconv>
 
 #include "foon/core/times.h"
 #include "foon/util/text_util.h"
@@ -43,7 +43,9 @@ std::string_view video_source_of(const std::vector<std::string>& header_comments
   std::size_t count = 0;
   for (const std::string& line : header_comments) {
     if (std::string_view(line).substr(0, tag.size()) != tag) continue;
+    // "# Source:\tURL", and sometimes more fields after another tab: the URL is the first.
     video = trim(std::string_view(line).substr(tag.size()));
+    video = trim(video.substr(0, video.find('\t')));
     ++count;
   }
   return count == 1 ? video : std::string_view();
@@ -51,11 +53,8 @@ std::string_view video_source_of(const std::vector<std::string>& header_comments
 
 std::string seconds_text(double seconds) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.3f", seconds);
-  std::string shown = text;
-  while (shown.back() == '0') shown.pop_back();
-  if (shown.back() == '.') shown.pop_back();
-  return shown;
+  const auto end = std::to_chars(text, text + sizeof text, seconds).ptr;  // the shortest that reads back
+  return {text, end};
 }
 
 std::string time_span_text(const Demonstration& demonstration) {

@@ -14,7 +14,9 @@
 namespace foon {
 
 struct Demonstration {
-  std::string video;                      ///< the video's URL or file; the file read when no video is known
+  /// The video's URL or file; when no video is known, the file the unit was read from
+  /// (which this library's JSON writes, and reads back as no video known).
+  std::string video;
   bool video_known = false;               ///< the annotation or the subgraph named the video
   std::string video_id;                   ///< the annotation's id, or the subgraph's file name without extension
   std::optional<std::string> start, end;  ///< as written; none: assumed, or not a time
@@ -35,7 +37,8 @@ std::vector<Demonstration> demonstrations_of(const FunctionalUnit& unit);
 /// for several (a merge of many videos names no one video).
 std::string_view video_source_of(const std::vector<std::string>& header_comments);
 
-/// Seconds as people write them: "12", "12.5", "1:05" never (the plain number, shortest).
+/// Seconds as a plain number, the shortest that reads back as the same value: "12",
+/// "12.3456" (CSV cells, media fragments).
 std::string seconds_text(double seconds);
 
 /// "0:12–0:41", "0:12–?", "?" : a demonstration's times for people.

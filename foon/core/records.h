@@ -105,7 +105,8 @@ struct UnitDraft {
   std::uint32_t input_count = 0;
   std::vector<LabelId> comments;
   std::vector<SourceRecord> sources;
-  /// One a source; a source without one was seen at the unit's own times, in no video known.
+  /// One a source. A builder that gives none (or fewer) has every source it leaves out
+  /// seen at the unit's own times, in no video known: a reader's one source is so.
   std::vector<DemonstrationRecord> demonstrations;
   std::uint32_t motion_line = 0;
   std::vector<std::uint32_t> node_lines;   ///< one a node

@@ -286,7 +286,9 @@ class JsonReader {
     }
     if (entry.contains("demonstrations")) {
       ok = read_demonstrations(entry["demonstrations"], pointer + "/demonstrations", unit) && ok;
-    } else {
+    }
+    // A unit that names no source (or was built with none) is read where it stands.
+    if (!entry.contains("demonstrations") || unit.sources.empty()) {
       if (unit.sources.empty()) unit.sources.push_back({file_, locator_->find(pointer).line, video_});
       seen_at_own_times(unit);
     }
@@ -308,9 +310,12 @@ class JsonReader {
       return false;
     }
     const bool sources_given = !unit.sources.empty();
+    const auto count = [](std::size_t n, const char* what) {
+      return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+    };
     if (sources_given && list.size() != unit.sources.size()) {
-      error(pointer, "the unit has " + std::to_string(unit.sources.size()) + " sources and " +
-                         std::to_string(list.size()) + " demonstrations: there is one demonstration a source");
+      error(pointer, "the unit has " + count(unit.sources.size(), "source") + " and " +
+                         count(list.size(), "demonstration") + ": there is one demonstration a source");
       return false;
     }
     bool ok = true;
@@ -325,7 +330,9 @@ class JsonReader {
       if (!sources_given) unit.sources.push_back(source_from_demonstration(seen, at));
       if (i >= unit.sources.size()) continue;
       Provenance& source = unit.sources[i];
+      // The writer names the file read when no video is known: read back, that is no video.
       source.video_source = string_at(seen, "video", at, false).value_or("");
+      if (source.video_source == source.file) source.video_source.clear();
       if (seen.contains("time_fields")) {
         source.time_fields = strings_at(seen, "time_fields", at);
         if (source.time_fields.size() > 2) {
@@ -453,6 +460,10 @@ class JsonReader {
     if (flag_at(value, "id_assigned", pointer)) motion.id.reset();
     if (value.contains("time_fields")) {
       motion.time_fields = strings_at(value, "time_fields", pointer);
+      if (motion.time_fields.size() > 2) {
+        error(pointer + "/time_fields", "a motion has at most two time fields (a start and an end)");
+        return std::nullopt;
+      }
     } else {
       const auto start = string_at(value, "start_time", pointer, false);
       const auto end = string_at(value, "end_time", pointer, false);

@@ -207,6 +207,16 @@ units:
         ["https://www.youtube.com/watch?v=first", "https://www.youtube.com/watch?v=second"]
 
 
+def test_a_goal_of_many_nodes_takes_the_one_marked_as_the_tools_do():
+    case = ROOT / "tests" / "golden" / "retrieve" / "goal-as-a-person-asks"
+    r = foon.Retriever(foon.read(case / "foon.txt"), case / "kitchen.json")
+    with pytest.warns(foon.FoonWarning, match="omelette \\(folded, on plate\\) is taken \\(marked as the goal"):
+        tree = r.retrieve("omelette")
+    folded = {"label": "omelette", "states": ["folded"], "ingredients": [], "container": "plate"}
+    assert json.loads(tree.to_json())["goal"] == folded and len(tree) == 2
+    assert json.loads(r.retrieve(foon.Object("omelette", container="plate")).to_json())["goal"] == folded
+
+
 def test_labels_given_in_python_are_spelled_as_the_kitchen_files_are(tmp_path):
     r = foon.Retriever(foon.read(TEA / "foon.txt"),
                        [foon.Object("Water ", ["COLD"], container="kettle"), foon.Object("stove", ["on"]),

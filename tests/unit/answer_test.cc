@@ -14,7 +14,7 @@ namespace {
 
 // Alone the robot washes and tosses (0.8 each); with a step handed over, shredding (0.1) by
 // hand and mixing (0.95) does better. Every tree has 2 steps.
-constexpr const char* salad =
+constexpr const char* salad_foon =
     "O\tlettuce\t0\nS\twhole\nM\twash\t<Assumed>\trobot\t0.8\nO\tlettuce\t0\nS\tclean\n//\n"
     "O\tlettuce\t0\nS\tclean\nM\ttoss\t<Assumed>\trobot\t0.8\nO\tsalad\t0\nS\ttossed\n//\n"
     "O\tlettuce\t0\nS\twhole\nM\tshred\t<Assumed>\trobot\t0.1\nO\tlettuce\t0\nS\tshredded\n//\n"
@@ -30,7 +30,7 @@ search::TimeBudget::Clock moving_clock(double step) {
 }
 
 struct Salad {
-  Foon foon = read_text(salad, "salad.txt", ObjectModel::assignment).foon;
+  Foon foon = read_text(salad_foon, "salad.txt", ObjectModel::assignment).foon;
   std::vector<AssignmentObject> kitchen = {{"lettuce", {"whole"}, {}, {}}};
   std::set<std::string> utensils;
   std::map<std::string, double> rates;

@@ -92,7 +92,7 @@ TEST(ReadJson, DemonstrationsGiveEachSourceItsVideoAndTimes) {
   ASSERT_TRUE(result.diagnostics.empty()) << messages(result)[0];
   EXPECT_EQ(result.foon.unit(0).sources,
             (std::vector<Provenance>{{"a.yaml", 5, "a", "https://example.org/a", {"0:12", "Assumed"}},
-                                     {"b.txt", 9, "b", "b.txt", {"<1-2,3-4>"}}}));
+                                     {"b.txt", 9, "b", "", {"<1-2,3-4>"}}}));  // its own file: no video
 }
 
 TEST(ReadJson, DemonstrationsWithoutSourcesSayWhereTheyWereWrittenDown) {
@@ -109,8 +109,18 @@ TEST(ReadJson, DemonstrationsOneASourceAndTimesThatAreTimes) {
     "sources": [{"file": "a.yaml", "line": 5, "video": "a"}],
     "demonstrations": [])"),
                                "n.json")),
-            std::vector<std::string>{"test: error: n.json:6:23: the unit has 1 sources and 0 demonstrations: there is "
+            std::vector<std::string>{"test: error: n.json:6:23: the unit has 1 source and 0 demonstrations: there is "
                                      "one demonstration a source"});
+  // None at all: the unit is seen where it stands, as in a file that keeps none.
+  const ReadResult none = read_json(unit_with(R"(,
+    "demonstrations": [])"),
+                                    "e.json");
+  EXPECT_EQ(none.foon.unit(0).sources,
+            (std::vector<Provenance>{{"e.json", 1, "e", "https://example.org/v.mp4", {"<0:12,0:41>"}}}));
+  EXPECT_EQ(messages(read_json(
+                unit_with("").replace(unit_with("").find("[\"<0:12,0:41>\"]"), 15, "[\"1\", \"2\", \"3\"]"), "m.json")),
+            (std::vector<std::string>{"test: error: m.json:3:60: a motion has at most two time fields (a start and an "
+                                      "end)"}));
   EXPECT_EQ(messages(read_json(unit_with(R"(,
     "demonstrations": [{"video": "v", "start": "soon"}])"),
                                "t.json")),

@@ -24,6 +24,16 @@ constexpr const char* lab_unit =
     "S8\tcontains\t{salt, pepper}\r\n"
     "//\r\n";
 
+TEST(ReadText, ASubgraphsVideoIsItsOneSourceLinesFirstField) {
+  const char* unit = "O\tonion\t1\nM\tchop\t<0:12,0:41>\nO\tonion\t1\nS\tchopped\n//\n";
+  const auto video = [&](const std::string& header) {
+    return read_text(header + unit, "v.txt").foon.unit(0).sources.at(0).video_source;
+  };
+  EXPECT_EQ(video("# Source:\thttps://x.test/a b\tnote\n"), "https://x.test/a b");
+  EXPECT_EQ(video("# Source:\thttps://x.test/a\n# Source:\thttps://x.test/b\n"), "");  // a merge's: no one video
+  EXPECT_EQ(video(""), "");
+}
+
 TEST(ReadText, ReadsTheLabDialectWithIds) {
   const ReadResult result = read_text(lab_unit, "a.txt");
   EXPECT_TRUE(result.diagnostics.empty()) << messages(result)[0];

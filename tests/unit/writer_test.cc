@@ -160,11 +160,17 @@ TEST(Times, EveryFormOfTheFieldsReadsAsAStartAndAnEnd) {
 TEST(WriteClips, OneRowAUnitAndDemonstrationQuotedAsRfc4180Says) {
   Foon foon;
   FunctionalUnit unit;
-  unit.inputs.push_back({.label = "salt, \"fine\"\nsea", .states = {{.label = "dry"}}});
-  unit.inputs.push_back({.label = "bowl"});
+  const auto object = [](const std::string& label, const std::vector<State>& states) {
+    ObjectNode node;
+    node.label = label;
+    node.states = states;
+    return node;
+  };
+  unit.inputs.push_back(object("salt, \"fine\"\nsea", {State{.label = "dry"}}));
+  unit.inputs.push_back(object("bowl", {}));
   unit.motion.label = "pour";
   unit.motion.time_fields = {"<0:12,0:41>"};
-  unit.outputs.push_back({.label = "bowl", .states = {{.label = "contains", .ingredients = {{"salt"}}}}});
+  unit.outputs.push_back(object("bowl", {State{.label = "contains", .ingredients = std::vector<std::string>{"salt"}}}));
   unit.sources = {{"a.yaml", 5, "a", "https://youtu.be/a", {"<0:12,0:41>"}}, {"b, \"c\".txt", 3, "b", "", {}}};
   foon.add_unit(unit);
   foon.build_index();
@@ -177,6 +183,14 @@ TEST(WriteClips, OneRowAUnitAndDemonstrationQuotedAsRfc4180Says) {
             "1,pour,\"salt, \"\"fine\"\"\nsea (dry); bowl\",bowl (contains salt),\"b, \"\"c\"\".txt\",b,,,,,"
             "\"b, \"\"c\"\".txt:3\"\r\n");
   EXPECT_EQ(write_clips(foon, {0, 0}, "step").substr(0, 5), "step,");
+  // Seconds as exact as the JSON's: a clip never ends past its end.
+  Foon fractions;
+  unit.sources = {{"f.yaml", 2, "f", "v.mp4", {"0:12.3456", "0:41.99999"}}};
+  fractions.add_unit(unit);
+  fractions.build_index();
+  EXPECT_NE(
+      write_clips(fractions, std::vector<std::size_t>{0}).find(",0:12.3456,0:41.99999,12.3456,41.99999,f.yaml:2\r\n"),
+      std::string::npos);
   EXPECT_EQ(format_for_path("clips.csv"), Format::clips);
 }
 
