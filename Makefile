@@ -116,11 +116,22 @@ review: build
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.
+# A goal without a tree is a row of the summary (and a line saying what is missing), not a
+# failed pipeline: foon-retrieve's exit 1 ("not every goal has an executable tree") is
+# taken; errors in the inputs (exit 2 and up) stop make. The corpus's vocabulary schema,
+# which editors complete labels from, is remade when its labels changed.
 pipeline: $(UNIVERSAL) $(basename $(UNIVERSAL)).json $(SUBGRAPHS)
 	@rm -rf $(TREES)
-	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES)
 	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES) \
-	  --format plan --summary
+	  || [ $$? -eq 1 ]
+	$(RETRIEVE) -q --foon $(basename $(UNIVERSAL)).foonpack --kitchen $(CORPUS)/kitchen.json --goals $(CORPUS)/goals.json -o $(TREES) \
+	  --format plan --summary || [ $$? -eq 1 ]
+ifeq ($(CORPUS),videos_annotations)
+	@$(MERGE) -q $(basename $(UNIVERSAL)).foonpack --write-vocabulary-schema $(BUILD)/vocabulary.schema.json
+	@cmp -s $(BUILD)/vocabulary.schema.json schemas/vocabulary.schema.json || \
+	  { cp $(BUILD)/vocabulary.schema.json schemas/vocabulary.schema.json && \
+	    echo "schemas/vocabulary.schema.json: remade from the corpus's labels (editors complete them)"; }
+endif
 	@echo
 	@echo "Subgraphs: $(BUILD)/subgraphs/  universal FOON: $(UNIVERSAL) (and .json, with provenance; .foonpack, to query)"
 	@echo "Task trees: $(TREES)/output_<METHOD>_<goal>.txt (the course's layout) and .plan.txt (steps to read)"

@@ -209,7 +209,7 @@ int run(const Arguments& arguments) {
   }
   foon::write_files_atomically(files);
   if (arguments.summary) {
-    std::cout << foon::retrieve::summary_table(answers, arguments.methods, goals, arguments.paper);
+    std::cout << foon::retrieve::summary_table(problem, answers, arguments.methods, goals, arguments.paper);
     if (arguments.assist) std::cout << foon::retrieve::assist_table(problem, answers);
   }
   return all_executable ? foon::exit_code::success : foon::exit_code::no_result;

@@ -307,8 +307,8 @@ std::string assist_table(const search::Problem& problem, const std::vector<Answe
   return out.str();
 }
 
-std::string summary_table(const std::vector<Answer>& answers, const std::vector<Method>& methods,
-                          const std::vector<ResolvedGoal>& goals, bool paper) {
+std::string summary_table(const search::Problem& problem, const std::vector<Answer>& answers,
+                          const std::vector<Method>& methods, const std::vector<ResolvedGoal>& goals, bool paper) {
   // The paper's Table I: units in the task tree of each goal, by method.
   static const std::map<std::string, std::map<Method, std::size_t>> table_one = {
       {"whipped cream", {{Method::ids, 10}, {Method::success_rate, 10}, {Method::fewest_inputs, 15}}},
@@ -351,6 +351,24 @@ std::string summary_table(const std::vector<Answer>& answers, const std::vector<
   out << "(units in each task tree; ! not executable in any order, - no tree";
   if (paper) out << "; paper: Table I of the paper, = where it matches";
   out << ")\n";
+  // Why a goal has no executable tree, a line a goal: what the first method that found
+  // none says (the others say it on their own warning lines).
+  for (const auto& goal : goals) {
+    if (!goal.object) {
+      out << goal.name << ": " << goal.problem.substr(0, goal.problem.find('\n')) << "\n";
+      continue;
+    }
+    std::vector<std::string> failed;
+    const Answer* first = nullptr;
+    for (const auto& answer : answers) {
+      if (answer.goal != &goal || answer.executable()) continue;
+      failed.push_back(search::method_info(answer.method).name);
+      if (!first) first = &answer;
+    }
+    if (first) {
+      out << goal.name << " (" << join(failed, ", ") << "): " << first->verdict(first->problem_in(problem)) << "\n";
+    }
+  }
   return out.str();
 }
 

@@ -73,7 +73,8 @@ std::string assist_table(const search::Problem& problem, const std::vector<Answe
 
 /// Units per goal (rows) and method (columns); "!" marks a tree that is not executable,
 /// "-" no tree. With paper, the paper's Table I beside it, "=" on matching cells.
-std::string summary_table(const std::vector<Answer>& answers, const std::vector<search::Method>& methods,
-                          const std::vector<ResolvedGoal>& goals, bool paper);
+std::string summary_table(const search::Problem& problem, const std::vector<Answer>& answers,
+                          const std::vector<search::Method>& methods, const std::vector<ResolvedGoal>& goals,
+                          bool paper);
 
 }  // namespace foon::retrieve

@@ -211,6 +211,9 @@ add_test(NAME readme.docs_links COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs
 add_test(NAME corpus.readme_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/readme_example.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+add_test(NAME corpus.new_video
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/new_video.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
 add_test(NAME corpus.progress
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/progress.sh
           $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve> $<TARGET_FILE:foon-synthetic> ${FOON_DATA_DIR})

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The output README.md shows for `make` is what `make` prints: the pipeline is run on the
 # shipped videos into a scratch build folder with the built tools, and the README's block
-# (the one after "Besides the commands it runs") must appear in its output, line for line.
+# (the one after "It prints the merge's statistics") must appear in its output, line for line.
 #   readme_example.sh FOON_ANNOTATE FOON_MERGE FOON_RETRIEVE
+# (FOON_CORPUS=DIR runs it on another corpus than videos_annotations/: tests/corpus/new_video.sh.)
 set -u
 annotate=$1 merge=$2 retrieve=$3
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -13,21 +14,34 @@ awk '/It prints the merge.s statistics/ {found = 1} found && /^```$/ {inside = !
      inside {print}' "$root/README.md" >"$work/readme.txt"
 [ "$(wc -l <"$work/readme.txt")" -ge 10 ] || { echo "no example output found in README.md"; exit 1; }
 
-make -s -C "$root" BUILD="$work/build" ANNOTATE="$annotate" MERGE="$merge" RETRIEVE="$retrieve" pipeline \
+corpus=${FOON_CORPUS:-$root/videos_annotations}
+make -s -C "$root" BUILD="$work/build" ANNOTATE="$annotate" MERGE="$merge" RETRIEVE="$retrieve" \
+  $([ -n "${FOON_CORPUS:-}" ] && echo CORPUS="$corpus" LABELS="$corpus/labels.yaml") pipeline \
   >"$work/make.txt" 2>&1 || { cat "$work/make.txt"; exit 1; }
 sed 's/ *$//' "$work/make.txt" >"$work/printed.txt"
 
-# The README's lines, in order and one after the other, somewhere in what make printed.
-first=$(head -1 "$work/readme.txt")
-start=$(grep -nxF -- "$first" "$work/printed.txt" | head -1 | cut -d: -f1)
-if [ -z "$start" ]; then
-  echo "make did not print the README's first line: $first"
+# The README's lines, in order, in what make printed, their numbers and column widths
+# aside: a video or a goal added to the corpus changes the counts and adds a row, and the
+# README still shows what make prints.
+shape() { sed -E 's/[0-9]+/N/g; s/ +/ /g; s/ $//' "$1"; }
+shape "$work/readme.txt" >"$work/readme.shape"
+shape "$work/printed.txt" >"$work/printed.shape"
+missing=$(awk 'NR == FNR {want[++n] = $0; next} i < n && $0 == want[i + 1] {i++} END {if (i < n) print want[i + 1]}' \
+  "$work/readme.shape" "$work/printed.shape")
+if [ -n "$missing" ]; then
+  echo "README.md's example output is not what make prints: from this line on, make did not print it in order:"
+  echo "$missing"
   cat "$work/make.txt"
   exit 1
 fi
-tail -n "+$start" "$work/printed.txt" | head -n "$(wc -l <"$work/readme.txt")" >"$work/same-part.txt"
-if ! diff -u "$work/readme.txt" "$work/same-part.txt"; then
-  echo "README.md's example output (first) differs from what make prints (second)"
-  exit 1
+# The numbers too, while the corpus is the one the README counts.
+videos=$(ls "$corpus"/*.yaml | grep -vc '/labels.yaml$')
+if grep -qx "subgraphs merged: *$videos" "$work/readme.txt"; then
+  missing=$(awk 'NR == FNR {want[++n] = $0; next} i < n && $0 == want[i + 1] {i++} END {if (i < n) print want[i + 1]}' \
+    "$work/readme.txt" "$work/printed.txt")
+  if [ -n "$missing" ]; then
+    echo "README.md's example output differs from what make prints, from this line on: $missing"
+    exit 1
+  fi
 fi
 echo "README.md's example output is what make prints ($(wc -l <"$work/readme.txt") lines)"

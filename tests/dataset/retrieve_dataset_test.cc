@@ -232,15 +232,22 @@ TEST(RetrieveAssignment, TheSummaryShowsThePapersTableOneBeside) {
       answers.push_back(std::move(answer));
     }
   }
-  EXPECT_EQ(retrieve::summary_table(answers, methods, goals, true),
-            "goal            ids            paper   success-rate   paper   fewest-inputs  paper   \n"
-            "whipped cream   10!            10 =    10!            10 =    15!            15 =    \n"
-            "greek salad     28             31      35             32      28             28 =    \n"
-            "macaroni        5              7       7!             7 =     8              8 =     \n"
-            "sweet potato    3              3 =     3              3 =     3              3 =     \n"
-            "ice             1              1 =     1              1 =     1              1 =     \n"
-            "(units in each task tree; ! not executable in any order, - no tree; paper: Table I of the paper, = where "
-            "it matches)\n");
+  EXPECT_EQ(
+      retrieve::summary_table(problem, answers, methods, goals, true),
+      "goal            ids            paper   success-rate   paper   fewest-inputs  paper   \n"
+      "whipped cream   10!            10 =    10!            10 =    15!            15 =    \n"
+      "greek salad     28             31      35             32      28             28 =    \n"
+      "macaroni        5              7       7!             7 =     8              8 =     \n"
+      "sweet potato    3              3 =     3              3 =     3              3 =     \n"
+      "ice             1              1 =     1              1 =     1              1 =     \n"
+      "(units in each task tree; ! not executable in any order, - no tree; paper: Table I of the paper, = where "
+      "it matches)\n"
+      "whipped cream (ids, success-rate, fewest-inputs): tree of 10 steps, not executable: mixing bowl (contains "
+      "condensed milk, cream cheese, pudding mix, in mixer) is needed by the only step in the tree that makes it "
+      "(a loop)\n"
+      "macaroni (success-rate): tree of 7 steps, not executable: pot (hot, contains water, in stove) needs double "
+      "boiler (contains chocolate chip, in pot) needs pot (hot, contains water, in double boiler) needs pot (hot, "
+      "contains water, in stove) (a loop)\n");
 }
 
 }  // namespace
