@@ -109,6 +109,14 @@ add_subdirectory(tests/support)
 add_subdirectory(fuzz)
 include(cmake/install.cmake)
 
+# What `make` builds: the tools, their man pages and completions, and the Python module;
+# the tests and benchmarks are built by `make test` and `make bench` (the whole build).
+add_custom_target(tools)
+add_dependencies(tools foon-annotate foon-merge foon-retrieve foon-annotate-docs foon-merge-docs foon-retrieve-docs)
+if(FOON_PYTHON)
+  add_dependencies(tools foon_python)
+endif()
+
 if(FOON_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

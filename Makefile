@@ -34,7 +34,7 @@ TREES      := $(BUILD)/trees
 FUZZ_SECONDS ?= 60
 KEEP_CORPUS  ?= 0
 
-.PHONY: all deps build pipeline universal vocabulary review install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report clean
+.PHONY: all deps build build-all pipeline universal vocabulary review install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -45,7 +45,12 @@ deps:
 $(BUILD)/build.ninja: CMakeLists.txt | deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
 
+# `make` builds the tools (and their man pages and the Python module) only; the tests, the
+# benchmarks and what they need are built by `make test`, `make bench` (build-all).
 build: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS) --target tools
+
+build-all: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
 # One subgraph a video, in the lab's text to read and in JSON to merge: the JSON keeps
@@ -139,11 +144,11 @@ endif
 # The tools, their man pages and completions, the schemas and libfoon (headers, CMake
 # package, pkg-config file) under PREFIX; `make install PREFIX=$HOME/.local` needs no root.
 PREFIX ?= /usr/local
-install: build
+install: build-all
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The Debian packages foon (the tools) and libfoon-dev (the library), in $(BUILD)/packages.
-deb: build
+deb: build-all
 	cd $(BUILD) && cpack -G DEB -B packages
 	@ls $(BUILD)/packages/*.deb
 
@@ -156,7 +161,7 @@ test: deps
 	@$(MAKE) --no-print-directory test-tsan
 	@$(MAKE) --no-print-directory fuzz
 
-test-quick: build
+test-quick: build-all
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # Every test again, with the sanitizers: any finding fails the test it happens in.
@@ -189,13 +194,13 @@ fuzz-long:
 	@$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=600 KEEP_CORPUS=1
 
 # The Google Benchmark figures.
-bench: build
+bench: build-all
 	$(BUILD)/bench/foon_bench
 	@if ls $(BUILD)/python/foon.*.so >/dev/null 2>&1; then PYTHONPATH=$(BUILD)/python bench/python_threads.py; fi
 
 # The scale report: read, merge and retrieve at 10^4..10^6 units, time and memory, the
 # growth fitted; writes docs/scale.{md,dat,png} and the table into docs/performance.md.
-bench-report: build
+bench-report: build-all
 	@scripts/install-deps report
 	bench/report.sh $(BUILD)
 

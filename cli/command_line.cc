@@ -81,8 +81,8 @@ struct OptionEntry {
   std::vector<std::string> names;  // "-o", "--output"
   std::string value_name;          // "FILE"; empty for a flag
   std::string help;
-  std::string heading;
-  Choice choice;
+  std::string heading = {};
+  Choice choice = {};
   Completes completes = Completes::nothing;
   bool optional_value = false;  // a flag that may take "=value"
 };

@@ -10,9 +10,15 @@ namespace {
 
 /// 1234567 as "1,234,567": progress is read at a glance.
 std::string grouped(std::size_t n) {
-  std::string digits = std::to_string(n);
-  for (std::size_t at = digits.size(); at > 3; at -= 3) digits.insert(at - 3, ",");
-  return digits;
+  // (Built by appending: GCC 12 warns falsely, -Wrestrict, on string::insert here.)
+  const std::string digits = std::to_string(n);
+  std::string out;
+  out.reserve(digits.size() + digits.size() / 3);
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
 }
 
 /// Bytes as megabytes with one decimal ("2.4").

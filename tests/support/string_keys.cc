@@ -30,10 +30,6 @@ std::string_view lower_rtrim_view(std::string_view text, std::string& buffer) {
   return buffer;
 }
 
-std::string lower_rtrim(std::string_view text) {
-  return to_lower(rtrim(text));
-}
-
 /// Appends the words sorted, each followed by item_separator.
 void append_sorted(std::string& out, std::vector<std::string_view>& words) {
   std::sort(words.begin(), words.end());
