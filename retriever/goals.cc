@@ -220,7 +220,11 @@ std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<Goal
   for (const auto& request : requests) ++uses[request.object.label];
   for (const auto& request : requests) {
     goals.push_back(resolve_goal(foon, request, problem));
-    goals.back().name = uses[request.object.label] > 1 ? describe(request.object) : request.object.label;
+    // Two goals of one label are named by their nodes, relations as annotated ("on plate").
+    const auto& object = goals.back().object;
+    goals.back().name = uses[request.object.label] <= 1 ? request.object.label
+                        : object                        ? describe(foon.object(*object))
+                                                        : describe(request.object);
   }
   return goals;
 }

@@ -121,7 +121,9 @@ class TextWriter {
 
   /// The course's layout of an object in its model (plain states, then the ingredients,
   /// then the container), with the text as written: the model's lower-casing is for
-  /// comparing, not for writing.
+  /// comparing, not for writing, and the container's relation is the one annotated ("on
+  /// [plate]" stays on: the course's files, which say "in" of every container, read back
+  /// the same).
   void assignment_object(const NodeRecord& node) {
     out_ += "O\t";
     line(text(node.label));
@@ -142,8 +144,10 @@ class TextWriter {
       ingredients(*with_ingredients);
       line("}");
     }
-    if (with_container) {
-      out_ += "S\tin\t[";
+    if (with_container) {  // the relation as annotated: "in [bowl]", "on [plate]"
+      out_ += "S\t";
+      out_ += text(with_container->label);
+      out_ += "\t[";
       out_ += text(with_container->related);
       line("]");
     }

@@ -59,12 +59,13 @@ TEST(WriteText, TheLabDialectTakesIdsFromTheVocabularyAndUsesCrlfWhenAsked) {
 }
 
 TEST(WriteText, TheAssignmentDialectUsesTheCoursesLayout) {
+  // Plain states, then the ingredients, then the container, its relation as annotated.
   const std::string expected =
       "# Source:\thttps://example.org/v\n"
       "//\n"
-      "O\tonion\nS\twhole\nS\tin\t[cutting board]\nO\tknife\nM\tslice\nO\tonion\nS\tsliced\nS\tin\t[cutting board]\n"
+      "O\tonion\nS\twhole\nS\ton\t[cutting board]\nO\tknife\nM\tslice\nO\tonion\nS\tsliced\nS\ton\t[cutting board]\n"
       "//\n"
-      "O\tbowl\nS\tempty\nO\tonion\nS\tsliced\nS\tin\t[cutting board]\nM\tpour\nO\tbowl\nS\tcontains\t{onion}\n"
+      "O\tbowl\nS\tempty\nO\tonion\nS\tsliced\nS\ton\t[cutting board]\nM\tpour\nO\tbowl\nS\tcontains\t{onion}\n"
       "O\tonion\nS\tsliced\nS\tin\t[bowl]\n"
       "//\n";
   EXPECT_EQ(write_text(read_text(idless, "v.txt").foon, Format::assignment, {}), expected);
