@@ -49,6 +49,8 @@ Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, con
       answer.substituted = tree->world;
       answer.result = tree->result;
       answer.check = tree->check;
+    } else {
+      answer.substitutes_note = substitutes_tried(problem, goal, request.inputs);
     }
   }
   answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

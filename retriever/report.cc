@@ -99,6 +99,11 @@ bool Answer::executable() const {
 }
 
 std::string Answer::verdict(const search::Problem& problem) const {
+  const std::string plain = plain_verdict(problem);
+  return substitutes_note.empty() ? plain : plain + "; " + substitutes_note;
+}
+
+std::string Answer::plain_verdict(const search::Problem& problem) const {
   const std::size_t steps = result.units.size();
   if (result.outcome == Outcome::depth_limit) return "no tree within the depth limit (--max-depth)";
   if (result.outcome == Outcome::time_limit) return "no tree within the time limit (--time-limit)";

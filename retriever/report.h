@@ -29,6 +29,8 @@ struct Answer {
   search::TreeCheck check;
   double seconds = 0;
   bool substitutes_allowed = false;  ///< --substitute: the outputs say which were made, if any
+  /// --substitute found no tree: what it tried (the verdict ends with it).
+  std::string substitutes_note;
   /// The FOON with substitutions made, when the tree needed them; else null.
   std::shared_ptr<const SubstitutedWorld> substituted;
   /// --assist: the trees for 0, 1, ... steps handed to a person; the outputs then mark each
@@ -52,6 +54,8 @@ struct Answer {
   bool executable() const;
   /// One line for people: "executable, 7 steps", "not executable: ... wait on each other".
   std::string verdict(const search::Problem& problem) const;
+  /// The verdict without what --substitute tried.
+  std::string plain_verdict(const search::Problem& problem) const;
 };
 
 enum class Order { reference, execution };

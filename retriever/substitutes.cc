@@ -5,6 +5,7 @@
 
 #include "foon/meaning/label_meaning.h"
 #include "foon/search/task_tree.h"
+#include "foon/util/text_util.h"
 
 namespace foon::retrieve {
 
@@ -136,6 +137,28 @@ AssignmentObject renamed(const AssignmentObject& object, const std::map<std::str
   for (auto& ingredient : result.ingredients) ingredient = renamed_label(ingredient, names);
   if (result.container) result.container = renamed_label(*result.container, names);
   return result;
+}
+
+std::string substitutes_tried(const search::Problem& problem, const ResolvedGoal& goal, const SearchInputs& inputs) {
+  if (!goal.object) return "";
+  std::set<std::string> kitchen_labels;
+  for (const auto& item : inputs.kitchen) kitchen_labels.insert(item.label);
+  const auto needed = needed_labels(problem, *goal.object, kitchen_labels);
+  std::vector<std::vector<Substitution>> per_label;
+  std::vector<std::string> quoted;
+  for (const auto& label : needed) {
+    quoted.push_back("'" + label + "'");
+    auto substitutes = substitutes_for(label, kitchen_labels);
+    if (!substitutes.empty()) per_label.push_back(std::move(substitutes));
+  }
+  if (needed.empty()) return "--substitute had nothing to stand in for: the kitchen lacks no label on the way";
+  if (per_label.empty()) {
+    return "--substitute found nothing the kitchen holds to stand for " + join(quoted, " or ") +
+           " (WordNet: synonyms, hypernyms, siblings)";
+  }
+  const std::size_t sets = choices(per_label).size();
+  return "--substitute tried " + std::to_string(sets) + (sets == 1 ? " set" : " sets") + " of substitutes for " +
+         join(quoted, ", ") + ", and none gives an executable tree";
 }
 
 std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& problem, const ResolvedGoal& goal,

@@ -81,4 +81,10 @@ std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& pr
                                                        const search::Options& options,
                                                        const search::TimeBudget* budget = nullptr);
 
+/// What --substitute tried when it found no tree, for people: "nothing the kitchen holds
+/// stands for 'olive oil' or 'frying pan' (WordNet: synonym, hypernym, sibling)", or "3
+/// sets of substitutes for 'olive oil', 'frying pan' were tried, and none gives an
+/// executable tree".
+std::string substitutes_tried(const search::Problem& problem, const ResolvedGoal& goal, const SearchInputs& inputs);
+
 }  // namespace foon::retrieve
