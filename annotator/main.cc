@@ -33,7 +33,8 @@ struct Arguments {
   std::optional<foon::annotate::NewVideo> new_video;
   foon::Format format = foon::Format::idless;
   bool check_only = false;
-  bool html = false;  ///< a review page instead of the subgraph
+  bool html = false;          ///< a review page instead of the subgraph
+  bool schema_given = false;  ///< --new --schema: else the installed schema, when there is one
 };
 
 /// The formats a subgraph is written in (the library's names, formats.h), and the page.
@@ -112,9 +113,19 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
   command_line.option("--title", "T", "--new: the video's title",
                       new_field("--title", &foon::annotate::NewVideo::title), foon::cli::Completes::nothing);
   command_line.option("--schema", "PATH",
-                      "--new: the schema the modeline names (default: ../schemas/annotation.schema.json, as from "
-                      "videos_annotations/)",
-                      new_field("--schema", &foon::annotate::NewVideo::schema));
+                      "--new: the schema the modeline names (default: the installed one, "
+                      "PREFIX/share/foon/schemas/annotation.schema.json, for an installed foon-annotate; else "
+                      "../schemas/annotation.schema.json, as from videos_annotations/)",
+                      [&, set = new_field("--schema", &foon::annotate::NewVideo::schema)](const std::string& path) {
+                        set(path);
+                        arguments.schema_given = true;
+                      });
+  command_line.flag("--with-rates", "--new: the unit names its actor and success rate too (which --assist weighs)",
+                    [&](const std::string&) {
+                      if (!arguments.new_video)
+                        throw foon::UsageError{"--with-rates goes with --new, which must come first"};
+                      arguments.new_video->with_rates = true;
+                    });
   if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.new_video) {
     if (!arguments.files.empty() || !arguments.import_file.empty()) {
@@ -153,9 +164,24 @@ int import_foon(const Arguments& arguments) {
   return foon::exit_code::success;
 }
 
+/// The schema an installed foon-annotate ships beside it (PREFIX/bin/../share/foon/...),
+/// if this one is installed.
+std::optional<std::string> installed_schema() {
+  std::error_code error;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return std::nullopt;
+  const auto schema = exe.parent_path().parent_path() / "share" / "foon" / "schemas" / "annotation.schema.json";
+  if (!std::filesystem::is_regular_file(schema, error)) return std::nullopt;
+  return schema.lexically_normal().string();
+}
+
 int new_annotation(const Arguments& arguments) {
   const std::string& path = arguments.output.empty() ? std::string("-") : arguments.output;
-  const std::string skeleton = foon::annotate::skeleton_annotation(*arguments.new_video);
+  foon::annotate::NewVideo video = *arguments.new_video;
+  if (!arguments.schema_given) {
+    if (const auto schema = installed_schema()) video.schema = *schema;
+  }
+  const std::string skeleton = foon::annotate::skeleton_annotation(video);
   if (path == "-") {
     foon::write_file_atomically(path, skeleton);
   } else if (!foon::write_new_file(path, skeleton)) {

@@ -35,9 +35,9 @@ units:
   - motion: pick-and-place
     start: "0:00"
     end: "0:05"
-    actor: robot
-    success_rate: 0.9
-    inputs:
+)";
+  if (video.with_rates) out += "    actor: robot\n    success_rate: 0.9\n";
+  out += R"(    inputs:
       - object: onion
         in_motion: true
         states: [whole, {"on": table}]

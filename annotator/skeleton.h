@@ -12,6 +12,9 @@ struct NewVideo {
   std::string source;                                        ///< the video's URL (or file)
   std::string title;                                         ///< may be empty
   std::string schema = "../schemas/annotation.schema.json";  ///< for the modeline, relative to the file
+  /// --with-rates: the unit names its actor and success rate (which --assist weighs; left
+  /// in by mistake, a made-up rate would change its trees).
+  bool with_rates = false;
 };
 
 /// Why the new video cannot be written ("the id '../x' may hold only ..."), or nullopt.

@@ -40,6 +40,10 @@ check_prefix() {  # PREFIX: the tools, the man page and the example, installed t
   "$prefix/bin/foon-merge" --help >"$work/help.txt"
   "$build/merger/foon-merge" --help | cmp -s - "$work/help.txt" || fail "$name: foon-merge --help differs"
   "$prefix/bin/foon-merge" --version | grep -qx "foon-merge $version" || fail "$name: foon-merge --version"
+  # An installed --new points the editor at the installed schema.
+  "$prefix/bin/foon-annotate" --new x --source y | head -1 |
+    grep -qxF "# yaml-language-server: \$schema=$(realpath "$prefix")/share/foon/schemas/annotation.schema.json" ||
+    fail "$name: foon-annotate --new does not name the installed schema"
   MANWIDTH=100 man -l "$prefix/share/man/man1/foon-merge.1.gz" >"$work/man.txt" 2>/dev/null ||
     fail "$name: man -l foon-merge.1.gz failed"
   grep -q -- '--suggest-labels FILE' "$work/man.txt" || fail "$name: the man page lacks --suggest-labels"
