@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -137,11 +138,35 @@ int run(const Arguments& arguments) {
   bool all_executable = answers.size() == goals.size() * arguments.methods.size();
   if (!arguments.output_folder.empty()) foon::make_folders(arguments.output_folder);
   std::vector<std::pair<std::string, std::string>> files;  // written together, with one sync
+  // On standard output, with several methods, a goal that none can make is a short
+  // summary, not a partial tree by each (each method's own verdict is on standard error).
+  std::set<const foon::retrieve::ResolvedGoal*> made_by_some;
+  for (const auto& answer : answers) {
+    if (answer.executable()) made_by_some.insert(answer.goal);
+  }
+  const bool summarise_unmade = arguments.output_folder.empty() && arguments.methods.size() > 1 &&
+                                arguments.format != foon::retrieve::TreeFormat::json;
+  std::set<const foon::retrieve::ResolvedGoal*> summarised;
   for (const auto& answer : answers) {
     const foon::search::Problem& tree_problem = answer.problem_in(problem);
     const std::string& name = foon::search::method_info(answer.method).name;
     const std::string& goal_label = answer.goal->name;
     all_executable = all_executable && answer.executable();
+    if (summarise_unmade && !made_by_some.count(answer.goal)) {
+      if (summarised.insert(answer.goal).second) {
+        const auto lacking = foon::retrieve::what_the_kitchen_lacks(problem, answer.goal_object());
+        std::vector<std::string> names;
+        for (const auto object : lacking) names.push_back(foon::describe(problem.foon().object(object)));
+        std::cout << "# " << goal_label << ": no executable tree by any of the " << arguments.methods.size()
+                  << " methods; "
+                  << (names.empty() ? std::string("every way to it leans on a loop")
+                                    : "the kitchen lacks, and no unit makes, " + foon::join(names, "; "))
+                  << " (--method M prints that method's partial tree)\n";
+      }
+      std::cerr << tool << ": warning: " << goal_label << " by " << name << ": " << answer.verdict(tree_problem)
+                << "\n";
+      continue;
+    }
     if (!answer.executable() || !arguments.quiet) {
       std::cerr << tool << ": " << (answer.executable() ? "note" : "warning") << ": " << goal_label << " by " << name
                 << ": " << answer.verdict(tree_problem) << "\n";
