@@ -3,6 +3,7 @@
 
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "annotator/annotation.h"
 #include "annotator/yaml_values.h"
@@ -52,6 +53,7 @@ class Reader : YamlValues {
     } else {
       error(document, "missing 'units', the functional units of the video");
     }
+    report_unknown_labels();
     if (count_errors(diagnostics()) > 0) return {std::nullopt, std::move(diagnostics())};
     const auto warnings = check_sequence(annotation, file());
     diagnostics().insert(diagnostics().end(), warnings.begin(), warnings.end());
@@ -139,6 +141,7 @@ class Reader : YamlValues {
         unit.composite = true;
         unit.motion.pop_back();
       }
+      if (!unit.motion.empty()) check_vocabulary(VocabularyKind::motion, unit.motion, keys.at("motion"));
     }
     if (keys.count("notes")) unit.notes = notes(keys.at("notes"));
     if (keys.count("start")) unit.start = read_time(keys.at("start"), "start");
@@ -280,7 +283,10 @@ class Reader : YamlValues {
       }
       const auto related = name_or_blank(value, "the object of '" + state.label + "'");
       if (!related) return;
-      if (!trim(*related).empty()) state.related_object = *related;
+      if (!trim(*related).empty()) {
+        state.related_object = *related;
+        check_vocabulary(VocabularyKind::object, *related, value);
+      }
     }
     check_vocabulary(VocabularyKind::state, state.label, pair.first);
     object.states.push_back(std::move(state));
@@ -294,27 +300,60 @@ class Reader : YamlValues {
     std::vector<std::string> ingredients;
     for (const auto& item : list.items) {
       const auto ingredient = name_or_blank(item, "an ingredient");
-      if (ingredient && !trim(*ingredient).empty()) ingredients.push_back(*ingredient);
+      if (ingredient && !trim(*ingredient).empty()) {
+        ingredients.push_back(*ingredient);
+        check_vocabulary(VocabularyKind::object, *ingredient, item);
+      }
     }
     state.ingredients = std::move(ingredients);
     return true;
   }
 
+  /// A label the index lacks is remembered at its first use and counted; warned once, at
+  /// the end (report_unknown_labels).
   void check_vocabulary(VocabularyKind kind, const std::string& label, const YamlNode& node) {
     if (vocabulary_.entries(kind).empty() || vocabulary_.id_of(kind, label)) return;
-    // The three nearest known labels, by edit distance (then alphabetically).
-    std::vector<std::pair<std::size_t, std::string>> nearest;
-    for (const auto& entry : vocabulary_.entries(kind))
-      nearest.emplace_back(edit_distance(label, entry.label, 64), entry.label);
-    std::sort(nearest.begin(), nearest.end());
-    std::vector<std::string> names;
-    for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");
-    report(node, Severity::warning,
-           vocabulary_kind_name(kind) + " '" + label + "' is not in the vocabulary index; the nearest known are " +
-               join(names, ", "));
+    auto [unknown, first] = unknown_.try_emplace({kind, label}, UnknownLabel{node, 0});
+    ++unknown->second.uses;
+    if (first) unknown_order_.push_back(unknown->first);
   }
 
+  /// One warning a label the index lacks, with its uses and the known labels near it: at
+  /// most three, within a third of its length in edits (a typo, not another word).
+  void report_unknown_labels() {
+    // In the order of their first uses in the file, as an editor lists them.
+    std::stable_sort(unknown_order_.begin(), unknown_order_.end(), [&](const auto& a, const auto& b) {
+      const YamlNode &x = unknown_.at(a).first, &y = unknown_.at(b).first;
+      return std::tie(x.line, x.column) < std::tie(y.line, y.column);
+    });
+    for (const auto& key : unknown_order_) {
+      const auto& [kind, label] = key;
+      const UnknownLabel& unknown = unknown_.at(key);
+      const std::size_t most_edits = std::max<std::size_t>(1, label.size() / 3);
+      std::vector<std::pair<std::size_t, std::string>> nearest;
+      for (const auto& entry : vocabulary_.entries(kind)) {
+        const std::size_t edits = edit_distance(label, entry.label, most_edits + 1);
+        if (edits <= most_edits) nearest.emplace_back(edits, entry.label);
+      }
+      std::sort(nearest.begin(), nearest.end());
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");
+      const std::string uses =
+          unknown.uses == 1 ? "" : " (" + std::to_string(unknown.uses) + " uses; the first is here)";
+      report(unknown.first, Severity::warning,
+             vocabulary_kind_name(kind) + " '" + label + "' is not in the vocabulary index" + uses +
+                 (names.empty() ? "; no known label is near it (a new label: the merge gives it an id)"
+                                : "; the nearest known are " + join(names, ", ")));
+    }
+  }
+
+  struct UnknownLabel {
+    YamlNode first;
+    std::size_t uses;
+  };
   const Vocabulary& vocabulary_;
+  std::map<std::pair<VocabularyKind, std::string>, UnknownLabel> unknown_;
+  std::vector<std::pair<VocabularyKind, std::string>> unknown_order_;
 };
 
 }  // namespace

@@ -84,7 +84,8 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                         if (!arguments.html) arguments.format = *foon::parse_format(name);
                       });
   command_line.option("--index", "DIR",
-                      "vocabulary index: labels not in it are warned about, with the nearest known ones; lab output "
+                      "vocabulary index: every label not in it (objects, states, motions, related objects, "
+                      "ingredients) is warned about once, with its uses and the known labels near it; lab output "
                       "takes its ids from it",
                       arguments.index_folder, foon::cli::Completes::folder);
   command_line.flag("--check", "validate only; write nothing", arguments.check_only);

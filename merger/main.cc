@@ -104,7 +104,8 @@ appearance.
                       "ids against; lab output takes its ids from it",
                       arguments.index_folder, foon::cli::Completes::folder);
   command_line.option("--write-index", "DIR",
-                      "write the merged FOON's vocabulary index files to DIR; a label that had an id keeps it",
+                      "write the merged FOON's vocabulary index files to DIR; a label that had an id keeps it; the "
+                      "merged FOON itself is then written only where -o says",
                       arguments.write_index_folder, foon::cli::Completes::folder);
   command_line.option("--write-vocabulary-schema", "FILE",
                       "write the merged FOON's labels as a JSON Schema for editors to complete labels in annotations "
@@ -126,7 +127,10 @@ appearance.
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
     throw foon::UsageError{"standard input ('-') can be read only once"};
   }
-  if (arguments.outputs.empty() && arguments.suggest_labels_file.empty() && arguments.vocabulary_schema_file.empty()) {
+  // Standard output is the FOON's when no output is asked for: --write-index,
+  // --suggest-labels and --write-vocabulary-schema write only what they name.
+  if (arguments.outputs.empty() && arguments.suggest_labels_file.empty() && arguments.vocabulary_schema_file.empty() &&
+      arguments.write_index_folder.empty()) {
     arguments.outputs.push_back("-");
   }
   if (arguments.outputs.size() > 1 && arguments.format) {
