@@ -12,6 +12,11 @@ namespace foon::annotate {
 
 namespace {
 
+/// "1 unit", "2 units".
+std::string counted(std::size_t n, const std::string& what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
 using Json = nlohmann::ordered_json;
 
 std::string time_text(const AnnotatedUnit& unit) {
@@ -245,8 +250,9 @@ std::string review_index(const std::vector<ReviewEntry>& entries) {
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>FOON review</title>\n"
       << "<style>body{font:15px/1.45 system-ui,sans-serif;margin:1rem 1.5rem}table{border-collapse:collapse}"
       << "td,th{padding:.2rem .8rem;border-bottom:1px solid #ddd;text-align:left}td.n{text-align:right}</style>\n"
-      << "</head>\n<body>\n<h1>FOON review</h1>\n<p>" << entries.size() << " videos, " << units << " units, "
-      << warnings << " warnings, " << errors << " errors.</p>\n<table>\n"
+      << "</head>\n<body>\n<h1>FOON review</h1>\n<p>" << counted(entries.size(), "video") << ", "
+      << counted(units, "unit") << ", " << counted(warnings, "warning") << ", " << counted(errors, "error")
+      << ".</p>\n<table>\n"
       << "<tr><th>video</th><th>units</th><th>warnings</th><th>errors</th></tr>\n";
   for (const auto& entry : entries) {
     out << "<tr><td><a href=\"" << html_escape(entry.page) << "\">" << html_escape(entry.title)
@@ -282,7 +288,8 @@ std::string review_page(const std::optional<Annotation>& annotation, const std::
   } else {
     out << html_escape(source);
   }
-  out << ": " << annotation->units.size() << " units, " << diagnostics.size() << " problems.</p>\n";
+  out << ": " << counted(annotation->units.size(), "unit") << ", " << counted(diagnostics.size(), "problem")
+      << ".</p>\n";
   if (source_link && is_video_file(*source_link)) {
     out << "<video id=\"player\" controls preload=\"metadata\" src=\"" << html_escape(*source_link) << "\"></video>\n";
   }
