@@ -75,7 +75,10 @@ Times times_of(const std::vector<std::string>& fields) {
   // "4:21:50" beside "4:24" is minutes, seconds and hundredths, not hours: read as a
   // time it would end before it starts.
   if (times.valid && times.start_s && times.end_s && *times.end_s < *times.start_s) times.valid = false;
-  if (!times.valid) times = Times{.valid = false};
+  if (!times.valid) {  // nothing made up from fields that are not a start and an end
+    times = Times{};
+    times.valid = false;
+  }
   return times;
 }
 
