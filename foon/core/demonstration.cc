@@ -13,6 +13,15 @@ std::string Demonstration::at() const {
   return line == 0 ? file : file + ":" + std::to_string(line);
 }
 
+std::pair<std::string, std::size_t> file_and_line_of(const std::string& at) {
+  const auto colon = at.rfind(':');
+  const std::string digits = colon == std::string::npos ? "" : at.substr(colon + 1);
+  const bool has_line =
+      !digits.empty() && digits.size() < 10 && digits.find_first_not_of("0123456789") == std::string::npos;
+  if (!has_line) return {at, 0};
+  return {at.substr(0, colon), std::stoul(digits)};
+}
+
 Demonstration demonstration_of(const Provenance& source) {
   Demonstration seen;
   seen.video = source.video_source.empty() ? source.file : source.video_source;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "foon/core/model.h"
@@ -29,6 +30,10 @@ struct Demonstration {
   /// "file:line" ("file" when the line is not known).
   std::string at() const;
 };
+
+/// An at() read back: the file and line of "file:line" (split at the last colon), or the
+/// text and 0 when it ends in no line number.
+std::pair<std::string, std::size_t> file_and_line_of(const std::string& at);
 
 Demonstration demonstration_of(const Provenance& source);
 std::vector<Demonstration> demonstrations_of(const FunctionalUnit& unit);

@@ -2,6 +2,7 @@
 // of units in the assignment's object model.
 
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "foon/core/demonstration.h"
 #include "foon/core/times.h"
@@ -351,13 +352,7 @@ class JsonReader {
     Provenance source{file_, locator_->find(pointer).line, video_};
     if (const auto id = string_at(seen, "video_id", pointer, false)) source.video = *id;
     if (const auto written = string_at(seen, "at", pointer, false)) {
-      // "file:line", or a file alone.
-      const auto colon = written->rfind(':');
-      const std::string digits = colon == std::string::npos ? "" : written->substr(colon + 1);
-      const bool has_line =
-          !digits.empty() && digits.size() < 10 && digits.find_first_not_of("0123456789") == std::string::npos;
-      source.file = has_line ? written->substr(0, colon) : *written;
-      source.line = has_line ? std::stoul(digits) : 0;
+      std::tie(source.file, source.line) = file_and_line_of(*written);
     }
     return source;
   }
