@@ -68,14 +68,6 @@ std::set<std::size_t> marked_goals(const Foon& foon) {
   return marked;
 }
 
-/// Whether the kitchen holds the object or can make it (a unit that outputs it is reachable).
-bool makeable(const search::Problem& problem, std::size_t object) {
-  if (problem.in_kitchen(object)) return true;
-  const auto producers = problem.foon().producers(object);
-  return std::any_of(producers.begin(), producers.end(),
-                     [&](std::size_t unit) { return problem.reachable_units()[unit] != 0; });
-}
-
 /// The candidates as a short table, at most `rows` of them: label and states, how many
 /// units make each, whether the kitchen can (when the problem is known).
 std::string candidate_table(const Foon& foon, const std::vector<std::size_t>& objects, std::size_t rows,
@@ -227,6 +219,13 @@ std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<Goal
                                                         : describe(request.object);
   }
   return goals;
+}
+
+bool makeable(const search::Problem& problem, std::size_t object) {
+  if (problem.in_kitchen(object)) return true;
+  const auto producers = problem.foon().producers(object);
+  return std::any_of(producers.begin(), producers.end(),
+                     [&](std::size_t unit) { return problem.reachable_units()[unit] != 0; });
 }
 
 std::vector<std::size_t> what_the_kitchen_lacks(const search::Problem& problem, std::size_t goal) {

@@ -48,6 +48,10 @@ std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<Goal
 using foon::describe;
 std::string describe(const AssignmentObject& object);
 
+/// Whether the kitchen holds the object or can make it (a unit that outputs it is
+/// reachable from the kitchen): the same answer whichever method searches.
+bool makeable(const search::Problem& problem, std::size_t object);
+
 /// Why no tree makes the goal: the objects on the way that the kitchen lacks and no unit
 /// makes. Empty when every object on the way can be had (the search was cut short, or only
 /// loops lead there).

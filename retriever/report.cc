@@ -103,25 +103,38 @@ std::string Answer::verdict(const search::Problem& problem) const {
   return substitutes_note.empty() ? plain : plain + "; " + substitutes_note;
 }
 
+namespace {
+
+/// What stands between the kitchen and a goal it cannot make, in the same words whichever
+/// method searched (not the inputs one method's partial tree happened to need).
+std::string lacking_text(const search::Problem& problem, std::size_t goal) {
+  auto names = described(problem, what_the_kitchen_lacks(problem, goal));
+  if (names.empty()) return "every way to the goal leans on a loop";
+  const std::size_t count = names.size();
+  if (names.size() > 5) names.resize(5);
+  return "the kitchen lacks, and no unit makes, " + join(names, "; ") + (count > 5 ? "; ..." : "") + " (" +
+         std::to_string(count) + " in all)";
+}
+
+}  // namespace
+
 std::string Answer::plain_verdict(const search::Problem& problem) const {
   const std::size_t steps = result.units.size();
+  const std::string partial = "tree of " + std::to_string(steps) + (steps == 1 ? " step, " : " steps, ");
+  // A complete tree that waits on itself has its loop to tell (below); any other answer
+  // for a goal the kitchen cannot make (proved by reachability, so whatever the method or
+  // its limits) says what the kitchen lacks.
+  const bool waits_on_itself = result.outcome == Outcome::found && check.complete && !check.executable;
+  if (!executable() && !waits_on_itself && !makeable(problem, goal_object())) {
+    return (result.outcome == Outcome::found ? partial + "not complete: " : std::string("no tree: ")) +
+           lacking_text(problem, goal_object());
+  }
   if (result.outcome == Outcome::depth_limit) return "no tree within the depth limit (--max-depth)";
   if (result.outcome == Outcome::time_limit) return "no tree within the time limit (--time-limit)";
-  if (result.outcome == Outcome::no_tree) {
-    const auto lacking = what_the_kitchen_lacks(problem, goal_object());
-    if (lacking.empty()) return "no tree: every way to the goal leans on a loop";
-    auto names = described(problem, lacking);
-    const std::size_t count = names.size();
-    if (names.size() > 5) names.resize(5);
-    return "no tree: the kitchen lacks, and no unit makes, " + join(names, "; ") + (count > 5 ? "; ..." : "") + " (" +
-           std::to_string(count) + " in all)";
-  }
-  if (!check.complete) {
-    return "tree of " + std::to_string(steps) + " steps, not complete: nothing makes " +
-           join(described(problem, check.missing), "; ");
-  }
+  if (result.outcome == Outcome::no_tree) return "no tree: " + lacking_text(problem, goal_object());
+  if (!check.complete) return partial + "not complete: nothing makes " + join(described(problem, check.missing), "; ");
   if (!check.executable) {
-    const std::string start = "tree of " + std::to_string(steps) + " steps, not executable: ";
+    const std::string start = partial + "not executable: ";
     const auto loop = described(problem, check.loop);
     if (loop.size() == 1)
       return start + loop.front() + " is needed by the only step in the tree that makes it (a loop)";

@@ -98,10 +98,12 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
     for (const auto output : problem.outputs(unit)) made.insert(output);
   }
   out << "</ol>\n<h2>From the kitchen</h2>\n" << object_list(problem, provided);
-  if (answer.result.outcome != search::SearchResult::Outcome::found) {
-    // No tree: what stands between the kitchen and the goal (the verdict's list, whole).
+  if (!answer.executable() && !makeable(problem, answer.goal_object())) {
+    // What stands between the kitchen and the goal (the verdict's list, whole), the same
+    // for every method.
     out << "<h2>Missing</h2>\n" << object_list(problem, what_the_kitchen_lacks(problem, answer.goal_object()));
-  } else if (!answer.check.executable) {
+  }  // (No tree of a goal the kitchen can make: a search cut short, as the verdict says.)
+  else if (answer.result.outcome == search::SearchResult::Outcome::found && !answer.check.executable) {
     out << "<h2>Missing</h2>\n" << object_list(problem, answer.check.missing);
     out << "<h2>Waiting on each other (a loop)</h2>\n" << object_list(problem, answer.check.loop);
   }
