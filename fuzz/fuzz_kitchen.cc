@@ -9,5 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<foon::Diagnostic> diagnostics;
   (void)foon::read_object_list_text(text, "fuzz.json", false, diagnostics);
   (void)foon::read_object_list_text(text, "fuzz.yaml", true, diagnostics);
+  (void)foon::read_goal_list_text(text, "fuzz.json", false, diagnostics);
+  (void)foon::read_goal_list_text(text, "fuzz.yaml", true, diagnostics);
   return 0;
 }

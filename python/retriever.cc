@@ -131,9 +131,10 @@ search::Method method_named(const std::string& name) {
 }
 
 /// A goal as --goal takes a label, or as a goals file gives an object, spelled alike.
-retrieve::GoalRequest goal_request(const py::handle& goal) {
+retrieve::GoalRequest goal_request(const py::handle& goal, bool any) {
   retrieve::GoalRequest request;
   request.place = "goal";
+  request.any = any;
   if (py::isinstance<py::str>(goal)) {
     request.object.label = kitchen_spelling(goal.cast<std::string>());
     request.label_only = true;
@@ -190,8 +191,9 @@ PyTaskTree answer(const std::shared_ptr<const RetrieverState>& state, const retr
   tree.goal = std::make_unique<retrieve::ResolvedGoal>(std::move(resolved.front()));
   if (tree.goal->object) {
     const retrieve::SearchInputs inputs{state->kitchen, state->utensils, state->motion_rates};
-    tree.answer = retrieve::answer_goal(*state->problem, *tree.goal,
-                                        {how.method, how.options, how.assist, how.substitute, inputs});
+    const retrieve::AnswerRequest request{how.method, how.options, how.assist, how.substitute, inputs};
+    tree.answer = tree.goal->request.any ? retrieve::answer_any(*state->problem, *tree.goal, request)
+                                         : retrieve::answer_goal(*state->problem, *tree.goal, request);
   }
   return tree;
 }
@@ -205,8 +207,8 @@ PyTaskTree handed_over(PyTaskTree tree) {
 
 PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const std::string& method_name,
                          bool substitute, const std::optional<std::size_t>& assist,
-                         const std::optional<double>& time_limit, const std::optional<std::string>& cost) {
-  const retrieve::GoalRequest request = goal_request(goal);
+                         const std::optional<double>& time_limit, const std::optional<std::string>& cost, bool any) {
+  const retrieve::GoalRequest request = goal_request(goal, any);
   const SearchRequest how = search_request(method_name, substitute, assist, time_limit, cost);
   PyTaskTree tree;
   {
@@ -221,11 +223,11 @@ PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, c
 std::vector<PyTaskTree> retrieve_goals(const PyRetriever& retriever, const py::iterable& goals,
                                        const std::string& method_name, bool substitute,
                                        const std::optional<std::size_t>& assist,
-                                       const std::optional<double>& time_limit,
-                                       const std::optional<std::string>& cost) {
+                                       const std::optional<double>& time_limit, const std::optional<std::string>& cost,
+                                       bool any) {
   if (py::isinstance<py::str>(goals)) throw py::type_error("goals: a list of labels or foon.Object, not one label");
   std::vector<retrieve::GoalRequest> requests;
-  for (const auto& goal : goals) requests.push_back(goal_request(goal));
+  for (const auto& goal : goals) requests.push_back(goal_request(goal, any));
   const SearchRequest how = search_request(method_name, substitute, assist, time_limit, cost);
   std::vector<PyTaskTree> trees(requests.size());
   {
@@ -264,6 +266,10 @@ void bind_retriever(py::module_& module) {
           "optimal: no tree is cheaper (False when the time limit stopped the search).")
       .def_property_readonly("method", [](const PyTaskTree& t) { return search::method_info(t.answer.method).name; })
       .def_property_readonly("goal", [](const PyTaskTree& t) { return t.goal->name; })
+      .def_property_readonly(
+          "goal_object",
+          [](const PyTaskTree& t) { return PyObjectNode{t.problem().foon().object(t.answer.goal_object())}; },
+          "The object node the tree makes (of several that match the goal, the one taken).")
       .def_property_readonly(
           "verdict", [](const PyTaskTree& t) { return t.answer.verdict(t.problem()); },
           "One line for people, as foon-retrieve's note: 'executable, 7 steps, the fewest (proved)'.")
@@ -317,12 +323,14 @@ void bind_retriever(py::module_& module) {
            "success rates; utensils: a path (utensils.txt) or labels.")
       .def("retrieve", &retrieve_goal, py::arg("goal"), py::arg("method") = "optimal", py::arg("substitute") = false,
            py::arg("assist") = py::none(), py::arg("time_limit") = py::none(), py::arg("cost") = py::none(),
-           "A task tree for the goal (a label, or a foon.Object with its states) by the method (any name or "
-           "alias foon-retrieve --method takes). Raises ValueError for a goal the FOON does not hold, or one "
-           "that matches several objects.")
+           py::arg("any") = false,
+           "A task tree for the goal (a label, or a foon.Object with at least these states) by the method (any "
+           "name or alias foon-retrieve --method takes). Of several matching objects, the one marked as the goal, "
+           "else one the kitchen can make, is taken (a warning says which); any=True takes the one with the best "
+           "tree (as --any), and goal_object says which. Raises ValueError for a goal the FOON does not hold.")
       .def("retrieve_many", &retrieve_goals, py::arg("goals"), py::arg("method") = "optimal",
            py::arg("substitute") = false, py::arg("assist") = py::none(), py::arg("time_limit") = py::none(),
-           py::arg("cost") = py::none(),
+           py::arg("cost") = py::none(), py::arg("any") = false,
            "retrieve() for each goal, by one method, in one call (the GIL released once for them all); the time "
            "limit is each goal's.");
 

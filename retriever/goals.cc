@@ -68,6 +68,13 @@ std::set<std::size_t> marked_goals(const Foon& foon) {
   return marked;
 }
 
+/// How the goal's asker says "any of them": --any on the command line, any=True in Python
+/// (its place is "goal"), "any": true in a goals file.
+std::string any_spelled(const GoalRequest& request) {
+  if (request.place == "--goal") return "--any";
+  return request.place == "goal" ? "any=True" : "\"any\": true";
+}
+
 /// The candidates as a short table, at most `rows` of them: label and states, how many
 /// units make each, whether the kitchen can (when the problem is known).
 std::string candidate_table(const Foon& foon, const std::vector<std::size_t>& objects, std::size_t rows,
@@ -123,13 +130,15 @@ void choose(const Foon& foon, const std::vector<std::size_t>& matching, const se
   resolved.object = best.front();
   if (resolved.request.any) {
     resolved.note = "the goal '" + resolved.request.object.label + "' matches " + std::to_string(matching.size()) +
-                    " object nodes; --any takes, by each method, the one with the best tree:\n" +
+                    " object nodes; " + any_spelled(resolved.request) +
+                    " takes, by each method, the one with the best tree:\n" +
                     candidate_table(foon, matching, matching.size(), problem);
     return;
   }
   resolved.note = "the goal '" + resolved.request.object.label + "' matches " + std::to_string(matching.size()) +
-                  " object nodes; " + describe(foon.object(best.front())) + " is taken (" + why +
-                  "; --state, --ingredient, --container say which, --any takes the one with the best tree):\n" +
+                  " object nodes; " + describe(foon.object(best.front())) + " is taken (" + why + "; " +
+                  (resolved.request.place == "--goal" ? "--state, --ingredient, --container" : "its states") +
+                  " say which, " + any_spelled(resolved.request) + " takes the one with the best tree):\n" +
                   candidate_table(foon, matching, matching.size(), problem, best.front());
 }
 

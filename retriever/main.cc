@@ -90,8 +90,8 @@ int run(const Arguments& arguments) {
   std::vector<foon::retrieve::GoalRequest> requests = arguments.goals;
   if (!arguments.goals_file.empty()) {
     const auto errors = foon::count_errors(diagnostics);
-    for (const auto& object : foon::read_object_list(arguments.goals_file, diagnostics)) {
-      requests.push_back({object, false, arguments.goals_file});
+    for (auto& [object, any] : foon::read_goal_list(arguments.goals_file, diagnostics)) {
+      requests.push_back({std::move(object), false, arguments.goals_file, any});
     }
     if (requests.empty() && foon::count_errors(diagnostics) == errors) {  // else it would end saying nothing
       diagnostics.push_back({arguments.goals_file, 0, 0, foon::Severity::error, "the file lists no goal"});

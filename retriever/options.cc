@@ -60,7 +60,8 @@ void add_input_options(foon::cli::CommandLine& command_line, Arguments& argument
   command_line.option("--kitchen", "FILE",
                       "JSON list of objects {\"label\", \"states\", \"ingredients\", \"container\"}",
                       arguments.kitchen_file);
-  command_line.option("--goals", "FILE", "the goals, in the same shape", arguments.goals_file);
+  command_line.option("--goals", "FILE", "the goals, in the same shape; an entry may add \"any\": true (as --any)",
+                      arguments.goals_file);
   command_line.option(
       "--goal", "LABEL",
       "a goal by label; qualify it with --state S, --ingredient I (each repeatable) and --container C; may be given "

@@ -71,15 +71,12 @@ bool is_yaml(const std::string& path) {
   return path.size() > 5 && (path.ends_with(".yaml") || path.ends_with(".yml"));
 }
 
-std::vector<AssignmentObject> read_object_list(const std::string& path, std::vector<Diagnostic>& diagnostics) {
-  std::string text;
-  if (!read_whole(path, text, diagnostics)) return {};
-  return read_object_list_text(text, path, is_yaml(path), diagnostics);
-}
+namespace {
 
-std::vector<AssignmentObject> read_object_list_text(std::string_view text, const std::string& path, bool yaml,
-                                                    std::vector<Diagnostic>& diagnostics) {
-  std::vector<AssignmentObject> objects;
+/// A kitchen's or a goals file's list (goals: an entry may say "any": true).
+std::vector<ListedGoal> read_list(std::string_view text, const std::string& path, bool yaml, bool goals,
+                                  std::vector<Diagnostic>& diagnostics) {
+  std::vector<ListedGoal> objects;
   nlohmann::json list;
   std::map<std::string, TextPosition> yaml_places;
   std::optional<JsonLocator> json_places;
@@ -170,15 +167,61 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
         object.container = item["container"].get<std::string>();
       }
     }
-    for (const auto& [key, value] : item.items()) {
-      if (key != "label" && key != "states" && key != "ingredients" && key != "container") {
-        fail(pointer + "/" + key, "unknown key \"" + key + "\"");
+    bool any = false;
+    if (goals && item.contains("any")) {
+      // (YAML's scalars arrive as text, so that states such as "on" stay words.)
+      const auto& value = item["any"];
+      if (value.is_boolean()) {
+        any = value.get<bool>();
+      } else if (yaml && value.is_string() && (value == "true" || value == "false")) {
+        any = value == "true";
+      } else {
+        fail(pointer + "/any", "\"any\" must be true or false");
         ok = false;
       }
     }
-    if (ok) objects.push_back(std::move(object));
+    for (const auto& [key, value] : item.items()) {
+      if (key != "label" && key != "states" && key != "ingredients" && key != "container" && !(goals && key == "any")) {
+        fail(pointer + "/" + key,
+             "unknown key \"" + key + "\"" + (key == "any" ? " (a goals file's, not a kitchen's)" : ""));
+        ok = false;
+      }
+    }
+    if (ok) objects.push_back({std::move(object), any});
   }
   return objects;
+}
+
+/// Only the objects of a list.
+std::vector<AssignmentObject> objects_of(std::vector<ListedGoal> listed) {
+  std::vector<AssignmentObject> objects;
+  objects.reserve(listed.size());
+  for (auto& entry : listed) objects.push_back(std::move(entry.object));
+  return objects;
+}
+
+}  // namespace
+
+std::vector<AssignmentObject> read_object_list(const std::string& path, std::vector<Diagnostic>& diagnostics) {
+  std::string text;
+  if (!read_whole(path, text, diagnostics)) return {};
+  return read_object_list_text(text, path, is_yaml(path), diagnostics);
+}
+
+std::vector<AssignmentObject> read_object_list_text(std::string_view text, const std::string& path, bool yaml,
+                                                    std::vector<Diagnostic>& diagnostics) {
+  return objects_of(read_list(text, path, yaml, false, diagnostics));
+}
+
+std::vector<ListedGoal> read_goal_list(const std::string& path, std::vector<Diagnostic>& diagnostics) {
+  std::string text;
+  if (!read_whole(path, text, diagnostics)) return {};
+  return read_goal_list_text(text, path, is_yaml(path), diagnostics);
+}
+
+std::vector<ListedGoal> read_goal_list_text(std::string_view text, const std::string& path, bool yaml,
+                                            std::vector<Diagnostic>& diagnostics) {
+  return read_list(text, path, yaml, true, diagnostics);
 }
 
 std::map<std::string, double> read_motion_rates(const std::string& path, std::vector<Diagnostic>& diagnostics) {

@@ -28,6 +28,17 @@ std::vector<AssignmentObject> read_object_list(const std::string& path, std::vec
 std::vector<AssignmentObject> read_object_list_text(std::string_view text, const std::string& file, bool yaml,
                                                     std::vector<Diagnostic>& diagnostics);
 
+/// A goals file's entry: the object, and whether any node with at least its states will do
+/// ("any": true, as foon-retrieve's --any: the one with the best tree).
+struct ListedGoal {
+  AssignmentObject object;
+  bool any = false;
+};
+/// A goals file: read_object_list's shape, and an entry may also say "any": true.
+std::vector<ListedGoal> read_goal_list(const std::string& path, std::vector<Diagnostic>& diagnostics);
+std::vector<ListedGoal> read_goal_list_text(std::string_view text, const std::string& file, bool yaml,
+                                            std::vector<Diagnostic>& diagnostics);
+
 /// "motion<TAB>rate" lines, rates from 0 to 1.
 std::map<std::string, double> read_motion_rates(const std::string& path, std::vector<Diagnostic>& diagnostics);
 

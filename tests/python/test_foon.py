@@ -215,6 +215,12 @@ def test_a_goal_of_many_nodes_takes_the_one_marked_as_the_tools_do():
     folded = {"label": "omelette", "states": ["folded"], "ingredients": [], "container": "plate"}
     assert json.loads(tree.to_json())["goal"] == folded and len(tree) == 2
     assert json.loads(r.retrieve(foon.Object("omelette", container="plate")).to_json())["goal"] == folded
+    # any=True, as --any: the node with the best tree (one step), which goal_object names.
+    with pytest.warns(foon.FoonWarning, match="4 object nodes; any=True takes"):
+        best = r.retrieve("omelette", any=True)
+    assert len(best) == 1 and best.goal_object.states == ["cooked", "in [frying pan]"]
+    with pytest.warns(foon.FoonWarning):
+        assert [len(t) for t in r.retrieve_many(["omelette", "omelette"], any=True)] == [1, 1]
 
 
 def test_labels_given_in_python_are_spelled_as_the_kitchen_files_are(tmp_path):
