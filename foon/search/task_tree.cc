@@ -1,9 +1,12 @@
 #include "foon/search/task_tree.h"
 
 #include <algorithm>
+#include <limits>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "foon/core/times.h"
 #include "foon/formats/writers.h"
 
 namespace foon::search {
@@ -62,6 +65,28 @@ std::vector<std::size_t> find_loop(const Problem& problem, const std::vector<std
   return {};
 }
 
+/// When each unit of the tree was seen, to break a tie between steps that could both come
+/// next: the video of its first demonstration (the videos ranked as the tree first meets
+/// them), then its start there (a unit whose start is not known after those whose is),
+/// then its place in the tree. So a plan follows each video's own order wherever the
+/// graph leaves a choice, and a FOON that knows no times (the course's) keeps the tree's.
+std::vector<std::tuple<std::size_t, double, std::size_t>> seen_order(const Problem& problem,
+                                                                     const std::vector<std::size_t>& units) {
+  const Foon& foon = problem.foon();
+  std::unordered_map<LabelId, std::size_t> video_rank;
+  std::vector<std::tuple<std::size_t, double, std::size_t>> keys;
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    const DemonstrationRecord seen = foon.sources(units[i]).empty() ? seen_at_times_of(foon.motion(units[i]))
+                                                                    : foon.demonstration(units[i], 0);
+    const std::size_t rank = video_rank.emplace(seen.video, video_rank.size()).first->second;
+    std::vector<std::string> fields;
+    for (std::uint8_t t = 0; t < seen.time_count && t < 2; ++t) fields.emplace_back(foon.text(seen.times[t]));
+    const auto start = times_of(fields).start_s;
+    keys.emplace_back(rank, start.value_or(std::numeric_limits<double>::infinity()), i);
+  }
+  return keys;
+}
+
 }  // namespace
 
 TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units) {
@@ -82,25 +107,32 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
   check.complete = missing.empty();
   if (!check.complete) return check;
 
-  // Schedule: repeatedly the first remaining unit (in the given order) whose inputs are in
-  // the kitchen or made by a step already scheduled. Trees are small; this is quadratic
-  // in their size, not in the FOON's.
+  // Schedule: repeatedly, of the remaining units whose inputs are in the kitchen or made by
+  // a step already scheduled, the one seen first (seen_order). Trees are small; this is
+  // quadratic in their size, not in the FOON's.
+  const auto keys = seen_order(problem, units);
   std::unordered_set<std::size_t> available;
-  std::vector<std::size_t> remaining = units;
+  std::vector<std::size_t> remaining(units.size());  // positions in units
+  for (std::size_t i = 0; i < remaining.size(); ++i) remaining[i] = i;
   while (!remaining.empty()) {
-    const auto ready = std::find_if(remaining.begin(), remaining.end(), [&](std::size_t unit) {
-      const auto& inputs = problem.explored_inputs(unit);
-      return std::all_of(inputs.begin(), inputs.end(),
-                         [&](std::size_t input) { return problem.in_kitchen(input) || available.count(input); });
-    });
+    auto ready = remaining.end();
+    for (auto at = remaining.begin(); at != remaining.end(); ++at) {
+      const auto& inputs = problem.explored_inputs(units[*at]);
+      const bool can_start = std::all_of(inputs.begin(), inputs.end(), [&](std::size_t input) {
+        return problem.in_kitchen(input) || available.count(input);
+      });
+      if (can_start && (ready == remaining.end() || keys[*at] < keys[*ready])) ready = at;
+    }
     if (ready == remaining.end()) break;
-    for (const auto output : problem.outputs(*ready)) available.insert(output);
-    check.execution_order.push_back(*ready);
+    for (const auto output : problem.outputs(units[*ready])) available.insert(output);
+    check.execution_order.push_back(units[*ready]);
     remaining.erase(ready);
   }
   check.executable = remaining.empty();
   if (!check.executable) {
-    check.loop = find_loop(problem, remaining, available);
+    std::vector<std::size_t> blocked;
+    for (const auto at : remaining) blocked.push_back(units[at]);
+    check.loop = find_loop(problem, blocked, available);
     check.execution_order.clear();
   }
   return check;
