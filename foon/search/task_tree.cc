@@ -76,8 +76,8 @@ std::vector<std::tuple<std::size_t, double, std::size_t>> seen_order(const Probl
   std::unordered_map<LabelId, std::size_t> video_rank;
   std::vector<std::tuple<std::size_t, double, std::size_t>> keys;
   for (std::size_t i = 0; i < units.size(); ++i) {
-    const DemonstrationRecord seen = foon.sources(units[i]).empty() ? seen_at_times_of(foon.motion(units[i]))
-                                                                    : foon.demonstration(units[i], 0);
+    const DemonstrationRecord seen =
+        foon.sources(units[i]).empty() ? seen_at_times_of(foon.motion(units[i])) : foon.demonstration(units[i], 0);
     const std::size_t rank = video_rank.emplace(seen.video, video_rank.size()).first->second;
     std::vector<std::string> fields;
     for (std::uint8_t t = 0; t < seen.time_count && t < 2; ++t) fields.emplace_back(foon.text(seen.times[t]));
