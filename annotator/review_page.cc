@@ -1,5 +1,6 @@
 #include "annotator/review_page.h"
 
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -142,9 +143,10 @@ Json page_data(const Annotation& annotation, const Layout& layout, const std::ve
 }
 
 constexpr const char* style = R"(
-body{font:15px/1.45 system-ui,sans-serif;margin:0;display:grid;grid-template-columns:1fr 22rem;min-height:100vh}
-main{padding:1rem 1.5rem;overflow:auto}aside{border-left:1px solid #ccc;padding:1rem;background:#fafafa}
-h1{font-size:1.3rem;margin:.2rem 0}figure{margin:0;overflow:auto;max-height:70vh;border:1px solid #eee}
+body{font:15px/1.45 system-ui,sans-serif;margin:0;display:grid;grid-template-columns:minmax(0,1fr) 18rem;min-height:100vh}
+main{padding:1rem 1.5rem;min-width:0}aside{border-left:1px solid #ccc;padding:1rem;background:#fafafa;position:sticky;top:0;height:100vh;box-sizing:border-box;overflow:auto}
+h1{font-size:1.3rem;margin:.2rem 0}figure{margin:0;border:1px solid #eee}figure svg{display:block;max-width:100%;height:auto;margin:0 auto}
+.legend span{display:inline-block;padding:0 .4rem;margin:.1rem .2rem .1rem 0;border:1px solid #555}
 g.node{cursor:pointer}g.node:focus{outline:none}g.node:focus>ellipse,g.node:focus>polygon{stroke:#1a56db;stroke-width:4}
 g.node.has-problem>ellipse,g.node.has-problem>polygon{stroke:#d97706;stroke-width:3;stroke-dasharray:5 3}
 .problems li.error{color:#b91c1c}.problems li.warning{color:#92400e}button.link{background:none;border:0;color:#1a56db;text-decoration:underline;cursor:pointer;font:inherit;padding:0}
@@ -214,17 +216,28 @@ document.body.dataset.readyMs = Math.round(performance.now()).toString();  // si
 std::string review_dot(const Annotation& annotation) {
   const Layout layout = layout_of(annotation);
   std::ostringstream out;
-  out << "digraph video {\n  rankdir=TB;\n  node [fontname=\"Helvetica\", fontsize=11];\n";
+  // Units in the order the video shows them (by start; a unit with no time after the one
+  // before it in the file), and dot keeping each node's out-edges in that order, so that
+  // the steps of the video read left to right in time wherever the graph leaves a choice.
+  out << "digraph video {\n  rankdir=TB;\n  ordering=out;\n  node [fontname=\"Helvetica\", fontsize=11];\n";
+  const std::size_t drawn_units = std::min(annotation.units.size(), layout.inputs.size());
+  std::vector<std::pair<double, std::size_t>> by_time;
+  double last_start = 0;
+  for (std::size_t u = 0; u < drawn_units; ++u) {
+    if (!annotation.units[u].start.assumed()) last_start = annotation.units[u].start.seconds;
+    by_time.emplace_back(last_start, u);
+  }
+  std::stable_sort(by_time.begin(), by_time.end());
   std::map<std::size_t, bool> drawn;
-  for (std::size_t u = 0; u < annotation.units.size() && u < layout.inputs.size(); ++u) {
+  for (const auto& [start, u] : by_time) {
     const AnnotatedUnit& unit = annotation.units[u];
     for (const auto* side : {&unit.inputs, &unit.outputs}) {
       const auto& indices = side == &unit.inputs ? layout.inputs[u] : layout.outputs[u];
       for (std::size_t i = 0; i < side->size() && i < indices.size(); ++i) {
         if (drawn[indices[i]]) continue;
         drawn[indices[i]] = true;
-        std::string label = dot_escape((*side)[i].node.label);
-        for (const auto& state : (*side)[i].node.states) label += "\\n" + dot_escape(state_text(state));
+        std::string label = dot_wrapped((*side)[i].node.label);
+        for (const auto& state : (*side)[i].node.states) label += "\\n" + dot_wrapped(state_text(state));
         out << "  o" << indices[i] << " [id=\"o" << indices[i]
             << "\", shape=ellipse, style=filled, fillcolor=\"#9be39b\", label=\"" << label << "\"];\n";
       }
@@ -327,7 +340,10 @@ std::string review_page(const std::optional<Annotation>& annotation, const std::
   }
   if (data["problems"].empty()) out << "<li>none</li>\n";
   out << "</ul>\n</main>\n<aside id=\"details\" aria-live=\"polite\"><p>Click a node, or reach one with Tab, to see "
-         "its label, states, the units that make and use it, and its YAML line.</p></aside>\n";
+         "its label, states, the units that make and use it, and its YAML line.</p>\n<p class=\"legend\">"
+         "<span style=\"background:#9be39b;border-radius:50%\">object</span> an object in its states, "
+         "<span style=\"background:#f28b82\">motion</span> a unit's motion and times, "
+         "<span style=\"border:2px dashed #d97706\">node</span> one with a problem.</p></aside>\n";
   out << "<script type=\"application/json\" id=\"review-data\">"
       << json_for_script(data.dump(-1, ' ', false, Json::error_handler_t::replace)) << "</script>\n";
   out << "<script>" << script << "</script>\n</body>\n</html>\n";

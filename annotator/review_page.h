@@ -1,6 +1,6 @@
 #pragma once
 /// A video's review page (foon-annotate --format html): one self-contained HTML file (no
-/// network) with the subgraph drawn as the paper's Fig. 2 (objects as green circles with
+/// network) with the subgraph drawn as the paper's Fig. 2 (objects as green ellipses with
 /// their states, motions as red boxes with their times), every motion linked to the video
 /// at its start, every diagnostic listed and marked on the node or unit it concerns, and,
 /// for a node clicked or focused, its label, states, the units that make and use it, and

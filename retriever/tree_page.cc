@@ -59,9 +59,13 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
   const std::string goal = describe(foon.object(answer.goal_object()));
   const std::string method = search::method_info(answer.method).name;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(goal) << " by "
-      << html_escape(method) << " \u2014 FOON task tree</title>\n"
-      << "<style>body{font:15px/1.45 system-ui,sans-serif;margin:1rem 1.5rem}figure{margin:0;overflow:auto;"
-         "max-height:70vh;border:1px solid #eee}ol li{margin:.3rem 0}.sources{color:#555}</style>\n"
+      << html_escape(method)
+      << " \u2014 FOON task tree</title>\n"
+      // The drawing fits the page's width (the goal, at its top, in view when the page
+      // opens); the browser's zoom enlarges it, and the steps below say it all in words.
+      << "<style>body{font:15px/1.45 system-ui,sans-serif;margin:1rem 1.5rem}h1{font-size:1.3rem;margin:.2rem 0}"
+         "figure{margin:0;border:1px solid #eee}figure svg{display:block;max-width:100%;height:auto;margin:0 auto}"
+         "ol li{margin:.3rem 0}.sources{color:#555}</style>\n"
       << "</head>\n<body>\n<main>\n<h1>" << html_escape(goal) << " by " << html_escape(method)
       << "</h1>\n<p id=\"verdict\">" << html_escape(answer.verdict(problem)) << "</p>\n";
   const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
@@ -69,7 +73,11 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
     Foon tree(ObjectModel::assignment);
     for (const auto unit : steps) tree.add_unit(foon.unit(unit));
     tree.build_index();
-    out << "<figure aria-label=\"the task tree\">\n" << draw_svg(write_dot(tree)) << "</figure>\n";
+    // (The tree's own index of the goal: found by the model's key, whatever the order its
+    // states are written in there.)
+    const auto goal_in_tree = tree.find_object(foon.object(answer.goal_object()));
+    out << "<figure aria-label=\"the task tree\">\n"
+        << draw_svg(write_dot(tree, {.made_on_top = true, .goal = goal_in_tree})) << "</figure>\n";
   }
   out << "<h2>" << (answer.check.executable ? "Steps, in the order to do them" : "Steps")
       << "</h2>\n<ol class=\"steps\">\n";

@@ -113,6 +113,13 @@ add_test(NAME review.pages_in_a_browser
 add_test(NAME review.tree_pages_in_a_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/tree_pages.py $<TARGET_FILE:foon-retrieve>
           ${CMAKE_CURRENT_SOURCE_DIR}/review/hostile-tree ${CMAKE_CURRENT_SOURCE_DIR}/golden/retrieve/tea-json)
+# The course's trees drawn: greek salad's 25 steps (optimal) and 35 (success-rate) among
+# them, each page's goal in view in its first screenful (a screenshot, 1400 x 900).
+if(EXISTS "${FOON_DATA_DIR}/foon-assignment/FOON.txt")
+  add_test(NAME review.tree_pages_of_the_course_data
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/tree_pages.py $<TARGET_FILE:foon-retrieve>
+            --method optimal --method success-rate ${FOON_DATA_DIR}/foon-assignment)
+endif()
 if(lab_subgraphs)
   add_test(NAME review.pages_of_the_lab_data
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/review/lab_pages.sh $<TARGET_FILE:foon-annotate> ${FOON_DATA_DIR})

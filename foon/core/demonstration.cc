@@ -3,7 +3,10 @@
 #include "foon/core/demonstration.h"
 
 #include <charconv>
+#include <limits>
+#include <unordered_map>
 
+#include "foon/core/foon.h"
 #include "foon/core/times.h"
 #include "foon/util/text_util.h"
 
@@ -69,6 +72,23 @@ std::string seconds_text(double seconds) {
 std::string time_span_text(const Demonstration& demonstration) {
   if (!demonstration.start && !demonstration.end) return "?";
   return demonstration.start.value_or("?") + "\u2013" + demonstration.end.value_or("?");
+}
+
+std::vector<SeenKey> seen_keys(const Foon& foon, const std::vector<std::size_t>& units) {
+  std::unordered_map<LabelId, std::size_t> video_rank;
+  std::vector<SeenKey> keys;
+  keys.reserve(units.size());
+  for (std::size_t place = 0; place < units.size(); ++place) {
+    const std::size_t unit = units[place];
+    const DemonstrationRecord seen =
+        foon.sources(unit).empty() ? seen_at_times_of(foon.motion(unit)) : foon.demonstration(unit, 0);
+    const std::size_t rank = video_rank.emplace(seen.video, video_rank.size()).first->second;
+    std::vector<std::string> fields;
+    for (std::uint8_t t = 0; t < seen.time_count && t < 2; ++t) fields.emplace_back(foon.text(seen.times[t]));
+    const auto start = times_of(fields).start_s;
+    keys.push_back({rank, start.value_or(std::numeric_limits<double>::infinity()), place});
+  }
+  return keys;
 }
 
 }  // namespace foon

@@ -4,6 +4,8 @@
 /// one; the merge keeps them all, so that a step of a task tree leads back to every clip
 /// that shows it.
 
+#include <compare>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -45,6 +47,20 @@ std::string_view video_source_of(const std::vector<std::string>& header_comments
 /// Seconds as a plain number, the shortest that reads back as the same value: "12",
 /// "12.3456" (CSV cells, media fragments).
 std::string seconds_text(double seconds);
+
+/// When a unit was first seen, for putting units in the order the videos show them: the
+/// video of its first demonstration, ranked as a list of units first meets the videos,
+/// then its start there (a unit whose start is not known after those whose is), then its
+/// place in the list. Compare with <.
+struct SeenKey {
+  std::size_t video_rank = 0;
+  double start_s = 0;
+  std::size_t place = 0;
+  friend auto operator<=>(const SeenKey&, const SeenKey&) = default;
+};
+class Foon;
+/// The key of each unit of the list, in its order.
+std::vector<SeenKey> seen_keys(const Foon& foon, const std::vector<std::size_t>& units);
 
 /// "0:12–0:41", "0:12–?", "?" : a demonstration's times for people.
 std::string time_span_text(const Demonstration& demonstration);

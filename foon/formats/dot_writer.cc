@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <sstream>
 #include <vector>
 
+#include "foon/core/demonstration.h"
 #include "foon/formats/label_check.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
@@ -78,15 +80,47 @@ std::string time_range_text(const MotionNode& motion) {
   return "";
 }
 
-std::string write_dot(const Foon& foon) {
+std::string dot_wrapped(const std::string& line, std::size_t width) {
+  std::string out, piece;
+  for (std::size_t at = 0; at < line.size();) {
+    std::size_t end = line.find(' ', at);
+    end = end == std::string::npos ? line.size() : end + 1;
+    const std::string word = line.substr(at, end - at);
+    if (!piece.empty() && piece.size() + word.size() > width) {
+      out += dot_escape(std::string(trim(piece))) + "\\n";
+      piece.clear();
+    }
+    piece += word;
+    at = end;
+  }
+  return out + dot_escape(piece);
+}
+
+namespace {
+
+/// The units in the order the videos show them (seen_keys), FOON order among equals.
+std::vector<std::size_t> units_in_seen_order(const Foon& foon) {
+  std::vector<std::size_t> units(foon.unit_count());
+  for (std::size_t unit = 0; unit < units.size(); ++unit) units[unit] = unit;
+  const auto keys = seen_keys(foon, units);
+  std::sort(units.begin(), units.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  return units;
+}
+
+}  // namespace
+
+std::string write_dot(const Foon& foon, const DotLayout& layout) {
   check_labels(foon);
   std::ostringstream out;
   out << "digraph foon {\n"
-         "  rankdir=LR;\n"
+      << (layout.made_on_top ? "  rankdir=BT;\n" : "  rankdir=LR;\n")
+      << "  ordering=out;\n"
          "  node [fontname=\"Helvetica\", fontsize=11];\n";
-  // Nodes are drawn in FOON order, as they first appear unit by unit: the motion, then its
-  // new inputs, then its new outputs; so that a drawing reads as the file does.
+  // Nodes are drawn as they first appear unit by unit, the units in the order they were
+  // seen: the motion, then its new inputs, then its new outputs; so that a drawing reads
+  // as the video goes.
   const Network network = foon.network();
+  const std::vector<std::size_t> units = units_in_seen_order(foon);
   std::vector<std::uint32_t> drawn(num_vertices(network), none);  // vertex -> its number in the drawing
   std::vector<Network::vertex_descriptor> order;
   const auto draw = [&](Network::vertex_descriptor v) {
@@ -94,7 +128,7 @@ std::string write_dot(const Foon& foon) {
     drawn[v] = static_cast<std::uint32_t>(order.size());
     order.push_back(v);
   };
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+  for (const std::size_t unit : units) {
     const auto motion = network.motion_vertex(unit);
     draw(motion);
     for (auto [e, end] = in_edges(motion, network); e != end; ++e) draw(source(*e, network));
@@ -104,9 +138,13 @@ std::string write_dot(const Foon& foon) {
     const NodeProperties node = network[v];
     if (node.kind == NodeKind::object) {
       const ObjectNode object = foon.object(node.index);
-      std::string label = dot_escape(object.label);
-      for (const auto& state : object.states) label += "\\n" + dot_escape(state_text(state));
-      out << "  n" << drawn[v] << " [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"" << label << "\"];\n";
+      std::string label = dot_wrapped(object.label);
+      for (const auto& state : object.states) label += "\\n" + dot_wrapped(state_text(state));
+      const bool goal = layout.goal == node.index;
+      out << "  n" << drawn[v]
+          << (goal ? " [id=\"goal\", shape=ellipse, style=\"filled,bold\", fillcolor=\"#ffd54f\""
+                   : " [shape=ellipse, style=filled, fillcolor=\"#9be39b\"")
+          << ", margin=\"0.06,0.03\", label=\"" << label << "\"];\n";
     } else {
       const MotionNode motion = foon.expand_motion(node.index);
       std::string label = dot_escape(motion.label) + (motion.composite ? "*" : "");
@@ -116,7 +154,7 @@ std::string write_dot(const Foon& foon) {
     }
   }
   // Edges unit by unit: the inputs into the motion, the motion into its outputs.
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+  for (const std::size_t unit : units) {
     const auto motion = network.motion_vertex(unit);
     for (auto [e, end] = in_edges(motion, network); e != end; ++e) {
       out << "  n" << drawn[source(*e, network)] << " -> n" << drawn[motion] << ";\n";

@@ -33,9 +33,21 @@ std::string write_json_lab(const Foon& foon);
 void write_text(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink);
 void write_json(const Foon& foon, const WriteOptions& options, const Sink& sink);
 void write_json_lab(const Foon& foon, const Sink& sink);
-/// Object nodes as green circles (label and states), motion nodes as red boxes (motion and
-/// time), left to right, as in Fig. 2 of the FOON papers.
-std::string write_dot(const Foon& foon);
+/// How write_dot lays a drawing out.
+struct DotLayout {
+  /// What is made drawn above what it is made from (rankdir=BT: a task tree's goal on top,
+  /// in view when its page opens); otherwise left to right, as the FOON papers draw it.
+  bool made_on_top = false;
+  /// The object (its index in the FOON drawn) drawn as the goal: in its own colour (gold),
+  /// with the SVG id "goal".
+  std::optional<std::size_t> goal;
+};
+/// Object nodes as green ellipses (label and states, each sized to its text), motion nodes
+/// as red boxes (motion and time), as in Fig. 2 of the FOON papers. Units are drawn in the
+/// order the videos show them (seen_keys, demonstration.h), and dot keeps each node's
+/// out-edges in that order (ordering=out), so that steps of one video read left to right
+/// in time wherever the graph leaves a choice.
+std::string write_dot(const Foon& foon, const DotLayout& layout = {});
 
 /// Every demonstration of the units, as CSV (RFC 4180: a header, CRLF line ends, fields
 /// with a comma, quote or line break quoted): one row a (unit, demonstration), the units in
@@ -59,5 +71,9 @@ std::string time_range_text(const MotionNode& motion);
 std::string state_text(const State& state);
 /// A text inside a DOT string: '"' and '\\' escaped.
 std::string dot_escape(const std::string& text);
+/// A line of a node's label, escaped, and broken after a word where it would pass `width`
+/// characters (a state that lists a dozen ingredients), with DOT's "\\n", so that nodes
+/// stay narrow and a drawing fits a page's width.
+std::string dot_wrapped(const std::string& line, std::size_t width = 28);
 
 }  // namespace foon

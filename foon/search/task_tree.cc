@@ -1,12 +1,10 @@
 #include "foon/search/task_tree.h"
 
 #include <algorithm>
-#include <limits>
-#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
-#include "foon/core/times.h"
+#include "foon/core/demonstration.h"
 #include "foon/formats/writers.h"
 
 namespace foon::search {
@@ -65,28 +63,6 @@ std::vector<std::size_t> find_loop(const Problem& problem, const std::vector<std
   return {};
 }
 
-/// When each unit of the tree was seen, to break a tie between steps that could both come
-/// next: the video of its first demonstration (the videos ranked as the tree first meets
-/// them), then its start there (a unit whose start is not known after those whose is),
-/// then its place in the tree. So a plan follows each video's own order wherever the
-/// graph leaves a choice, and a FOON that knows no times (the course's) keeps the tree's.
-std::vector<std::tuple<std::size_t, double, std::size_t>> seen_order(const Problem& problem,
-                                                                     const std::vector<std::size_t>& units) {
-  const Foon& foon = problem.foon();
-  std::unordered_map<LabelId, std::size_t> video_rank;
-  std::vector<std::tuple<std::size_t, double, std::size_t>> keys;
-  for (std::size_t i = 0; i < units.size(); ++i) {
-    const DemonstrationRecord seen =
-        foon.sources(units[i]).empty() ? seen_at_times_of(foon.motion(units[i])) : foon.demonstration(units[i], 0);
-    const std::size_t rank = video_rank.emplace(seen.video, video_rank.size()).first->second;
-    std::vector<std::string> fields;
-    for (std::uint8_t t = 0; t < seen.time_count && t < 2; ++t) fields.emplace_back(foon.text(seen.times[t]));
-    const auto start = times_of(fields).start_s;
-    keys.emplace_back(rank, start.value_or(std::numeric_limits<double>::infinity()), i);
-  }
-  return keys;
-}
-
 }  // namespace
 
 TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units) {
@@ -108,9 +84,11 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
   if (!check.complete) return check;
 
   // Schedule: repeatedly, of the remaining units whose inputs are in the kitchen or made by
-  // a step already scheduled, the one seen first (seen_order). Trees are small; this is
-  // quadratic in their size, not in the FOON's.
-  const auto keys = seen_order(problem, units);
+  // a step already scheduled, the one seen first (seen_keys: its video, its start there,
+  // its place in the tree), so that a plan follows each video's order wherever the graph
+  // leaves a choice, and a FOON that knows no times (the course's) keeps the tree's order.
+  // Trees are small; this is quadratic in their size, not in the FOON's.
+  const auto keys = seen_keys(problem.foon(), units);
   std::unordered_set<std::size_t> available;
   std::vector<std::size_t> remaining(units.size());  // positions in units
   for (std::size_t i = 0; i < remaining.size(); ++i) remaining[i] = i;

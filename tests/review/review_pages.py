@@ -11,17 +11,17 @@ import json
 import os
 import re
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
-import zlib
 
 import yaml
 
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "schema"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from yaml12 import Yaml12Loader  # noqa: E402
+import screenshot  # noqa: E402
 
 
 class Dom(html.parser.HTMLParser):
@@ -65,24 +65,8 @@ def expected_link(source, start, end):
 
 
 def not_blank(png_path):
-    """Whether the PNG holds more than one colour (it is decoded here, without a library)."""
-    with open(png_path, "rb") as f:
-        data = f.read()
-    position, chunks = 8, b""
-    width = height = 0
-    while position < len(data):
-        length, kind = struct.unpack(">I4s", data[position:position + 8])
-        body = data[position + 8:position + 8 + length]
-        if kind == b"IHDR":
-            width, height = struct.unpack(">II", body[:8])
-        elif kind == b"IDAT":
-            chunks += body
-        position += 12 + length
-    pixels = zlib.decompress(chunks)
-    row = len(pixels) // height
-    # Every scanline's bytes but its filter byte; a blank page has one colour everywhere.
-    colours = {pixels[y * row + 1 + x * 4:y * row + 5 + x * 4] for y in range(0, height, 7) for x in range(0, width, 7)}
-    return len(colours) > 20
+    """Whether the screenshot holds more than a few colours (a blank page has one)."""
+    return len(screenshot.colours(png_path)) > 20
 
 
 def main(annotate, files):

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "annotator/importer.h"
+#include "annotator/review_page.h"
 #include "foon/formats/writers.h"
 #include "foon/formats/yaml_writer.h"
 #include "test_support.h"
@@ -45,6 +46,22 @@ TEST(ReadAnnotation, KeepsYamlBooleanWordsAndReadsEveryForm) {
   EXPECT_EQ(made.states[0], (State{.label = "greased", .ingredients = std::vector<std::string>{"butter"}}));
   EXPECT_EQ(made.states[1], (State{.label = "on", .ingredients = std::vector<std::string>{"salt"}}));
   EXPECT_EQ(made.states[2], (State{.label = "contains", .related_object = "bowl"}));
+}
+
+// Written out of time order, a video's units are drawn in the order it shows them (the
+// stove, turned on at 0:40, before the eggs poured at 0:50).
+TEST(ReviewDot, DrawsTheUnitsInTheOrderTheVideoShowsThem) {
+  const auto result = read_annotation(
+      "video: {id: eggs}\nunits:\n"
+      "  - {motion: pour, start: \"0:50\", end: \"1:00\", inputs: [{object: egg}], outputs: [{object: egg, states: "
+      "[{in: pan}]}]}\n"
+      "  - {motion: turn on, start: \"0:40\", end: \"0:45\", inputs: [{object: stove, states: [off]}], outputs: "
+      "[{object: stove, states: [\"on\"]}]}\n",
+      "eggs.yaml");
+  ASSERT_TRUE(result.annotation) << testing::messages(result.diagnostics)[0];
+  const std::string dot = review_dot(*result.annotation);
+  EXPECT_LT(dot.find("  u1 [id=\"u1\""), dot.find("  u0 [id=\"u0\"")) << dot;
+  EXPECT_NE(dot.find("  ordering=out;\n"), std::string::npos) << dot;
 }
 
 TEST(ToSubgraph, WritesSourcesTimesActorAndRateAsFoonText) {

@@ -76,19 +76,64 @@ TEST(WriteText, FlagsAndTimesThatWereNotWrittenAreNotInvented) {
   EXPECT_EQ(write_text(foon, Format::lab, {}), "//\nO0\tonion\nM0\tchop\nO0\tonion\t0\t!\nS0\tchopped\n//\n");
 }
 
-TEST(WriteDot, DrawsObjectsAsGreenCirclesAndMotionsAsRedBoxesLeftToRight) {
+TEST(WriteDot, DrawsObjectsAsGreenEllipsesAndMotionsAsRedBoxesLeftToRight) {
   const Foon foon =
       read_text("O\tonion\t1\nS\twhole\nM\tslice\t<0:12,0:41>\nO\tonion\t1\nS\tsliced\n//\n", "d.txt").foon;
-  EXPECT_EQ(write_dot(foon),
-            "digraph foon {\n"
-            "  rankdir=LR;\n"
-            "  node [fontname=\"Helvetica\", fontsize=11];\n"
-            "  n0 [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"slice\\n0:12\u20130:41\"];\n"
-            "  n1 [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"onion\\nwhole\"];\n"
-            "  n2 [shape=circle, style=filled, fillcolor=\"#9be39b\", label=\"onion\\nsliced\"];\n"
-            "  n1 -> n0;\n"
-            "  n0 -> n2;\n"
-            "}\n");
+  EXPECT_EQ(
+      write_dot(foon),
+      "digraph foon {\n"
+      "  rankdir=LR;\n"
+      "  ordering=out;\n"
+      "  node [fontname=\"Helvetica\", fontsize=11];\n"
+      "  n0 [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"slice\\n0:12\u20130:41\"];\n"
+      "  n1 [shape=ellipse, style=filled, fillcolor=\"#9be39b\", margin=\"0.06,0.03\", label=\"onion\\nwhole\"];\n"
+      "  n2 [shape=ellipse, style=filled, fillcolor=\"#9be39b\", margin=\"0.06,0.03\", label=\"onion\\nsliced\"];\n"
+      "  n1 -> n0;\n"
+      "  n0 -> n2;\n"
+      "}\n");
+}
+
+// A task tree's page draws what is made above what it is made from, the goal in gold.
+TEST(WriteDot, DrawsATreeGoalOnTopWithItsOwnColour) {
+  const Foon foon =
+      read_text("O\tonion\t1\nS\twhole\nM\tslice\nO\tonion\t1\nS\tsliced\n//\n", "d.txt", ObjectModel::assignment).foon;
+  const std::string dot = write_dot(foon, {.made_on_top = true, .goal = 1});
+  EXPECT_NE(dot.find("  rankdir=BT;\n"), std::string::npos) << dot;
+  EXPECT_NE(
+      dot.find("  n2 [id=\"goal\", shape=ellipse, style=\"filled,bold\", fillcolor=\"#ffd54f\", margin=\"0.06,0.03\", "
+               "label=\"onion\\nsliced\"];\n"),
+      std::string::npos)
+      << dot;
+  EXPECT_EQ(dot.find("#ffd54f", dot.find("#ffd54f") + 1), std::string::npos) << "one goal only";
+}
+
+// Written in the file out of time order, the video's units are drawn as it shows them.
+TEST(WriteDot, DrawsUnitsInTheOrderTheVideoShowsThem) {
+  const Foon foon = read_text(
+                        "O\tpan\t1\nS\tempty\nM\tfry\t0:50\t1:00\nO\tpan\t0\nS\thot\n//\n"
+                        "O\tegg\t1\nS\twhole\nM\tcrack\t0:10\t0:20\nO\tegg\t0\nS\tcracked\n//\n",
+                        "v.txt")
+                        .foon;
+  const std::string dot = write_dot(foon);
+  EXPECT_NE(dot.find("  n0 [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"crack\\n0:10\u20130:20\"];\n"),
+            std::string::npos)
+      << dot;
+  EXPECT_NE(dot.find("  n3 [shape=box, style=filled, fillcolor=\"#f28b82\", label=\"fry\\n0:50\u20131:00\"];\n"),
+            std::string::npos)
+      << dot;
+}
+
+// A state listing many ingredients is broken into lines after a word, so nodes stay narrow.
+TEST(WriteDot, BreaksALongStateIntoLinesAfterAWord) {
+  const Foon foon = read_text(
+                        "O\tbowl\t1\nS\tempty\nM\tmix\nO\tbowl\t0\n"
+                        "S\tcontains\t{tomato,onion,cucumber,sweet pepper,\"olive\"}\n//\n",
+                        "v.txt")
+                        .foon;
+  EXPECT_NE(
+      write_dot(foon).find("label=\"bowl\\ncontains {tomato, onion,\\ncucumber, sweet pepper,\\n\\\"olive\\\"}\"]"),
+      std::string::npos)
+      << write_dot(foon);
 }
 
 // The JSON writers dump one unit at a time; what they write must be what one dump of the
