@@ -29,10 +29,30 @@ nlohmann::ordered_json labels_definition(const Counts& counts, const std::string
           {"anyOf", nlohmann::ordered_json::array({std::move(known), std::move(any)})}};
 }
 
+/// The state words as editor snippets, most used first: yaml-language-server offers a
+/// sequence item's enum in block style (`- ch|`), but in flow style (`[whole, ch|]`, as the
+/// shipped files are written) it reads the word as a key of a map being begun and offers
+/// only that map's keys and snippets; annotation.schema.json puts these snippets on the map
+/// form of a state, so that the words come first there too, the relation keys after them.
+nlohmann::ordered_json word_snippets(const Counts& words) {
+  std::vector<std::pair<std::string, std::size_t>> sorted(words.begin(), words.end());
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  nlohmann::ordered_json snippets = nlohmann::ordered_json::array();
+  for (const auto& [word, count] : sorted) {
+    snippets.push_back({{"label", word},
+                        {"description", "state, used " + std::to_string(count) + (count == 1 ? " time" : " times")},
+                        {"bodyText", word}});
+  }
+  return {{"$comment", "the state words, for an editor to offer in flow sequences (validates nothing)"},
+          {"defaultSnippets", std::move(snippets)}};
+}
+
 }  // namespace
 
 std::string vocabulary_schema(const Foon& foon, const std::string& source) {
-  Counts objects, states, relation_objects, motions;
+  // A state is counted where it is a word alone ("chopped", "on" of a stove): "contains"
+  // and "in" are keys of a map, and an editor offers them as keys.
+  Counts objects, states, relations, relation_objects, motions;
   for (std::size_t i = 0; i < foon.unit_count(); ++i) {
     const FunctionalUnit unit = foon.unit(i);
     ++motions[unit.motion.label];
@@ -40,8 +60,12 @@ std::string vocabulary_schema(const Foon& foon, const std::string& source) {
       for (const auto& node : *nodes) {
         ++objects[node.label];
         for (const auto& state : node.states) {
-          ++states[state.label];
-          if (state.related_object) ++relation_objects[*state.related_object];
+          if (state.related_object) {
+            ++relations[state.label];
+            ++relation_objects[*state.related_object];
+          } else if (!state.ingredients) {
+            ++states[state.label];
+          }
           if (state.ingredients) {
             for (const auto& ingredient : *state.ingredients) ++relation_objects[ingredient];
           }
@@ -49,6 +73,10 @@ std::string vocabulary_schema(const Foon& foon, const std::string& source) {
       }
     }
   }
+  // A word also used as a relation ("on" of "on: plate") is left to the relation's key,
+  // which an editor offers anyway: offered as a word too, the two would be merged into one
+  // completion that writes neither.
+  for (const auto& [relation, uses] : relations) states.erase(relation);
   // What goes into a relation or a list of ingredients is an object too.
   Counts any_object = objects;
   for (const auto& [label, uses] : relation_objects) any_object[label] += uses;
@@ -61,6 +89,7 @@ std::string vocabulary_schema(const Foon& foon, const std::string& source) {
   schema["definitions"] = {{"object", labels_definition(any_object, "object label")},
                            {"relation_object", labels_definition(relation_objects, "related object or ingredient")},
                            {"state", labels_definition(states, "state")},
+                           {"state_words", word_snippets(states)},
                            {"motion", labels_definition(motions, "motion")}};
   return schema.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::strict) + "\n";
 }

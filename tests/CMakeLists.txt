@@ -113,6 +113,14 @@ add_test(NAME review.pages_in_a_browser
 add_test(NAME review.tree_pages_in_a_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/tree_pages.py $<TARGET_FILE:foon-retrieve>
           ${CMAKE_CURRENT_SOURCE_DIR}/review/hostile-tree ${CMAKE_CURRENT_SOURCE_DIR}/golden/retrieve/tea-json)
+# What an editor completes in an annotation, over LSP: state words in flow and block lists,
+# relation keys after them (yaml-language-server, pinned in tests/editor/package-lock.json,
+# installed by npm into the build folder; skipped when npm's registry cannot be reached).
+add_test(NAME editor.completion_over_lsp
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/editor/completion_over_lsp.py
+          ${PROJECT_SOURCE_DIR}/schemas ${PROJECT_BINARY_DIR}/editor-lsp)
+set_tests_properties(editor.completion_over_lsp PROPERTIES SKIP_RETURN_CODE 77)
+
 # The course's trees drawn: greek salad's 25 steps (optimal) and 35 (success-rate) among
 # them, each page's goal in view in its first screenful (a screenshot, 1400 x 900).
 if(EXISTS "${FOON_DATA_DIR}/foon-assignment/FOON.txt")

@@ -25,6 +25,24 @@ def index_labels(folder, kind):
         return {line.rstrip("\n").split("\t")[1] for line in f if line.strip() and not line.startswith("//")}
 
 
+def state_words(foons):
+    """The states each FOON text file uses as a word alone, leaving out those it also uses
+    with a related object ("on" of "on [plate]"): an editor offers those as keys."""
+    alone, related = set(), set()
+    for path in foons:
+        with open(path, encoding="utf-8") as f:
+            for line in f:
+                fields = line.rstrip("\r\n").split("\t")
+                if len(fields) < 2 or not fields[0].startswith("S"):
+                    continue
+                label = fields[1]
+                if any(field.startswith("[") for field in fields[2:]):
+                    related.add(label)
+                elif not any(field.startswith("{") for field in fields[2:]):
+                    alone.add(label)
+    return alone - related
+
+
 def consts(schema, definition):
     return schema["definitions"][definition]["anyOf"][0]["enum"]
 
@@ -44,10 +62,14 @@ def main(merge, annotation_schema, foons, annotations):
             listed = consts(schema, definition)
             if len(listed) != len(set(listed)):
                 problems.append(f"{definition}: a label listed twice")
-            known = index_labels(index, kind)
+            known = index_labels(index, kind) if kind != "state" else state_words(foons)
             # Objects include the related objects and ingredients, which the index leaves out.
             if (kind == "object" and not known <= set(listed)) or (kind != "object" and known != set(listed)):
                 problems.append(f"{definition}: the labels differ from the FOON's: {sorted(known ^ set(listed))[:5]}")
+        # The same state words as editor snippets, for flow lists (tests/editor checks them over LSP).
+        snippets = [s["bodyText"] for s in schema["definitions"]["state_words"]["defaultSnippets"]]
+        if snippets != consts(schema, "state"):
+            problems.append(f"state_words: {snippets[:5]}... are not the state labels in their order")
         known = schema["definitions"]["object"]["anyOf"][0]
         if len(known["enumDescriptions"]) != len(known["enum"]):
             problems.append("object labels: not one description each")
