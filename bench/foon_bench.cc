@@ -203,6 +203,31 @@ void BM_RetrieveAssignment(benchmark::State& state) {
 }
 BENCHMARK(BM_RetrieveAssignment)->Unit(benchmark::kMillisecond);
 
+// The course's kitchen.json (175 KB): as it is read (the fast path of plain JSON,
+// foon/formats/detail/plain_object_list.h), and through the full reader (nlohmann's DOM
+// and every value's line), which one escape in its first key sends it to.
+void read_course_kitchen(benchmark::State& state, bool in_full) {
+  std::string text = read_bytes(data_dir + "/foon-assignment/kitchen.json");
+  if (text.empty()) {
+    state.SkipWithError("the FOON data folder is missing");
+    return;
+  }
+  if (in_full) text.replace(text.find("\"label\""), 7, "\"l\\u0061bel\"");
+  for (auto _ : state) {
+    std::vector<foon::Diagnostic> diagnostics;
+    benchmark::DoNotOptimize(foon::read_object_list_text(text, "kitchen.json", false, diagnostics));
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+}
+void BM_ReadCourseKitchen(benchmark::State& state) {
+  read_course_kitchen(state, false);
+}
+void BM_ReadCourseKitchenInFull(benchmark::State& state) {
+  read_course_kitchen(state, true);
+}
+BENCHMARK(BM_ReadCourseKitchen)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadCourseKitchenInFull)->Unit(benchmark::kMillisecond);
+
 // optimal and ids on a synthetic FOON: the kitchen holds every object that no unit makes;
 // the goal is the last unit's output. The FOON is read and indexed outside the timing.
 void retrieve_synthetic(benchmark::State& state, foon::search::Method method) {

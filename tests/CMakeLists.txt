@@ -12,6 +12,7 @@ add_executable(foon_unit_tests
   unit/graph_test.cc
   unit/pack_test.cc
   unit/pddl_test.cc
+  unit/plain_object_list_test.cc
   unit/progress_test.cc
   unit/identity_test.cc
   unit/json_test.cc

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "foon/formats/detail/json_locator.h"
+#include "foon/formats/detail/plain_object_list.h"
 #include "foon/formats/label_rule.h"
 #include "foon/formats/yaml_tree.h"
 #include "foon/util/file_bytes.h"
@@ -76,6 +77,10 @@ namespace {
 /// A kitchen's or a goals file's list (goals: an entry may say "any": true).
 std::vector<ListedGoal> read_list(std::string_view text, const std::string& path, bool yaml, bool goals,
                                   std::vector<Diagnostic>& diagnostics) {
+  // The plain case in one pass; anything else through the DOM, with every value's line.
+  if (!yaml) {
+    if (auto plain = detail::read_plain_object_list(text, goals)) return std::move(*plain);
+  }
   std::vector<ListedGoal> objects;
   nlohmann::json list;
   std::map<std::string, TextPosition> yaml_places;

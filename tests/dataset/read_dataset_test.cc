@@ -4,7 +4,9 @@
 #include <sstream>
 
 #include "dataset_support.h"
+#include "foon/formats/detail/plain_object_list.h"
 #include "foon/formats/formats.h"
+#include "foon/formats/kitchen.h"
 #include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
 
@@ -169,6 +171,23 @@ TEST(PublicData, TheSubgraphFilesWriteBackByteForByte) {
   EXPECT_EQ(files_not_written_back("foon-lab/task-tree-generation/subgraphs/TXT", /*crlf=*/false),
             (std::vector<std::string>{"0032-cheeseburger.txt", "0064-goat_cheese_frittata-mahalo.txt",
                                       "0083-pastel-fried_savory_pastry.txt", "ACT-0054-lentil_kofta-2.txt"}));
+}
+
+// The course's kitchen and goals take the fast path, and it gives what the full reader
+// (the same text read as YAML, which never takes it) gives.
+TEST(ReadAssignment, TheKitchensFastPathGivesWhatTheFullReaderGives) {
+  REQUIRE_DATASET();
+  for (const char* name : {"kitchen.json", "goal_nodes.json"}) {
+    SCOPED_TRACE(name);
+    const std::string text = read_bytes(data_dir() + "/foon-assignment/" + name);
+    const auto plain = detail::read_plain_object_list(text, false);
+    ASSERT_TRUE(plain) << "the course's file is plain JSON";
+    std::vector<Diagnostic> diagnostics;
+    const auto in_full = read_object_list_text(text, "k.yaml", true, diagnostics);
+    ASSERT_TRUE(diagnostics.empty());
+    ASSERT_EQ(plain->size(), in_full.size());
+    for (std::size_t i = 0; i < in_full.size(); ++i) EXPECT_EQ((*plain)[i].object, in_full[i]) << i;
+  }
 }
 
 }  // namespace
