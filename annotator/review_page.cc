@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "foon/core/demonstration.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
 #include "present/html.h"
@@ -216,20 +217,15 @@ document.body.dataset.readyMs = Math.round(performance.now()).toString();  // si
 std::string review_dot(const Annotation& annotation) {
   const Layout layout = layout_of(annotation);
   std::ostringstream out;
-  // Units in the order the video shows them (by start; a unit with no time after the one
-  // before it in the file), and dot keeping each node's out-edges in that order, so that
-  // the steps of the video read left to right in time wherever the graph leaves a choice.
+  // Units in the order the video shows them (seen_keys, as foon-merge -f dot draws them),
+  // and dot keeping each node's out-edges in that order, so that the steps of the video
+  // keep their order wherever the graph leaves a choice.
   out << "digraph video {\n  rankdir=TB;\n  ordering=out;\n  node [fontname=\"Helvetica\", fontsize=11];\n";
-  const std::size_t drawn_units = std::min(annotation.units.size(), layout.inputs.size());
-  std::vector<std::pair<double, std::size_t>> by_time;
-  double last_start = 0;
-  for (std::size_t u = 0; u < drawn_units; ++u) {
-    if (!annotation.units[u].start.assumed()) last_start = annotation.units[u].start.seconds;
-    by_time.emplace_back(last_start, u);
-  }
-  std::stable_sort(by_time.begin(), by_time.end());
+  std::vector<std::size_t> units(std::min(annotation.units.size(), layout.inputs.size()));
+  for (std::size_t u = 0; u < units.size(); ++u) units[u] = u;
+  units = in_seen_order(layout.subgraph, std::move(units));
   std::map<std::size_t, bool> drawn;
-  for (const auto& [start, u] : by_time) {
+  for (const std::size_t u : units) {
     const AnnotatedUnit& unit = annotation.units[u];
     for (const auto* side : {&unit.inputs, &unit.outputs}) {
       const auto& indices = side == &unit.inputs ? layout.inputs[u] : layout.outputs[u];

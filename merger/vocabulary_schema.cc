@@ -34,14 +34,38 @@ nlohmann::ordered_json labels_definition(const Counts& counts, const std::string
 /// shipped files are written) it reads the word as a key of a map being begun and offers
 /// only that map's keys and snippets; annotation.schema.json puts these snippets on the map
 /// form of a state, so that the words come first there too, the relation keys after them.
+/// Whether a word may be written alone in a flow list as it is: nothing YAML reads as
+/// punctuation there (`a, b`, `x: y`, `#`, brackets, quotes), no indicator first, no
+/// blank at either end, and not a YAML 1.2 boolean or null. Others are left out of the
+/// snippets (a label comes from files anyone may write); the enum still lists them.
+bool plain_in_a_flow_list(const std::string& word) {
+  if (word.empty() || word.front() == ' ' || word.back() == ' ') return false;
+  if (word.find_first_of(",[]{}#:\"'\t\n\r") != std::string::npos) return false;
+  if (std::string("-?!&*|>%@`").find(word.front()) != std::string::npos) return false;
+  return word != "true" && word != "false" && word != "null" && word != "~";
+}
+
+/// A snippet's text: `$`, `}` and `\` escaped, so that a word is inserted as it is.
+std::string snippet_text(const std::string& word) {
+  std::string text;
+  for (const char c : word) {
+    if (c == '$' || c == '}' || c == '\\') text += '\\';
+    text += c;
+  }
+  return text;
+}
+
 nlohmann::ordered_json word_snippets(const Counts& words) {
-  std::vector<std::pair<std::string, std::size_t>> sorted(words.begin(), words.end());
+  std::vector<std::pair<std::string, std::size_t>> sorted;
+  for (const auto& [word, count] : words) {
+    if (plain_in_a_flow_list(word)) sorted.emplace_back(word, count);
+  }
   std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   nlohmann::ordered_json snippets = nlohmann::ordered_json::array();
   for (const auto& [word, count] : sorted) {
     snippets.push_back({{"label", word},
                         {"description", "state, used " + std::to_string(count) + (count == 1 ? " time" : " times")},
-                        {"bodyText", word}});
+                        {"bodyText", snippet_text(word)}});
   }
   return {{"$comment", "the state words, for an editor to offer in flow sequences (validates nothing)"},
           {"defaultSnippets", std::move(snippets)}};

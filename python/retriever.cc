@@ -135,6 +135,7 @@ retrieve::GoalRequest goal_request(const py::handle& goal, bool any) {
   retrieve::GoalRequest request;
   request.place = "goal";
   request.any = any;
+  request.asker = retrieve::Asker::python;
   if (py::isinstance<py::str>(goal)) {
     request.object.label = kitchen_spelling(goal.cast<std::string>());
     request.label_only = true;
@@ -327,7 +328,7 @@ void bind_retriever(py::module_& module) {
            "A task tree for the goal (a label, or a foon.Object with at least these states) by the method (any "
            "name or alias foon-retrieve --method takes). Of several matching objects, the one marked as the goal, "
            "else one the kitchen can make, is taken (a warning says which); any=True takes the one with the best "
-           "tree (as --any), and goal_object says which. Raises ValueError for a goal the FOON does not hold.")
+           "tree (as --any), and goal_object says which. Raises ValueError when no object node matches the goal.")
       .def("retrieve_many", &retrieve_goals, py::arg("goals"), py::arg("method") = "optimal",
            py::arg("substitute") = false, py::arg("assist") = py::none(), py::arg("time_limit") = py::none(),
            py::arg("cost") = py::none(), py::arg("any") = false,

@@ -71,8 +71,28 @@ std::set<std::size_t> marked_goals(const Foon& foon) {
 /// How the goal's asker says "any of them": --any on the command line, any=True in Python
 /// (its place is "goal"), "any": true in a goals file.
 std::string any_spelled(const GoalRequest& request) {
-  if (request.place == "--goal") return "--any";
-  return request.place == "goal" ? "any=True" : "\"any\": true";
+  switch (request.asker) {
+    case Asker::command_line:
+      return "--any";
+    case Asker::python:
+      return "any=True";
+    case Asker::goals_file:
+      break;
+  }
+  return "\"any\": true";
+}
+
+/// How the asker says which: "--state, --ingredient, --container say which".
+std::string which_spelled(const GoalRequest& request) {
+  switch (request.asker) {
+    case Asker::command_line:
+      return "--state, --ingredient, --container say which";
+    case Asker::python:
+      return "a foon.Object with its states says which";
+    case Asker::goals_file:
+      break;
+  }
+  return "its states and container say which";
 }
 
 /// The candidates as a short table, at most `rows` of them: label and states, how many
@@ -137,8 +157,8 @@ void choose(const Foon& foon, const std::vector<std::size_t>& matching, const se
   }
   resolved.note = "the goal '" + resolved.request.object.label + "' matches " + std::to_string(matching.size()) +
                   " object nodes; " + describe(foon.object(best.front())) + " is taken (" + why + "; " +
-                  (resolved.request.place == "--goal" ? "--state, --ingredient, --container" : "its states") +
-                  " say which, " + any_spelled(resolved.request) + " takes the one with the best tree):\n" +
+                  which_spelled(resolved.request) + ", " + any_spelled(resolved.request) +
+                  " takes the one with the best tree):\n" +
                   candidate_table(foon, matching, matching.size(), problem, best.front());
 }
 

@@ -10,18 +10,22 @@
 
 namespace foon::retrieve {
 
+/// Who asked for a goal, so that a note says how to ask otherwise in their own words.
+enum class Asker { command_line, goals_file, python };
+
 /// A goal as asked for: from a goals file, or from --goal with --state, --ingredient, --container.
 struct GoalRequest {
   AssignmentObject object;
   bool label_only = false;  ///< --goal without --state/--ingredient/--container
-  std::string place;        ///< "goal_nodes.json:12" or "--goal", for messages
+  std::string place;        ///< "goal_nodes.json" or "--goal", for messages
   bool any = false;         ///< --any: whichever matching node has the best tree
+  Asker asker = Asker::command_line;
 };
 
 struct ResolvedGoal {
   GoalRequest request;
-  std::optional<std::size_t> object;  ///< the object node, when there is exactly one
-  std::string problem;                ///< why there is none: not in the FOON, or ambiguous
+  std::optional<std::size_t> object;  ///< the object node taken, when some node matches
+  std::string problem;                ///< why there is none: no node matches
   /// What outputs call it: the label, or the label and states when two goals share a label.
   std::string name;
   /// When the label was not in the FOON and another label of the same meaning was used

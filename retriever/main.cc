@@ -91,7 +91,7 @@ int run(const Arguments& arguments) {
   if (!arguments.goals_file.empty()) {
     const auto errors = foon::count_errors(diagnostics);
     for (auto& [object, any] : foon::read_goal_list(arguments.goals_file, diagnostics)) {
-      requests.push_back({std::move(object), false, arguments.goals_file, any});
+      requests.push_back({std::move(object), false, arguments.goals_file, any, foon::retrieve::Asker::goals_file});
     }
     if (requests.empty() && foon::count_errors(diagnostics) == errors) {  // else it would end saying nothing
       diagnostics.push_back({arguments.goals_file, 0, 0, foon::Severity::error, "the file lists no goal"});

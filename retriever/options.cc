@@ -228,7 +228,7 @@ step), and executable (the steps can be put in an order where each follows the s
 make its inputs).
 )",
        R"(  0  an executable tree for every goal, by every method
-  1  some goal has no tree (or no object node is it), or only one that is not executable
+  1  some goal has no tree (or no object node matches it), or only one that is not executable
   2  usage error
   3  bad input data: a file is unreadable or malformed
   4  an output could not be written; the outputs are left as they were

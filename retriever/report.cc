@@ -118,14 +118,15 @@ std::string lacking_text(const search::Problem& problem, std::size_t goal) {
 
 }  // namespace
 
+bool Answer::out_of_reach(const search::Problem& problem) const {
+  const bool waits_on_itself = result.outcome == Outcome::found && check.complete && !check.executable;
+  return !executable() && !waits_on_itself && !makeable(problem, goal_object());
+}
+
 std::string Answer::plain_verdict(const search::Problem& problem) const {
   const std::size_t steps = result.units.size();
   const std::string partial = "tree of " + std::to_string(steps) + (steps == 1 ? " step, " : " steps, ");
-  // A complete tree that waits on itself has its loop to tell (below); any other answer
-  // for a goal the kitchen cannot make (proved by reachability, so whatever the method or
-  // its limits) says what the kitchen lacks.
-  const bool waits_on_itself = result.outcome == Outcome::found && check.complete && !check.executable;
-  if (!executable() && !waits_on_itself && !makeable(problem, goal_object())) {
+  if (out_of_reach(problem)) {
     return (result.outcome == Outcome::found ? partial + "not complete: " : std::string("no tree: ")) +
            lacking_text(problem, goal_object());
   }

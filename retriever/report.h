@@ -52,6 +52,10 @@ struct Answer {
 
   /// A tree whose steps can be done in order from the kitchen.
   bool executable() const;
+  /// No executable tree, and none can be: the kitchen cannot make the goal (reachability,
+  /// whatever the method), and the answer is not a complete tree that waits on itself
+  /// (whose loop is the news). Every method then names the same missing objects.
+  bool out_of_reach(const search::Problem& problem) const;
   /// One line for people: "executable, 7 steps", "not executable: ... wait on each other".
   std::string verdict(const search::Problem& problem) const;
   /// The verdict without what --substitute tried.

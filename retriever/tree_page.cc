@@ -106,7 +106,7 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
     for (const auto output : problem.outputs(unit)) made.insert(output);
   }
   out << "</ol>\n<h2>From the kitchen</h2>\n" << object_list(problem, provided);
-  if (!answer.executable() && !makeable(problem, answer.goal_object())) {
+  if (answer.out_of_reach(problem)) {
     // What stands between the kitchen and the goal (the verdict's list, whole), the same
     // for every method.
     out << "<h2>Missing</h2>\n" << object_list(problem, what_the_kitchen_lacks(problem, answer.goal_object()));

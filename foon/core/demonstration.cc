@@ -2,8 +2,8 @@
 
 #include "foon/core/demonstration.h"
 
+#include <algorithm>
 #include <charconv>
-#include <limits>
 #include <unordered_map>
 
 #include "foon/core/foon.h"
@@ -76,19 +76,35 @@ std::string time_span_text(const Demonstration& demonstration) {
 
 std::vector<SeenKey> seen_keys(const Foon& foon, const std::vector<std::size_t>& units) {
   std::unordered_map<LabelId, std::size_t> video_rank;
+  std::unordered_map<std::size_t, double> last_start;  // by video rank
   std::vector<SeenKey> keys;
   keys.reserve(units.size());
   for (std::size_t place = 0; place < units.size(); ++place) {
     const std::size_t unit = units[place];
+    const auto sources = foon.sources(unit);
     const DemonstrationRecord seen =
-        foon.sources(unit).empty() ? seen_at_times_of(foon.motion(unit)) : foon.demonstration(unit, 0);
-    const std::size_t rank = video_rank.emplace(seen.video, video_rank.size()).first->second;
+        sources.empty() ? seen_at_times_of(foon.motion(unit)) : foon.demonstration(unit, 0);
+    // A video not known: the file it was read from stands for it, as in demonstration_of.
+    const LabelId video = seen.video != no_label || sources.empty() ? seen.video : sources[0].file;
+    const std::size_t rank = video_rank.emplace(video, video_rank.size()).first->second;
     std::vector<std::string> fields;
     for (std::uint8_t t = 0; t < seen.time_count && t < 2; ++t) fields.emplace_back(foon.text(seen.times[t]));
+    // A start not known is taken as the last one known before it in the same video.
     const auto start = times_of(fields).start_s;
-    keys.push_back({rank, start.value_or(std::numeric_limits<double>::infinity()), place});
+    double& last = last_start.try_emplace(rank, 0.0).first->second;
+    if (start) last = *start;
+    keys.push_back({rank, last, place});
   }
   return keys;
+}
+
+std::vector<std::size_t> in_seen_order(const Foon& foon, std::vector<std::size_t> units) {
+  const auto keys = seen_keys(foon, units);
+  std::vector<std::size_t> order(units.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  for (auto& at : order) at = units[at];
+  return order;
 }
 
 }  // namespace foon

@@ -49,9 +49,10 @@ std::string_view video_source_of(const std::vector<std::string>& header_comments
 std::string seconds_text(double seconds);
 
 /// When a unit was first seen, for putting units in the order the videos show them: the
-/// video of its first demonstration, ranked as a list of units first meets the videos,
-/// then its start there (a unit whose start is not known after those whose is), then its
-/// place in the list. Compare with <.
+/// video of its first demonstration (the file it was read from when no video is known),
+/// ranked as a list of units first meets the videos, then its start there (a start not
+/// known taken as the last one known before it in that video), then its place in the
+/// list. Compare with <.
 struct SeenKey {
   std::size_t video_rank = 0;
   double start_s = 0;
@@ -61,6 +62,8 @@ struct SeenKey {
 class Foon;
 /// The key of each unit of the list, in its order.
 std::vector<SeenKey> seen_keys(const Foon& foon, const std::vector<std::size_t>& units);
+/// The units of the list in the order the videos show them (by seen_keys).
+std::vector<std::size_t> in_seen_order(const Foon& foon, std::vector<std::size_t> units);
 
 /// "0:12–0:41", "0:12–?", "?" : a demonstration's times for people.
 std::string time_span_text(const Demonstration& demonstration);

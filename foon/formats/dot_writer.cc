@@ -96,19 +96,6 @@ std::string dot_wrapped(const std::string& line, std::size_t width) {
   return out + dot_escape(piece);
 }
 
-namespace {
-
-/// The units in the order the videos show them (seen_keys), FOON order among equals.
-std::vector<std::size_t> units_in_seen_order(const Foon& foon) {
-  std::vector<std::size_t> units(foon.unit_count());
-  for (std::size_t unit = 0; unit < units.size(); ++unit) units[unit] = unit;
-  const auto keys = seen_keys(foon, units);
-  std::sort(units.begin(), units.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
-  return units;
-}
-
-}  // namespace
-
 std::string write_dot(const Foon& foon, const DotLayout& layout) {
   check_labels(foon);
   std::ostringstream out;
@@ -120,7 +107,9 @@ std::string write_dot(const Foon& foon, const DotLayout& layout) {
   // seen: the motion, then its new inputs, then its new outputs; so that a drawing reads
   // as the video goes.
   const Network network = foon.network();
-  const std::vector<std::size_t> units = units_in_seen_order(foon);
+  std::vector<std::size_t> units(foon.unit_count());
+  for (std::size_t unit = 0; unit < units.size(); ++unit) units[unit] = unit;
+  units = in_seen_order(foon, std::move(units));
   std::vector<std::uint32_t> drawn(num_vertices(network), none);  // vertex -> its number in the drawing
   std::vector<Network::vertex_descriptor> order;
   const auto draw = [&](Network::vertex_descriptor v) {

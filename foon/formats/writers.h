@@ -45,8 +45,9 @@ struct DotLayout {
 /// Object nodes as green ellipses (label and states, each sized to its text), motion nodes
 /// as red boxes (motion and time), as in Fig. 2 of the FOON papers. Units are drawn in the
 /// order the videos show them (seen_keys, demonstration.h), and dot keeps each node's
-/// out-edges in that order (ordering=out), so that steps of one video read left to right
-/// in time wherever the graph leaves a choice.
+/// out-edges in that order (ordering=out), so that steps of one video keep their time
+/// order across the drawing (left to right when drawn top to bottom or bottom to top, top
+/// to bottom when drawn left to right) wherever the graph leaves a choice.
 std::string write_dot(const Foon& foon, const DotLayout& layout = {});
 
 /// Every demonstration of the units, as CSV (RFC 4180: a header, CRLF line ends, fields
@@ -72,7 +73,7 @@ std::string state_text(const State& state);
 /// A text inside a DOT string: '"' and '\\' escaped.
 std::string dot_escape(const std::string& text);
 /// A line of a node's label, escaped, and broken after a word where it would pass `width`
-/// characters (a state that lists a dozen ingredients), with DOT's "\\n", so that nodes
+/// bytes (a state that lists a dozen ingredients), with DOT's "\\n", so that nodes
 /// stay narrow and a drawing fits a page's width.
 std::string dot_wrapped(const std::string& line, std::size_t width = 28);
 

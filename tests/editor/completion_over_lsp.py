@@ -14,6 +14,7 @@ Usage: completion_over_lsp.py SCHEMAS-DIR SERVER-FOLDER
 """
 import json
 import os
+import select
 import shutil
 import subprocess
 import sys
@@ -32,10 +33,13 @@ DOCUMENTS = {
 def server_in(folder):
     """The server's script, installed from the committed lock when it is not there yet."""
     script = os.path.join(folder, "node_modules", "yaml-language-server", "bin", "yaml-language-server")
+    if not shutil.which("node"):
+        print("skipped: no node to run yaml-language-server")
+        return None
     if os.path.exists(script):
         return script
-    if not shutil.which("node") or not shutil.which("npm"):
-        print("skipped: no node and npm to run yaml-language-server")
+    if not shutil.which("npm"):
+        print("skipped: no npm to install yaml-language-server")
         return None
     os.makedirs(folder, exist_ok=True)
     for name in ("package.json", "package-lock.json"):
@@ -63,6 +67,9 @@ class Server:
         self.process.stdin.flush()
 
     def _read(self):
+        # A server that says nothing for a minute fails the test rather than hanging it.
+        if not select.select([self.process.stdout], [], [], 60)[0]:
+            raise RuntimeError("the language server said nothing for 60 s")
         header = b""
         while not header.endswith(b"\r\n\r\n"):
             byte = self.process.stdout.read(1)

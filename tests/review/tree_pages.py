@@ -1,7 +1,8 @@
 """Task tree pages (foon-retrieve --format html), opened in headless Chromium: one step a
 unit of the tree, in order, what the kitchen provided, no element made of a label, and,
 in a screenshot of the first 1400 x 900 pixels as the page opens, the goal node (drawn in
-its own gold) in view, large enough to read.
+its own gold) in view, at least some 1500 pixels of it (a big tree is drawn small, to fit
+the width: the browser's zoom enlarges it).
 
 Usage: tree_pages.py FOON-RETRIEVE [--method M]... CASE-FOLDER...
   each folder with foon.txt (or FOON.txt), kitchen.json and goals.json (or goal_nodes.json),
@@ -22,8 +23,8 @@ import screenshot  # noqa: E402
 
 GOAL_GOLD = (0xFF, 0xD5, 0x4F)  # foon/formats/dot_writer.cc's fill of the goal node
 VIEWPORT = "1400,900"
-# The goal's ellipse, at the scale a 35-step tree is drawn to fit 1400 pixels, covers
-# thousands of pixels; a node scaled past reading covers a few dozen.
+# The goal's ellipse covers thousands of pixels at the scale a 35-step tree is drawn to fit
+# 1400 pixels (about 2,500), and none when it is off screen or not drawn.
 LEAST_GOAL_PIXELS = 1500
 
 
@@ -99,9 +100,11 @@ def main(retrieve, arguments):
                     goals = [a for t, a in dom.elements if t == "g" and a.get("id") == "goal"]
                     if len(goals) != 1:
                         failures.append(f"{name}/{page}: {len(goals)} goal nodes drawn, not one")
-                    shot = os.path.join(work, "shot.png")
-                    subprocess.run([*browser, "--screenshot=" + shot, "--window-size=" + VIEWPORT,
-                                    "--hide-scrollbars", url], capture_output=True, timeout=120)
+                    shot = os.path.join(work, f"{number}-{page}.png")  # one a page: never an earlier one's
+                    taken = subprocess.run([*browser, "--screenshot=" + shot, "--window-size=" + VIEWPORT,
+                                            "--hide-scrollbars", url], capture_output=True, timeout=120)
+                    if taken.returncode != 0 or not os.path.exists(shot):
+                        failures.append(f"{name}/{page}: Chromium took no screenshot (exit {taken.returncode})")
                     gold = screenshot.count_colour(shot, GOAL_GOLD) if os.path.exists(shot) else 0
                     if gold < LEAST_GOAL_PIXELS:
                         failures.append(f"{name}/{page}: the goal node shows {gold} pixels in the first "
