@@ -154,14 +154,9 @@ int run(const Arguments& arguments) {
     all_executable = all_executable && answer.executable();
     if (summarise_unmade && !made_by_some.count(answer.goal)) {
       if (summarised.insert(answer.goal).second) {
-        const auto lacking = foon::retrieve::what_the_kitchen_lacks(problem, answer.goal_object());
-        std::vector<std::string> names;
-        for (const auto object : lacking) names.push_back(foon::describe(problem.foon().object(object)));
         std::cout << "# " << goal_label << ": no executable tree by any of the " << arguments.methods.size()
-                  << " methods; "
-                  << (names.empty() ? std::string("every way to it leans on a loop")
-                                    : "the kitchen lacks, and no unit makes, " + foon::join(names, "; "))
-                  << " (--method M prints that method's partial tree)\n";
+                  << " methods; " << foon::retrieve::lacking_text(problem, answer.goal_object())
+                  << "; --method M prints that method's partial tree\n";
       }
       std::cerr << tool << ": warning: " << goal_label << " by " << name << ": " << answer.verdict(tree_problem)
                 << "\n";

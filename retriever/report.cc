@@ -103,10 +103,6 @@ std::string Answer::verdict(const search::Problem& problem) const {
   return substitutes_note.empty() ? plain : plain + "; " + substitutes_note;
 }
 
-namespace {
-
-/// What stands between the kitchen and a goal it cannot make, in the same words whichever
-/// method searched (not the inputs one method's partial tree happened to need).
 std::string lacking_text(const search::Problem& problem, std::size_t goal) {
   auto names = described(problem, what_the_kitchen_lacks(problem, goal));
   if (names.empty()) return "every way to the goal leans on a loop";
@@ -115,8 +111,6 @@ std::string lacking_text(const search::Problem& problem, std::size_t goal) {
   return "the kitchen lacks, and no unit makes, " + join(names, "; ") + (count > 5 ? "; ..." : "") + " (" +
          std::to_string(count) + " in all)";
 }
-
-}  // namespace
 
 bool Answer::out_of_reach(const search::Problem& problem) const {
   const bool waits_on_itself = result.outcome == Outcome::found && check.complete && !check.executable;

@@ -64,6 +64,11 @@ struct Answer {
 
 enum class Order { reference, execution };
 
+/// What stands between the kitchen and a goal it cannot make, in the same words whichever
+/// method searched (not the inputs one method's partial tree happened to need): "the
+/// kitchen lacks, and no unit makes, X; Y (2 in all)", the first five named.
+std::string lacking_text(const search::Problem& problem, std::size_t goal);
+
 /// The course's layout, units in the reference order or in execution order.
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order);
 std::string plan_text(const search::Problem& problem, const Answer& answer);
