@@ -90,6 +90,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME foon)
 set(CPACK_DEBIAN_TOOLS_DESCRIPTION "the FOON tools: foon-annotate, foon-merge, foon-retrieve")
 # The tools are linked statically; drawing needs dot, labels by meaning WordNet's database.
+# So the package depends on nothing, and cpack says "CPACK_DEBIAN_PACKAGE_DEPENDS not set,
+# the package will have no dependencies" (a STATUS line of CPackDeb for any empty Depends):
+# true, and only a false dependency would silence it.
 set(CPACK_DEBIAN_TOOLS_PACKAGE_RECOMMENDS "graphviz, wordnet-base")
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libfoon-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
