@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 namespace foon::merge {
 
@@ -34,15 +35,20 @@ nlohmann::ordered_json labels_definition(const Counts& counts, const std::string
 /// shipped files are written) it reads the word as a key of a map being begun and offers
 /// only that map's keys and snippets; annotation.schema.json puts these snippets on the map
 /// form of a state, so that the words come first there too, the relation keys after them.
-/// Whether a word may be written alone in a flow list as it is: nothing YAML reads as
-/// punctuation there (`a, b`, `x: y`, `#`, brackets, quotes), no indicator first, no
-/// blank at either end, and not a YAML 1.2 boolean or null. Others are left out of the
+/// Whether a word may be written alone in a flow list and read back as that string: no
+/// flow indicator (`a, b`, brackets, braces), no `: ` or ` #` (a map, a comment), no
+/// indicator or quote first, no blank at either end, and nothing YAML 1.2's core schema
+/// reads as another type (true, Null, 12, 0x1f, .5, .inf). Others are left out of the
 /// snippets (a label comes from files anyone may write); the enum still lists them.
 bool plain_in_a_flow_list(const std::string& word) {
-  if (word.empty() || word.front() == ' ' || word.back() == ' ') return false;
-  if (word.find_first_of(",[]{}#:\"'\t\n\r") != std::string::npos) return false;
-  if (std::string("-?!&*|>%@`").find(word.front()) != std::string::npos) return false;
-  return word != "true" && word != "false" && word != "null" && word != "~";
+  if (word.empty() || word.front() == ' ' || word.back() == ' ' || word.back() == ':') return false;
+  if (word.find_first_of(",[]{}\t\n\r") != std::string::npos) return false;
+  if (word.find(": ") != std::string::npos || word.find(" #") != std::string::npos) return false;
+  if (std::string("-?:!&*|>%@`'\"#").find(word.front()) != std::string::npos) return false;
+  static const std::regex other_type(
+      "true|True|TRUE|false|False|FALSE|null|Null|NULL|~|[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+|"
+      "[-+]?(\\.[0-9]+|[0-9]+(\\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?\\.(inf|Inf|INF)|\\.(nan|NaN|NAN)");
+  return !std::regex_match(word, other_type);
 }
 
 /// A snippet's text: `$`, `}` and `\` escaped, so that a word is inserted as it is.

@@ -92,7 +92,7 @@ std::string which_spelled(const GoalRequest& request) {
     case Asker::goals_file:
       break;
   }
-  return "its states and container say which";
+  return "its states, ingredients and container say which";
 }
 
 /// The candidates as a short table, at most `rows` of them: label and states, how many

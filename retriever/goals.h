@@ -10,14 +10,15 @@
 
 namespace foon::retrieve {
 
-/// Who asked for a goal, so that a note says how to ask otherwise in their own words.
+/// Who asked for a goal, so that a note says how to ask otherwise in their own words (a
+/// caller that is neither the command line nor a goals file says so).
 enum class Asker { command_line, goals_file, python };
 
 /// A goal as asked for: from a goals file, or from --goal with --state, --ingredient, --container.
 struct GoalRequest {
   AssignmentObject object;
   bool label_only = false;  ///< --goal without --state/--ingredient/--container
-  std::string place;        ///< "goal_nodes.json" or "--goal", for messages
+  std::string place;        ///< "goal_nodes.json", "--goal", or "goal" (Python), for messages
   bool any = false;         ///< --any: whichever matching node has the best tree
   Asker asker = Asker::command_line;
 };

@@ -154,8 +154,14 @@ int run(const Arguments& arguments) {
     all_executable = all_executable && answer.executable();
     if (summarise_unmade && !made_by_some.count(answer.goal)) {
       if (summarised.insert(answer.goal).second) {
+        // What stands in the way, when the kitchen cannot make it; else the methods' trees
+        // fell short (a limit, a loop), as each verdict says.
+        const bool makeable = foon::retrieve::makeable(problem, answer.goal_object());
         std::cout << "# " << goal_label << ": no executable tree by any of the " << arguments.methods.size()
-                  << " methods; " << foon::retrieve::lacking_text(problem, answer.goal_object())
+                  << " methods; "
+                  << (makeable ? std::string("the kitchen can make it, but each method's tree falls short (its "
+                                             "verdict is on standard error)")
+                               : foon::retrieve::lacking_text(problem, answer.goal_object()))
                   << "; --method M prints that method's partial tree\n";
       }
       std::cerr << tool << ": warning: " << goal_label << " by " << name << ": " << answer.verdict(tree_problem)

@@ -110,11 +110,11 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
     // What stands between the kitchen and the goal (the verdict's list, whole), the same
     // for every method.
     out << "<h2>Missing</h2>\n" << object_list(problem, what_the_kitchen_lacks(problem, answer.goal_object()));
-  }  // (No tree of a goal the kitchen can make: a search cut short, as the verdict says.)
-  else if (answer.result.outcome == search::SearchResult::Outcome::found && !answer.check.executable) {
+  } else if (answer.result.outcome == search::SearchResult::Outcome::found && !answer.check.complete) {
     out << "<h2>Missing</h2>\n" << object_list(problem, answer.check.missing);
+  } else if (answer.result.outcome == search::SearchResult::Outcome::found && !answer.check.executable) {
     out << "<h2>Waiting on each other (a loop)</h2>\n" << object_list(problem, answer.check.loop);
-  }
+  }  // (No tree of a goal the kitchen can make: a search cut short, as the verdict says.)
   out << "</main>\n</body>\n</html>\n";
   return out.str();
 }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
+#include <tuple>
 #include <unordered_map>
 
 #include "foon/core/foon.h"
@@ -75,25 +77,41 @@ std::string time_span_text(const Demonstration& demonstration) {
 }
 
 std::vector<SeenKey> seen_keys(const Foon& foon, const std::vector<std::size_t>& units) {
+  struct Seen {
+    std::size_t rank;
+    std::optional<double> start;
+    LabelId file;
+    std::uint64_t line;
+  };
   std::unordered_map<LabelId, std::size_t> video_rank;
-  std::unordered_map<std::size_t, double> last_start;  // by video rank
-  std::vector<SeenKey> keys;
-  keys.reserve(units.size());
-  for (std::size_t place = 0; place < units.size(); ++place) {
-    const std::size_t unit = units[place];
+  std::vector<Seen> seen;
+  seen.reserve(units.size());
+  for (const std::size_t unit : units) {
     const auto sources = foon.sources(unit);
-    const DemonstrationRecord seen =
+    const DemonstrationRecord first =
         sources.empty() ? seen_at_times_of(foon.motion(unit)) : foon.demonstration(unit, 0);
     // A video not known: the file it was read from stands for it, as in demonstration_of.
-    const LabelId video = seen.video != no_label || sources.empty() ? seen.video : sources[0].file;
-    const std::size_t rank = video_rank.emplace(video, video_rank.size()).first->second;
+    const LabelId video = first.video != no_label || sources.empty() ? first.video : sources[0].file;
     std::vector<std::string> fields;
-    for (std::uint8_t t = 0; t < seen.time_count && t < 2; ++t) fields.emplace_back(foon.text(seen.times[t]));
-    // A start not known is taken as the last one known before it in the same video.
-    const auto start = times_of(fields).start_s;
-    double& last = last_start.try_emplace(rank, 0.0).first->second;
-    if (start) last = *start;
-    keys.push_back({rank, last, place});
+    for (std::uint8_t t = 0; t < first.time_count && t < 2; ++t) fields.emplace_back(foon.text(first.times[t]));
+    seen.push_back({video_rank.emplace(video, video_rank.size()).first->second, times_of(fields).start_s,
+                    sources.empty() ? no_label : sources[0].file, sources.empty() ? 0 : sources[0].line});
+  }
+  // A start not known is taken as the last one known before it in its video's file (not
+  // in the list, whose order is a search's): so every method's tree is put in one order.
+  std::vector<std::size_t> written(units.size());
+  for (std::size_t i = 0; i < written.size(); ++i) written[i] = i;
+  std::sort(written.begin(), written.end(), [&](std::size_t a, std::size_t b) {
+    return std::tie(seen[a].rank, seen[a].file, seen[a].line, a) <
+           std::tie(seen[b].rank, seen[b].file, seen[b].line, b);
+  });
+  std::vector<SeenKey> keys(units.size());
+  double last = 0;
+  for (std::size_t k = 0; k < written.size(); ++k) {
+    const Seen& one = seen[written[k]];
+    if (k == 0 || seen[written[k - 1]].rank != one.rank) last = 0;
+    if (one.start) last = *one.start;
+    keys[written[k]] = {one.rank, last, one.line, written[k]};
   }
   return keys;
 }

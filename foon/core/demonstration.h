@@ -6,6 +6,7 @@
 
 #include <compare>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -51,11 +52,12 @@ std::string seconds_text(double seconds);
 /// When a unit was first seen, for putting units in the order the videos show them: the
 /// video of its first demonstration (the file it was read from when no video is known),
 /// ranked as a list of units first meets the videos, then its start there (a start not
-/// known taken as the last one known before it in that video), then its place in the
-/// list. Compare with <.
+/// known taken as the last one known before it in the video's file), then its line
+/// there, then its place in the list. Compare with <.
 struct SeenKey {
   std::size_t video_rank = 0;
   double start_s = 0;
+  std::uint64_t line = 0;
   std::size_t place = 0;
   friend auto operator<=>(const SeenKey&, const SeenKey&) = default;
 };

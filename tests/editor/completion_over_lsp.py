@@ -57,8 +57,9 @@ class Server:
     (workspace/configuration) answered with completion and validation on."""
 
     def __init__(self, script):
+        # Unbuffered: select() below sees what is in the pipe, not in a buffer of Python's.
         self.process = subprocess.Popen(["node", script, "--stdio"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                        stderr=subprocess.DEVNULL)
+                                        stderr=subprocess.DEVNULL, bufsize=0)
         self.last_id = 0
 
     def _write(self, message):
@@ -66,19 +67,25 @@ class Server:
         self.process.stdin.write(b"Content-Length: %d\r\n\r\n" % len(body) + body)
         self.process.stdin.flush()
 
+    def _read_exactly(self, size):
+        data = b""
+        while len(data) < size:
+            # A server that says nothing for a minute fails the test rather than hanging it.
+            if not select.select([self.process.stdout], [], [], 60)[0]:
+                raise RuntimeError("the language server said nothing for 60 s")
+            chunk = self.process.stdout.read(size - len(data))
+            if not chunk:
+                raise RuntimeError("the language server stopped")
+            data += chunk
+        return data
+
     def _read(self):
-        # A server that says nothing for a minute fails the test rather than hanging it.
-        if not select.select([self.process.stdout], [], [], 60)[0]:
-            raise RuntimeError("the language server said nothing for 60 s")
         header = b""
         while not header.endswith(b"\r\n\r\n"):
-            byte = self.process.stdout.read(1)
-            if not byte:
-                raise RuntimeError("the language server stopped")
-            header += byte
+            header += self._read_exactly(1)
         length = next(int(line.split(b":")[1]) for line in header.split(b"\r\n")
                       if line.lower().startswith(b"content-length"))
-        return json.loads(self.process.stdout.read(length))
+        return json.loads(self._read_exactly(length))
 
     def notify(self, method, params):
         self._write({"jsonrpc": "2.0", "method": method, "params": params})

@@ -210,7 +210,8 @@ units:
 def test_a_goal_of_many_nodes_takes_the_one_marked_as_the_tools_do():
     case = ROOT / "tests" / "golden" / "retrieve" / "goal-as-a-person-asks"
     r = foon.Retriever(foon.read(case / "foon.txt"), case / "kitchen.json")
-    with pytest.warns(foon.FoonWarning, match="omelette \\(folded, on plate\\) is taken \\(marked as the goal"):
+    with pytest.warns(foon.FoonWarning, match="omelette \\(folded, on plate\\) is taken \\(marked as the goal; "
+                      "a foon.Object with its states says which, any=True takes"):
         tree = r.retrieve("omelette")
     folded = {"label": "omelette", "states": ["folded"], "ingredients": [], "container": "plate"}
     assert json.loads(tree.to_json())["goal"] == folded and len(tree) == 2

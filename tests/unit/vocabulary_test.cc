@@ -73,20 +73,24 @@ namespace {
 // that would change the list's meaning is left out, and the snippet syntax is escaped.
 TEST(VocabularySchema, OffersOnlyPlainStateWordsAsSnippetsEscaped) {
   const std::string text =
-      "O\tegg\t1\nS\tplain\nS\t${1:evil}\nS\t$0gone\nS\tback\\slash\nS\ta, b\nS\t#hash\nS\ttrue\nS\t-dash\nS\tx: y\n"
+      "O\tegg\t1\nS\tplain\nS\t${1:evil}\nS\t$0gone\nS\t12\nS\t.inf\nS\tNull\nS\tchef's\nS\tx:y\nS\tback\\slash\nS\ta, "
+      "b\nS\t#hash\nS\ttrue\nS\t-dash\nS\tx: y\n"
       "S\ton\t[plate]\nS\tcontains\t{salt}\nM\tcrack\nO\tegg\t0\nS\tcracked\nS\ton\n//\n";
   const auto read = read_text(text, "hostile.txt");
   const auto schema = nlohmann::json::parse(merge::vocabulary_schema(read.foon, "a test"));
   std::vector<std::pair<std::string, std::string>> snippets;
   for (const auto& snippet : schema["definitions"]["state_words"]["defaultSnippets"])
     snippets.emplace_back(snippet["label"], snippet["bodyText"]);
-  EXPECT_EQ(snippets,
-            (std::vector<std::pair<std::string, std::string>>{
-                {"$0gone", "\\$0gone"}, {"back\\slash", "back\\\\slash"}, {"cracked", "cracked"}, {"plain", "plain"}}));
+  EXPECT_EQ(snippets, (std::vector<std::pair<std::string, std::string>>{{"$0gone", "\\$0gone"},
+                                                                        {"back\\slash", "back\\\\slash"},
+                                                                        {"chef's", "chef's"},
+                                                                        {"cracked", "cracked"},
+                                                                        {"plain", "plain"},
+                                                                        {"x:y", "x:y"}}));
   // The enum lists every word alone, but not "on", written with a related object too, nor
   // "contains", with its ingredients.
   const auto words = schema["definitions"]["state"]["anyOf"][0]["enum"];
-  EXPECT_EQ(words.size(), 10U) << words.dump();
+  EXPECT_EQ(words.size(), 15U) << words.dump();
   EXPECT_EQ(std::count(words.begin(), words.end(), "on"), 0);
   EXPECT_EQ(std::count(words.begin(), words.end(), "contains"), 0);
 }
