@@ -105,13 +105,22 @@ std::vector<SeenKey> seen_keys(const Foon& foon, const std::vector<std::size_t>&
     return std::tie(seen[a].rank, seen[a].file, seen[a].line, a) <
            std::tie(seen[b].rank, seen[b].file, seen[b].line, b);
   });
+  // The line breaks a tie only once the video has shown a time: a FOON that knows no
+  // times (the course's) keeps the list's order.
   std::vector<SeenKey> keys(units.size());
   double last = 0;
+  bool timed = false;
   for (std::size_t k = 0; k < written.size(); ++k) {
     const Seen& one = seen[written[k]];
-    if (k == 0 || seen[written[k - 1]].rank != one.rank) last = 0;
-    if (one.start) last = *one.start;
-    keys[written[k]] = {one.rank, last, one.line, written[k]};
+    if (k == 0 || seen[written[k - 1]].rank != one.rank) {
+      last = 0;
+      timed = false;
+    }
+    if (one.start) {
+      last = *one.start;
+      timed = true;
+    }
+    keys[written[k]] = {one.rank, last, timed ? one.line : 0, written[k]};
   }
   return keys;
 }

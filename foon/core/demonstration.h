@@ -53,7 +53,7 @@ std::string seconds_text(double seconds);
 /// video of its first demonstration (the file it was read from when no video is known),
 /// ranked as a list of units first meets the videos, then its start there (a start not
 /// known taken as the last one known before it in the video's file), then its line
-/// there, then its place in the list. Compare with <.
+/// there once the video has shown a time, then its place in the list. Compare with <.
 struct SeenKey {
   std::size_t video_rank = 0;
   double start_s = 0;
