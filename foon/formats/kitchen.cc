@@ -58,7 +58,9 @@ nlohmann::json yaml_to_json(const YamlNode& node, const std::string& pointer,
         diagnostics.push_back({path, key_node.line, key_node.column, Severity::error,
                                "key '" + key + "' is written twice in one map; only one value can be kept"});
       }
-      map[key] = yaml_to_json(value, pointer + "/" + key, places, path, diagnostics);
+      std::string at = pointer + "/";
+      at += key;
+      map[key] = yaml_to_json(value, at, places, path, diagnostics);
     }
     return map;
   }
@@ -187,8 +189,11 @@ std::vector<ListedGoal> read_list(std::string_view text, const std::string& path
     }
     for (const auto& [key, value] : item.items()) {
       if (key != "label" && key != "states" && key != "ingredients" && key != "container" && !(goals && key == "any")) {
-        fail(pointer + "/" + key,
-             "unknown key \"" + key + "\"" + (key == "any" ? " (a goals file's, not a kitchen's)" : ""));
+        std::string message = "unknown key \"" + key + "\"";
+        if (key == "any") message += " (a goals file's, not a kitchen's)";
+        std::string at = pointer + "/";
+        at += key;
+        fail(at, message);
         ok = false;
       }
     }

@@ -109,6 +109,7 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
   check.executable = remaining.empty();
   if (!check.executable) {
     std::vector<std::size_t> blocked;
+    blocked.reserve(remaining.size());
     for (const auto at : remaining) blocked.push_back(units[at]);
     check.loop = find_loop(problem, blocked, available);
     check.execution_order.clear();
