@@ -68,31 +68,21 @@ std::set<std::size_t> marked_goals(const Foon& foon) {
   return marked;
 }
 
-/// How the goal's asker says "any of them": --any on the command line, any=True in Python
-/// (its place is "goal"), "any": true in a goals file.
-std::string any_spelled(const GoalRequest& request) {
-  switch (request.asker) {
+/// How the goal's asker says which node and "any of them", in their own words.
+struct AskerWords {
+  const char* which;  ///< "--state, --ingredient, --container say which"
+  const char* any;    ///< "--any"
+};
+AskerWords words_of(Asker asker) {
+  switch (asker) {
     case Asker::command_line:
-      return "--any";
+      return {"--state, --ingredient, --container say which", "--any"};
     case Asker::python:
-      return "any=True";
+      return {"a foon.Object with its states says which", "any=True"};
     case Asker::goals_file:
       break;
   }
-  return "\"any\": true";
-}
-
-/// How the asker says which: "--state, --ingredient, --container say which".
-std::string which_spelled(const GoalRequest& request) {
-  switch (request.asker) {
-    case Asker::command_line:
-      return "--state, --ingredient, --container say which";
-    case Asker::python:
-      return "a foon.Object with its states says which";
-    case Asker::goals_file:
-      break;
-  }
-  return "its states, ingredients and container say which";
+  return {"its states, ingredients and container say which", "\"any\": true"};
 }
 
 /// The candidates as a short table, at most `rows` of them: label and states, how many
@@ -150,14 +140,14 @@ void choose(const Foon& foon, const std::vector<std::size_t>& matching, const se
   resolved.object = best.front();
   if (resolved.request.any) {
     resolved.note = "the goal '" + resolved.request.object.label + "' matches " + std::to_string(matching.size()) +
-                    " object nodes; " + any_spelled(resolved.request) +
+                    " object nodes; " + words_of(resolved.request.asker).any +
                     " takes, by each method, the one with the best tree:\n" +
                     candidate_table(foon, matching, matching.size(), problem);
     return;
   }
   resolved.note = "the goal '" + resolved.request.object.label + "' matches " + std::to_string(matching.size()) +
                   " object nodes; " + describe(foon.object(best.front())) + " is taken (" + why + "; " +
-                  which_spelled(resolved.request) + ", " + any_spelled(resolved.request) +
+                  words_of(resolved.request.asker).which + ", " + words_of(resolved.request.asker).any +
                   " takes the one with the best tree):\n" +
                   candidate_table(foon, matching, matching.size(), problem, best.front());
 }

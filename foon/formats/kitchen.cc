@@ -210,12 +210,17 @@ std::vector<AssignmentObject> objects_of(std::vector<ListedGoal> listed) {
   return objects;
 }
 
+/// A kitchen's or a goals file's list, read from its file (YAML by its name).
+std::vector<ListedGoal> read_list_file(const std::string& path, bool goals, std::vector<Diagnostic>& diagnostics) {
+  std::string text;
+  if (!read_whole(path, text, diagnostics)) return {};
+  return read_list(text, path, is_yaml(path), goals, diagnostics);
+}
+
 }  // namespace
 
 std::vector<AssignmentObject> read_object_list(const std::string& path, std::vector<Diagnostic>& diagnostics) {
-  std::string text;
-  if (!read_whole(path, text, diagnostics)) return {};
-  return read_object_list_text(text, path, is_yaml(path), diagnostics);
+  return objects_of(read_list_file(path, false, diagnostics));
 }
 
 std::vector<AssignmentObject> read_object_list_text(std::string_view text, const std::string& path, bool yaml,
@@ -224,9 +229,7 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
 }
 
 std::vector<ListedGoal> read_goal_list(const std::string& path, std::vector<Diagnostic>& diagnostics) {
-  std::string text;
-  if (!read_whole(path, text, diagnostics)) return {};
-  return read_goal_list_text(text, path, is_yaml(path), diagnostics);
+  return read_list_file(path, true, diagnostics);
 }
 
 std::vector<ListedGoal> read_goal_list_text(std::string_view text, const std::string& path, bool yaml,
