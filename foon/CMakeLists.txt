@@ -40,6 +40,7 @@ add_library(foon_formats STATIC
   formats/dot_writer.cc
   formats/formats.cc
   formats/json_locator.cc
+  formats/json_document_reader.cc
   formats/json_reader.cc
   formats/json_writer.cc
   formats/kitchen.cc

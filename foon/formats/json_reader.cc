@@ -1,529 +1,221 @@
-// Reads the two JSON shapes: this library's {"functional_units": [...]} and the lab's list
-// of units in the assignment's object model.
+// Reads the two JSON shapes: this library's {"functional_units": [...]} (its units in
+// json_document_reader.cc) and the lab's list of units in the assignment's object model;
+// the checks of single values both use.
 
-#include <nlohmann/json.hpp>
+#include "foon/formats/detail/json_reader.h"
+
 #include <tuple>
 
 #include "foon/core/demonstration.h"
 #include "foon/core/times.h"
-#include "foon/formats/detail/json_locator.h"
-#include "foon/formats/formats.h"
 #include "foon/formats/label_rule.h"
 #include "foon/util/text_util.h"
 
 namespace foon {
+namespace detail {
 
-namespace {
-
-using nlohmann::json;
-
-class JsonReader {
- public:
-  JsonReader(std::string_view text, const std::string& file_name, ObjectModel model)
-      : text_(text), file_(file_name), video_(video_id_of(file_name)), result_{Foon(model), Format::json, {}} {
-    result_.foon.keep_lines(true);
-  }
-
-  ReadResult read() {
-    json document;
-    try {
-      document = json::parse(text_);
-    } catch (const json::parse_error& e) {
-      result_.diagnostics.push_back(json_syntax_error(text_, file_, e.byte, e.what()));
-      return std::move(result_);
-    } catch (const json::exception& e) {  // a number too large, and the like
-      result_.diagnostics.push_back(json_syntax_error(text_, file_, 0, e.what()));
-      return std::move(result_);
-    }
-    locator_.emplace(text_);
-    for (auto& duplicate : duplicate_key_errors(*locator_, file_)) {
-      error_at({duplicate.line, duplicate.column}, std::move(duplicate.message));
-    }
-    if (document.is_array()) {
-      result_.format = Format::json_lab;
-      read_lab_units(document);
-    } else if (document.is_object() && document.contains("functional_units")) {
-      result_.format = Format::json;
-      read_document(document);
-    } else {
-      error("", "expected a list of functional units or an object with \"functional_units\"");
-    }
+ReadResult JsonReader::read() {
+  json document;
+  try {
+    document = json::parse(text_);
+  } catch (const json::parse_error& e) {
+    result_.diagnostics.push_back(json_syntax_error(text_, file_, e.byte, e.what()));
+    return std::move(result_);
+  } catch (const json::exception& e) {  // a number too large, and the like
+    result_.diagnostics.push_back(json_syntax_error(text_, file_, 0, e.what()));
     return std::move(result_);
   }
+  locator_.emplace(text_);
+  for (auto& duplicate : duplicate_key_errors(*locator_, file_)) {
+    error_at({duplicate.line, duplicate.column}, std::move(duplicate.message));
+  }
+  if (document.is_array()) {
+    result_.format = Format::json_lab;
+    read_lab_units(document);
+  } else if (document.is_object() && document.contains("functional_units")) {
+    result_.format = Format::json;
+    read_document(document);
+  } else {
+    error("", "expected a list of functional units or an object with \"functional_units\"");
+  }
+  return std::move(result_);
+}
 
- private:
-  void report(const std::string& pointer, Severity severity, std::string message) {
-    report_at(locator_ ? locator_->find(pointer) : TextPosition{}, severity, std::move(message));
-  }
-  void report_at(TextPosition position, Severity severity, std::string message) {
-    reported_.add({file_, position.line, position.column, severity, std::move(message)});
-  }
-  void error_at(TextPosition position, std::string message) {
-    report_at(position, Severity::error, std::move(message));
-  }
-  void error(const std::string& pointer, std::string message) { report(pointer, Severity::error, std::move(message)); }
-  void warn(const std::string& pointer, std::string message) { report(pointer, Severity::warning, std::move(message)); }
+void JsonReader::report(const std::string& pointer, Severity severity, std::string message) {
+  report_at(locator_ ? locator_->find(pointer) : TextPosition{}, severity, std::move(message));
+}
 
-  /// Warns about keys other than the known ones.
-  void check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> known) {
-    for (const auto& item : object.items()) {
-      const std::string& key = item.key();
-      if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) == known.end()) {
-        std::string at = pointer;
-        at += '/';
-        at += key;
-        report(at, Severity::warning, "unknown key \"" + key + "\" is ignored");
-      }
+void JsonReader::report_at(TextPosition position, Severity severity, std::string message) {
+  reported_.add({file_, position.line, position.column, severity, std::move(message)});
+}
+
+void JsonReader::error_at(TextPosition position, std::string message) {
+  report_at(position, Severity::error, std::move(message));
+}
+
+void JsonReader::check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> known) {
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();
+    if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) == known.end()) {
+      std::string at = pointer;
+      at += '/';
+      at += key;
+      report(at, Severity::warning, "unknown key \"" + key + "\" is ignored");
     }
   }
+}
 
-  std::optional<std::string> string_at(const json& object, const char* key, const std::string& pointer, bool required) {
-    if (!object.contains(key) || object[key].is_null()) {
-      if (required) error(pointer, std::string("missing \"") + key + "\"");
-      return std::nullopt;
-    }
-    if (!object[key].is_string()) {
-      error(pointer + "/" + key, std::string("\"") + key + "\" must be a string");
-      return std::nullopt;
-    }
-    std::string value = object[key].get<std::string>();
-    if (!is_text(value, pointer + "/" + key)) return std::nullopt;
-    return value;
+std::optional<std::string> JsonReader::string_at(const json& object, const char* key, const std::string& pointer,
+                                                 bool required) {
+  if (!object.contains(key) || object[key].is_null()) {
+    if (required) error(pointer, std::string("missing \"") + key + "\"");
+    return std::nullopt;
   }
-
-  /// The label of an object, state or motion: present, text, and not blank (FOON text has
-  /// no way to write a blank one).
-  std::optional<std::string> label_at(const json& object, const char* key, const std::string& pointer) {
-    auto value = string_at(object, key, pointer, true);
-    if (value && trim(*value).empty()) {
-      error(pointer + "/" + key, std::string("\"") + key + "\" is blank: every object, state and motion has a label");
-      return std::nullopt;
-    }
-    return value;
+  if (!object[key].is_string()) {
+    error(pointer + "/" + key, std::string("\"") + key + "\" must be a string");
+    return std::nullopt;
   }
+  std::string value = object[key].get<std::string>();
+  if (!is_text(value, pointer + "/" + key)) return std::nullopt;
+  return value;
+}
 
-  /// A label or comment becomes one field of a FOON text line.
-  bool is_text(std::string_view value, const std::string& pointer, bool comment = false) {
-    const auto fault = field_fault(value, comment);
-    if (fault) {
-      error(pointer, "the string " + *fault);
-      return false;
-    }
-    // A comment is a comment line of the text: written as it is, it must read as one.
-    if (comment && (value.empty() || value.front() != '#')) {
-      error(pointer, "a comment must start with '#' (it is a comment line of the FOON text)");
-      return false;
-    }
-    return true;
+std::optional<std::string> JsonReader::label_at(const json& object, const char* key, const std::string& pointer) {
+  auto value = string_at(object, key, pointer, true);
+  if (value && trim(*value).empty()) {
+    error(pointer + "/" + key, std::string("\"") + key + "\" is blank: every object, state and motion has a label");
+    return std::nullopt;
   }
+  return value;
+}
 
-  std::vector<std::string> strings_at(const json& object, const char* key, const std::string& pointer,
-                                      bool comments = false) {
-    std::vector<std::string> values;
-    if (!object.contains(key)) return values;
-    const auto& list = object[key];
-    if (!list.is_array()) {
-      error(pointer + "/" + key, std::string("\"") + key + "\" must be a list of strings");
-      return values;
-    }
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].is_string()) {
-        error(pointer + "/" + key + "/" + std::to_string(i), std::string("each of \"") + key + "\" must be a string");
-        continue;
-      }
-      std::string value = list[i].get<std::string>();
-      if (is_text(value, pointer + "/" + key + "/" + std::to_string(i), comments)) values.push_back(std::move(value));
-    }
+bool JsonReader::is_text(std::string_view value, const std::string& pointer, bool comment) {
+  const auto fault = field_fault(value, comment);
+  if (fault) {
+    error(pointer, "the string " + *fault);
+    return false;
+  }
+  // A comment is a comment line of the text: written as it is, it must read as one.
+  if (comment && (value.empty() || value.front() != '#')) {
+    error(pointer, "a comment must start with '#' (it is a comment line of the FOON text)");
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::string> JsonReader::strings_at(const json& object, const char* key, const std::string& pointer,
+                                                bool comments) {
+  std::vector<std::string> values;
+  if (!object.contains(key)) return values;
+  const auto& list = object[key];
+  if (!list.is_array()) {
+    error(pointer + "/" + key, std::string("\"") + key + "\" must be a list of strings");
     return values;
   }
-
-  std::optional<long> id_at(const json& object, const char* key, const std::string& pointer) {
-    if (!object.contains(key) || object[key].is_null()) return std::nullopt;
-    if (!object[key].is_number_integer()) {
-      error(pointer + "/" + key, std::string("\"") + key + "\" must be a whole number");
-      return std::nullopt;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].is_string()) {
+      error(pointer + "/" + key + "/" + std::to_string(i), std::string("each of \"") + key + "\" must be a string");
+      continue;
     }
-    return object[key].get<long>();
+    std::string value = list[i].get<std::string>();
+    if (is_text(value, pointer + "/" + key + "/" + std::to_string(i), comments)) values.push_back(std::move(value));
   }
+  return values;
+}
 
-  /// A list of ingredients, without the empty ones ("{salt,,pepper}" in FOON text, "" in
-  /// FGA's JSON), each a warning: no label is empty.
-  std::vector<std::string> ingredients_at(const json& object, const std::string& pointer) {
-    std::vector<std::string> kept;
-    const auto list = strings_at(object, "ingredients", pointer);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      if (trim(list[i]).empty()) {
-        warn(pointer + "/ingredients/" + std::to_string(i), "empty ingredient is not kept");
-      } else {
-        kept.push_back(list[i]);
-      }
-    }
-    return kept;
+std::optional<long> JsonReader::id_at(const json& object, const char* key, const std::string& pointer) {
+  if (!object.contains(key) || object[key].is_null()) return std::nullopt;
+  if (!object[key].is_number_integer()) {
+    error(pointer + "/" + key, std::string("\"") + key + "\" must be a whole number");
+    return std::nullopt;
   }
+  return object[key].get<long>();
+}
 
-  /// A true-or-false key of this toolchain's own; false when absent.
-  bool flag_at(const json& object, const char* key, const std::string& pointer) {
-    if (!object.contains(key)) return false;
-    if (object[key].is_boolean()) return object[key].get<bool>();
-    error(pointer + "/" + key, std::string("\"") + key + "\" must be true or false");
-    return false;
-  }
-
-  /// Ingredients given per object belong to its "contains" state; without one, to its last
-  /// state that relates to no object ("greased" {butter}); without that, to a new
-  /// "contains" state. None: no state gets a list.
-  static void attach_ingredients(ObjectNode& object, std::vector<std::string> ingredients) {
-    if (ingredients.empty()) return;  // FGA writes [] for every object without any
-    auto holder =
-        std::find_if(object.states.begin(), object.states.end(), [](const State& s) { return s.label == "contains"; });
-    if (holder == object.states.end()) {
-      auto plain =
-          std::find_if(object.states.rbegin(), object.states.rend(), [](const State& s) { return !s.related_object; });
-      if (plain != object.states.rend()) holder = std::prev(plain.base());
-    }
-    if (holder != object.states.end()) {
-      holder->ingredients = std::move(ingredients);
+std::vector<std::string> JsonReader::ingredients_at(const json& object, const std::string& pointer) {
+  std::vector<std::string> kept;
+  const auto list = strings_at(object, "ingredients", pointer);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (trim(list[i]).empty()) {
+      warn(pointer + "/ingredients/" + std::to_string(i), "empty ingredient is not kept");
     } else {
-      object.states.push_back(State{.label = "contains", .ingredients = std::move(ingredients)});
+      kept.push_back(list[i]);
     }
   }
+  return kept;
+}
 
-  bool require_object(const json& value, const std::string& pointer, const char* what) {
-    if (value.is_object()) return true;
-    error(pointer, std::string(what) + " must be a JSON object");
-    return false;
+bool JsonReader::flag_at(const json& object, const char* key, const std::string& pointer) {
+  if (!object.contains(key)) return false;
+  if (object[key].is_boolean()) return object[key].get<bool>();
+  error(pointer + "/" + key, std::string("\"") + key + "\" must be true or false");
+  return false;
+}
+
+void JsonReader::attach_ingredients(ObjectNode& object, std::vector<std::string> ingredients) {
+  if (ingredients.empty()) return;  // FGA writes [] for every object without any
+  auto holder =
+      std::find_if(object.states.begin(), object.states.end(), [](const State& s) { return s.label == "contains"; });
+  if (holder == object.states.end()) {
+    auto plain =
+        std::find_if(object.states.rbegin(), object.states.rend(), [](const State& s) { return !s.related_object; });
+    if (plain != object.states.rend()) holder = std::prev(plain.base());
   }
-
-  // --- the lab's list shape -------------------------------------------------------------
-
-  void read_lab_units(const json& units) {
-    for (std::size_t i = 0; i < units.size(); ++i) {
-      const std::string pointer = "/" + std::to_string(i);
-      if (!require_object(units[i], pointer, "a functional unit")) continue;
-      const auto& entry = units[i];
-      check_keys(entry, pointer, {"input_nodes", "motion_node", "output_nodes"});
-      FunctionalUnit unit;
-      unit.sources.push_back({file_, locator_->find(pointer).line, video_});  // no times: seen at none
-      bool ok = read_side(entry, "input_nodes", pointer, unit.inputs, &JsonReader::read_lab_object);
-      ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_lab_object) && ok;
-      if (auto motion = label_at(entry, "motion_node", pointer)) {
-        unit.motion.label = *motion;
-        unit.motion.line = locator_->find(pointer + "/motion_node").line;
-      } else {
-        ok = false;
-      }
-      if (ok) result_.foon.add_unit(unit);
-    }
+  if (holder != object.states.end()) {
+    holder->ingredients = std::move(ingredients);
+  } else {
+    object.states.push_back(State{.label = "contains", .ingredients = std::move(ingredients)});
   }
+}
 
-  std::optional<ObjectNode> read_lab_object(const json& value, const std::string& pointer) {
-    if (!require_object(value, pointer, "an object node")) return std::nullopt;
-    check_keys(value, pointer, {"label", "states", "ingredients", "container"});
-    const auto label = label_at(value, "label", pointer);
-    if (!label) return std::nullopt;
-    AssignmentObject object{*label, strings_at(value, "states", pointer), strings_at(value, "ingredients", pointer),
-                            string_at(value, "container", pointer, false)};
-    for (std::size_t i = 0; i < object.states.size(); ++i) {
-      if (!trim(object.states[i]).empty()) continue;
-      error(pointer + "/states/" + std::to_string(i), "a state is blank: every state has a label");
-      return std::nullopt;
-    }
-    ObjectNode node = from_assignment_object(object);
-    node.line = locator_->find(pointer).line;
-    for (auto& state : node.states) state.line = node.line;
-    return node;
-  }
+bool JsonReader::require_object(const json& value, const std::string& pointer, const char* what) {
+  if (value.is_object()) return true;
+  error(pointer, std::string(what) + " must be a JSON object");
+  return false;
+}
 
-  // --- this library's shape ---------------------------------------------------------------
-
-  void read_document(const json& document) {
-    check_keys(document, "", {"functional_units", "source", "header_comments", "trailing_comments"});
-    result_.foon.header_comments = strings_at(document, "header_comments", "", true);
-    // FGA lists the videos in "source"; this toolchain keeps them as "# Source:" comments.
-    if (!document.contains("header_comments")) {
-      for (const auto& video : strings_at(document, "source", "", false)) {
-        result_.foon.header_comments.push_back("# Source:\t" + std::string(trim(video)));
-      }
-    }
-    result_.foon.trailing_comments = strings_at(document, "trailing_comments", "", true);
-    const auto& units = document["functional_units"];
-    if (!units.is_array()) {
-      error("/functional_units", "\"functional_units\" must be a list");
-      return;
-    }
-    for (std::size_t i = 0; i < units.size(); ++i) {
-      const std::string pointer = "/functional_units/" + std::to_string(i);
-      if (!require_object(units[i], pointer, "a functional unit")) continue;
-      read_unit(units[i], pointer);
-    }
-  }
-
-  void read_unit(const json& entry, const std::string& pointer) {
-    check_keys(entry, pointer,
-               {"input_nodes", "motion_node", "output_nodes", "sources", "demonstrations", "comments_before"});
+void JsonReader::read_lab_units(const json& units) {
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    const std::string pointer = "/" + std::to_string(i);
+    if (!require_object(units[i], pointer, "a functional unit")) continue;
+    const auto& entry = units[i];
+    check_keys(entry, pointer, {"input_nodes", "motion_node", "output_nodes"});
     FunctionalUnit unit;
-    bool ok = read_side(entry, "input_nodes", pointer, unit.inputs, &JsonReader::read_object);
-    ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_object) && ok;
-    if (!entry.contains("motion_node")) {
-      error(pointer, "missing \"motion_node\"");
-      ok = false;
-    } else if (auto motion = read_motion(entry["motion_node"], pointer + "/motion_node")) {
-      unit.motion = std::move(*motion);
+    unit.sources.push_back({file_, locator_->find(pointer).line, video_});  // no times: seen at none
+    bool ok = read_side(entry, "input_nodes", pointer, unit.inputs, &JsonReader::read_lab_object);
+    ok = read_side(entry, "output_nodes", pointer, unit.outputs, &JsonReader::read_lab_object) && ok;
+    if (auto motion = label_at(entry, "motion_node", pointer)) {
+      unit.motion.label = *motion;
+      unit.motion.line = locator_->find(pointer + "/motion_node").line;
     } else {
       ok = false;
-    }
-    unit.comments_before = strings_at(entry, "comments_before", pointer, true);
-    if (entry.contains("sources") && entry["sources"].is_array()) {
-      for (std::size_t i = 0; i < entry["sources"].size(); ++i) {
-        const auto& source = entry["sources"][i];
-        const std::string at = pointer + "/sources/" + std::to_string(i);
-        if (!require_object(source, at, "a source")) continue;
-        Provenance provenance;
-        provenance.file = string_at(source, "file", at, false).value_or("");
-        provenance.line = static_cast<std::size_t>(id_at(source, "line", at).value_or(0));
-        provenance.video = string_at(source, "video", at, false).value_or("");
-        unit.sources.push_back(std::move(provenance));
-      }
-    }
-    if (entry.contains("demonstrations")) {
-      ok = read_demonstrations(entry["demonstrations"], pointer + "/demonstrations", unit) && ok;
-    }
-    // A unit that names no source (or was built with none) is read where it stands.
-    if (!entry.contains("demonstrations") || unit.sources.empty()) {
-      if (unit.sources.empty()) unit.sources.push_back({file_, locator_->find(pointer).line, video_});
-      seen_at_own_times(unit);
     }
     if (ok) result_.foon.add_unit(unit);
   }
+}
 
-  /// A file that keeps no demonstrations (the lab's JSON, or this library's before it kept
-  /// them) says what its store knows: the unit seen at its own times in the file's video.
-  void seen_at_own_times(FunctionalUnit& unit) {
-    unit.sources.front().video_source = video_source_of(result_.foon.header_comments);
-    unit.sources.front().time_fields = unit.motion.time_fields;
+std::optional<ObjectNode> JsonReader::read_lab_object(const json& value, const std::string& pointer) {
+  if (!require_object(value, pointer, "an object node")) return std::nullopt;
+  check_keys(value, pointer, {"label", "states", "ingredients", "container"});
+  const auto label = label_at(value, "label", pointer);
+  if (!label) return std::nullopt;
+  AssignmentObject object{*label, strings_at(value, "states", pointer), strings_at(value, "ingredients", pointer),
+                          string_at(value, "container", pointer, false)};
+  for (std::size_t i = 0; i < object.states.size(); ++i) {
+    if (!trim(object.states[i]).empty()) continue;
+    error(pointer + "/states/" + std::to_string(i), "a state is blank: every state has a label");
+    return std::nullopt;
   }
+  ObjectNode node = from_assignment_object(object);
+  node.line = locator_->find(pointer).line;
+  for (auto& state : node.states) state.line = node.line;
+  return node;
+}
 
-  /// One a source, in order; with no "sources", the demonstrations' "at" and "video_id" say
-  /// where each was written down.
-  bool read_demonstrations(const json& list, const std::string& pointer, FunctionalUnit& unit) {
-    if (!list.is_array()) {
-      error(pointer, "\"demonstrations\" must be a list");
-      return false;
-    }
-    const bool sources_given = !unit.sources.empty();
-    const auto count = [](std::size_t n, const char* what) {
-      return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-    };
-    if (sources_given && list.size() != unit.sources.size()) {
-      error(pointer, "the unit has " + count(unit.sources.size(), "source") + " and " +
-                         count(list.size(), "demonstration") + ": there is one demonstration a source");
-      return false;
-    }
-    bool ok = true;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string at = pointer + "/" + std::to_string(i);
-      if (!require_object(list[i], at, "a demonstration")) {
-        ok = false;
-        continue;
-      }
-      const json& seen = list[i];
-      check_keys(seen, at, {"video", "video_id", "start", "end", "start_s", "end_s", "at", "time_fields"});
-      if (!sources_given) unit.sources.push_back(source_from_demonstration(seen, at));
-      if (i >= unit.sources.size()) continue;
-      Provenance& source = unit.sources[i];
-      // The writer names the file read when no video is known: read back, that is no video.
-      source.video_source = string_at(seen, "video", at, false).value_or("");
-      if (source.video_source == source.file) source.video_source.clear();
-      if (seen.contains("time_fields")) {
-        source.time_fields = strings_at(seen, "time_fields", at);
-        if (source.time_fields.size() > 2) {
-          error(at + "/time_fields", "a demonstration has at most two time fields");
-          ok = false;
-        }
-        continue;
-      }
-      const auto start = time_at(seen, "start", at), end = time_at(seen, "end", at);
-      if (start || end) source.time_fields = {start.value_or("Assumed"), end.value_or("Assumed")};
-    }
-    return ok;
-  }
-
-  Provenance source_from_demonstration(const json& seen, const std::string& pointer) {
-    Provenance source{file_, locator_->find(pointer).line, video_};
-    if (const auto id = string_at(seen, "video_id", pointer, false)) source.video = *id;
-    if (const auto written = string_at(seen, "at", pointer, false)) {
-      std::tie(source.file, source.line) = file_and_line_of(*written);
-    }
-    return source;
-  }
-
-  /// A demonstration's start or end: a time as written, or null.
-  std::optional<std::string> time_at(const json& seen, const char* key, const std::string& pointer) {
-    auto time = string_at(seen, key, pointer, false);
-    if (time && !parse_time(*time)) {
-      error(pointer + "/" + key, "\"" + *time + "\" is not a time: write m:ss, mm:ss, h:mm:ss or seconds, or null");
-      return std::nullopt;
-    }
-    return time;
-  }
-
-  std::optional<ObjectNode> read_object(const json& value, const std::string& pointer) {
-    if (!require_object(value, pointer, "an object node")) return std::nullopt;
-    check_keys(value, pointer,
-               {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients",
-                "has_portions", "id_assigned", "in_motion_assigned"});
-    ObjectNode object;
-    object.line = locator_->find(pointer).line;
-    const auto label = label_at(value, "object_label", pointer);
-    if (!label) return std::nullopt;
-    object.label = *label;
-    object.id = id_at(value, "object_id", pointer);
-    if (value.contains("object_in_motion")) {  // FGA writes "0" and "1", strings
-      const auto& flag = value["object_in_motion"];
-      const bool number = flag.is_number_integer() && (flag.get<long>() == 0 || flag.get<long>() == 1);
-      const bool text = flag.is_string() && (flag.get<std::string>() == "0" || flag.get<std::string>() == "1");
-      if (!number && !text) {
-        error(pointer + "/object_in_motion", "\"object_in_motion\" must be 0 or 1 (or \"0\" or \"1\")");
-        return std::nullopt;
-      }
-      object.motion_flag = number ? static_cast<int>(flag.get<long>()) : flag.get<std::string>()[0] - '0';
-    }
-    if (value.contains("has_portions")) {  // FGA's; "False" everywhere in its data, and not kept
-      const auto& portions = value["has_portions"];
-      const bool no = portions == json(false) || portions == json("False") || portions == json("false");
-      const bool yes = portions == json(true) || portions == json("True") || portions == json("true");
-      if (!no && !yes) {
-        error(pointer + "/has_portions", "\"has_portions\" must be \"True\" or \"False\"");
-        return std::nullopt;
-      }
-      if (yes) warn(pointer + "/has_portions", "\"has_portions\": this toolchain does not keep portions");
-    }
-    object.marker = string_at(value, "marker", pointer, false).value_or("");
-    if (value.contains("object_states")) {
-      const auto& states = value["object_states"];
-      if (!states.is_array()) {
-        error(pointer + "/object_states", "\"object_states\" must be a list");
-        return std::nullopt;
-      }
-      for (std::size_t i = 0; i < states.size(); ++i) {
-        const std::string at = pointer + "/object_states/" + std::to_string(i);
-        if (!require_object(states[i], at, "a state")) return std::nullopt;
-        check_keys(states[i], at, {"state_id", "state_label", "relative_object", "ingredients"});
-        State state;
-        state.line = locator_->find(at).line;
-        const auto state_label = label_at(states[i], "state_label", at);
-        if (!state_label) return std::nullopt;
-        state.label = *state_label;
-        state.id = id_at(states[i], "state_id", at);
-        state.related_object = string_at(states[i], "relative_object", at, false);
-        if (state.related_object && trim(*state.related_object).empty()) {
-          warn(at + "/relative_object", "empty related object is not kept");
-          state.related_object.reset();
-        }
-        if (states[i].contains("ingredients")) state.ingredients = ingredients_at(states[i], at);
-        object.states.push_back(std::move(state));
-      }
-    }
-    // FGA and FOON_API write an object's ingredients beside its states (this toolchain
-    // writes each state's own as well, and then they are the ones read).
-    const bool per_state = std::any_of(object.states.begin(), object.states.end(),
-                                       [](const State& state) { return state.ingredients.has_value(); });
-    if (value.contains("ingredients") && !per_state) attach_ingredients(object, ingredients_at(value, pointer));
-    if (flag_at(value, "id_assigned", pointer)) {  // the input had no ids: ours were made up
-      object.id.reset();
-      for (auto& state : object.states) state.id.reset();
-    }
-    if (flag_at(value, "in_motion_assigned", pointer)) object.motion_flag.reset();
-    return object;
-  }
-
-  std::optional<MotionNode> read_motion(const json& value, const std::string& pointer) {
-    if (!require_object(value, pointer, "\"motion_node\"")) return std::nullopt;
-    check_keys(value, pointer,
-               {"motion_id", "motion_label", "composite", "time_fields", "start_time", "end_time", "actor",
-                "success_rate", "robot_type", "weight_success", "id_assigned"});
-    MotionNode motion;
-    motion.line = locator_->find(pointer).line;
-    const auto label = label_at(value, "motion_label", pointer);
-    if (!label) return std::nullopt;
-    motion.label = *label;
-    motion.id = id_at(value, "motion_id", pointer);
-    // FGA writes a composite unit's '*' as part of the label, as FOON text does.
-    const bool starred = motion.label.size() > 1 && motion.label.back() == '*';
-    motion.composite = value.contains("composite") ? flag_at(value, "composite", pointer) : starred;
-    if (motion.composite && starred) motion.label.pop_back();
-    if (flag_at(value, "id_assigned", pointer)) motion.id.reset();
-    if (value.contains("time_fields")) {
-      motion.time_fields = strings_at(value, "time_fields", pointer);
-      if (motion.time_fields.size() > 2) {
-        error(pointer + "/time_fields", "a motion has at most two time fields (a start and an end)");
-        return std::nullopt;
-      }
-    } else {
-      const auto start = string_at(value, "start_time", pointer, false);
-      const auto end = string_at(value, "end_time", pointer, false);
-      if (start || end) motion.time_fields = {start.value_or("Assumed"), end.value_or("Assumed")};
-    }
-    // FGA's weighted FOON names them robot_type and weight_success.
-    motion.actor = string_at(value, value.contains("robot_type") ? "robot_type" : "actor", pointer, false).value_or("");
-    for (const char* key : {"weight_success", "success_rate"}) {
-      if (!value.contains(key)) continue;
-      const auto& rate = value[key];
-      if (rate.is_number()) {
-        motion.success_rate = rate.dump();
-      } else if (rate.is_string()) {
-        motion.success_rate = rate.get<std::string>();
-      } else {
-        error(pointer + "/" + key, std::string("\"") + key + "\" must be a number");
-        return std::nullopt;
-      }
-      break;
-    }
-    return motion;
-  }
-
-  using ObjectReader = std::optional<ObjectNode> (JsonReader::*)(const json&, const std::string&);
-
-  bool read_side(const json& entry, const char* key, const std::string& pointer, std::vector<ObjectNode>& side,
-                 ObjectReader read_one) {
-    if (!entry.contains(key)) {
-      error(pointer, std::string("missing \"") + key + "\"");
-      return false;
-    }
-    const auto& list = entry[key];
-    if (!list.is_array()) {
-      error(pointer + "/" + key, std::string("\"") + key + "\" must be a list of objects");
-      return false;
-    }
-    if (list.empty()) {
-      report(pointer + "/" + key, Severity::warning,
-             std::string("functional unit has no ") + (std::string_view(key) == "input_nodes" ? "input" : "output") +
-                 " object");
-    }
-    bool ok = true;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      auto object = (this->*read_one)(list[i], pointer + "/" + key + "/" + std::to_string(i));
-      if (object) {
-        side.push_back(std::move(*object));
-      } else {
-        ok = false;
-      }
-    }
-    return ok;
-  }
-
-  std::string_view text_;
-  std::string file_;
-  std::string video_;
-  ReadResult result_;
-  std::optional<JsonLocator> locator_;
-  LimitedDiagnostics reported_{result_.diagnostics};
-};
-
-}  // namespace
+}  // namespace detail
 
 ReadResult read_json(std::string_view content, const std::string& file_name, ObjectModel model, Indexing indexing) {
-  ReadResult result = JsonReader(content, file_name, model).read();
+  ReadResult result = detail::JsonReader(content, file_name, model).read();
   if (indexing == Indexing::build) result.foon.build_index();
   return result;
 }
