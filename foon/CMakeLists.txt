@@ -47,6 +47,7 @@ add_library(foon_formats STATIC
   formats/label_check.cc
   formats/label_rule.cc
   formats/plain_object_list.cc
+  formats/text_line_readers.cc
   formats/text_reader.cc
   formats/text_writer.cc
   formats/vocabulary.cc
