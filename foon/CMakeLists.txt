@@ -14,6 +14,7 @@
 
 add_library(foon_util STATIC
   util/atomic_file.cc
+  util/cores.cc
   util/diagnostics.cc
   util/file_bytes.cc
   util/progress.cc

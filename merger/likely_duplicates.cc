@@ -102,7 +102,10 @@ std::unordered_map<LabelId, std::vector<std::string>> LabelCensus::objects_of_st
   for (const std::uint64_t pair : state_objects_) {
     objects[static_cast<LabelId>(pair >> 32)].emplace_back(labels_[static_cast<LabelId>(pair & 0xffffffffU)]);
   }
-  for (auto& [state, names] : objects) std::sort(names.begin(), names.end());
+  for (auto& [state, names] : objects) {
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());  // a pair may be listed twice
+  }
   return objects;
 }
 

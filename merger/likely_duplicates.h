@@ -5,11 +5,11 @@
 /// their base forms and by their kitchen sense, and only labels that share a key are
 /// judged. Linear in the number of distinct labels.
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <tuple>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "foon/core/label_table.h"
@@ -36,9 +36,22 @@ class LabelCensus {
     }
     if (names_node && (use.node_files.empty() || use.node_files.back() != file)) use.node_files.push_back(file);
   }
-  /// Counts that a state is said of an object (by their labels).
-  void count_state_of(LabelId state, LabelId object) {
-    state_objects_.insert(static_cast<std::uint64_t>(state) << 32 | object);
+  /// A state said of an object (by their labels), as count_states_of takes it.
+  static std::uint64_t state_of(LabelId state, LabelId object) {
+    return static_cast<std::uint64_t>(state) << 32 | object;
+  }
+  /// Counts that each state is said of its object: the pairs of one input, which may
+  /// repeat. Each is kept once an input, and the whole list is put in order and made
+  /// distinct whenever it has doubled: a pair costs a sort's share, not a hash set's
+  /// look-up a use.
+  void count_states_of(std::vector<std::uint64_t>& pairs) {
+    sort_distinct(pairs);
+    state_objects_.insert(state_objects_.end(), pairs.begin(), pairs.end());
+    pairs.clear();
+    if (state_objects_.size() > 2 * distinct_state_objects_ + 1024) {
+      sort_distinct(state_objects_);
+      distinct_state_objects_ = state_objects_.size();
+    }
   }
 
   /// Two labels judged one: the variant (the misspelt or the rarer) and the canonical label.
@@ -77,7 +90,13 @@ class LabelCensus {
 
   const LabelTable& labels_;
   std::vector<IdUse> by_id_[3];
-  std::unordered_set<std::uint64_t> state_objects_;  ///< state << 32 | object, each pair once
+  static void sort_distinct(std::vector<std::uint64_t>& values) {
+    std::sort(values.begin(), values.end());
+    values.erase(std::unique(values.begin(), values.end()), values.end());
+  }
+
+  std::vector<std::uint64_t> state_objects_;  ///< state << 32 | object (state_of), a pair maybe more than once
+  std::size_t distinct_state_objects_ = 0;    ///< the size of state_objects_ when it was last made distinct
 };
 
 }  // namespace foon::merge

@@ -14,6 +14,7 @@
 #include "foon/formats/writers.h"
 #include "foon/meaning/wordnet.h"
 #include "foon/util/atomic_file.h"
+#include "foon/util/cores.h"
 #include "foon/util/diagnostics.h"
 #include "merger/merge.h"
 #include "merger/suggestions.h"
@@ -40,6 +41,7 @@ struct Arguments {
   bool stats_json = false;
   bool strict = false;
   bool quiet = false;
+  std::size_t threads = foon::available_cores();
 };
 
 /// Every format of the library's table (formats.h).
@@ -122,6 +124,10 @@ appearance.
       {"statistics form", {"text", "json"}, ""}, "text");
   command_line.flag("--strict", "treat every warning as an error", arguments.strict);
   command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
+  command_line.option("-j,--jobs", "N",
+                      "threads to use: one merges, the others read the files ahead of it (default: the cores this "
+                      "process may run on; 1: read and merge in turn); every output is the same for any N",
+                      [&](const std::string& text) { arguments.threads = foon::cli::whole_number("--jobs", text, 1, 256); });
   if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.files.empty()) throw foon::UsageError{"no input FILE given"};
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
@@ -172,6 +178,7 @@ int run(const Arguments& arguments) {
   foon::merge::MergeOptions options;
   options.model = arguments.model;
   options.normalise = arguments.normalise;
+  options.threads = arguments.threads;
   std::vector<foon::Diagnostic> setup;
   if (!arguments.labels_file.empty()) options.rules = foon::merge::read_label_rules(arguments.labels_file, setup);
   if (!arguments.index_folder.empty()) {

@@ -64,6 +64,7 @@ class Merger {
     trailing_.add(read.trailing_comments);
     start_file(read, file);
     for (std::size_t unit = 0; unit < read.unit_count(); ++unit) add_unit(read, unit);
+    census_.count_states_of(states_of_);
   }
 
   MergeResult finish(std::vector<Diagnostic> input_diagnostics) {
@@ -212,7 +213,9 @@ class Merger {
         const LabelId merged = fate(use.kind, use.label).merged;
         census_.count(use.kind, merged, place_label, line_of(use), use.names_node);
         if (use.names_node) object = merged;
-        if (use.kind == LabelKind::state && object != no_label) census_.count_state_of(merged, object);
+        if (use.kind == LabelKind::state && object != no_label) {
+          states_of_.push_back(LabelCensus::state_of(merged, object));
+        }
       });
     }
 
@@ -318,6 +321,7 @@ class Merger {
   NodeDraft draft_node_;
   UnitDraft draft_, kept_draft_;
   std::vector<std::uint32_t> key_, other_key_;
+  std::vector<std::uint64_t> states_of_;  // the census's state-object pairs of this input
 
   // The kept units by the hash of their key.
   std::vector<std::uint64_t> hashes_;
@@ -336,7 +340,8 @@ MergeResult merge_foons(const std::vector<const Foon*>& foons, const std::vector
 MergeResult merge_files(const std::vector<std::string>& files, const MergeOptions& options) {
   Merger merger(options);
   std::vector<Diagnostic> diagnostics;
-  ReadAhead reader(files, options.model);
+  // One thread merges; the others read the files ahead of it.
+  ReadAhead reader(files, options.model, options.threads > 1 ? options.threads - 1 : 0);
   std::size_t done = 0, units = 0;
   for (const auto& file : files) {
     const ReadResult read = reader.next();

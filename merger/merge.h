@@ -25,6 +25,9 @@ struct MergeOptions {
   bool by_meaning = true;
   /// Told after each file: the files merged so far, and the units read from them.
   ProgressReport progress;
+  /// merge_files' threads, the merge's own among them (the others read the files ahead
+  /// of it); 1 reads and merges on the caller's thread. The result is the same for any.
+  std::size_t threads = 2;
 };
 
 /// The counts of a merge. Those marked "run" are of the whole run: an input that a merge

@@ -1,9 +1,10 @@
 #pragma once
-/// Reading the merge's inputs on a thread of their own, a few files ahead of the merge.
+/// Reading the merge's inputs on threads of their own, a few files ahead of the merge.
 
 #include <condition_variable>
-#include <deque>
+#include <cstddef>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -13,64 +14,102 @@
 
 namespace foon::merge {
 
-/// Files read on a thread of their own, in order, a few ahead of the merge: on two cores
-/// reading and merging overlap. What a file gives is the same however it is read.
+/// The merge's inputs, read by `readers` threads (none: each is read when it is asked
+/// for), each file into a FOON of its own with its own label and node tables, and handed
+/// over in the order given. What a file gives is the same however it is read, so the
+/// merge is the same for any number of readers.
 class ReadAhead {
  public:
-  ReadAhead(const std::vector<std::string>& files, ObjectModel model) : files_(files), model_(model) {
-    thread_ = std::thread([this] { run(); });
+  ReadAhead(const std::vector<std::string>& files, ObjectModel model, std::size_t readers)
+      : files_(files), model_(model) {
+    for (std::size_t i = 0; i < readers; ++i) threads_.emplace_back([this] { run(); });
   }
   ~ReadAhead() {
     {
       std::lock_guard lock(mutex_);
       stopping_ = true;
     }
-    changed_.notify_all();
-    thread_.join();
+    room_.notify_all();
+    for (auto& thread : threads_) thread.join();
   }
   ReadAhead(const ReadAhead&) = delete;
   ReadAhead& operator=(const ReadAhead&) = delete;
 
   /// The next file's result, in the order given; rethrows what reading it threw.
   ReadResult next() {
+    if (threads_.empty()) return read(files_[given_++]);
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return !ready_.empty() || failure_; });
-    if (ready_.empty()) std::rethrow_exception(failure_);
-    ReadResult result = std::move(ready_.front());
-    ready_.pop_front();
-    changed_.notify_all();
-    return result;
+    const std::size_t wanted = given_;
+    waiting_for_ = wanted;
+    ready_.wait(lock, [&] { return done_.count(wanted) > 0; });
+    waiting_for_ = none;
+    Done done = std::move(done_.at(wanted));
+    done_.erase(wanted);
+    ++given_;
+    // Readers that found the window full wait until it is half empty, so that they are
+    // woken once for many files, not once a file.
+    const bool wake = readers_waiting_ > 0 && claimed_ <= given_ + ahead / 2;
+    lock.unlock();
+    if (wake) room_.notify_all();
+    if (done.failure) std::rethrow_exception(done.failure);
+    return std::move(done.result);
   }
 
  private:
+  /// How many files may be read ahead of the merge: enough to keep the readers busy,
+  /// few enough that their FOONs take little memory.
   static constexpr std::size_t ahead = 64;
+  static constexpr std::size_t none = static_cast<std::size_t>(-1);
+
+  struct Done {
+    ReadResult result;
+    std::exception_ptr failure;
+  };
+
+  ReadResult read(const std::string& file) const {
+    // The merge copies the units of its inputs: their own indexes would go unused.
+    return read_file(file, model_, {}, Indexing::skip);
+  }
 
   void run() {
-    try {
-      for (const auto& file : files_) {
-        // The merge copies the units of its inputs: their own indexes would go unused.
-        ReadResult read = read_file(file, model_, {}, Indexing::skip);
+    for (;;) {
+      std::size_t index = 0;
+      {
         std::unique_lock lock(mutex_);
-        changed_.wait(lock, [&] { return ready_.size() < ahead || stopping_; });
-        if (stopping_) return;
-        ready_.push_back(std::move(read));
-        changed_.notify_all();
+        if (claimed_ >= given_ + ahead) {
+          ++readers_waiting_;
+          room_.wait(lock, [&] { return stopping_ || claimed_ <= given_ + ahead / 2; });
+          --readers_waiting_;
+        }
+        if (stopping_ || claimed_ >= files_.size()) return;
+        index = claimed_++;
       }
-    } catch (...) {
-      std::lock_guard lock(mutex_);
-      failure_ = std::current_exception();
-      changed_.notify_all();
+      Done done;
+      try {
+        done.result = read(files_[index]);
+      } catch (...) {
+        done.failure = std::current_exception();
+      }
+      std::unique_lock lock(mutex_);
+      done_.emplace(index, std::move(done));
+      const bool wanted = waiting_for_ == index;
+      lock.unlock();
+      if (wanted) ready_.notify_one();
     }
   }
 
   const std::vector<std::string>& files_;
   ObjectModel model_;
   std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<ReadResult> ready_;
-  std::exception_ptr failure_;
+  std::condition_variable ready_;  ///< the file the merge waits for is read
+  std::condition_variable room_;   ///< the merge took a file: a reader may claim another
+  std::map<std::size_t, Done> done_;
+  std::size_t claimed_ = 0;  ///< files given to a reader
+  std::size_t given_ = 0;    ///< files handed to the merge
+  std::size_t waiting_for_ = none;
+  std::size_t readers_waiting_ = 0;
   bool stopping_ = false;
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace foon::merge

@@ -19,6 +19,7 @@
 #include "foon/meaning/wordnet.h"
 #include "foon/search/pddl.h"
 #include "foon/util/atomic_file.h"
+#include "foon/util/parallel.h"
 #include "foon/util/text_util.h"
 #include "present/graphviz.h"
 #include "retriever/answer.h"
@@ -123,17 +124,25 @@ int run(const Arguments& arguments) {
     if (!goal.object) std::cerr << tool << ": error: " << goal.request.place << ": " << goal.problem << "\n";
   }
 
-  std::vector<foon::retrieve::Answer> answers;
-  const foon::retrieve::SearchInputs inputs{kitchen, utensils, rates};
+  // Every (goal, method) is searched on its own: the problem is shared, never changed, so
+  // they run on -j threads, and are reported in the order asked.
+  std::vector<std::pair<const foon::retrieve::ResolvedGoal*, foon::search::Method>> asked;
   for (const auto& goal : goals) {
     if (!goal.object) continue;
-    for (const auto method : arguments.methods) {
-      const foon::retrieve::AnswerRequest request{method, arguments.options, arguments.assist, arguments.substitute,
-                                                  inputs};
-      answers.push_back(goal.request.any ? foon::retrieve::answer_any(problem, goal, request)
-                                         : foon::retrieve::answer_goal(problem, goal, request));
-    }
+    for (const auto method : arguments.methods) asked.emplace_back(&goal, method);
   }
+  std::vector<std::optional<foon::retrieve::Answer>> found(asked.size());
+  const foon::retrieve::SearchInputs inputs{kitchen, utensils, rates};
+  foon::parallel_for(asked.size(), arguments.threads, [&](std::size_t i) {
+    const auto& [goal, method] = asked[i];
+    const foon::retrieve::AnswerRequest request{method, arguments.options, arguments.assist, arguments.substitute,
+                                                inputs};
+    found[i] = goal->request.any ? foon::retrieve::answer_any(problem, *goal, request)
+                                 : foon::retrieve::answer_goal(problem, *goal, request);
+  });
+  std::vector<foon::retrieve::Answer> answers;
+  answers.reserve(found.size());
+  for (auto& answer : found) answers.push_back(std::move(*answer));
 
   bool all_executable = answers.size() == goals.size() * arguments.methods.size();
   if (!arguments.output_folder.empty()) foon::make_folders(arguments.output_folder);

@@ -213,6 +213,12 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
   command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.paper);
   command_line.flag("-q,--quiet", "no note for the trees that are executable (problems are still told)",
                     arguments.quiet);
+  command_line.option(
+      "-j,--jobs", "N",
+      "search up to N goals and methods at once, on N threads (default: the cores this process may run on); the "
+      "output is the same for any N, unless --time-limit cuts a search short",
+      [&](const std::string& text) { arguments.threads = foon::cli::whole_number("--jobs", text, 1, 256); },
+      foon::cli::Completes::nothing);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "foon/search/pddl.h"
 #include "foon/search/search.h"
+#include "foon/util/cores.h"
 #include "retriever/goals.h"
 #include "retriever/report.h"
 
@@ -49,6 +50,7 @@ struct Arguments {
   bool summary = false;
   bool paper = false;
   bool quiet = false;
+  std::size_t threads = available_cores();  ///< -j: how many (goal, method) answers are searched at once
 };
 
 /// The command line, checked (nothing is opened); nullopt when it was answered already

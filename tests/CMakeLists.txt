@@ -174,6 +174,10 @@ add_test(NAME nothing_lost.all_or_nothing
 add_test(NAME nothing_lost.full_disk
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost/full_disk.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+add_test(NAME corpus.any_threads
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/any_threads.sh
+          $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve> $<TARGET_FILE:foon-synthetic> ${FOON_DATA_DIR})
+set_tests_properties(corpus.any_threads PROPERTIES TIMEOUT 600)
 add_test(NAME corpus.hierarchical_merge
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/hierarchical_merge.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> ${FOON_DATA_DIR})

@@ -1,6 +1,7 @@
 // One FOON shared by several threads: every method on many goals of the course's data, from
-// the text and from a pack, gives each thread the trees one thread gets. `make test-tsan`
-// runs these under ThreadSanitizer, which fails them on any data race.
+// the text and from a pack, gives each thread the trees one thread gets; and a merge whose
+// files are read by several threads is the merge of one. `make test-tsan` runs these under
+// ThreadSanitizer, which fails them on any data race.
 
 #include <algorithm>
 #include <thread>
@@ -11,6 +12,8 @@
 #include "foon/formats/pack/pack.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
+#include "foon/formats/writers.h"
+#include "merger/merge.h"
 
 namespace foon::search {
 namespace {
@@ -103,6 +106,24 @@ TEST(Concurrency, ThreadsSearchingOneFoonMappedFromAPackFindWhatOneThreadFinds) 
       read_pack(FileBytes::from_string(std::move(bytes)), "course.foonpack", ObjectModel::assignment);
   ASSERT_TRUE(pack.diagnostics.empty());
   expect_threads_agree(pack.foon, course);
+}
+
+TEST(Concurrency, AMergeReadByEightThreadsIsTheMergeOfOne) {
+  REQUIRE_DATASET();
+  const auto files = foon::testing::files_in("foon-lab/task-tree-generation/subgraphs/TXT", ".txt");
+  ASSERT_EQ(files.size(), 111u);
+  merge::MergeOptions options;
+  options.by_meaning = false;  // the judgement is the same for any threads; WordNet only slows it
+  options.threads = 1;
+  const merge::MergeResult alone = merge::merge_files(files, options);
+  options.threads = 8;
+  const merge::MergeResult together = merge::merge_files(files, options);
+  EXPECT_EQ(together.stats.units_read, 2488u);
+  EXPECT_EQ(write_foon(together.foon, Format::json), write_foon(alone.foon, Format::json));
+  ASSERT_EQ(together.diagnostics.size(), alone.diagnostics.size());
+  for (std::size_t i = 0; i < alone.diagnostics.size(); ++i) {
+    EXPECT_EQ(format_diagnostic("merge", together.diagnostics[i]), format_diagnostic("merge", alone.diagnostics[i]));
+  }
 }
 
 }  // namespace
