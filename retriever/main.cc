@@ -229,7 +229,10 @@ int run(const Arguments& arguments) {
                   << "\n"
                   << render(tree_problem, one, arguments);
       } else {
-        files.emplace_back(stem + "_assist" + std::to_string(m) + extension, render(tree_problem, one, arguments));
+        std::string file = stem + "_assist";
+        file += std::to_string(m);
+        file += extension;
+        files.emplace_back(std::move(file), render(tree_problem, one, arguments));
       }
     }
   }
