@@ -86,22 +86,24 @@ batch_range   = $(subst :, ,$(word $(1),$(BATCH_RANGES)))
 batch_members = $(wordlist $(firstword $(call batch_range,$(1))),$(lastword $(call batch_range,$(1))),$(MERGE_INPUTS))
 
 # Rules applied in the batches only: applied again they would chain (a -> b, then b -> c).
+# The batches count the labels (each pack keeps its census) and leave judging them to the
+# last merge, which judges the whole run's at once and warns as a flat merge would.
 define batch_rule
 $(BUILD)/batches/batch-$(1).foonpack: $(call batch_members,$(1)) $(LABELS) $(MERGE)
 	@mkdir -p $$(@D)
-	$(MERGE) -q $(if $(LABELS),--labels $(LABELS)) $(call batch_members,$(1)) -o $$@
+	$(MERGE) -q --no-likely-duplicates $(if $(LABELS),--labels $(LABELS)) $(call batch_members,$(1)) -o $$@
 endef
 $(foreach n,$(BATCH_NUMBERS),$(eval $(call batch_rule,$(n))))
 
 universal: $(UNIVERSAL)
 
 # The batches are merged once, into the text and the pack; the JSON, for the pipeline, is
-# that pack written out.
+# that pack written out (its labels were judged already).
 $(UNIVERSAL): $(BATCHES) $(MERGE)
 	$(MERGE) -q --stats $(BATCHES) -o $@ -o $(basename $@).foonpack
 
 $(basename $(UNIVERSAL)).json: $(UNIVERSAL) $(MERGE)
-	$(MERGE) -q $(basename $@).foonpack -o $@
+	$(MERGE) -q --no-likely-duplicates $(basename $@).foonpack -o $@
 
 # The labels editors complete in annotations: schemas/vocabulary.schema.json, from the
 # pipeline's universal FOON, or from FOON=file (any FOON: make vocabulary FOON=lab.json).

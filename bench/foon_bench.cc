@@ -130,6 +130,7 @@ void merge_synthetic(benchmark::State& state, bool with_census) {
   for (const auto& f : foons) pointers.push_back(&f);
   foon::merge::MergeOptions options;
   options.find_likely_duplicates = with_census;
+  options.count_labels = with_census;
   std::size_t written = 0;
   for (auto _ : state) {
     const auto merged = foon::merge::merge_foons(pointers, names, options);

@@ -97,6 +97,22 @@ std::vector<LabelCensus::Pair> nearest_spellings(std::vector<LabelCensus::Pair> 
 
 }  // namespace
 
+LabelCensusCounts LabelCensus::counts() const {
+  LabelCensusCounts counted;
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    for (LabelId id = 0; id < by_id_[k].size(); ++id) {
+      const IdUse& use = by_id_[k][id];
+      if (use.count == 0) continue;
+      counted.counts.push_back(
+          {k, id, use.count, use.line, use.file, static_cast<std::uint32_t>(use.node_files.size())});
+      counted.node_files.insert(counted.node_files.end(), use.node_files.begin(), use.node_files.end());
+    }
+  }
+  counted.states_of = state_objects_;
+  sort_distinct(counted.states_of);
+  return counted;
+}
+
 std::unordered_map<LabelId, std::vector<std::string>> LabelCensus::objects_of_states() const {
   std::unordered_map<LabelId, std::vector<std::string>> objects;
   for (const std::uint64_t pair : state_objects_) {

@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "foon/core/foon.h"
 #include "foon/core/label_table.h"
 #include "foon/util/diagnostics.h"
 #include "merger/label_judgement.h"
@@ -52,6 +53,40 @@ class LabelCensus {
       sort_distinct(state_objects_);
       distinct_state_objects_ = state_objects_.size();
     }
+  }
+
+  /// What has been counted, to be kept with the merged FOON (a pack holds it): its labels
+  /// are this census's table's.
+  LabelCensusCounts counts() const;
+  /// Adds what a merge of an input counted (the input's label_census) instead of counting
+  /// the input's units again, which hold each unit once, not every use that was read.
+  /// label(kind, id) and file(id) are the input's labels as this census's.
+  template <class LabelOf, class FileOf>
+  void add(const LabelCensusCounts& counted, LabelOf label, FileOf file) {
+    const LabelId* node_file = counted.node_files.data();
+    for (const LabelCount& count : counted.counts) {
+      const auto kind = static_cast<LabelKind>(count.kind);
+      auto& uses = by_id_[count.kind];
+      const LabelId merged = label(kind, count.label);
+      if (uses.size() <= merged) uses.resize(merged + 1);
+      IdUse& use = uses[merged];
+      if (use.count == 0) {
+        use.file = file(count.file);
+        use.line = count.line;
+      }
+      use.count += count.uses;
+      for (std::uint32_t i = 0; i < count.node_file_count; ++i) {
+        const LabelId seen = file(*node_file++);
+        if (use.node_files.empty() || use.node_files.back() != seen) use.node_files.push_back(seen);
+      }
+    }
+    std::vector<std::uint64_t> pairs;
+    pairs.reserve(counted.states_of.size());
+    for (const std::uint64_t pair : counted.states_of) {
+      pairs.push_back(state_of(label(LabelKind::state, static_cast<LabelId>(pair >> 32)),
+                               label(LabelKind::object, static_cast<LabelId>(pair & 0xffffffffU))));
+    }
+    count_states_of(pairs);
   }
 
   /// Two labels judged one: the variant (the misspelt or the rarer) and the canonical label.

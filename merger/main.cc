@@ -37,6 +37,7 @@ struct Arguments {
   std::string write_index_folder;
   std::string vocabulary_schema_file;
   bool normalise = true;
+  bool likely_duplicates = true;
   bool stats = false;
   bool stats_json = false;
   bool strict = false;
@@ -122,6 +123,11 @@ appearance.
         arguments.stats_json = form == "json";
       },
       {"statistics form", {"text", "json"}, ""}, "text");
+  command_line.flag("--no-likely-duplicates",
+                    "do not judge which labels are probably one: for a batch whose output is merged again, as "
+                    "the Makefile's are (a pack keeps the counts, and the merge of the batches judges every "
+                    "batch's labels at once, as one flat merge would)",
+                    [&](const std::string&) { arguments.likely_duplicates = false; });
   command_line.flag("--strict", "treat every warning as an error", arguments.strict);
   command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
   command_line.option("-j,--jobs", "N",
@@ -130,6 +136,10 @@ appearance.
                       [&](const std::string& text) { arguments.threads = foon::cli::whole_number("--jobs", text, 1, 256); });
   if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.files.empty()) throw foon::UsageError{"no input FILE given"};
+  if (!arguments.likely_duplicates && !arguments.suggest_labels_file.empty()) {
+    throw foon::UsageError{"--suggest-labels writes the labels judged probably one, which --no-likely-duplicates "
+                           "does not judge"};
+  }
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
     throw foon::UsageError{"standard input ('-') can be read only once"};
   }
@@ -179,6 +189,7 @@ int run(const Arguments& arguments) {
   options.model = arguments.model;
   options.normalise = arguments.normalise;
   options.threads = arguments.threads;
+  options.find_likely_duplicates = arguments.likely_duplicates;
   std::vector<foon::Diagnostic> setup;
   if (!arguments.labels_file.empty()) options.rules = foon::merge::read_label_rules(arguments.labels_file, setup);
   if (!arguments.index_folder.empty()) {
@@ -190,8 +201,11 @@ int run(const Arguments& arguments) {
     return foon::exit_code::bad_input;
   }
 
-  const foon::WordNet& wordnet = foon::WordNet::instance();
-  if (!wordnet.available()) std::cerr << tool << ": note: " << wordnet.missing_note() << "\n";
+  // WordNet judges the likely duplicates (and is loaded only then: 6 MB of index).
+  const bool wordnet_available = arguments.likely_duplicates && foon::WordNet::instance().available();
+  if (arguments.likely_duplicates && !wordnet_available) {
+    std::cerr << tool << ": note: " << foon::WordNet::instance().missing_note() << "\n";
+  }
   foon::merge::MergeResult merged = [&] {
     foon::Progress progress(tool, "files", arguments.files.size());
     options.progress = progress.report();
@@ -247,7 +261,7 @@ int run(const Arguments& arguments) {
   }
   if (!arguments.suggest_labels_file.empty()) {
     outputs.add(arguments.suggest_labels_file,
-                foon::merge::suggestion_file(merged.likely_duplicates, merged.stats.files_read, wordnet.available()));
+                foon::merge::suggestion_file(merged.likely_duplicates, merged.stats.files_read, wordnet_available));
   }
   outputs.commit();
   return foon::exit_code::success;

@@ -64,6 +64,12 @@ class Merger {
     trailing_.add(read.trailing_comments);
     start_file(read, file);
     for (std::size_t unit = 0; unit < read.unit_count(); ++unit) add_unit(read, unit);
+    if (counting_ && read.label_census) {
+      // A merge's output: its census counted every use its merge read.
+      census_.add(
+          *read.label_census, [&](LabelKind kind, LabelId label) { return fate(kind, label).merged; },
+          [&](LabelId file) { return raw(file); });
+    }
     census_.count_states_of(states_of_);
   }
 
@@ -78,6 +84,7 @@ class Merger {
       for (const auto& pair : result.likely_duplicates) result.diagnostics.push_back(LabelCensus::warning(pair));
     }
     for (int k = 0; k < 3; ++k) result.ids_seen[k] = ids_.seen(static_cast<LabelKind>(k));
+    if (counting_) result_.label_census = census_.counts();
     result_.header_comments = header_.release();
     result_.trailing_comments = trailing_.release();
     result_.shrink();
@@ -207,7 +214,7 @@ class Merger {
         if (f.renamed) changes_.record(use.kind, f.normal, f.canonical, reason, place_file, line_of(use));
       });
     }
-    if (options_.find_likely_duplicates) {
+    if (counting_ && !read.label_census) {
       LabelId object = no_label;  // the object whose states come next
       for_each_label(read, unit, [&](const LabelUse& use) {
         const LabelId merged = fate(use.kind, use.label).merged;
@@ -301,6 +308,7 @@ class Merger {
   }
 
   const MergeOptions& options_;
+  const bool counting_ = options_.count_labels || options_.find_likely_duplicates;
   IdChecker ids_;
   ChangeLog changes_;
   Foon result_;

@@ -20,7 +20,12 @@ struct MergeOptions {
   LabelRules rules;                         ///< the reconciliation file's maps
   Vocabulary index;                         ///< ids to check against (may be empty)
   std::string index_folder;                 ///< where index came from, for messages
+  /// Judge the census and warn of labels that are probably one (a batch whose merge is
+  /// merged again may leave it to that merge, which judges every batch's labels at once).
   bool find_likely_duplicates = true;
+  /// Count the census of labels: needed to judge it, and kept in the merged FOON (a pack
+  /// holds it) so that a merge of it judges what every input of the run used.
+  bool count_labels = true;
   /// Judge likely duplicates by meaning (WordNet) when its database is there, else by spelling.
   bool by_meaning = true;
   /// Told after each file: the files merged so far, and the units read from them.

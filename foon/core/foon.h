@@ -53,6 +53,29 @@ struct MergeTally {
   friend bool operator==(const MergeTally&, const MergeTally&) = default;
 };
 
+/// What the merges that made a FOON counted of one label of one kind, for their census of
+/// labels that are probably one (merger/likely_duplicates.h): so that a merge of merged
+/// batches judges the labels of the whole run, as one flat merge would.
+struct LabelCount {
+  std::uint32_t kind = 0;    ///< 0 object, 1 state, 2 motion
+  LabelId label = no_label;  ///< a label of the FOON
+  std::uint64_t uses = 0;    ///< every use, in every unit read (duplicates too)
+  std::uint64_t line = 0;    ///< where the first use was: its line...
+  LabelId file = no_label;   ///< ...in this file (a label of the FOON)
+  std::uint32_t node_file_count = 0;  ///< the files where it names a node: the next so many of node_files
+  friend bool operator==(const LabelCount&, const LabelCount&) = default;
+};
+static_assert(sizeof(LabelCount) == 32);
+
+/// The census of a run of merges: a count for each label used, by kind then label.
+struct LabelCensusCounts {
+  std::vector<LabelCount> counts;
+  std::vector<LabelId> node_files;  ///< each count's files in turn, in the order they were read
+  /// state << 32 | object (labels of the FOON): a state said of an object, each pair once, in order.
+  std::vector<std::uint64_t> states_of;
+  friend bool operator==(const LabelCensusCounts&, const LabelCensusCounts&) = default;
+};
+
 class Foon {
  public:
   explicit Foon(ObjectModel model = ObjectModel::level3) : model_(model) {}
@@ -191,6 +214,9 @@ class Foon {
   /// What the merges that made this FOON did, over every input they had: a pack keeps it,
   /// so that the merge of merged batches reports the whole run. None: no merge made it.
   std::optional<MergeTally> merge_tally;
+  /// The label census of those merges, over every input they had: a pack keeps it too.
+  /// None: no merge made it, or one that counted no labels.
+  std::optional<LabelCensusCounts> label_census;
   /// Whether a '//' line opens the units (most files have one; some start with an object).
   bool leading_separator = true;
 

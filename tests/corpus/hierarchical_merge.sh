@@ -2,9 +2,10 @@
 # The Makefile's hierarchical merge (batches, then a merge of the batches) must give the
 # flat merge's universal FOON byte for byte, as text and as JSON with every unit's sources:
 # on the videos that ship (batches of 5) and on the lab's 111 subgraphs (batches of 10).
-# Its statistics (the last merge's --stats, which make prints) must be the flat merge's
-# too, but for "files read": subgraphs, units read, duplicates removed, labels reconciled
-# are counted over the whole run, from the tallies the batches keep.
+# Its warnings of labels probably one, and its statistics (the last merge's --stats, which
+# make prints), must be the flat merge's too, but for "files read": the batches keep their
+# label census and their tallies (subgraphs, units read, duplicates removed, labels
+# reconciled), and the last merge counts the whole run from them.
 #   hierarchical_merge.sh FOON_ANNOTATE FOON_MERGE DATA_DIR
 set -u
 annotate=$1 merge=$2 data=$3
@@ -30,7 +31,18 @@ same() {
     fi
   done
   [ "$batches" -gt 1 ] || { echo "$name: only $batches batch: nothing was tested"; failed=1; }
-  # (Warnings are of each step's own reading: the batches warn, the last merge rarely.)
+  # The warnings of labels probably one are the flat merge's, word for word: the batches
+  # count the labels, and the last merge judges the whole run's counts. (Other warnings are
+  # of each step's own reading: the batches warn of their files, the last merge rarely.)
+  "$merge" -q "$@" -o "$folder/flat-warned.txt" 2>&1 | grep "are probably the same" >"$folder/flat.likely"
+  grep "are probably the same" "$folder/make.log" >"$folder/universal.likely"
+  if cmp -s "$folder/flat.likely" "$folder/universal.likely"; then
+    echo "$name: the $(wc -l <"$folder/flat.likely") warnings of labels probably one are the flat merge's"
+  else
+    echo "$name: the warnings of labels probably one differ from the flat merge's"
+    diff "$folder/flat.likely" "$folder/universal.likely" | head -10
+    failed=1
+  fi
   local counts='^(subgraphs merged|units read|distinct units written|duplicates removed|labels reconciled):'
   "$merge" -q --stats "$@" -o "$folder/flat-again.txt" 2>&1 | grep -E "$counts" >"$folder/flat.stats"
   grep -A7 '^files read:' "$folder/make.log" | grep -E "$counts" >"$folder/universal.stats"

@@ -131,6 +131,52 @@ TEST(ForgedPack, AMergeTallyThatDoesNotAddUpIsRefused) {
   EXPECT_EQ(error_of(bytes), "pack file: the merge tally does not add up");
 }
 
+/// The valid pack with a label census: `change` may forge it first.
+template <class Change>
+std::string with_census(Change change) {
+  ReadResult read = read_pack(FileBytes::from_string(valid_pack()), "tea.foonpack", ObjectModel::assignment);
+  const auto last = static_cast<LabelId>(read.foon.labels().size() - 1);
+  LabelCensusCounts census{{{0, 0, 3, 7, last, 1}, {1, last, 1, 9, 0, 0}}, {last}, {std::uint64_t{last} << 32}};
+  change(census, last);
+  read.foon.label_census = census;
+  std::string bytes;
+  write_pack(read.foon, [&](std::string_view piece) { bytes += piece; });
+  return bytes;
+}
+
+TEST(ForgedPack, ALabelCensusIsReadBackOrRefused) {
+  const auto read_census = [](const std::string& bytes) {
+    return read_pack(FileBytes::from_string(bytes), "tea.foonpack", ObjectModel::assignment).foon.label_census;
+  };
+  const auto valid = read_census(with_census([](LabelCensusCounts&, LabelId) {}));
+  ASSERT_TRUE(valid);
+  EXPECT_EQ(valid->counts.size(), 2u);
+  EXPECT_EQ(valid->counts[0].uses, 3u);
+  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId last) { c.counts[1].label = last + 1; })),
+            "pack file: a label census count is out of bounds");
+  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId) { c.counts[0].kind = 3; })),
+            "pack file: a label census count is out of bounds");
+  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId) { c.counts[1].uses = 0; })),
+            "pack file: a label census count is out of bounds");
+  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId) { std::swap(c.counts[0], c.counts[1]); })),
+            "pack file: the label census counts are not in order");
+  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId) { c.counts[0].node_file_count = 2; })),
+            "pack file: the label census's files do not add up");
+  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId last) { c.node_files[0] = last + 1; })),
+            "pack file: a label census file is out of bounds");
+  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId last) { c.states_of[0] |= last + 1; })),
+            "pack file: a label census state is out of bounds");
+  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId) { c.states_of.push_back(c.states_of[0]); })),
+            "pack file: the label census states are not in order");
+  // One of its three sections left out.
+  std::string bytes = with_census([](LabelCensusCounts&, LabelId) {});
+  const std::uint32_t count = read32(bytes, 12);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    if (read32(bytes, 64 + 24 * i) == 41) write32(bytes, 64 + 24 * i, 201);
+  }
+  EXPECT_EQ(error_of(bytes), "pack file: the label census is not whole (sections 40, 41 and 42 go together)");
+}
+
 TEST(ForgedPack, EveryInRangeChangeOfTheIndexIsRefusedOrSafe) {
   // Each 32-bit word of each index section set to each value from 0 to a little past the
   // largest in range: whatever reads must survive every search.

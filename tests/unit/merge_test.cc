@@ -226,6 +226,56 @@ TEST(ReadLabelRules, ReportsProblemsWithLineAndColumn) {
                    }));
 }
 
+// A merge of batches judges the labels as one flat merge does: each batch's pack keeps
+// the census it counted (every use, duplicates too, and where each label was first used),
+// and the merge of the batches adds them up instead of counting its inputs' units again.
+TEST(MergeCensus, AMergeOfBatchesWarnsOfLikelyDuplicatesAsAFlatMergeDoes) {
+  const char* a =
+      "//\nO\tdrinking glass\t0\nM\tfill\nO\tdrinking glass\t0\nS\tfull\n//\n"
+      "O\tdrinking glass\t0\nS\tfull\nM\tempty\nO\tdrinking glass\t0\n//\n";
+  // A label of a node in the same file as another is another thing: the variant is in a
+  // file of its own.
+  const char* b = "//\nO\tdrinking glas\t0\nM\tfill\nO\tdrinking glas\t0\nS\tfull\n//\n";
+  const ReadResult read_a = read_text(a, "a.txt");
+  const ReadResult read_b = read_text(b, "b.txt");
+  MergeOptions options;
+  options.by_meaning = false;
+  const MergeResult flat = merge_foons({&read_a.foon, &read_a.foon, &read_b.foon}, {"a.txt", "a2.txt", "b.txt"}, options);
+  ASSERT_EQ(flat.likely_duplicates.size(), 1u);
+  const std::string expected = format_diagnostic("test", LabelCensus::warning(flat.likely_duplicates[0]));
+  EXPECT_EQ(expected,
+            "test: warning: b.txt:2: object labels 'drinking glas' (2 uses) and 'drinking glass' (8 uses, first at "
+            "a.txt:2) are probably the same (misspelling: one edit apart, and one is used a quarter as often); if so, "
+            "map one to the other in a reconciliation file (--labels, or --suggest-labels)");
+
+  const auto packed = [](const Foon& foon) {
+    std::string bytes;
+    write_pack(foon, [&](std::string_view piece) { bytes += piece; });
+    return read_pack(FileBytes::from_string(std::move(bytes)), "batch.foonpack", ObjectModel::level3);
+  };
+  MergeOptions batch = options;
+  batch.find_likely_duplicates = false;  // as the Makefile's batches: counted, not judged
+  // Batches {a, a2} and {b}: the first one's units hold each of a's units once.
+  const MergeResult batch_1 = merge_foons({&read_a.foon, &read_a.foon}, {"a.txt", "a2.txt"}, batch);
+  EXPECT_TRUE(batch_1.likely_duplicates.empty());
+  const ReadResult pack_1 = packed(batch_1.foon);
+  const ReadResult pack_2 = packed(merge_foons({&read_b.foon}, {"b.txt"}, batch).foon);
+  ASSERT_TRUE(pack_1.foon.label_census);
+  EXPECT_EQ(pack_1.foon.label_census, batch_1.foon.label_census);
+  const MergeResult whole = merge_foons({&pack_1.foon, &pack_2.foon}, {"1.foonpack", "2.foonpack"}, options);
+  ASSERT_EQ(whole.likely_duplicates.size(), 1u);
+  EXPECT_EQ(format_diagnostic("test", LabelCensus::warning(whole.likely_duplicates[0])), expected);
+
+  // A pack without a census (an older one) is counted from its units, each once: its
+  // merge removed a2.txt's units as duplicates, so 'drinking glass' has 4 uses there, not
+  // 8, against 2: too many for a misspelling judged by spelling alone.
+  Foon older = pack_1.foon;
+  older.label_census.reset();
+  const ReadResult older_pack = packed(older);
+  const MergeResult counted = merge_foons({&older_pack.foon, &pack_2.foon}, {"1.foonpack", "2.foonpack"}, options);
+  EXPECT_TRUE(counted.likely_duplicates.empty());
+}
+
 }  // namespace
 }  // namespace foon::merge
 

@@ -23,7 +23,7 @@ using namespace pack_layout;
 
 bool Pack::Reader::load(ObjectModel model) {
   if (!read_header() || !read_table()) return false;
-  if (!map_foon() || !check_foon()) return fail_clean();
+  if (!map_foon() || !check_foon() || !map_census()) return fail_clean();
   // The index is all or none: its lowered labels (section 20, the same in every model)
   // and its ranges (21-30, in the header's model).
   if (has_index() && !sections_.count(lowered)) {
@@ -129,6 +129,46 @@ bool Pack::Reader::map_tally() {
   // Every unit was read at least once, and a duplicate removed was a unit read.
   if (counts[1] < unit_count() || counts[2] > counts[1]) return error("the merge tally does not add up");
   foon_.merge_tally = MergeTally{counts[0], counts[1], counts[2], counts[3]};
+  return true;
+}
+
+bool Pack::Reader::map_census() {
+  const std::size_t present = sections_.count(census_counts) + sections_.count(census_node_files) +
+                              sections_.count(census_states_of);
+  if (present == 0) return true;
+  if (present != 3) return error("the label census is not whole (sections 40, 41 and 42 go together)");
+  Column<LabelCount> counts;
+  Column<LabelId> node_files;
+  Column<std::uint64_t> states_of;
+  if (!map(census_counts, counts) || !map(census_node_files, node_files) || !map(census_states_of, states_of)) {
+    return false;
+  }
+  const std::uint64_t labels = foon_.labels_.size();
+  std::uint64_t files = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    const LabelCount& count = counts[i];
+    if (count.kind > 2 || count.label >= labels || count.file >= labels || count.uses == 0) {
+      return error("a label census count is out of bounds");
+    }
+    // In order of kind, then label, each once: a label is counted in one place.
+    if (i > 0 && std::pair(counts[i - 1].kind, counts[i - 1].label) >= std::pair(count.kind, count.label)) {
+      return error("the label census counts are not in order");
+    }
+    files += count.node_file_count;
+  }
+  if (files != node_files.size()) return error("the label census's files do not add up");
+  for (const LabelId file : node_files) {
+    if (file >= labels) return error("a label census file is out of bounds");
+  }
+  for (std::size_t i = 0; i < states_of.size(); ++i) {
+    if ((states_of[i] >> 32) >= labels || (states_of[i] & 0xffffffffU) >= labels) {
+      return error("a label census state is out of bounds");
+    }
+    if (i > 0 && states_of[i - 1] >= states_of[i]) return error("the label census states are not in order");
+  }
+  foon_.label_census = LabelCensusCounts{{counts.begin(), counts.end()},
+                                         {node_files.begin(), node_files.end()},
+                                         {states_of.begin(), states_of.end()}};
   return true;
 }
 

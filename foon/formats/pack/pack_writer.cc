@@ -125,6 +125,11 @@ void Pack::write(const Foon& foon, const Sink& sink) {
   const std::uint64_t tally_counts[4] = {tally.subgraphs, tally.units_read, tally.duplicates_removed,
                                          tally.labels_reconciled};
   if (foon.merge_tally) pack.add(merge_tally, tally_counts, 4);
+  if (const auto& census = foon.label_census) {
+    pack.add(census_counts, census->counts.data(), census->counts.size());
+    pack.add(census_node_files, census->node_files.data(), census->node_files.size());
+    pack.add(census_states_of, census->states_of.data(), census->states_of.size());
+  }
   pack.add(lowered, index.lowered);
   pack.add(node_objects, index.node_objects);
   pack.add(object_nodes, index.object_nodes);

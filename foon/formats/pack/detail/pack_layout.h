@@ -69,7 +69,12 @@ enum Section : std::uint32_t {
   producers,
   consumer_begin,
   consumers,
+  // The label census of the merges that made the FOON: all or none (optional).
+  census_counts = 40,  // LabelCount (foon.h)
+  census_node_files,   // u32 labels
+  census_states_of,    // u64: state << 32 | object
 };
+static_assert(sizeof(LabelCount) == 32);
 
 inline std::uint32_t model_number(ObjectModel model) {
   return static_cast<std::uint32_t>(model);

@@ -58,6 +58,8 @@ class Pack::Reader {
   bool strings(Section bytes_id, Section ends_id, std::vector<std::string>& out);
   bool map_foon();
   bool map_tally();
+  /// The label census (sections 40-42) copied out, each of its labels checked.
+  bool map_census();
   bool map_demonstrations();
 
   std::uint64_t unit_count() const { return foon_.units_.size(); }
