@@ -1,6 +1,7 @@
 // Reads FOON files and does nothing else, so that the scale report can time the readers
-// on their own:  foon-read [--memory] FILE...   (prints the number of units read; with
-// --memory, what the compact form of each file holds and its bytes a unit)
+// on their own:  foon-read [--memory] [--no-index] FILE...   (prints the number of units
+// read; with --memory, what the compact form of each file holds and its bytes a unit;
+// with --no-index, the text alone is read, the index not built)
 
 #include <algorithm>
 #include <cstring>
@@ -12,12 +13,17 @@
 int main(int argc, char** argv) {
   std::size_t units = 0, errors = 0;
   bool memory = false;
+  foon::Indexing indexing = foon::Indexing::build;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--memory") == 0) {
       memory = true;
       continue;
     }
-    const foon::ReadResult read = foon::read_file(argv[i]);
+    if (std::strcmp(argv[i], "--no-index") == 0) {
+      indexing = foon::Indexing::skip;
+      continue;
+    }
+    const foon::ReadResult read = foon::read_file(argv[i], foon::ObjectModel::level3, {}, indexing);
     units += read.foon.unit_count();
     errors += foon::count_errors(read.diagnostics);
     if (memory) {

@@ -15,6 +15,9 @@
 # search:   the optimal search alone, in process (Google Benchmark, the FOON read and
 #           indexed outside the timing)
 # bytes:    the compact FOON in memory, index included, a unit (foon-read --memory)
+# text:     foon-read --no-index of the merged universal FOON's text, in MB/s
+# Each size is measured with 1 thread and with 2 (-j of foon-merge and foon-retrieve; the
+# read and the search alone have one thread either way), a row each.
 # At 10^5 units it also times `make -j2 universal` (batches as packs, then their merge)
 # against one flat merge of the same files to text.
 set -euo pipefail
@@ -34,6 +37,7 @@ measure() {
   cat "$work/time" >>"$work/$name"
 }
 
+threads_measured=(1 2)
 for units in "${sizes[@]}"; do
   echo "$units units: generating" >&2
   corpus="$work/corpus-$units"
@@ -41,16 +45,22 @@ for units in "${sizes[@]}"; do
   # Short names, as make would give them: 50,000 of them must fit in the argument list.
   (
     cd "$corpus"
-    echo "$units units: read, merge, retrieve" >&2
-    measure read "$build/bench/foon-read" ./video-*.txt
-    measure merge "$build/merger/foon-merge" -q ./video-*.txt -o universal.txt
-    measure merge_pack "$build/merger/foon-merge" -q ./video-*.txt -o universal.foonpack
-    measure retrieve_pack "$build/retriever/foon-retrieve" -q --foon universal.foonpack --kitchen kitchen.json \
-      --goals goals.json --method optimal -o trees-pack
-    measure retrieve "$build/retriever/foon-retrieve" -q --foon universal.txt --kitchen kitchen.json \
-      --goals goals.json --method optimal -o trees
-    "$build/bench/foon-read" --memory universal.txt | awk -F'bytes, ' '/a unit/ { split($2, a, " "); print a[1] }' \
-      >>"$work/bytes"
+    for threads in "${threads_measured[@]}"; do
+      echo "$units units, $threads thread(s): read, merge, retrieve" >&2
+      rm -f "$work"/{read,merge,merge_pack,retrieve_pack,retrieve,text}
+      measure read "$build/bench/foon-read" ./video-*.txt
+      measure merge "$build/merger/foon-merge" -j "$threads" -q ./video-*.txt -o universal.txt
+      measure merge_pack "$build/merger/foon-merge" -j "$threads" -q ./video-*.txt -o universal.foonpack
+      measure retrieve_pack "$build/retriever/foon-retrieve" -j "$threads" -q --foon universal.foonpack \
+        --kitchen kitchen.json --goals goals.json --method optimal -o trees-pack
+      measure retrieve "$build/retriever/foon-retrieve" -j "$threads" -q --foon universal.txt --kitchen kitchen.json \
+        --goals goals.json --method optimal -o trees
+      measure text "$build/bench/foon-read" --no-index universal.txt
+      bytes=$("$build/bench/foon-read" --memory universal.txt | awk -F'bytes, ' '/a unit/ { split($2, a, " "); print a[1] }')
+      text_mbps=$(awk -v size="$(stat -c %s universal.txt)" '{ printf "%.0f", size / 1e6 / $1 }' "$work/text")
+      echo "$units $threads $(cat "$work/read") $(cat "$work/merge") $(cat "$work/retrieve") SEARCH" \
+        "$(cat "$work/merge_pack") $(cat "$work/retrieve_pack") $bytes $text_mbps" >>"$work/rows"
+    done
     if [ "$units" = 100000 ]; then
       echo "$units units: make -j2 universal against a flat merge" >&2
       mkdir -p videos && ln video-*.txt videos/  # the folder holds the merges' outputs too
@@ -67,22 +77,24 @@ echo "the optimal search alone" >&2
   awk -F, '/BM_RetrieveSyntheticOptimal\// { split($1, name, "/"); print $4 / 1000 }' >"$work/search"
 
 {
-  echo "# units read_s read_KiB merge_s merge_KiB retrieve_s retrieve_KiB search_s merge_pack_s merge_pack_KiB retrieve_pack_s retrieve_pack_KiB bytes_a_unit"
-  paste -d' ' <(printf '%s\n' "${sizes[@]}") "$work/read" "$work/merge" "$work/retrieve" "$work/search" \
-    "$work/merge_pack" "$work/retrieve_pack" "$work/bytes"
+  echo "# units threads read_s read_KiB merge_s merge_KiB retrieve_s retrieve_KiB search_s merge_pack_s merge_pack_KiB retrieve_pack_s retrieve_pack_KiB bytes_a_unit text_MBps"
+  # The search alone, by size, into each of the size's rows.
+  awk 'NR == FNR { search[NR] = $1; next } { if (!($1 in row)) row[$1] = ++n; sub("SEARCH", search[row[$1]]); print }' \
+    "$work/search" "$work/rows"
 } >"$docs/scale.dat"
 
-# The least-squares slope of log(y) against log(units): y grows as units^slope.
+# The least-squares slope of log(y) against log(units), over the rows of 2 threads: y grows
+# as units^slope.
 fit() {
-  awk -v column="$1" '!/^#/ { x = log($1); y = log($column); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
+  awk -v column="$1" '!/^#/ && $2 == 2 { x = log($1); y = log($column); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
     END { printf "%.2f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }' "$docs/scale.dat"
 }
 {
-  echo "| units | read | merge to text | merge memory | merge to pack | retrieve from pack (optimal, whole command) | its memory | retrieve from text | its memory | optimal search alone | compact FOON a unit |"
-  echo "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
-  awk '!/^#/ { printf "| %d | %.2f s | %.2f s | %d MiB | %.2f s | %.2f s | %d MiB | %.2f s | %d MiB | %.3f s | %d B |\n", $1, $2, $4, $5 / 1024, $9, $11, $12 / 1024, $6, $7 / 1024, $8, $13 }' \
+  echo "| units | threads | read | merge to text | merge memory | merge to pack | retrieve from pack (optimal, whole command) | its memory | retrieve from text | its memory | optimal search alone | compact FOON a unit | read the merged text |"
+  echo "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+  awk '!/^#/ { printf "| %d | %d | %.2f s | %.2f s | %d MiB | %.2f s | %.2f s | %d MiB | %.2f s | %d MiB | %.1f ms | %d B | %d MB/s |\n", $1, $2, $3, $5, $6 / 1024, $10, $12, $13 / 1024, $7, $8 / 1024, $9 * 1000, $14, $15 }' \
     "$docs/scale.dat"
-  echo "| growth exponent | $(fit 2) | $(fit 4) | $(fit 5) | $(fit 9) | $(fit 11) | $(fit 12) | $(fit 6) | $(fit 7) | $(fit 8) | |"
+  echo "| growth exponent (2 threads) | | $(fit 3) | $(fit 5) | $(fit 6) | $(fit 10) | $(fit 12) | $(fit 13) | $(fit 7) | $(fit 8) | $(fit 9) | | |"
   awk '{ printf "\nAt 10^5 units, `make -j2 universal` (batches of 500 as packs, then their merge): %.2f s; one flat merge of the same files to text: %.2f s.\n", $1, f }' \
     f="$(cut -d' ' -f1 "$work/flat")" "$work/batched"
 } >"$docs/scale.md"
@@ -100,16 +112,21 @@ set ytics nomirror
 set y2tics
 set key top left
 set grid
-plot "$docs/scale.dat" using 1:2 with linespoints lw 2 title "read", \
-     "" using 1:4 with linespoints lw 2 title "merge", \
-     "" using 1:6 with linespoints lw 2 title "retrieve from text (optimal, command)", \
-     "" using 1:11 with linespoints lw 2 title "retrieve from pack (optimal, command)", \
-     "" using 1:8 with linespoints lw 2 title "optimal search alone", \
-     "" using 1:(\$5/1024) axes x1y2 with linespoints dt 2 lw 2 title "merge memory (right)"
+plot "$docs/scale.dat" using 1:(\$2 == 2 ? \$3 : 1/0) with linespoints lw 2 title "read", \
+     "" using 1:(\$2 == 2 ? \$5 : 1/0) with linespoints lw 2 title "merge (2 threads)", \
+     "" using 1:(\$2 == 2 ? \$7 : 1/0) with linespoints lw 2 title "retrieve from text (optimal, command)", \
+     "" using 1:(\$2 == 2 ? \$12 : 1/0) with linespoints lw 2 title "retrieve from pack (optimal, command)", \
+     "" using 1:(\$2 == 2 ? \$9 : 1/0) with linespoints lw 2 title "optimal search alone", \
+     "" using 1:(\$2 == 2 ? \$6/1024 : 1/0) axes x1y2 with linespoints dt 2 lw 2 title "merge memory (right)"
 PLOT
 
-# foon-retrieve against the plain Python search on the course's data.
+# foon-retrieve against the plain Python search on the course's data, and the text reader
+# in process on the course's FOON.txt.
 if [ -d "$root/../shared/data/foon-assignment" ]; then
+  echo >>"$docs/scale.md"
+  "$build/bench/foon_bench" --benchmark_filter='BM_ReadAssignmentFoon$' --benchmark_repetitions=5 \
+    --benchmark_format=csv 2>/dev/null | awk -F, '/_median"?,/ { printf "Read in process, the course'"'"'s FOON.txt (BM_ReadAssignmentFoon, median of 5): %.0f MB/s.\n", $6 / 1e6 }' \
+    >>"$docs/scale.md"
   echo >>"$docs/scale.md"
   echo "On the course's data (FOON.txt, its kitchen and 5 goals, bfs, -o DIR): $("$root/bench/course_ratio.sh" "$build")." \
     >>"$docs/scale.md"
