@@ -266,6 +266,24 @@ BENCHMARK(BM_RetrieveSyntheticOptimal)
     ->Iterations(3);
 BENCHMARK(BM_RetrieveSyntheticIds)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Writing a merged 10^6-unit FOON as text (152 MB), by 1 and 2 threads (WriteOptions::
+// threads: blocks of units written apart, put out in order); the bytes are counted, not kept.
+void BM_WriteSyntheticText(benchmark::State& state) {
+  foon::Foon foon;
+  for (const auto& video : foon::bench::synthetic_videos(1'000'000)) {
+    for (auto& unit : foon::read_text(video.text, video.name).foon.all_units()) foon.add_unit(std::move(unit));
+  }
+  foon::WriteOptions options;
+  options.threads = static_cast<std::size_t>(state.range(0));
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    bytes = 0;
+    foon::write_foon(foon, foon::Format::idless, options, [&](std::string_view piece) { bytes += piece.size(); });
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+}
+BENCHMARK(BM_WriteSyntheticText)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 // Validating a 1,000-unit annotation and writing its subgraph, as foon-annotate does.
 void BM_AnnotateThousandUnits(benchmark::State& state) {
   foon::Foon subgraph;

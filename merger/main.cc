@@ -131,8 +131,9 @@ appearance.
   command_line.flag("--strict", "treat every warning as an error", arguments.strict);
   command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
   command_line.option("-j,--jobs", "N",
-                      "threads to use: one merges, the others read the files ahead of it (default: the cores this "
-                      "process may run on; 1: read and merge in turn); every output is the same for any N",
+                      "threads to use: one merges, the others read the files ahead of it, and all write the text "
+                      "(default: the cores this process may run on; 1: read and merge in turn); every output is the "
+                      "same for any N",
                       [&](const std::string& text) { arguments.threads = foon::cli::whole_number("--jobs", text, 1, 256); });
   if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.files.empty()) throw foon::UsageError{"no input FILE given"};
@@ -235,6 +236,7 @@ int run(const Arguments& arguments) {
   foon::Vocabulary vocabulary = needs_ids ? foon::merge::vocabulary_of(merged, options.index) : foon::Vocabulary{};
   foon::WriteOptions write_options;
   write_options.vocabulary = &vocabulary;
+  write_options.threads = arguments.threads;
   // Every output is replaced together, or none is (an unwritable one among them leaves the
   // others as they were); packs last, as their index may be in another model.
   foon::OutputSet outputs;

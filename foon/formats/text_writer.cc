@@ -4,6 +4,7 @@
 #include "foon/formats/label_check.h"
 #include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
+#include "foon/util/parallel.h"
 #include "foon/util/text_util.h"
 
 namespace foon {
@@ -36,16 +37,14 @@ class TextWriter {
         end_of_line_(options.crlf ? "\r\n" : "\n"),
         vocabulary_(options.vocabulary ? options.vocabulary : &own_vocabulary_) {}
 
-  void write() {
+  void write(std::size_t threads) {
     for (const auto& comment : foon_.header_comments) line(comment);
     if (foon_.leading_separator) line("//");
-    for (std::size_t unit = 0; unit < foon_.unit_count(); ++unit) {
-      for (const LabelId comment : foon_.comments(unit)) line(text(comment));
-      for (const auto node : foon_.input_nodes(unit)) object(foon_.node(node));
-      motion(foon_.motion(unit));
-      for (const auto node : foon_.output_nodes(unit)) object(foon_.node(node));
-      line("//");
-      if (out_.size() >= chunk) flush();
+    if (threads > 1 && format_ != Format::lab && foon_.unit_count() > block) {
+      flush();
+      units_on_threads(threads);
+    } else {
+      units(0, foon_.unit_count());
     }
     for (const auto& comment : foon_.trailing_comments) line(comment);
     flush();
@@ -53,6 +52,45 @@ class TextWriter {
 
  private:
   static constexpr std::size_t chunk = 1 << 20;
+  /// Units a thread writes at a time: about 0.6 MB of text.
+  static constexpr std::size_t block = 4096;
+
+  void units(std::size_t begin, std::size_t end) {
+    for (std::size_t unit = begin; unit < end; ++unit) {
+      for (const LabelId comment : foon_.comments(unit)) line(text(comment));
+      for (const auto node : foon_.input_nodes(unit)) object(foon_.node(node));
+      motion(foon_.motion(unit));
+      for (const auto node : foon_.output_nodes(unit)) object(foon_.node(node));
+      line("//");
+      if (out_.size() >= chunk) flush();
+    }
+  }
+
+  /// The units in blocks, a few blocks a thread at a time, each written by a writer of its
+  /// own into a string, the strings then put out in order. (Not for the lab dialect, whose
+  /// writer gives labels their ids as it meets them.)
+  void units_on_threads(std::size_t threads) {
+    const std::size_t blocks = (foon_.unit_count() + block - 1) / block;
+    const std::size_t round = threads * 4;
+    std::vector<std::string> texts(round);
+    for (std::size_t first = 0; first < blocks; first += round) {
+      const std::size_t count = std::min(round, blocks - first);
+      parallel_for(count, threads, [&](std::size_t i) {
+        const std::size_t begin = (first + i) * block;
+        std::string& text = texts[i];
+        text.clear();
+        const Sink into_text = [&text](std::string_view piece) { text += piece; };
+        TextWriter part(foon_, format_, end_of_line_, into_text);
+        part.units(begin, std::min(begin + block, foon_.unit_count()));
+        part.flush();
+      });
+      for (std::size_t i = 0; i < count; ++i) sink_(texts[i]);
+    }
+  }
+
+  /// A writer of some of the units, for units_on_threads (never of the lab dialect).
+  TextWriter(const Foon& foon, Format format, const std::string& end_of_line, const Sink& sink)
+      : foon_(foon), sink_(sink), format_(format), end_of_line_(end_of_line), vocabulary_(&own_vocabulary_) {}
 
   void flush() {
     sink_(out_);
@@ -193,7 +231,7 @@ class TextWriter {
 void write_text(const Foon& foon, Format format, const WriteOptions& options, const Sink& sink) {
   check_labels(foon);
   check_text_fields(foon);
-  TextWriter(foon, format, options, sink).write();
+  TextWriter(foon, format, options, sink).write(options.threads);
 }
 
 std::string write_text(const Foon& foon, Format format, const WriteOptions& options) {

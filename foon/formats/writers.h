@@ -16,6 +16,9 @@ struct WriteOptions {
   /// lab format and JSON: where nodes without an id get theirs (labels not in it are added with new
   /// ids). Nodes that have an id keep it. When null, a fresh vocabulary is used.
   Vocabulary* vocabulary = nullptr;
+  /// Text formats but lab (whose ids are given in order): the units are written in blocks
+  /// on up to this many threads, and the blocks put out in order: the same bytes for any.
+  std::size_t threads = 1;
 };
 
 /// Where a writer sends its output, a piece at a time (an AtomicFile, say): a FOON of a

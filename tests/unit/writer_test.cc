@@ -242,3 +242,39 @@ TEST(WriteClips, OneRowAUnitAndDemonstrationQuotedAsRfc4180Says) {
 
 }  // namespace
 }  // namespace foon
+
+namespace foon {
+namespace {
+
+// Units written on several threads, in blocks put out in order, are the bytes of one
+// thread: in every text dialect the blocks apply to, with comments, CR LF and a block
+// boundary that falls in the middle of the units (10,000 units: blocks of 4,096).
+TEST(WriteText, OnSeveralThreadsIsTheTextOfOne) {
+  std::string text = "# Source:\thttps://example.org/v\n//\n";
+  for (int u = 0; u < 10000; ++u) {
+    if (u % 999 == 998) text += "# unit " + std::to_string(u) + "\n";
+    text += "O\tegg " + std::to_string(u % 97) + "\t0\nS\twhole\nM\tcrack\t<0:0" + std::to_string(u % 10) +
+            ",0:10>\nO\tegg " + std::to_string(u % 89) + "\t0\nS\tcracked\nS\tin\t[bowl]\n//\n";
+  }
+  text += "# the end\n";
+  const ReadResult read = read_text(text, "eggs.txt");
+  ASSERT_TRUE(read.diagnostics.empty());
+  ASSERT_EQ(read.foon.unit_count(), 10000u);
+  for (const Format format : {Format::idless, Format::assignment, Format::lab}) {
+    for (const bool crlf : {false, true}) {
+      WriteOptions one;
+      one.crlf = crlf;
+      const std::string expected = write_foon(read.foon, format, one);
+      for (const std::size_t threads : {2, 3, 8}) {
+        WriteOptions many = one;
+        many.threads = threads;
+        // (Compared whole, not diffed: a diff of 600 KB strings would take minutes.)
+        EXPECT_TRUE(write_foon(read.foon, format, many) == expected) << threads << " threads";
+      }
+    }
+  }
+  EXPECT_TRUE(write_foon(read.foon, Format::idless, {}) == text);  // and it is what was read
+}
+
+}  // namespace
+}  // namespace foon
