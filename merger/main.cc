@@ -130,16 +130,18 @@ appearance.
                     [&](const std::string&) { arguments.likely_duplicates = false; });
   command_line.flag("--strict", "treat every warning as an error", arguments.strict);
   command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
-  command_line.option("-j,--jobs", "N",
-                      "threads to use: one merges, the others read the files ahead of it, and all write the text "
-                      "(default: the cores this process may run on; 1: read and merge in turn); every output is the "
-                      "same for any N",
-                      [&](const std::string& text) { arguments.threads = foon::cli::whole_number("--jobs", text, 1, 256); });
+  command_line.option(
+      "-j,--jobs", "N",
+      "threads to use: one merges, the others read the files ahead of it, and all write the text "
+      "(default: the cores this process may run on; 1: read and merge in turn); every output is the "
+      "same for any N",
+      [&](const std::string& text) { arguments.threads = foon::cli::whole_number("--jobs", text, 1, 256); });
   if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.files.empty()) throw foon::UsageError{"no input FILE given"};
   if (!arguments.likely_duplicates && !arguments.suggest_labels_file.empty()) {
-    throw foon::UsageError{"--suggest-labels writes the labels judged probably one, which --no-likely-duplicates "
-                           "does not judge"};
+    throw foon::UsageError{
+        "--suggest-labels writes the labels judged probably one, which --no-likely-duplicates "
+        "does not judge"};
   }
   if (std::count(arguments.files.begin(), arguments.files.end(), "-") > 1) {
     throw foon::UsageError{"standard input ('-') can be read only once"};

@@ -57,11 +57,11 @@ struct MergeTally {
 /// labels that are probably one (merger/likely_duplicates.h): so that a merge of merged
 /// batches judges the labels of the whole run, as one flat merge would.
 struct LabelCount {
-  std::uint32_t kind = 0;    ///< 0 object, 1 state, 2 motion
-  LabelId label = no_label;  ///< a label of the FOON
-  std::uint64_t uses = 0;    ///< every use, in every unit read (duplicates too)
-  std::uint64_t line = 0;    ///< where the first use was: its line...
-  LabelId file = no_label;   ///< ...in this file (a label of the FOON)
+  std::uint32_t kind = 0;             ///< 0 object, 1 state, 2 motion
+  LabelId label = no_label;           ///< a label of the FOON
+  std::uint64_t uses = 0;             ///< every use, in every unit read (duplicates too)
+  std::uint64_t line = 0;             ///< where the first use was: its line...
+  LabelId file = no_label;            ///< ...in this file (a label of the FOON)
   std::uint32_t node_file_count = 0;  ///< the files where it names a node: the next so many of node_files
   friend bool operator==(const LabelCount&, const LabelCount&) = default;
 };

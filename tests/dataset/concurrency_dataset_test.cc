@@ -10,9 +10,9 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/formats/pack/pack.h"
+#include "foon/formats/writers.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "foon/formats/writers.h"
 #include "merger/merge.h"
 
 namespace foon::search {

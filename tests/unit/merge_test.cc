@@ -240,7 +240,8 @@ TEST(MergeCensus, AMergeOfBatchesWarnsOfLikelyDuplicatesAsAFlatMergeDoes) {
   const ReadResult read_b = read_text(b, "b.txt");
   MergeOptions options;
   options.by_meaning = false;
-  const MergeResult flat = merge_foons({&read_a.foon, &read_a.foon, &read_b.foon}, {"a.txt", "a2.txt", "b.txt"}, options);
+  const MergeResult flat =
+      merge_foons({&read_a.foon, &read_a.foon, &read_b.foon}, {"a.txt", "a2.txt", "b.txt"}, options);
   ASSERT_EQ(flat.likely_duplicates.size(), 1u);
   const std::string expected = format_diagnostic("test", LabelCensus::warning(flat.likely_duplicates[0]));
   EXPECT_EQ(expected,

@@ -133,8 +133,8 @@ bool Pack::Reader::map_tally() {
 }
 
 bool Pack::Reader::map_census() {
-  const std::size_t present = sections_.count(census_counts) + sections_.count(census_node_files) +
-                              sections_.count(census_states_of);
+  const std::size_t present =
+      sections_.count(census_counts) + sections_.count(census_node_files) + sections_.count(census_states_of);
   if (present == 0) return true;
   if (present != 3) return error("the label census is not whole (sections 40, 41 and 42 go together)");
   Column<LabelCount> counts;
@@ -166,9 +166,8 @@ bool Pack::Reader::map_census() {
     }
     if (i > 0 && states_of[i - 1] >= states_of[i]) return error("the label census states are not in order");
   }
-  foon_.label_census = LabelCensusCounts{{counts.begin(), counts.end()},
-                                         {node_files.begin(), node_files.end()},
-                                         {states_of.begin(), states_of.end()}};
+  foon_.label_census = LabelCensusCounts{
+      {counts.begin(), counts.end()}, {node_files.begin(), node_files.end()}, {states_of.begin(), states_of.end()}};
   return true;
 }
 
