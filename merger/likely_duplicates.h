@@ -42,7 +42,7 @@ class LabelCensus {
     return static_cast<std::uint64_t>(state) << 32 | object;
   }
   /// Counts that each state is said of its object: the pairs of one input, which may
-  /// repeat. Each is kept once an input, and the whole list is put in order and made
+  /// repeat (the vector is emptied). Each is kept once an input, and the whole list is put in order and made
   /// distinct whenever it has doubled: a pair costs a sort's share, not a hash set's
   /// look-up a use.
   void count_states_of(std::vector<std::uint64_t>& pairs) {
@@ -60,31 +60,32 @@ class LabelCensus {
   LabelCensusCounts counts() const;
   /// Adds what a merge of an input counted (the input's label_census) instead of counting
   /// the input's units again, which hold each unit once, not every use that was read.
-  /// label(kind, id) and file(id) are the input's labels as this census's.
+  /// merged_label_of(kind, id) and merged_file_of(id) give the input's labels as this census's.
   template <class LabelOf, class FileOf>
-  void add(const LabelCensusCounts& counted, LabelOf label, FileOf file) {
+  void add(const LabelCensusCounts& counted, LabelOf merged_label_of, FileOf merged_file_of) {
     const LabelId* node_file = counted.node_files.data();
     for (const LabelCount& count : counted.counts) {
       const auto kind = static_cast<LabelKind>(count.kind);
       auto& uses = by_id_[count.kind];
-      const LabelId merged = label(kind, count.label);
+      const LabelId merged = merged_label_of(kind, count.label);
       if (uses.size() <= merged) uses.resize(merged + 1);
       IdUse& use = uses[merged];
       if (use.count == 0) {
-        use.file = file(count.file);
+        use.file = merged_file_of(count.file);
         use.line = count.line;
       }
-      use.count += count.uses;
+      // Saturated: a pack's counts are bounded (pack.h), a sum of forged ones need not be.
+      use.count = count.uses > max_uses - use.count ? max_uses : use.count + count.uses;
       for (std::uint32_t i = 0; i < count.node_file_count; ++i) {
-        const LabelId seen = file(*node_file++);
+        const LabelId seen = merged_file_of(*node_file++);
         if (use.node_files.empty() || use.node_files.back() != seen) use.node_files.push_back(seen);
       }
     }
     std::vector<std::uint64_t> pairs;
     pairs.reserve(counted.states_of.size());
     for (const std::uint64_t pair : counted.states_of) {
-      pairs.push_back(state_of(label(LabelKind::state, static_cast<LabelId>(pair >> 32)),
-                               label(LabelKind::object, static_cast<LabelId>(pair & 0xffffffffU))));
+      pairs.push_back(state_of(merged_label_of(LabelKind::state, static_cast<LabelId>(pair >> 32)),
+                               merged_label_of(LabelKind::object, static_cast<LabelId>(pair & 0xffffffffU))));
     }
     count_states_of(pairs);
   }
@@ -107,6 +108,9 @@ class LabelCensus {
   static Diagnostic warning(const Pair& pair);
 
  private:
+  /// A count never passes this, so that the judgement's arithmetic on counts never wraps.
+  static constexpr std::size_t max_uses = std::size_t{1} << 56;
+
   struct Use {
     std::size_t count = 0;
     std::string file;

@@ -124,9 +124,9 @@ appearance.
       },
       {"statistics form", {"text", "json"}, ""}, "text");
   command_line.flag("--no-likely-duplicates",
-                    "do not judge which labels are probably one: for a batch whose output is merged again, as "
-                    "the Makefile's are (a pack keeps the counts, and the merge of the batches judges every "
-                    "batch's labels at once, as one flat merge would)",
+                    "do not judge which labels are probably one: for a batch whose output, a pack, is merged "
+                    "again, as the Makefile's are (a pack keeps the counts, and the merge of the batches judges "
+                    "every batch's labels at once, as one flat merge would; text and JSON do not keep them)",
                     [&](const std::string&) { arguments.likely_duplicates = false; });
   command_line.flag("--strict", "treat every warning as an error", arguments.strict);
   command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
@@ -135,7 +135,10 @@ appearance.
       "threads to use: one merges, the others read the files ahead of it, and all write the text "
       "(default: the cores this process may run on; 1: read and merge in turn); every output is the "
       "same for any N",
-      [&](const std::string& text) { arguments.threads = foon::cli::whole_number("--jobs", text, 1, 256); });
+      [&](const std::string& text) {
+        arguments.threads = foon::cli::whole_number("--jobs", text, 1, foon::most_threads);
+      },
+      foon::cli::Completes::nothing);
   if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.files.empty()) throw foon::UsageError{"no input FILE given"};
   if (!arguments.likely_duplicates && !arguments.suggest_labels_file.empty()) {
@@ -205,6 +208,12 @@ int run(const Arguments& arguments) {
   }
 
   // WordNet judges the likely duplicates (and is loaded only then: 6 MB of index).
+  const bool writes_pack = std::count(arguments.formats.begin(), arguments.formats.end(), foon::Format::pack) > 0;
+  if (!arguments.likely_duplicates && !writes_pack && !arguments.quiet) {
+    std::cerr << tool
+              << ": note: --no-likely-duplicates: no output is a pack, and only a pack keeps the label counts "
+                 "for a merge of it to judge (that merge would count each of its units once)\n";
+  }
   const bool wordnet_available = arguments.likely_duplicates && foon::WordNet::instance().available();
   if (arguments.likely_duplicates && !wordnet_available) {
     std::cerr << tool << ": note: " << foon::WordNet::instance().missing_note() << "\n";

@@ -23,8 +23,8 @@ struct MergeOptions {
   /// Judge the census and warn of labels that are probably one (a batch whose merge is
   /// merged again may leave it to that merge, which judges every batch's labels at once).
   bool find_likely_duplicates = true;
-  /// Count the census of labels: needed to judge it, and kept in the merged FOON (a pack
-  /// holds it) so that a merge of it judges what every input of the run used.
+  /// Count the census of labels, kept in the merged FOON (a pack holds it) so that a merge
+  /// of it judges what every input of the run used. Judging counts them whatever this says.
   bool count_labels = true;
   /// Judge likely duplicates by meaning (WordNet) when its database is there, else by spelling.
   bool by_meaning = true;

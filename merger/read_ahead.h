@@ -1,12 +1,14 @@
 #pragma once
 /// Reading the merge's inputs on threads of their own, a few files ahead of the merge.
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
 #include <map>
 #include <mutex>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -22,7 +24,14 @@ class ReadAhead {
  public:
   ReadAhead(const std::vector<std::string>& files, ObjectModel model, std::size_t readers)
       : files_(files), model_(model) {
-    for (std::size_t i = 0; i < readers; ++i) threads_.emplace_back([this] { run(); });
+    // More readers than files, or than the window holds, would only wait.
+    readers = std::min({readers, files.size(), ahead});
+    try {
+      for (std::size_t i = 0; i < readers; ++i) threads_.emplace_back([this] { run(); });
+    } catch (const std::system_error&) {
+      // No more threads to be had (a process limit, memory): the readers that started
+      // read for the merge, and without any it reads the files itself.
+    }
   }
   ~ReadAhead() {
     {
@@ -56,8 +65,10 @@ class ReadAhead {
   }
 
  private:
-  /// How many files may be read ahead of the merge: enough to keep the readers busy,
-  /// few enough that their FOONs take little memory.
+  /// How many files may be read ahead of the merge (and at most as many readers): enough
+  /// to keep the readers busy; at most this many input FOONs, plus those being read, are
+  /// held at once, which for the videos' subgraphs is little memory (a pack or a large
+  /// FOON among the inputs is held whole, as the merge would hold it anyway).
   static constexpr std::size_t ahead = 64;
   static constexpr std::size_t none = static_cast<std::size_t>(-1);
 

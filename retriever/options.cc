@@ -215,9 +215,13 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
                     arguments.quiet);
   command_line.option(
       "-j,--jobs", "N",
-      "search up to N goals and methods at once, on N threads (default: the cores this process may run on); the "
-      "output is the same for any N, unless --time-limit cuts a search short",
-      [&](const std::string& text) { arguments.threads = foon::cli::whole_number("--jobs", text, 1, 256); },
+      "search up to N goals and methods at once, on N threads (default: the cores this process may run on; with "
+      "--substitute, 1, since each substitution tried copies the FOON); the output is the same for any N, unless "
+      "--time-limit cuts a search short (and but for the seconds that --format json reports)",
+      [&](const std::string& text) {
+        arguments.threads = foon::cli::whole_number("--jobs", text, 1, foon::most_threads);
+        arguments.threads_given = true;
+      },
       foon::cli::Completes::nothing);
 }
 
@@ -254,6 +258,8 @@ make its inputs).
     throw foon::UsageError{"--render needs --format dot and -o DIR"};
   }
   if (arguments.paper && !arguments.summary) throw foon::UsageError{"--paper goes with --summary"};
+  // Each substitution tried makes a FOON of its own: on N threads, N of them at once.
+  if (arguments.substitute && !arguments.threads_given) arguments.threads = 1;
   if (arguments.assist) {
     const bool only_optimal = std::all_of(arguments.methods.begin(), arguments.methods.end(),
                                           [](foon::search::Method m) { return m == foon::search::Method::optimal; });

@@ -51,6 +51,7 @@ struct Arguments {
   bool paper = false;
   bool quiet = false;
   std::size_t threads = available_cores();  ///< -j: how many (goal, method) answers are searched at once
+  bool threads_given = false;
 };
 
 /// The command line, checked (nothing is opened); nullopt when it was answered already

@@ -6,7 +6,10 @@
 
 namespace foon {
 
-/// The cores in this process's CPU affinity mask; at least 1.
+/// The most threads a tool's -j takes.
+inline constexpr std::size_t most_threads = 256;
+
+/// The cores in this process's CPU affinity mask; at least 1, at most most_threads.
 std::size_t available_cores();
 
 }  // namespace foon

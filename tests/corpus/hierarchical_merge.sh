@@ -36,7 +36,10 @@ same() {
   # of each step's own reading: the batches warn of their files, the last merge rarely.)
   "$merge" -q "$@" -o "$folder/flat-warned.txt" 2>&1 | grep "are probably the same" >"$folder/flat.likely"
   grep "are probably the same" "$folder/make.log" >"$folder/universal.likely"
-  if cmp -s "$folder/flat.likely" "$folder/universal.likely"; then
+  if [ "$name" = "lab subgraphs" ] && [ ! -s "$folder/flat.likely" ]; then
+    echo "$name: no warning of labels probably one to compare (the lab's files have 15)"
+    failed=1
+  elif cmp -s "$folder/flat.likely" "$folder/universal.likely"; then
     echo "$name: the $(wc -l <"$folder/flat.likely") warnings of labels probably one are the flat merge's"
   else
     echo "$name: the warnings of labels probably one differ from the flat merge's"

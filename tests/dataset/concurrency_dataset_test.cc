@@ -3,7 +3,11 @@
 // files are read by several threads is the merge of one. `make test-tsan` runs these under
 // ThreadSanitizer, which fails them on any data race.
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "dataset_support.h"
@@ -14,6 +18,7 @@
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "merger/merge.h"
+#include "merger/read_ahead.h"
 
 namespace foon::search {
 namespace {
@@ -106,6 +111,30 @@ TEST(Concurrency, ThreadsSearchingOneFoonMappedFromAPackFindWhatOneThreadFinds) 
       read_pack(FileBytes::from_string(std::move(bytes)), "course.foonpack", ObjectModel::assignment);
   ASSERT_TRUE(pack.diagnostics.empty());
   expect_threads_agree(pack.foon, course);
+}
+
+// A merge that stops early (an error, an exception) destroys its readers while some wait
+// for room and others read: each must stop, none left behind, and what was handed over
+// is in order. (No data needed: generated files.)
+TEST(Concurrency, ReadersStoppedEarlyLeaveNoThreadBehind) {
+  const auto folder = std::filesystem::temp_directory_path() / ("foon-read-ahead-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  std::vector<std::string> files;
+  for (int i = 0; i < 200; ++i) {
+    files.push_back((folder / ("video-" + std::to_string(i) + ".txt")).string());
+    std::ofstream(files.back()) << "//\nO\tegg " << i << "\t0\nM\tcrack\nO\tegg " << i << "\t0\nS\tcracked\n//\n";
+  }
+  for (const std::size_t readers : {1, 3, 7}) {
+    for (const std::size_t taken : {0, 5, 100, 200}) {
+      merge::ReadAhead reader(files, ObjectModel::level3, readers);
+      for (std::size_t i = 0; i < taken; ++i) {
+        const ReadResult read = reader.next();
+        ASSERT_EQ(read.foon.unit_count(), 1u);
+        EXPECT_EQ(read.foon.text(read.foon.node(read.foon.input_nodes(0)[0]).label), "egg " + std::to_string(i));
+      }
+    }  // destroyed here, readers waiting or reading
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(Concurrency, AMergeReadByEightThreadsIsTheMergeOfOne) {

@@ -147,7 +147,10 @@ bool Pack::Reader::map_census() {
   std::uint64_t files = 0;
   for (std::size_t i = 0; i < counts.size(); ++i) {
     const LabelCount& count = counts[i];
-    if (count.kind > 2 || count.label >= labels || count.file >= labels || count.uses == 0) {
+    // At most 2^48 uses (more than any FOON could have been read with), so that sums of
+    // them over many packs never wrap.
+    if (count.kind > 2 || count.label >= labels || count.file >= labels || count.uses == 0 ||
+        count.uses > (std::uint64_t{1} << 48)) {
       return error("a label census count is out of bounds");
     }
     // In order of kind, then label, each once: a label is counted in one place.
