@@ -27,7 +27,17 @@ constexpr std::size_t table_at = 64, entry_size = 24;
 }  // namespace
 
 std::string valid_pack() {
-  const ReadResult read = read_text(tea, "tea.txt", ObjectModel::assignment);
+  ReadResult read = read_text(tea, "tea.txt", ObjectModel::assignment);
+  // A label census, as a merge keeps it (sections 40-42), so that forgeries reach its
+  // checks too: "water" and "hot" each used twice, first at line 3 of the file's label.
+  const auto label = [&](std::string_view text) { return *read.foon.labels().find(text); };
+  const LabelId water = label("water"), hot = label("hot"), file = label("kettle");
+  LabelCensusCounts census;
+  census.counts.push_back({0, water, 2, 3, file, 1});
+  census.counts.push_back({1, hot, 2, 9, file, 0});
+  census.node_files.push_back(file);
+  census.states_of.push_back(std::uint64_t{hot} << 32 | water);
+  read.foon.label_census = census;
   std::string bytes;
   write_pack(read.foon, [&](std::string_view piece) { bytes += piece; });
   return bytes;
