@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/run_tool.h"
+#include "foon/util/cores.h"
 #include "foon/util/text_util.h"
 
 namespace foon::cli {
@@ -328,6 +329,13 @@ std::string CommandLine::bash_completion() const {
   script += table_->operand_name.empty() ? "  COMPREPLY=()\n" : "  COMPREPLY=($(compgen -f -- \"$cur\"))\n";
   script += "}\ncomplete -o filenames -F " + function + " " + table_->text.name + "\n";
   return script;
+}
+
+void CommandLine::jobs(const std::string& help, std::function<void(std::size_t)> take) {
+  option(
+      "-j,--jobs", "N", help,
+      [take = std::move(take)](const std::string& text) { take(whole_number("--jobs", text, 1, most_threads)); },
+      Completes::nothing);
 }
 
 std::size_t whole_number(const std::string& option, const std::string& text, std::size_t smallest,

@@ -59,6 +59,9 @@ class CommandLine {
   void flag(const std::string& names, const std::string& help, std::function<void(const std::string&)> take,
             const Choice& choice = {}, const std::string& default_value = "");
   void flag(const std::string& names, const std::string& help, bool& target);
+  /// "-j,--jobs N", the number of threads of every tool that has one: a whole number from
+  /// 1 to most_threads (foon/util/cores.h); take gets it.
+  void jobs(const std::string& help, std::function<void(std::size_t)> take);
   /// The words that are not options, in order (NAME for the help: "FILE").
   void operands(const std::string& name, std::vector<std::string>& target);
   /// Text printed after the option table in --help (foon-retrieve's methods).

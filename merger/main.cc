@@ -130,15 +130,11 @@ appearance.
                     [&](const std::string&) { arguments.likely_duplicates = false; });
   command_line.flag("--strict", "treat every warning as an error", arguments.strict);
   command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
-  command_line.option(
-      "-j,--jobs", "N",
+  command_line.jobs(
       "threads to use: one merges, the others read the files ahead of it, and all write the text "
       "(default: the cores this process may run on; 1: read and merge in turn); every output is the "
       "same for any N",
-      [&](const std::string& text) {
-        arguments.threads = foon::cli::whole_number("--jobs", text, 1, foon::most_threads);
-      },
-      foon::cli::Completes::nothing);
+      [&](std::size_t threads) { arguments.threads = threads; });
   if (!command_line.parse(argc, argv)) return std::nullopt;
   if (arguments.files.empty()) throw foon::UsageError{"no input FILE given"};
   if (!arguments.likely_duplicates && !arguments.suggest_labels_file.empty()) {
@@ -207,13 +203,15 @@ int run(const Arguments& arguments) {
     return foon::exit_code::bad_input;
   }
 
-  // WordNet judges the likely duplicates (and is loaded only then: 6 MB of index).
-  const bool writes_pack = std::count(arguments.formats.begin(), arguments.formats.end(), foon::Format::pack) > 0;
-  if (!arguments.likely_duplicates && !writes_pack && !arguments.quiet) {
+  const auto writes = [&](foon::Format format) {
+    return std::count(arguments.formats.begin(), arguments.formats.end(), format) > 0;
+  };
+  if (!arguments.likely_duplicates && !writes(foon::Format::pack) && !arguments.quiet) {
     std::cerr << tool
               << ": note: --no-likely-duplicates: no output is a pack, and only a pack keeps the label counts "
                  "for a merge of it to judge (that merge would count each of its units once)\n";
   }
+  // WordNet judges the likely duplicates (and is loaded only then: 6 MB of index).
   const bool wordnet_available = arguments.likely_duplicates && foon::WordNet::instance().available();
   if (arguments.likely_duplicates && !wordnet_available) {
     std::cerr << tool << ": note: " << foon::WordNet::instance().missing_note() << "\n";
@@ -239,9 +237,6 @@ int run(const Arguments& arguments) {
 
   // Only lab output, JSON (FGA's shape has an id on every node) and --write-index need ids;
   // computing them costs a pass over every label.
-  const auto writes = [&](foon::Format format) {
-    return std::count(arguments.formats.begin(), arguments.formats.end(), format) > 0;
-  };
   const bool needs_ids =
       writes(foon::Format::lab) || writes(foon::Format::json) || !arguments.write_index_folder.empty();
   foon::Vocabulary vocabulary = needs_ids ? foon::merge::vocabulary_of(merged, options.index) : foon::Vocabulary{};

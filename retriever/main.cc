@@ -133,7 +133,7 @@ int run(const Arguments& arguments) {
   }
   std::vector<std::optional<foon::retrieve::Answer>> found(asked.size());
   const foon::retrieve::SearchInputs inputs{kitchen, utensils, rates};
-  foon::parallel_for(asked.size(), arguments.threads, [&](std::size_t i) {
+  foon::parallel_for(asked.size(), *arguments.threads, [&](std::size_t i) {
     const auto& [goal, method] = asked[i];
     const foon::retrieve::AnswerRequest request{method, arguments.options, arguments.assist, arguments.substitute,
                                                 inputs};

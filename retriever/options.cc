@@ -6,6 +6,7 @@
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
 #include "foon/formats/kitchen.h"
+#include "foon/util/cores.h"
 #include "foon/util/text_util.h"
 
 namespace foon::retrieve {
@@ -213,16 +214,11 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
   command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.paper);
   command_line.flag("-q,--quiet", "no note for the trees that are executable (problems are still told)",
                     arguments.quiet);
-  command_line.option(
-      "-j,--jobs", "N",
+  command_line.jobs(
       "search up to N goals and methods at once, on N threads (default: the cores this process may run on; with "
       "--substitute, 1, since each substitution tried copies the FOON); the output is the same for any N, unless "
       "--time-limit cuts a search short (and but for the seconds that --format json reports)",
-      [&](const std::string& text) {
-        arguments.threads = foon::cli::whole_number("--jobs", text, 1, foon::most_threads);
-        arguments.threads_given = true;
-      },
-      foon::cli::Completes::nothing);
+      [&](std::size_t threads) { arguments.threads = threads; });
 }
 
 }  // namespace
@@ -259,7 +255,7 @@ make its inputs).
   }
   if (arguments.paper && !arguments.summary) throw foon::UsageError{"--paper goes with --summary"};
   // Each substitution tried makes a FOON of its own: on N threads, N of them at once.
-  if (arguments.substitute && !arguments.threads_given) arguments.threads = 1;
+  if (!arguments.threads) arguments.threads = arguments.substitute ? 1 : foon::available_cores();
   if (arguments.assist) {
     const bool only_optimal = std::all_of(arguments.methods.begin(), arguments.methods.end(),
                                           [](foon::search::Method m) { return m == foon::search::Method::optimal; });

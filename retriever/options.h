@@ -7,7 +7,6 @@
 
 #include "foon/search/pddl.h"
 #include "foon/search/search.h"
-#include "foon/util/cores.h"
 #include "retriever/goals.h"
 #include "retriever/report.h"
 
@@ -50,8 +49,9 @@ struct Arguments {
   bool summary = false;
   bool paper = false;
   bool quiet = false;
-  std::size_t threads = available_cores();  ///< -j: how many (goal, method) answers are searched at once
-  bool threads_given = false;
+  /// -j: how many (goal, method) answers are searched at once (set once parsed: by -j, or
+  /// the default, which depends on --substitute).
+  std::optional<std::size_t> threads;
 };
 
 /// The command line, checked (nothing is opened); nullopt when it was answered already

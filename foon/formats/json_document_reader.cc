@@ -138,16 +138,12 @@ std::optional<std::string> JsonReader::time_at(const json& seen, const char* key
 }
 
 std::optional<ObjectNode> JsonReader::read_object(const json& value, const std::string& pointer) {
-  if (!require_object(value, pointer, "an object node")) return std::nullopt;
-  check_keys(value, pointer,
-             {"object_id", "object_label", "object_in_motion", "marker", "object_states", "ingredients", "has_portions",
-              "id_assigned", "in_motion_assigned"});
-  ObjectNode object;
-  object.line = locator_->find(pointer).line;
-  const auto label = label_at(value, "object_label", pointer);
-  if (!label) return std::nullopt;
-  object.label = *label;
-  object.id = id_at(value, "object_id", pointer);
+  auto head = read_node_head<ObjectNode>(value, pointer, "an object node",
+                                         {"object_id", "object_label", "object_in_motion", "marker", "object_states",
+                                          "ingredients", "has_portions", "id_assigned", "in_motion_assigned"},
+                                         "object_label", "object_id");
+  if (!head) return std::nullopt;
+  ObjectNode object = std::move(*head);
   if (value.contains("object_in_motion")) {  // FGA writes "0" and "1", strings
     const auto& flag = value["object_in_motion"];
     const bool number = flag.is_number_integer() && (flag.get<long>() == 0 || flag.get<long>() == 1);
@@ -208,16 +204,13 @@ std::optional<ObjectNode> JsonReader::read_object(const json& value, const std::
 }
 
 std::optional<MotionNode> JsonReader::read_motion(const json& value, const std::string& pointer) {
-  if (!require_object(value, pointer, "\"motion_node\"")) return std::nullopt;
-  check_keys(value, pointer,
-             {"motion_id", "motion_label", "composite", "time_fields", "start_time", "end_time", "actor",
-              "success_rate", "robot_type", "weight_success", "id_assigned"});
-  MotionNode motion;
-  motion.line = locator_->find(pointer).line;
-  const auto label = label_at(value, "motion_label", pointer);
-  if (!label) return std::nullopt;
-  motion.label = *label;
-  motion.id = id_at(value, "motion_id", pointer);
+  auto head =
+      read_node_head<MotionNode>(value, pointer, "\"motion_node\"",
+                                 {"motion_id", "motion_label", "composite", "time_fields", "start_time", "end_time",
+                                  "actor", "success_rate", "robot_type", "weight_success", "id_assigned"},
+                                 "motion_label", "motion_id");
+  if (!head) return std::nullopt;
+  MotionNode motion = std::move(*head);
   // FGA writes a composite unit's '*' as part of the label, as FOON text does.
   const bool starred = motion.label.size() > 1 && motion.label.back() == '*';
   motion.composite = value.contains("composite") ? flag_at(value, "composite", pointer) : starred;

@@ -90,6 +90,24 @@ class JsonReader {
   /// A demonstration's start or end: a time as written, or null.
   std::optional<std::string> time_at(const json& seen, const char* key, const std::string& pointer);
 
+  /// What an object node and a motion node of FGA's JSON begin alike: a JSON object
+  /// (`what` names it in the error), only the known keys, its line, its label (without
+  /// one, nullopt) and its id.
+  template <class Node>
+  std::optional<Node> read_node_head(const json& value, const std::string& pointer, const char* what,
+                                     std::initializer_list<const char*> known, const char* label_key,
+                                     const char* id_key) {
+    if (!require_object(value, pointer, what)) return std::nullopt;
+    check_keys(value, pointer, known);
+    Node node;
+    node.line = locator_->find(pointer).line;
+    const auto label = label_at(value, label_key, pointer);
+    if (!label) return std::nullopt;
+    node.label = *label;
+    node.id = id_at(value, id_key, pointer);
+    return node;
+  }
+
   std::optional<ObjectNode> read_object(const json& value, const std::string& pointer);
 
   std::optional<MotionNode> read_motion(const json& value, const std::string& pointer);
