@@ -92,7 +92,6 @@ if(FOON_SANITIZE)
 endif()
 
 add_subdirectory(foon)
-add_subdirectory(present)
 add_subdirectory(cli)
 add_subdirectory(annotator)
 add_subdirectory(merger)

@@ -21,7 +21,7 @@
 #include "foon/formats/writers.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "present/graphviz.h"
+#include "foon/present/graphviz.h"
 
 namespace {
 

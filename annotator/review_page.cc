@@ -8,7 +8,7 @@
 #include "foon/core/demonstration.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "present/html.h"
+#include "foon/present/html.h"
 
 namespace foon::annotate {
 

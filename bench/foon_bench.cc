@@ -18,7 +18,7 @@
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "merger/merge.h"
-#include "present/graphviz.h"
+#include "foon/present/graphviz.h"
 #include "synthetic_foon.h"
 
 namespace {

@@ -82,7 +82,15 @@ add_library(foon_search STATIC
 )
 target_link_libraries(foon_search PUBLIC foon_formats)
 
+# What the tools show people: escaping and safe links for HTML pages, and Graphviz run as
+# a program (no shell) to draw them.
+add_library(foon_present STATIC
+  present/graphviz.cc
+  present/html.cc
+)
+target_link_libraries(foon_present PUBLIC foon_core)
+
 add_library(foon INTERFACE)
 target_link_libraries(foon INTERFACE foon_search foon_meaning)
 
-set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon PARENT_SCOPE)
+set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon_present foon PARENT_SCOPE)

@@ -21,7 +21,7 @@
 #include "foon/util/atomic_file.h"
 #include "foon/util/parallel.h"
 #include "foon/util/text_util.h"
-#include "present/graphviz.h"
+#include "foon/present/graphviz.h"
 #include "retriever/answer.h"
 #include "retriever/options.h"
 #include "retriever/report.h"

@@ -6,8 +6,8 @@
 #include "foon/core/demonstration.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "present/graphviz.h"
-#include "present/html.h"
+#include "foon/present/graphviz.h"
+#include "foon/present/html.h"
 
 namespace foon::retrieve {
 

@@ -5,7 +5,7 @@
 #include "foon/core/times.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
-#include "present/html.h"
+#include "foon/present/html.h"
 
 namespace foon {
 namespace {

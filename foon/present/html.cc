@@ -1,4 +1,4 @@
-#include "present/html.h"
+#include "foon/present/html.h"
 
 #include <cmath>
 #include <cstdio>

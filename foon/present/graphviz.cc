@@ -1,4 +1,4 @@
-#include "present/graphviz.h"
+#include "foon/present/graphviz.h"
 
 #include <spawn.h>
 #include <sys/wait.h>
