@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "annotator/annotation.h"
-#include "annotator/importer.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
 #include "annotator/review_page.h"
-#include "annotator/skeleton.h"
+#include "foon/annotation/skeleton.h"
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
 #include "foon/formats/formats.h"

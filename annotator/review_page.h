@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "annotator/annotation.h"
+#include "foon/annotation/annotation.h"
 #include "foon/util/diagnostics.h"
 
 namespace foon::annotate {

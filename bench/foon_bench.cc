@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "annotator/annotation.h"
-#include "annotator/importer.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
 #include "annotator/review_page.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"

@@ -82,6 +82,18 @@ add_library(foon_search STATIC
 )
 target_link_libraries(foon_search PUBLIC foon_formats)
 
+# The annotation format: YAML annotations of videos read and checked, skeletons, FOON files
+# imported into YAML, an annotation's subgraph.
+add_library(foon_annotation STATIC
+  annotation/annotation_reader.cc
+  annotation/importer.cc
+  annotation/sequence_checks.cc
+  annotation/skeleton.cc
+  annotation/subgraph.cc
+  annotation/yaml_values.cc
+)
+target_link_libraries(foon_annotation PUBLIC foon_formats PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
 # What the tools show people: escaping and safe links for HTML pages, and Graphviz run as
 # a program (no shell) to draw them.
 add_library(foon_present STATIC
@@ -91,6 +103,6 @@ add_library(foon_present STATIC
 target_link_libraries(foon_present PUBLIC foon_core)
 
 add_library(foon INTERFACE)
-target_link_libraries(foon INTERFACE foon_search foon_meaning)
+target_link_libraries(foon INTERFACE foon_search foon_meaning foon_annotation)
 
-set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon_present foon PARENT_SCOPE)
+set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon_annotation foon_present foon PARENT_SCOPE)

@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "annotator/annotation.h"
-#include "annotator/importer.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
 #include "foon/formats/writers.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

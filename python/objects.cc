@@ -5,7 +5,7 @@
 
 #include <pybind11/stl.h>
 
-#include "annotator/annotation.h"
+#include "foon/annotation/annotation.h"
 #include "foon/core/demonstration.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"

@@ -1,8 +1,8 @@
 // Importing the lab's subgraphs into annotation YAML and annotating the result gives back
 // the same units, times and flags.
 
-#include "annotator/annotation.h"
-#include "annotator/importer.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
 #include "dataset_support.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "annotator/annotation.h"
-#include "annotator/importer.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
 #include "foon/formats/writers.h"
 #include "hostile_labels.h"
 #include "test_support.h"

@@ -1,8 +1,8 @@
-#include "annotator/annotation.h"
+#include "foon/annotation/annotation.h"
 
 #include <gtest/gtest.h>
 
-#include "annotator/importer.h"
+#include "foon/annotation/importer.h"
 #include "annotator/review_page.h"
 #include "foon/formats/writers.h"
 #include "foon/formats/yaml_writer.h"

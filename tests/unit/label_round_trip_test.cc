@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "annotator/annotation.h"
-#include "annotator/importer.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"

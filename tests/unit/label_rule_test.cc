@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "annotator/annotation.h"
+#include "foon/annotation/annotation.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/formats/label_check.h"

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "annotator/annotation.h"
+#include "foon/annotation/annotation.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 

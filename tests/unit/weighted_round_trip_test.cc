@@ -2,8 +2,8 @@
 // through every dialect that can hold them, and read as the retrieval's rates.
 #include <gtest/gtest.h>
 
-#include "annotator/annotation.h"
-#include "annotator/importer.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "annotator/annotation.h"
-#include "annotator/importer.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
 #include "foon/formats/writers.h"
 #include "foon/formats/yaml_tree.h"
 #include "foon/formats/yaml_writer.h"

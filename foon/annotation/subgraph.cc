@@ -1,6 +1,6 @@
 // An annotation as the FOON subgraph of its video.
 
-#include "annotator/annotation.h"
+#include "foon/annotation/annotation.h"
 #include "foon/util/text_util.h"
 
 namespace foon::annotate {

@@ -1,9 +1,9 @@
-#include "annotator/importer.h"
+#include "foon/annotation/importer.h"
 
 #include <optional>
 #include <set>
 
-#include "annotator/annotation.h"
+#include "foon/annotation/annotation.h"
 #include "foon/core/times.h"
 #include "foon/formats/label_check.h"
 #include "foon/formats/yaml_writer.h"

@@ -1,4 +1,4 @@
-#include "annotator/yaml_values.h"
+#include "foon/annotation/yaml_values.h"
 
 #include <algorithm>
 

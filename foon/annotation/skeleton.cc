@@ -1,4 +1,4 @@
-#include "annotator/skeleton.h"
+#include "foon/annotation/skeleton.h"
 
 #include <algorithm>
 

@@ -5,8 +5,8 @@
 #include <set>
 #include <tuple>
 
-#include "annotator/annotation.h"
-#include "annotator/yaml_values.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/yaml_values.h"
 #include "foon/formats/label_rule.h"
 #include "foon/formats/yaml_tree.h"
 #include "foon/util/text_util.h"

@@ -3,7 +3,7 @@
 #include <map>
 #include <set>
 
-#include "annotator/annotation.h"
+#include "foon/annotation/annotation.h"
 #include "foon/core/identity.h"
 #include "foon/util/text_util.h"
 
