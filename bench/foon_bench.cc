@@ -17,7 +17,7 @@
 #include "foon/meaning/wordnet.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "merger/merge.h"
+#include "foon/merge/merge.h"
 #include "foon/present/graphviz.h"
 #include "synthetic_foon.h"
 

@@ -94,6 +94,20 @@ add_library(foon_annotation STATIC
 )
 target_link_libraries(foon_annotation PUBLIC foon_formats PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
+# The merge: the union of subgraphs, duplicates removed, labels normalised and reconciled,
+# likely duplicates judged (by WordNet, hence meaning), ids checked, labels suggested, the
+# vocabulary schema editors complete from.
+add_library(foon_merge STATIC
+  merge/id_check.cc
+  merge/labels.cc
+  merge/label_judgement.cc
+  merge/likely_duplicates.cc
+  merge/merge.cc
+  merge/suggestions.cc
+  merge/vocabulary_schema.cc
+)
+target_link_libraries(foon_merge PUBLIC foon_meaning foon_formats PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
 # What the tools show people: escaping and safe links for HTML pages, and Graphviz run as
 # a program (no shell) to draw them.
 add_library(foon_present STATIC
@@ -103,6 +117,6 @@ add_library(foon_present STATIC
 target_link_libraries(foon_present PUBLIC foon_core)
 
 add_library(foon INTERFACE)
-target_link_libraries(foon INTERFACE foon_search foon_meaning foon_annotation)
+target_link_libraries(foon INTERFACE foon_search foon_meaning foon_annotation foon_merge)
 
-set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon_annotation foon_present foon PARENT_SCOPE)
+set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon_annotation foon_merge foon_present foon PARENT_SCOPE)

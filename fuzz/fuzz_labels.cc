@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "foon/meaning/label_meaning.h"
-#include "merger/label_judgement.h"
+#include "foon/merge/label_judgement.h"
 #include "retriever/substitutes.h"
 
 namespace {

@@ -16,9 +16,9 @@
 #include "foon/util/atomic_file.h"
 #include "foon/util/cores.h"
 #include "foon/util/diagnostics.h"
-#include "merger/merge.h"
-#include "merger/suggestions.h"
-#include "merger/vocabulary_schema.h"
+#include "foon/merge/merge.h"
+#include "foon/merge/suggestions.h"
+#include "foon/merge/vocabulary_schema.h"
 
 namespace {
 

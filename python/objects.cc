@@ -13,7 +13,7 @@
 #include "foon/formats/writers.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "merger/merge.h"
+#include "foon/merge/merge.h"
 #include "python/bindings.h"
 
 namespace foon::python {

@@ -17,8 +17,8 @@
 #include "foon/formats/writers.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "merger/merge.h"
-#include "merger/read_ahead.h"
+#include "foon/merge/merge.h"
+#include "foon/merge/read_ahead.h"
 
 namespace foon::search {
 namespace {

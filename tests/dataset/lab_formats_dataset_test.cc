@@ -8,7 +8,7 @@
 #include "foon/formats/vocabulary.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"
-#include "merger/merge.h"
+#include "foon/merge/merge.h"
 
 namespace foon {
 namespace {

@@ -8,8 +8,8 @@
 #include "dataset_support.h"
 #include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
-#include "merger/merge.h"
-#include "merger/suggestions.h"
+#include "foon/merge/merge.h"
+#include "foon/merge/suggestions.h"
 
 namespace foon::merge {
 namespace {

@@ -6,7 +6,7 @@
 #include "dataset_support.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
-#include "merger/merge.h"
+#include "foon/merge/merge.h"
 #include "tests/support/string_keys.h"
 
 namespace foon::merge {

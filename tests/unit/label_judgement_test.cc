@@ -1,7 +1,7 @@
 // The judgement of two labels as one, by meaning (WordNet) and by spelling: the clear
 // cases of the lab's data, both ways.
 
-#include "merger/label_judgement.h"
+#include "foon/merge/label_judgement.h"
 
 #include <gtest/gtest.h>
 

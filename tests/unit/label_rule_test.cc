@@ -18,7 +18,7 @@
 #include "foon/formats/vocabulary.h"
 #include "foon/formats/writers.h"
 #include "foon/util/file_bytes.h"
-#include "merger/labels.h"
+#include "foon/merge/labels.h"
 #include "test_support.h"
 
 namespace foon {

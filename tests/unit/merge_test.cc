@@ -1,4 +1,4 @@
-#include "merger/merge.h"
+#include "foon/merge/merge.h"
 
 #include <gtest/gtest.h>
 

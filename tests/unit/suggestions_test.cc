@@ -1,7 +1,7 @@
 // The draft reconciliation file of --suggest-labels: its exact text, hostile labels and
 // file names kept in their place, and read back as the --labels file it claims to be.
 
-#include "merger/suggestions.h"
+#include "foon/merge/suggestions.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

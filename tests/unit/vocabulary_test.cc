@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foon/formats/formats.h"
-#include "merger/vocabulary_schema.h"
+#include "foon/merge/vocabulary_schema.h"
 
 namespace foon {
 namespace {

@@ -21,7 +21,7 @@
 #include "foon/formats/yaml_tree.h"
 #include "foon/formats/yaml_writer.h"
 #include "hostile_labels.h"
-#include "merger/suggestions.h"
+#include "foon/merge/suggestions.h"
 #include "test_support.h"
 
 namespace foon {

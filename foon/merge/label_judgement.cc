@@ -1,4 +1,4 @@
-#include "merger/label_judgement.h"
+#include "foon/merge/label_judgement.h"
 
 #include <algorithm>
 #include <cctype>

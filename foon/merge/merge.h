@@ -9,8 +9,8 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
-#include "merger/labels.h"
-#include "merger/likely_duplicates.h"
+#include "foon/merge/labels.h"
+#include "foon/merge/likely_duplicates.h"
 
 namespace foon::merge {
 

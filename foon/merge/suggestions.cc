@@ -1,4 +1,4 @@
-#include "merger/suggestions.h"
+#include "foon/merge/suggestions.h"
 
 #include <algorithm>
 #include <map>

@@ -1,4 +1,4 @@
-#include "merger/likely_duplicates.h"
+#include "foon/merge/likely_duplicates.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,7 @@
 
 #include "foon/meaning/label_meaning.h"
 #include "foon/util/text_util.h"
-#include "merger/label_judgement.h"
+#include "foon/merge/label_judgement.h"
 
 namespace foon::merge {
 

@@ -9,7 +9,7 @@
 
 #include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
-#include "merger/labels.h"
+#include "foon/merge/labels.h"
 
 namespace foon::merge {
 

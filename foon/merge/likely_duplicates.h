@@ -15,8 +15,8 @@
 #include "foon/core/foon.h"
 #include "foon/core/label_table.h"
 #include "foon/util/diagnostics.h"
-#include "merger/label_judgement.h"
-#include "merger/labels.h"
+#include "foon/merge/label_judgement.h"
+#include "foon/merge/labels.h"
 
 namespace foon::merge {
 

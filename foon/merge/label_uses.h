@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "foon/core/foon.h"
-#include "merger/labels.h"  // LabelKind
+#include "foon/merge/labels.h"  // LabelKind
 
 namespace foon::merge {
 

@@ -1,4 +1,4 @@
-#include "merger/labels.h"
+#include "foon/merge/labels.h"
 
 #include <set>
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "merger/likely_duplicates.h"
+#include "foon/merge/likely_duplicates.h"
 
 namespace foon::merge {
 

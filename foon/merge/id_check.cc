@@ -1,4 +1,4 @@
-#include "merger/id_check.h"
+#include "foon/merge/id_check.h"
 
 namespace foon::merge {
 

@@ -1,4 +1,4 @@
-#include "merger/vocabulary_schema.h"
+#include "foon/merge/vocabulary_schema.h"
 
 #include <algorithm>
 #include <map>

@@ -1,4 +1,4 @@
-#include "merger/merge.h"
+#include "foon/merge/merge.h"
 
 #include <algorithm>
 #include <optional>
@@ -6,10 +6,10 @@
 
 #include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
-#include "merger/id_check.h"
-#include "merger/label_uses.h"
-#include "merger/likely_duplicates.h"
-#include "merger/read_ahead.h"
+#include "foon/merge/id_check.h"
+#include "foon/merge/label_uses.h"
+#include "foon/merge/likely_duplicates.h"
+#include "foon/merge/read_ahead.h"
 
 namespace foon::merge {
 
