@@ -108,6 +108,16 @@ add_library(foon_merge STATIC
 )
 target_link_libraries(foon_merge PUBLIC foon_meaning foon_formats PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
+# The query: a goal resolved as the tools' --goal does, substitutes for what the kitchen
+# lacks, steps handed to a person, the answer and the texts of its verdict.
+add_library(foon_query STATIC
+  query/answer.cc
+  query/goals.cc
+  query/report.cc
+  query/substitutes.cc
+)
+target_link_libraries(foon_query PUBLIC foon_search foon_meaning PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
 # What the tools show people: escaping and safe links for HTML pages, and Graphviz run as
 # a program (no shell) to draw them.
 add_library(foon_present STATIC
@@ -117,6 +127,6 @@ add_library(foon_present STATIC
 target_link_libraries(foon_present PUBLIC foon_core)
 
 add_library(foon INTERFACE)
-target_link_libraries(foon INTERFACE foon_search foon_meaning foon_annotation foon_merge)
+target_link_libraries(foon INTERFACE foon_search foon_meaning foon_annotation foon_merge foon_query)
 
-set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon_annotation foon_merge foon_present foon PARENT_SCOPE)
+set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon_annotation foon_merge foon_query foon_present foon PARENT_SCOPE)

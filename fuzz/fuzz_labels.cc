@@ -9,7 +9,7 @@
 
 #include "foon/meaning/label_meaning.h"
 #include "foon/merge/label_judgement.h"
-#include "retriever/substitutes.h"
+#include "foon/query/substitutes.h"
 
 namespace {
 

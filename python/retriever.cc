@@ -11,9 +11,9 @@
 #include "foon/search/search.h"
 #include "python/bindings.h"
 #include "python/objects.h"
-#include "retriever/answer.h"
+#include "foon/query/answer.h"
 #include "retriever/options.h"
-#include "retriever/report.h"
+#include "foon/query/report.h"
 #include "retriever/tree_page.h"
 
 namespace foon::python {

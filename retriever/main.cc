@@ -22,9 +22,9 @@
 #include "foon/util/parallel.h"
 #include "foon/util/text_util.h"
 #include "foon/present/graphviz.h"
-#include "retriever/answer.h"
+#include "foon/query/answer.h"
 #include "retriever/options.h"
-#include "retriever/report.h"
+#include "foon/query/report.h"
 #include "retriever/tree_page.h"
 
 namespace {

@@ -7,8 +7,8 @@
 
 #include "foon/search/pddl.h"
 #include "foon/search/search.h"
-#include "retriever/goals.h"
-#include "retriever/report.h"
+#include "foon/query/goals.h"
+#include "foon/query/report.h"
 
 namespace foon::retrieve {
 

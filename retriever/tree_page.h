@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "retriever/report.h"
+#include "foon/query/report.h"
 
 namespace foon::retrieve {
 

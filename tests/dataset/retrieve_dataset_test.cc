@@ -10,7 +10,7 @@
 #include "foon/formats/pack/pack.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "retriever/report.h"
+#include "foon/query/report.h"
 
 namespace foon::search {
 namespace {

@@ -7,8 +7,8 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/meaning/wordnet.h"
-#include "retriever/report.h"
-#include "retriever/substitutes.h"
+#include "foon/query/report.h"
+#include "foon/query/substitutes.h"
 
 namespace foon::retrieve {
 namespace {

@@ -2,7 +2,7 @@
 // --time-limit is one limit for every search of the goal (the tree, each number of steps
 // handed over, each choice of substitutes), on a clock the test moves itself.
 
-#include "retriever/answer.h"
+#include "foon/query/answer.h"
 
 #include <gtest/gtest.h>
 

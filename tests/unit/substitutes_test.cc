@@ -1,7 +1,7 @@
 // Substitutes in retrieval: which kitchen labels may stand for a needed one, and a salad
 // made with another oil, renamed through the whole tree and the goal.
 
-#include "retriever/substitutes.h"
+#include "foon/query/substitutes.h"
 
 #include <gtest/gtest.h>
 

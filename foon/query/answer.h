@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "foon/search/deadline.h"
-#include "retriever/report.h"
-#include "retriever/substitutes.h"
+#include "foon/query/report.h"
+#include "foon/query/substitutes.h"
 
 namespace foon::retrieve {
 

@@ -26,7 +26,7 @@
 #include "foon/search/deadline.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "retriever/goals.h"
+#include "foon/query/goals.h"
 
 namespace foon::retrieve {
 

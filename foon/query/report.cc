@@ -1,4 +1,4 @@
-#include "retriever/report.h"
+#include "foon/query/report.h"
 
 #include <iomanip>
 #include <map>

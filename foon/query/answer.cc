@@ -1,4 +1,4 @@
-#include "retriever/answer.h"
+#include "foon/query/answer.h"
 
 #include <chrono>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "retriever/substitutes.h"
+#include "foon/query/substitutes.h"
 
 #include <algorithm>
 #include <tuple>

@@ -1,4 +1,4 @@
-#include "retriever/goals.h"
+#include "foon/query/goals.h"
 
 #include <algorithm>
 #include <iterator>

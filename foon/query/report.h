@@ -7,8 +7,8 @@
 
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "retriever/goals.h"
-#include "retriever/substitutes.h"
+#include "foon/query/goals.h"
+#include "foon/query/substitutes.h"
 
 namespace foon::retrieve {
 
