@@ -13,7 +13,7 @@
 
 #include "foon/annotation/annotation.h"
 #include "foon/annotation/importer.h"
-#include "annotator/review_page.h"
+#include "foon/present/review_page.h"
 #include "foon/annotation/skeleton.h"
 #include "cli/command_line.h"
 #include "cli/run_tool.h"

@@ -10,7 +10,7 @@
 
 #include "foon/annotation/annotation.h"
 #include "foon/annotation/importer.h"
-#include "annotator/review_page.h"
+#include "foon/present/review_page.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/formats/writers.h"

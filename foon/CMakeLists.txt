@@ -118,15 +118,17 @@ add_library(foon_query STATIC
 )
 target_link_libraries(foon_query PUBLIC foon_search foon_meaning PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
-# What the tools show people: escaping and safe links for HTML pages, and Graphviz run as
-# a program (no shell) to draw them.
+# What the tools show people: a video's review page and a task tree's page, escaping and
+# safe links for them, and Graphviz run as a program (no shell) to draw them.
 add_library(foon_present STATIC
   present/graphviz.cc
   present/html.cc
+  present/review_page.cc
+  present/tree_page.cc
 )
-target_link_libraries(foon_present PUBLIC foon_core)
+target_link_libraries(foon_present PUBLIC foon_annotation foon_query PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 add_library(foon INTERFACE)
-target_link_libraries(foon INTERFACE foon_search foon_meaning foon_annotation foon_merge foon_query)
+target_link_libraries(foon INTERFACE foon_search foon_meaning foon_annotation foon_merge foon_query foon_present)
 
 set(FOON_LIBRARIES foon_util foon_core foon_formats foon_meaning foon_search foon_annotation foon_merge foon_query foon_present foon PARENT_SCOPE)

@@ -25,7 +25,7 @@
 #include "foon/query/answer.h"
 #include "retriever/options.h"
 #include "foon/query/report.h"
-#include "retriever/tree_page.h"
+#include "foon/present/tree_page.h"
 
 namespace {
 

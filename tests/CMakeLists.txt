@@ -31,7 +31,7 @@ add_executable(foon_unit_tests
   unit/writer_test.cc
   unit/yaml_writers_test.cc
 )
-target_link_libraries(foon_unit_tests PRIVATE foon foon_test_support foon_cli foon_annotate foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_unit_tests PRIVATE foon foon_test_support foon_cli foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_unit_tests PRIVATE FOON_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions"
   FOON_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(foon_unit_tests)
@@ -51,7 +51,7 @@ add_executable(foon_dataset_tests
   dataset/retrieve_dataset_test.cc
   dataset/substitutes_dataset_test.cc
 )
-target_link_libraries(foon_dataset_tests PRIVATE foon foon_test_support foon_annotate foon_merge foon_retrieve GTest::gtest_main)
+target_link_libraries(foon_dataset_tests PRIVATE foon foon_test_support foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_dataset_tests PRIVATE
   FOON_DATA_DIR="${FOON_DATA_DIR}"
   FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "foon/annotation/importer.h"
-#include "annotator/review_page.h"
+#include "foon/present/review_page.h"
 #include "foon/formats/writers.h"
 #include "foon/formats/yaml_writer.h"
 #include "test_support.h"

@@ -1,4 +1,4 @@
-#include "annotator/review_page.h"
+#include "foon/present/review_page.h"
 
 #include <algorithm>
 #include <map>

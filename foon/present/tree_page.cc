@@ -1,4 +1,4 @@
-#include "retriever/tree_page.h"
+#include "foon/present/tree_page.h"
 
 #include <set>
 #include <sstream>
