@@ -4,6 +4,7 @@
 // read, validated and converted on its own, so that one bad annotation does not stop the
 // others; library errors are caught once here.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -12,7 +13,9 @@
 #include <vector>
 
 #include "foon/annotation/annotation.h"
+#include "foon/annotation/draft_marks.h"
 #include "foon/annotation/importer.h"
+#include "foon/annotation/segments/draft_run.h"
 #include "foon/present/review_page.h"
 #include "foon/annotation/skeleton.h"
 #include "cli/command_line.h"
@@ -33,6 +36,11 @@ struct Arguments {
   std::optional<foon::annotate::NewVideo> new_video;
   foon::Format format = foon::Format::idless;
   bool check_only = false;
+  bool segments = false;      ///< --segments: FILE... are segments, made into drafts in -d DIR
+  bool drafts = false;        ///< --drafts: drafts are converted as they are
+  bool list_drafts = false;   ///< --list-drafts: print which FILE... are drafts
+  std::string verbs, nouns;   ///< --segments: the maps (default: the shipped ones)
+  std::string source;         ///< --source without --new: the video of an ELAN export
   bool html = false;          ///< a review page instead of the subgraph
   bool schema_given = false;  ///< --new --schema: else the installed schema, when there is one
 };
@@ -54,6 +62,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
        R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
        foon-annotate --import FILE [-o OUT.yaml]
        foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
+       foon-annotate --segments FILE... -d DIR [--verbs FILE] [--nouns FILE] [--source URL]
 )",
        R"(Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
 validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
@@ -61,9 +70,11 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
 )",
        R"(  0  written (warnings allowed)
   2  usage error
-  3  an annotation is invalid: nothing is written for that file; the others are
-     still turned into subgraphs
-  4  an output could not be written (--new: the file exists), and none was
+  3  an annotation is invalid, or a draft given without --drafts: nothing is
+     written for that file; the others are still turned into subgraphs
+     (--segments: a segments file or a map is invalid, and no draft is written)
+  4  an output could not be written (--new, --segments: a file exists), and none
+     was
  70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
   command_line.operands("FILE", arguments.files);
@@ -88,7 +99,29 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                       "ingredients) is warned about once, with its uses and the known labels near it; lab output "
                       "takes its ids from it",
                       arguments.index_folder, foon::cli::Completes::folder);
-  command_line.flag("--check", "validate only; write nothing", arguments.check_only);
+  command_line.flag("--check",
+                    "validate only; write nothing. A draft passes, with a line saying what it still needs "
+                    "('a draft of 68 units: 41 need their input states, ...')",
+                    arguments.check_only);
+  command_line.flag("--drafts",
+                    "convert drafts (draft: true) as they are: their subgraphs say they are drafts, and foon-merge "
+                    "takes them only with --drafts",
+                    arguments.drafts);
+  command_line.flag("--list-drafts",
+                    "print which of FILE... (a folder: its *.yaml) are drafts, one a line, and convert nothing",
+                    arguments.list_drafts);
+  command_line.flag("--segments",
+                    "FILE... are timestamped segments (EPIC-KITCHENS CSVs, ELAN tab-delimited exports, VIA 3 "
+                    "projects, told apart by their header or shape): write one draft annotation a video, "
+                    "DIR/<video id>.yaml, one unit a segment at its times as written, its narration as the unit's "
+                    "note, what it cannot say marked todo; no file is replaced, and all drafts are written or none",
+                    arguments.segments);
+  command_line.option("--verbs", "FILE",
+                      "--segments: the verbs map (default: the one shipped, PREFIX/share/foon/segments/verbs.yaml "
+                      "for an installed foon-annotate)",
+                      arguments.verbs);
+  command_line.option("--nouns", "FILE", "--segments: the nouns map (default: the one shipped, beside verbs.yaml)",
+                      arguments.nouns);
   command_line.option("--render", "png|svg", "with --format dot and -o or -d: also draw each file with Graphviz's dot",
                       {"picture format", {"png", "svg"}, ""},
                       [&](const std::string& name) { arguments.render = name; });
@@ -109,8 +142,18 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
       (*arguments.new_video).*field = value;
     };
   };
-  command_line.option("--source", "URL", "--new: where the video is (a YouTube page, a video file)",
-                      new_field("--source", &foon::annotate::NewVideo::source), foon::cli::Completes::nothing);
+  command_line.option(
+      "--source", "URL",
+      "--new: where the video is (a YouTube page, a video file); --segments: the video of an ELAN export (its "
+      "file name, without the extension, is the video id), for one without a media line",
+      [&](const std::string& value) {
+        if (arguments.new_video) {
+          arguments.new_video->source = value;
+        } else {
+          arguments.source = value;
+        }
+      },
+      foon::cli::Completes::nothing);
   command_line.option("--title", "T", "--new: the video's title",
                       new_field("--title", &foon::annotate::NewVideo::title), foon::cli::Completes::nothing);
   command_line.option("--schema", "PATH",
@@ -128,6 +171,28 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                       arguments.new_video->with_rates = true;
                     });
   if (!command_line.parse(argc, argv)) return std::nullopt;
+  if (!arguments.source.empty() && !arguments.segments) {
+    throw foon::UsageError{"--source goes with --new (which must come first) or --segments"};
+  }
+  if ((!arguments.verbs.empty() || !arguments.nouns.empty()) && !arguments.segments) {
+    throw foon::UsageError{"--verbs and --nouns go with --segments"};
+  }
+  if (arguments.segments) {
+    if (arguments.new_video || !arguments.import_file.empty() || arguments.list_drafts) {
+      throw foon::UsageError{
+          "--segments makes drafts of segments files, and goes with neither --new, --import nor --list-drafts"};
+    }
+    if (arguments.files.empty()) throw foon::UsageError{"--segments needs the segments FILE... to read"};
+    if (arguments.folder.empty() && !arguments.check_only) {
+      throw foon::UsageError{"--segments writes one draft a video: give -d DIR"};
+    }
+    if (!arguments.output.empty()) throw foon::UsageError{"--segments writes DIR/<video id>.yaml: give -d DIR, not -o"};
+    return arguments;
+  }
+  if (arguments.list_drafts) {
+    if (arguments.files.empty()) throw foon::UsageError{"--list-drafts needs the annotations or folders to look at"};
+    return arguments;
+  }
   if (arguments.new_video) {
     if (!arguments.files.empty() || !arguments.import_file.empty()) {
       throw foon::UsageError{"--new writes a new annotation and reads nothing"};
@@ -192,7 +257,81 @@ int new_annotation(const Arguments& arguments) {
   return foon::exit_code::success;
 }
 
+/// The folder of the shipped segment maps: PREFIX/share/foon/segments beside an installed
+/// foon-annotate, else the source tree's.
+std::string shipped_maps_folder() {
+  std::error_code error;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const auto folder = exe.parent_path().parent_path() / "share" / "foon" / "segments";
+    if (std::filesystem::is_regular_file(folder / "verbs.yaml", error)) return folder.lexically_normal().string();
+  }
+  return FOON_SEGMENT_MAPS;
+}
+
+int drafts_from_segments(const Arguments& arguments) {
+  foon::annotate::DraftRequest request;
+  request.files = arguments.files;
+  const std::string maps = shipped_maps_folder();
+  request.verbs = arguments.verbs.empty() ? foon::annotate::shipped_map(maps, "verbs.yaml") : arguments.verbs;
+  request.nouns = arguments.nouns.empty() ? foon::annotate::shipped_map(maps, "nouns.yaml") : arguments.nouns;
+  request.segments.source = arguments.source;
+  if (const auto schema = installed_schema()) request.options.schema = *schema;
+  const auto result = foon::annotate::draft_from_segments(request);
+  for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  if (result.failed()) return foon::exit_code::bad_input;
+  std::vector<std::pair<std::string, std::string>> drafts;
+  for (const auto& draft : result.made.drafts)
+    drafts.emplace_back(arguments.folder + "/" + draft.video + ".yaml", draft.text);
+  if (!arguments.check_only && !drafts.empty()) {
+    foon::make_folders(arguments.folder);
+    if (const auto taken = foon::write_new_files(drafts)) {
+      std::cerr << tool << ": error: " << *taken
+                << ": the file exists; --segments never replaces an annotation, and wrote none of this run's drafts\n";
+      return foon::exit_code::write_failed;
+    }
+  }
+  for (const auto& line : foon::annotate::drafts_report(result.made)) std::cerr << tool << ": note: " << line << "\n";
+  return foon::exit_code::success;
+}
+
+/// --list-drafts: the annotations among FILE... (a folder's *.yaml, in name order) that
+/// are drafts. Only files whose text holds "draft" are read whole.
+int list_drafts(const Arguments& arguments) {
+  std::vector<std::string> files;
+  for (const auto& given : arguments.files) {
+    std::error_code error;
+    if (!std::filesystem::is_directory(given, error)) {
+      files.push_back(given);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto& entry : std::filesystem::directory_iterator(given, error)) {
+      if (entry.path().extension() == ".yaml") found.push_back(entry.path().string());
+    }
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  bool any_unreadable = false;
+  for (const auto& file : files) {
+    std::string error;
+    const auto text = foon::FileBytes::open(file, error, foon::FileBytes::most_small);
+    if (!text) {
+      std::cerr << tool << ": error: " << file << ": " << error << "\n";
+      any_unreadable = true;
+      continue;
+    }
+    if (text->view().find("draft") == std::string_view::npos) continue;
+    const auto result = foon::annotate::read_annotation(text->view(), file);
+    // An annotation too broken to read is no draft: converting it reports its errors.
+    if (result.annotation && result.annotation->draft) std::cout << file << "\n";
+  }
+  return any_unreadable ? foon::exit_code::bad_input : foon::exit_code::success;
+}
+
 int run(const Arguments& arguments) {
+  if (arguments.segments) return drafts_from_segments(arguments);
+  if (arguments.list_drafts) return list_drafts(arguments);
   if (arguments.new_video) return new_annotation(arguments);
   if (!arguments.import_file.empty()) return import_foon(arguments);
   std::vector<foon::Diagnostic> setup;
@@ -243,6 +382,17 @@ int run(const Arguments& arguments) {
     if (!result.annotation) {
       any_invalid = true;
       continue;
+    }
+    if (result.annotation->draft) {
+      if (arguments.check_only) {
+        std::cerr << tool << ": note: " << shown << ": " << foon::annotate::draft_summary(*result.annotation) << "\n";
+        continue;
+      }
+      if (!arguments.drafts) {
+        std::cerr << foon::format_diagnostic(tool, *foon::annotate::draft_refusal(*result.annotation)) << "\n";
+        any_invalid = true;
+        continue;
+      }
     }
     if (arguments.check_only) continue;
     const foon::Foon subgraph = foon::annotate::to_subgraph(*result.annotation);

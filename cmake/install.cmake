@@ -1,5 +1,6 @@
 # What `cmake --install` puts where, and the Debian packages `make deb` builds (CPack):
-#   foon         the three tools, their man pages and bash completions, the schemas
+#   foon         the three tools, their man pages and bash completions, the schemas, the
+#                segment maps
 #   libfoon-dev  libfoon.a, its headers, the CMake package (find_package(foon), foon::foon)
 #                and the pkg-config file (pkg-config --cflags --libs foon)
 #   python3-foon the Python module (import foon), where Debian's Python finds it
@@ -9,6 +10,7 @@ include(CMakePackageConfigHelpers)
 set(FOON_TOOLS foon-annotate foon-merge foon-retrieve)
 install(TARGETS ${FOON_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/foon/schemas COMPONENT tools)
+install(DIRECTORY segments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/foon/segments COMPONENT tools)
 
 # The man pages are the tools' --help, made into pages by help2man (one source: the option
 # tables), with what --help does not say from man/TOOL.h2m (examples, environment, files,

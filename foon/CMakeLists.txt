@@ -83,14 +83,25 @@ add_library(foon_search STATIC
 target_link_libraries(foon_search PUBLIC foon_formats)
 
 # The annotation format: YAML annotations of videos read and checked, skeletons, FOON files
-# imported into YAML, an annotation's subgraph.
+# imported into YAML, an annotation's subgraph; drafts made from segments (segments/).
 add_library(foon_annotation STATIC
   annotation/annotation_reader.cc
+  annotation/draft_marks.cc
   annotation/importer.cc
   annotation/sequence_checks.cc
   annotation/skeleton.cc
   annotation/subgraph.cc
   annotation/yaml_values.cc
+  annotation/segments/csv_records.cc
+  annotation/segments/draft_run.cc
+  annotation/segments/draft_unit.cc
+  annotation/segments/draft_writer.cc
+  annotation/segments/elan_text.cc
+  annotation/segments/epic_csv.cc
+  annotation/segments/narration.cc
+  annotation/segments/segment.cc
+  annotation/segments/segment_maps.cc
+  annotation/segments/via_json.cc
 )
 target_link_libraries(foon_annotation PUBLIC foon_formats PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 

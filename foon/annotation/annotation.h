@@ -2,8 +2,8 @@
 /// The YAML annotation of one cooking video, and its FOON subgraph.
 ///
 /// The format (schemas/annotation.schema.json makes it exact):
-///   video: {id, title?, source?, notes?}    source: a string or a list of strings
-///   units: [{motion, start?, end?, actor?, success_rate?, notes?, inputs: [...], outputs: [...]}]
+///   video: {id, title?, source?, notes?, draft?}    source: a string or a list of strings
+///   units: [{motion, start?, end?, actor?, success_rate?, notes?, todo?, inputs: [...], outputs: [...]}]
 ///   notes: a text or a list of texts, kept as the subgraph's comment lines
 ///   an object: {object, in_motion?, goal?, states?: [plain | {relation: object} | {state: [ingredients]}]}
 ///   ({contains: [salt]}, {greased: [butter]}); a relation word (in, on, with, ...) takes one
@@ -11,6 +11,8 @@
 ///   long forms are {on: {ingredients: [salt]}} and {contains: {object: bowl}}.
 /// Every key and state is kept as the text written: YAML 1.1's "on", "off", "yes" are
 /// words here, never booleans.
+/// A draft (draft: true, as foon-annotate --segments writes one) is an annotation still to
+/// complete: each unit's todo lists what it lacks (draft_marks.h).
 
 #include <optional>
 #include <string>
@@ -46,6 +48,9 @@ struct AnnotatedUnit {
   std::vector<AnnotatedObject> inputs, outputs;
   /// Free text kept with the unit: in the subgraph, comment lines before it ("# ...").
   std::vector<std::string> notes;
+  /// A draft's unit: what is still to complete ("input states", "container"; draft_marks.h).
+  std::vector<std::string> todo;
+  std::size_t todo_line = 0, todo_column = 0;
   std::size_t line = 0, column = 0;
 };
 
@@ -57,6 +62,9 @@ struct Annotation {
   /// Free text kept with the video: in the subgraph, comment lines after "# Source:".
   std::vector<std::string> notes;
   std::vector<AnnotatedUnit> units;
+  /// draft: true: to complete before it is converted or merged (foon-annotate --drafts does).
+  bool draft = false;
+  std::size_t draft_line = 0, draft_column = 0;
 };
 
 struct AnnotationResult {

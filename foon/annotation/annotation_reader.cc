@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "foon/annotation/annotation.h"
+#include "foon/annotation/draft_marks.h"
 #include "foon/annotation/yaml_values.h"
 #include "foon/formats/label_rule.h"
 #include "foon/formats/yaml_tree.h"
@@ -16,9 +17,9 @@ namespace foon::annotate {
 namespace {
 
 const std::vector<std::string> top_keys = {"video", "units"};
-const std::vector<std::string> video_keys = {"id", "title", "source", "notes"};
-const std::vector<std::string> unit_keys = {"motion",       "start",  "end",     "actor",
-                                            "success_rate", "inputs", "outputs", "notes"};
+const std::vector<std::string> video_keys = {"id", "title", "source", "notes", "draft"};
+const std::vector<std::string> unit_keys = {"motion", "start",   "end",   "actor", "success_rate",
+                                            "inputs", "outputs", "notes", "todo"};
 const std::vector<std::string> object_keys = {"object", "in_motion", "goal", "states"};
 /// Relations to one other object: a list after them is a mistake. Other states may take a
 /// list of ingredients ({greased: [butter]}), as FOON text allows.
@@ -54,9 +55,14 @@ class Reader : YamlValues {
       error(document, "missing 'units', the functional units of the video");
     }
     report_unknown_labels();
+    check_draft_marks(*this, annotation);
     if (count_errors(diagnostics()) > 0) return {std::nullopt, std::move(diagnostics())};
-    const auto warnings = check_sequence(annotation, file());
-    diagnostics().insert(diagnostics().end(), warnings.begin(), warnings.end());
+    // A draft's states are a first guess, incomplete by design: they are compared once it is
+    // complete (its summary says what it lacks: draft_marks.h).
+    if (!annotation.draft) {
+      const auto warnings = check_sequence(annotation, file());
+      diagnostics().insert(diagnostics().end(), warnings.begin(), warnings.end());
+    }
     return {std::move(annotation), std::move(diagnostics())};
   }
 
@@ -86,6 +92,7 @@ class Reader : YamlValues {
     }
     if (keys.count("title")) annotation.title = text(keys.at("title"), "'title'").value_or("");
     if (keys.count("notes")) annotation.notes = notes(keys.at("notes"));
+    if (keys.count("draft")) read_draft_flag(*this, keys.at("draft"), annotation);
     if (keys.count("source")) {
       annotation.sources = texts(keys.at("source"), "each source", "'source' (a string or a list of strings)");
     }
@@ -144,6 +151,7 @@ class Reader : YamlValues {
       if (!unit.motion.empty()) check_vocabulary(VocabularyKind::motion, unit.motion, keys.at("motion"));
     }
     if (keys.count("notes")) unit.notes = notes(keys.at("notes"));
+    if (keys.count("todo")) read_todo(*this, keys.at("todo"), unit);
     if (keys.count("start")) unit.start = read_time(keys.at("start"), "start");
     if (keys.count("end")) unit.end = read_time(keys.at("end"), "end");
     if (!unit.start.assumed() && !unit.end.assumed() && unit.end.seconds < unit.start.seconds) {

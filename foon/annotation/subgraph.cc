@@ -1,6 +1,7 @@
 // An annotation as the FOON subgraph of its video.
 
 #include "foon/annotation/annotation.h"
+#include "foon/annotation/draft_marks.h"
 #include "foon/util/text_util.h"
 
 namespace foon::annotate {
@@ -10,6 +11,7 @@ Foon to_subgraph(const Annotation& annotation) {
   for (const auto& source : annotation.sources) foon.header_comments.push_back("# Source:\t" + source);
   if (!annotation.title.empty()) foon.header_comments.push_back("# Title:\t" + annotation.title);
   for (const auto& note : annotation.notes) foon.header_comments.push_back("# " + note);
+  if (annotation.draft) foon.header_comments.push_back(draft_comment(annotation));
   for (const auto& annotated : annotation.units) {
     FunctionalUnit unit;
     for (const auto& input : annotated.inputs) unit.inputs.push_back(input.node);

@@ -354,6 +354,81 @@ bool write_new_file(const std::string& path, const std::string& content) {
   return made;
 }
 
+std::optional<std::string> write_new_files(const std::vector<std::pair<std::string, std::string>>& files) {
+  struct Pending {
+    std::string path, temporary;
+    std::atomic<int>* slot = nullptr;
+    bool linked = false;
+  };
+  std::vector<Pending> pending;
+  pending.reserve(files.size());
+  // On any failure, what this call made goes again: the temporary files, and the names
+  // already linked (a name taken by another file is never touched).
+  const auto undo = [&] {
+    for (auto& file : pending) {
+      if (file.linked) ::unlink(file.path.c_str());
+      ::unlink(file.temporary.c_str());
+      unregister_temporary(file.slot);
+    }
+  };
+  for (const auto& [path, content] : files) {
+    struct stat existing {};
+    if (::lstat(path.c_str(), &existing) == 0) {
+      undo();
+      return path;
+    }
+    Pending file{path, {}, nullptr, false};
+    const int fd = create_temporary(path, file.temporary);
+    if (fd < 0) {
+      const int saved = errno;
+      undo();
+      fail(path, "cannot create a temporary file beside it", saved);
+    }
+    file.slot = register_temporary(file.temporary);
+    pending.push_back(file);
+    for (std::size_t written = 0; written < content.size();) {
+      const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        const int saved = errno;
+        ::close(fd);
+        undo();
+        fail(path, "write", saved);
+      }
+      written += static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0) {
+      const int saved = errno;
+      undo();
+      fail(path, "close", saved);
+    }
+  }
+  // One sync for every file system written to: a sync a file costs a journal commit each.
+  std::set<dev_t> synced;
+  for (const auto& file : pending) {
+    struct stat info {};
+    if (::stat(file.temporary.c_str(), &info) != 0) continue;
+    if (!synced.insert(info.st_dev).second) continue;
+    const int fd = ::open(file.temporary.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::syncfs(fd) != 0) ::sync();
+    if (fd >= 0) ::close(fd);
+  }
+  for (auto& file : pending) {
+    if (::link(file.temporary.c_str(), file.path.c_str()) != 0) {
+      const int saved = errno;
+      undo();
+      if (saved == EEXIST) return file.path;
+      fail(file.path, "name the new file", saved);
+    }
+    file.linked = true;
+  }
+  for (auto& file : pending) {
+    ::unlink(file.temporary.c_str());
+    unregister_temporary(file.slot);
+  }
+  return std::nullopt;
+}
+
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
   OutputSet outputs;
   for (const auto& [path, content] : files) {

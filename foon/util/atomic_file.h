@@ -14,6 +14,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -94,6 +95,13 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
 /// before (it is written beside, then linked to its name, which fails if the name is
 /// taken). False, with nothing written, when the path exists; WriteError on a failure.
 bool write_new_file(const std::string& path, const std::string& content);
+
+/// Writes files that must not exist yet, all of them or none, and never replaces one: each
+/// is written beside its name, the file systems are synced once, then each is linked to
+/// its name; when a name is taken (even a moment before), those linked already are
+/// removed again. The path found taken (none made), or nullopt when every file was made;
+/// WriteError on a failure (none made).
+std::optional<std::string> write_new_files(const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Writes content to a temporary file beside path, flushes it to disk, then renames it
 /// over path. On any failure the temporary file is removed, path is untouched, and

@@ -1,0 +1,33 @@
+#pragma once
+/// One run of foon-annotate --segments (and of Python's foon.segments): the maps read,
+/// every segments file read, the drafts made. Nothing is written here: the caller writes
+/// the drafts, all together or none (foon::write_new_files), when no file had an error.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "foon/annotation/segments/drafts.h"
+#include "foon/util/diagnostics.h"
+
+namespace foon::annotate {
+
+struct DraftRequest {
+  std::vector<std::string> files;  ///< segments files ("-": standard input)
+  std::string verbs, nouns;        ///< the maps' paths
+  DraftOptions options;
+  SegmentOptions segments;
+};
+
+struct DraftRunResult {
+  std::vector<Diagnostic> diagnostics;  ///< every problem of the maps and the files
+  DraftsMade made;                      ///< empty when there is an error
+  bool failed() const { return count_errors(diagnostics) > 0; }
+};
+
+DraftRunResult draft_from_segments(const DraftRequest& request);
+
+/// The maps shipped with the project: FOLDER/verbs.yaml and FOLDER/nouns.yaml.
+std::string shipped_map(const std::string& folder, const char* name);
+
+}  // namespace foon::annotate
