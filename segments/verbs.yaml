@@ -209,6 +209,9 @@ verbs:
       halve: {after: [halved]}
       half: {after: [halved]}
       julienne: {motion: slice, after: [sliced]}
+      cut:
+        nouns:
+          vegetable: {motion: chop, after: [chopped]}
   peel: {motion: peel, after: [peeled]}
   deseed: {motion: remove}
   defoliate: {motion: peel}
@@ -244,6 +247,8 @@ verbs:
     words:
       stir:
         motion: stir
+        nouns:
+          meat: {motion: cook and stir}
         containers:
           crockery: {motion: mix}
           stove: {motion: cook and stir}

@@ -49,12 +49,17 @@ add_executable(foon_dataset_tests
   dataset/pddl_dataset_test.cc
   dataset/read_dataset_test.cc
   dataset/retrieve_dataset_test.cc
+  dataset/segments_dataset_test.cc
   dataset/substitutes_dataset_test.cc
 )
 target_link_libraries(foon_dataset_tests PRIVATE foon foon_test_support foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_dataset_tests PRIVATE
   FOON_DATA_DIR="${FOON_DATA_DIR}"
-  FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FOON_SEGMENT_MAPS="${PROJECT_SOURCE_DIR}/segments"
+  # The figure of docs/annotating.md, "Starting from existing segments": the lab's units
+  # with times that the drafts of its six EPIC-KITCHENS-55 videos find, which must not fall.
+  FIDELITY_FLOOR=80U)
 gtest_discover_tests(foon_dataset_tests)
 
 # Golden tests of the command line: each folder under golden/<tool>/ is one case.
