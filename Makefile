@@ -25,7 +25,11 @@ ANNOTATE   := $(BUILD)/annotator/foon-annotate
 MERGE      := $(BUILD)/merger/foon-merge
 RETRIEVE   := $(BUILD)/retriever/foon-retrieve
 CORPUS     := videos_annotations
-ANNOTATIONS := $(filter-out $(CORPUS)/labels.yaml,$(wildcard $(CORPUS)/*.yaml))
+# Drafts (draft: true: made by foon-annotate --segments, still to complete) are left out
+# until they are complete; foon-annotate --list-drafts says which they are, once it is built
+# (the pipeline's make runs after the build).
+DRAFTS     := $(if $(wildcard $(ANNOTATE)),$(shell '$(ANNOTATE)' --list-drafts '$(CORPUS)' 2>/dev/null))
+ANNOTATIONS := $(filter-out $(CORPUS)/labels.yaml $(DRAFTS),$(wildcard $(CORPUS)/*.yaml))
 SUBGRAPHS  := $(patsubst $(CORPUS)/%.yaml,$(BUILD)/subgraphs/%.txt,$(ANNOTATIONS))
 SUBGRAPH_JSON := $(SUBGRAPHS:.txt=.json)
 UNIVERSAL  := $(BUILD)/universal.txt

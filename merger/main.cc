@@ -42,6 +42,7 @@ struct Arguments {
   bool stats_json = false;
   bool strict = false;
   bool quiet = false;
+  bool drafts = false;
   std::size_t threads = foon::available_cores();
 };
 
@@ -130,6 +131,10 @@ appearance.
                     [&](const std::string&) { arguments.likely_duplicates = false; });
   command_line.flag("--strict", "treat every warning as an error", arguments.strict);
   command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
+  command_line.flag("--drafts",
+                    "merge subgraphs made from draft annotations too (foon-annotate --drafts; their header says "
+                    "'# Draft:'); without it each is an error and nothing is written",
+                    arguments.drafts);
   command_line.jobs(
       "threads to use: one merges, the others read the files ahead of it, and all write the text "
       "(default: the cores this process may run on; 1: read and merge in turn); every output is the "
@@ -190,6 +195,7 @@ int run(const Arguments& arguments) {
   foon::merge::MergeOptions options;
   options.model = arguments.model;
   options.normalise = arguments.normalise;
+  options.drafts = arguments.drafts;
   options.threads = arguments.threads;
   options.find_likely_duplicates = arguments.likely_duplicates;
   std::vector<foon::Diagnostic> setup;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <unordered_set>
 
+#include "foon/formats/draft_marker.h"
 #include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
 #include "foon/merge/id_check.h"
@@ -54,6 +55,12 @@ class Merger {
   /// Adds the units of one input, normalised and reconciled, each unit once.
   void add(const Foon& read, const std::string& file) {
     ++stats_.files_read;
+    if (!options_.drafts && is_draft_subgraph(read.header_comments)) {
+      drafts_refused_.push_back({file, 0, 0, Severity::error,
+                                 "the subgraph of a draft (its header says '# Draft:'): complete the annotation, or "
+                                 "give --drafts to merge it as it is"});
+      return;
+    }
     // The run so far: what made this input, or the input itself.
     const MergeTally made = read.merge_tally.value_or(MergeTally{1, read.unit_count(), 0, 0});
     earlier_.subgraphs += made.subgraphs;
@@ -75,6 +82,7 @@ class Merger {
 
   MergeResult finish(std::vector<Diagnostic> input_diagnostics) {
     MergeResult result{Foon(options_.model), std::move(input_diagnostics), {}, {}, {}};
+    result.diagnostics.insert(result.diagnostics.end(), drafts_refused_.begin(), drafts_refused_.end());
     auto notes = changes_.notes();
     result.diagnostics.insert(result.diagnostics.end(), notes.begin(), notes.end());
     result.diagnostics.insert(result.diagnostics.end(), ids_.conflicts().begin(), ids_.conflicts().end());
@@ -314,6 +322,7 @@ class Merger {
   Foon result_;
   LabelCensus census_;
   MergeStats stats_;
+  std::vector<Diagnostic> drafts_refused_;  // inputs made from drafts, without --drafts
   MergeTally earlier_;  // the run before this merge: its inputs, or the merges that made them
   DistinctLines header_, trailing_;
 

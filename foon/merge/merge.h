@@ -28,6 +28,9 @@ struct MergeOptions {
   bool count_labels = true;
   /// Judge likely duplicates by meaning (WordNet) when its database is there, else by spelling.
   bool by_meaning = true;
+  /// Merge the subgraphs of drafts (foon-annotate --drafts marks them, draft_marker.h); else
+  /// each is an error, and its units are left out.
+  bool drafts = false;
   /// Told after each file: the files merged so far, and the units read from them.
   ProgressReport progress;
   /// merge_files' threads, the merge's own among them (the others read the files ahead
