@@ -2,8 +2,8 @@
 /// The Python module `foon` (docs/python.md): what its three parts share.
 ///
 /// objects.cc binds the FOON and what it is made of (Foon, Unit, Object) and the readers
-/// and writers; retriever.cc binds retrieval (Retriever, TaskTree); module.cc the module
-/// itself and its errors. Every binding calls the library the tools call, so that Python
+/// and writers; retriever.cc binds retrieval (Retriever, TaskTree); segments.cc the drafts
+/// made from segments (foon.segments); module.cc the module itself and its errors. Every binding calls the library the tools call, so that Python
 /// and the command line give the same answers.
 ///
 /// Threads: the GIL is released around every read, write, merge and search. What the
@@ -42,5 +42,6 @@ std::string path_of(const py::handle& path);
 void bind_errors(py::module_& module);
 void bind_objects(py::module_& module);
 void bind_retriever(py::module_& module);
+void bind_segments(py::module_& module);
 
 }  // namespace foon::python

@@ -99,4 +99,5 @@ PYBIND11_MODULE(foon, module) {
   foon::python::bind_errors(module);
   foon::python::bind_objects(module);
   foon::python::bind_retriever(module);
+  foon::python::bind_segments(module);
 }

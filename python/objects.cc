@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "foon/annotation/annotation.h"
+#include "foon/annotation/draft_marks.h"
 #include "foon/core/demonstration.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
@@ -85,10 +86,12 @@ std::vector<PyObjectNode> read_objects(const py::handle& path_given) {
   return result;
 }
 
-PyFoon merge(const py::sequence& inputs, const py::object& labels, const std::string& model_name, bool normalise) {
+PyFoon merge(const py::sequence& inputs, const py::object& labels, const std::string& model_name, bool normalise,
+             bool drafts) {
   merge::MergeOptions options;
   options.model = model_named(model_name);
   options.normalise = normalise;
+  options.drafts = drafts;
   std::vector<Diagnostic> setup;
   if (!labels.is_none()) {
     const std::string path = path_of(labels);
@@ -132,7 +135,7 @@ PyFoon merge(const py::sequence& inputs, const py::object& labels, const std::st
                 std::move(vocabulary)};
 }
 
-PyFoon annotate(const py::handle& path_given) {
+PyFoon annotate(const py::handle& path_given, bool drafts) {
   const std::string path = path_of(path_given);
   annotate::AnnotationResult result;
   std::string error;
@@ -143,6 +146,10 @@ PyFoon annotate(const py::handle& path_given) {
   }
   if (!error.empty()) report({Diagnostic{path, 0, 0, Severity::error, error}});
   report(result.diagnostics);
+  // A draft is converted only when asked, as foon-annotate --drafts.
+  if (!drafts) {
+    if (const auto refused = annotate::draft_refusal(*result.annotation)) report({*refused});
+  }
   Foon subgraph = annotate::to_subgraph(*result.annotation);
   return PyFoon{std::make_shared<const Foon>(std::move(subgraph)), path, std::move(result.diagnostics), nullptr};
 }
@@ -312,11 +319,13 @@ void bind_objects(py::module_& module) {
   module.def("read_objects", &read_objects, py::arg("path"),
              "Reads a kitchen or a goals file (JSON, or YAML for .yaml and .yml) as --kitchen and --goals do.");
   module.def("merge", &merge, py::arg("inputs"), py::arg("labels") = py::none(), py::arg("model") = "level3",
-             py::arg("normalise") = true,
+             py::arg("normalise") = true, py::arg("drafts") = false,
              "Merges FOONs (paths, or foon.Foon objects) as foon-merge does: duplicates removed, labels "
-             "normalised and reconciled by the labels file, when given.");
-  module.def("annotate", &annotate, py::arg("path"),
-             "Reads a video's YAML annotation, checked as foon-annotate checks it, and gives its subgraph.");
+             "normalised and reconciled by the labels file, when given; the subgraphs of drafts only with "
+             "drafts=True, as foon-merge --drafts.");
+  module.def("annotate", &annotate, py::arg("path"), py::arg("drafts") = false,
+             "Reads a video's YAML annotation, checked as foon-annotate checks it, and gives its subgraph; a draft "
+             "(draft: true) only with drafts=True, as foon-annotate --drafts.");
 }
 
 std::vector<PyObjectNode> objects_of(const std::vector<ObjectNode>& nodes) {
