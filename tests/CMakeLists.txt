@@ -25,6 +25,8 @@ add_executable(foon_unit_tests
   unit/minimal_tree_test.cc
   unit/robustness_test.cc
   unit/search_test.cc
+  unit/segment_drafts_test.cc
+  unit/segments_test.cc
   unit/text_reader_test.cc
   unit/vocabulary_test.cc
   unit/weighted_round_trip_test.cc
@@ -33,7 +35,7 @@ add_executable(foon_unit_tests
 )
 target_link_libraries(foon_unit_tests PRIVATE foon foon_test_support foon_cli foon_merge foon_retrieve GTest::gtest_main)
 target_compile_definitions(foon_unit_tests PRIVATE FOON_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions"
-  FOON_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  FOON_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}" FOON_SEGMENT_MAPS="${PROJECT_SOURCE_DIR}/segments")
 gtest_discover_tests(foon_unit_tests)
 
 # Dataset tests read the public FOON data beside the checkout. Without it they skip, unless
