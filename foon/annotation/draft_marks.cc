@@ -93,9 +93,11 @@ std::string draft_summary(const Annotation& annotation) {
 
 std::optional<Diagnostic> draft_refusal(const Annotation& annotation) {
   if (!annotation.draft) return std::nullopt;
+  const bool marked = !todo_counts(annotation).empty();
   return Diagnostic{annotation.file, annotation.draft_line, annotation.draft_column, Severity::error,
-                    "a draft (" + draft_summary(annotation) +
-                        "): complete it and remove 'draft: true', or give --drafts to convert it as it is"};
+                    "this annotation is " + draft_summary(annotation) +
+                        (marked ? "; complete it and remove 'draft: true', or give --drafts to convert it as it is"
+                                : ", or give --drafts")};
 }
 
 std::string draft_comment(const Annotation& annotation) {

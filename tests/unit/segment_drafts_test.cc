@@ -274,8 +274,8 @@ TEST(DraftMarks, ATodoOutsideADraftIsAnErrorAndADraftConvertsOnlyWhenAsked) {
   const auto refusal = draft_refusal(*draft.annotation);
   ASSERT_TRUE(refusal);
   EXPECT_EQ(located_message(*refusal),
-            "x.yaml:1:23: a draft (a draft of 1 unit: 1 needs their output states): complete it and remove 'draft: "
-            "true', or give --drafts to convert it as it is");
+            "x.yaml:1:23: this annotation is a draft of 1 unit: 1 needs their output states; complete it and remove "
+            "'draft: true', or give --drafts to convert it as it is");
   const Foon subgraph = to_subgraph(*draft.annotation);
   EXPECT_EQ(subgraph.header_comments.back(), "# Draft:\t1 of 1 unit to complete (a draft, converted with --drafts)");
   const auto done = read_annotation(

@@ -110,7 +110,7 @@ TEST(EpicCsv, EveryBrokenRowIsAnErrorAtItsFieldAndNoSegmentOfItIsKept) {
           "bad.csv:4:25: malformed time '-00:00:01.00'; EPIC-KITCHENS writes hh:mm:ss.ss (00:01:02.37)",
           "bad.csv:5:37: this segment ends (00:00:01.00) before it starts (00:00:05.00)",
           "bad.csv:6:68: all_nouns 'plate' is no list ['plate', 'knife']",
-          "bad.csv:7:14: the narration 'take\nplate' holds a line break (FOON text cannot hold it)",
+          "bad.csv:7:14: the narration 'take?plate' holds a line break (FOON text cannot hold it)",
           "bad.csv:9:1: this row has 4 fields; the header names 14 columns",
           "bad.csv:10:7: the video id '<script>' may hold only letters, digits, '-' and '_' (it names the "
           "draft's file)"}));
@@ -267,6 +267,14 @@ TEST(VideoIds, OnlyPlainNamesNameADraft) {
   EXPECT_FALSE(is_plain_video_id("../x"));
   EXPECT_FALSE(is_plain_video_id("index html"));
   EXPECT_TRUE(is_plain_video_id("P01_01"));
+}
+
+TEST(Excerpt, AQuotedTextStaysOneShortLineAndWholeCharacters) {
+  EXPECT_EQ(excerpt("take\nplate"), "take?plate");
+  EXPECT_EQ(excerpt(std::string(80, 'x')), std::string(80, 'x'));
+  EXPECT_EQ(excerpt(std::string(10'000'000, 'x')), std::string(80, 'x') + "...");
+  // "é" is two bytes, the 80th and 81st: the cut comes before it, not inside it.
+  EXPECT_EQ(excerpt(std::string(79, 'x') + "\xC3\xA9" + "tail"), std::string(79, 'x') + "...");
 }
 
 }  // namespace

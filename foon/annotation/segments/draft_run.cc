@@ -41,9 +41,10 @@ DraftRunResult draft_from_segments(const DraftRequest& request) {
     result.diagnostics.insert(result.diagnostics.end(), reads.back().diagnostics.begin(),
                               reads.back().diagnostics.end());
     if (reads.back().not_segments > 0) {
+      const std::size_t regions = reads.back().not_segments;
       result.diagnostics.push_back({shown, 0, 0, Severity::note,
-                                    std::to_string(reads.back().not_segments) +
-                                        " regions of frames (xy) left out: only segments of time become units"});
+                                    std::to_string(regions) + (regions == 1 ? " region" : " regions") +
+                                        " of frames (xy) left out: only segments of time become units"});
     }
   }
   if (result.failed()) return result;

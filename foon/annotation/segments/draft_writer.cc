@@ -112,8 +112,8 @@ Draft write_draft(const std::string& video, VideoSegments& segments, const Draft
     yaml.text(segments.source);
   }
   yaml.text("notes");
-  yaml.text("made from " + std::to_string(segments.segments) + " segments of " + join(segments.files, ", ") +
-            " by foon-annotate --segments");
+  yaml.text("made from " + std::to_string(segments.segments) + (segments.segments == 1 ? " segment" : " segments") +
+            " of " + join(segments.files, ", ") + " by foon-annotate --segments");
   yaml.end_map();
   yaml.text("units");
   yaml.begin_list();
@@ -184,13 +184,14 @@ std::vector<std::string> drafts_report(const DraftsMade& made) {
   std::size_t to_complete = 0;
   for (const auto& draft : made.drafts) to_complete += draft.to_complete;
   lines.push_back(counted(made.drafts.size(), "draft", "drafts") + " of " + counted(made.units, "unit", "units") +
-                  " from " + counted(made.segments, "segment", "segments") + "; " + std::to_string(to_complete) +
-                  " units to complete");
+                  " from " + counted(made.segments, "segment", "segments") + "; " +
+                  counted(to_complete, "unit", "units") + " to complete");
   if (made.skipped_total > 0) {
     std::vector<std::pair<std::string, std::size_t>> skipped(made.skipped.begin(), made.skipped.end());
     std::stable_sort(skipped.begin(), skipped.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
     std::vector<std::string> parts;
-    for (const auto& [verb, count] : skipped) parts.push_back(verb + " " + std::to_string(count));
+    for (const auto& [verb, count] : skipped)
+      parts.push_back(yaml_comment_text(verb) + " (" + std::to_string(count) + ")");
     lines.push_back(counted(made.skipped_total, "segment", "segments") +
                     " skipped, as the verbs map's skip list says (a FOON does not want them): " + join(parts, ", "));
   }

@@ -123,7 +123,7 @@ SegmentsRead read_elan_text(std::string_view text, const std::string& file, cons
   if (!options.source.empty()) {
     if (video.empty()) {
       error(0, 0,
-            "--source '" + options.source.substr(0, 80) +
+            "--source '" + excerpt(options.source) +
                 "' names no video id (its file name, without the extension, may hold only letters, digits, "
                 "'-' and '_')");
       return result;
@@ -146,7 +146,7 @@ SegmentsRead read_elan_text(std::string_view text, const std::string& file, cons
         video = video_id_of_source(named);
         if (video.empty()) {
           error(line_number, 1,
-                "the media file '" + named.substr(0, 80) +
+                "the media file '" + excerpt(named) +
                     "' names no video id (its name may hold only letters, digits, '-' and '_'): give --source");
         } else {
           result.video_sources[video] = named;
@@ -193,7 +193,7 @@ SegmentsRead read_elan_text(std::string_view text, const std::string& file, cons
       continue;
     }
     if (const auto fault = field_fault(annotation)) {
-      error(line_number, 1, "the text '" + std::string(annotation.substr(0, 40)) + "' " + *fault);
+      error(line_number, 1, "the text '" + excerpt(annotation) + "' " + *fault);
       continue;
     }
     segment.narration = std::string(annotation);

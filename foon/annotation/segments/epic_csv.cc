@@ -121,7 +121,7 @@ class EpicReader {
   /// A text field that becomes part of a draft: it must be a FOON field.
   bool fits(const CsvField& field, const std::string& what) {
     if (const auto fault = field_fault(field.text)) {
-      error(field.line, field.column, what + " '" + field.text.substr(0, 40) + "' " + *fault);
+      error(field.line, field.column, what + " '" + excerpt(field.text) + "' " + *fault);
       return false;
     }
     return true;
@@ -135,7 +135,7 @@ class EpicReader {
     segment.video = std::string(trim(video.text));
     if (!is_plain_video_id(segment.video)) {
       error(video.line, video.column,
-            "the video id '" + segment.video.substr(0, 80) +
+            "the video id '" + excerpt(segment.video) +
                 "' may hold only letters, digits, '-' and '_' (it names the draft's file)");
     }
     read_time(*field(record, "start_timestamp"), segment.start, segment.start_s);
@@ -154,7 +154,7 @@ class EpicReader {
       segment.verb_class = class_number(verb_class->text);
       if (!segment.verb_class)
         error(verb_class->line, verb_class->column,
-              "the verb class '" + verb_class->text.substr(0, 40) + "' is no class number");
+              "the verb class '" + excerpt(verb_class->text) + "' is no class number");
     }
     read_nouns(record, segment);
     if (diagnostics_.size() == errors_before && segment.narration.empty() && segment.verb.empty()) {
@@ -169,7 +169,7 @@ class EpicReader {
     const auto parsed = parse_time(text);
     if (!parsed) {
       error(field.line, field.column,
-            "malformed time '" + text.substr(0, 40) + "'; EPIC-KITCHENS writes hh:mm:ss.ss (00:01:02.37)");
+            "malformed time '" + excerpt(text) + "'; EPIC-KITCHENS writes hh:mm:ss.ss (00:01:02.37)");
       return;
     }
     seconds = *parsed;
@@ -181,7 +181,7 @@ class EpicReader {
     if (all && !trim(all->text).empty()) {
       const auto list = python_list(all->text);
       if (!list) {
-        error(all->line, all->column, "all_nouns '" + all->text.substr(0, 40) + "' is no list ['plate', 'knife']");
+        error(all->line, all->column, "all_nouns '" + excerpt(all->text) + "' is no list ['plate', 'knife']");
         return;
       }
       words = *list;
@@ -194,7 +194,7 @@ class EpicReader {
       const auto list = python_list(all_classes->text);
       if (!list) {
         error(all_classes->line, all_classes->column,
-              "all_noun_classes '" + all_classes->text.substr(0, 40) + "' is no list [2, 18]");
+              "all_noun_classes '" + excerpt(all_classes->text) + "' is no list [2, 18]");
         return;
       }
       // EPIC-KITCHENS-55 has rows with more classes than nouns ("throw things into garbage

@@ -3,9 +3,19 @@
 #include "foon/annotation/segments/segment.h"
 
 #include "foon/annotation/segments/segment_readers.h"
+#include "foon/formats/yaml_writer.h"
 #include "foon/util/text_util.h"
 
 namespace foon::annotate {
+
+std::string excerpt(std::string_view text) {
+  constexpr std::size_t longest = 80;
+  if (text.size() <= longest) return yaml_comment_text(std::string(text));
+  // Cut before a character, not inside one: a UTF-8 continuation byte is 10xxxxxx.
+  std::size_t cut = longest;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return yaml_comment_text(std::string(text.substr(0, cut))) + "...";
+}
 
 bool is_plain_video_id(std::string_view id) {
   return !id.empty() && id.size() <= 200 &&

@@ -54,6 +54,11 @@ struct SegmentOptions {
 /// path (VIA). Nothing of a file with an error is to be used.
 SegmentsRead read_segments(std::string_view text, const std::string& file, const SegmentOptions& options = {});
 
+/// A text of a file as a message quotes it: at most its first 80 bytes, cut between
+/// characters and then marked "...", each character no FOON field may hold (a line break)
+/// shown as '?', so that a diagnostic stays one line.
+std::string excerpt(std::string_view text);
+
 /// Whether a video id can name a draft's file: letters, digits, '-' and '_' only.
 bool is_plain_video_id(std::string_view id);
 

@@ -102,14 +102,14 @@ class ViaReader {
       const std::string name = entry["fname"].get<std::string>();
       const std::string video = video_id_of_source(name);
       if (video.empty()) {
-        error(pointer + "/fname", "the file '" + name.substr(0, 80) +
+        error(pointer + "/fname", "the file '" + excerpt(name) +
                                       "' names no video id (its name, without the extension, may hold only letters, "
                                       "digits, '-' and '_'; it names the draft's file)");
         continue;
       }
       if (const auto taken = video_files_.find(video); taken != video_files_.end()) {
-        error(pointer + "/fname", "the file '" + name.substr(0, 80) + "' names the video '" + video +
-                                      "', as the file '" + taken->second + "' does: each video is one draft");
+        error(pointer + "/fname", "the file '" + excerpt(name) + "' names the video '" + video + "', as the file '" +
+                                      excerpt(taken->second) + "' does: each video is one draft");
         continue;
       }
       video_files_[video] = fid;
@@ -182,14 +182,14 @@ class ViaReader {
     const std::string vid = metadata["vid"].get<std::string>();
     if (!views.contains(vid) || !views[vid].is_object() || !views[vid].contains("fid_list") ||
         !views[vid]["fid_list"].is_array() || views[vid]["fid_list"].empty()) {
-      error(pointer + "/vid", "the segment's view '" + vid.substr(0, 40) + "' is not in the project's 'view'");
+      error(pointer + "/vid", "the segment's view '" + excerpt(vid) + "' is not in the project's 'view'");
       return;
     }
     const json& fid = views[vid]["fid_list"][0];
     const std::string fid_text = fid.is_string() ? fid.get<std::string>() : fid.dump();
     if (!videos_.count(fid_text)) {
-      error(pointer + "/vid", "the segment's view '" + vid.substr(0, 40) + "' shows the file '" +
-                                  fid_text.substr(0, 40) + "', which the project's 'file' does not list");
+      error(pointer + "/vid", "the segment's view '" + excerpt(vid) + "' shows the file '" + excerpt(fid_text) +
+                                  "', which the project's 'file' does not list");
       return;
     }
     Segment segment;
@@ -211,7 +211,7 @@ class ViaReader {
       return;
     }
     if (const auto fault = field_fault(*narration)) {
-      error(pointer + "/av", "the text '" + narration->substr(0, 40) + "' " + *fault);
+      error(pointer + "/av", "the text '" + excerpt(*narration) + "' " + *fault);
       return;
     }
     segment.narration = *narration;
