@@ -202,6 +202,7 @@ fuzz-long:
 # The Google Benchmark figures.
 bench: build-all
 	$(BUILD)/bench/foon_bench
+	$(BUILD)/bench/foon_segments_bench
 	@if ls $(BUILD)/python/foon.*.so >/dev/null 2>&1; then PYTHONPATH=$(BUILD)/python bench/python_threads.py; fi
 
 # The scale report: read, merge and retrieve at 10^4..10^6 units, time and memory, the

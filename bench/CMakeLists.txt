@@ -12,4 +12,9 @@ if(FOON_BUILD_BENCHMARKS)
   add_executable(foon_bench foon_bench.cc synthetic_foon.cc)
   target_link_libraries(foon_bench PRIVATE foon foon_merge foon_retrieve benchmark::benchmark)
   target_compile_definitions(foon_bench PRIVATE FOON_DATA_DIR="${FOON_DATA_DIR}")
+  # foon-annotate --segments on EPIC-KITCHENS: a program of its own, which counts the heap.
+  add_executable(foon_segments_bench segments_bench.cc)
+  target_link_libraries(foon_segments_bench PRIVATE foon benchmark::benchmark)
+  target_compile_definitions(foon_segments_bench PRIVATE FOON_DATA_DIR="${FOON_DATA_DIR}"
+    FOON_SEGMENT_MAPS="${PROJECT_SOURCE_DIR}/segments")
 endif()
