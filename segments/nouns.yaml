@@ -1,7 +1,7 @@
 # The nouns map of foon-annotate --segments: what the nouns of a segment (EPIC-KITCHENS'
 # nouns and noun classes, the nouns of an ELAN or VIA narration) become in a draft: the
 # FOON label of each object and its class, which the verbs map's rules may ask for (put a
-# seasoning: sprinkle it). Edit it, or pass another with --verbs FILE and --nouns FILE;
+# seasoning: sprinkle it). Edit it, or pass another with --nouns FILE;
 # docs/annotating.md ("Starting from existing segments") explains every key. The class
 # keys are EPIC-KITCHENS' (D. Damen et al., CC BY-NC 4.0), the labels the lab's FOON-111's.
 #

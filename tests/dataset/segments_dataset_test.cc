@@ -107,7 +107,7 @@ std::vector<LabUnit> lab_units(const std::string& video) {
   return units;
 }
 
-TEST(SegmentsDataset, TheDraftsOfTheLabsEpicVideosFindThreeInFiveOfItsUnits) {
+TEST(SegmentsDataset, TheDraftsOfTheLabsEpicVideosFindHalfOfItsUnits) {
   REQUIRE_DATASET();
   const SegmentMaps maps = shipped_maps();
   const SegmentsRead read = read_epic("EPIC_55_train_action_labels.csv");
