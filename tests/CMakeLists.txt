@@ -241,6 +241,9 @@ add_test(NAME corpus.readme_example
 add_test(NAME corpus.new_video
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/new_video.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+add_test(NAME corpus.drafts_left_out
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/drafts_left_out.sh
+          $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
 add_test(NAME corpus.progress
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/progress.sh
           $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve> $<TARGET_FILE:foon-synthetic> ${FOON_DATA_DIR})

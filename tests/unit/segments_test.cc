@@ -99,7 +99,8 @@ TEST(EpicCsv, EveryBrokenRowIsAnErrorAtItsFieldAndNoSegmentOfItIsKept) {
       "4,P01,P01_01,take plate,00:00:00.00,00:00:01.00,1,2,take,0,plate,2,plate,[2]\n"
       "5,P01,P01_01,\"take\nplate\",00:00:00.00,00:00:01.00,1,2,take,0,plate,2,['plate'],[2]\n"
       "7,P01,P01_01,take plate\n"
-      "8,P01,<script>,take plate,00:00:00.00,00:00:01.00,1,2,take,0,plate,2,['plate'],[2]\n";
+      "8,P01,<script>,take plate,00:00:00.00,00:00:01.00,1,2,take,0,plate,2,['plate'],[2]\n"
+      "9,P01,P01_01,take plate,00:00:00.00,00:00:01.00,1,2,take,0,plate,2,[['plate'],[2]\n";
   const auto read = read_segments(epic55_header + rows, "bad.csv");
   EXPECT_EQ(
       messages(read.diagnostics),
@@ -113,7 +114,8 @@ TEST(EpicCsv, EveryBrokenRowIsAnErrorAtItsFieldAndNoSegmentOfItIsKept) {
           "bad.csv:7:14: the narration 'take?plate' holds a line break (FOON text cannot hold it)",
           "bad.csv:9:1: this row has 4 fields; the header names 14 columns",
           "bad.csv:10:7: the video id '<script>' may hold only letters, digits, '-' and '_' (it names the "
-          "draft's file)"}));
+          "draft's file)",
+          "bad.csv:11:68: all_nouns '[['plate']' is no list ['plate', 'knife']"}));
   EXPECT_TRUE(read.segments.empty());
 }
 

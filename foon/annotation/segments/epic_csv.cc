@@ -36,8 +36,11 @@ std::optional<std::vector<std::string>> python_list(std::string_view text) {
       if (at >= end) return std::nullopt;
       ++at;
     } else {
+      // An unquoted item is a number ([2, 18]): a bracket or a quote in it is a list
+      // written wrong ("[['plate']"), not a noun.
       while (at < end && text[at] != ',') item.push_back(text[at++]);
       item = std::string(trim(item));
+      if (item.find_first_of("[]'\"") != std::string::npos) return std::nullopt;
     }
     items.push_back(std::move(item));
     while (at < end && text[at] == ' ') ++at;
