@@ -26,6 +26,7 @@ add_executable(foon_unit_tests
   unit/robustness_test.cc
   unit/search_test.cc
   unit/segment_drafts_test.cc
+  unit/segments_robustness_test.cc
   unit/segments_test.cc
   unit/text_reader_test.cc
   unit/vocabulary_test.cc
