@@ -54,7 +54,7 @@ struct MergeTally {
 };
 
 /// What the merges that made a FOON counted of one label of one kind, for their census of
-/// labels that are probably one (merger/likely_duplicates.h): so that a merge of merged
+/// labels that are probably one (foon/merge/likely_duplicates.h): so that a merge of merged
 /// batches judges the labels of the whole run, as one flat merge would.
 struct LabelCount {
   std::uint32_t kind = 0;             ///< 0 object, 1 state, 2 motion

@@ -101,7 +101,7 @@ class LabelCensus {
     std::string evidence;
   };
 
-  /// Pairs of the same kind that merger/label_judgement.h judges one label, by meaning
+  /// Pairs of the same kind that foon/merge/label_judgement.h judges one label, by meaning
   /// (WordNet) or by spelling alone; in a fixed order: by kind, then by label.
   std::vector<Pair> likely_duplicates(bool by_meaning) const;
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The draft reconciliation file of --suggest-labels: the labels judged probably one
-/// (merger/label_judgement.h), as the maps of a --labels file, each group of labels
+/// (foon/merge/label_judgement.h), as the maps of a --labels file, each group of labels
 /// commented with its evidence, for a person to review before adopting it.
 
 #include <string>
