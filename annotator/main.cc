@@ -7,21 +7,22 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "foon/annotation/annotation.h"
-#include "foon/annotation/importer.h"
-#include "foon/present/review_page.h"
-#include "foon/annotation/skeleton.h"
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
+#include "foon/annotation/skeleton.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
+#include "foon/present/graphviz.h"
+#include "foon/present/review_page.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "foon/present/graphviz.h"
 
 namespace {
 
@@ -29,7 +30,7 @@ constexpr const char* tool = "foon-annotate";
 
 struct Arguments {
   std::vector<std::string> files;
-  std::string output, folder, index_folder, import_file, render;
+  std::string output, folder, index_folder, vocabulary, import_file, render;
   std::optional<foon::annotate::NewVideo> new_video;
   foon::Format format = foon::Format::idless;
   bool check_only = false;
@@ -83,10 +84,17 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                         arguments.html = name == "html";
                         if (!arguments.html) arguments.format = *foon::parse_format(name);
                       });
+  command_line.option(
+      "--vocabulary", "PATH",
+      "check the labels (objects, states and relations, motions, related objects, ingredients) "
+      "against PATH: a folder of annotations (and its labels.yaml), a folder of the lab's index "
+      "files, an annotation, a FOON or a pack. Default: the other annotations of each file's folder and its "
+      "labels.yaml. A label they do not use is a warning when it is near ones they use, naming "
+      "them, else a note",
+      arguments.vocabulary);
   command_line.option("--index", "DIR",
-                      "vocabulary index: every label not in it (objects, states, motions, related objects, "
-                      "ingredients) is warned about once, with its uses and the known labels near it; lab output "
-                      "takes its ids from it",
+                      "vocabulary index: lab output takes its ids from it, and (without --vocabulary) the labels "
+                      "are checked against it",
                       arguments.index_folder, foon::cli::Completes::folder);
   command_line.flag("--check", "validate only; write nothing", arguments.check_only);
   command_line.option("--render", "png|svg", "with --format dot and -o or -d: also draw each file with Graphviz's dot",
@@ -192,6 +200,47 @@ int new_annotation(const Arguments& arguments) {
   return foon::exit_code::success;
 }
 
+/// The labels each file is checked against: --vocabulary's, the index's, or by default the
+/// rest of the file's folder (read once a folder).
+class LabelsToCheck {
+ public:
+  explicit LabelsToCheck(const Arguments& arguments, const foon::Vocabulary& index) {
+    if (!arguments.vocabulary.empty()) {
+      std::vector<foon::Diagnostic> problems;
+      given_ = foon::annotate::vocabulary_labels(arguments.vocabulary, problems);
+      print(problems);
+      failed_ = foon::count_errors(problems) > 0;
+    } else if (!arguments.index_folder.empty()) {
+      given_ = foon::annotate::index_labels(index);
+    }
+  }
+
+  /// --vocabulary named nothing to check against (said already): a usage error.
+  bool failed() const { return failed_; }
+
+  const foon::annotate::KnownLabels& of(const std::string& file) {
+    if (given_) return *given_;
+    const std::string folder = foon::annotate::corpus_folder_of(file);
+    if (folder.empty()) return none_;
+    auto [corpus, added] = by_folder_.try_emplace(folder);
+    if (added) {
+      std::vector<foon::Diagnostic> problems;
+      corpus->second = foon::annotate::corpus_labels(folder, problems);
+      print(problems);
+    }
+    return corpus->second;
+  }
+
+ private:
+  static void print(const std::vector<foon::Diagnostic>& diagnostics) {
+    for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  }
+  std::optional<foon::annotate::KnownLabels> given_;
+  std::map<std::string, foon::annotate::KnownLabels> by_folder_;
+  foon::annotate::KnownLabels none_;
+  bool failed_ = false;
+};
+
 int run(const Arguments& arguments) {
   if (arguments.new_video) return new_annotation(arguments);
   if (!arguments.import_file.empty()) return import_foon(arguments);
@@ -201,6 +250,8 @@ int run(const Arguments& arguments) {
   for (const auto& d : setup) std::cerr << foon::format_diagnostic(tool, d) << "\n";
   if (foon::count_errors(setup) > 0) return foon::exit_code::bad_input;
   const foon::Vocabulary known = vocabulary;
+  LabelsToCheck labels(arguments, known);
+  if (labels.failed()) return foon::exit_code::usage;
 
   bool any_invalid = false;
   std::vector<foon::annotate::ReviewEntry> reviewed;  // --format html -d: the index page's lines
@@ -216,7 +267,7 @@ int run(const Arguments& arguments) {
       any_invalid = true;
       continue;
     }
-    const auto result = foon::annotate::read_annotation(text->view(), shown, vocabulary);
+    const auto result = foon::annotate::read_annotation(text->view(), shown, labels.of(file));
     for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
     if (arguments.html && !arguments.check_only) {
       const std::string page =

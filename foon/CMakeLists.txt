@@ -47,6 +47,7 @@ add_library(foon_formats STATIC
   formats/kitchen.cc
   formats/label_check.cc
   formats/label_rule.cc
+  formats/label_rules.cc
   formats/plain_object_list.cc
   formats/text_line_readers.cc
   formats/text_reader.cc
@@ -87,6 +88,7 @@ target_link_libraries(foon_search PUBLIC foon_formats)
 add_library(foon_annotation STATIC
   annotation/annotation_reader.cc
   annotation/importer.cc
+  annotation/known_labels.cc
   annotation/sequence_checks.cc
   annotation/skeleton.cc
   annotation/subgraph.cc

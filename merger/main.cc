@@ -13,12 +13,12 @@
 #include "cli/run_tool.h"
 #include "foon/formats/writers.h"
 #include "foon/meaning/wordnet.h"
-#include "foon/util/atomic_file.h"
-#include "foon/util/cores.h"
-#include "foon/util/diagnostics.h"
 #include "foon/merge/merge.h"
 #include "foon/merge/suggestions.h"
 #include "foon/merge/vocabulary_schema.h"
+#include "foon/util/atomic_file.h"
+#include "foon/util/cores.h"
+#include "foon/util/diagnostics.h"
 
 namespace {
 

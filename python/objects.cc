@@ -11,9 +11,9 @@
 #include "foon/formats/kitchen.h"
 #include "foon/formats/label_rule.h"
 #include "foon/formats/writers.h"
+#include "foon/merge/merge.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "foon/merge/merge.h"
 #include "python/bindings.h"
 
 namespace foon::python {
@@ -132,15 +132,19 @@ PyFoon merge(const py::sequence& inputs, const py::object& labels, const std::st
                 std::move(vocabulary)};
 }
 
-PyFoon annotate(const py::handle& path_given) {
+PyFoon annotate(const py::handle& path_given, const py::handle& vocabulary_given) {
   const std::string path = path_of(path_given);
+  const std::string vocabulary = vocabulary_given.is_none() ? std::string() : path_of(vocabulary_given);
   annotate::AnnotationResult result;
+  std::vector<Diagnostic> setup;
   std::string error;
   {
     const py::gil_scoped_release released;
-    const auto text = FileBytes::open(path, error, FileBytes::most_small);
-    if (text) result = annotate::read_annotation(text->view(), path);
+    const annotate::KnownLabels known = annotate::labels_to_check(path, vocabulary, setup);
+    const auto text = count_errors(setup) == 0 ? FileBytes::open(path, error, FileBytes::most_small) : nullptr;
+    if (text) result = annotate::read_annotation(text->view(), path, known);
   }
+  report(setup);
   if (!error.empty()) report({Diagnostic{path, 0, 0, Severity::error, error}});
   report(result.diagnostics);
   Foon subgraph = annotate::to_subgraph(*result.annotation);
@@ -315,8 +319,10 @@ void bind_objects(py::module_& module) {
              py::arg("normalise") = true,
              "Merges FOONs (paths, or foon.Foon objects) as foon-merge does: duplicates removed, labels "
              "normalised and reconciled by the labels file, when given.");
-  module.def("annotate", &annotate, py::arg("path"),
-             "Reads a video's YAML annotation, checked as foon-annotate checks it, and gives its subgraph.");
+  module.def("annotate", &annotate, py::arg("path"), py::arg("vocabulary") = py::none(),
+             "Reads a video's YAML annotation, checked as foon-annotate checks it, and gives its subgraph. Its "
+             "labels are checked against vocabulary (a folder of annotations or of the lab's index files, a FOON "
+             "or a pack), by default against the other annotations of its folder and its labels.yaml.");
 }
 
 std::vector<PyObjectNode> objects_of(const std::vector<ObjectNode>& nodes) {

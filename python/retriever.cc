@@ -8,13 +8,13 @@
 #include <set>
 
 #include "foon/formats/kitchen.h"
+#include "foon/present/tree_page.h"
+#include "foon/query/answer.h"
+#include "foon/query/report.h"
 #include "foon/search/search.h"
 #include "python/bindings.h"
 #include "python/objects.h"
-#include "foon/query/answer.h"
 #include "retriever/options.h"
-#include "foon/query/report.h"
-#include "foon/present/tree_page.h"
 
 namespace foon::python {
 

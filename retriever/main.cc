@@ -17,15 +17,15 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/meaning/wordnet.h"
+#include "foon/present/graphviz.h"
+#include "foon/present/tree_page.h"
+#include "foon/query/answer.h"
+#include "foon/query/report.h"
 #include "foon/search/pddl.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/parallel.h"
 #include "foon/util/text_util.h"
-#include "foon/present/graphviz.h"
-#include "foon/query/answer.h"
 #include "retriever/options.h"
-#include "foon/query/report.h"
-#include "foon/present/tree_page.h"
 
 namespace {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "foon/search/pddl.h"
-#include "foon/search/search.h"
 #include "foon/query/goals.h"
 #include "foon/query/report.h"
+#include "foon/search/pddl.h"
+#include "foon/search/search.h"
 
 namespace foon::retrieve {
 

@@ -17,9 +17,9 @@
 #include <string_view>
 #include <vector>
 
+#include "foon/annotation/known_labels.h"
 #include "foon/core/foon.h"
 #include "foon/core/times.h"
-#include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
 
 namespace foon::annotate {
@@ -64,9 +64,10 @@ struct AnnotationResult {
   std::vector<Diagnostic> diagnostics;
 };
 
-/// Reads and validates an annotation: every problem of the file in one pass. vocabulary,
-/// when not empty, is checked for the labels used (a warning names the nearest ones).
-AnnotationResult read_annotation(std::string_view text, const std::string& file, const Vocabulary& vocabulary = {});
+/// Reads and validates an annotation: every problem of the file in one pass. Its labels are
+/// checked against `known` when it holds any (known_labels.h): a label that the others do
+/// not use is a warning when it is near ones they use (naming them), else a note.
+AnnotationResult read_annotation(std::string_view text, const std::string& file, const KnownLabels& known = {});
 
 /// The checks across units (warnings): times that go backwards, objects whose states
 /// differ from what an earlier unit left, units that change nothing.

@@ -27,7 +27,11 @@ const std::set<std::string> relation_words = {"in",   "on",     "with", "under",
 
 class Reader : YamlValues {
  public:
-  Reader(const std::string& file, const Vocabulary& vocabulary) : YamlValues(file), vocabulary_(vocabulary) {}
+  Reader(const std::string& file, const KnownLabels& known)
+      : YamlValues(file),
+        known_(known),
+        file_key_(known.empty() ? file : KnownLabels::file_key(file)),
+        checking_(known.used_besides(file_key_)) {}
 
   AnnotationResult read(std::string_view text) {
     auto parsed = parse_yaml(text);
@@ -309,57 +313,67 @@ class Reader : YamlValues {
     return true;
   }
 
-  /// A label the index lacks is remembered at its first use and counted; warned once, at
-  /// the end (report_unknown_labels).
+  /// A label the rest of the corpus does not use is remembered at its first use; reported
+  /// once, at the end (report_unknown_labels).
   void check_vocabulary(VocabularyKind kind, const std::string& label, const YamlNode& node) {
-    if (vocabulary_.entries(kind).empty() || vocabulary_.id_of(kind, label)) return;
-    auto [unknown, first] = unknown_.try_emplace({kind, label}, UnknownLabel{node, 0});
-    ++unknown->second.uses;
-    if (first) unknown_order_.push_back(unknown->first);
+    if (!checking_ || known_.uses_besides(kind, label, file_key_) > 0) return;
+    if (unknown_.try_emplace({kind, label}, node).second) unknown_order_.emplace_back(kind, label);
   }
 
-  /// One warning a label the index lacks, with its uses and the known labels near it: at
-  /// most three, within a third of its length in edits (a typo, not another word).
+  /// A label near known ones is a warning naming them (at most three: KnownLabels::nearest);
+  /// those near none are new labels, one note for them all.
   void report_unknown_labels() {
     // In the order of their first uses in the file, as an editor lists them.
     std::stable_sort(unknown_order_.begin(), unknown_order_.end(), [&](const auto& a, const auto& b) {
-      const YamlNode &x = unknown_.at(a).first, &y = unknown_.at(b).first;
+      const YamlNode &x = unknown_.at(a), &y = unknown_.at(b);
       return std::tie(x.line, x.column) < std::tie(y.line, y.column);
     });
+    const std::string not_used = known_.counted() ? "not used " + known_.where() : "not " + known_.where();
+    std::vector<std::string> new_labels;  // near no known label: one note for them all
+    const YamlNode* first_new = nullptr;
     for (const auto& key : unknown_order_) {
       const auto& [kind, label] = key;
-      const UnknownLabel& unknown = unknown_.at(key);
-      const std::size_t most_edits = std::max<std::size_t>(1, label.size() / 3);
-      std::vector<std::pair<std::size_t, std::string>> nearest;
-      for (const auto& entry : vocabulary_.entries(kind)) {
-        const std::size_t edits = edit_distance(label, entry.label, most_edits + 1);
-        if (edits <= most_edits) nearest.emplace_back(edits, entry.label);
+      const auto nearest = known_.nearest(kind, label, file_key_, 3);
+      if (nearest.empty()) {
+        if (!first_new) first_new = &unknown_.at(key);
+        new_labels.push_back(vocabulary_kind_name(kind) + " '" + label + "'");
+        continue;
       }
-      std::sort(nearest.begin(), nearest.end());
       std::vector<std::string> names;
-      for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");
-      const std::string uses =
-          unknown.uses == 1 ? "" : " (" + std::to_string(unknown.uses) + " uses; the first is here)";
-      report(unknown.first, Severity::warning,
-             vocabulary_kind_name(kind) + " '" + label + "' is not in the vocabulary index" + uses +
-                 (names.empty() ? "; no known label is near it (a new label: the merge gives it an id)"
-                                : "; the nearest known are " + join(names, ", ")));
+      for (const auto& [name, uses] : nearest) {
+        names.push_back("'" + name + "'" +
+                        (known_.counted() ? " (" + std::to_string(uses) + (uses == 1 ? " use)" : " uses)") : ""));
+      }
+      std::string choices = names.back();
+      if (names.size() > 1) {
+        names.pop_back();
+        choices = join(names, ", ") + " or " + choices;
+      }
+      report(unknown_.at(key), Severity::warning, "'" + label + "' is " + not_used + "; did you mean " + choices + "?");
     }
+    if (!first_new) return;
+    constexpr std::size_t most_named = 6;
+    const std::size_t count = new_labels.size();
+    if (count > most_named) {
+      new_labels.resize(most_named);
+      new_labels.push_back("and " + std::to_string(count - most_named) + " more");
+    }
+    report(*first_new, Severity::note,
+           (count == 1 ? std::string("a new label, ") : std::to_string(count) + " new labels, ") + not_used + ": " +
+               join(new_labels, ", "));
   }
 
-  struct UnknownLabel {
-    YamlNode first;
-    std::size_t uses;
-  };
-  const Vocabulary& vocabulary_;
-  std::map<std::pair<VocabularyKind, std::string>, UnknownLabel> unknown_;
+  const KnownLabels& known_;
+  std::string file_key_;  ///< the file as the known labels name it, so that its own uses are not counted
+  bool checking_;         ///< whether other files used any label: else there is nothing to check against
+  std::map<std::pair<VocabularyKind, std::string>, YamlNode> unknown_;  ///< each at its first use
   std::vector<std::pair<VocabularyKind, std::string>> unknown_order_;
 };
 
 }  // namespace
 
-AnnotationResult read_annotation(std::string_view text, const std::string& file, const Vocabulary& vocabulary) {
-  return Reader(file, vocabulary).read(text);
+AnnotationResult read_annotation(std::string_view text, const std::string& file, const KnownLabels& known) {
+  return Reader(file, known).read(text);
 }
 
 }  // namespace foon::annotate

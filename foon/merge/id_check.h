@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "foon/formats/vocabulary.h"
-#include "foon/util/diagnostics.h"
 #include "foon/merge/labels.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon::merge {
 

@@ -1,7 +1,8 @@
 #pragma once
 /// Labels in a functional unit, and the merger's two ways of changing them: normalising
-/// their spelling, and a reconciliation file that maps variants to one canonical label.
-/// Every change is logged, so the merger can say exactly what it did.
+/// their spelling, and a reconciliation file that maps variants to one canonical label
+/// (both in foon/formats/label_rules.h, which the annotation checks read too). Every change
+/// is logged, so the merger can say exactly what it did.
 
 #include <map>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "foon/core/model.h"
+#include "foon/formats/label_rules.h"
 #include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
 
@@ -16,9 +18,6 @@ namespace foon::merge {
 
 /// Objects include related objects ("in [bowl]") and ingredients ("{salt}").
 using LabelKind = VocabularyKind;
-
-/// Trim, collapse inner blanks, lower-case.
-std::string normalised_label(std::string_view label);
 
 /// Distinct changes, each with its first place and how often it happened.
 class ChangeLog {
@@ -44,17 +43,8 @@ class ChangeLog {
   std::size_t occurrences_ = 0;
 };
 
-/// A reconciliation file's maps: variant label → canonical label, per kind.
-struct LabelRules {
-  std::map<std::string, std::string> objects, states, motions;
-  std::string file;  ///< where they were read, for the log
-
-  const std::map<std::string, std::string>& map(LabelKind kind) const;
-  bool empty() const { return objects.empty() && states.empty() && motions.empty(); }
-};
-
-/// Reads a YAML file with the maps "objects", "states" and "motions". Keys and values are
-/// normalised as labels are. Problems are diagnostics with line and column.
-LabelRules read_label_rules(const std::string& path, std::vector<Diagnostic>& diagnostics);
+using foon::LabelRules;
+using foon::normalised_label;
+using foon::read_label_rules;
 
 }  // namespace foon::merge

@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "foon/meaning/label_meaning.h"
-#include "foon/util/text_util.h"
 #include "foon/merge/label_judgement.h"
+#include "foon/util/text_util.h"
 
 namespace foon::merge {
 

@@ -14,9 +14,9 @@
 
 #include "foon/core/foon.h"
 #include "foon/core/label_table.h"
-#include "foon/util/diagnostics.h"
 #include "foon/merge/label_judgement.h"
 #include "foon/merge/labels.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon::merge {
 

@@ -5,11 +5,11 @@
 #include <unordered_set>
 
 #include "foon/meaning/wordnet.h"
-#include "foon/util/text_util.h"
 #include "foon/merge/id_check.h"
 #include "foon/merge/label_uses.h"
 #include "foon/merge/likely_duplicates.h"
 #include "foon/merge/read_ahead.h"
+#include "foon/util/text_util.h"
 
 namespace foon::merge {
 

@@ -8,9 +8,9 @@
 
 #include "foon/formats/formats.h"
 #include "foon/formats/vocabulary.h"
-#include "foon/util/diagnostics.h"
 #include "foon/merge/labels.h"
 #include "foon/merge/likely_duplicates.h"
+#include "foon/util/diagnostics.h"
 
 namespace foon::merge {
 

@@ -7,8 +7,8 @@
 
 #include "foon/core/demonstration.h"
 #include "foon/formats/writers.h"
-#include "foon/util/text_util.h"
 #include "foon/present/html.h"
+#include "foon/util/text_util.h"
 
 namespace foon::annotate {
 

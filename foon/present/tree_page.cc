@@ -5,9 +5,9 @@
 
 #include "foon/core/demonstration.h"
 #include "foon/formats/writers.h"
-#include "foon/util/text_util.h"
 #include "foon/present/graphviz.h"
 #include "foon/present/html.h"
+#include "foon/util/text_util.h"
 
 namespace foon::retrieve {
 

@@ -7,9 +7,9 @@
 #include <chrono>
 #include <optional>
 
-#include "foon/search/deadline.h"
 #include "foon/query/report.h"
 #include "foon/query/substitutes.h"
+#include "foon/search/deadline.h"
 
 namespace foon::retrieve {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "foon/search/search.h"
-#include "foon/search/task_tree.h"
 #include "foon/query/goals.h"
 #include "foon/query/substitutes.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
 
 namespace foon::retrieve {
 

@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
+#include "foon/query/goals.h"
 #include "foon/search/deadline.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "foon/query/goals.h"
 
 namespace foon::retrieve {
 

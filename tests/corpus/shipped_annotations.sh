@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The annotations that ship validate with no error and no warning, their subgraphs merge
+# The annotations that ship validate with no error and no warning (notes of their new
+# labels aside), their subgraphs merge
 # with the corpus's reconciliation file, and most demo goals get an executable tree by
 # every method: the pipeline `make` runs, end to end; and the committed vocabulary schema
 # is theirs (`make` remakes it when the labels change).
@@ -15,7 +16,7 @@ for file in "$corpus"/*.yaml; do
 done
 [ ${#videos[@]} -ge 12 ] || { echo "only ${#videos[@]} annotated videos"; exit 1; }
 "$annotate" -d "$work/subgraphs" "${videos[@]}" 2>"$work/annotate.err"
-if [ -s "$work/annotate.err" ]; then cat "$work/annotate.err"; exit 1; fi
+if grep -v '^foon-annotate: note: [^ ]*: [0-9a]* new labels\{0,1\}, not used elsewhere in the corpus: ' "$work/annotate.err"; then exit 1; fi
 "$merge" -q --labels "$corpus/labels.yaml" --stats=json "$work"/subgraphs/*.txt -o "$work/universal.txt" 2>"$work/stats.json"
 grep -q '"duplicates_removed":[1-9]' "$work/stats.json" || { echo "merging removed no duplicate"; cat "$work/stats.json"; exit 1; }
 grep -q '"labels_reconciled":[1-9]' "$work/stats.json" || { echo "nothing was reconciled"; exit 1; }

@@ -1,9 +1,9 @@
 // Importing the lab's subgraphs into annotation YAML and annotating the result gives back
 // the same units, times and flags.
 
+#include "dataset_support.h"
 #include "foon/annotation/annotation.h"
 #include "foon/annotation/importer.h"
-#include "dataset_support.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
 #include "foon/util/text_util.h"

@@ -15,10 +15,10 @@
 #include "foon/formats/kitchen.h"
 #include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
-#include "foon/search/search.h"
-#include "foon/search/task_tree.h"
 #include "foon/merge/merge.h"
 #include "foon/merge/read_ahead.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
 
 namespace foon::search {
 namespace {

@@ -7,8 +7,8 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/vocabulary.h"
 #include "foon/formats/writers.h"
-#include "foon/util/text_util.h"
 #include "foon/merge/merge.h"
+#include "foon/util/text_util.h"
 
 namespace foon {
 namespace {

@@ -7,9 +7,9 @@
 
 #include "dataset_support.h"
 #include "foon/meaning/wordnet.h"
-#include "foon/util/text_util.h"
 #include "foon/merge/merge.h"
 #include "foon/merge/suggestions.h"
+#include "foon/util/text_util.h"
 
 namespace foon::merge {
 namespace {

@@ -8,9 +8,9 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/formats/pack/pack.h"
+#include "foon/query/report.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
-#include "foon/query/report.h"
 
 namespace foon::search {
 namespace {

@@ -368,6 +368,27 @@ def test_a_bad_annotation_raises_input_error_with_every_diagnostic(tmp_path):
     assert str(raised.value) == str(raised.value.diagnostics[0])
 
 
+def test_annotate_checks_labels_against_the_rest_of_the_folder_as_the_tool_does(tmp_path):
+    corpus = ROOT / "tests" / "golden" / "annotate" / "corpus-vocabulary" / "corpus"
+    for name in ("fruit-bowl.yaml", "labels.yaml", "pancakes.yaml"):
+        (tmp_path / name).write_bytes((corpus / name).read_bytes())
+    shown = subprocess.run([tool("foon-annotate"), "--check", str(tmp_path / "pancakes.yaml")], capture_output=True,
+                           text=True)
+    expected = [line.removeprefix("foon-annotate: warning: ") for line in shown.stderr.splitlines()
+                if line.startswith("foon-annotate: warning: ")]
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", foon.FoonWarning)
+        foon.annotate(tmp_path / "pancakes.yaml")
+    assert [str(w.message) for w in caught] == expected
+    assert len(expected) == 4 and "did you mean 'mixing bowl' (4 uses)?" in expected[0]
+    # Another vocabulary, named; a path that holds none raises as the tool's exit 2 says.
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", foon.FoonWarning)
+        foon.annotate(tmp_path / "pancakes.yaml", vocabulary=tmp_path / "fruit-bowl.yaml")
+    with pytest.raises(foon.InputError, match="no such file or folder"):
+        foon.annotate(tmp_path / "pancakes.yaml", vocabulary=tmp_path / "nonexistent")
+
+
 def test_a_write_leaves_pythons_own_signal_handlers():
     import signal
     before = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)}

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "foon/annotation/importer.h"
-#include "foon/present/review_page.h"
 #include "foon/formats/writers.h"
 #include "foon/formats/yaml_writer.h"
+#include "foon/present/review_page.h"
 #include "test_support.h"
 
 namespace foon::annotate {

@@ -20,8 +20,8 @@
 #include "foon/formats/writers.h"
 #include "foon/formats/yaml_tree.h"
 #include "foon/formats/yaml_writer.h"
-#include "hostile_labels.h"
 #include "foon/merge/suggestions.h"
+#include "hostile_labels.h"
 #include "test_support.h"
 
 namespace foon {

@@ -1,0 +1,88 @@
+#pragma once
+/// The labels an annotation is checked against: by default the rest of its corpus (the
+/// other annotations of its folder and the folder's labels file), or a vocabulary named by
+/// `--vocabulary` (another folder, a FOON in any dialect, a pack, the lab's index files).
+/// Every object, state and motion label is kept with its uses and the files that use it, so
+/// that a file is checked against the others and not against itself.
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "foon/core/model.h"
+#include "foon/formats/vocabulary.h"
+#include "foon/util/diagnostics.h"
+
+namespace foon::annotate {
+
+struct Annotation;
+
+class KnownLabels {
+ public:
+  /// where: how a warning says where the labels were used ("elsewhere in the corpus", "in
+  /// lab.txt"); counted: false for an index, which knows labels but not their uses.
+  KnownLabels() = default;
+  explicit KnownLabels(std::string where, bool counted = true) : where_(std::move(where)), counted_(counted) {}
+
+  /// Counts uses of a label (compared as the merge normalises it) by a file (any name: it
+  /// is compared as file_key() makes it).
+  void add(VocabularyKind kind, const std::string& label, const std::string& file, std::size_t uses = 1);
+  /// Every label of a unit's objects (their related objects and ingredients too) and its motion.
+  void add_unit(const std::vector<ObjectNode>& inputs, const std::string& motion,
+                const std::vector<ObjectNode>& outputs, const std::string& file);
+  void add_annotation(const Annotation& annotation, const std::string& file);
+
+  /// Uses of the label by files other than `file_key` (file_key() of the file checked).
+  std::size_t uses_besides(VocabularyKind kind, const std::string& label, const std::string& file_key) const;
+
+  /// The labels of a kind used besides `file_key` that `label` could be a slip of the keys
+  /// for (one edit, a swap of neighbours counting as one; two from a dozen letters on),
+  /// nearest first, then most used: at most `limit`, as (label, uses).
+  std::vector<std::pair<std::string, std::size_t>> nearest(VocabularyKind kind, const std::string& label,
+                                                           const std::string& file_key, std::size_t limit) const;
+
+  bool empty() const;
+  /// Whether any label was used by a file other than `file_key`: else there is nothing to
+  /// check that file against (a folder holding it alone).
+  bool used_besides(const std::string& file_key) const;
+  const std::string& where() const { return where_; }
+  bool counted() const { return counted_; }
+  /// A file's key: its canonical path when it exists, else the name as given ("<stdin>").
+  static std::string file_key(const std::string& file);
+
+ private:
+  struct Uses {
+    std::string label;  ///< as first written
+    std::size_t total = 0;
+    std::map<std::string, std::size_t> by_file;
+  };
+  std::unordered_map<std::string, Uses> labels_[3];  ///< by normalised label, per kind
+  std::map<std::string, std::size_t> uses_by_file_;  ///< every use, by file key
+  std::string where_;
+  bool counted_ = true;
+};
+
+/// The default: every annotation of the folder (*.yaml but labels.yaml) and its labels.yaml
+/// (both sides of every rule). An annotation with errors is left out (checked itself, it
+/// says them).
+KnownLabels corpus_labels(const std::string& folder, std::vector<Diagnostic>& diagnostics);
+
+/// --vocabulary PATH: a folder of annotations (as corpus_labels), a folder of the lab's
+/// index files, an annotation (.yaml), or a FOON file in any dialect or a pack. A path that does not exist, or
+/// holds no label, is an error.
+KnownLabels vocabulary_labels(const std::string& path, std::vector<Diagnostic>& diagnostics);
+
+/// The labels foon-annotate (and foon.annotate) check FILE against: `vocabulary`'s when one
+/// is named (vocabulary_labels), else the rest of FILE's folder (corpus_labels); none for
+/// standard input ("-"), which has no folder.
+KnownLabels labels_to_check(const std::string& file, const std::string& vocabulary,
+                            std::vector<Diagnostic>& diagnostics);
+/// The folder whose other annotations are FILE's corpus ("." for a bare name), or "" for "-".
+std::string corpus_folder_of(const std::string& file);
+
+/// The labels of the lab's index files (--index), known without their uses.
+KnownLabels index_labels(const Vocabulary& vocabulary);
+
+}  // namespace foon::annotate
