@@ -234,6 +234,13 @@ add_test(NAME corpus.readme_example
 add_test(NAME corpus.new_video
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/new_video.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+# The Makefile takes file names as data, makes every output of the annotations there are
+# now, and refuses two annotations of one video.
+foreach(case hostile_names deleted_annotations duplicate_video_id)
+  add_test(NAME corpus.${case}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${case}.sh
+            $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+endforeach()
 add_test(NAME corpus.progress
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/progress.sh
           $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve> $<TARGET_FILE:foon-synthetic> ${FOON_DATA_DIR})

@@ -20,7 +20,7 @@ same() {
   shift 2
   "$merge" -q "$@" -o "$folder/flat.txt" 2>/dev/null && "$merge" -q "$@" -o "$folder/flat.json" 2>/dev/null
   local batches
-  batches=$(ls "$folder/batches" | wc -l)
+  batches=$(ls "$folder"/batches/*.foonpack | wc -l)
   for format in txt json; do
     if cmp -s "$folder/flat.$format" "$folder/universal.$format"; then
       echo "$name: hierarchical ($batches batches) = flat, as $format ($(wc -c <"$folder/flat.$format") bytes)"
