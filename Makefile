@@ -20,6 +20,9 @@
 # to remake it (from RCS, SCCS, ...), a second of stat calls for 5,000 videos.
 MAKEFLAGS  += --no-builtin-rules
 .SUFFIXES:
+# A symbolic link's time counts too (the later of the link's and its file's): an
+# annotation linked to another file, older than its subgraph, is annotated again.
+MAKEFLAGS  += --check-symlink-times
 
 BUILD      ?= build
 BUILD_TYPE ?= RelWithDebInfo
@@ -84,6 +87,7 @@ quote = $(foreach word,$(1),'$(word)')
 # characters are shown as '?'), or else every name.
 list_names = $(call names_or_refusal,$(shell cd '$(1)' 2>/dev/null || exit 0; \
   for name in *'$(2)'; do \
+    [ -e "$$name" ] || [ -L "$$name" ] || continue; \
     case $$name in (*[!A-Za-z0-9._-]*) \
       printf '\t%s/' '$(1)'; printf '%s' "$$name" | LC_ALL=C tr '\000-\037\177' '[?*]'; exit 0;; esac; \
   done; \
@@ -107,11 +111,14 @@ SUBGRAPH_JSON := $(SUBGRAPHS:.txt=.json)
 # $(call write_if_changed,FILE,WORDS): FILE made to hold WORDS, one a line, unless it
 # holds them already. (Compared as words, as make 4.3 reads a file's final newline or not;
 # the '|' around both make the comparison exact: a checked word holds none.)
-write_if_changed = $(if $(findstring |$(call words_of,$(file <$(1)))|,|$(strip $(2))|),,$(file >$(1),$(call lines,$(2))))
+# Not under make -n, which writes nothing (and makes no folder to write into).
+write_if_changed = $(if $(dry_run)$(findstring |$(call words_of,$(file <$(1)))|,|$(strip $(2))|),,$(file >$(1),$(call lines,$(2))))
+dry_run = $(findstring n,$(firstword -$(MAKEFLAGS)))
 words_of = $(strip $(subst $(newline),$(space),$(1)))
 lines = $(subst $(space),$(newline),$(strip $(1)))
-# $(call safe_words,WORDS): the WORDS that are safe paths (of a folder make lists with
-# $(wildcard), which splits a name with a blank into words)
+# $(call safe_words,WORDS): the WORDS that are safe paths. (For the files make wrote, listed
+# with $(wildcard), which splits a name with a blank into words: those kept are then also
+# filtered to the folder's own paths, so that no piece of a name is taken for another file.)
 safe_words = $(foreach word,$(1),$(if $(call unsafe_path,$(word)),,$(word)))
 FORCE:
 .PHONY: FORCE
@@ -136,7 +143,7 @@ build-all: deps $(BUILD)/build.ninja
 	cmake --build '$(BUILD)' -j $(JOBS)
 
 $(BUILD)/subgraphs $(BUILD)/batches:
-	mkdir -p -- '$@'
+	@mkdir -p -- '$@'
 
 # One subgraph a video, in the lab's text to read and in JSON to merge: the JSON keeps
 # where each unit was annotated (the YAML file and line) with the video and its times, so
@@ -204,7 +211,8 @@ universal: $(UNIVERSAL)
 # batch changes or there are fewer (a batch of files that are gone, removed with its list).
 UNIVERSAL_LIST := $(BUILD)/batches/universal.inputs
 stale_batches = $(call safe_words,$(filter-out $(BATCHES) $(BATCH_LISTS),\
-                  $(wildcard $(BUILD)/batches/batch-*.foonpack $(BUILD)/batches/batch-*.inputs)))
+                  $(filter $(BUILD)/batches/batch-%.foonpack $(BUILD)/batches/batch-%.inputs,\
+                    $(wildcard $(BUILD)/batches/batch-*.foonpack $(BUILD)/batches/batch-*.inputs))))
 $(UNIVERSAL_LIST): FORCE | $(BUILD)/batches
 	$(call write_if_changed,$@,batches=$(words $(BATCHES)) $(BATCHES))
 	$(if $(stale_batches),rm -f -- $(call quote,$(stale_batches)))

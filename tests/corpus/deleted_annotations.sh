@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Every output of `make` is made of the annotations there are now: a symlinked annotation
-# removed, an annotation deleted, one renamed, each followed by `make pipeline`, and after
-# each build/universal.txt and universal.json are byte for byte the flat merge of the
-# current annotations (annotated afresh), build/subgraphs/ holds their subgraphs only,
-# build/batches/ the batches of their number only, and no task tree cites what is gone;
-# only what changed is redone (no video annotated again but the renamed one, no merge when
-# nothing changed). Batches of 6, so that the first removal leaves a batch fewer, the two
-# others unchanged.
+# Every output of `make` is made of the annotations there are now. A symlinked annotation
+# made to name another (older) file, then removed; an annotation deleted; one renamed:
+# after each, `make pipeline`, and then build/universal.txt and universal.json are byte
+# for byte the flat merge of the current annotations (annotated afresh), build/subgraphs/
+# holds their subgraphs only, build/batches/ the batches of their number only, and no task
+# tree cites what is gone; only what changed is redone (no video annotated again but the
+# one changed, no merge when nothing changed). Batches of 6, so that the link's removal
+# leaves a batch fewer, the two others unchanged.
 #   deleted_annotations.sh FOON_ANNOTATE FOON_MERGE FOON_RETRIEVE
 set -u
 annotate=$(realpath "$1") merge=$(realpath "$2") retrieve=$(realpath "$3")
@@ -104,6 +104,16 @@ check "13 annotations" "" ""
 grep -q '"yogurt-parfait"' "$build/universal.json" || { echo "the linked annotation was not merged"; failed=1; }
 grep -q 'corpus/crushed-ice.yaml' "$build/trees/output_OPTIMAL_ice.plan.txt" ||
   { echo "the ice plan does not cite crushed-ice.yaml to begin with"; failed=1; }
+
+# The link made to name another file, older than the subgraph (its time of 2001): the
+# video is annotated again, from that file.
+sed 's/motion: scoop/motion: spoon/' "$work/elsewhere/yogurt-parfait.yaml" >"$work/elsewhere/yogurt-parfait-2.yaml"
+touch -d 2001-01-01 "$work/elsewhere/yogurt-parfait-2.yaml"
+ln -sfn ../elsewhere/yogurt-parfait-2.yaml "$corpus/yogurt-parfait.yaml"
+run
+check "the link made to name another file" "" ""
+annotated 2 "the link made to name another file"
+grep -q '"spoon"' "$build/universal.json" || { echo "the linked file's motion is not in universal.json"; failed=1; }
 
 rm "$corpus/yogurt-parfait.yaml"
 batch1=$(stat -c %Y.%y "$build/batches/batch-1.foonpack")

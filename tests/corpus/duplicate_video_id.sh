@@ -23,8 +23,8 @@ expected="$corpus/crushed-ice.yaml and $corpus/ice-crushed.yaml annotate one vid
 for attempt in first second; do
   run
   status=$?
-  if [ $status = 0 ]; then
-    echo "$attempt make: exited 0 with two annotations of crushed-ice"
+  if [ $status != 2 ]; then
+    echo "$attempt make: exited $status with two annotations of crushed-ice, not 2"
     failed=1
   elif ! grep -qxF "check-video-ids: error: $expected" "$work/make.txt"; then
     echo "$attempt make: exited $status, not saying: check-video-ids: error: $expected"

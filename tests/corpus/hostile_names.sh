@@ -56,7 +56,8 @@ refused() {
   rm -rf "$work/build"
 }
 
-names=('`id>PWNED`.yaml' '$(shell touch PWNED).yaml' 'my salad.yaml' "it's.yaml" 'say "cheese".yaml' $'two\nlines.yaml')
+names=('`id>PWNED`.yaml' '$(shell touch PWNED).yaml' 'my salad.yaml' "it's.yaml" 'say "cheese".yaml' $'two\nlines.yaml'
+       'café.yaml' 'a;b.yaml')
 for name in "${names[@]}"; do
   cp "$work/corpus/crushed-ice.yaml" "$work/corpus/$name"
   # A copy has crushed-ice's video id: were it used, the pipeline would fail for that too.
