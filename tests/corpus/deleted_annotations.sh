@@ -78,7 +78,7 @@ check() {
     diff <(echo "$want") <(echo "$have"); bad=1; }
   want=$(seq 1 $(((${#videos[@]} + 5) / 6)) | sed 's/.*/batch-&.foonpack/')
   have=$(cd "$build/batches" && ls ./*.foonpack | sed 's|^\./||' | sort -V)
-  [ "$want" = "$have" ] || { echo "$what: build/batches/ holds $(echo $have), not $(echo $want)"; bad=1; }
+  [ "$want" = "$have" ] || { echo "$what: build/batches/ holds $(tr '\n' ' ' <<<"$have"), not $(tr '\n' ' ' <<<"$want")"; bad=1; }
   [ -n "$(ls "$build/trees"/*.plan.txt 2>/dev/null)" ] || { echo "$what: no plan in build/trees/"; bad=1; }
   if [ -n "$gone_id" ] && grep -qF -- "$gone_id" "$build/universal.json"; then
     echo "$what: build/universal.json still holds the video $gone_id"
