@@ -120,13 +120,16 @@ lines = $(subst $(space),$(newline),$(strip $(1)))
 # with $(wildcard), which splits a name with a blank into words: those kept are then also
 # filtered to the folder's own paths, so that no piece of a name is taken for another file.)
 safe_words = $(foreach word,$(1),$(if $(call unsafe_path,$(word)),,$(word)))
-FORCE:
-.PHONY: FORCE
 
 .PHONY: all deps build build-all pipeline universal vocabulary review install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
+
+# The lists of inputs are looked at by every make (after the default goal: a rule above
+# it would be the default).
+FORCE:
+.PHONY: FORCE
 
 deps:
 	@scripts/install-deps

@@ -14,6 +14,10 @@ awk '/It prints the merge.s statistics/ {found = 1} found && /^```$/ {inside = !
      inside {print}' "$root/README.md" >"$work/readme.txt"
 [ "$(wc -l <"$work/readme.txt")" -ge 10 ] || { echo "no example output found in README.md"; exit 1; }
 
+# The README's `make` is the default goal, all: the tools built, then this pipeline.
+goal=$(make -C "$root" -pq BUILD="$work/build" 2>/dev/null | sed -n 's/^\.DEFAULT_GOAL := //p')
+[ "$goal" = all ] || { echo "make's default goal is '$goal', not all (the tools built, then the pipeline)"; exit 1; }
+
 corpus=${FOON_CORPUS:-$root/videos_annotations}
 make -s -C "$root" BUILD="$work/build" ANNOTATE="$annotate" MERGE="$merge" RETRIEVE="$retrieve" \
   $([ -n "${FOON_CORPUS:-}" ] && echo CORPUS="$corpus" LABELS="$corpus/labels.yaml") pipeline \
