@@ -148,12 +148,14 @@ build-all: deps $(BUILD)/build.ninja
 $(BUILD)/subgraphs $(BUILD)/batches:
 	@mkdir -p -- '$@'
 
-# One subgraph a video, in the lab's text to read and in JSON to merge: the JSON keeps
+# One subgraph a video, each checked as `foon-annotate --check` checks it (its labels against
+# the rest of the corpus), in the lab's text to read and in JSON to merge: the JSON keeps
 # where each unit was annotated (the YAML file and line) with the video and its times, so
 # that every step of a task tree leads back to its clip. A video whose annotation did not
 # change is not redone.
+# (The JSON's run says the warnings; the text's, of the same file, only errors.)
 $(BUILD)/subgraphs/%.txt: $(CORPUS)/%.yaml $(ANNOTATE) | $(BUILD)/subgraphs
-	'$(ANNOTATE)' '$<' -o '$@'
+	'$(ANNOTATE)' -q '$<' -o '$@'
 
 $(BUILD)/subgraphs/%.json: $(CORPUS)/%.yaml $(ANNOTATE) | $(BUILD)/subgraphs
 	'$(ANNOTATE)' --format json '$<' -o '$@'

@@ -34,6 +34,7 @@ struct Arguments {
   std::optional<foon::annotate::NewVideo> new_video;
   foon::Format format = foon::Format::idless;
   bool check_only = false;
+  bool quiet = false;  ///< errors only
   bool html = false;          ///< a review page instead of the subgraph
   bool schema_given = false;  ///< --new --schema: else the installed schema, when there is one
 };
@@ -97,6 +98,7 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                       "are checked against it",
                       arguments.index_folder, foon::cli::Completes::folder);
   command_line.flag("--check", "validate only; write nothing", arguments.check_only);
+  command_line.flag("-q,--quiet", "print errors only, not warnings and notes", arguments.quiet);
   command_line.option("--render", "png|svg", "with --format dot and -o or -d: also draw each file with Graphviz's dot",
                       {"picture format", {"png", "svg"}, ""},
                       [&](const std::string& name) { arguments.render = name; });
@@ -268,7 +270,9 @@ int run(const Arguments& arguments) {
       continue;
     }
     const auto result = foon::annotate::read_annotation(text->view(), shown, labels.of(file));
-    for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+    for (const auto& d : result.diagnostics) {
+      if (!arguments.quiet || d.severity == foon::Severity::error) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+    }
     if (arguments.html && !arguments.check_only) {
       const std::string page =
           foon::annotate::review_page(result.annotation, result.diagnostics, shown, foon::draw_svg);

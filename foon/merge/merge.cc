@@ -183,15 +183,17 @@ class Merger {
   }
 
   void add_unit(const Foon& read, std::size_t unit) {
-    // Where a label is reported: its line, or for an input that keeps no lines (a pack),
-    // the place its unit was first read.
+    // Where a label is reported: where its unit was first written when that is another
+    // file (the annotation a JSON subgraph was made from, the videos of a merged FOON), or
+    // for an input that keeps no lines (a pack); else its own line in this input.
     const bool has_lines = read.motion_line(unit) != 0 || !read.node_lines(unit).empty();
     const auto& first_source = read.sources(unit);
-    const std::string place_file =
-        has_lines || first_source.empty() ? file_ : std::string(read.text(first_source[0].file));
-    const LabelId place_label = has_lines || first_source.empty() ? file_label_ : raw(first_source[0].file);
+    const bool at_source =
+        !first_source.empty() && (!has_lines || read.text(first_source[0].file) != std::string_view(file_));
+    const std::string place_file = at_source ? std::string(read.text(first_source[0].file)) : file_;
+    const LabelId place_label = at_source ? raw(first_source[0].file) : file_label_;
     const auto line_of = [&](const LabelUse& use) {
-      return has_lines || first_source.empty() ? use.line : static_cast<std::size_t>(first_source[0].line);
+      return at_source ? static_cast<std::size_t>(first_source[0].line) : use.line;
     };
     // The four passes of the merger over the unit's labels, in this order: normalising,
     // checking ids, the reconciliation file, the census.
