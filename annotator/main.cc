@@ -7,21 +7,22 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "foon/annotation/annotation.h"
-#include "foon/annotation/importer.h"
-#include "foon/present/review_page.h"
-#include "foon/annotation/skeleton.h"
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
+#include "foon/annotation/annotation.h"
+#include "foon/annotation/importer.h"
+#include "foon/annotation/skeleton.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
+#include "foon/present/graphviz.h"
+#include "foon/present/review_page.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "foon/present/graphviz.h"
 
 namespace {
 
@@ -62,7 +63,8 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
        R"(  0  written (warnings allowed)
   2  usage error
   3  an annotation is invalid: nothing is written for that file; the others are
-     still turned into subgraphs
+     still turned into subgraphs; with -d, two annotations of one video id:
+     nothing is written
   4  an output could not be written (--new: the file exists), and none was
  70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
@@ -150,6 +152,27 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
   return arguments;
 }
 
+/// The video ids of one -d run, each with the file that has it.
+struct VideoIds {
+  std::map<std::string, std::string> places;  ///< id -> "FILE:LINE:COL" (or FILE) of its first annotation
+  bool clashed = false;
+
+  /// Takes the id for the file; false, reported, when an earlier file has it.
+  bool claim(const std::string& id, const foon::annotate::Annotation* annotation, const std::string& shown) {
+    const std::string place = annotation && annotation->video_id_line > 0
+                                  ? shown + ":" + std::to_string(annotation->video_id_line) + ":" +
+                                        std::to_string(annotation->video_id_column)
+                                  : shown;
+    const auto [first, added] = places.emplace(id, place);
+    if (added) return true;
+    std::cerr << tool << ": error: " << place << ": the video id '" << id << "' is also that of " << first->second
+              << ", and -d names each video's file by its id; nothing is written (give each video its own "
+                 "id)\n";
+    clashed = true;
+    return false;
+  }
+};
+
 std::string extension(foon::Format format) {
   return foon::format_info(format).extension;
 }
@@ -203,10 +226,12 @@ int run(const Arguments& arguments) {
   const foon::Vocabulary known = vocabulary;
 
   bool any_invalid = false;
+  // -d: each video's file is named by its id, so two annotations of one id would write one
+  // file; the run then writes nothing (which of the two is the video's is for a person).
+  VideoIds video_ids;
   std::vector<foon::annotate::ReviewEntry> reviewed;  // --format html -d: the index page's lines
   // Every output of the run is replaced together once all are made, or none is.
   foon::OutputSet outputs;
-  if (!arguments.folder.empty() && !arguments.check_only) foon::make_folders(arguments.folder);
   for (const auto& file : arguments.files) {
     const std::string shown = file == "-" ? "<stdin>" : file;
     std::string error;
@@ -227,6 +252,9 @@ int run(const Arguments& arguments) {
         any_invalid = true;
         continue;
       }
+      if (!arguments.folder.empty() && !video_ids.claim(id, result.annotation ? &*result.annotation : nullptr, shown)) {
+        continue;
+      }
       outputs.add(arguments.folder.empty() ? (arguments.output.empty() ? "-" : arguments.output)
                                            : arguments.folder + "/" + id + ".html",
                   page);
@@ -245,6 +273,9 @@ int run(const Arguments& arguments) {
       continue;
     }
     if (arguments.check_only) continue;
+    if (!arguments.folder.empty() && !video_ids.claim(result.annotation->video_id, &*result.annotation, shown)) {
+      continue;
+    }
     const foon::Foon subgraph = foon::annotate::to_subgraph(*result.annotation);
     foon::WriteOptions options;
     options.vocabulary = &vocabulary;
@@ -257,6 +288,8 @@ int run(const Arguments& arguments) {
     if (!arguments.render.empty())
       outputs.add(foon::picture_path(path, arguments.render), foon::draw(written, arguments.render));
   }
+  if (video_ids.clashed) return foon::exit_code::bad_input;
+  if (!outputs.empty() && !arguments.folder.empty()) foon::make_folders(arguments.folder);
   if (arguments.html && !arguments.folder.empty() && !reviewed.empty()) {
     outputs.add(arguments.folder + "/index.html", foon::annotate::review_index(reviewed));
   }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -17,15 +18,15 @@
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/meaning/wordnet.h"
+#include "foon/present/graphviz.h"
+#include "foon/present/tree_page.h"
+#include "foon/query/answer.h"
+#include "foon/query/report.h"
 #include "foon/search/pddl.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/parallel.h"
 #include "foon/util/text_util.h"
-#include "foon/present/graphviz.h"
-#include "foon/query/answer.h"
 #include "retriever/options.h"
-#include "foon/query/report.h"
-#include "foon/present/tree_page.h"
 
 namespace {
 
@@ -47,6 +48,20 @@ std::string file_name_part(const std::string& label) {
     }
   }
   return name;
+}
+
+/// Goals are named apart (resolve_goals), but a label may still spell another goal's file:
+/// a goal 'x_assist1' beside --assist on 'x'. Such a run writes nothing, rather than one
+/// tree over another.
+void refuse_clashing_names(const std::vector<std::pair<std::string, std::string>>& files,
+                           const std::vector<std::string>& holds) {
+  std::map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto [at, added] = first.emplace(files[i].first, i);
+    if (added) continue;
+    throw foon::WriteError("cannot write " + files[i].first + ": it would hold both " + holds[at->second] + " and " +
+                           holds[i] + "; nothing is written (rename one of the goals)");
+  }
 }
 
 /// Whether any unit of the FOON carries its own success rate (a weighted FOON's).
@@ -147,6 +162,7 @@ int run(const Arguments& arguments) {
   bool all_executable = answers.size() == goals.size() * arguments.methods.size();
   if (!arguments.output_folder.empty()) foon::make_folders(arguments.output_folder);
   std::vector<std::pair<std::string, std::string>> files;  // written together, with one sync
+  std::vector<std::string> holds;                          // what each of them holds, for a clash
   // On standard output, with several methods, a goal that none can make is a short
   // summary, not a partial tree by each (each method's own verdict is on standard error).
   std::set<const foon::retrieve::ResolvedGoal*> made_by_some;
@@ -208,6 +224,7 @@ int run(const Arguments& arguments) {
       } else {
         files.emplace_back(stem + "_domain.pddl", pddl.domain);
         files.emplace_back(stem + "_problem.pddl", pddl.problem);
+        holds.insert(holds.end(), 2, "'" + goal_label + "' by " + name);
       }
       continue;
     }
@@ -218,6 +235,7 @@ int run(const Arguments& arguments) {
       std::cout << text;
     } else {
       files.emplace_back(stem + extension, text);
+      holds.push_back("'" + goal_label + "' by " + name);
     }
     // --assist: a file (or, on standard output, a tree) for each number of steps handed
     // over beyond none (JSON holds all).
@@ -233,6 +251,8 @@ int run(const Arguments& arguments) {
         file += std::to_string(m);
         file += extension;
         files.emplace_back(std::move(file), render(tree_problem, one, arguments));
+        holds.push_back("'" + goal_label + "' by " + name + " with up to " + std::to_string(m) +
+                        (m == 1 ? " assist" : " assists"));
       }
     }
   }
@@ -243,8 +263,10 @@ int run(const Arguments& arguments) {
     for (std::size_t i = 0; i < drawings; ++i) {
       files.emplace_back(foon::picture_path(files[i].first, arguments.render),
                          foon::draw(files[i].second, arguments.render));
+      holds.push_back(holds[i] + " drawn");
     }
   }
+  refuse_clashing_names(files, holds);
   foon::write_files_atomically(files);
   if (arguments.summary) {
     std::cout << foon::retrieve::summary_table(problem, answers, arguments.methods, goals, arguments.paper);

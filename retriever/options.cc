@@ -237,7 +237,8 @@ make its inputs).
   1  some goal has no tree (or no object node matches it), or only one that is not executable
   2  usage error
   3  bad input data: a file is unreadable or malformed
-  4  an output could not be written; the outputs are left as they were
+  4  an output could not be written (or two would have one name); the outputs are
+     left as they were
  70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
   add_input_options(command_line, arguments);

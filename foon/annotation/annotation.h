@@ -52,6 +52,7 @@ struct AnnotatedUnit {
 struct Annotation {
   std::string file;  ///< where it was read, as named to the reader: each unit's source
   std::string video_id;
+  std::size_t video_id_line = 0, video_id_column = 0;  ///< where the id is written
   std::string title;
   std::vector<std::string> sources;
   /// Free text kept with the video: in the subgraph, comment lines after "# Source:".

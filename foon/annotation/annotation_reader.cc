@@ -82,6 +82,8 @@ class Reader : YamlValues {
         error(keys.at("id"), "the video id '" + *id + "' may hold only letters, digits, '-' and '_'");
       } else {
         annotation.video_id = *id;
+        annotation.video_id_line = keys.at("id").line;
+        annotation.video_id_column = keys.at("id").column;
       }
     }
     if (keys.count("title")) annotation.title = text(keys.at("title"), "'title'").value_or("");

@@ -231,11 +231,29 @@ std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<Goal
   for (const auto& request : requests) ++uses[request.object.label];
   for (const auto& request : requests) {
     goals.push_back(resolve_goal(foon, request, problem));
-    // Two goals of one label are named by their nodes, relations as annotated ("on plate").
+    // Two goals of one label are named by their nodes, relations as annotated ("on plate");
+    // an --any goal by what was asked, since each method may take another node.
     const auto& object = goals.back().object;
     goals.back().name = uses[request.object.label] <= 1 ? request.object.label
+                        : request.any                   ? describe(request.object) + " (any)"
                         : object                        ? describe(foon.object(*object))
                                                         : describe(request.object);
+  }
+  // Names are what the outputs are called (files, summary, notes): one asked for twice, or
+  // two goals that describe alike, get a number, in the order asked, so that no output
+  // replaces another's.
+  std::set<std::string> taken;
+  for (const auto& goal : goals) taken.insert(goal.name);
+  std::set<std::string> given;
+  for (auto& goal : goals) {
+    if (given.insert(goal.name).second) continue;
+    for (std::size_t number = 2;; ++number) {
+      std::string numbered = goal.name + " #" + std::to_string(number);
+      if (taken.count(numbered) || given.count(numbered)) continue;
+      goal.name = std::move(numbered);
+      given.insert(goal.name);
+      break;
+    }
   }
   return goals;
 }
