@@ -11,9 +11,9 @@
 #include "foon/formats/kitchen.h"
 #include "foon/formats/label_rule.h"
 #include "foon/formats/writers.h"
+#include "foon/merge/merge.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "foon/merge/merge.h"
 #include "python/bindings.h"
 
 namespace foon::python {
@@ -32,6 +32,7 @@ PyFoon read(const py::handle& path_given, const std::string& model_name) {
   ReadResult read;
   {
     const py::gil_scoped_release released;
+    recover_from_truncated_mappings();  // a file truncated under the reader raises, as the tools exit 3
     read = read_file(path, model);
   }
   report(read.diagnostics);
@@ -119,6 +120,7 @@ PyFoon merge(const py::sequence& inputs, const py::object& labels, const std::st
   {
     const py::gil_scoped_release released;
     if (given.empty()) {
+      recover_from_truncated_mappings();
       merged = merge::merge_files(paths, options);
     } else {
       std::vector<const Foon*> foons;

@@ -54,15 +54,24 @@ ReadResult read_file(const std::string& path, ObjectModel model, const ProgressR
     failed.diagnostics.push_back({shown, 0, 0, Severity::error, error});
     return failed;
   }
-  if (is_pack(bytes->view())) return read_pack(bytes, shown, model, indexing);
-  bytes->read_ahead();
-  std::string_view text = bytes->view();
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  const auto first = trim(text);
-  if (!first.empty() && (first.front() == '[' || first.front() == '{')) {
-    return read_json(text, shown, model, indexing);
+  ReadResult read = [&] {
+    if (is_pack(bytes->view())) return read_pack(bytes, shown, model, indexing);
+    bytes->read_ahead();
+    std::string_view text = bytes->view();
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    const auto first = trim(text);
+    if (!first.empty() && (first.front() == '[' || first.front() == '{')) {
+      return read_json(text, shown, model, indexing);
+    }
+    return read_text(text, shown, model, progress, indexing);
+  }();
+  // Truncated while mapped, under a program that survives it (file_bytes.h): what was
+  // read is not the file, whatever the reader made of it.
+  if (bytes->truncated()) {
+    read = ReadResult{Foon(model), Format::idless, {}};
+    read.diagnostics.push_back({shown, 0, 0, Severity::error, std::string(FileBytes::changed_while_read)});
   }
-  return read_text(text, shown, model, progress, indexing);
+  return read;
 }
 
 }  // namespace foon

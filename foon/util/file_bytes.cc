@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstring>
 #include <iterator>
 #include <memory>
@@ -27,6 +28,7 @@ struct Mapping {
   std::atomic<const char*> begin{nullptr};
   std::size_t size = 0;
   char name[256] = {};
+  std::atomic<int> truncated{0};  ///< recovering: the rest was mapped as zeros
 };
 std::array<Mapping, 64> mappings;
 std::mutex mappings_lock;  // for those who change the table, not for the handler
@@ -40,34 +42,66 @@ void write_all(const char* text) {
   }
 }
 
-/// A SIGBUS in a mapped file: it was truncated under the reader. The program ends with a
-/// diagnostic and the bad-input status; a SIGBUS elsewhere keeps its default action.
-void on_bus_error(int, siginfo_t* info, void*) {
+/// recover_from_truncated_mappings(): a SIGBUS in a mapped file is survived, not fatal;
+/// the handler that was there before it, for a SIGBUS elsewhere.
+std::atomic<bool> recovering{false};
+struct sigaction before_recovering {};
+
+/// A SIGBUS in a mapped file: it was truncated under the reader. A program ends with a
+/// diagnostic and the bad-input status; a library user that recovers gets zeros for the
+/// rest of the mapping, and the mapping is marked (the reader reports it). A SIGBUS
+/// elsewhere keeps its default action, or the handler there was before.
+void on_bus_error(int signal_number, siginfo_t* info, void*) {
   const char* at = static_cast<const char*>(info->si_addr);
-  for (const Mapping& mapping : mappings) {
+  for (Mapping& mapping : mappings) {
     const char* begin = mapping.begin.load();
     if (begin == nullptr || at < begin || at >= begin + mapping.size) continue;
+    if (recovering.load()) {
+      // Anonymous pages (zeros) over the rest, from the faulting page on: the read that
+      // faulted is done again and goes on. mmap is a system call, safe here.
+      const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+      const auto from = reinterpret_cast<std::uintptr_t>(at) & ~(page - 1);
+      const auto end = reinterpret_cast<std::uintptr_t>(begin) + mapping.size;
+      if (::mmap(reinterpret_cast<void*>(from), end - from, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1,
+                 0) != MAP_FAILED) {
+        mapping.truncated.store(1);
+        return;
+      }
+    }
     write_all(program_invocation_short_name);
     write_all(": error: ");
     write_all(mapping.name);
-    write_all(
-        ": the file changed while it was read (it was truncated; replace a file by renaming a new one over it)\n");
+    write_all(": ");
+    write_all(FileBytes::changed_while_read.data());  // a literal: it ends in a null byte
+    write_all("\n");
     ::_exit(3);
   }
+  if (recovering.load() && info->si_code > 0) {
+    // A fault: put back what was there, and return. The fault comes again and that acts
+    // (a core dump, Python's faulthandler).
+    ::sigaction(SIGBUS, &before_recovering, nullptr);
+    return;
+  }
+  // Sent, not a fault (or passed on by a handler that acted already): it ends the process.
+  static_cast<void>(signal_number);
   std::signal(SIGBUS, SIG_DFL);
   std::raise(SIGBUS);
 }
 
-void guard(const void* map, std::size_t size, const std::string& path) {
+/// The mapping's slot, or -1 when there is none.
+int guard(const void* map, std::size_t size, const std::string& path) {
   const std::lock_guard<std::mutex> lock(mappings_lock);
-  for (Mapping& mapping : mappings) {
+  for (std::size_t slot = 0; slot < mappings.size(); ++slot) {
+    Mapping& mapping = mappings[slot];
     if (mapping.begin.load() != nullptr) continue;
     mapping.size = size;
     std::strncpy(mapping.name, path.c_str(), sizeof mapping.name - 1);
+    mapping.truncated.store(0);
     mapping.begin.store(static_cast<const char*>(map));
-    return;
+    return static_cast<int>(slot);
   }
   // More than 64 files mapped at once: this one has no message, only the signal.
+  return -1;
 }
 
 void unguard(const void* map) {
@@ -134,6 +168,28 @@ void report_truncated_mappings() {
   });
 }
 
+void recover_from_truncated_mappings() {
+  const std::lock_guard<std::mutex> lock(mappings_lock);
+  struct sigaction current {};
+  if (::sigaction(SIGBUS, nullptr, &current) == 0 && (current.sa_flags & SA_SIGINFO) != 0 &&
+      current.sa_sigaction == on_bus_error) {
+    return;
+  }
+  // Installed anew whenever another took its place (Python's faulthandler, enabled after
+  // the module was imported): that one is then what a SIGBUS elsewhere goes to.
+  struct sigaction action {};
+  action.sa_sigaction = on_bus_error;
+  action.sa_flags = SA_SIGINFO | SA_NODEFER;
+  sigemptyset(&action.sa_mask);
+  before_recovering = current;
+  recovering.store(true);
+  ::sigaction(SIGBUS, &action, nullptr);
+}
+
+bool FileBytes::truncated() const {
+  return slot_ >= 0 && mappings[static_cast<std::size_t>(slot_)].truncated.load() != 0;
+}
+
 std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::string& error, std::size_t limit) {
   std::shared_ptr<FileBytes> bytes(new FileBytes());
   const std::size_t stream_limit = std::min(limit, most_read);
@@ -172,7 +228,7 @@ std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::s
       ::close(fd);
       bytes->map_ = map;
       bytes->size_ = size;
-      guard(map, size, path);
+      bytes->slot_ = guard(map, size, path);
       return bytes;
     }
   }

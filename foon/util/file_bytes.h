@@ -26,6 +26,13 @@ namespace foon {
 /// as the Python module, keeps its own handlers.
 void report_truncated_mappings();
 
+/// For a library user that must not end the process (the Python module): a mapped input
+/// truncated under the reader reads as zeros from there on and is marked truncated(), and
+/// read_file reports "the file changed while it was read" instead of what it read. A SIGBUS
+/// anywhere else goes to the handler there was before. Called before each read, it puts
+/// itself back if another handler has taken its place since.
+void recover_from_truncated_mappings();
+
 class FileBytes {
  public:
   /// Regular files up to this size are read, larger ones mapped.
@@ -38,6 +45,9 @@ class FileBytes {
   /// parsed whole into trees.
   static constexpr std::size_t most_small = std::size_t{64} << 20;
   static constexpr std::size_t no_limit = std::numeric_limits<std::size_t>::max();
+  /// What a mapped file truncated under its reader is said to be.
+  static constexpr std::string_view changed_while_read =
+      "the file changed while it was read (it was truncated; replace a file by renaming a new one over it)";
 
   /// The file's bytes, or null with the reason in error. "-" is standard input. limit: the
   /// most bytes the input may hold (a regular file's size is checked before it is read or
@@ -53,11 +63,15 @@ class FileBytes {
   std::string_view view() const { return map_ ? std::string_view(static_cast<const char*>(map_), size_) : copy_; }
   /// For a reader about to read every byte of a mapped file: the system reads it ahead.
   void read_ahead() const;
+  /// Whether the file was truncated while mapped (recover_from_truncated_mappings): what
+  /// was read of it is not the file's.
+  bool truncated() const;
 
  private:
   FileBytes() = default;
   void* map_ = nullptr;
   std::size_t size_ = 0;
+  int slot_ = -1;  // its entry in the table of mappings the SIGBUS handler reads
   std::string copy_;
 };
 

@@ -108,6 +108,37 @@ def test_a_malformed_foon_raises_input_error_naming_the_file_and_line(tmp_path):
     assert [str(d) for d in error.diagnostics if d.severity == "error"] == [str(error)]
 
 
+def test_a_large_foon_truncated_while_it_is_read_raises_input_error(tmp_path):
+    # A FOON past 64 MiB is mapped; cut short under the reader, it is the tools' exit 3
+    # diagnostic as an InputError, not a SIGBUS that ends Python. It is cut once the map is
+    # seen in /proc/self/maps; should the read have ended first, it is tried again.
+    path = tmp_path / "large.txt"
+    lines = b"# a comment line, one of many\n" * (1 << 16)
+    for attempt in range(5):
+        with open(path, "wb") as out:
+            for _ in range((65 << 20) // len(lines) + 1):
+                out.write(lines)
+        outcome = {}
+
+        def read():
+            try:
+                outcome["foon"] = foon.read(path)
+            except foon.InputError as error:
+                outcome["error"] = error
+
+        reader = threading.Thread(target=read)
+        reader.start()
+        while reader.is_alive() and str(path) not in Path("/proc/self/maps").read_text():
+            pass
+        os.truncate(path, 0)
+        reader.join()
+        if "error" in outcome:
+            break
+    assert str(outcome["error"]) == (f"{path}: the file changed while it was read (it was truncated; replace a file "
+                                     "by renaming a new one over it)")
+    assert [d.severity for d in outcome["error"].diagnostics] == ["error"]
+
+
 def test_a_missing_file_raises_input_error():
     with pytest.raises(foon.InputError, match="no-such-file.txt"):
         foon.read("no-such-file.txt")

@@ -4,8 +4,11 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include "foon/formats/formats.h"
 
 namespace foon {
 namespace {
@@ -43,6 +46,40 @@ TEST(FileBytes, ALargeFileTruncatedWhileItIsReadEndsTheProgramWithADiagnostic) {
   };
   EXPECT_EXIT(read_a_byte(), ::testing::ExitedWithCode(3),
               ": error: " + path + ": the file changed while it was read \\(it was truncated");
+  std::filesystem::remove(path);
+}
+
+// The same under a library user that must not end (the Python module): the read goes on
+// over zeros, the bytes say they were truncated, and read_file reports the change instead
+// of what it read. In a child process, since the handler it installs is the process's.
+TEST(FileBytes, ALargeFileTruncatedWhileReadIsReportedToAProgramThatRecovers) {
+  const std::string path = scratch_file("large-recovered");
+  {
+    // Enough lines for the reader's progress (every 65,536 lines), whose report cuts the
+    // file short mid-read; then a sparse hole, so that the file is mapped at once.
+    std::ofstream out(path, std::ios::binary);
+    for (int i = 0; i < 70000; ++i) out << "# a comment line\n";
+  }
+  std::filesystem::resize_file(path, FileBytes::map_threshold + 4096);
+  const auto read_while_truncated = [&] {
+    recover_from_truncated_mappings();
+    std::string error;
+    const auto bytes = FileBytes::open(path, error);
+    if (!bytes) std::exit(10);
+    std::filesystem::resize_file(path, 0);
+    const volatile char byte = bytes->view()[FileBytes::map_threshold];
+    if (byte != 0 || !bytes->truncated()) std::exit(11);
+    std::filesystem::resize_file(path, FileBytes::map_threshold + 4096);  // whole again
+    bool cut = false;
+    const ReadResult read = read_file(path, ObjectModel::level3, [&](std::size_t, std::size_t) {
+      if (!cut) std::filesystem::resize_file(path, 0);
+      cut = true;
+    });
+    const std::vector<Diagnostic> expected = {
+        {path, 0, 0, Severity::error, std::string(FileBytes::changed_while_read)}};
+    std::exit(cut && read.diagnostics == expected && read.foon.unit_count() == 0 ? 0 : 12);
+  };
+  EXPECT_EXIT(read_while_truncated(), ::testing::ExitedWithCode(0), "");
   std::filesystem::remove(path);
 }
 
