@@ -21,7 +21,14 @@ int run_tool(const std::string& tool, const std::function<int()>& body) {
   remove_temporaries_on_signals();
   report_truncated_mappings();
   try {
-    return body();
+    const int status = body();
+    // What was printed reached standard output only if the flush does: a closed one, or a
+    // pipe whose reader has gone (`| head`), fails the run as it fails any other output.
+    if (!std::cout.flush()) {
+      std::cerr << tool << ": error: cannot write to standard output\n";
+      return exit_code::write_failed;
+    }
+    return status;
   } catch (const UsageError& e) {
     std::cerr << tool << ": error: " << e.message << "\nTry '" << tool << " --help'.\n";
     return exit_code::usage;
