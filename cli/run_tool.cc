@@ -1,5 +1,9 @@
 #include "cli/run_tool.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <csignal>
 #include <iostream>
 
@@ -8,6 +12,25 @@
 #include "foon/util/file_bytes.h"
 
 namespace foon {
+
+namespace {
+
+/// A standard descriptor the caller closed (`<&-`, `>&-`) is held by /dev/null opened the
+/// other way round, so that no file the tool opens takes its number: "-" would read that
+/// file, or standard output be written into it. Used, it fails with EBADF, as the closed
+/// descriptor would ("cannot read standard input: Bad file descriptor").
+void hold_closed_standard_descriptors() {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int held = ::open("/dev/null", fd == 0 ? O_WRONLY : O_RDONLY);
+    if (held >= 0 && held != fd) {
+      ::dup2(held, fd);
+      ::close(held);
+    }
+  }
+}
+
+}  // namespace
 
 int run_tool(const std::string& tool, const std::function<int()>& body) {
   // Past a file size limit (ulimit -f) a write fails with EFBIG and is reported like a
@@ -20,6 +43,7 @@ int run_tool(const std::string& tool, const std::function<int()>& body) {
   // diagnostic, not a SIGBUS (the library leaves both to its programs).
   remove_temporaries_on_signals();
   report_truncated_mappings();
+  hold_closed_standard_descriptors();
   try {
     const int status = body();
     // What was printed reached standard output only if the flush does: a closed one, or a
