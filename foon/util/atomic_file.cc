@@ -104,13 +104,34 @@ int own_descriptor(const std::string& path) {
   return -1;
 }
 
+/// What a temporary file's name beside `target` starts with: the target's own name and
+/// ".tmp.", that name cut short (at a character's start) where the six letters after it
+/// would pass the longest name its folder holds, so that an output whose name is valid is
+/// never refused for its temporary file's.
+std::string temporary_prefix(const std::string& target) {
+  constexpr std::size_t added = 5 + 6;  // ".tmp." and six letters
+  const auto slash = target.rfind('/');
+  const std::size_t name_start = slash == std::string::npos ? 0 : slash + 1;
+  const std::string folder = slash == std::string::npos ? "." : target.substr(0, slash + 1);
+  const long longest = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+  const std::size_t room = (longest > 0 ? static_cast<std::size_t>(longest) : std::size_t{NAME_MAX}) - added;
+  std::string prefix = target;
+  if (prefix.size() - name_start > room) {
+    std::size_t cut = name_start + room;
+    while (cut > name_start && (static_cast<unsigned char>(prefix[cut]) & 0xC0) == 0x80) --cut;
+    prefix.resize(cut);
+  }
+  return prefix + ".tmp.";
+}
+
 /// A temporary file beside `target`, made as a new file is (0666 less the umask), so that
 /// a new output gets the permissions any new file would. Its name in `name`.
 int create_temporary(const std::string& target, std::string& name) {
   static const char letters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
   std::random_device random;
+  const std::string prefix = temporary_prefix(target);
   for (int attempt = 0; attempt < 100; ++attempt) {
-    name = target + ".tmp.";
+    name = prefix;
     for (int i = 0; i < 6; ++i) name += letters[random() % (sizeof letters - 1)];
     const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0 || errno != EEXIST) return fd;

@@ -36,6 +36,23 @@ TEST(WriteFileAtomically, ReplacesTheFileWhole) {
   EXPECT_EQ(read_all(path), "new\n");
 }
 
+// A name as long as a folder holds (255 bytes, a UTF-8 character across the cut) is
+// written: its temporary file's name is cut short, not refused as too long.
+TEST(WriteFileAtomically, ANameOfTheLongestLengthIsWritten) {
+  const auto folder = fresh_folder();
+  std::string name(243, 'a');
+  name += "\xC3\xA9" + std::string(10, 'b');  // é at bytes 243-244, where 255 - 11 cuts
+  ASSERT_EQ(name.size(), 255u);
+  const auto path = (folder / name).string();
+  write_file_atomically(path, "old\n");
+  write_file_atomically(path, "new\n");
+  EXPECT_EQ(read_all(path), "new\n");
+  EXPECT_TRUE(write_new_file((folder / (name.substr(0, 254) + "c")).string(), "x"));
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) entries += entry.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(entries, 2u);  // no temporary file left
+}
+
 TEST(WriteFilesAtomically, ReplacesEveryFileWithOneSyncForAll) {
   const auto folder = fresh_folder();
   std::vector<std::pair<std::string, std::string>> files;
