@@ -1,8 +1,11 @@
 #include "foon/formats/vocabulary.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <sstream>
 
 #include "foon/formats/label_rule.h"
@@ -68,11 +71,42 @@ std::vector<Vocabulary::Entry> Vocabulary::entries(VocabularyKind kind) const {
   return list;
 }
 
-Vocabulary Vocabulary::read_folder(const std::string& folder, std::vector<Diagnostic>& diagnostics) {
-  Vocabulary vocabulary;
+namespace {
+
+/// Why a folder given as an index is none: it is missing, not a folder, or lacks one of the
+/// three files (each said); an index that checks nothing would let every id pass unseen.
+bool index_folder_holds_all(const std::string& folder, std::vector<Diagnostic>& diagnostics) {
+  struct stat info {};
+  if (::stat(folder.c_str(), &info) != 0) {
+    diagnostics.push_back(
+        {folder, 0, 0, Severity::error, std::string("cannot open the index folder: ") + std::strerror(errno)});
+    return false;
+  }
+  if (!S_ISDIR(info.st_mode)) {
+    diagnostics.push_back({folder, 0, 0, Severity::error,
+                           "is a file, not an index folder (the folder of " + vocabulary_file_name(all_kinds[0]) +
+                               ", " + vocabulary_file_name(all_kinds[1]) + " and " +
+                               vocabulary_file_name(all_kinds[2]) + ")"});
+    return false;
+  }
+  bool all = true;
   for (const auto kind : all_kinds) {
     const std::string path = folder + "/" + vocabulary_file_name(kind);
-    if (::access(path.c_str(), F_OK) != 0) continue;  // a missing file is an empty table
+    if (::access(path.c_str(), F_OK) == 0) continue;
+    diagnostics.push_back({path, 0, 0, Severity::error,
+                           "missing: an index folder holds all three index files (an empty one for an empty table)"});
+    all = false;
+  }
+  return all;
+}
+
+}  // namespace
+
+Vocabulary Vocabulary::read_folder(const std::string& folder, std::vector<Diagnostic>& diagnostics) {
+  Vocabulary vocabulary;
+  if (!index_folder_holds_all(folder, diagnostics)) return vocabulary;
+  for (const auto kind : all_kinds) {
+    const std::string path = folder + "/" + vocabulary_file_name(kind);
     std::string error;
     const auto bytes = FileBytes::open(path, error, FileBytes::most_small);
     if (!bytes) {

@@ -38,7 +38,8 @@ class Vocabulary {
   /// Entries in id order.
   std::vector<Entry> entries(VocabularyKind kind) const;
 
-  /// Reads the three files of a folder; a missing file is an empty table.
+  /// Reads the three files of a folder (an empty file is an empty table). A folder that
+  /// is missing, not a folder, or lacks one of the three is an error, each said.
   static Vocabulary read_folder(const std::string& folder, std::vector<Diagnostic>& diagnostics);
   /// Writes the three files, replaced together (write_files_atomically). Throws WriteError.
   void write_folder(const std::string& folder) const;
