@@ -49,7 +49,7 @@ for list in kitchen goals motions utensils; do
 done
 expect "foon-merge --labels /dev/zero" "foon-merge: error: /dev/zero: $small_limit" \
   "$merge" -q --labels /dev/zero "$tea/foon.txt"
-mkdir index && ln -s /dev/zero index/FOON-object_index.txt
+mkdir index && ln -s /dev/zero index/FOON-object_index.txt && : >index/FOON-state_index.txt && : >index/FOON-motion_index.txt
 expect "foon-merge --index with /dev/zero" "foon-merge: error: index/FOON-object_index.txt: $small_limit" \
   "$merge" -q --index index "$tea/foon.txt"
 expect "foon-annotate /dev/zero" "foon-annotate: error: /dev/zero: $small_limit" "$annotate" /dev/zero

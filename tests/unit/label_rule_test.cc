@@ -148,6 +148,8 @@ TEST(LabelRule, ListFilesRefuseEachRawCharacter) {
   std::filesystem::create_directories(folder);
   std::ofstream(folder / "FOON-object_index.txt") << "1\tbowl\n2\tkni\xC2\x85"
                                                      "fe\n";
+  std::ofstream(folder / "FOON-state_index.txt");  // empty tables: an index folder holds all three
+  std::ofstream(folder / "FOON-motion_index.txt");
   std::vector<Diagnostic> diagnostics;
   const Vocabulary vocabulary = Vocabulary::read_folder(folder.string(), diagnostics);
   ASSERT_EQ(diagnostics.size(), 1u);

@@ -51,6 +51,8 @@ TEST(Vocabulary, WritesAndReadsTheThreeIndexFiles) {
 TEST(Vocabulary, ReportsBadLinesAndTakenIds) {
   const std::string folder = temporary_folder("vocabulary-bad");
   std::ofstream(folder + "/FOON-state_index.txt") << "// states\n0\tempty\nx\tfull\n0\tclean\n1\tempty\n";
+  std::ofstream(folder + "/FOON-object_index.txt");  // empty tables: an index folder holds all three
+  std::ofstream(folder + "/FOON-motion_index.txt");
   std::vector<Diagnostic> diagnostics;
   Vocabulary::read_folder(folder, diagnostics);
   std::vector<std::string> lines;
