@@ -170,6 +170,7 @@ void report_truncated_mappings() {
 
 void recover_from_truncated_mappings() {
   const std::lock_guard<std::mutex> lock(mappings_lock);
+  recovering.store(true);  // (over report_truncated_mappings(), whose handler this is too)
   struct sigaction current {};
   if (::sigaction(SIGBUS, nullptr, &current) == 0 && (current.sa_flags & SA_SIGINFO) != 0 &&
       current.sa_sigaction == on_bus_error) {
@@ -182,7 +183,6 @@ void recover_from_truncated_mappings() {
   action.sa_flags = SA_SIGINFO | SA_NODEFER;
   sigemptyset(&action.sa_mask);
   before_recovering = current;
-  recovering.store(true);
   ::sigaction(SIGBUS, &action, nullptr);
 }
 

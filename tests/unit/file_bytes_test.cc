@@ -54,22 +54,25 @@ TEST(FileBytes, ALargeFileTruncatedWhileItIsReadEndsTheProgramWithADiagnostic) {
 // of what it read. In a child process, since the handler it installs is the process's.
 TEST(FileBytes, ALargeFileTruncatedWhileReadIsReportedToAProgramThatRecovers) {
   const std::string path = scratch_file("large-recovered");
-  {
-    // Enough lines for the reader's progress (every 65,536 lines), whose report cuts the
-    // file short mid-read; then a sparse hole, so that the file is mapped at once.
-    std::ofstream out(path, std::ios::binary);
-    for (int i = 0; i < 70000; ++i) out << "# a comment line\n";
-  }
-  std::filesystem::resize_file(path, FileBytes::map_threshold + 4096);
+  const auto make_file = [&] {
+    {
+      // Enough lines for the reader's progress (every 65,536 lines), whose report cuts the
+      // file short mid-read; then a sparse hole, so that the file is mapped at once.
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      for (int i = 0; i < 70000; ++i) out << "# a comment line\n";
+    }
+    std::filesystem::resize_file(path, FileBytes::map_threshold + 4096);
+  };
   const auto read_while_truncated = [&] {
     recover_from_truncated_mappings();
+    make_file();
     std::string error;
     const auto bytes = FileBytes::open(path, error);
     if (!bytes) std::exit(10);
     std::filesystem::resize_file(path, 0);
     const volatile char byte = bytes->view()[FileBytes::map_threshold];
     if (byte != 0 || !bytes->truncated()) std::exit(11);
-    std::filesystem::resize_file(path, FileBytes::map_threshold + 4096);  // whole again
+    make_file();
     bool cut = false;
     const ReadResult read = read_file(path, ObjectModel::level3, [&](std::size_t, std::size_t) {
       if (!cut) std::filesystem::resize_file(path, 0);
