@@ -41,10 +41,15 @@ find_library(XXHASH_LIBRARY xxhash REQUIRED)
 # (wordnet-base) is read at run time and may be missing.
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 find_library(WORDNET_LIBRARY wordnet REQUIRED)
-# The static tools link these three as archives (FOON_STATIC). A shared object, the Python
+# ICU's common library (Debian's libicu-dev): Unicode normalisation, so that labels are
+# compared in NFC (foon/util/unicode.h). Its NFC data is compiled into libicuuc, so the
+# static tools need neither libicudata (30 MB) nor any file at run time.
+find_path(ICU_INCLUDE_DIR unicode/normalizer2.h REQUIRED)
+find_library(ICU_UC_LIBRARY icuuc REQUIRED)
+# The static tools link these four as archives (FOON_STATIC). A shared object, the Python
 # module, cannot hold Debian's libwordnet.a (not position-independent code): a target with
 # the property FOON_SHARED_DEPENDENCIES set links each one's shared library instead.
-foreach(dependency LIBYAML XXHASH WORDNET)
+foreach(dependency LIBYAML XXHASH WORDNET ICU_UC)
   set(archive ${${dependency}_LIBRARY})
   string(REGEX REPLACE "\\.a$" ".so" shared ${archive})
   set(${dependency}_LIBRARY "$<IF:$<BOOL:$<TARGET_PROPERTY:FOON_SHARED_DEPENDENCIES>>,${shared},${archive}>")

@@ -19,9 +19,12 @@ add_library(foon_util STATIC
   util/file_bytes.cc
   util/progress.cc
   util/text_util.cc
+  util/unicode.cc
 )
 target_include_directories(foon_util PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(foon_util PUBLIC Threads::Threads)
+target_include_directories(foon_util PRIVATE ${ICU_INCLUDE_DIR})
+target_link_libraries(foon_util PUBLIC Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:${ICU_UC_LIBRARY}> $<INSTALL_INTERFACE:icuuc>)
 
 add_library(foon_core STATIC
   core/demonstration.cc

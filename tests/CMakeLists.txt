@@ -26,6 +26,7 @@ add_executable(foon_unit_tests
   unit/robustness_test.cc
   unit/search_test.cc
   unit/text_reader_test.cc
+  unit/unicode_test.cc
   unit/vocabulary_test.cc
   unit/weighted_round_trip_test.cc
   unit/writer_test.cc

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstdio>
 #include <iterator>
 
 #include "foon/meaning/label_meaning.h"
 #include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
+#include "foon/util/unicode.h"
 
 namespace foon::merge {
 
@@ -123,6 +126,44 @@ std::optional<std::string> said_of_both(const CountedLabel& a, const CountedLabe
   return "'" + both.front() + "'";
 }
 
+/// The code points of a UTF-8 text: "U+0065 U+0301".
+std::string code_points(std::string_view text) {
+  std::string points;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead < 0x80 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : 4;
+    std::uint32_t point = length == 1 ? lead : lead & (0x3Fu >> (length - 1));
+    for (std::size_t k = 1; k < length && i + k < text.size(); ++k) {
+      point = point << 6 | (static_cast<unsigned char>(text[i + k]) & 0x3Fu);
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "U+%04X", static_cast<unsigned>(point));
+    if (!points.empty()) points += ' ';
+    points += hex;
+    i += length;
+  }
+  return points;
+}
+
+/// Where two labels of one normal form differ, as code points, since they look alike:
+/// "the first has U+0065 U+0301 where the second has U+00E9, the same in Unicode's normal
+/// form C"; "one" and "the other" when which comes first in the warning is not known yet.
+std::string differing_code_points(std::string_view a, std::string_view b, bool a_first) {
+  // The same bytes before and after, each cut back to where a character starts in both.
+  const auto boundary = [](std::string_view text, std::size_t at) {
+    return at >= text.size() || (static_cast<unsigned char>(text[at]) & 0xC0) != 0x80;
+  };
+  std::size_t head = 0;
+  while (head < a.size() && head < b.size() && a[head] == b[head]) ++head;
+  while (head > 0 && !(boundary(a, head) && boundary(b, head))) --head;
+  std::size_t tail = 0;
+  while (tail < a.size() - head && tail < b.size() - head && a[a.size() - 1 - tail] == b[b.size() - 1 - tail]) ++tail;
+  while (tail > 0 && !(boundary(a, a.size() - tail) && boundary(b, b.size() - tail))) --tail;
+  return std::string(a_first ? "the first has " : "one has ") + code_points(a.substr(head, a.size() - head - tail)) +
+         (a_first ? " where the second has " : " where the other has ") +
+         code_points(b.substr(head, b.size() - head - tail)) + ", the same in Unicode's normal form C";
+}
+
 std::string senses_text(const Sense& sense) {
   return sense.lexicographer_file + ": " + join(sense.words, ", ");
 }
@@ -139,6 +180,8 @@ std::string same_because_name(SameBecause reason) {
       return "misspelling";
     case SameBecause::synonym:
       return "synonym";
+    case SameBecause::normal_form:
+      return "normal form";
   }
   return "";
 }
@@ -157,6 +200,16 @@ std::string letters_only(const std::string& label) {
 
 std::optional<Judgement> judge_labels(const CountedLabel& a, const CountedLabel& b, VocabularyKind kind,
                                       bool by_meaning) {
+  if (const std::string composed = nfc(a.label); composed == nfc(b.label)) {
+    // The one not in NFC is the variant, said first (of two, the rarer, as for any other pair).
+    const bool a_composed = composed == a.label, b_composed = composed == b.label;
+    if (a_composed == b_composed) {
+      return Judgement{SameBecause::normal_form, differing_code_points(a.label, b.label, false), std::nullopt};
+    }
+    const CountedLabel& variant = a_composed ? b : a;
+    const CountedLabel& canonical = a_composed ? a : b;
+    return Judgement{SameBecause::normal_form, differing_code_points(variant.label, canonical.label, true), b_composed};
+  }
   if (letters_only(a.label) == letters_only(b.label)) {
     return Judgement{SameBecause::spacing, "the same letters but for blanks and hyphens", std::nullopt};
   }

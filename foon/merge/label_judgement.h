@@ -2,6 +2,9 @@
 /// Whether two labels of one kind are probably one label written two ways, and why: the
 /// judgement behind the merger's warnings and its suggested reconciliation file.
 ///
+/// Whatever the database:
+/// - normal form: the same text once both are in Unicode's normal form C ("café" with
+///   U+00E9, and with e and a combining U+0301), one label typed two ways.
 /// With WordNet (foon/meaning/label_meaning.h says which senses count):
 /// - spacing: the same letters once blanks and hyphens are left out ("table spoon");
 /// - inflection: a base form in common and the same inflection ("ribs" and "rib",
@@ -32,8 +35,8 @@ struct CountedLabel {
   const std::vector<std::string>* said_of = nullptr;
 };
 
-enum class SameBecause { spacing, inflection, misspelling, synonym };
-std::string same_because_name(SameBecause reason);  ///< "spacing", "inflection", ...
+enum class SameBecause { spacing, inflection, misspelling, synonym, normal_form };
+std::string same_because_name(SameBecause reason);  ///< "spacing", "inflection", ..., "normal form"
 
 struct Judgement {
   SameBecause reason;

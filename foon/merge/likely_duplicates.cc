@@ -6,8 +6,9 @@
 #include <optional>
 
 #include "foon/meaning/label_meaning.h"
-#include "foon/util/text_util.h"
 #include "foon/merge/label_judgement.h"
+#include "foon/util/text_util.h"
+#include "foon/util/unicode.h"
 
 namespace foon::merge {
 
@@ -44,6 +45,8 @@ void index_label(const std::string& label, std::size_t at, LabelKind kind, bool 
   const std::string one = singular(label);
   if (!one.empty()) index.emplace_back(hash("\x1f" + one), at);
   index.emplace_back(hash("\x1f" + label), at);
+  // A label typed in another Unicode form meets its NFC twin, which is indexed as itself.
+  if (const std::string composed = nfc(label); composed != label) index.emplace_back(hash("\x1f" + composed), at);
   index.emplace_back(hash("\x1e" + letters_only(label)), at);
   // Labels with digits ("step 1", "spice 12") are numbered things, never misspelt words;
   // longer labels are sentences, whose deletion variants would be many.

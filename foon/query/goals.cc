@@ -9,6 +9,7 @@
 #include "foon/formats/kitchen.h"
 #include "foon/meaning/label_meaning.h"
 #include "foon/util/text_util.h"
+#include "foon/util/unicode.h"
 
 namespace foon::retrieve {
 
@@ -152,6 +153,21 @@ void choose(const Foon& foon, const std::vector<std::size_t>& matching, const se
                   candidate_table(foon, matching, matching.size(), problem, best.front());
 }
 
+/// The lowered label of an object node that is the goal's label in another Unicode form
+/// (NFC and NFD, U+212B and U+00C5): the same label, typed otherwise.
+std::optional<LabelId> label_in_another_form(const Foon& foon, const std::string& goal) {
+  const std::string wanted = nfc(goal);
+  std::vector<char> seen;
+  for (std::size_t i = 0; i < foon.object_count(); ++i) {
+    const LabelId label = foon.lowered(foon.node(foon.object_node(i)).label);
+    if (seen.size() <= label) seen.resize(label + 1, 0);
+    if (seen[label]) continue;
+    seen[label] = 1;
+    if (nfc(foon.text(label)) == wanted) return label;
+  }
+  return std::nullopt;
+}
+
 /// by_meaning: whether a label of the same meaning may be tried (once: the label found is
 /// the FOON's own, so that a second try could only go round in a circle).
 ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meaning, const search::Problem* problem) {
@@ -163,7 +179,8 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
   // By label id: the objects whose lowered label is the goal's, and every label there is.
   std::vector<std::size_t> same_label;
   std::set<std::string> labels;
-  const auto wanted = foon.labels().find(request.object.label);
+  auto wanted = foon.labels().find(request.object.label);
+  if (!wanted) wanted = label_in_another_form(foon, request.object.label);
   std::vector<char> seen_label;
   for (std::size_t i = 0; i < foon.object_count(); ++i) {
     const LabelId label = foon.lowered(foon.node(foon.object_node(i)).label);

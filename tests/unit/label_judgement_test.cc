@@ -20,6 +20,22 @@ std::string verdict(const std::string& a, const std::string& b, LabelKind kind =
   return judgement ? same_because_name(judgement->reason) : "different";
 }
 
+// One label typed in two Unicode forms is one, by meaning or not; the evidence names the
+// code points, since the two look alike, and the one not in NFC is the variant.
+TEST(LabelJudgementOfForms, TwoFormsOfOneTextAreOneLabel) {
+  for (const bool by_meaning : {false, true}) {
+    EXPECT_EQ(verdict("cafe\xCC\x81", "caf\xC3\xA9", LabelKind::object, 1, 20, by_meaning), "normal form");
+    EXPECT_EQ(verdict("\xE2\x84\xAB", "\xC3\x85", LabelKind::state, 1, 20, by_meaning), "normal form");
+    EXPECT_EQ(verdict("\xE1\x84\x80\xE1\x85\xA1 bowl", "\xEA\xB0\x80 bowl", LabelKind::object, 1, 20, by_meaning),
+              "normal form");
+  }
+  const auto judgement = judge_labels({"caf\xC3\xA9", 30}, {"cafe\xCC\x81", 1}, LabelKind::object, false);
+  ASSERT_TRUE(judgement);
+  EXPECT_EQ(judgement->evidence,
+            "the first has U+0065 U+0301 where the second has U+00E9, the same in Unicode's normal form C");
+  EXPECT_EQ(judgement->first_is_variant, false);  // the composed one is kept, though rarer or not
+}
+
 class LabelJudgement : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_TRUE(WordNet::instance().available()) << WordNet::instance().missing_note(); }
