@@ -39,6 +39,14 @@ void warn(const std::string& message);
 /// TypeError for anything else, ValueError for a null byte (as open() does).
 std::string path_of(const py::handle& path);
 
+/// The arguments of a call, checked in its words ("motions: each motion is a str, not
+/// int") rather than pybind11's "Unable to cast": a str's UTF-8 (ValueError for one that
+/// has none, a lone surrogate), True or False, a number (int or float, not bool).
+std::string type_name(const py::handle& value);
+std::string text_argument(const py::handle& value, const std::string& what);
+bool flag_argument(const py::handle& value, const std::string& what);
+double number_argument(const py::handle& value, const std::string& what);
+
 void bind_errors(py::module_& module);
 void bind_objects(py::module_& module);
 void bind_retriever(py::module_& module);

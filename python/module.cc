@@ -46,6 +46,39 @@ std::string path_of(const py::handle& path) {
   return bytes;
 }
 
+std::string type_name(const py::handle& value) {
+  return py::str(py::type::of(value).attr("__name__")).cast<std::string>();
+}
+
+std::string text_argument(const py::handle& value, const std::string& what) {
+  if (!py::isinstance<py::str>(value)) throw py::type_error(what + " is a str, not " + type_name(value));
+  Py_ssize_t size = 0;
+  const char* utf8 = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+  if (utf8 == nullptr) {
+    PyErr_Clear();
+    throw py::value_error(what +
+                          " is not valid Unicode: it holds a lone surrogate (as a name that is not UTF-8 decodes to)");
+  }
+  return {utf8, static_cast<std::size_t>(size)};
+}
+
+bool flag_argument(const py::handle& value, const std::string& what) {
+  if (!py::isinstance<py::bool_>(value)) throw py::type_error(what + " is True or False, not " + type_name(value));
+  return value.cast<bool>();
+}
+
+double number_argument(const py::handle& value, const std::string& what) {
+  if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value))) {
+    throw py::type_error(what + " is a number (int or float), not " + type_name(value));
+  }
+  const double number = PyFloat_AsDouble(value.ptr());
+  if (number == -1.0 && PyErr_Occurred()) {  // an int past a float's range
+    PyErr_Clear();
+    throw py::value_error(what + " is too large a number");
+  }
+  return number;
+}
+
 void warn(const std::string& message) {
   if (PyErr_WarnEx(foon_warning, message.c_str(), 1) != 0) throw py::error_already_set();
 }
@@ -59,6 +92,21 @@ void bind_errors(py::module_& module) {
           "severity", [](const Diagnostic& d) { return std::string(severity_name(d.severity)); },
           "'note', 'warning' or 'error'")
       .def_readonly("message", &Diagnostic::message)
+      // Picklable, so that an InputError (whose .diagnostics these are) raised in another
+      // process (a ProcessPoolExecutor's worker) reaches the caller whole.
+      .def(py::pickle(
+          [](const Diagnostic& d) {
+            return py::make_tuple(d.file, d.line, d.column, static_cast<int>(d.severity), d.message);
+          },
+          [](const py::tuple& state) {
+            if (state.size() != 5) throw py::value_error("a foon.Diagnostic is unpickled from 5 fields");
+            const int severity = state[3].cast<int>();
+            if (severity < static_cast<int>(Severity::note) || severity > static_cast<int>(Severity::error)) {
+              throw py::value_error("a foon.Diagnostic's severity is note, warning or error");
+            }
+            return Diagnostic{state[0].cast<std::string>(), state[1].cast<std::size_t>(), state[2].cast<std::size_t>(),
+                              static_cast<Severity>(severity), state[4].cast<std::string>()};
+          }))
       .def("__str__", &located_message)
       .def("__repr__", [](const Diagnostic& d) {
         return "<foon.Diagnostic " + std::string(severity_name(d.severity)) + ": " + located_message(d) + ">";

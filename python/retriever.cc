@@ -8,13 +8,13 @@
 #include <set>
 
 #include "foon/formats/kitchen.h"
+#include "foon/present/tree_page.h"
+#include "foon/query/answer.h"
+#include "foon/query/report.h"
 #include "foon/search/search.h"
 #include "python/bindings.h"
 #include "python/objects.h"
-#include "foon/query/answer.h"
 #include "retriever/options.h"
-#include "foon/query/report.h"
-#include "foon/present/tree_page.h"
 
 namespace foon::python {
 
@@ -71,11 +71,12 @@ std::map<std::string, double> rates_of(const py::handle& motions, std::vector<Di
   if (py::isinstance<py::dict>(motions)) {
     std::map<std::string, double> rates;
     for (const auto& [motion, rate] : motions.cast<py::dict>()) {
-      const double value = rate.cast<double>();
+      const std::string label = text_argument(motion, "motions: each motion");
+      const double value = number_argument(rate, "motions: the rate of '" + label + "'");
       if (!(value >= 0 && value <= 1)) {
-        throw py::value_error("motions: the rate of '" + motion.cast<std::string>() + "' is not between 0 and 1");
+        throw py::value_error("motions: the rate of '" + label + "' is not between 0 and 1");
       }
-      rates[kitchen_spelling(motion.cast<std::string>())] = value;
+      rates[kitchen_spelling(label)] = value;
     }
     return rates;
   }
@@ -94,12 +95,16 @@ std::set<std::string> utensils_of(const py::handle& utensils, std::vector<Diagno
     return read_utensils(path, diagnostics);
   }
   std::set<std::string> labels;
-  for (const auto& label : utensils) labels.insert(kitchen_spelling(label.cast<std::string>()));
+  for (const auto& label : utensils) labels.insert(kitchen_spelling(text_argument(label, "utensils: each utensil")));
   return labels;
 }
 
-PyRetriever make_retriever(const PyFoon& foon, const py::handle& kitchen, const py::handle& motions,
+PyRetriever make_retriever(const py::handle& foon_given, const py::handle& kitchen, const py::handle& motions,
                            const py::handle& utensils) {
+  if (!py::isinstance<PyFoon>(foon_given)) {
+    throw py::type_error("foon: a foon.Foon (foon.read(path) gives one), not " + type_name(foon_given));
+  }
+  const PyFoon& foon = foon_given.cast<const PyFoon&>();
   auto state = std::make_shared<RetrieverState>();
   std::vector<Diagnostic> diagnostics;
   state->kitchen = kitchen_of(kitchen, diagnostics);
@@ -137,7 +142,7 @@ retrieve::GoalRequest goal_request(const py::handle& goal, bool any) {
   request.any = any;
   request.asker = retrieve::Asker::python;
   if (py::isinstance<py::str>(goal)) {
-    request.object.label = kitchen_spelling(goal.cast<std::string>());
+    request.object.label = kitchen_spelling(text_argument(goal, "goal"));
     request.label_only = true;
   } else if (py::isinstance<PyObjectNode>(goal)) {
     request.object = kitchen_spelled(to_assignment_object(goal.cast<const PyObjectNode&>().node));
@@ -156,8 +161,32 @@ struct SearchRequest {
   bool substitute = false;
 };
 
-SearchRequest search_request(const std::string& method_name, bool substitute, const std::optional<std::size_t>& assist,
-                             const std::optional<double>& time_limit, const std::optional<std::string>& cost) {
+/// retrieve()'s keyword arguments as Python gave them, each checked in its own words.
+struct SearchArguments {
+  const py::handle &method, &substitute, &assist, &time_limit, &cost;
+};
+
+/// An int argument that counts (not a bool, which Python counts as one), from 0.
+std::optional<std::size_t> count_argument(const py::handle& value, const std::string& what) {
+  if (value.is_none()) return std::nullopt;
+  if (py::isinstance<py::bool_>(value) || !py::isinstance<py::int_>(value)) {
+    throw py::type_error(what + " is a number of steps (int) or None, not " + type_name(value));
+  }
+  const auto number = value.cast<py::int_>();
+  if (number < py::int_(0) || number > py::int_(retrieve::most_assists)) {
+    throw py::value_error(what + ": from 0 to " + std::to_string(retrieve::most_assists));
+  }
+  return number.cast<std::size_t>();
+}
+
+SearchRequest search_request(const SearchArguments& given) {
+  const std::string method_name = text_argument(given.method, "method");
+  const bool substitute = flag_argument(given.substitute, "substitute");
+  const std::optional<std::size_t> assist = count_argument(given.assist, "assist");
+  const std::optional<double> time_limit =
+      given.time_limit.is_none() ? std::nullopt : std::optional(number_argument(given.time_limit, "time_limit"));
+  const std::optional<std::string> cost =
+      given.cost.is_none() ? std::nullopt : std::optional(text_argument(given.cost, "cost"));
   SearchRequest request;
   request.method = method_named(method_name);
   request.substitute = substitute;
@@ -172,7 +201,6 @@ SearchRequest search_request(const std::string& method_name, bool substitute, co
     request.options.time_limit = *time_limit;
   }
   if (assist) {  // as --assist: optimal only, and the chance of success is the cost
-    if (*assist > retrieve::most_assists) throw py::value_error("assist: at most 1000000");
     if (request.method != search::Method::optimal) throw py::value_error("assist goes with method='optimal' only");
     if (cost && *cost != "success") {
       throw py::value_error("assist goes with cost='success' (the chance that the robot's steps succeed)");
@@ -206,11 +234,11 @@ PyTaskTree handed_over(PyTaskTree tree) {
   return tree;
 }
 
-PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const std::string& method_name,
-                         bool substitute, const std::optional<std::size_t>& assist,
-                         const std::optional<double>& time_limit, const std::optional<std::string>& cost, bool any) {
-  const retrieve::GoalRequest request = goal_request(goal, any);
-  const SearchRequest how = search_request(method_name, substitute, assist, time_limit, cost);
+PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const py::handle& method,
+                         const py::handle& substitute, const py::handle& assist, const py::handle& time_limit,
+                         const py::handle& cost, const py::handle& any) {
+  const retrieve::GoalRequest request = goal_request(goal, flag_argument(any, "any"));
+  const SearchRequest how = search_request({method, substitute, assist, time_limit, cost});
   PyTaskTree tree;
   {
     const py::gil_scoped_release released;
@@ -221,15 +249,17 @@ PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, c
 
 /// Many goals by one method: the GIL released once for them all, so that threads each
 /// answering a batch share little but the FOON.
-std::vector<PyTaskTree> retrieve_goals(const PyRetriever& retriever, const py::iterable& goals,
-                                       const std::string& method_name, bool substitute,
-                                       const std::optional<std::size_t>& assist,
-                                       const std::optional<double>& time_limit, const std::optional<std::string>& cost,
-                                       bool any) {
+std::vector<PyTaskTree> retrieve_goals(const PyRetriever& retriever, const py::handle& goals, const py::handle& method,
+                                       const py::handle& substitute, const py::handle& assist,
+                                       const py::handle& time_limit, const py::handle& cost, const py::handle& any) {
   if (py::isinstance<py::str>(goals)) throw py::type_error("goals: a list of labels or foon.Object, not one label");
+  if (!py::isinstance<py::iterable>(goals)) {
+    throw py::type_error("goals: a list of labels or foon.Object, not " + type_name(goals));
+  }
+  const bool any_of_them = flag_argument(any, "any");
   std::vector<retrieve::GoalRequest> requests;
-  for (const auto& goal : goals) requests.push_back(goal_request(goal, any));
-  const SearchRequest how = search_request(method_name, substitute, assist, time_limit, cost);
+  for (const auto& goal : goals) requests.push_back(goal_request(goal, any_of_them));
+  const SearchRequest how = search_request({method, substitute, assist, time_limit, cost});
   std::vector<PyTaskTree> trees(requests.size());
   {
     const py::gil_scoped_release released;

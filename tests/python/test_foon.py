@@ -171,6 +171,63 @@ def test_bad_arguments_raise_type_and_value_errors_in_the_options_words():
     assert foon.Object("tea") != None  # noqa: E711 (== with another type is False, not an error)
 
 
+def test_arguments_of_the_wrong_type_are_named_in_the_error():
+    f = foon.read(TEA / "foon.txt")
+    kitchen = TEA / "kitchen.json"
+    wrong = [
+        (lambda: foon.Retriever(f, kitchen, motions={1: 0.5}), TypeError, "motions: each motion is a str, not int"),
+        (lambda: foon.Retriever(f, kitchen, motions={"cut": None}), TypeError,
+         "motions: the rate of 'cut' is a number (int or float), not NoneType"),
+        (lambda: foon.Retriever(f, kitchen, motions={"cut": "0.5"}), TypeError,
+         "motions: the rate of 'cut' is a number (int or float), not str"),
+        (lambda: foon.Retriever(f, kitchen, motions={"cut": True}), TypeError,
+         "motions: the rate of 'cut' is a number (int or float), not bool"),
+        (lambda: foon.Retriever(f, kitchen, utensils=[1, 2]), TypeError, "utensils: each utensil is a str, not int"),
+        (lambda: foon.Retriever(str(TEA / "foon.txt"), kitchen), TypeError,
+         "foon: a foon.Foon (foon.read(path) gives one), not str"),
+    ]
+    r = foon.Retriever(f, kitchen)
+    wrong += [
+        (lambda: r.retrieve("\udcff"), ValueError,
+         "goal is not valid Unicode: it holds a lone surrogate (as a name that is not UTF-8 decodes to)"),
+        (lambda: r.retrieve("tea", substitute=None), TypeError, "substitute is True or False, not NoneType"),
+        (lambda: r.retrieve("tea", any=1), TypeError, "any is True or False, not int"),
+        (lambda: r.retrieve("tea", assist=True), TypeError, "assist is a number of steps (int) or None, not bool"),
+        (lambda: r.retrieve("tea", assist=-1), ValueError, "assist: from 0 to 1000000"),
+        (lambda: r.retrieve("tea", method=None), TypeError, "method is a str, not NoneType"),
+        (lambda: r.retrieve("tea", cost=1), TypeError, "cost is a str, not int"),
+        (lambda: r.retrieve("tea", time_limit="1"), TypeError, "time_limit is a number (int or float), not str"),
+        (lambda: r.retrieve_many(["tea"], substitute=None), TypeError, "substitute is True or False, not NoneType"),
+        (lambda: r.retrieve_many(3), TypeError, "goals: a list of labels or foon.Object, not int"),
+    ]
+    for call, error, message in wrong:
+        with pytest.raises(error) as raised:
+            call()
+        assert str(raised.value) == message
+
+
+def read_in_another_process(path):
+    return foon.read(path)
+
+
+def test_an_input_error_crosses_processes_whole(tmp_path):
+    import concurrent.futures
+    import multiprocessing
+    import pickle
+    bad = tmp_path / "bad.txt"
+    bad.write_text("X\twhat\n")
+    with pytest.raises(foon.InputError) as raised:
+        foon.read(bad)
+    again = pickle.loads(pickle.dumps(raised.value))
+    assert type(again) is foon.InputError and str(again) == str(raised.value)
+    assert [(d.file, d.line, d.column, d.severity, d.message) for d in again.diagnostics] == \
+        [(d.file, d.line, d.column, d.severity, d.message) for d in raised.value.diagnostics]
+    with concurrent.futures.ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
+        with pytest.raises(foon.InputError) as crossed:
+            pool.submit(read_in_another_process, str(bad)).result()
+    assert str(crossed.value) == str(raised.value)
+
+
 def test_kitchens_and_goals_read_as_objects_and_objects_build_by_hand():
     kitchen = foon.read_objects(TEA / "kitchen.json")
     assert [o.label for o in kitchen] == ["water", "stove", "cup"]
