@@ -4,7 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -18,16 +21,33 @@ namespace foon {
 
 namespace {
 
-/// Runs dot with these arguments, and waits for it: whether it ran and succeeded.
-bool run_dot(std::vector<std::string> arguments) {
+/// Runs dot with these arguments, and waits for it: "" when it ran and succeeded, else
+/// what went wrong, in words that tell a missing dot from one that crashed or failed.
+std::string run_dot(std::vector<std::string> arguments) {
   arguments.insert(arguments.begin(), "dot");
   std::vector<char*> argv;
   for (auto& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);
   pid_t child = 0;
+  if (const int spawned = posix_spawnp(&child, "dot", nullptr, nullptr, argv.data(), environ); spawned != 0) {
+    return "drawing needs Graphviz's dot, which did not run (" + std::string(std::strerror(spawned)) +
+           "; Debian's package graphviz)";
+  }
   int status = 0;
-  return posix_spawnp(&child, "dot", nullptr, nullptr, argv.data(), environ) == 0 &&
-         waitpid(child, &status, 0) == child && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  while (waitpid(child, &status, 0) != child) {
+    if (errno != EINTR) return std::string("Graphviz's dot could not be waited for: ") + std::strerror(errno);
+  }
+  if (WIFSIGNALED(status)) {
+    const int signal_number = WTERMSIG(status);
+    return "Graphviz's dot crashed drawing it (signal " + std::to_string(signal_number) + ", " +
+           strsignal(signal_number) + (signal_number == SIGKILL ? ": killed, out of memory or by a limit" : "") +
+           "); nothing is written";
+  }
+  if (WEXITSTATUS(status) != 0) {
+    return "Graphviz's dot failed drawing it (exit status " + std::to_string(WEXITSTATUS(status)) +
+           ", its message above); nothing is written";
+  }
+  return "";
 }
 
 }  // namespace
@@ -40,16 +60,20 @@ std::string draw(const std::string& dot, const std::string& format) {
   const std::filesystem::path folder = folder_template;
   const std::string input = (folder / "in.dot").string(), output = (folder / "out").string();
   std::ofstream(input, std::ios::binary) << dot;
-  bool ran = run_dot({"-T" + format, input, "-o", output});
-  std::string error, picture;
-  if (ran) {
+  std::string failure = run_dot({"-T" + format, input, "-o", output});
+  std::string picture;
+  if (failure.empty()) {
+    std::string error;
     const auto bytes = FileBytes::open(output, error);
-    ran = bytes != nullptr;
-    if (ran) picture = bytes->view();
+    if (bytes) {
+      picture = bytes->view();
+    } else {
+      failure = "Graphviz's dot wrote no picture (" + error + "); nothing is written";
+    }
   }
   std::error_code ignored;
   std::filesystem::remove_all(folder, ignored);
-  if (!ran) throw WriteError("drawing needs Graphviz's dot, which did not run (Debian's package graphviz)");
+  if (!failure.empty()) throw WriteError(failure);
   return picture;
 }
 

@@ -7,7 +7,8 @@
 namespace foon {
 
 /// The picture dot makes of the DOT text, in a format dot knows ("svg", "png"). Throws
-/// WriteError when dot is not installed (Debian's graphviz) or fails.
+/// WriteError when dot is not installed (Debian's graphviz), or crashes or fails (its signal or
+/// exit status said).
 std::string draw(const std::string& dot, const std::string& format);
 inline std::string draw_svg(const std::string& dot) {
   return draw(dot, "svg");

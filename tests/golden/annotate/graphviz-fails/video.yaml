@@ -1,0 +1,18 @@
+video:
+  id: tea
+  source: https://example.org/tea
+units:
+  - motion: pour
+    start: "0:10"
+    end: "0:20"
+    inputs:
+      - object: kettle
+        in_motion: true
+        states: [{contains: [water]}]
+      - object: cup
+        states: [empty]
+    outputs:
+      - object: cup
+        states: [{contains: [water]}]
+      - object: kettle
+        states: [empty]
