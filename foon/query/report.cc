@@ -1,5 +1,6 @@
 #include "foon/query/report.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -364,22 +365,23 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
   out << "(units in each task tree; ! not executable in any order, - no tree";
   if (paper) out << "; paper: Table I of the paper, = where it matches";
   out << ")\n";
-  // Why a goal has no executable tree, a line a goal: what the first method that found
-  // none says (the others say it on their own warning lines).
+  // Why a goal has no executable tree: a line for each verdict, with the methods that gave
+  // it, in the order asked (methods whose verdicts differ are never said as one).
   for (const auto& goal : goals) {
     if (!goal.object) {
       out << goal.name << ": " << goal.problem.substr(0, goal.problem.find('\n')) << "\n";
       continue;
     }
-    std::vector<std::string> failed;
-    const Answer* first = nullptr;
+    std::vector<std::pair<std::string, std::vector<std::string>>> verdicts;  // verdict, its methods
     for (const auto& answer : answers) {
       if (answer.goal != &goal || answer.executable()) continue;
-      failed.push_back(search::method_info(answer.method).name);
-      if (!first) first = &answer;
+      const std::string verdict = answer.verdict(answer.problem_in(problem));
+      auto same = std::find_if(verdicts.begin(), verdicts.end(), [&](const auto& v) { return v.first == verdict; });
+      if (same == verdicts.end()) same = verdicts.insert(verdicts.end(), {verdict, {}});
+      same->second.push_back(search::method_info(answer.method).name);
     }
-    if (first) {
-      out << goal.name << " (" << join(failed, ", ") << "): " << first->verdict(first->problem_in(problem)) << "\n";
+    for (const auto& [verdict, methods_of_it] : verdicts) {
+      out << goal.name << " (" << join(methods_of_it, ", ") << "): " << verdict << "\n";
     }
   }
   return out.str();
