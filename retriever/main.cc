@@ -106,8 +106,12 @@ int run(const Arguments& arguments) {
   std::vector<foon::retrieve::GoalRequest> requests = arguments.goals;
   if (!arguments.goals_file.empty()) {
     const auto errors = foon::count_errors(diagnostics);
-    for (auto& [object, any] : foon::read_goal_list(arguments.goals_file, diagnostics)) {
-      requests.push_back({std::move(object), false, arguments.goals_file, any, foon::retrieve::Asker::goals_file});
+    for (auto& listed : foon::read_goal_list(arguments.goals_file, diagnostics)) {
+      // What is said of a goal is said at its entry, as of any other input's problem.
+      std::string place = arguments.goals_file;
+      if (listed.line > 0) place += ":" + std::to_string(listed.line) + ":" + std::to_string(listed.column);
+      requests.push_back(
+          {std::move(listed.object), false, std::move(place), listed.any, foon::retrieve::Asker::goals_file});
     }
     if (requests.empty() && foon::count_errors(diagnostics) == errors) {  // else it would end saying nothing
       diagnostics.push_back({arguments.goals_file, 0, 0, foon::Severity::error, "the file lists no goal"});

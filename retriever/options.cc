@@ -6,6 +6,7 @@
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
 #include "foon/formats/kitchen.h"
+#include "foon/formats/label_rule.h"
 #include "foon/util/cores.h"
 #include "foon/util/text_util.h"
 
@@ -55,6 +56,12 @@ foon::cli::Choice method_choice() {
   return choice;
 }
 
+/// A goal's label, state, ingredient or container that no FOON can hold (not UTF-8, a
+/// control character: the label rule's) is a usage error, never echoed back as it came.
+void refuse_unfit(const char* option, const std::string& value) {
+  if (const auto fault = foon::field_fault(value)) throw foon::UsageError{std::string(option) + ": the text " + *fault};
+}
+
 void add_input_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
   command_line.heading("Inputs");
   command_line.option("--foon", "FILE", "the FOON, in any dialect foon-merge reads", arguments.foon_file);
@@ -68,6 +75,7 @@ void add_input_options(foon::cli::CommandLine& command_line, Arguments& argument
       "a goal by label; qualify it with --state S, --ingredient I (each repeatable) and --container C; may be given "
       "more than once",
       [&](const std::string& label) {
+        refuse_unfit("--goal", label);
         foon::retrieve::GoalRequest goal;
         goal.object.label = foon::kitchen_spelling(label);
         goal.label_only = true;
@@ -84,15 +92,24 @@ void add_input_options(foon::cli::CommandLine& command_line, Arguments& argument
   };
   command_line.option(
       "--state", "S", "a state of the --goal before it",
-      [=](const std::string& state) { current_goal("--state").object.states.push_back(foon::kitchen_spelling(state)); },
+      [=](const std::string& state) {
+        refuse_unfit("--state", state);
+        current_goal("--state").object.states.push_back(foon::kitchen_spelling(state));
+      },
       foon::cli::Completes::nothing);
   command_line.option(
       "--ingredient", "I", "an ingredient of the --goal before it",
-      [=](const std::string& ingredient) { current_goal("--ingredient").object.ingredients.push_back(ingredient); },
+      [=](const std::string& ingredient) {
+        refuse_unfit("--ingredient", ingredient);
+        current_goal("--ingredient").object.ingredients.push_back(ingredient);
+      },
       foon::cli::Completes::nothing);
   command_line.option(
       "--container", "C", "the container of the --goal before it",
-      [=](const std::string& container) { current_goal("--container").object.container = container; },
+      [=](const std::string& container) {
+        refuse_unfit("--container", container);
+        current_goal("--container").object.container = container;
+      },
       foon::cli::Completes::nothing);
   command_line.flag("--any",
                     "with the --goal before it: of the object nodes that match it, whichever has the best tree by each "
@@ -251,6 +268,11 @@ make its inputs).
   if (arguments.kitchen_file.empty()) throw foon::UsageError{"--kitchen FILE is required"};
   if (arguments.goals_file.empty() == arguments.goals.empty())
     throw foon::UsageError{"give either --goals FILE or --goal LABEL"};
+  const std::vector<std::string> inputs = {arguments.foon_file, arguments.kitchen_file, arguments.goals_file,
+                                           arguments.motions_file, arguments.utensils_file};
+  if (std::count(inputs.begin(), inputs.end(), "-") > 1) {
+    throw foon::UsageError{"standard input ('-') can be read only once"};
+  }
   if (!arguments.render.empty() && (arguments.format != TreeFormat::dot || arguments.output_folder.empty())) {
     throw foon::UsageError{"--render needs --format dot and -o DIR"};
   }

@@ -197,7 +197,14 @@ std::vector<ListedGoal> read_list(std::string_view text, const std::string& path
         ok = false;
       }
     }
-    if (ok) objects.push_back({std::move(object), any});
+    if (!ok) continue;
+    TextPosition at;
+    if (json_places) {
+      at = json_places->find(pointer);
+    } else if (const auto it = yaml_places.find(pointer); it != yaml_places.end()) {
+      at = it->second;
+    }
+    objects.push_back({std::move(object), any, at.line, at.column});
   }
   return objects;
 }

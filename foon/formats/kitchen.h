@@ -33,6 +33,7 @@ std::vector<AssignmentObject> read_object_list_text(std::string_view text, const
 struct ListedGoal {
   AssignmentObject object;
   bool any = false;
+  std::size_t line = 0, column = 0;  ///< where the entry starts, for what is said of it
 };
 /// A goals file: read_object_list's shape, and an entry may also say "any": true.
 std::vector<ListedGoal> read_goal_list(const std::string& path, std::vector<Diagnostic>& diagnostics);

@@ -1,5 +1,8 @@
 #include "foon/formats/detail/plain_object_list.h"
 
+#include <tuple>
+#include <utility>
+
 #include "foon/formats/label_rule.h"
 
 namespace foon::detail {
@@ -12,8 +15,19 @@ class Plain {
   explicit Plain(std::string_view text) : text_(text) {}
 
   void skip_blanks() {  // JSON's four
-    while (at_ < text_.size() && (text_[at_] == ' ' || text_[at_] == '\t' || text_[at_] == '\n' || text_[at_] == '\r'))
+    while (at_ < text_.size() &&
+           (text_[at_] == ' ' || text_[at_] == '\t' || text_[at_] == '\n' || text_[at_] == '\r')) {
+      if (text_[at_] == '\n') {
+        ++line_;
+        line_start_ = at_ + 1;
+      }
       ++at_;
+    }
+  }
+  /// The 1-based line and column of what comes next (a plain list is ASCII: a byte a column).
+  std::pair<std::size_t, std::size_t> position() {
+    skip_blanks();
+    return {line_, at_ - line_start_ + 1};
   }
   bool take(char c) {
     skip_blanks();
@@ -65,6 +79,7 @@ class Plain {
  private:
   std::string_view text_;
   std::size_t at_ = 0;
+  std::size_t line_ = 1, line_start_ = 0;  // strings are one line: only blanks count lines
 };
 
 /// One {"label", "states", "ingredients", "container"} (and "any" in a goals file).
@@ -116,6 +131,7 @@ std::optional<std::vector<ListedGoal>> read_plain_object_list(std::string_view t
   if (!in.take(']')) {
     do {
       ListedGoal one;
+      std::tie(one.line, one.column) = in.position();
       if (!entry(in, goals, one)) return std::nullopt;
       entries.push_back(std::move(one));
     } while (in.take(','));

@@ -214,8 +214,10 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
     std::sort(nearest.begin(), nearest.end());
     std::vector<std::string> names;
     for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");
-    resolved.problem =
-        "the goal '" + request.object.label + "' is not in the FOON; the nearest labels are " + join(names, ", ");
+    resolved.problem = "the goal '" + request.object.label + "' is not in the FOON; " +
+                       (names.empty()       ? std::string("it has no object node at all")
+                        : names.size() == 1 ? "the nearest label is " + names.front()
+                                            : "the nearest labels are " + join(names, ", "));
     return resolved;
   }
   // A partial match: the nodes of that label with at least the states, ingredients and

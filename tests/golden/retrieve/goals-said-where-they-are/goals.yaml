@@ -1,0 +1,3 @@
+- label: tea
+  states: [brewed]
+- label: coffee
