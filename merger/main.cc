@@ -13,12 +13,12 @@
 #include "cli/run_tool.h"
 #include "foon/formats/writers.h"
 #include "foon/meaning/wordnet.h"
-#include "foon/util/atomic_file.h"
-#include "foon/util/cores.h"
-#include "foon/util/diagnostics.h"
 #include "foon/merge/merge.h"
 #include "foon/merge/suggestions.h"
 #include "foon/merge/vocabulary_schema.h"
+#include "foon/util/atomic_file.h"
+#include "foon/util/cores.h"
+#include "foon/util/diagnostics.h"
 
 namespace {
 
@@ -42,6 +42,7 @@ struct Arguments {
   bool stats_json = false;
   bool strict = false;
   bool quiet = false;
+  bool spreadsheet_safe = false;  ///< clips: cells a spreadsheet would run as formulas made text
   std::size_t threads = foon::available_cores();
 };
 
@@ -128,6 +129,10 @@ appearance.
                     "again, as the Makefile's are (a pack keeps the counts, and the merge of the batches judges "
                     "every batch's labels at once, as one flat merge would; text and JSON do not keep them)",
                     [&](const std::string&) { arguments.likely_duplicates = false; });
+  command_line.flag("--spreadsheet-safe",
+                    "clips: write a cell that starts with =, +, -, @, a tab or a carriage return (which a spreadsheet "
+                    "would run as a formula) with a ' first; without it, every cell holds the bytes of its labels",
+                    arguments.spreadsheet_safe);
   command_line.flag("--strict", "treat every warning as an error", arguments.strict);
   command_line.flag("-q,--quiet", "do not print the notes on changed labels", arguments.quiet);
   command_line.jobs(
@@ -243,6 +248,7 @@ int run(const Arguments& arguments) {
   foon::WriteOptions write_options;
   write_options.vocabulary = &vocabulary;
   write_options.threads = arguments.threads;
+  write_options.spreadsheet_safe = arguments.spreadsheet_safe;
   // Every output is replaced together, or none is (an unwritable one among them leaves the
   // others as they were); packs last, as their index may be in another model.
   foon::OutputSet outputs;

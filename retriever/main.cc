@@ -85,7 +85,7 @@ std::string render(const foon::search::Problem& problem, const foon::retrieve::A
     case TreeFormat::html:
       return foon::retrieve::tree_page(problem, answer, arguments.review_pages);
     case TreeFormat::clips:
-      return foon::retrieve::clips_text(problem, answer);
+      return foon::retrieve::clips_text(problem, answer, arguments.spreadsheet_safe);
     case TreeFormat::text:
     case TreeFormat::pddl:  // written on its own (write_pddl)
       break;

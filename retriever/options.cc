@@ -227,6 +227,10 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
   command_line.option("--render", "png|svg", "with --format dot and -o: also run Graphviz's dot on each file",
                       {"picture format", {"png", "svg"}, ""},
                       [&](const std::string& name) { arguments.render = name; });
+  command_line.flag("--spreadsheet-safe",
+                    "clips: write a cell that starts with =, +, -, @, a tab or a carriage return (which a spreadsheet "
+                    "would run as a formula) with a ' first; without it, every cell holds the bytes of its labels",
+                    arguments.spreadsheet_safe);
   command_line.flag("--summary", "print the table of units per goal and method", arguments.summary);
   command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.paper);
   command_line.flag("-q,--quiet", "no note for the trees that are executable (problems are still told)",

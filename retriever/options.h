@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "foon/search/pddl.h"
-#include "foon/search/search.h"
 #include "foon/query/goals.h"
 #include "foon/query/report.h"
+#include "foon/search/pddl.h"
+#include "foon/search/search.h"
 
 namespace foon::retrieve {
 
@@ -47,6 +47,7 @@ struct Arguments {
   std::optional<std::size_t> assist;
   bool cost_given = false;
   bool summary = false;
+  bool spreadsheet_safe = false;  ///< clips: cells a spreadsheet would run as formulas made text
   bool paper = false;
   bool quiet = false;
   /// -j: how many (goal, method) answers are searched at once (set once parsed: by -j, or

@@ -251,7 +251,7 @@ void write_foon(const Foon& foon, Format format, const WriteOptions& options, co
     case Format::pack:
       return write_pack(foon, sink);
     case Format::clips:
-      return write_clips(foon, sink);
+      return write_clips(foon, sink, options.spreadsheet_safe);
     default:
       return write_text(foon, format, options, sink);
   }

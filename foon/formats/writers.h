@@ -13,6 +13,8 @@ namespace foon {
 
 struct WriteOptions {
   bool crlf = false;  ///< text formats: end lines with CR LF, as the lab's FOON-111 files do
+  /// clips: a cell a spreadsheet would run as a formula gets a ' first (write_clips).
+  bool spreadsheet_safe = false;
   /// lab format and JSON: where nodes without an id get theirs (labels not in it are added with new
   /// ids). Nodes that have an id keep it. When null, a fresh vocabulary is used.
   Vocabulary* vocabulary = nullptr;
@@ -57,10 +59,14 @@ std::string write_dot(const Foon& foon, const DotLayout& layout = {});
 /// with a comma, quote or line break quoted): one row a (unit, demonstration), the units in
 /// the order given and numbered from 1 in the first column, named `numbered`:
 ///   step,motion,inputs,outputs,video,video_id,start,end,start_s,end_s,at
-/// inputs and outputs are the objects as describe() writes them, joined by "; ".
-std::string write_clips(const Foon& foon, const std::vector<std::size_t>& units, std::string_view numbered = "step");
+/// inputs and outputs are the objects as describe() writes them, joined by "; ". Cells hold
+/// their bytes as they are; with spreadsheet_safe, one that starts with =, +, -, @, a tab
+/// or a carriage return (what a spreadsheet reads as a formula) is written with a ' first,
+/// which the spreadsheet shows as text and does not keep.
+std::string write_clips(const Foon& foon, const std::vector<std::size_t>& units, std::string_view numbered = "step",
+                        bool spreadsheet_safe = false);
 /// Every unit of the FOON, in its order, numbered "unit".
-void write_clips(const Foon& foon, const Sink& sink);
+void write_clips(const Foon& foon, const Sink& sink, bool spreadsheet_safe = false);
 
 /// An object for people: "sweet potato (sliced, in cutting board)", "bowl (contains salt,
 /// pepper)".

@@ -199,8 +199,9 @@ void write_seen_in(std::ostream& out, const FunctionalUnit& unit) {
 
 }  // namespace
 
-std::string clips_text(const search::Problem& problem, const Answer& answer) {
-  return write_clips(problem.foon(), answer.check.executable ? answer.check.execution_order : answer.result.units);
+std::string clips_text(const search::Problem& problem, const Answer& answer, bool spreadsheet_safe) {
+  return write_clips(problem.foon(), answer.check.executable ? answer.check.execution_order : answer.result.units,
+                     "step", spreadsheet_safe);
 }
 
 std::string plan_text(const search::Problem& problem, const Answer& answer) {

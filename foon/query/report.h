@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "foon/search/search.h"
-#include "foon/search/task_tree.h"
 #include "foon/query/goals.h"
 #include "foon/query/substitutes.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
 
 namespace foon::retrieve {
 
@@ -74,7 +74,7 @@ std::string course_text(const search::Problem& problem, const Answer& answer, Or
 std::string plan_text(const search::Problem& problem, const Answer& answer);
 /// --format clips: a row for each step (in execution order when there is one) and each of
 /// its demonstrations, as CSV (writers.h's write_clips).
-std::string clips_text(const search::Problem& problem, const Answer& answer);
+std::string clips_text(const search::Problem& problem, const Answer& answer, bool spreadsheet_safe = false);
 std::string json_text(const search::Problem& problem, const Answer& answer);
 std::string dot_text(const search::Problem& problem, const Answer& answer);
 
