@@ -17,8 +17,8 @@
 #include "foon/formats/pack/pack.h"
 #include "foon/formats/vocabulary.h"
 #include "foon/formats/writers.h"
-#include "foon/util/file_bytes.h"
 #include "foon/merge/labels.h"
+#include "foon/util/file_bytes.h"
 #include "test_support.h"
 
 namespace foon {
