@@ -47,6 +47,7 @@ struct Arguments {
   std::optional<std::size_t> assist;
   bool cost_given = false;
   bool summary = false;
+  bool spreadsheet_safe = false;  ///< clips: cells a spreadsheet would run as formulas made text
   bool paper = false;
   bool quiet = false;
   /// -j: how many (goal, method) answers are searched at once (set once parsed: by -j, or

@@ -108,6 +108,37 @@ def test_a_malformed_foon_raises_input_error_naming_the_file_and_line(tmp_path):
     assert [str(d) for d in error.diagnostics if d.severity == "error"] == [str(error)]
 
 
+def test_a_large_foon_truncated_while_it_is_read_raises_input_error(tmp_path):
+    # A FOON past 64 MiB is mapped; cut short under the reader, it is the tools' exit 3
+    # diagnostic as an InputError, not a SIGBUS that ends Python. It is cut once the map is
+    # seen in /proc/self/maps; should the read have ended first, it is tried again.
+    path = tmp_path / "large.txt"
+    lines = b"# a comment line, one of many\n" * (1 << 16)
+    for attempt in range(5):
+        with open(path, "wb") as out:
+            for _ in range((65 << 20) // len(lines) + 1):
+                out.write(lines)
+        outcome = {}
+
+        def read():
+            try:
+                outcome["foon"] = foon.read(path)
+            except foon.InputError as error:
+                outcome["error"] = error
+
+        reader = threading.Thread(target=read)
+        reader.start()
+        while reader.is_alive() and str(path) not in Path("/proc/self/maps").read_text():
+            pass
+        os.truncate(path, 0)
+        reader.join()
+        if "error" in outcome:
+            break
+    assert str(outcome["error"]) == (f"{path}: the file changed while it was read (it was truncated; replace a file "
+                                     "by renaming a new one over it)")
+    assert [d.severity for d in outcome["error"].diagnostics] == ["error"]
+
+
 def test_a_missing_file_raises_input_error():
     with pytest.raises(foon.InputError, match="no-such-file.txt"):
         foon.read("no-such-file.txt")
@@ -138,6 +169,63 @@ def test_bad_arguments_raise_type_and_value_errors_in_the_options_words():
     with pytest.raises(ValueError, match=r"label: holds a line break \(FOON text cannot hold it\)"):
         foon.Object("two\nlines")
     assert foon.Object("tea") != None  # noqa: E711 (== with another type is False, not an error)
+
+
+def test_arguments_of_the_wrong_type_are_named_in_the_error():
+    f = foon.read(TEA / "foon.txt")
+    kitchen = TEA / "kitchen.json"
+    wrong = [
+        (lambda: foon.Retriever(f, kitchen, motions={1: 0.5}), TypeError, "motions: each motion is a str, not int"),
+        (lambda: foon.Retriever(f, kitchen, motions={"cut": None}), TypeError,
+         "motions: the rate of 'cut' is a number (int or float), not NoneType"),
+        (lambda: foon.Retriever(f, kitchen, motions={"cut": "0.5"}), TypeError,
+         "motions: the rate of 'cut' is a number (int or float), not str"),
+        (lambda: foon.Retriever(f, kitchen, motions={"cut": True}), TypeError,
+         "motions: the rate of 'cut' is a number (int or float), not bool"),
+        (lambda: foon.Retriever(f, kitchen, utensils=[1, 2]), TypeError, "utensils: each utensil is a str, not int"),
+        (lambda: foon.Retriever(str(TEA / "foon.txt"), kitchen), TypeError,
+         "foon: a foon.Foon (foon.read(path) gives one), not str"),
+    ]
+    r = foon.Retriever(f, kitchen)
+    wrong += [
+        (lambda: r.retrieve("\udcff"), ValueError,
+         "goal is not valid Unicode: it holds a lone surrogate (as a name that is not UTF-8 decodes to)"),
+        (lambda: r.retrieve("tea", substitute=None), TypeError, "substitute is True or False, not NoneType"),
+        (lambda: r.retrieve("tea", any=1), TypeError, "any is True or False, not int"),
+        (lambda: r.retrieve("tea", assist=True), TypeError, "assist is a number of steps (int) or None, not bool"),
+        (lambda: r.retrieve("tea", assist=-1), ValueError, "assist: from 0 to 1000000"),
+        (lambda: r.retrieve("tea", method=None), TypeError, "method is a str, not NoneType"),
+        (lambda: r.retrieve("tea", cost=1), TypeError, "cost is a str, not int"),
+        (lambda: r.retrieve("tea", time_limit="1"), TypeError, "time_limit is a number (int or float), not str"),
+        (lambda: r.retrieve_many(["tea"], substitute=None), TypeError, "substitute is True or False, not NoneType"),
+        (lambda: r.retrieve_many(3), TypeError, "goals: a list of labels or foon.Object, not int"),
+    ]
+    for call, error, message in wrong:
+        with pytest.raises(error) as raised:
+            call()
+        assert str(raised.value) == message
+
+
+def read_in_another_process(path):
+    return foon.read(path)
+
+
+def test_an_input_error_crosses_processes_whole(tmp_path):
+    import concurrent.futures
+    import multiprocessing
+    import pickle
+    bad = tmp_path / "bad.txt"
+    bad.write_text("X\twhat\n")
+    with pytest.raises(foon.InputError) as raised:
+        foon.read(bad)
+    again = pickle.loads(pickle.dumps(raised.value))
+    assert type(again) is foon.InputError and str(again) == str(raised.value)
+    assert [(d.file, d.line, d.column, d.severity, d.message) for d in again.diagnostics] == \
+        [(d.file, d.line, d.column, d.severity, d.message) for d in raised.value.diagnostics]
+    with concurrent.futures.ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
+        with pytest.raises(foon.InputError) as crossed:
+            pool.submit(read_in_another_process, str(bad)).result()
+    assert str(crossed.value) == str(raised.value)
 
 
 def test_kitchens_and_goals_read_as_objects_and_objects_build_by_hand():
