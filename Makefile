@@ -34,7 +34,7 @@ TREES      := $(BUILD)/trees
 FUZZ_SECONDS ?= 60
 KEEP_CORPUS  ?= 0
 
-.PHONY: all deps build build-all pipeline universal vocabulary review install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report clean
+.PHONY: all deps build build-all pipeline universal vocabulary review serve install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -120,6 +120,12 @@ review: build
 	  --screenshot=$(REVIEW)/greek-salad.png file://$(abspath $(REVIEW))/greek-salad.html 2>/dev/null
 	@rm -rf $(REVIEW)/.profile
 	@echo "Review pages: $(REVIEW)/index.html (and a screenshot: $(REVIEW)/greek-salad.png)"
+
+# The review pages of videos_annotations/ served on this machine, each following its file
+# as it is saved, until Ctrl-C: foon-annotate --serve (PORT=N for a port of your choice).
+PORT ?=
+serve: build
+	$(ANNOTATE) --serve $(CORPUS) $(if $(PORT),--port $(PORT))
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.

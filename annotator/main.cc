@@ -4,6 +4,8 @@
 // read, validated and converted on its own, so that one bad annotation does not stop the
 // others; library errors are caught once here.
 
+#include <cctype>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +16,8 @@
 #include "foon/annotation/annotation.h"
 #include "foon/annotation/importer.h"
 #include "foon/present/review_page.h"
+#include "foon/present/review_server.h"
+#include "foon/present/review_site.h"
 #include "foon/annotation/skeleton.h"
 #include "cli/command_line.h"
 #include "cli/run_tool.h"
@@ -35,6 +39,10 @@ struct Arguments {
   bool check_only = false;
   bool html = false;          ///< a review page instead of the subgraph
   bool schema_given = false;  ///< --new --schema: else the installed schema, when there is one
+  bool serve = false;         ///< --serve: the review pages on a local HTTP server
+  std::string bind = "127.0.0.1";
+  std::optional<std::uint16_t> port;
+  bool bind_given = false;
 };
 
 /// The formats a subgraph is written in (the library's names, formats.h), and the page.
@@ -54,6 +62,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
        R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
        foon-annotate --import FILE [-o OUT.yaml]
        foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
+       foon-annotate --serve FILE.yaml...|DIR [--port N] [--bind ADDRESS]
 )",
        R"(Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
 validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
@@ -63,7 +72,8 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
   2  usage error
   3  an annotation is invalid: nothing is written for that file; the others are
      still turned into subgraphs
-  4  an output could not be written (--new: the file exists), and none was
+  4  an output could not be written (--new: the file exists), and none was;
+     --serve: the address and port could not be had
  70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
   command_line.operands("FILE", arguments.files);
@@ -127,7 +137,45 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                         throw foon::UsageError{"--with-rates goes with --new, which must come first"};
                       arguments.new_video->with_rates = true;
                     });
+  command_line.flag("--serve",
+                    "serve the files' review pages (a folder: each *.yaml in it but labels.yaml) on "
+                    "http://127.0.0.1:PORT/ (the first line printed), an index at /, and the local video files they "
+                    "name; an open page follows its file as it is saved, without a reload (a save that does not read "
+                    "shows its problems beside the last drawing, marked old); until Ctrl-C or SIGTERM (exit 0)",
+                    arguments.serve);
+  command_line.option(
+      "--port", "N", "--serve: the port (default: a free one)",
+      [&](const std::string& text) {
+        unsigned long port = 0;
+        std::size_t used = 0;
+        try {
+          port = std::stoul(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size() || port > 65535 || !std::isdigit(static_cast<unsigned char>(text[0])))
+          throw foon::UsageError{"--port takes a port number from 0 to 65535, not '" + text + "'"};
+        arguments.port = static_cast<std::uint16_t>(port);
+      },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--bind", "ADDRESS", "--serve: the address to listen on (default 127.0.0.1, this machine only)",
+      [&](const std::string& address) {
+        if (const auto problem = foon::annotate::bind_address_problem(address)) throw foon::UsageError{*problem};
+        arguments.bind = address;
+        arguments.bind_given = true;
+      },
+      foon::cli::Completes::nothing);
   if (!command_line.parse(argc, argv)) return std::nullopt;
+  if ((arguments.port || arguments.bind_given) && !arguments.serve) throw foon::UsageError{"--port and --bind go with --serve"};
+  if (arguments.serve) {
+    if (arguments.new_video || !arguments.import_file.empty() || !arguments.output.empty() ||
+        !arguments.folder.empty() || arguments.check_only || !arguments.render.empty()) {
+      throw foon::UsageError{"--serve serves pages and writes nothing: it takes annotations, --port, --bind, --index"};
+    }
+    if (arguments.files.empty()) throw foon::UsageError{"--serve needs annotation files or a folder of them"};
+    return arguments;
+  }
   if (arguments.new_video) {
     if (!arguments.files.empty() || !arguments.import_file.empty()) {
       throw foon::UsageError{"--new writes a new annotation and reads nothing"};
@@ -192,6 +240,21 @@ int new_annotation(const Arguments& arguments) {
   return foon::exit_code::success;
 }
 
+/// The folder a path is in ("." for a bare name), as the pages' links to videos need it.
+std::string folder_of(const std::string& path) {
+  const std::string parent = std::filesystem::path(path).parent_path().string();
+  return parent.empty() ? "." : parent;
+}
+
+int serve(const Arguments& arguments, const foon::Vocabulary& vocabulary) {
+  foon::annotate::ServeOptions options;
+  options.files = foon::annotate::served_annotations(arguments.files);
+  options.address = arguments.bind;
+  options.port = arguments.port.value_or(0);
+  options.vocabulary = vocabulary;
+  return foon::annotate::serve_reviews(options, foon::draw_svg, std::cout, std::cerr);
+}
+
 int run(const Arguments& arguments) {
   if (arguments.new_video) return new_annotation(arguments);
   if (!arguments.import_file.empty()) return import_foon(arguments);
@@ -201,6 +264,7 @@ int run(const Arguments& arguments) {
   for (const auto& d : setup) std::cerr << foon::format_diagnostic(tool, d) << "\n";
   if (foon::count_errors(setup) > 0) return foon::exit_code::bad_input;
   const foon::Vocabulary known = vocabulary;
+  if (arguments.serve) return serve(arguments, vocabulary);
 
   bool any_invalid = false;
   std::vector<foon::annotate::ReviewEntry> reviewed;  // --format html -d: the index page's lines
@@ -219,8 +283,15 @@ int run(const Arguments& arguments) {
     const auto result = foon::annotate::read_annotation(text->view(), shown, vocabulary);
     for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
     if (arguments.html && !arguments.check_only) {
-      const std::string page =
-          foon::annotate::review_page(result.annotation, result.diagnostics, shown, foon::draw_svg);
+      // A video named by a relative path is relative to the annotation, wherever the page goes.
+      foon::annotate::ReviewPageOptions options;
+      const std::string page_folder =
+          !arguments.folder.empty() ? arguments.folder
+                                    : (arguments.output.empty() || arguments.output == "-" ? "." : folder_of(arguments.output));
+      options.media_base = foon::annotate::media_base_between(page_folder, file == "-" ? "." : folder_of(file));
+      const foon::annotate::ReviewedFile as_read{shown, std::string(text->view()), result.annotation,
+                                                 result.diagnostics};
+      const std::string page = foon::annotate::review_page(as_read, foon::draw_svg, options);
       const std::string id = result.annotation ? result.annotation->video_id : foon::video_id_of(file);
       if (!arguments.folder.empty() && id == "index") {
         std::cerr << tool << ": error: " << shown << ": a video id 'index' would name the index page; rename it\n";

@@ -309,12 +309,13 @@ void BM_ReviewPageHundredUnits(benchmark::State& state) {
   }
   std::vector<foon::Diagnostic> diagnostics;
   const std::string yaml = foon::annotate::to_annotation_yaml(subgraph, "synthetic", "synthetic.txt", diagnostics);
-  const auto result = foon::annotate::read_annotation(yaml, "synthetic.yaml");
+  auto result = foon::annotate::read_annotation(yaml, "synthetic.yaml");
+  const foon::annotate::ReviewedFile reviewed{"synthetic.yaml", yaml, std::move(result.annotation),
+                                              std::move(result.diagnostics)};
   std::size_t bytes = 0;
   for (auto _ : state) {
     try {
-      bytes =
-          foon::annotate::review_page(result.annotation, result.diagnostics, "synthetic.yaml", foon::draw_svg).size();
+      bytes = foon::annotate::review_page(reviewed, foon::draw_svg).size();
     } catch (const foon::WriteError& error) {
       state.SkipWithError(error.what());
       return;

@@ -119,11 +119,17 @@ add_library(foon_query STATIC
 target_link_libraries(foon_query PUBLIC foon_search foon_meaning PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # What the tools show people: a video's review page and a task tree's page, escaping and
-# safe links for them, and Graphviz run as a program (no shell) to draw them.
+# safe links for them, Graphviz run as a program (no shell) to draw them, and the server of
+# live review pages (foon-annotate --serve: Boost.Beast, header-only like the rest of
+# Boost used here, so the static tools link it).
 add_library(foon_present STATIC
   present/graphviz.cc
   present/html.cc
   present/review_page.cc
+  present/review_page_assets.cc
+  present/review_server.cc
+  present/review_site.cc
+  present/review_yaml.cc
   present/tree_page.cc
 )
 target_link_libraries(foon_present PUBLIC foon_annotation foon_query PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -14,6 +14,7 @@ add_executable(foon_unit_tests
   unit/pddl_test.cc
   unit/plain_object_list_test.cc
   unit/progress_test.cc
+  unit/review_page_test.cc
   unit/identity_test.cc
   unit/json_test.cc
   unit/label_round_trip_test.cc
@@ -114,6 +115,17 @@ add_test(NAME review.pages_in_a_browser
 add_test(NAME review.tree_pages_in_a_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/tree_pages.py $<TARGET_FILE:foon-retrieve>
           ${CMAKE_CURRENT_SOURCE_DIR}/review/hostile-tree ${CMAKE_CURRENT_SOURCE_DIR}/golden/retrieve/tea-json)
+# The review page beside its video (a click seeks, the current unit marked with its YAML
+# lines), and foon-annotate --serve's live pages, in Chromium driven by puppeteer-core
+# (pinned in tests/review/package-lock.json, installed by npm into the build folder once;
+# skipped only when npm's registry cannot be reached); each makes its video with ffmpeg.
+foreach(browser_test player serve)
+  add_test(NAME review.${browser_test}_in_chromium
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/${browser_test}_in_chromium.py
+            $<TARGET_FILE:foon-annotate> ${PROJECT_BINARY_DIR}/review-browser)
+  # One npm install into the folder at a time.
+  set_tests_properties(review.${browser_test}_in_chromium PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK review-browser)
+endforeach()
 # What an editor completes in an annotation, over LSP: state words in flow and block lists,
 # relation keys after them (yaml-language-server, pinned in tests/editor/package-lock.json,
 # installed by npm into the build folder; skipped when npm's registry cannot be reached).

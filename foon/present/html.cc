@@ -1,5 +1,6 @@
 #include "foon/present/html.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -71,6 +72,70 @@ bool is_video_file(std::string_view source) {
     if (path.ends_with(extension)) return true;
   }
   return false;
+}
+
+std::optional<std::string> youtube_id(std::string_view source) {
+  const std::string url = to_lower(source);
+  std::size_t at = 0;
+  for (const char* scheme : {"https://", "http://"}) {
+    if (url.rfind(scheme, 0) == 0) at = std::string_view(scheme).size();
+  }
+  if (at == 0) return std::nullopt;
+  const std::size_t host_end = std::min(url.find_first_of("/?#", at), url.size());
+  const std::string host = url.substr(at, host_end - at);
+  const std::string_view rest = source.substr(host_end);
+  const std::string_view path = rest.substr(0, rest.find_first_of("?#"));
+  std::string id;
+  if (host == "youtu.be") {
+    if (path.size() > 1) id = path.substr(1);
+  } else if (host == "youtube.com" || host == "www.youtube.com" || host == "m.youtube.com" ||
+             host == "www.youtube-nocookie.com") {
+    for (const std::string_view prefix : {"/embed/", "/shorts/", "/live/"}) {
+      if (path.starts_with(prefix)) id = path.substr(prefix.size());
+    }
+    if (path == "/watch") {
+      // The query's v=, among its other parameters.
+      std::string_view query = rest.substr(path.size());
+      if (!query.empty() && query[0] == '?') query.remove_prefix(1);
+      query = query.substr(0, query.find('#'));
+      while (!query.empty()) {
+        const std::string_view parameter = query.substr(0, query.find('&'));
+        if (parameter.starts_with("v=")) id = parameter.substr(2);
+        query.remove_prefix(std::min(query.size(), parameter.size() + 1));
+      }
+    }
+  }
+  if (id.empty() || id.size() > 64) return std::nullopt;
+  for (const char c : id) {
+    const bool allowed = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+    if (!allowed) return std::nullopt;
+  }
+  return id;
+}
+
+bool is_local_path(std::string_view source) {
+  const auto link = safe_link(source);
+  if (!link) return false;
+  const std::string lower = to_lower(source);
+  return lower.rfind("http://", 0) != 0 && lower.rfind("https://", 0) != 0 && !source.starts_with("//");
+}
+
+std::string url_path_encoded(std::string_view path) {
+  static constexpr char hex[] = "0123456789ABCDEF";
+  std::string out;
+  for (const char c : path) {
+    const auto byte = static_cast<unsigned char>(c);
+    const bool kept = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                      c == '.' || c == '_' || c == '~' || c == '/';
+    if (kept) {
+      out += c;
+    } else {
+      out += '%';
+      out += hex[byte >> 4];
+      out += hex[byte & 15];
+    }
+  }
+  return out;
 }
 
 std::optional<std::string> video_link_at(std::string_view source, double start, std::optional<double> end) {

@@ -28,4 +28,16 @@ std::optional<std::string> video_link_at(std::string_view source, double start, 
 /// Whether the source is a video file a page can play (.mp4, .webm, .ogv, .ogg, .mov, .m4v).
 bool is_video_file(std::string_view source);
 
+/// The video's id when the source is a video page of YouTube (https://www.youtube.com/watch?v=ID,
+/// youtu.be/ID, /embed/ID, /shorts/ID), for its embedded player; nullopt for any other
+/// source, and for an id of other characters than letters, digits, '-' and '_'.
+std::optional<std::string> youtube_id(std::string_view source);
+
+/// Whether the source names a file by a path (relative or absolute), not a URL with a scheme.
+bool is_local_path(std::string_view source);
+
+/// A path as a URL's path: every byte but letters, digits, "-._~/" percent-encoded
+/// ("my videos/a#1.mp4" -> "my%20videos/a%231.mp4").
+std::string url_path_encoded(std::string_view path);
+
 }  // namespace foon

@@ -1,14 +1,17 @@
 #include "foon/present/review_page.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "foon/core/demonstration.h"
 #include "foon/formats/writers.h"
-#include "foon/util/text_util.h"
+#include "foon/present/detail/review_page_assets.h"
 #include "foon/present/html.h"
+#include "foon/present/review_yaml.h"
+#include "foon/util/text_util.h"
 
 namespace foon::annotate {
 
@@ -83,9 +86,35 @@ std::string target_of(const Annotation& annotation, const Layout& layout, std::s
   return target;
 }
 
-Json page_data(const Annotation& annotation, const Layout& layout, const std::vector<Diagnostic>& diagnostics) {
+/// The video a page plays: a file in a <video>, a YouTube page in YouTube's player.
+struct PageVideo {
+  std::string source;                 ///< as written
+  std::optional<std::string> url;     ///< where the page finds it; none: no safe link
+  bool file = false;                  ///< a video file the page plays itself
+  std::optional<std::string> youtube; ///< the id, for YouTube's player
+};
+
+PageVideo page_video(const Annotation& annotation, const ReviewPageOptions& options) {
+  PageVideo video;
+  video.source = annotation.sources.empty() ? "" : annotation.sources.front();
+  video.url = safe_link(video.source);
+  if (!video.url) return video;
+  if (is_video_file(*video.url) && is_local_path(*video.url)) {
+    // A path is the annotation's, not the page's: the page may be written anywhere.
+    if (!options.local_video_url.empty()) {
+      video.url = options.local_video_url;
+    } else if (!video.url->starts_with('/')) {
+      video.url = options.media_base + *video.url;
+    }
+  }
+  video.file = is_video_file(*video.url);
+  video.youtube = youtube_id(*video.url);
+  return video;
+}
+
+Json page_data(const Annotation& annotation, const Layout& layout, const std::vector<Diagnostic>& diagnostics,
+               const std::vector<LineRange>& ranges, const PageVideo& video, bool old) {
   const Foon& foon = layout.subgraph;
-  const std::string source = annotation.sources.empty() ? "" : annotation.sources.front();
   Json objects = Json::object(), units = Json::array();
   std::map<std::size_t, Json> made_by, used_by;
   for (std::size_t u = 0; u < annotation.units.size() && u < foon.unit_count(); ++u) {
@@ -95,13 +124,14 @@ Json page_data(const Annotation& annotation, const Layout& layout, const std::ve
                   {"time", time_text(unit)},
                   {"assumed", unit.start.assumed()},
                   {"line", unit.line},
+                  {"lines", {ranges[u].first, ranges[u].last}},
                   {"text_line", u < layout.text_lines.size() ? layout.text_lines[u] : 0}};
     if (!unit.start.assumed()) {
       const std::optional<double> end = unit.end.assumed() ? std::nullopt : std::optional<double>(unit.end.seconds);
-      if (const auto link = video_link_at(source, unit.start.seconds, end)) {
+      entry["start"] = unit.start.seconds;
+      if (end) entry["end"] = *end;
+      if (const auto link = video.url ? video_link_at(*video.url, unit.start.seconds, end) : std::nullopt) {
         entry["link"] = *link;
-        entry["start"] = unit.start.seconds;
-        if (end) entry["end"] = *end;
       }
     }
     for (const auto* side : {&unit.inputs, &unit.outputs}) {
@@ -115,7 +145,11 @@ Json page_data(const Annotation& annotation, const Layout& layout, const std::ve
         if (objects.contains(id)) continue;
         Json states = Json::array();
         for (const auto& state : (*side)[i].node.states) states.push_back(state_text(state));
-        objects[id] = {{"id", id}, {"label", (*side)[i].node.label}, {"states", states}, {"line", (*side)[i].line}};
+        objects[id] = {{"id", id},
+                       {"label", (*side)[i].node.label},
+                       {"states", states},
+                       {"goal", (*side)[i].node.is_goal()},
+                       {"line", (*side)[i].line}};
       }
       entry[input ? "inputs" : "outputs"] = ids;
     }
@@ -128,89 +162,84 @@ Json page_data(const Annotation& annotation, const Layout& layout, const std::ve
   }
   Json problems = Json::array();
   for (const auto& d : diagnostics) {
+    // An old drawing's nodes are not where the file's lines are now: its problems stand at
+    // their lines only.
     problems.push_back({{"severity", severity_name(d.severity)},
                         {"line", d.line},
                         {"column", d.column},
                         {"message", d.message},
-                        {"target", target_of(annotation, layout, d.line)}});
+                        {"target", old ? std::string() : target_of(annotation, layout, d.line)}});
   }
   Json objects_list = Json::array();
   for (auto& [id, object] : objects.items()) objects_list.push_back(object);
-  return {{"video", annotation.video_id},
-          {"source", source},
-          {"objects", objects_list},
-          {"units", units},
-          {"problems", problems}};
+  return {{"video", annotation.video_id}, {"source", video.source}, {"old", old},
+          {"objects", objects_list},      {"units", units},          {"problems", problems}};
 }
 
-constexpr const char* style = R"(
-body{font:15px/1.45 system-ui,sans-serif;margin:0;display:grid;grid-template-columns:minmax(0,1fr) 18rem;min-height:100vh}
-main{padding:1rem 1.5rem;min-width:0}aside{border-left:1px solid #ccc;padding:1rem;background:#fafafa;position:sticky;top:0;height:100vh;box-sizing:border-box;overflow:auto}
-h1{font-size:1.3rem;margin:.2rem 0}figure{margin:0;border:1px solid #eee}figure svg{display:block;max-width:100%;height:auto;margin:0 auto}
-.legend span{display:inline-block;padding:0 .4rem;margin:.1rem .2rem .1rem 0;border:1px solid #555}
-g.node{cursor:pointer}g.node:focus{outline:none}g.node:focus>ellipse,g.node:focus>polygon{stroke:#1a56db;stroke-width:4}
-g.node.has-problem>ellipse,g.node.has-problem>polygon{stroke:#d97706;stroke-width:3;stroke-dasharray:5 3}
-.problems li.error{color:#b91c1c}.problems li.warning{color:#92400e}button.link{background:none;border:0;color:#1a56db;text-decoration:underline;cursor:pointer;font:inherit;padding:0}
-ol.steps li{margin:.2rem 0}.assumed{color:#666;font-style:italic}video{max-width:100%}
-)";
-
-constexpr const char* script = R"(
-const data = JSON.parse(document.getElementById('review-data').textContent);
-const units = Object.fromEntries(data.units.map(u => [u.id, u]));
-const objects = Object.fromEntries(data.objects.map(o => [o.id, o]));
-const details = document.getElementById('details');
-const player = document.getElementById('player');
-const name = id => id.startsWith('u') ? units[id].motion + ' (' + units[id].time + ')' : objects[id].label;
-function item(list, text, id) {
-  const li = document.createElement('li');
-  if (id) { const b = document.createElement('button'); b.className = 'link'; b.textContent = text; b.onclick = () => show(id, true); li.append(b); }
-  else li.textContent = text;
-  list.append(li);
-}
-function section(title, ids) {
-  const h = document.createElement('h3'); h.textContent = title; details.append(h);
-  const ul = document.createElement('ul'); ids.forEach(id => item(ul, name(id), id)); if (!ids.length) item(ul, 'none'); details.append(ul);
-}
-function seek(unit, event) {
-  if (player && unit.start !== undefined) { event.preventDefault(); player.currentTime = unit.start; player.play(); }
-}
-function show(id, focus) {
-  details.replaceChildren();
-  const h = document.createElement('h2'); h.textContent = name(id); details.append(h);
-  if (id.startsWith('u')) {
-    const u = units[id];
-    const p = document.createElement('p');
-    if (u.link) { const a = document.createElement('a'); a.href = u.link; a.textContent = 'watch from ' + u.time; a.onclick = e => seek(u, e); p.append(a); }
-    else { p.textContent = u.time; p.className = 'assumed'; }
-    details.append(p); section('inputs', u.inputs); section('outputs', u.outputs);
-  } else {
-    const o = objects[id];
-    section('states', []); details.lastChild.replaceChildren(); o.states.forEach(s => item(details.lastChild, s)); if (!o.states.length) item(details.lastChild, 'none');
-    section('made by', o.made_by); section('used by', o.used_by);
+/// The player: a <video> for a file, a box YouTube's player takes for a YouTube page.
+std::string player_html(const PageVideo& video) {
+  if (video.url && video.file) {
+    return "<div id=\"player-box\" data-src=\"" + html_escape(*video.url) +
+           "\"><video id=\"player\" controls preload=\"auto\" src=\"" + html_escape(*video.url) +
+           "\"></video></div>\n";
   }
-  const line = document.createElement('p'); line.textContent = 'YAML line ' + (id.startsWith('u') ? units[id] : objects[id]).line; details.append(line);
-  const mine = data.problems.filter(p => p.target === id);
-  if (mine.length) { const h3 = document.createElement('h3'); h3.textContent = 'problems'; details.append(h3); const ul = document.createElement('ul'); mine.forEach(p => item(ul, 'line ' + p.line + ': ' + p.message)); details.append(ul); }
-  const node = document.getElementById(id); if (focus && node) node.focus();
+  if (video.youtube) {
+    return "<div id=\"player-box\" data-src=\"" + html_escape(*video.url) + "\"><div id=\"youtube-player\" data-youtube-id=\"" +
+           html_escape(*video.youtube) + "\"><a href=\"" + html_escape(*video.url) +
+           "\">the video on YouTube</a> (its player needs the network)</div></div>\n";
+  }
+  return "<div id=\"player-box\" data-src=\"\"></div>\n";
 }
-for (const g of document.querySelectorAll('svg g.node')) {
-  const id = g.id, known = units[id] || objects[id];
-  if (!known) continue;
-  g.setAttribute('tabindex', '0'); g.setAttribute('role', 'button');
-  g.setAttribute('aria-label', (id.startsWith('u') ? 'motion ' : 'object ') + name(id));
-  g.dataset.kind = id.startsWith('u') ? 'motion' : 'object';
-  g.addEventListener('click', () => show(id, false));
-  g.addEventListener('focus', () => show(id, false));
-  g.addEventListener('keydown', e => { if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); show(id, false); } });
+
+std::string problems_html(const Json& problems) {
+  std::ostringstream out;
+  out << "<ul class=\"problems\" id=\"problems\">\n";
+  for (const auto& problem : problems) {
+    const std::string target = problem["target"];
+    out << "<li class=\"" << problem["severity"].get<std::string>() << "\" data-target=\"" << target
+        << "\"><a href=\"#yaml-" << problem["line"].get<std::size_t>() << "\">line "
+        << problem["line"].get<std::size_t>() << "</a>: " << html_escape(problem["message"].get<std::string>())
+        << "</li>\n";
+  }
+  if (problems.empty()) out << "<li>none</li>\n";
+  out << "</ul>\n";
+  return out.str();
 }
-for (const p of data.problems) {
-  const node = p.target && document.getElementById(p.target);
-  if (node) { node.classList.add('has-problem'); node.dataset.problems = (Number(node.dataset.problems || 0) + 1).toString(); }
+
+std::string steps_html(const Json& data) {
+  std::map<std::string, std::string> label_of;  // object id -> label, for the steps' text
+  for (const auto& object : data["objects"]) label_of[object["id"].get<std::string>()] = object["label"];
+  std::ostringstream out;
+  out << "<ol class=\"steps\" id=\"steps\">\n";
+  for (const auto& unit : data["units"]) {
+    std::vector<std::string> in_labels, out_labels;
+    for (const auto& id : unit["inputs"]) in_labels.push_back(html_escape(label_of.at(id.get<std::string>())));
+    for (const auto& id : unit["outputs"]) out_labels.push_back(html_escape(label_of.at(id.get<std::string>())));
+    const std::string id = unit["id"];
+    // Anchors for a task tree page: by the YAML line, and by the line in the subgraph's text.
+    out << "<li id=\"step-" << id << "\" data-unit=\"" << id << "\"><span id=\"line-"
+        << unit["line"].get<std::size_t>() << "\"></span><span id=\"txt-line-"
+        << unit["text_line"].get<std::size_t>() << "\"></span><b>" << html_escape(unit["motion"].get<std::string>())
+        << "</b> ";
+    if (unit.contains("link")) {
+      out << "<a data-unit=\"" << id << "\" href=\"" << html_escape(unit["link"].get<std::string>()) << "\">"
+          << html_escape(unit["time"].get<std::string>()) << "</a>";
+    } else {
+      out << "<span class=\"assumed\">" << html_escape(unit["time"].get<std::string>()) << "</span>";
+    }
+    out << ": " << join(in_labels, ", ") << " \u2192 " << join(out_labels, ", ") << " (line "
+        << unit["line"].get<std::size_t>() << ")</li>\n";
+  }
+  out << "</ol>\n";
+  return out.str();
 }
-for (const a of document.querySelectorAll('a[data-unit]')) a.onclick = e => seek(units[a.dataset.unit], e);
-document.body.dataset.ready = 'true';
-document.body.dataset.readyMs = Math.round(performance.now()).toString();  // since the page was asked for
-)";
+
+constexpr const char* legend =
+    "<p class=\"legend\"><span style=\"background:#9be39b;border-radius:50%\">object</span> an object in its "
+    "states, <span style=\"background:#ffd54f;border-radius:50%;font-weight:bold\">goal</span> the goal, "
+    "<span style=\"background:#f28b82\">motion</span> a unit's motion and times (a click plays it), "
+    "<span style=\"border:2px dashed #d97706\">node</span> one with a problem, "
+    "<span style=\"border:3px solid #1a56db\">now</span> the unit the video is in.</p>\n";
 
 }  // namespace
 
@@ -234,8 +263,11 @@ std::string review_dot(const Annotation& annotation) {
         drawn[indices[i]] = true;
         std::string label = dot_wrapped((*side)[i].node.label);
         for (const auto& state : (*side)[i].node.states) label += "\\n" + dot_wrapped(state_text(state));
-        out << "  o" << indices[i] << " [id=\"o" << indices[i]
-            << "\", shape=ellipse, style=filled, fillcolor=\"#9be39b\", label=\"" << label << "\"];\n";
+        // The goal as task-tree pages draw it (foon/formats/dot_writer.cc): gold and bold.
+        const bool goal = (*side)[i].node.is_goal();
+        out << "  o" << indices[i] << " [id=\"o" << indices[i] << "\", shape=ellipse, "
+            << (goal ? "style=\"filled,bold\", fillcolor=\"#ffd54f\"" : "style=filled, fillcolor=\"#9be39b\"")
+            << ", label=\"" << label << "\"];\n";
       }
     }
     out << "  u" << u << " [id=\"u" << u << "\", shape=box, style=filled, fillcolor=\"#f28b82\", label=\""
@@ -272,78 +304,93 @@ std::string review_index(const std::vector<ReviewEntry>& entries) {
   return out.str();
 }
 
-std::string review_page(const std::optional<Annotation>& annotation, const std::vector<Diagnostic>& diagnostics,
-                        const std::string& file, const DrawSvg& draw) {
-  std::ostringstream out;
+std::string review_page(const ReviewedFile& reviewed, const DrawSvg& draw, const ReviewPageOptions& options) {
+  // What is drawn: the file, or when it has errors its last version that had none (old).
+  const ReviewedFile* drawn = reviewed.annotation ? &reviewed : nullptr;
+  if (!drawn && options.last_good && options.last_good->annotation) drawn = options.last_good;
+  const bool old = drawn != nullptr && drawn != &reviewed;
+  const Annotation* annotation = drawn ? &*drawn->annotation : nullptr;
+  const std::string& file = reviewed.file;
   const std::string title = annotation ? (annotation->title.empty() ? annotation->video_id : annotation->title) : file;
-  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(title)
-      << " \u2014 FOON review</title>\n<style>" << style << "</style>\n</head>\n<body>\n<main>\n<h1>"
-      << html_escape(title) << "</h1>\n<p>" << html_escape(file);
-  if (!annotation) {
-    out << ": not valid, so not drawn. Its problems:</p>\n<ul class=\"problems\">\n";
-    for (const auto& d : diagnostics) {
-      out << "<li class=\"" << severity_name(d.severity) << "\">line " << d.line << ": " << html_escape(d.message)
-          << "</li>\n";
-    }
-    return out.str() + "</ul>\n</main>\n</body>\n</html>\n";
-  }
-  const Layout layout = layout_of(*annotation);
-  const Json data = page_data(*annotation, layout, diagnostics);
-  const std::string source = annotation->sources.empty() ? "" : annotation->sources.front();
-  const auto source_link = safe_link(source);
-  out << (source.empty() ? "" : ", video ");
-  if (source_link) {
-    out << "<a href=\"" << html_escape(*source_link) << "\">" << html_escape(source) << "</a>";
+
+  Json data = {{"video", ""}, {"source", ""}, {"old", false}, {"objects", Json::array()}, {"units", Json::array()},
+               {"problems", Json::array()}};
+  PageVideo video;
+  std::optional<Layout> layout;
+  if (annotation) {
+    layout = layout_of(*annotation);
+    video = page_video(*annotation, options);
+    data = page_data(*annotation, *layout, reviewed.diagnostics, unit_line_ranges(drawn->text, *annotation), video,
+                     old);
   } else {
-    out << html_escape(source);
-  }
-  out << ": " << counted(annotation->units.size(), "unit") << ", " << counted(diagnostics.size(), "problem")
-      << ".</p>\n";
-  if (source_link && is_video_file(*source_link)) {
-    out << "<video id=\"player\" controls preload=\"metadata\" src=\"" << html_escape(*source_link) << "\"></video>\n";
-  }
-  out << "<figure aria-label=\"the video's subgraph\">\n" << draw(review_dot(*annotation)) << "</figure>\n";
-  std::map<std::string, std::string> label_of;  // object id -> label, for the steps' text
-  for (const auto& object : data["objects"]) label_of[object["id"].get<std::string>()] = object["label"];
-  out << "<h2>Steps</h2>\n<ol class=\"steps\">\n";
-  for (const auto& unit : data["units"]) {
-    std::vector<std::string> ins, outs;
-    for (const auto& id : unit["inputs"]) ins.push_back(id.get<std::string>());
-    for (const auto& id : unit["outputs"]) outs.push_back(id.get<std::string>());
-    std::vector<std::string> in_labels, out_labels;
-    for (const auto& id : ins) in_labels.push_back(html_escape(label_of.at(id)));
-    for (const auto& id : outs) out_labels.push_back(html_escape(label_of.at(id)));
-    const std::string id = unit["id"];
-    // Anchors for a task tree page: by the YAML line, and by the line in the subgraph's text.
-    out << "<li id=\"step-" << id << "\"><span id=\"line-" << unit["line"].get<std::size_t>()
-        << "\"></span><span id=\"txt-line-" << unit["text_line"].get<std::size_t>() << "\"></span><b>"
-        << html_escape(unit["motion"].get<std::string>()) << "</b> ";
-    if (unit.contains("link")) {
-      out << "<a data-unit=\"" << id << "\" href=\"" << html_escape(unit["link"].get<std::string>()) << "\">"
-          << html_escape(unit["time"].get<std::string>()) << "</a>";
-    } else {
-      out << "<span class=\"assumed\">" << html_escape(unit["time"].get<std::string>()) << "</span>";
+    for (const auto& d : reviewed.diagnostics) {
+      data["problems"].push_back({{"severity", severity_name(d.severity)},
+                                  {"line", d.line},
+                                  {"column", d.column},
+                                  {"message", d.message},
+                                  {"target", ""}});
     }
-    out << ": " << join(in_labels, ", ") << " \u2192 " << join(out_labels, ", ") << " (line "
-        << unit["line"].get<std::size_t>() << ")</li>\n";
   }
-  out << "</ol>\n<h2>Problems</h2>\n<ul class=\"problems\">\n";
-  for (const auto& problem : data["problems"]) {
-    const std::string target = problem["target"];
-    out << "<li class=\"" << problem["severity"].get<std::string>() << "\" data-target=\"" << target << "\">line "
-        << problem["line"].get<std::size_t>() << ": " << html_escape(problem["message"].get<std::string>())
-        << "</li>\n";
+
+  std::ostringstream out;
+  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(title)
+      << " \u2014 FOON review</title>\n<style>" << detail::review_page_style << "</style>\n</head>\n<body";
+  if (!options.live_version_url.empty()) {
+    out << " data-live=\"" << html_escape(options.live_version_url) << "\" data-version=\""
+        << html_escape(options.version) << "\"";
   }
-  if (data["problems"].empty()) out << "<li>none</li>\n";
-  out << "</ul>\n</main>\n<aside id=\"details\" aria-live=\"polite\"><p>Click a node, or reach one with Tab, to see "
-         "its label, states, the units that make and use it, and its YAML line.</p>\n<p class=\"legend\">"
-         "<span style=\"background:#9be39b;border-radius:50%\">object</span> an object in its states, "
-         "<span style=\"background:#f28b82\">motion</span> a unit's motion and times, "
-         "<span style=\"border:2px dashed #d97706\">node</span> one with a problem.</p></aside>\n";
+  out << ">\n<main>\n<div id=\"content\">\n<h1 id=\"title\">" << html_escape(title) << "</h1>\n<p id=\"summary\">"
+      << html_escape(file);
+  if (!annotation) {
+    out << ": not valid, so not drawn. Its problems, also shown at their lines beside:</p>\n"
+        << problems_html(data["problems"]);
+  } else {
+    out << (video.source.empty() ? "" : ", video ");
+    if (video.url) {
+      out << "<a href=\"" << html_escape(*video.url) << "\">" << html_escape(video.source) << "</a>";
+    } else {
+      out << html_escape(video.source);
+    }
+    out << ": " << counted(annotation->units.size(), "unit") << ", " << counted(reviewed.diagnostics.size(), "problem")
+        << ".</p>\n";
+    if (old) {
+      out << "<p id=\"stale\" class=\"stale\" role=\"status\">The file does not read now ("
+          << counted(count_errors(reviewed.diagnostics), "error")
+          << ", at their lines beside): the drawing and the steps are of its last version that did, "
+             "and are old.</p>\n";
+    }
+    out << "<figure id=\"drawing\"" << (old ? " class=\"old\"" : "") << " aria-label=\"the video's subgraph"
+        << (old ? ", as the file was before its last save" : "") << "\">\n"
+        << draw(review_dot(*annotation)) << "</figure>\n"
+        << legend << "<h2>Steps</h2>\n"
+        << steps_html(data) << "<h2>Problems</h2>\n"
+        << problems_html(data["problems"]);
+  }
+  out << "</div>\n</main>\n<aside>\n" << player_html(video) << "<section id=\"yaml-box\" aria-label=\"the annotation\">"
+      << "<h2>" << html_escape(file) << "</h2>\n"
+      << yaml_listing(reviewed.text, reviewed.diagnostics) << "</section>\n"
+      << "<div id=\"details\" aria-live=\"polite\"><p>Click a node, or reach one with Tab, to see its label, states, "
+         "the units that make and use it, and its YAML line; a motion also plays its part of the video.</p></div>\n"
+      << "</aside>\n";
   out << "<script type=\"application/json\" id=\"review-data\">"
       << json_for_script(data.dump(-1, ' ', false, Json::error_handler_t::replace)) << "</script>\n";
-  out << "<script>" << script << "</script>\n</body>\n</html>\n";
+  out << "<script>" << detail::review_page_script << "</script>\n</body>\n</html>\n";
   return out.str();
+}
+
+std::string media_base_between(const std::string& page_folder, const std::string& annotation_folder) {
+  namespace fs = std::filesystem;
+  const auto folder = [](const std::string& name) {
+    fs::path path = fs::absolute(name.empty() ? "." : name).lexically_normal();
+    if (!path.has_filename() && path != path.root_path()) path = path.parent_path();  // "a/b/" is "a/b"
+    return path;
+  };
+  const fs::path from = folder(page_folder), to = folder(annotation_folder);
+  std::string way = to.lexically_relative(from).generic_string();
+  if (way.empty()) way = to.generic_string();  // no relative way: the absolute one
+  if (way == ".") return "";
+  if (!way.ends_with('/')) way += '/';
+  return url_path_encoded(way);
 }
 
 }  // namespace foon::annotate

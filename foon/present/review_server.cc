@@ -1,0 +1,231 @@
+#include "foon/present/review_server.h"
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <memory>
+#include <ostream>
+#include <set>
+
+#include "foon/present/review_site.h"
+#include "foon/util/diagnostics.h"
+
+namespace foon::annotate {
+
+namespace {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+using tcp = asio::ip::tcp;
+
+/// How long a connection may take to send a request, or to take an answer, before it is
+/// closed: a player keeps its connection open between the parts it asks for.
+constexpr auto request_time = std::chrono::seconds(60);
+
+std::string_view view(beast::string_view text) {
+  return {text.data(), text.size()};
+}
+
+/// The Host headers answered: those that name this server by a loopback address. A page of
+/// another site that a browser was made to send here (DNS rebinding) names its own host
+/// and gets 403. Bound to an address other than loopback, every host is answered.
+class Hosts {
+ public:
+  Hosts(const asio::ip::address& address, std::uint16_t port) : any_(!address.is_loopback()) {
+    const std::string p = ":" + std::to_string(port);
+    for (const std::string host : {"127.0.0.1", "localhost", "[::1]"}) allowed_.insert(host + p);
+    allowed_.insert((address.is_v6() ? "[" + address.to_string() + "]" : address.to_string()) + p);
+  }
+  bool allows(std::string_view host) const { return any_ || allowed_.count(std::string(host)) > 0; }
+
+ private:
+  bool any_;
+  std::set<std::string> allowed_;
+};
+
+class Session : public std::enable_shared_from_this<Session> {
+ public:
+  Session(tcp::socket socket, ReviewSite& site, const Hosts& hosts)
+      : stream_(std::move(socket)), site_(site), hosts_(hosts) {}
+
+  void read() {
+    request_ = {};
+    stream_.expires_after(request_time);
+    http::async_read(stream_, buffer_, request_, [self = shared_from_this()](beast::error_code error, std::size_t) {
+      if (error) return self->close();
+      self->answer();
+    });
+  }
+
+ private:
+  void close() {
+    beast::error_code ignored;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+  }
+
+  template <class Body>
+  void send(std::shared_ptr<http::response<Body>> response) {
+    stream_.expires_after(request_time);
+    http::async_write(stream_, *response, [self = shared_from_this(), response](beast::error_code error, std::size_t) {
+      if (error || response->need_eof()) return self->close();
+      self->read();
+    });
+  }
+
+  /// A HEAD request gets the headers a GET would, and no body.
+  void send_head(http::status status, const std::string& type, std::uint64_t length, const std::string& range) {
+    auto response = std::make_shared<http::response<http::empty_body>>(status, request_.version());
+    response->set(http::field::content_type, type);
+    if (!range.empty()) response->set(http::field::content_range, range);
+    response->keep_alive(request_.keep_alive());
+    response->content_length(length);
+    send(std::move(response));
+  }
+
+  void send_text(http::status status, const std::string& type, std::string body, bool no_store) {
+    if (request_.method() == http::verb::head) return send_head(status, type, body.size(), "");
+    auto response = std::make_shared<http::response<http::string_body>>(status, request_.version());
+    response->set(http::field::content_type, type);
+    response->set("X-Content-Type-Options", "nosniff");
+    if (no_store) response->set(http::field::cache_control, "no-store");
+    response->keep_alive(request_.keep_alive());
+    response->body() = std::move(body);
+    response->prepare_payload();
+    send(std::move(response));
+  }
+
+  void answer() {
+    if (request_.method() != http::verb::get && request_.method() != http::verb::head) {
+      return send_text(http::status::method_not_allowed, "text/plain; charset=utf-8", "405: only GET and HEAD\n", true);
+    }
+    if (!hosts_.allows(view(request_[http::field::host]))) {
+      return send_text(http::status::forbidden, "text/plain; charset=utf-8",
+                       "403: this server answers requests for its loopback address only\n", true);
+    }
+    const SiteResponse site = site_.respond(view(request_.target()), view(request_[http::field::range]));
+    if (site.status == 416) {
+      auto response =
+          std::make_shared<http::response<http::empty_body>>(http::status::range_not_satisfiable, request_.version());
+      response->set(http::field::content_range, "bytes */" + std::to_string(site.file_size));
+      response->keep_alive(request_.keep_alive());
+      response->content_length(0);
+      return send(std::move(response));
+    }
+    if (site.file.empty()) {
+      return send_text(static_cast<http::status>(site.status), site.content_type, site.body, site.no_store);
+    }
+    send_file(site);
+  }
+
+  void send_file(const SiteResponse& site) {
+    const std::string range = site.status == 206 ? "bytes " + std::to_string(site.offset) + "-" +
+                                                       std::to_string(site.offset + site.length - 1) + "/" +
+                                                       std::to_string(site.file_size)
+                                                 : "";
+    if (request_.method() == http::verb::head) {
+      return send_head(static_cast<http::status>(site.status), site.content_type, site.length, range);
+    }
+    if (site.status == 200) {
+      // The whole file, streamed from it.
+      http::file_body::value_type body;
+      beast::error_code error;
+      body.open(site.file.c_str(), beast::file_mode::scan, error);
+      if (error) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
+      auto response = std::make_shared<http::response<http::file_body>>(
+          std::piecewise_construct, std::make_tuple(std::move(body)),
+          std::make_tuple(http::status::ok, request_.version()));
+      response->set(http::field::content_type, site.content_type);
+      response->set(http::field::accept_ranges, "bytes");
+      response->keep_alive(request_.keep_alive());
+      response->prepare_payload();
+      return send(std::move(response));
+    }
+    std::string part(site.length, '\0');
+    std::ifstream in(site.file, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(site.offset));
+    in.read(part.data(), static_cast<std::streamsize>(part.size()));
+    if (!in) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
+    auto response = std::make_shared<http::response<http::string_body>>(http::status::partial_content, request_.version());
+    response->set(http::field::content_type, site.content_type);
+    response->set(http::field::accept_ranges, "bytes");
+    response->set(http::field::content_range, range);
+    response->keep_alive(request_.keep_alive());
+    response->body() = std::move(part);
+    response->prepare_payload();
+    send(std::move(response));
+  }
+
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_;
+  http::request<http::string_body> request_;
+  ReviewSite& site_;
+  const Hosts& hosts_;
+};
+
+class Listener {
+ public:
+  Listener(asio::io_context& context, tcp::acceptor& acceptor, ReviewSite& site, const Hosts& hosts)
+      : context_(context), acceptor_(acceptor), site_(site), hosts_(hosts) {}
+
+  void accept() {
+    acceptor_.async_accept(context_, [this](beast::error_code error, tcp::socket socket) {
+      if (error == asio::error::operation_aborted) return;  // stopping
+      if (!error) std::make_shared<Session>(std::move(socket), site_, hosts_)->read();
+      accept();
+    });
+  }
+
+ private:
+  asio::io_context& context_;
+  tcp::acceptor& acceptor_;
+  ReviewSite& site_;
+  const Hosts& hosts_;
+};
+
+}  // namespace
+
+std::optional<std::string> bind_address_problem(const std::string& address) {
+  beast::error_code error;
+  asio::ip::make_address(address, error);
+  if (error) return "'" + address + "' is no IPv4 or IPv6 address to bind to";
+  return std::nullopt;
+}
+
+int serve_reviews(const ServeOptions& options, const DrawSvg& draw, std::ostream& out, std::ostream& log) {
+  ReviewSite site(options.files, options.vocabulary, draw, &log);
+  asio::io_context context(1);
+  const asio::ip::address address = asio::ip::make_address(options.address);
+  tcp::acceptor acceptor(context);
+  beast::error_code error;
+  const tcp::endpoint wanted(address, options.port);
+  acceptor.open(wanted.protocol(), error);
+  if (!error) acceptor.set_option(asio::socket_base::reuse_address(true), error);
+  if (!error) acceptor.bind(wanted, error);
+  if (!error) acceptor.listen(asio::socket_base::max_listen_connections, error);
+  if (error) {
+    throw WriteError("cannot serve on " + options.address + " port " + std::to_string(options.port) + ": " +
+                     error.message());
+  }
+  const std::uint16_t port = acceptor.local_endpoint().port();
+  const Hosts hosts(address, port);
+  // Ctrl-C and SIGTERM end the loop; the acceptor and every connection close with it.
+  asio::signal_set signals(context, SIGINT, SIGTERM);
+  signals.async_wait([&](beast::error_code, int) {
+    beast::error_code ignored;
+    acceptor.close(ignored);
+    context.stop();
+  });
+  Listener listener(context, acceptor, site, hosts);
+  listener.accept();
+  const std::string host = address.is_v6() ? "[" + address.to_string() + "]" : address.to_string();
+  out << "serving http://" << host << ":" << port << "/" << std::endl;
+  context.run();
+  return exit_code::success;
+}
+
+}  // namespace foon::annotate

@@ -1,0 +1,32 @@
+#pragma once
+/// foon-annotate --serve: the review pages of annotation files on an HTTP server of their
+/// own (Boost.Beast over Boost.Asio, header-only, one thread), which live pages poll, so
+/// that a page follows its file as it is saved (review_site.h says what is served).
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foon/formats/vocabulary.h"
+#include "foon/present/review_page.h"
+
+namespace foon::annotate {
+
+struct ServeOptions {
+  std::vector<std::string> files;  ///< the annotations (served_annotations of the operands)
+  std::string address = "127.0.0.1";
+  std::uint16_t port = 0;  ///< 0: a free one
+  Vocabulary vocabulary;
+};
+
+/// The problem with an address to bind to, or nullopt when it is an IPv4 or IPv6 address.
+std::optional<std::string> bind_address_problem(const std::string& address);
+
+/// Serves until SIGINT or SIGTERM, then closes the socket and returns 0. The first line on
+/// out is "serving http://ADDRESS:PORT/" (flushed); each file's diagnostics go to log
+/// whenever it is read anew. Throws WriteError when the address and port cannot be had.
+int serve_reviews(const ServeOptions& options, const DrawSvg& draw, std::ostream& out, std::ostream& log);
+
+}  // namespace foon::annotate

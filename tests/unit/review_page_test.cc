@@ -1,0 +1,237 @@
+// The review page's parts that need no browser: each unit's YAML lines, the YAML shown
+// escaped with its problems, the player a source gets, a save that does not read drawn as
+// before and marked old, and what foon-annotate --serve answers to a request's path and
+// Range (tests/review/*_in_chromium.py try them in a browser).
+#include "foon/present/review_page.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "foon/present/html.h"
+#include "foon/present/review_site.h"
+#include "foon/present/review_yaml.h"
+#include "test_support.h"
+
+namespace foon::annotate {
+namespace {
+
+std::string no_drawing(const std::string&) {
+  return "<svg></svg>\n";
+}
+
+ReviewedFile reviewed(const std::string& text, const std::string& file = "a.yaml") {
+  auto result = read_annotation(text, file);
+  return {file, text, std::move(result.annotation), std::move(result.diagnostics)};
+}
+
+constexpr const char* three_units =
+    "video: {id: eggs, source: clip.webm}\n"  // 1
+    "units:\n"                                // 2
+    "  - motion: crack\n"                     // 3
+    "    start: \"0:01\"\n"                   // 4
+    "    inputs:\n"                           // 5
+    "      - object: egg\n"                   // 6
+    "        # a comment inside\n"            // 7
+    "        states: [whole]\n"               // 8
+    "    outputs: [{object: egg, states: [cracked]}]\n"  // 9
+    "\n"                                      // 10
+    "  # the next one\n"                      // 11
+    "  - {motion: whisk, inputs: [{object: egg, states: [cracked]}],\n"  // 12
+    "     outputs: [{object: egg, states: [beaten]}]}\n"                 // 13
+    "  -\n"                                   // 14
+    "    motion: fry\n"                       // 15
+    "    inputs: [{object: egg, states: [beaten]}]\n"  // 16
+    "    outputs: [{object: omelette, goal: true}]\n"  // 17
+    "    notes: |\n"                          // 18
+    "      a note\n"                          // 19
+    "\n"                                      // 20
+    "notes: the video's\n";                   // 21
+
+TEST(UnitLineRanges, RunFromTheFirstKeyThroughTheUnitsIndentedLinesBlankAndCommentsAtTheEndLeftOut) {
+  const auto file = reviewed(three_units);
+  ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
+  EXPECT_EQ(unit_line_ranges(file.text, *file.annotation),
+            (std::vector<LineRange>{{3, 9}, {12, 13}, {15, 19}}));
+}
+
+TEST(UnitLineRanges, TakeCarriageReturnsAndALastLineWithoutItsEnd) {
+  const auto file = reviewed("video: {id: a}\r\nunits:\r\n  - motion: cut\r\n    inputs: [{object: a}]\r\n"
+                             "    outputs: [{object: a, states: [cut]}]");
+  ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
+  EXPECT_EQ(unit_line_ranges(file.text, *file.annotation), (std::vector<LineRange>{{3, 5}}));
+  EXPECT_EQ(text_lines_of("a\r\nb\n").size(), 2u);
+}
+
+TEST(YamlListing, NumbersEveryLineEscapedWithItsProblemsAfterIt) {
+  const std::string listing =
+      yaml_listing("a: \"<script>x</script>\"\n\nb: '&'\n",
+                   {{"a.yaml", 3, 4, Severity::warning, "'<b>' is odd"}, {"a.yaml", 9, 1, Severity::error, "past"}});
+  EXPECT_EQ(listing,
+            "<ol class=\"yaml\" id=\"yaml\">\n"
+            "<li id=\"yaml-1\"><code>a: &quot;&lt;script&gt;x&lt;/script&gt;&quot;</code></li>\n"
+            "<li id=\"yaml-2\"><code></code></li>\n"
+            "<li id=\"yaml-3\" class=\"has-problem\"><code>b: &#39;&amp;&#39;</code>"
+            "<div class=\"line-problem warning\">warning: &#39;&lt;b&gt;&#39; is odd</div></li>\n"
+            "</ol>\n");
+}
+
+TEST(YoutubeId, IsTheVideosIdOfAYoutubePageAndNothingElse) {
+  EXPECT_EQ(youtube_id("https://www.youtube.com/watch?v=dQw4w9WgXcQ"), "dQw4w9WgXcQ");
+  EXPECT_EQ(youtube_id("https://www.youtube.com/watch?feature=share&v=ab-_9&t=3#x"), "ab-_9");
+  EXPECT_EQ(youtube_id("http://youtu.be/ab12?t=4"), "ab12");
+  EXPECT_EQ(youtube_id("https://m.youtube.com/shorts/ab12"), "ab12");
+  EXPECT_EQ(youtube_id("https://www.youtube-nocookie.com/embed/ab12"), "ab12");
+  for (const char* other : {"https://www.youtube.com/watch?v=x\"onload=\"alert(1)", "https://youtu.be/",
+                            "https://youtu.be?x", "https://evil.example/youtube.com/watch?v=ab12",
+                            "https://youtube.com.evil.example/watch?v=ab12", "javascript:alert(1)//youtu.be/ab",
+                            "clip.mp4", "https://www.youtube.com/watch?v=a%22b", ""}) {
+    EXPECT_EQ(youtube_id(other), std::nullopt) << other;
+  }
+}
+
+TEST(MediaBase, IsTheWayFromThePagesFolderToTheAnnotationsEncoded) {
+  EXPECT_EQ(media_base_between("build/review", "videos_annotations"), "../../videos_annotations/");
+  EXPECT_EQ(media_base_between("a/b/", "a/b"), "");
+  EXPECT_EQ(media_base_between(".", "clips/my videos#1"), "clips/my%20videos%231/");
+  EXPECT_EQ(media_base_between("", ""), "");
+}
+
+TEST(ReviewPage, PlaysAVideoFileThroughTheWayToItsAnnotationWithLinksAtItsTimes) {
+  const auto file = reviewed(three_units);
+  ASSERT_TRUE(file.annotation);
+  const std::string page = review_page(file, no_drawing, {.media_base = "../v/"});
+  EXPECT_NE(page.find("<video id=\"player\" controls preload=\"auto\" src=\"../v/clip.webm\"></video>"),
+            std::string::npos);
+  EXPECT_NE(page.find("<a data-unit=\"u0\" href=\"../v/clip.webm#t=1\">"), std::string::npos);
+  EXPECT_NE(page.find("\"lines\":[3,9]"), std::string::npos);
+  EXPECT_NE(page.find("<li id=\"yaml-21\"><code>notes: the video&#39;s</code></li>"), std::string::npos);
+  EXPECT_EQ(page.find("iframe_api"), page.find("'https://www.youtube.com/iframe_api'"));  // only in the script
+  EXPECT_EQ(page.find("data-live"), std::string::npos);
+  // Served: the server's URL of the file instead.
+  const std::string served = review_page(file, no_drawing, {.local_video_url = "/video/a.webm"});
+  EXPECT_NE(served.find("src=\"/video/a.webm\""), std::string::npos);
+}
+
+TEST(ReviewPage, GivesYoutubesPlayerOnlyAnIdOfSafeCharacters) {
+  auto file = reviewed("video: {id: v, source: 'https://www.youtube.com/watch?v=abc_-1'}\nunits: []\n");
+  ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
+  EXPECT_NE(review_page(file, no_drawing).find("<div id=\"youtube-player\" data-youtube-id=\"abc_-1\">"),
+            std::string::npos);
+  file = reviewed("video: {id: v, source: 'https://www.youtube.com/watch?v=a\"><script>'}\nunits: []\n");
+  ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
+  const std::string page = review_page(file, no_drawing);
+  EXPECT_EQ(page.find("youtube-player\""), std::string::npos);
+  EXPECT_EQ(page.find("\"><script>"), std::string::npos);
+}
+
+TEST(ReviewDot, DrawsTheGoalGoldAndBold) {
+  const auto file = reviewed(three_units);
+  ASSERT_TRUE(file.annotation);
+  const std::string dot = review_dot(*file.annotation);
+  EXPECT_NE(dot.find("shape=ellipse, style=\"filled,bold\", fillcolor=\"#ffd54f\", label=\"omelette\"];"),
+            std::string::npos)
+      << dot;
+  EXPECT_EQ(dot.find("fillcolor=\"#ffd54f\""), dot.rfind("fillcolor=\"#ffd54f\""));
+}
+
+TEST(ReviewPage, DrawsTheLastGoodVersionMarkedOldBesideTheProblemsOfABrokenSave) {
+  const auto good = reviewed(three_units);
+  const auto broken = reviewed(std::string(three_units) + "  - motion: stir\n    inputs: 3\n");
+  ASSERT_FALSE(broken.annotation);
+  const std::string page = review_page(broken, no_drawing, {.last_good = &good, .live_version_url = "/a.version",
+                                                            .version = "7"});
+  EXPECT_NE(page.find("<body data-live=\"/a.version\" data-version=\"7\">"), std::string::npos);
+  EXPECT_NE(page.find("<p id=\"stale\""), std::string::npos);
+  EXPECT_NE(page.find("<figure id=\"drawing\" class=\"old\""), std::string::npos);
+  EXPECT_NE(page.find("<li id=\"yaml-23\" class=\"has-problem\"><code>    inputs: 3</code>"
+                      "<div class=\"line-problem error\">"),
+            std::string::npos);
+  EXPECT_NE(page.find("<b>fry</b>"), std::string::npos);  // the old steps
+  // Never read well: its problems and its YAML, nothing drawn.
+  const std::string alone = review_page(broken, no_drawing);
+  EXPECT_EQ(alone.find("<figure"), std::string::npos);
+  EXPECT_NE(alone.find("not valid, so not drawn"), std::string::npos);
+  EXPECT_NE(alone.find("<li id=\"yaml-23\" class=\"has-problem\">"), std::string::npos);
+}
+
+TEST(ByteRange, ReadsOneRangeOfBytes) {
+  EXPECT_EQ(byte_range("bytes=0-", 100), (ByteRange{0, 99}));
+  EXPECT_EQ(byte_range("bytes=10-19", 100), (ByteRange{10, 19}));
+  EXPECT_EQ(byte_range("bytes=10-1000", 100), (ByteRange{10, 99}));
+  EXPECT_EQ(byte_range("bytes=-10", 100), (ByteRange{90, 99}));
+  EXPECT_EQ(byte_range("bytes=-1000", 100), (ByteRange{0, 99}));
+  const auto unsatisfiable = byte_range("bytes=100-", 100);
+  ASSERT_TRUE(unsatisfiable);
+  EXPECT_GT(unsatisfiable->first, unsatisfiable->last);
+  for (const char* whole : {"", "bytes=1-2,4-5", "items=0-1", "bytes=a-", "bytes=5-1", "bytes=-", "bytes=1"}) {
+    EXPECT_EQ(byte_range(whole, 100), std::nullopt) << whole;
+  }
+}
+
+class ReviewSiteTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() / ("foon-site-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder_ / "corpus");
+    write("corpus/eggs.yaml", three_units);
+    write("corpus/labels.yaml", "objects: {}\n");
+    write("corpus/clip.webm", "0123456789");
+    write("secret.txt", "secret");
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(folder_ / name, std::ios::binary) << text;
+  }
+  std::filesystem::path folder_;
+};
+
+TEST_F(ReviewSiteTest, ServesThePagesTheirVersionsAndVideosAndNothingElse) {
+  const auto files = served_annotations({(folder_ / "corpus").string()});
+  ASSERT_EQ(files, std::vector<std::string>{(folder_ / "corpus" / "eggs.yaml").string()});
+  ReviewSite site(files, {}, no_drawing, nullptr);
+  EXPECT_EQ(site.page_paths(), std::vector<std::string>{"/eggs.html"});
+  EXPECT_EQ(site.respond("/eggs.version", "").body, "1\n");
+  const auto page = site.respond("/eggs.html?x=1", "");
+  EXPECT_EQ(page.status, 200);
+  EXPECT_NE(page.body.find("src=\"/video/eggs.webm\""), std::string::npos);
+  EXPECT_NE(site.respond("/", "").body.find("<a href=\"eggs.html\">eggs</a>"), std::string::npos);
+  const auto part = site.respond("/video/eggs.webm", "bytes=2-4");
+  EXPECT_EQ(std::tie(part.status, part.offset, part.length, part.file_size), std::tuple(206, 2u, 3u, 10u));
+  EXPECT_EQ(part.file, (folder_ / "corpus" / "clip.webm").string());
+  EXPECT_EQ(site.respond("/video/eggs.webm", "").status, 200);
+  EXPECT_EQ(site.respond("/video/eggs.webm", "bytes=10-").status, 416);
+  for (const char* target : {"/eggs.yaml", "/clip.webm", "/labels.html", "/../secret.txt", "/%2e%2e/secret.txt",
+                             "/video/../secret.txt", "/video/%2e%2e%2fsecret.txt", "//secret.txt", "/etc/passwd",
+                             "/eggs.html/", "/EGGS.html", "eggs.html", "", "/video/eggs.mp4"}) {
+    const auto answer = site.respond(target, "");
+    EXPECT_EQ(answer.status, 404) << target;
+    EXPECT_TRUE(answer.file.empty()) << target;
+  }
+}
+
+TEST_F(ReviewSiteTest, ReadsASaveAnewAndKeepsTheLastGoodVersionOfABrokenOne) {
+  const std::string path = (folder_ / "corpus" / "eggs.yaml").string();
+  ReviewSite site({path}, {}, no_drawing, nullptr);
+  EXPECT_EQ(site.respond("/eggs.version", "").body, "1\n");
+  EXPECT_EQ(site.respond("/eggs.version", "").body, "1\n");  // not saved: the same
+  write("corpus/eggs.yaml", std::string(three_units) + "  - motion: stir\n    inputs: 3\n");
+  EXPECT_EQ(site.respond("/eggs.version", "").body, "2\n");
+  const auto page = site.respond("/eggs.html", "").body;
+  EXPECT_NE(page.find("<figure id=\"drawing\" class=\"old\""), std::string::npos);
+  EXPECT_NE(page.find("src=\"/video/eggs.webm\""), std::string::npos);  // the last good version's video
+  std::filesystem::remove(path);
+  EXPECT_EQ(site.respond("/eggs.version", "").body, "3\n");
+  EXPECT_NE(site.respond("/eggs.html", "").body.find("class=\"old\""), std::string::npos);
+}
+
+TEST_F(ReviewSiteTest, ServesNoOperandThatDoesNotExistNorAFolderWithoutAnnotations) {
+  EXPECT_THROW(served_annotations({(folder_ / "nonexistent.yaml").string()}), InputError);
+  std::filesystem::create_directories(folder_ / "empty");
+  write("empty/labels.yaml", "objects: {}\n");
+  EXPECT_THROW(served_annotations({(folder_ / "empty").string()}), InputError);
+}
+
+}  // namespace
+}  // namespace foon::annotate
