@@ -13,19 +13,19 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_line.h"
+#include "cli/run_tool.h"
 #include "foon/annotation/annotation.h"
 #include "foon/annotation/importer.h"
+#include "foon/annotation/skeleton.h"
+#include "foon/formats/formats.h"
+#include "foon/formats/writers.h"
+#include "foon/present/graphviz.h"
 #include "foon/present/review_page.h"
 #include "foon/present/review_server.h"
 #include "foon/present/review_site.h"
-#include "foon/annotation/skeleton.h"
-#include "cli/command_line.h"
-#include "cli/run_tool.h"
-#include "foon/formats/formats.h"
-#include "foon/formats/writers.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "foon/present/graphviz.h"
 
 namespace {
 
@@ -71,7 +71,8 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
        R"(  0  written (warnings allowed)
   2  usage error
   3  an annotation is invalid: nothing is written for that file; the others are
-     still turned into subgraphs
+     still turned into subgraphs; --serve: a file or folder to serve does not
+     exist, or the folder holds no annotation
   4  an output could not be written (--new: the file exists), and none was;
      --serve: the address and port could not be had
  70  internal error: a bug of the tool's own, not of its input (please report it)
@@ -167,7 +168,8 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
       },
       foon::cli::Completes::nothing);
   if (!command_line.parse(argc, argv)) return std::nullopt;
-  if ((arguments.port || arguments.bind_given) && !arguments.serve) throw foon::UsageError{"--port and --bind go with --serve"};
+  if ((arguments.port || arguments.bind_given) && !arguments.serve)
+    throw foon::UsageError{"--port and --bind go with --serve"};
   if (arguments.serve) {
     if (arguments.new_video || !arguments.import_file.empty() || !arguments.output.empty() ||
         !arguments.folder.empty() || arguments.check_only || !arguments.render.empty()) {
@@ -286,8 +288,9 @@ int run(const Arguments& arguments) {
       // A video named by a relative path is relative to the annotation, wherever the page goes.
       foon::annotate::ReviewPageOptions options;
       const std::string page_folder =
-          !arguments.folder.empty() ? arguments.folder
-                                    : (arguments.output.empty() || arguments.output == "-" ? "." : folder_of(arguments.output));
+          !arguments.folder.empty()
+              ? arguments.folder
+              : (arguments.output.empty() || arguments.output == "-" ? "." : folder_of(arguments.output));
       options.media_base = foon::annotate::media_base_between(page_folder, file == "-" ? "." : folder_of(file));
       const foon::annotate::ReviewedFile as_read{shown, std::string(text->view()), result.annotation,
                                                  result.diagnostics};

@@ -10,15 +10,15 @@
 
 #include "foon/annotation/annotation.h"
 #include "foon/annotation/importer.h"
-#include "foon/present/review_page.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/formats/writers.h"
 #include "foon/meaning/wordnet.h"
-#include "foon/search/search.h"
-#include "foon/search/task_tree.h"
 #include "foon/merge/merge.h"
 #include "foon/present/graphviz.h"
+#include "foon/present/review_page.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
 #include "synthetic_foon.h"
 
 namespace {

@@ -107,7 +107,8 @@ std::optional<std::string> youtube_id(std::string_view source) {
   }
   if (id.empty() || id.size() > 64) return std::nullopt;
   for (const char c : id) {
-    const bool allowed = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+    const bool allowed =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
     if (!allowed) return std::nullopt;
   }
   return id;

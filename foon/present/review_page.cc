@@ -88,10 +88,10 @@ std::string target_of(const Annotation& annotation, const Layout& layout, std::s
 
 /// The video a page plays: a file in a <video>, a YouTube page in YouTube's player.
 struct PageVideo {
-  std::string source;                 ///< as written
-  std::optional<std::string> url;     ///< where the page finds it; none: no safe link
-  bool file = false;                  ///< a video file the page plays itself
-  std::optional<std::string> youtube; ///< the id, for YouTube's player
+  std::string source;                  ///< as written
+  std::optional<std::string> url;      ///< where the page finds it; none: no safe link
+  bool file = false;                   ///< a video file the page plays itself
+  std::optional<std::string> youtube;  ///< the id, for YouTube's player
 };
 
 PageVideo page_video(const Annotation& annotation, const ReviewPageOptions& options) {
@@ -173,20 +173,19 @@ Json page_data(const Annotation& annotation, const Layout& layout, const std::ve
   Json objects_list = Json::array();
   for (auto& [id, object] : objects.items()) objects_list.push_back(object);
   return {{"video", annotation.video_id}, {"source", video.source}, {"old", old},
-          {"objects", objects_list},      {"units", units},          {"problems", problems}};
+          {"objects", objects_list},      {"units", units},         {"problems", problems}};
 }
 
 /// The player: a <video> for a file, a box YouTube's player takes for a YouTube page.
 std::string player_html(const PageVideo& video) {
   if (video.url && video.file) {
     return "<div id=\"player-box\" data-src=\"" + html_escape(*video.url) +
-           "\"><video id=\"player\" controls preload=\"auto\" src=\"" + html_escape(*video.url) +
-           "\"></video></div>\n";
+           "\"><video id=\"player\" controls preload=\"auto\" src=\"" + html_escape(*video.url) + "\"></video></div>\n";
   }
   if (video.youtube) {
-    return "<div id=\"player-box\" data-src=\"" + html_escape(*video.url) + "\"><div id=\"youtube-player\" data-youtube-id=\"" +
-           html_escape(*video.youtube) + "\"><a href=\"" + html_escape(*video.url) +
-           "\">the video on YouTube</a> (its player needs the network)</div></div>\n";
+    return "<div id=\"player-box\" data-src=\"" + html_escape(*video.url) +
+           "\"><div id=\"youtube-player\" data-youtube-id=\"" + html_escape(*video.youtube) + "\"><a href=\"" +
+           html_escape(*video.url) + "\">the video on YouTube</a> (its player needs the network)</div></div>\n";
   }
   return "<div id=\"player-box\" data-src=\"\"></div>\n";
 }
@@ -217,10 +216,9 @@ std::string steps_html(const Json& data) {
     for (const auto& id : unit["outputs"]) out_labels.push_back(html_escape(label_of.at(id.get<std::string>())));
     const std::string id = unit["id"];
     // Anchors for a task tree page: by the YAML line, and by the line in the subgraph's text.
-    out << "<li id=\"step-" << id << "\" data-unit=\"" << id << "\"><span id=\"line-"
-        << unit["line"].get<std::size_t>() << "\"></span><span id=\"txt-line-"
-        << unit["text_line"].get<std::size_t>() << "\"></span><b>" << html_escape(unit["motion"].get<std::string>())
-        << "</b> ";
+    out << "<li id=\"step-" << id << "\" data-unit=\"" << id << "\"><span id=\"line-" << unit["line"].get<std::size_t>()
+        << "\"></span><span id=\"txt-line-" << unit["text_line"].get<std::size_t>() << "\"></span><b>"
+        << html_escape(unit["motion"].get<std::string>()) << "</b> ";
     if (unit.contains("link")) {
       out << "<a data-unit=\"" << id << "\" href=\"" << html_escape(unit["link"].get<std::string>()) << "\">"
           << html_escape(unit["time"].get<std::string>()) << "</a>";
@@ -313,15 +311,19 @@ std::string review_page(const ReviewedFile& reviewed, const DrawSvg& draw, const
   const std::string& file = reviewed.file;
   const std::string title = annotation ? (annotation->title.empty() ? annotation->video_id : annotation->title) : file;
 
-  Json data = {{"video", ""}, {"source", ""}, {"old", false}, {"objects", Json::array()}, {"units", Json::array()},
+  Json data = {{"video", ""},
+               {"source", ""},
+               {"old", false},
+               {"objects", Json::array()},
+               {"units", Json::array()},
                {"problems", Json::array()}};
   PageVideo video;
   std::optional<Layout> layout;
   if (annotation) {
     layout = layout_of(*annotation);
     video = page_video(*annotation, options);
-    data = page_data(*annotation, *layout, reviewed.diagnostics, unit_line_ranges(drawn->text, *annotation), video,
-                     old);
+    data =
+        page_data(*annotation, *layout, reviewed.diagnostics, unit_line_ranges(drawn->text, *annotation), video, old);
   } else {
     for (const auto& d : reviewed.diagnostics) {
       data["problems"].push_back({{"severity", severity_name(d.severity)},
@@ -366,7 +368,8 @@ std::string review_page(const ReviewedFile& reviewed, const DrawSvg& draw, const
         << steps_html(data) << "<h2>Problems</h2>\n"
         << problems_html(data["problems"]);
   }
-  out << "</div>\n</main>\n<aside>\n" << player_html(video) << "<section id=\"yaml-box\" aria-label=\"the annotation\">"
+  out << "</div>\n</main>\n<aside>\n"
+      << player_html(video) << "<section id=\"yaml-box\" aria-label=\"the annotation\">"
       << "<h2>" << html_escape(file) << "</h2>\n"
       << yaml_listing(reviewed.text, reviewed.diagnostics) << "</section>\n"
       << "<div id=\"details\" aria-live=\"polite\"><p>Click a node, or reach one with Tab, to see its label, states, "

@@ -24,7 +24,7 @@ ol.steps li{margin:.2rem 0}ol.steps li[data-unit]{cursor:pointer}ol.steps li.cur
 ol.yaml{margin:0;padding:0 .5rem 0 3.4rem;font:12px/1.5 ui-monospace,monospace}ol.yaml li{white-space:pre-wrap;overflow-wrap:anywhere}ol.yaml li::marker{color:#999}
 ol.yaml li.current{background:#dbeafe;box-shadow:-3.4rem 0 0 #dbeafe,inset 3px 0 #1a56db}ol.yaml li.has-problem>code{text-decoration:underline wavy #d97706}
 .line-problem{font:12px/1.4 system-ui,sans-serif;padding:0 .4rem;white-space:normal}.line-problem.error{color:#b91c1c;background:#fee2e2}.line-problem.warning{color:#92400e;background:#fef3c7}
-#details{flex:0 1 auto;max-height:32vh;overflow:auto;border-top:1px solid #ccc;padding:.3rem 1rem}#details h2{font-size:1.05rem;margin:.3rem 0}#details h3{font-size:.95rem;margin:.4rem 0 .1rem}
+#details{flex:0 1 auto;max-height:24vh;overflow:auto;border-top:1px solid #ccc;padding:.3rem 1rem}#details h2{font-size:1.05rem;margin:.3rem 0}#details h3{font-size:.95rem;margin:.4rem 0 .1rem}
 )";
 
 // Everything from the annotation reaches the page as JSON (the data island) or as escaped

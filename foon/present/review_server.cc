@@ -136,9 +136,9 @@ class Session : public std::enable_shared_from_this<Session> {
       beast::error_code error;
       body.open(site.file.c_str(), beast::file_mode::scan, error);
       if (error) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
-      auto response = std::make_shared<http::response<http::file_body>>(
-          std::piecewise_construct, std::make_tuple(std::move(body)),
-          std::make_tuple(http::status::ok, request_.version()));
+      auto response =
+          std::make_shared<http::response<http::file_body>>(std::piecewise_construct, std::make_tuple(std::move(body)),
+                                                            std::make_tuple(http::status::ok, request_.version()));
       response->set(http::field::content_type, site.content_type);
       response->set(http::field::accept_ranges, "bytes");
       response->keep_alive(request_.keep_alive());
@@ -150,7 +150,8 @@ class Session : public std::enable_shared_from_this<Session> {
     in.seekg(static_cast<std::streamoff>(site.offset));
     in.read(part.data(), static_cast<std::streamsize>(part.size()));
     if (!in) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
-    auto response = std::make_shared<http::response<http::string_body>>(http::status::partial_content, request_.version());
+    auto response =
+        std::make_shared<http::response<http::string_body>>(http::status::partial_content, request_.version());
     response->set(http::field::content_type, site.content_type);
     response->set(http::field::accept_ranges, "bytes");
     response->set(http::field::content_range, range);

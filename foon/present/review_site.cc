@@ -63,7 +63,8 @@ std::vector<std::string> served_annotations(const std::vector<std::string>& oper
       for (const auto& entry : fs::directory_iterator(operand, error)) {
         if (entry.is_regular_file(error) && is_annotation_name(entry.path())) found.push_back(entry.path().string());
       }
-      if (found.empty()) throw InputError({operand, 0, 0, Severity::error, "a folder with no annotation (*.yaml) to serve"});
+      if (found.empty())
+        throw InputError({operand, 0, 0, Severity::error, "a folder with no annotation (*.yaml) to serve"});
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::exists(operand, error)) {
@@ -116,7 +117,8 @@ ReviewSite::ReviewSite(const std::vector<std::string>& files, Vocabulary vocabul
     // Each page is named by its file (which stays when the video id is edited), made
     // unique when two folders hold files of one name.
     std::string name = url_path_encoded(fs::path(file).stem().string());
-    for (int n = 2; !names.insert(name).second; ++n) name = url_path_encoded(fs::path(file).stem().string()) + "-" + std::to_string(n);
+    for (int n = 2; !names.insert(name).second; ++n)
+      name = url_path_encoded(fs::path(file).stem().string()) + "-" + std::to_string(n);
     served.url_name = name;
     served_.push_back(std::move(served));
   }

@@ -6,12 +6,13 @@
 /// other path is 404, so no path a request makes up ("../", "%2e%2e", an absolute one)
 /// reaches a file. review_server.h puts it on a socket.
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <sys/types.h>
 #include <vector>
 
 #include "foon/formats/vocabulary.h"

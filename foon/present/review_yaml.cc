@@ -74,8 +74,8 @@ std::string yaml_listing(std::string_view text, const std::vector<Diagnostic>& d
         << html_escape(lines[n - 1]) << "</code>";
     if (problems != on_line.end()) {
       for (const Diagnostic* d : problems->second) {
-        out << "<div class=\"line-problem " << severity_name(d->severity) << "\">" << severity_name(d->severity)
-            << ": " << html_escape(d->message) << "</div>";
+        out << "<div class=\"line-problem " << severity_name(d->severity) << "\">" << severity_name(d->severity) << ": "
+            << html_escape(d->message) << "</div>";
       }
     }
     out << "</li>\n";

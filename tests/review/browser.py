@@ -37,7 +37,7 @@ def puppeteer_in(folder):
 
 def run_checks(folder, script, *arguments):
     """Runs a script of checks (tests/review/*.cjs) with node; its exit code."""
-    return subprocess.run(["node", os.path.join(HERE, script), folder, *map(str, arguments)], timeout=300).returncode
+    return subprocess.run(["node", os.path.join(HERE, script), os.path.abspath(folder), *map(str, arguments)], timeout=300).returncode
 
 
 def make_video(path, seconds=10):

@@ -65,6 +65,7 @@ async function video(page) {
   const goal = await page.evaluate(() => [...document.querySelectorAll('g.node[data-goal="true"]')].map(g => ({
     label: g.getAttribute('aria-label'), fill: g.querySelector('ellipse').getAttribute('fill')})));
   check(same(goal, [{label: 'goal object ' + expected.goal, fill: '#ffd54f'}]), `the goal nodes are ${JSON.stringify(goal)}`);
+  await page.evaluate(() => window.scrollTo(0, 0));
   await page.screenshot({path: expected.screenshot});
 }
 

@@ -107,7 +107,9 @@ def main(annotate, node_folder, keep_screenshot=None):
         page = os.path.join(work, "pages", "omelette.html")
         youtube_page = os.path.join(work, "pages", "youtube.html")
         for source, out in ((annotation, page), (youtube, youtube_page)):
-            written = subprocess.run([annotate, "--format", "html", source, "-o", out], capture_output=True, text=True)
+            # Named from the work folder, as an annotator names them (the page shows the name).
+            written = subprocess.run([annotate, "--format", "html", os.path.relpath(source, work), "-o",
+                                      os.path.relpath(out, work)], capture_output=True, text=True, cwd=work)
             if written.returncode != 0:
                 print("FAIL foon-annotate:", written.stderr)
                 return 1

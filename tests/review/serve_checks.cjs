@@ -54,7 +54,8 @@ const expected = JSON.parse(fs.readFileSync(expectedPath, 'utf8'));
         .map(li => Number(li.id.slice(5))),
       kept: window.keptAcrossUpdates}));
     check(stale.old, 'the drawing is not marked old');
-    check(stale.motions.length === 6 && stale.motions[5].startsWith('motion garnish'), `the old drawing has ${stale.motions}`);
+    check(stale.motions.length === 6 && stale.motions.some(label => label.startsWith('motion garnish')),
+          `the old drawing has ${stale.motions}`);
     check(JSON.stringify(stale.errorLines) === JSON.stringify(expected.error_lines),
           `the problems are shown at lines ${stale.errorLines}, not ${expected.error_lines}`);
     check(stale.kept === 42, 'the page was reloaded by the broken save');

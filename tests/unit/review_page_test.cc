@@ -27,38 +27,38 @@ ReviewedFile reviewed(const std::string& text, const std::string& file = "a.yaml
 }
 
 constexpr const char* three_units =
-    "video: {id: eggs, source: clip.webm}\n"  // 1
-    "units:\n"                                // 2
-    "  - motion: crack\n"                     // 3
-    "    start: \"0:01\"\n"                   // 4
-    "    inputs:\n"                           // 5
-    "      - object: egg\n"                   // 6
-    "        # a comment inside\n"            // 7
-    "        states: [whole]\n"               // 8
-    "    outputs: [{object: egg, states: [cracked]}]\n"  // 9
-    "\n"                                      // 10
-    "  # the next one\n"                      // 11
+    "video: {id: eggs, source: clip.webm}\n"                             // 1
+    "units:\n"                                                           // 2
+    "  - motion: crack\n"                                                // 3
+    "    start: \"0:01\"\n"                                              // 4
+    "    inputs:\n"                                                      // 5
+    "      - object: egg\n"                                              // 6
+    "        # a comment inside\n"                                       // 7
+    "        states: [whole]\n"                                          // 8
+    "    outputs: [{object: egg, states: [cracked]}]\n"                  // 9
+    "\n"                                                                 // 10
+    "  # the next one\n"                                                 // 11
     "  - {motion: whisk, inputs: [{object: egg, states: [cracked]}],\n"  // 12
     "     outputs: [{object: egg, states: [beaten]}]}\n"                 // 13
-    "  -\n"                                   // 14
-    "    motion: fry\n"                       // 15
-    "    inputs: [{object: egg, states: [beaten]}]\n"  // 16
-    "    outputs: [{object: omelette, goal: true}]\n"  // 17
-    "    notes: |\n"                          // 18
-    "      a note\n"                          // 19
-    "\n"                                      // 20
-    "notes: the video's\n";                   // 21
+    "  -\n"                                                              // 14
+    "    motion: fry\n"                                                  // 15
+    "    inputs: [{object: egg, states: [beaten]}]\n"                    // 16
+    "    outputs: [{object: omelette, goal: true}]\n"                    // 17
+    "    notes: |\n"                                                     // 18
+    "      a note\n"                                                     // 19
+    "\n"                                                                 // 20
+    "notes: the video's\n";                                              // 21
 
 TEST(UnitLineRanges, RunFromTheFirstKeyThroughTheUnitsIndentedLinesBlankAndCommentsAtTheEndLeftOut) {
   const auto file = reviewed(three_units);
   ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
-  EXPECT_EQ(unit_line_ranges(file.text, *file.annotation),
-            (std::vector<LineRange>{{3, 9}, {12, 13}, {15, 19}}));
+  EXPECT_EQ(unit_line_ranges(file.text, *file.annotation), (std::vector<LineRange>{{3, 9}, {12, 13}, {15, 19}}));
 }
 
 TEST(UnitLineRanges, TakeCarriageReturnsAndALastLineWithoutItsEnd) {
-  const auto file = reviewed("video: {id: a}\r\nunits:\r\n  - motion: cut\r\n    inputs: [{object: a}]\r\n"
-                             "    outputs: [{object: a, states: [cut]}]");
+  const auto file = reviewed(
+      "video: {id: a}\r\nunits:\r\n  - motion: cut\r\n    inputs: [{object: a}]\r\n"
+      "    outputs: [{object: a, states: [cut]}]");
   ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
   EXPECT_EQ(unit_line_ranges(file.text, *file.annotation), (std::vector<LineRange>{{3, 5}}));
   EXPECT_EQ(text_lines_of("a\r\nb\n").size(), 2u);
@@ -83,10 +83,10 @@ TEST(YoutubeId, IsTheVideosIdOfAYoutubePageAndNothingElse) {
   EXPECT_EQ(youtube_id("http://youtu.be/ab12?t=4"), "ab12");
   EXPECT_EQ(youtube_id("https://m.youtube.com/shorts/ab12"), "ab12");
   EXPECT_EQ(youtube_id("https://www.youtube-nocookie.com/embed/ab12"), "ab12");
-  for (const char* other : {"https://www.youtube.com/watch?v=x\"onload=\"alert(1)", "https://youtu.be/",
-                            "https://youtu.be?x", "https://evil.example/youtube.com/watch?v=ab12",
-                            "https://youtube.com.evil.example/watch?v=ab12", "javascript:alert(1)//youtu.be/ab",
-                            "clip.mp4", "https://www.youtube.com/watch?v=a%22b", ""}) {
+  for (const char* other :
+       {"https://www.youtube.com/watch?v=x\"onload=\"alert(1)", "https://youtu.be/", "https://youtu.be?x",
+        "https://evil.example/youtube.com/watch?v=ab12", "https://youtube.com.evil.example/watch?v=ab12",
+        "javascript:alert(1)//youtu.be/ab", "clip.mp4", "https://www.youtube.com/watch?v=a%22b", ""}) {
     EXPECT_EQ(youtube_id(other), std::nullopt) << other;
   }
 }
@@ -140,8 +140,8 @@ TEST(ReviewPage, DrawsTheLastGoodVersionMarkedOldBesideTheProblemsOfABrokenSave)
   const auto good = reviewed(three_units);
   const auto broken = reviewed(std::string(three_units) + "  - motion: stir\n    inputs: 3\n");
   ASSERT_FALSE(broken.annotation);
-  const std::string page = review_page(broken, no_drawing, {.last_good = &good, .live_version_url = "/a.version",
-                                                            .version = "7"});
+  const std::string page =
+      review_page(broken, no_drawing, {.last_good = &good, .live_version_url = "/a.version", .version = "7"});
   EXPECT_NE(page.find("<body data-live=\"/a.version\" data-version=\"7\">"), std::string::npos);
   EXPECT_NE(page.find("<p id=\"stale\""), std::string::npos);
   EXPECT_NE(page.find("<figure id=\"drawing\" class=\"old\""), std::string::npos);
