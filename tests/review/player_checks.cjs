@@ -7,17 +7,20 @@ const [folder, expectedPath] = process.argv.slice(2);
 const expected = JSON.parse(fs.readFileSync(expectedPath, 'utf8'));
 const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
 
-// A click somewhere, and the time the video seeked to because of it.
+// A click somewhere, and the time the video seeked to because of it: where the seek went
+// (read as it starts: the video plays on from there once it is done), once it is done.
 async function seekedBy(page, click) {
   await page.evaluate(() => {
     const video = document.getElementById('player');
     video.pause();
-    window.seekedAt = null;
-    video.addEventListener('seeked', () => { window.seekedAt = video.currentTime; }, {once: true});
+    window.seekingTo = null;
+    window.seeked = false;
+    video.addEventListener('seeking', () => { window.seekingTo = video.currentTime; }, {once: true});
+    video.addEventListener('seeked', () => { window.seeked = true; }, {once: true});
   });
   await click();
-  await page.waitForFunction(() => window.seekedAt !== null, {timeout: 5000});
-  return page.evaluate(() => window.seekedAt);
+  await page.waitForFunction(() => window.seeked, {timeout: 5000});
+  return page.evaluate(() => window.seekingTo);
 }
 
 async function video(page) {

@@ -90,6 +90,7 @@ def unit_lines(text):
 
 
 def main(annotate, node_folder, keep_screenshot=None):
+    annotate = os.path.abspath(annotate)
     folder = browser.puppeteer_in(node_folder)
     if not folder:
         return browser.SKIPPED
