@@ -44,10 +44,10 @@ constexpr const char* three_units =
     "    motion: fry\n"                                                  // 15
     "    inputs: [{object: egg, states: [beaten]}]\n"                    // 16
     "    outputs: [{object: omelette, goal: true}]\n"                    // 17
-    "    notes: |\n"                                                     // 18
+    "    notes: >-\n"                                                    // 18
     "      a note\n"                                                     // 19
     "\n"                                                                 // 20
-    "notes: the video's\n";                                              // 21
+    "# the video's end\n";                                               // 21
 
 TEST(UnitLineRanges, RunFromTheFirstKeyThroughTheUnitsIndentedLinesBlankAndCommentsAtTheEndLeftOut) {
   const auto file = reviewed(three_units);
@@ -106,8 +106,9 @@ TEST(ReviewPage, PlaysAVideoFileThroughTheWayToItsAnnotationWithLinksAtItsTimes)
             std::string::npos);
   EXPECT_NE(page.find("<a data-unit=\"u0\" href=\"../v/clip.webm#t=1\">"), std::string::npos);
   EXPECT_NE(page.find("\"lines\":[3,9]"), std::string::npos);
-  EXPECT_NE(page.find("<li id=\"yaml-21\"><code>notes: the video&#39;s</code></li>"), std::string::npos);
-  EXPECT_EQ(page.find("iframe_api"), page.find("'https://www.youtube.com/iframe_api'"));  // only in the script
+  EXPECT_NE(page.find("<li id=\"yaml-21\"><code># the video&#39;s end</code></li>"), std::string::npos);
+  EXPECT_EQ(page.find("<script src"), std::string::npos);  // YouTube's script is loaded for YouTube only
+  EXPECT_EQ(page.find("youtube-player\""), std::string::npos);
   EXPECT_EQ(page.find("data-live"), std::string::npos);
   // Served: the server's URL of the file instead.
   const std::string served = review_page(file, no_drawing, {.local_video_url = "/video/a.webm"});
@@ -115,11 +116,15 @@ TEST(ReviewPage, PlaysAVideoFileThroughTheWayToItsAnnotationWithLinksAtItsTimes)
 }
 
 TEST(ReviewPage, GivesYoutubesPlayerOnlyAnIdOfSafeCharacters) {
-  auto file = reviewed("video: {id: v, source: 'https://www.youtube.com/watch?v=abc_-1'}\nunits: []\n");
+  auto file = reviewed(
+      "video: {id: v, source: 'https://www.youtube.com/watch?v=abc_-1'}\nunits: [{motion: cut, inputs: [{object: a}], "
+      "outputs: [{object: a, states: [cut]}]}]\n");
   ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
   EXPECT_NE(review_page(file, no_drawing).find("<div id=\"youtube-player\" data-youtube-id=\"abc_-1\">"),
             std::string::npos);
-  file = reviewed("video: {id: v, source: 'https://www.youtube.com/watch?v=a\"><script>'}\nunits: []\n");
+  file = reviewed(
+      "video: {id: v, source: 'https://www.youtube.com/watch?v=a\"><script>'}\nunits: [{motion: cut, inputs: [{object: "
+      "a}], outputs: [{object: a, states: [cut]}]}]\n");
   ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
   const std::string page = review_page(file, no_drawing);
   EXPECT_EQ(page.find("youtube-player\""), std::string::npos);
