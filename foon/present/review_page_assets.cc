@@ -53,14 +53,22 @@ function html5Player(video) {
   return {ready: () => true, now: () => video.currentTime,
           seek(t) { video.currentTime = t; const played = video.play(); if (played) played.catch(() => {}); }};
 }
+let polling = null;
 function youtubePlayer(box) {
   let yt = null, ready = false;
-  window.onYouTubeIframeAPIReady = () => {
+  const create = () => {
     yt = new YT.Player(box, {videoId: box.dataset.youtubeId, width: '100%', playerVars: {playsinline: 1, rel: 0},
-                             events: {onReady: () => { ready = true; setInterval(() => markCurrent(), 250); }}});
+                             events: {onReady: () => { ready = true; polling = polling || setInterval(() => markCurrent(), 250); }}});
   };
-  const api = document.createElement('script');
-  api.src = 'https://www.youtube.com/iframe_api'; api.async = true; document.head.append(api);
+  // (A live page whose source became a YouTube page later finds the API loaded already.)
+  if (window.YT && window.YT.Player) create();
+  else {
+    window.onYouTubeIframeAPIReady = create;
+    if (!document.getElementById('youtube-api')) {
+      const api = document.createElement('script');
+      api.id = 'youtube-api'; api.src = 'https://www.youtube.com/iframe_api'; api.async = true; document.head.append(api);
+    }
+  }
   return {ready: () => ready, now: () => yt.getCurrentTime(), seek(t) { yt.seekTo(t, true); yt.playVideo(); }};
 }
 function setUpPlayer() {
