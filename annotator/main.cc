@@ -5,26 +5,31 @@
 // others; library errors are caught once here.
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/command_line.h"
+#include "cli/run_tool.h"
 #include "foon/annotation/annotation.h"
 #include "foon/annotation/draft_marks.h"
 #include "foon/annotation/importer.h"
 #include "foon/annotation/segments/draft_run.h"
-#include "foon/present/review_page.h"
 #include "foon/annotation/skeleton.h"
-#include "cli/command_line.h"
-#include "cli/run_tool.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/writers.h"
+#include "foon/present/graphviz.h"
+#include "foon/present/review_page.h"
+#include "foon/present/review_server.h"
+#include "foon/present/review_site.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "foon/present/graphviz.h"
 
 namespace {
 
@@ -32,10 +37,11 @@ constexpr const char* tool = "foon-annotate";
 
 struct Arguments {
   std::vector<std::string> files;
-  std::string output, folder, index_folder, import_file, render;
+  std::string output, folder, index_folder, vocabulary, import_file, render;
   std::optional<foon::annotate::NewVideo> new_video;
   foon::Format format = foon::Format::idless;
   bool check_only = false;
+  bool quiet = false;         ///< errors only
   bool segments = false;      ///< --segments: FILE... are segments, made into drafts in -d DIR
   bool drafts = false;        ///< --drafts: drafts are converted as they are
   bool list_drafts = false;   ///< --list-drafts: print which FILE... are drafts
@@ -43,6 +49,10 @@ struct Arguments {
   std::string source;         ///< --source without --new: the video of an ELAN export
   bool html = false;          ///< a review page instead of the subgraph
   bool schema_given = false;  ///< --new --schema: else the installed schema, when there is one
+  bool serve = false;         ///< --serve: the review pages on a local HTTP server
+  std::string bind = "127.0.0.1";
+  std::optional<std::uint16_t> port;
+  bool bind_given = false;
 };
 
 /// The formats a subgraph is written in (the library's names, formats.h), and the page.
@@ -63,6 +73,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
        foon-annotate --import FILE [-o OUT.yaml]
        foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
        foon-annotate --segments FILE... -d DIR [--verbs FILE] [--nouns FILE] [--source URL]
+       foon-annotate --serve FILE.yaml...|DIR [--port N] [--bind ADDRESS]
 )",
        R"(Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
 validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
@@ -71,10 +82,12 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
        R"(  0  written (warnings allowed)
   2  usage error
   3  an annotation is invalid, or a draft given without --drafts: nothing is
-     written for that file; the others are still turned into subgraphs
-     (--segments: a segments file or a map is invalid, and no draft is written)
+     written for that file; the others are still turned into subgraphs; with -d,
+     two annotations of one video id: nothing is written; --segments: a segments
+     file or a map is invalid, and no draft is written; --serve: a file or folder
+     to serve does not exist, or the folder holds no annotation
   4  an output could not be written (--new, --segments: a file exists), and none
-     was
+     was; --serve: the address and port could not be had
  70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
   command_line.operands("FILE", arguments.files);
@@ -94,15 +107,23 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                         arguments.html = name == "html";
                         if (!arguments.html) arguments.format = *foon::parse_format(name);
                       });
+  command_line.option(
+      "--vocabulary", "PATH",
+      "check the labels (objects, states and relations, motions, related objects, ingredients) "
+      "against PATH: a folder of annotations (and its labels.yaml), a folder of the lab's index "
+      "files, an annotation, a FOON or a pack. Default: the other annotations of each file's folder and its "
+      "labels.yaml. A label they do not use is a warning when it is near ones they use, naming "
+      "them, else a note",
+      arguments.vocabulary);
   command_line.option("--index", "DIR",
-                      "vocabulary index: every label not in it (objects, states, motions, related objects, "
-                      "ingredients) is warned about once, with its uses and the known labels near it; lab output "
-                      "takes its ids from it",
+                      "vocabulary index: lab output takes its ids from it, and (without --vocabulary) the labels "
+                      "are checked against it",
                       arguments.index_folder, foon::cli::Completes::folder);
   command_line.flag("--check",
                     "validate only; write nothing. A draft passes, with a line saying what it still needs "
                     "('a draft of 68 units: 41 need their input states, ...')",
                     arguments.check_only);
+  command_line.flag("-q,--quiet", "print errors only, not warnings and notes", arguments.quiet);
   command_line.flag("--drafts",
                     "convert drafts (draft: true) as they are: their subgraphs say they are drafts, and foon-merge "
                     "takes them only with --drafts",
@@ -170,7 +191,38 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                         throw foon::UsageError{"--with-rates goes with --new, which must come first"};
                       arguments.new_video->with_rates = true;
                     });
+  command_line.flag("--serve",
+                    "serve the files' review pages (a folder: each *.yaml in it but labels.yaml) on "
+                    "http://127.0.0.1:PORT/ (the first line printed), an index at /, and the local video files they "
+                    "name; an open page follows its file as it is saved, without a reload (a save that does not read "
+                    "shows its problems beside the last drawing, marked old); until Ctrl-C or SIGTERM (exit 0)",
+                    arguments.serve);
+  command_line.option(
+      "--port", "N", "--serve: the port (default: a free one)",
+      [&](const std::string& text) {
+        unsigned long port = 0;
+        std::size_t used = 0;
+        try {
+          port = std::stoul(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size() || port > 65535 || !std::isdigit(static_cast<unsigned char>(text[0])))
+          throw foon::UsageError{"--port takes a port number from 0 to 65535, not '" + text + "'"};
+        arguments.port = static_cast<std::uint16_t>(port);
+      },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--bind", "ADDRESS", "--serve: the address to listen on (default 127.0.0.1, this machine only)",
+      [&](const std::string& address) {
+        if (const auto problem = foon::annotate::bind_address_problem(address)) throw foon::UsageError{*problem};
+        arguments.bind = address;
+        arguments.bind_given = true;
+      },
+      foon::cli::Completes::nothing);
   if (!command_line.parse(argc, argv)) return std::nullopt;
+  if ((arguments.port || arguments.bind_given) && !arguments.serve)
+    throw foon::UsageError{"--port and --bind go with --serve"};
   if (!arguments.source.empty() && !arguments.segments) {
     throw foon::UsageError{"--source goes with --new (which must come first) or --segments"};
   }
@@ -178,9 +230,10 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
     throw foon::UsageError{"--verbs and --nouns go with --segments"};
   }
   if (arguments.segments) {
-    if (arguments.new_video || !arguments.import_file.empty() || arguments.list_drafts) {
+    if (arguments.new_video || !arguments.import_file.empty() || arguments.list_drafts || arguments.serve) {
       throw foon::UsageError{
-          "--segments makes drafts of segments files, and goes with neither --new, --import nor --list-drafts"};
+          "--segments makes drafts of segments files, and goes with neither --new, --import, --list-drafts nor "
+          "--serve"};
     }
     if (arguments.files.empty()) throw foon::UsageError{"--segments needs the segments FILE... to read"};
     if (arguments.folder.empty() && !arguments.check_only) {
@@ -190,7 +243,16 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
     return arguments;
   }
   if (arguments.list_drafts) {
+    if (arguments.serve) throw foon::UsageError{"--list-drafts prints file names and serves nothing"};
     if (arguments.files.empty()) throw foon::UsageError{"--list-drafts needs the annotations or folders to look at"};
+    return arguments;
+  }
+  if (arguments.serve) {
+    if (arguments.new_video || !arguments.import_file.empty() || !arguments.output.empty() ||
+        !arguments.folder.empty() || arguments.check_only || !arguments.render.empty()) {
+      throw foon::UsageError{"--serve serves pages and writes nothing: it takes annotations, --port, --bind, --index"};
+    }
+    if (arguments.files.empty()) throw foon::UsageError{"--serve needs annotation files or a folder of them"};
     return arguments;
   }
   if (arguments.new_video) {
@@ -214,6 +276,27 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
   }
   return arguments;
 }
+
+/// The video ids of one -d run, each with the file that has it.
+struct VideoIds {
+  std::map<std::string, std::string> places;  ///< id -> "FILE:LINE:COL" (or FILE) of its first annotation
+  bool clashed = false;
+
+  /// Takes the id for the file; false, reported, when an earlier file has it.
+  bool claim(const std::string& id, const foon::annotate::Annotation* annotation, const std::string& shown) {
+    const std::string place = annotation && annotation->video_id_line > 0
+                                  ? shown + ":" + std::to_string(annotation->video_id_line) + ":" +
+                                        std::to_string(annotation->video_id_column)
+                                  : shown;
+    const auto [first, added] = places.emplace(id, place);
+    if (added) return true;
+    std::cerr << tool << ": error: " << place << ": the video id '" << id << "' is also that of " << first->second
+              << ", and -d names each video's file by its id; nothing is written (give each video its own "
+                 "id)\n";
+    clashed = true;
+    return false;
+  }
+};
 
 std::string extension(foon::Format format) {
   return foon::format_info(format).extension;
@@ -257,6 +340,10 @@ int new_annotation(const Arguments& arguments) {
   return foon::exit_code::success;
 }
 
+void print(const std::vector<foon::Diagnostic>& diagnostics) {
+  for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+}
+
 /// The folder of the shipped segment maps: PREFIX/share/foon/segments beside an installed
 /// foon-annotate, else the source tree's.
 std::string shipped_maps_folder() {
@@ -278,7 +365,9 @@ int drafts_from_segments(const Arguments& arguments) {
   request.segments.source = arguments.source;
   if (const auto schema = installed_schema()) request.options.schema = *schema;
   const auto result = foon::annotate::draft_from_segments(request);
-  for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  for (const auto& d : result.diagnostics) {
+    if (!arguments.quiet || d.severity == foon::Severity::error) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  }
   if (result.failed()) return foon::exit_code::bad_input;
   std::vector<std::pair<std::string, std::string>> drafts;
   for (const auto& draft : result.made.drafts)
@@ -291,7 +380,9 @@ int drafts_from_segments(const Arguments& arguments) {
       return foon::exit_code::write_failed;
     }
   }
-  for (const auto& line : foon::annotate::drafts_report(result.made)) std::cerr << tool << ": note: " << line << "\n";
+  if (!arguments.quiet) {
+    for (const auto& line : foon::annotate::drafts_report(result.made)) std::cerr << tool << ": note: " << line << "\n";
+  }
   return foon::exit_code::success;
 }
 
@@ -329,6 +420,21 @@ int list_drafts(const Arguments& arguments) {
   return any_unreadable ? foon::exit_code::bad_input : foon::exit_code::success;
 }
 
+/// The folder a path is in ("." for a bare name), as the pages' links to videos need it.
+std::string folder_of(const std::string& path) {
+  const std::string parent = std::filesystem::path(path).parent_path().string();
+  return parent.empty() ? "." : parent;
+}
+
+int serve(const Arguments& arguments, foon::annotate::LabelSources labels) {
+  foon::annotate::ServeOptions options;
+  options.files = foon::annotate::served_annotations(arguments.files);
+  options.address = arguments.bind;
+  options.port = arguments.port.value_or(0);
+  options.labels = std::move(labels);
+  return foon::annotate::serve_reviews(options, foon::draw_svg, std::cout, std::cerr);
+}
+
 int run(const Arguments& arguments) {
   if (arguments.segments) return drafts_from_segments(arguments);
   if (arguments.list_drafts) return list_drafts(arguments);
@@ -337,15 +443,22 @@ int run(const Arguments& arguments) {
   std::vector<foon::Diagnostic> setup;
   foon::Vocabulary vocabulary;
   if (!arguments.index_folder.empty()) vocabulary = foon::Vocabulary::read_folder(arguments.index_folder, setup);
-  for (const auto& d : setup) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  print(setup);
   if (foon::count_errors(setup) > 0) return foon::exit_code::bad_input;
+  setup.clear();
   const foon::Vocabulary known = vocabulary;
+  foon::annotate::LabelSources labels(arguments.vocabulary, arguments.index_folder.empty() ? nullptr : &known, setup);
+  print(setup);
+  if (labels.failed()) return foon::exit_code::usage;
+  if (arguments.serve) return serve(arguments, std::move(labels));
 
   bool any_invalid = false;
+  // -d: each video's file is named by its id, so two annotations of one id would write one
+  // file; the run then writes nothing (which of the two is the video's is for a person).
+  VideoIds video_ids;
   std::vector<foon::annotate::ReviewEntry> reviewed;  // --format html -d: the index page's lines
   // Every output of the run is replaced together once all are made, or none is.
   foon::OutputSet outputs;
-  if (!arguments.folder.empty() && !arguments.check_only) foon::make_folders(arguments.folder);
   for (const auto& file : arguments.files) {
     const std::string shown = file == "-" ? "<stdin>" : file;
     std::string error;
@@ -355,15 +468,32 @@ int run(const Arguments& arguments) {
       any_invalid = true;
       continue;
     }
-    const auto result = foon::annotate::read_annotation(text->view(), shown, vocabulary);
-    for (const auto& d : result.diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+    std::vector<foon::Diagnostic> corpus_problems;
+    const auto& known_labels = labels.of(file, corpus_problems);
+    print(corpus_problems);
+    const auto result = foon::annotate::read_annotation(text->view(), shown, known_labels);
+    for (const auto& d : result.diagnostics) {
+      if (!arguments.quiet || d.severity == foon::Severity::error)
+        std::cerr << foon::format_diagnostic(tool, d) << "\n";
+    }
     if (arguments.html && !arguments.check_only) {
-      const std::string page =
-          foon::annotate::review_page(result.annotation, result.diagnostics, shown, foon::draw_svg);
+      // A video named by a relative path is relative to the annotation, wherever the page goes.
+      foon::annotate::ReviewPageOptions options;
+      const std::string page_folder =
+          !arguments.folder.empty()
+              ? arguments.folder
+              : (arguments.output.empty() || arguments.output == "-" ? "." : folder_of(arguments.output));
+      options.media_base = foon::annotate::media_base_between(page_folder, file == "-" ? "." : folder_of(file));
+      const foon::annotate::ReviewedFile as_read{shown, std::string(text->view()), result.annotation,
+                                                 result.diagnostics};
+      const std::string page = foon::annotate::review_page(as_read, foon::draw_svg, options);
       const std::string id = result.annotation ? result.annotation->video_id : foon::video_id_of(file);
       if (!arguments.folder.empty() && id == "index") {
         std::cerr << tool << ": error: " << shown << ": a video id 'index' would name the index page; rename it\n";
         any_invalid = true;
+        continue;
+      }
+      if (!arguments.folder.empty() && !video_ids.claim(id, result.annotation ? &*result.annotation : nullptr, shown)) {
         continue;
       }
       outputs.add(arguments.folder.empty() ? (arguments.output.empty() ? "-" : arguments.output)
@@ -385,7 +515,9 @@ int run(const Arguments& arguments) {
     }
     if (result.annotation->draft) {
       if (arguments.check_only) {
-        std::cerr << tool << ": note: " << shown << ": " << foon::annotate::draft_summary(*result.annotation) << "\n";
+        if (!arguments.quiet) {
+          std::cerr << tool << ": note: " << shown << ": " << foon::annotate::draft_summary(*result.annotation) << "\n";
+        }
         continue;
       }
       if (!arguments.drafts) {
@@ -395,6 +527,9 @@ int run(const Arguments& arguments) {
       }
     }
     if (arguments.check_only) continue;
+    if (!arguments.folder.empty() && !video_ids.claim(result.annotation->video_id, &*result.annotation, shown)) {
+      continue;
+    }
     const foon::Foon subgraph = foon::annotate::to_subgraph(*result.annotation);
     foon::WriteOptions options;
     options.vocabulary = &vocabulary;
@@ -407,6 +542,8 @@ int run(const Arguments& arguments) {
     if (!arguments.render.empty())
       outputs.add(foon::picture_path(path, arguments.render), foon::draw(written, arguments.render));
   }
+  if (video_ids.clashed) return foon::exit_code::bad_input;
+  if (!outputs.empty() && !arguments.folder.empty()) foon::make_folders(arguments.folder);
   if (arguments.html && !arguments.folder.empty() && !reviewed.empty()) {
     outputs.add(arguments.folder + "/index.html", foon::annotate::review_index(reviewed));
   }

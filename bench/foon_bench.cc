@@ -10,15 +10,15 @@
 
 #include "foon/annotation/annotation.h"
 #include "foon/annotation/importer.h"
-#include "foon/present/review_page.h"
 #include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/formats/writers.h"
 #include "foon/meaning/wordnet.h"
-#include "foon/search/search.h"
-#include "foon/search/task_tree.h"
 #include "foon/merge/merge.h"
 #include "foon/present/graphviz.h"
+#include "foon/present/review_page.h"
+#include "foon/search/search.h"
+#include "foon/search/task_tree.h"
 #include "synthetic_foon.h"
 
 namespace {
@@ -309,12 +309,13 @@ void BM_ReviewPageHundredUnits(benchmark::State& state) {
   }
   std::vector<foon::Diagnostic> diagnostics;
   const std::string yaml = foon::annotate::to_annotation_yaml(subgraph, "synthetic", "synthetic.txt", diagnostics);
-  const auto result = foon::annotate::read_annotation(yaml, "synthetic.yaml");
+  auto result = foon::annotate::read_annotation(yaml, "synthetic.yaml");
+  const foon::annotate::ReviewedFile reviewed{"synthetic.yaml", yaml, std::move(result.annotation),
+                                              std::move(result.diagnostics)};
   std::size_t bytes = 0;
   for (auto _ : state) {
     try {
-      bytes =
-          foon::annotate::review_page(result.annotation, result.diagnostics, "synthetic.yaml", foon::draw_svg).size();
+      bytes = foon::annotate::review_page(reviewed, foon::draw_svg).size();
     } catch (const foon::WriteError& error) {
       state.SkipWithError(error.what());
       return;

@@ -19,9 +19,12 @@ add_library(foon_util STATIC
   util/file_bytes.cc
   util/progress.cc
   util/text_util.cc
+  util/unicode.cc
 )
 target_include_directories(foon_util PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
-target_link_libraries(foon_util PUBLIC Threads::Threads)
+target_include_directories(foon_util PRIVATE ${ICU_INCLUDE_DIR})
+target_link_libraries(foon_util PUBLIC Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:${ICU_UC_LIBRARY}> $<INSTALL_INTERFACE:icuuc>)
 
 add_library(foon_core STATIC
   core/demonstration.cc
@@ -47,6 +50,7 @@ add_library(foon_formats STATIC
   formats/kitchen.cc
   formats/label_check.cc
   formats/label_rule.cc
+  formats/label_rules.cc
   formats/plain_object_list.cc
   formats/text_line_readers.cc
   formats/text_reader.cc
@@ -88,6 +92,7 @@ add_library(foon_annotation STATIC
   annotation/annotation_reader.cc
   annotation/draft_marks.cc
   annotation/importer.cc
+  annotation/known_labels.cc
   annotation/sequence_checks.cc
   annotation/skeleton.cc
   annotation/subgraph.cc
@@ -130,11 +135,17 @@ add_library(foon_query STATIC
 target_link_libraries(foon_query PUBLIC foon_search foon_meaning PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # What the tools show people: a video's review page and a task tree's page, escaping and
-# safe links for them, and Graphviz run as a program (no shell) to draw them.
+# safe links for them, Graphviz run as a program (no shell) to draw them, and the server of
+# live review pages (foon-annotate --serve: Boost.Beast, header-only like the rest of
+# Boost used here, so the static tools link it).
 add_library(foon_present STATIC
   present/graphviz.cc
   present/html.cc
   present/review_page.cc
+  present/review_page_assets.cc
+  present/review_server.cc
+  present/review_site.cc
+  present/review_yaml.cc
   present/tree_page.cc
 )
 target_link_libraries(foon_present PUBLIC foon_annotation foon_query PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -12,9 +12,9 @@
 #include "foon/formats/kitchen.h"
 #include "foon/formats/label_rule.h"
 #include "foon/formats/writers.h"
+#include "foon/merge/merge.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
-#include "foon/merge/merge.h"
 #include "python/bindings.h"
 
 namespace foon::python {
@@ -33,6 +33,7 @@ PyFoon read(const py::handle& path_given, const std::string& model_name) {
   ReadResult read;
   {
     const py::gil_scoped_release released;
+    recover_from_truncated_mappings();  // a file truncated under the reader raises, as the tools exit 3
     read = read_file(path, model);
   }
   report(read.diagnostics);
@@ -122,6 +123,7 @@ PyFoon merge(const py::sequence& inputs, const py::object& labels, const std::st
   {
     const py::gil_scoped_release released;
     if (given.empty()) {
+      recover_from_truncated_mappings();
       merged = merge::merge_files(paths, options);
     } else {
       std::vector<const Foon*> foons;
@@ -135,15 +137,19 @@ PyFoon merge(const py::sequence& inputs, const py::object& labels, const std::st
                 std::move(vocabulary)};
 }
 
-PyFoon annotate(const py::handle& path_given, bool drafts) {
+PyFoon annotate(const py::handle& path_given, const py::handle& vocabulary_given, bool drafts) {
   const std::string path = path_of(path_given);
+  const std::string vocabulary = vocabulary_given.is_none() ? std::string() : path_of(vocabulary_given);
   annotate::AnnotationResult result;
+  std::vector<Diagnostic> setup;
   std::string error;
   {
     const py::gil_scoped_release released;
-    const auto text = FileBytes::open(path, error, FileBytes::most_small);
-    if (text) result = annotate::read_annotation(text->view(), path);
+    const annotate::KnownLabels known = annotate::labels_to_check(path, vocabulary, setup);
+    const auto text = count_errors(setup) == 0 ? FileBytes::open(path, error, FileBytes::most_small) : nullptr;
+    if (text) result = annotate::read_annotation(text->view(), path, known);
   }
+  report(setup);
   if (!error.empty()) report({Diagnostic{path, 0, 0, Severity::error, error}});
   report(result.diagnostics);
   // A draft is converted only when asked, as foon-annotate --drafts.
@@ -323,8 +329,10 @@ void bind_objects(py::module_& module) {
              "Merges FOONs (paths, or foon.Foon objects) as foon-merge does: duplicates removed, labels "
              "normalised and reconciled by the labels file, when given; the subgraphs of drafts only with "
              "drafts=True, as foon-merge --drafts.");
-  module.def("annotate", &annotate, py::arg("path"), py::arg("drafts") = false,
-             "Reads a video's YAML annotation, checked as foon-annotate checks it, and gives its subgraph; a draft "
+  module.def("annotate", &annotate, py::arg("path"), py::arg("vocabulary") = py::none(), py::arg("drafts") = false,
+             "Reads a video's YAML annotation, checked as foon-annotate checks it, and gives its subgraph. Its "
+             "labels are checked against vocabulary (a folder of annotations or of the lab's index files, a FOON "
+             "or a pack), by default against the other annotations of its folder and its labels.yaml; a draft "
              "(draft: true) only with drafts=True, as foon-annotate --drafts.");
 }
 

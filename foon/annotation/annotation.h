@@ -19,9 +19,9 @@
 #include <string_view>
 #include <vector>
 
+#include "foon/annotation/known_labels.h"
 #include "foon/core/foon.h"
 #include "foon/core/times.h"
-#include "foon/formats/vocabulary.h"
 #include "foon/util/diagnostics.h"
 
 namespace foon::annotate {
@@ -57,6 +57,7 @@ struct AnnotatedUnit {
 struct Annotation {
   std::string file;  ///< where it was read, as named to the reader: each unit's source
   std::string video_id;
+  std::size_t video_id_line = 0, video_id_column = 0;  ///< where the id is written
   std::string title;
   std::vector<std::string> sources;
   /// Free text kept with the video: in the subgraph, comment lines after "# Source:".
@@ -72,9 +73,10 @@ struct AnnotationResult {
   std::vector<Diagnostic> diagnostics;
 };
 
-/// Reads and validates an annotation: every problem of the file in one pass. vocabulary,
-/// when not empty, is checked for the labels used (a warning names the nearest ones).
-AnnotationResult read_annotation(std::string_view text, const std::string& file, const Vocabulary& vocabulary = {});
+/// Reads and validates an annotation: every problem of the file in one pass. Its labels are
+/// checked against `known` when it holds any (known_labels.h): a label that the others do
+/// not use is a warning when it is near ones they use (naming them), else a note.
+AnnotationResult read_annotation(std::string_view text, const std::string& file, const KnownLabels& known = {});
 
 /// The checks across units (warnings): times that go backwards, objects whose states
 /// differ from what an earlier unit left, units that change nothing.

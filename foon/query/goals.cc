@@ -9,6 +9,7 @@
 #include "foon/formats/kitchen.h"
 #include "foon/meaning/label_meaning.h"
 #include "foon/util/text_util.h"
+#include "foon/util/unicode.h"
 
 namespace foon::retrieve {
 
@@ -152,6 +153,21 @@ void choose(const Foon& foon, const std::vector<std::size_t>& matching, const se
                   candidate_table(foon, matching, matching.size(), problem, best.front());
 }
 
+/// The lowered label of an object node that is the goal's label in another Unicode form
+/// (NFC and NFD, U+212B and U+00C5): the same label, typed otherwise.
+std::optional<LabelId> label_in_another_form(const Foon& foon, const std::string& goal) {
+  const std::string wanted = nfc(goal);
+  std::vector<char> seen;
+  for (std::size_t i = 0; i < foon.object_count(); ++i) {
+    const LabelId label = foon.lowered(foon.node(foon.object_node(i)).label);
+    if (seen.size() <= label) seen.resize(label + 1, 0);
+    if (seen[label]) continue;
+    seen[label] = 1;
+    if (nfc(foon.text(label)) == wanted) return label;
+  }
+  return std::nullopt;
+}
+
 /// by_meaning: whether a label of the same meaning may be tried (once: the label found is
 /// the FOON's own, so that a second try could only go round in a circle).
 ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meaning, const search::Problem* problem) {
@@ -163,7 +179,8 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
   // By label id: the objects whose lowered label is the goal's, and every label there is.
   std::vector<std::size_t> same_label;
   std::set<std::string> labels;
-  const auto wanted = foon.labels().find(request.object.label);
+  auto wanted = foon.labels().find(request.object.label);
+  if (!wanted) wanted = label_in_another_form(foon, request.object.label);
   std::vector<char> seen_label;
   for (std::size_t i = 0; i < foon.object_count(); ++i) {
     const LabelId label = foon.lowered(foon.node(foon.object_node(i)).label);
@@ -197,8 +214,10 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
     std::sort(nearest.begin(), nearest.end());
     std::vector<std::string> names;
     for (std::size_t i = 0; i < nearest.size() && i < 3; ++i) names.push_back("'" + nearest[i].second + "'");
-    resolved.problem =
-        "the goal '" + request.object.label + "' is not in the FOON; the nearest labels are " + join(names, ", ");
+    resolved.problem = "the goal '" + request.object.label + "' is not in the FOON; " +
+                       (names.empty()       ? std::string("it has no object node at all")
+                        : names.size() == 1 ? "the nearest label is " + names.front()
+                                            : "the nearest labels are " + join(names, ", "));
     return resolved;
   }
   // A partial match: the nodes of that label with at least the states, ingredients and
@@ -231,11 +250,29 @@ std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<Goal
   for (const auto& request : requests) ++uses[request.object.label];
   for (const auto& request : requests) {
     goals.push_back(resolve_goal(foon, request, problem));
-    // Two goals of one label are named by their nodes, relations as annotated ("on plate").
+    // Two goals of one label are named by their nodes, relations as annotated ("on plate");
+    // an --any goal by what was asked, since each method may take another node.
     const auto& object = goals.back().object;
     goals.back().name = uses[request.object.label] <= 1 ? request.object.label
+                        : request.any                   ? describe(request.object) + " (any)"
                         : object                        ? describe(foon.object(*object))
                                                         : describe(request.object);
+  }
+  // Names are what the outputs are called (files, summary, notes): one asked for twice, or
+  // two goals that describe alike, get a number, in the order asked, so that no output
+  // replaces another's.
+  std::set<std::string> taken;
+  for (const auto& goal : goals) taken.insert(goal.name);
+  std::set<std::string> given;
+  for (auto& goal : goals) {
+    if (given.insert(goal.name).second) continue;
+    for (std::size_t number = 2;; ++number) {
+      std::string numbered = goal.name + " #" + std::to_string(number);
+      if (taken.count(numbered) || given.count(numbered)) continue;
+      goal.name = std::move(numbered);
+      given.insert(goal.name);
+      break;
+    }
   }
   return goals;
 }

@@ -42,7 +42,7 @@ expect "dot html idless json lab" foon-annotate -f ""
 expect "json json-lab" foon-merge --format j
 expect "json json-lab" foon-merge --format = j
 expect "json" foon-merge --stats = j
-expect "--stats --strict --suggest-labels" foon-merge --s
+expect "--spreadsheet-safe --stats --strict --suggest-labels" foon-merge --s
 expect "universal.txt" foon-retrieve --foon u
 expect "video.yaml" foon-annotate v
 expect "" foon-retrieve --goal t
