@@ -121,7 +121,7 @@ lines = $(subst $(space),$(newline),$(strip $(1)))
 # filtered to the folder's own paths, so that no piece of a name is taken for another file.)
 safe_words = $(foreach word,$(1),$(if $(call unsafe_path,$(word)),,$(word)))
 
-.PHONY: all deps build build-all pipeline universal vocabulary review install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report clean
+.PHONY: all deps build build-all pipeline universal vocabulary review serve install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report clean
 
 all: build
 	@$(MAKE) --no-print-directory pipeline
@@ -242,6 +242,13 @@ review: build
 	  --screenshot='$(REVIEW)/greek-salad.png' 'file://$(abspath $(REVIEW))/greek-salad.html' 2>/dev/null
 	@rm -rf '$(REVIEW)/.profile'
 	@echo "Review pages: $(REVIEW)/index.html (and a screenshot: $(REVIEW)/greek-salad.png)"
+
+# The review pages of videos_annotations/ served on this machine, each following its file
+# as it is saved, until Ctrl-C: foon-annotate --serve (PORT=N for a port of your choice).
+PORT ?=
+serve: build
+	$(if $(call drop_chars,$(PORT),0 1 2 3 4 5 6 7 8 9),$(error PORT=$(PORT): a port is a number))
+	'$(ANNOTATE)' --serve '$(CORPUS)' $(if $(PORT),--port '$(PORT)')
 
 # Task trees for the demo goals from the demo kitchen, by every method, as the course's
 # text files and as plans; then the summary table.

@@ -4,6 +4,8 @@
 // read, validated and converted on its own, so that one bad annotation does not stop the
 // others; library errors are caught once here.
 
+#include <cctype>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +23,8 @@
 #include "foon/formats/writers.h"
 #include "foon/present/graphviz.h"
 #include "foon/present/review_page.h"
+#include "foon/present/review_server.h"
+#include "foon/present/review_site.h"
 #include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
 
@@ -34,9 +38,13 @@ struct Arguments {
   std::optional<foon::annotate::NewVideo> new_video;
   foon::Format format = foon::Format::idless;
   bool check_only = false;
-  bool quiet = false;  ///< errors only
+  bool quiet = false;         ///< errors only
   bool html = false;          ///< a review page instead of the subgraph
   bool schema_given = false;  ///< --new --schema: else the installed schema, when there is one
+  bool serve = false;         ///< --serve: the review pages on a local HTTP server
+  std::string bind = "127.0.0.1";
+  std::optional<std::uint16_t> port;
+  bool bind_given = false;
 };
 
 /// The formats a subgraph is written in (the library's names, formats.h), and the page.
@@ -56,6 +64,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
        R"(Usage: foon-annotate FILE.yaml... [-o OUT | -d DIR] [--format F] [--index DIR] [--check]
        foon-annotate --import FILE [-o OUT.yaml]
        foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
+       foon-annotate --serve FILE.yaml...|DIR [--port N] [--bind ADDRESS]
 )",
        R"(Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
 validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
@@ -65,8 +74,10 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
   2  usage error
   3  an annotation is invalid: nothing is written for that file; the others are
      still turned into subgraphs; with -d, two annotations of one video id:
-     nothing is written
-  4  an output could not be written (--new: the file exists), and none was
+     nothing is written; --serve: a file or folder to serve does not exist, or
+     the folder holds no annotation
+  4  an output could not be written (--new: the file exists), and none was;
+     --serve: the address and port could not be had
  70  internal error: a bug of the tool's own, not of its input (please report it)
 )"});
   command_line.operands("FILE", arguments.files);
@@ -138,7 +149,46 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                         throw foon::UsageError{"--with-rates goes with --new, which must come first"};
                       arguments.new_video->with_rates = true;
                     });
+  command_line.flag("--serve",
+                    "serve the files' review pages (a folder: each *.yaml in it but labels.yaml) on "
+                    "http://127.0.0.1:PORT/ (the first line printed), an index at /, and the local video files they "
+                    "name; an open page follows its file as it is saved, without a reload (a save that does not read "
+                    "shows its problems beside the last drawing, marked old); until Ctrl-C or SIGTERM (exit 0)",
+                    arguments.serve);
+  command_line.option(
+      "--port", "N", "--serve: the port (default: a free one)",
+      [&](const std::string& text) {
+        unsigned long port = 0;
+        std::size_t used = 0;
+        try {
+          port = std::stoul(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size() || port > 65535 || !std::isdigit(static_cast<unsigned char>(text[0])))
+          throw foon::UsageError{"--port takes a port number from 0 to 65535, not '" + text + "'"};
+        arguments.port = static_cast<std::uint16_t>(port);
+      },
+      foon::cli::Completes::nothing);
+  command_line.option(
+      "--bind", "ADDRESS", "--serve: the address to listen on (default 127.0.0.1, this machine only)",
+      [&](const std::string& address) {
+        if (const auto problem = foon::annotate::bind_address_problem(address)) throw foon::UsageError{*problem};
+        arguments.bind = address;
+        arguments.bind_given = true;
+      },
+      foon::cli::Completes::nothing);
   if (!command_line.parse(argc, argv)) return std::nullopt;
+  if ((arguments.port || arguments.bind_given) && !arguments.serve)
+    throw foon::UsageError{"--port and --bind go with --serve"};
+  if (arguments.serve) {
+    if (arguments.new_video || !arguments.import_file.empty() || !arguments.output.empty() ||
+        !arguments.folder.empty() || arguments.check_only || !arguments.render.empty()) {
+      throw foon::UsageError{"--serve serves pages and writes nothing: it takes annotations, --port, --bind, --index"};
+    }
+    if (arguments.files.empty()) throw foon::UsageError{"--serve needs annotation files or a folder of them"};
+    return arguments;
+  }
   if (arguments.new_video) {
     if (!arguments.files.empty() || !arguments.import_file.empty()) {
       throw foon::UsageError{"--new writes a new annotation and reads nothing"};
@@ -224,46 +274,24 @@ int new_annotation(const Arguments& arguments) {
   return foon::exit_code::success;
 }
 
-/// The labels each file is checked against: --vocabulary's, the index's, or by default the
-/// rest of the file's folder (read once a folder).
-class LabelsToCheck {
- public:
-  explicit LabelsToCheck(const Arguments& arguments, const foon::Vocabulary& index) {
-    if (!arguments.vocabulary.empty()) {
-      std::vector<foon::Diagnostic> problems;
-      given_ = foon::annotate::vocabulary_labels(arguments.vocabulary, problems);
-      print(problems);
-      failed_ = foon::count_errors(problems) > 0;
-    } else if (!arguments.index_folder.empty()) {
-      given_ = foon::annotate::index_labels(index);
-    }
-  }
+void print(const std::vector<foon::Diagnostic>& diagnostics) {
+  for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+}
 
-  /// --vocabulary named nothing to check against (said already): a usage error.
-  bool failed() const { return failed_; }
+/// The folder a path is in ("." for a bare name), as the pages' links to videos need it.
+std::string folder_of(const std::string& path) {
+  const std::string parent = std::filesystem::path(path).parent_path().string();
+  return parent.empty() ? "." : parent;
+}
 
-  const foon::annotate::KnownLabels& of(const std::string& file) {
-    if (given_) return *given_;
-    const std::string folder = foon::annotate::corpus_folder_of(file);
-    if (folder.empty()) return none_;
-    auto [corpus, added] = by_folder_.try_emplace(folder);
-    if (added) {
-      std::vector<foon::Diagnostic> problems;
-      corpus->second = foon::annotate::corpus_labels(folder, problems);
-      print(problems);
-    }
-    return corpus->second;
-  }
-
- private:
-  static void print(const std::vector<foon::Diagnostic>& diagnostics) {
-    for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
-  }
-  std::optional<foon::annotate::KnownLabels> given_;
-  std::map<std::string, foon::annotate::KnownLabels> by_folder_;
-  foon::annotate::KnownLabels none_;
-  bool failed_ = false;
-};
+int serve(const Arguments& arguments, foon::annotate::LabelSources labels) {
+  foon::annotate::ServeOptions options;
+  options.files = foon::annotate::served_annotations(arguments.files);
+  options.address = arguments.bind;
+  options.port = arguments.port.value_or(0);
+  options.labels = std::move(labels);
+  return foon::annotate::serve_reviews(options, foon::draw_svg, std::cout, std::cerr);
+}
 
 int run(const Arguments& arguments) {
   if (arguments.new_video) return new_annotation(arguments);
@@ -271,11 +299,14 @@ int run(const Arguments& arguments) {
   std::vector<foon::Diagnostic> setup;
   foon::Vocabulary vocabulary;
   if (!arguments.index_folder.empty()) vocabulary = foon::Vocabulary::read_folder(arguments.index_folder, setup);
-  for (const auto& d : setup) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  print(setup);
   if (foon::count_errors(setup) > 0) return foon::exit_code::bad_input;
+  setup.clear();
   const foon::Vocabulary known = vocabulary;
-  LabelsToCheck labels(arguments, known);
+  foon::annotate::LabelSources labels(arguments.vocabulary, arguments.index_folder.empty() ? nullptr : &known, setup);
+  print(setup);
   if (labels.failed()) return foon::exit_code::usage;
+  if (arguments.serve) return serve(arguments, std::move(labels));
 
   bool any_invalid = false;
   // -d: each video's file is named by its id, so two annotations of one id would write one
@@ -293,13 +324,25 @@ int run(const Arguments& arguments) {
       any_invalid = true;
       continue;
     }
-    const auto result = foon::annotate::read_annotation(text->view(), shown, labels.of(file));
+    std::vector<foon::Diagnostic> corpus_problems;
+    const auto& known_labels = labels.of(file, corpus_problems);
+    print(corpus_problems);
+    const auto result = foon::annotate::read_annotation(text->view(), shown, known_labels);
     for (const auto& d : result.diagnostics) {
-      if (!arguments.quiet || d.severity == foon::Severity::error) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+      if (!arguments.quiet || d.severity == foon::Severity::error)
+        std::cerr << foon::format_diagnostic(tool, d) << "\n";
     }
     if (arguments.html && !arguments.check_only) {
-      const std::string page =
-          foon::annotate::review_page(result.annotation, result.diagnostics, shown, foon::draw_svg);
+      // A video named by a relative path is relative to the annotation, wherever the page goes.
+      foon::annotate::ReviewPageOptions options;
+      const std::string page_folder =
+          !arguments.folder.empty()
+              ? arguments.folder
+              : (arguments.output.empty() || arguments.output == "-" ? "." : folder_of(arguments.output));
+      options.media_base = foon::annotate::media_base_between(page_folder, file == "-" ? "." : folder_of(file));
+      const foon::annotate::ReviewedFile as_read{shown, std::string(text->view()), result.annotation,
+                                                 result.diagnostics};
+      const std::string page = foon::annotate::review_page(as_read, foon::draw_svg, options);
       const std::string id = result.annotation ? result.annotation->video_id : foon::video_id_of(file);
       if (!arguments.folder.empty() && id == "index") {
         std::cerr << tool << ": error: " << shown << ": a video id 'index' would name the index page; rename it\n";

@@ -201,6 +201,26 @@ KnownLabels index_labels(const Vocabulary& vocabulary) {
   return known;
 }
 
+LabelSources::LabelSources(const std::string& vocabulary, const Vocabulary* index,
+                           std::vector<Diagnostic>& diagnostics) {
+  if (!vocabulary.empty()) {
+    const std::size_t errors_before = count_errors(diagnostics);
+    given_ = vocabulary_labels(vocabulary, diagnostics);
+    failed_ = count_errors(diagnostics) > errors_before;
+  } else if (index != nullptr) {
+    given_ = index_labels(*index);
+  }
+}
+
+const KnownLabels& LabelSources::of(const std::string& file, std::vector<Diagnostic>& diagnostics) {
+  if (given_) return *given_;
+  const std::string folder = corpus_folder_of(file);
+  if (folder.empty()) return none_;
+  auto [corpus, added] = by_folder_.try_emplace(folder);
+  if (added) corpus->second = corpus_labels(folder, diagnostics);
+  return corpus->second;
+}
+
 KnownLabels vocabulary_labels(const std::string& path, std::vector<Diagnostic>& diagnostics) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -84,5 +85,30 @@ std::string corpus_folder_of(const std::string& file);
 
 /// The labels of the lab's index files (--index), known without their uses.
 KnownLabels index_labels(const Vocabulary& vocabulary);
+
+/// The labels each file of a run is checked against, as foon-annotate chooses them:
+/// --vocabulary's when one is named, else the index's (--index), else the rest of the
+/// file's folder, read once a folder.
+class LabelSources {
+ public:
+  /// An empty `vocabulary` and a null `index`: each file's folder. A vocabulary that names
+  /// nothing to check against is said in `diagnostics`, and failed() is then true.
+  LabelSources(const std::string& vocabulary, const Vocabulary* index, std::vector<Diagnostic>& diagnostics);
+  /// Each file's folder.
+  LabelSources() = default;
+
+  /// --vocabulary named nothing to check against: a usage error.
+  bool failed() const { return failed_; }
+
+  /// The labels to check `file` against; a folder's problems, the first time it is read,
+  /// are added to `diagnostics`.
+  const KnownLabels& of(const std::string& file, std::vector<Diagnostic>& diagnostics);
+
+ private:
+  std::optional<KnownLabels> given_;
+  std::map<std::string, KnownLabels> by_folder_;
+  KnownLabels none_;
+  bool failed_ = false;
+};
 
 }  // namespace foon::annotate

@@ -60,7 +60,7 @@ printf 'old subgraph\n' >ok/boiled-macaroni.txt && cp ok/boiled-macaroni.txt sub
 mkdir subgraphs/greek-salad.txt
 expect_nothing_replaced "foon-annotate -d with a file that cannot be written" \
   "foon-annotate: error: cannot write subgraphs/greek-salad.txt: it is a folder" \
-  "$annotate" "$root/videos_annotations/boiled-macaroni.yaml" "$root/videos_annotations/greek-salad.yaml" -d subgraphs
+  "$annotate" -q "$root/videos_annotations/boiled-macaroni.yaml" "$root/videos_annotations/greek-salad.yaml" -d subgraphs
 cmp -s subgraphs/boiled-macaroni.txt ok/boiled-macaroni.txt || fail "foon-annotate -d replaced the first video's file"
 
 # foon-retrieve -o: one tree's file cannot be written, the other's stays.
