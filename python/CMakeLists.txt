@@ -3,6 +3,6 @@
 # python3-foon. It links the tools' own libraries, so that Python gives the tools' answers.
 pybind11_add_module(foon_python MODULE module.cc objects.cc retriever.cc)
 set_target_properties(foon_python PROPERTIES OUTPUT_NAME foon FOON_SHARED_DEPENDENCIES ON)
-target_link_libraries(foon_python PRIVATE foon foon_merge foon_retrieve)
+target_link_libraries(foon_python PRIVATE foon)
 # pybind11 makes the module's own symbols hidden; the warnings of its headers are not ours.
 target_compile_options(foon_python PRIVATE -Wno-shadow -Wno-conversion)

@@ -10,11 +10,12 @@
 #include "foon/formats/kitchen.h"
 #include "foon/present/tree_page.h"
 #include "foon/query/answer.h"
+#include "foon/query/goals.h"
 #include "foon/query/report.h"
+#include "foon/query/request_limits.h"
 #include "foon/search/search.h"
 #include "python/bindings.h"
 #include "python/objects.h"
-#include "retriever/options.h"
 
 namespace foon::python {
 
@@ -196,7 +197,7 @@ SearchRequest search_request(const SearchArguments& given) {
   request.options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
   if (time_limit) {
     if (!(*time_limit >= 0 && *time_limit <= retrieve::most_seconds)) {
-      throw py::value_error("time_limit: a number of seconds from 0 to 1000000");
+      throw py::value_error("time_limit: a number of seconds from 0 to " + std::to_string(static_cast<long>(retrieve::most_seconds)));
     }
     request.options.time_limit = *time_limit;
   }

@@ -7,18 +7,13 @@
 
 #include "foon/query/goals.h"
 #include "foon/query/report.h"
+#include "foon/query/request_limits.h"
 #include "foon/search/pddl.h"
 #include "foon/search/search.h"
 
 namespace foon::retrieve {
 
 inline constexpr const char* tool = "foon-retrieve";
-
-/// The largest values the numbers take (--max-depth, --assist, --time-limit): far past any
-/// use, and small enough that a depth, a count of steps or a clock never overflows.
-inline constexpr std::size_t most_depth = 1000000;
-inline constexpr std::size_t most_assists = 1000000;
-inline constexpr double most_seconds = 1e6;
 
 /// What a task tree is written as (--format), its name and its files' extension.
 enum class TreeFormat { text, json, plan, dot, html, pddl, clips };

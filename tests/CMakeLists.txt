@@ -239,6 +239,9 @@ foreach(tool annotate merge retrieve)
       ${PROJECT_BINARY_DIR}/man/foon-${tool}.1.gz)
 endforeach()
 add_test(NAME completion.bash COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/completion_test.sh ${PROJECT_BINARY_DIR}/completions)
+# Every include of the library, the tools and python/ is one docs/architecture.md's table
+# of layers allows, and each target links what it includes.
+add_test(NAME layers.includes COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py ${PROJECT_SOURCE_DIR})
 # Every relative link and anchor of README.md, docs/ and the other Markdown pages leads somewhere.
 add_test(NAME readme.docs_links COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py ${PROJECT_SOURCE_DIR})
 add_test(NAME corpus.readme_example

@@ -1,0 +1,14 @@
+#pragma once
+/// The largest values a retrieval request's numbers take (foon-retrieve's --max-depth,
+/// --assist and --time-limit, Python's retrieve() arguments alike): far past any use, and
+/// small enough that a depth, a count of steps or a clock never overflows.
+
+#include <cstddef>
+
+namespace foon::retrieve {
+
+inline constexpr std::size_t most_depth = 1000000;
+inline constexpr std::size_t most_assists = 1000000;
+inline constexpr double most_seconds = 1e6;
+
+}  // namespace foon::retrieve
