@@ -197,7 +197,8 @@ SearchRequest search_request(const SearchArguments& given) {
   request.options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
   if (time_limit) {
     if (!(*time_limit >= 0 && *time_limit <= retrieve::most_seconds)) {
-      throw py::value_error("time_limit: a number of seconds from 0 to " + std::to_string(static_cast<long>(retrieve::most_seconds)));
+      throw py::value_error("time_limit: a number of seconds from 0 to " +
+                            std::to_string(static_cast<long>(retrieve::most_seconds)));
     }
     request.options.time_limit = *time_limit;
   }
