@@ -247,6 +247,9 @@ add_test(NAME readme.docs_links COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs
 add_test(NAME corpus.readme_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/readme_example.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+if(TARGET foon_python)  # the README's Python lines too
+  set_property(TEST corpus.readme_example APPEND PROPERTY ENVIRONMENT FOON_PYTHON_DIR=$<TARGET_FILE_DIR:foon_python>)
+endif()
 add_test(NAME corpus.new_video
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/new_video.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)

@@ -48,4 +48,22 @@ if grep -qx "subgraphs merged: *$videos" "$work/readme.txt"; then
     exit 1
   fi
 fi
+# The README's Python lines run as written, from the repository's root, where `import foon`
+# finds the module make built (foon/__init__.py hands the import on to it): here a copy of
+# the root with make's build folder, the module that of FOON_PYTHON_DIR when given.
+if [ -z "${FOON_CORPUS:-}" ] && [ -n "${FOON_PYTHON_DIR:-}" ]; then
+  mkdir "$work/root" && cp -r "$root/foon" "$root/videos_annotations" "$work/root/" && ln -s "$work/build" "$work/root/build"
+  awk '/^```python$/ {inside = 1; next} inside && /^```$/ {exit} inside {print}' "$root/README.md" >"$work/root/readme.py"
+  mkdir -p "$work/build/python" && ln -sf "$FOON_PYTHON_DIR"/foon*.so "$work/build/python/"
+  (cd "$work/root" && env -u PYTHONPATH python3 readme.py) >"$work/python.txt" 2>&1 ||
+    { echo "README.md's Python lines failed:"; cat "$work/python.txt"; exit 1; }
+  head -1 "$work/python.txt" | grep -q '^executable, ' ||
+    { echo "README.md's Python lines printed no executable tree:"; cat "$work/python.txt"; exit 1; }
+  # Without a built module, `import foon` at the root says what to do.
+  said=$(cd "$work/root" && rm "$work/build/python"/foon*.so && env -u PYTHONPATH python3 -c 'import foon' 2>&1 | tail -1)
+  case $said in
+    *"the Python module is not built: run \`make\`"*) ;;
+    *) echo "import foon without a built module said: $said"; exit 1 ;;
+  esac
+fi
 echo "README.md's example output is what make prints ($(wc -l <"$work/readme.txt") lines)"
