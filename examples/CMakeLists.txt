@@ -15,3 +15,10 @@ target_link_libraries(retrieve_tree PRIVATE foon::foon)
 #   build-example/loops ../shared/data/foon-assignment/FOON.txt
 add_executable(loops loops.cc)
 target_link_libraries(loops PRIVATE foon::foon)
+
+# What the three tools do in turn, through the library: a video's annotation merged with a
+# FOON, a goal found by its label, its plan.
+#   build-example/annotate_merge_retrieve examples/tea/sweet-tea.yaml examples/tea/foon.txt \
+#     examples/tea/kitchen-with-honey.json tea
+add_executable(annotate_merge_retrieve annotate_merge_retrieve.cc)
+target_link_libraries(annotate_merge_retrieve PRIVATE foon::foon)

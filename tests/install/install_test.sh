@@ -2,7 +2,7 @@
 # Uses the toolchain as someone would who installs it: the Debian packages `make deb`
 # builds are unpacked into a scratch root, and from there the tools run, the man page opens,
 # and examples/ builds against the library (find_package, then pkg-config) and retrieves a
-# tree; then `cmake --install --prefix` (make install PREFIX=) is checked the same way.
+# tree, and annotates, merges and retrieves as the tools do in turn; then `cmake --install --prefix` (make install PREFIX=) is checked the same way.
 #   install_test.sh BUILD_DIR SOURCE_DIR DATA_DIR
 set -euo pipefail
 build=$1 source=$2 data=$3
@@ -54,6 +54,17 @@ check_prefix() {  # PREFIX: the tools, the man page and the example, installed t
   local example=$work/example-$name/retrieve_tree
   (cd "$source/examples" && "$example" tea/foon.txt tea/kitchen.json tea/goals.json) >"$work/tea.txt"
   diff -u "$source/examples/tea/expected.txt" "$work/tea.txt" || fail "$name: the example's tree differs"
+
+  # What the three installed tools do in turn, done by one program through the library:
+  # its plan is foon-retrieve's for the merge of the annotation's subgraph with the FOON.
+  (cd "$source/examples" && "$work/example-$name/annotate_merge_retrieve" tea/sweet-tea.yaml tea/foon.txt \
+    tea/kitchen-with-honey.json tea) >"$work/sweet-tea.txt" 2>/dev/null || fail "$name: annotate_merge_retrieve failed"
+  (cd "$source/examples" && "$prefix/bin/foon-annotate" -q --format json tea/sweet-tea.yaml -o "$work/sweet-tea.json" &&
+    "$prefix/bin/foon-merge" -q tea/foon.txt "$work/sweet-tea.json" -o "$work/sweet-merged.json" &&
+    "$prefix/bin/foon-retrieve" -q --foon "$work/sweet-merged.json" --kitchen tea/kitchen-with-honey.json --goal tea \
+      --method optimal --format plan) >"$work/sweet-tools.txt" 2>/dev/null || fail "$name: the tools failed on sweet tea"
+  grep -q '^3\. stir: ' "$work/sweet-tea.txt" || fail "$name: annotate_merge_retrieve's plan lacks the annotated stir"
+  diff -u "$work/sweet-tools.txt" "$work/sweet-tea.txt" || fail "$name: annotate_merge_retrieve's plan differs from the tools'"
 
   # With pkg-config instead of CMake.
   local pc_dir=$prefix/lib/pkgconfig
