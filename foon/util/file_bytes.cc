@@ -17,6 +17,8 @@
 #include <mutex>
 #include <vector>
 
+#include "foon/util/diagnostics.h"
+
 namespace foon {
 
 namespace {
@@ -74,7 +76,7 @@ void on_bus_error(int signal_number, siginfo_t* info, void*) {
     write_all(": ");
     write_all(FileBytes::changed_while_read.data());  // a literal: it ends in a null byte
     write_all("\n");
-    ::_exit(3);
+    ::_exit(exit_code::bad_input);
   }
   if (recovering.load() && info->si_code > 0) {
     // A fault: put back what was there, and return. The fault comes again and that acts
