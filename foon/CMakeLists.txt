@@ -108,6 +108,7 @@ add_library(foon_merge STATIC
   merge/label_judgement.cc
   merge/likely_duplicates.cc
   merge/merge.cc
+  merge/merge_outputs.cc
   merge/suggestions.cc
   merge/vocabulary_schema.cc
 )
