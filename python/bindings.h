@@ -3,8 +3,8 @@
 ///
 /// objects.cc binds the FOON and what it is made of (Foon, Unit, Object) and the readers
 /// and writers; retriever.cc binds retrieval (Retriever, TaskTree); segments.cc the drafts
-/// made from segments (foon.segments); module.cc the module itself and its errors. Every binding calls the library the tools call, so that Python
-/// and the command line give the same answers.
+/// made from segments (foon.segments); module.cc the module itself and its errors. Every binding calls the library the
+/// tools call, so that Python and the command line give the same answers.
 ///
 /// Threads: the GIL is released around every read, write, merge and search. What the
 /// released code touches is immutable once made (a Foon with its index, a search Problem:

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <utility>
 
 #include "foon/formats/draft_marker.h"
 #include "foon/util/text_util.h"
@@ -86,7 +87,10 @@ std::string draft_summary(const Annotation& annotation) {
     const bool first = parts.empty();
     const std::string verb = first ? (count == 1 ? " needs " : " need ") : " ";
     const std::string what = item == "container" ? "a container" : item == "motion" ? "a motion" : "their " + item;
-    parts.push_back(std::to_string(count) + verb + what);
+    std::string part = std::to_string(count);
+    part += verb;
+    part += what;
+    parts.push_back(std::move(part));
   }
   return text + ": " + join(parts, ", ");
 }

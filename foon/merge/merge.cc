@@ -325,7 +325,7 @@ class Merger {
   LabelCensus census_;
   MergeStats stats_;
   std::vector<Diagnostic> drafts_refused_;  // inputs made from drafts, without --drafts
-  MergeTally earlier_;  // the run before this merge: its inputs, or the merges that made them
+  MergeTally earlier_;                      // the run before this merge: its inputs, or the merges that made them
   DistinctLines header_, trailing_;
 
   // The input being added, and what its labels and nodes become.

@@ -137,6 +137,7 @@ std::string counted(std::size_t count, const char* one, const char* many) {
 
 std::string words_list(const std::vector<UnknownWord>& words) {
   std::vector<std::string> parts;
+  parts.reserve(words.size());
   for (const auto& word : words) {
     parts.push_back("'" + yaml_comment_text(word.word) + "'" +
                     (word.uses > 1 ? " (" + std::to_string(word.uses) + ")" : ""));
@@ -190,6 +191,7 @@ std::vector<std::string> drafts_report(const DraftsMade& made) {
     std::vector<std::pair<std::string, std::size_t>> skipped(made.skipped.begin(), made.skipped.end());
     std::stable_sort(skipped.begin(), skipped.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
     std::vector<std::string> parts;
+    parts.reserve(skipped.size());
     for (const auto& [verb, count] : skipped)
       parts.push_back(yaml_comment_text(verb) + " (" + std::to_string(count) + ")");
     lines.push_back(counted(made.skipped_total, "segment", "segments") +
