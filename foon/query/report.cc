@@ -125,7 +125,9 @@ std::string Answer::plain_verdict(const search::Problem& problem) const {
     return (result.outcome == Outcome::found ? partial + "not complete: " : std::string("no tree: ")) +
            lacking_text(problem, goal_object());
   }
-  if (result.outcome == Outcome::depth_limit) return "no tree within the depth limit (--max-depth)";
+  if (result.outcome == Outcome::depth_limit)
+    return "no tree within the depth limit of " + std::to_string(result.depth) +
+           " (--max-depth); a deeper one may find one";
   if (result.outcome == Outcome::time_limit) return "no tree within the time limit (--time-limit)";
   if (result.outcome == Outcome::no_tree) return "no tree: " + lacking_text(problem, goal_object());
   if (!check.complete) return partial + "not complete: nothing makes " + join(described(problem, check.missing), "; ");

@@ -79,9 +79,13 @@ class DepthLimitedSearch {
     // (the reference's convention), unless grounded, where leaning on a loop is a dead end.
     if (problem_.in_kitchen(object) || solved_.count(object)) return true;
     if (on_path_.count(object)) return !grounded_;
-    if (depth == 0 || deadline_.passed()) return false;
     const auto producers = problem_.producers(object);
     if (producers.empty()) return false;
+    if (depth == 0) {
+      cut_off_ = true;  // a deeper limit might make it
+      return false;
+    }
+    if (deadline_.passed()) return false;
     ++result_.expanded;
     on_path_.insert(object);
     for (const auto unit : producers) {
@@ -108,6 +112,9 @@ class DepthLimitedSearch {
   }
 
   std::vector<std::size_t> tree() const { return tree_; }
+  /// Whether the depth limit stopped the pass anywhere: an object with producers was met
+  /// with no depth left. A pass that failed without it fails at every deeper limit too.
+  bool cut_off() const { return cut_off_; }
 
  private:
   const Problem& problem_;
@@ -116,6 +123,7 @@ class DepthLimitedSearch {
   Deadline& deadline_;
   std::unordered_set<std::size_t> on_path_, solved_;
   std::vector<std::size_t> tree_;  // post-order
+  bool cut_off_ = false;
 };
 
 SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const Options& options) {
@@ -125,9 +133,7 @@ SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const
     return result;
   }
   Deadline deadline(options.time_limit);
-  std::size_t previous_expanded = SIZE_MAX;
   for (std::size_t depth = 1; depth <= options.max_depth; ++depth) {
-    const std::size_t expanded_before = result.expanded;
     DepthLimitedSearch pass(problem, result, options.grounded, deadline);
     if (pass.solve(goal, depth)) {
       result.outcome = SearchResult::Outcome::found;
@@ -139,12 +145,16 @@ SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const
       result.outcome = SearchResult::Outcome::time_limit;
       return result;
     }
-    // A deeper limit that expands no more than this one finds nothing new: no tree at all.
-    const std::size_t expanded = result.expanded - expanded_before;
-    if (expanded == previous_expanded) return result;
-    previous_expanded = expanded;
+    // Nothing was cut off by the limit: a deeper one searches the same, and fails the same.
+    // (How many objects a pass expands says nothing of this: a deeper limit can make an
+    // input by its first producer where a shallower one tried, and expanded, all the others.)
+    if (!pass.cut_off()) {
+      result.depth = depth;
+      return result;
+    }
   }
   result.outcome = SearchResult::Outcome::depth_limit;
+  result.depth = options.max_depth;
   return result;
 }
 

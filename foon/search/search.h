@@ -53,7 +53,7 @@ struct SearchResult {
   /// greedy searches: reverse discovery; post-order for ids and optimal).
   std::vector<std::size_t> units;
   std::size_t expanded = 0;  ///< objects expanded
-  std::size_t depth = 0;     ///< ids: the depth limit that succeeded
+  std::size_t depth = 0;     ///< ids: the depth limit that succeeded, or the last one tried
   /// optimal: no tree is cheaper. False when the time limit stopped the search, which then
   /// gives the cheapest tree it found.
   bool proved = false;

@@ -115,6 +115,76 @@ TEST(FindTaskTree, TheDepthLimitIsReportedAsSuch) {
             SearchResult::Outcome::depth_limit);
 }
 
+// The shape of two goals of the lab's 111 videos (bread toast on a cooking pan, and
+// watermelon lemonade): the pan can be heated five ways, and at depth limit 3 every way is
+// tried, and expanded, before the first one's burner is cut off; at 4 the first way works,
+// the other four are not tried, and the bread, deeper down, is cut off in their stead. The
+// two passes expand 7 objects each, and yet 5 finds the tree.
+std::string toast_text() {
+  std::string text;
+  const auto unit = [&](const std::string& motion, const std::vector<std::string>& inputs, const std::string& output) {
+    for (const auto& input : inputs) {
+      const auto colon = input.find(':');
+      text += "O\t" + input.substr(0, colon) + "\t0\nS\t" + input.substr(colon + 1) + "\n";
+    }
+    const auto colon = output.find(':');
+    text += "M\t" + motion + "\t<Assumed>\nO\t" + output.substr(0, colon) + "\t0\nS\t" + output.substr(colon + 1) +
+            "\n//\n";
+  };
+  unit("toast", {"pan:hot", "bread:buttered"}, "toast:golden");
+  unit("heat", {"burner:lit"}, "pan:hot");
+  for (const std::string way : {"oven", "grill", "fire", "coals"}) {
+    unit("heat", {way + ":hot"}, "pan:hot");
+    unit("light", {way + ":on"}, way + ":hot");  // nothing makes it on, nor has it
+  }
+  unit("light", {"burner:on"}, "burner:lit");
+  unit("turn on", {"burner:off"}, "burner:on");
+  unit("spread", {"bread:sliced"}, "bread:buttered");
+  unit("slice", {"bread:unwrapped"}, "bread:sliced");
+  unit("unwrap", {"bread:wrapped"}, "bread:unwrapped");
+  unit("take", {"bread:in bag"}, "bread:wrapped");
+  return text;
+}
+
+Fixture toast_fixture() {
+  Fixture f(toast_text());
+  f.kitchen = {{"burner", {"off"}, {}, {}}, {"bread", {"in bag"}, {}, {}}};
+  return f;
+}
+
+const AssignmentObject toast_goal{"toast", {"golden"}, {}, {}};
+
+TEST(FindTaskTree, IterativeDeepeningGoesOnWhileAPassWasCutOffHoweverManyObjectsItExpanded) {
+  const Fixture f = toast_fixture();
+  const Problem problem = f.problem();
+  const auto result = find_task_tree(problem, f.object(toast_goal), Method::ids);
+  ASSERT_EQ(result.outcome, SearchResult::Outcome::found);
+  EXPECT_EQ(result.depth, 5u);
+  EXPECT_EQ(motions(problem, result.units),
+            (std::vector<std::string>{"turn on", "light", "heat", "take", "unwrap", "slice", "spread", "toast"}));
+  EXPECT_TRUE(check_tree(problem, f.object(toast_goal), result.units).executable);
+  Options grounded;
+  grounded.grounded = true;
+  EXPECT_EQ(find_task_tree(problem, f.object(toast_goal), Method::ids, grounded).units.size(), 8u);
+}
+
+TEST(FindTaskTree, IterativeDeepeningStoppedByItsLimitSaysSoNotThatThereIsNoTree) {
+  const Fixture f = toast_fixture();
+  Options shallow;
+  shallow.max_depth = 4;
+  const auto result = find_task_tree(f.problem(), f.object(toast_goal), Method::ids, shallow);
+  EXPECT_EQ(result.outcome, SearchResult::Outcome::depth_limit);
+  EXPECT_EQ(result.depth, 4u);
+}
+
+TEST(FindTaskTree, IterativeDeepeningSaysNoTreeOnceAPassMetNoLimit) {
+  Fixture f = toast_fixture();
+  f.kitchen.pop_back();  // no bread: every way ends at something no unit makes
+  const auto result = find_task_tree(f.problem(), f.object(toast_goal), Method::ids);
+  EXPECT_EQ(result.outcome, SearchResult::Outcome::no_tree);
+  EXPECT_EQ(result.depth, 5u);  // the first limit the whole bread chain fits in
+}
+
 // A chain of 2,000 steps from the kitchen to the goal: iterative deepening needs about
 // 2,000 passes, far more than a nanosecond.
 TEST(FindTaskTree, TheTimeLimitIsReportedAsSuch) {
