@@ -194,6 +194,7 @@ SearchRequest search_request(const SearchArguments& given) {
     throw py::value_error("cost: 'steps' or 'success', not '" + *cost + "'");
   }
   request.options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
+  // None, as 0, is no limit (the argument's default is the tool's).
   if (time_limit) {
     if (!(*time_limit >= 0 && *time_limit <= retrieve::most_seconds)) {
       throw py::value_error("time_limit: a number of seconds from 0 to 1000000");
@@ -353,15 +354,15 @@ void bind_retriever(py::module_& module) {
            "kitchen: a path (JSON or YAML) or a list of foon.Object; motions: a path (motion.txt) or a dict of "
            "success rates; utensils: a path (utensils.txt) or labels.")
       .def("retrieve", &retrieve_goal, py::arg("goal"), py::arg("method") = "optimal", py::arg("substitute") = false,
-           py::arg("assist") = py::none(), py::arg("time_limit") = py::none(), py::arg("cost") = py::none(),
-           py::arg("any") = false,
+           py::arg("assist") = py::none(), py::arg("time_limit") = retrieve::default_time_limit,
+           py::arg("cost") = py::none(), py::arg("any") = false,
            "A task tree for the goal (a label, or a foon.Object with at least these states) by the method (any "
            "name or alias foon-retrieve --method takes). Of several matching objects, the one marked as the goal, "
            "else one the kitchen can make, is taken (a warning says which); any=True takes the one with the best "
            "tree (as --any), and goal_object says which. Raises ValueError when no object node matches the goal.")
       .def("retrieve_many", &retrieve_goals, py::arg("goals"), py::arg("method") = "optimal",
-           py::arg("substitute") = false, py::arg("assist") = py::none(), py::arg("time_limit") = py::none(),
-           py::arg("cost") = py::none(), py::arg("any") = false,
+           py::arg("substitute") = false, py::arg("assist") = py::none(),
+           py::arg("time_limit") = retrieve::default_time_limit, py::arg("cost") = py::none(), py::arg("any") = false,
            "retrieve() for each goal, by one method, in one call (the GIL released once for them all); the time "
            "limit is each goal's.");
 

@@ -145,7 +145,8 @@ void add_search_options(foon::cli::CommandLine& command_line, Arguments& argumen
   command_line.option(
       "--time-limit", "S",
       "seconds each goal may take, per method, for every search it needs (with --assist and --substitute too; "
-      "default and 0: no limit); optimal then gives the cheapest tree it found, and says it is not proved",
+      "default 10; 0: no limit); optimal then gives the cheapest tree it found, not proved, with the fewest steps "
+      "any tree can have as far as it proved (\"17 steps, at least 15\"); ids says the depth it searched in full",
       [&](const std::string& text) {
         arguments.options.time_limit = foon::cli::seconds("--time-limit", text, most_seconds);
       },

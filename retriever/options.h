@@ -19,6 +19,10 @@ inline constexpr const char* tool = "foon-retrieve";
 inline constexpr std::size_t most_depth = 1000000;
 inline constexpr std::size_t most_assists = 1000000;
 inline constexpr double most_seconds = 1e6;
+/// The seconds a goal may take by each method unless --time-limit says otherwise: on the
+/// lab's 111 videos, optimal proves all but three goals in well under one, and for those
+/// three its tree stops getting shorter long before ten (docs/retrieval.md).
+inline constexpr double default_time_limit = 10;
 
 /// What a task tree is written as (--format), its name and its files' extension.
 enum class TreeFormat { text, json, plan, dot, html, pddl, clips };
@@ -36,7 +40,7 @@ struct Arguments {
   std::string foon_file, kitchen_file, goals_file, motions_file, utensils_file, output_folder;
   std::vector<GoalRequest> goals;
   std::vector<search::Method> methods;
-  search::Options options;
+  search::Options options{.time_limit = default_time_limit};
   TreeFormat format = TreeFormat::text;
   Order order = Order::reference;
   std::string render;

@@ -23,6 +23,7 @@ add_executable(foon_unit_tests
   unit/substitutes_test.cc
   unit/suggestions_test.cc
   unit/minimal_tree_test.cc
+  unit/retrieve_options_test.cc
   unit/robustness_test.cc
   unit/search_test.cc
   unit/text_reader_test.cc

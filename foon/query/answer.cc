@@ -10,6 +10,7 @@ Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, con
   answer.goal = &goal;
   answer.method = request.method;
   answer.cost = request.options.cost;
+  answer.time_limit = request.options.time_limit;
   const auto start = std::chrono::steady_clock::now();
   search::TimeBudget budget(request.options.time_limit, request.clock);
   // A search with the time that is left; none once it is spent.

@@ -1,6 +1,7 @@
 #include "foon/query/report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -95,6 +96,44 @@ Answer with_assisted_tree(const Answer& answer, const AssistedTree& tree) {
   return one;
 }
 
+namespace {
+
+/// "10 s", "0.5 s".
+std::string seconds_text(double seconds) {
+  std::ostringstream out;
+  out << std::setprecision(6) << seconds << " s";
+  return out.str();
+}
+
+/// optimal with Cost::steps: the fewest steps any tree can have, as far as the search
+/// proved (costs are whole steps: a bound of 14.2 proves 15; a goal not in the kitchen
+/// needs one step at least).
+std::size_t at_least_steps(const Answer& answer) {
+  if (answer.result.units.empty()) return 0;
+  return static_cast<std::size_t>(std::max(1.0, std::ceil(answer.result.lower_bound - 1e-9)));
+}
+
+/// What optimal's tree is, after "executable, 17 steps": ", the fewest (proved)"; or, when
+/// the time limit stopped the proof, what the search proved of every tree: ", at least 15:
+/// the fewest found within the time limit of 10 s (--time-limit), not proved".
+std::string optimality_text(const Answer& answer) {
+  const bool steps = answer.cost == search::Cost::steps;
+  const char* best = steps ? "the fewest" : "the likeliest to succeed";
+  if (answer.result.proved) return std::string(", ") + best + " (proved)";
+  std::string bound;
+  if (steps) {
+    bound = ", at least " + std::to_string(at_least_steps(answer));
+  }
+  std::string text = bound + (steps ? ": " : ", ") + best + " found within the time limit of " +
+                     seconds_text(answer.time_limit) + " (--time-limit), not proved";
+  if (!steps && answer.result.lower_bound > 0) {
+    text += "; none succeeds more often than " + rate_text(std::exp(-answer.result.lower_bound));
+  }
+  return text;
+}
+
+}  // namespace
+
 bool Answer::executable() const {
   return result.outcome == Outcome::found && check.executable;
 }
@@ -128,7 +167,12 @@ std::string Answer::plain_verdict(const search::Problem& problem) const {
   if (result.outcome == Outcome::depth_limit)
     return "no tree within the depth limit of " + std::to_string(result.depth) +
            " (--max-depth); a deeper one may find one";
-  if (result.outcome == Outcome::time_limit) return "no tree within the time limit (--time-limit)";
+  if (result.outcome == Outcome::time_limit) {
+    return "no tree within the time limit of " + seconds_text(time_limit) + " (--time-limit)" +
+           (method == Method::ids && result.depth > 0
+                ? "; none within the depth limit of " + std::to_string(result.depth)
+                : std::string());
+  }
   if (result.outcome == Outcome::no_tree) return "no tree: " + lacking_text(problem, goal_object());
   if (!check.complete) return partial + "not complete: nothing makes " + join(described(problem, check.missing), "; ");
   if (!check.executable) {
@@ -140,11 +184,7 @@ std::string Answer::plain_verdict(const search::Problem& problem) const {
   }
   if (steps == 0) return "the goal is in the kitchen already";
   std::string verdict = "executable, " + std::to_string(steps) + (steps == 1 ? " step" : " steps");
-  if (method == Method::optimal) {
-    const char* best = cost == search::Cost::steps ? "the fewest" : "the likeliest to succeed";
-    verdict += result.proved ? std::string(", ") + best + " (proved)"
-                             : std::string(", ") + best + " found before the time limit (not proved)";
-  }
+  if (method == Method::optimal) verdict += optimality_text(*this);
   std::vector<std::string> made;
   for (const auto& substitution : substitutions()) made.push_back(substitution_text(substitution));
   if (!made.empty()) verdict += ", with " + join(made, " and ");
@@ -264,7 +304,16 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
   tree["complete"] = answer.check.complete;
   tree["executable"] = answer.executable();
   tree["verdict"] = answer.verdict(problem);
-  if (answer.method == Method::optimal) tree["proved"] = answer.result.proved;
+  if (answer.method == Method::optimal) {
+    tree["proved"] = answer.result.proved;
+    if (answer.result.outcome == Outcome::found) {  // what the search proved of every tree
+      if (answer.cost == search::Cost::steps) {
+        tree["at_least_steps"] = at_least_steps(answer);
+      } else {
+        tree["at_most_success"] = std::exp(-answer.result.lower_bound);
+      }
+    }
+  }
   if (answer.substitutes_allowed) {
     tree["substitutions"] = nlohmann::ordered_json::array();
     for (const auto& s : answer.substitutions()) {

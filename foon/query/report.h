@@ -28,6 +28,7 @@ struct Answer {
   search::Cost cost = search::Cost::steps;
   search::TreeCheck check;
   double seconds = 0;
+  double time_limit = 0;             ///< the seconds the goal was given (--time-limit; 0: no limit)
   bool substitutes_allowed = false;  ///< --substitute: the outputs say which were made, if any
   /// --substitute found no tree: what it tried (the verdict ends with it).
   std::string substitutes_note;

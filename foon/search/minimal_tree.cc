@@ -302,6 +302,7 @@ MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::ve
   }
   result.found = true;
   result.cost = best_cost;
+  result.lower_bound = result.proved ? best_cost : lower_bound;
   result.landmarks = hitting.landmark_count();
   for (const int action : best) result.units.push_back(part.unit_of[action]);
   for (const int action : handed_over(part, best, assists)) result.handed.push_back(part.unit_of[action]);

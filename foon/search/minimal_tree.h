@@ -24,10 +24,13 @@
 namespace foon::search {
 
 struct MinimalTree {
-  bool found = false;               ///< a tree exists, and units holds the cheapest one known
-  bool proved = false;              ///< no tree costs less (false: the deadline passed first)
-  std::vector<std::size_t> units;   ///< in an execution order: inputs are made before they are used
-  double cost = 0;                  ///< the sum of the units' costs, but the handed ones
+  bool found = false;              ///< a tree exists, and units holds the cheapest one known
+  bool proved = false;             ///< no tree costs less (false: the deadline passed first)
+  std::vector<std::size_t> units;  ///< in an execution order: inputs are made before they are used
+  double cost = 0;                 ///< the sum of the units' costs, but the handed ones
+  /// No tree costs less: the cost of the cheapest set that hits every landmark found (the
+  /// tree's own cost when proved; 0 when the deadline passed before the first).
+  double lower_bound = 0;
   std::vector<std::size_t> handed;  ///< with assists: the costliest units, a person's to do
   std::size_t landmarks = 0;        ///< how many were needed: the size of the proof
   std::size_t relevant_objects = 0;

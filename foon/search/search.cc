@@ -143,6 +143,7 @@ SearchResult iterative_deepening(const Problem& problem, std::size_t goal, const
     }
     if (deadline.passed()) {
       result.outcome = SearchResult::Outcome::time_limit;
+      result.depth = depth - 1;  // the last limit searched in full
       return result;
     }
     // Nothing was cut off by the limit: a deeper one searches the same, and fails the same.
@@ -240,6 +241,7 @@ SearchResult optimal_tree(const Problem& problem, std::size_t goal, const Option
   result.units = tree.units;
   result.handed = tree.handed;
   result.proved = tree.proved;
+  result.lower_bound = tree.lower_bound;
   result.landmarks = tree.landmarks;
   result.expanded = tree.relevant_objects;
   return result;

@@ -57,6 +57,9 @@ struct SearchResult {
   /// optimal: no tree is cheaper. False when the time limit stopped the search, which then
   /// gives the cheapest tree it found.
   bool proved = false;
+  /// optimal: no tree costs less (in the cost's own terms: steps, or -log of the chance of
+  /// success); the tree's cost when proved.
+  double lower_bound = 0;
   std::size_t landmarks = 0;  ///< optimal: the landmarks the proof needed
   /// optimal with assists: the steps handed to a person (the costliest of the tree).
   std::vector<std::size_t> handed;

@@ -7,6 +7,7 @@ the data are skipped without it unless FOON_REQUIRE_DATASET is set (.ci/run sets
 
 import json
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -169,6 +170,15 @@ def test_bad_arguments_raise_type_and_value_errors_in_the_options_words():
     with pytest.raises(ValueError, match=r"label: holds a line break \(FOON text cannot hold it\)"):
         foon.Object("two\nlines")
     assert foon.Object("tea") != None  # noqa: E711 (== with another type is False, not an error)
+
+
+def test_a_search_has_the_tools_time_limit_unless_told_otherwise():
+    # foon-retrieve's default (--time-limit 10); 0 or None is no limit, as --time-limit 0.
+    for call in (foon.Retriever.retrieve, foon.Retriever.retrieve_many):
+        assert re.search(r"time_limit: \w+ = 10\.0,", call.__doc__), call.__doc__
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json")
+    for limit in (0, None, 2.5):
+        assert r.retrieve("tea", time_limit=limit).verdict == "executable, 2 steps, the fewest (proved)"
 
 
 def test_arguments_of_the_wrong_type_are_named_in_the_error():

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <nlohmann/json.hpp>
+
 #include "foon/formats/formats.h"
 #include "foon/meaning/wordnet.h"
 
@@ -107,6 +110,29 @@ TEST(Answer, NoSubstituteIsSearchedOnceTheGoalsTimeIsSpent) {
   const Answer answer = answer_goal(problem, goal, spent);
   EXPECT_FALSE(answer.substituted);
   EXPECT_FALSE(answer.executable());
+}
+
+// A tree the time limit stopped the proof of says what the search proved of every tree.
+TEST(Answer, ATreeNotProvedSaysTheBoundTheSearchProved) {
+  const Salad salad;
+  Answer answer = answer_goal(salad.problem, salad.goal, salad.request(std::nullopt));
+  ASSERT_TRUE(answer.result.proved);
+  EXPECT_EQ(answer.plain_verdict(salad.problem), "executable, 2 steps, the likeliest to succeed (proved)");
+  answer.result.proved = false;
+  answer.time_limit = 10;
+  answer.result.lower_bound = -std::log(0.9);
+  EXPECT_EQ(answer.plain_verdict(salad.problem),
+            "executable, 2 steps, the likeliest to succeed found within the time limit of 10 s (--time-limit), not "
+            "proved; none succeeds more often than 0.9");
+  answer.cost = search::Cost::steps;
+  answer.result.lower_bound = 1.2;  // a bound in whole steps: 2
+  answer.time_limit = 0.5;
+  EXPECT_EQ(answer.plain_verdict(salad.problem),
+            "executable, 2 steps, at least 2: the fewest found within the time limit of 0.5 s (--time-limit), not "
+            "proved");
+  const auto json = nlohmann::json::parse(json_text(salad.problem, answer));
+  EXPECT_EQ(json["proved"], false);
+  EXPECT_EQ(json["at_least_steps"], 2);
 }
 
 }  // namespace

@@ -60,6 +60,7 @@ TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
         double sum = 0;
         for (const auto unit : result.units) sum += step_cost(problem, unit, cost);
         EXPECT_NEAR(sum, expected, 1e-9);
+        EXPECT_NEAR(result.lower_bound, expected, 1e-9);  // proved: the bound is the tree's cost
         const TreeCheck check = check_tree(problem, goal, result.units);
         EXPECT_TRUE(check.complete && check.executable);
         EXPECT_EQ(check.execution_order, result.units);  // given in an execution order
