@@ -242,9 +242,10 @@ TEST(RetrieveAssignment, TheSummaryShowsThePapersTableOneBeside) {
       "ice             1              1 =     1              1 =     1              1 =     \n"
       "(units in each task tree; ! not executable in any order, - no tree; paper: Table I of the paper, = where "
       "it matches)\n"
-      "whipped cream (ids, success-rate, fewest-inputs): tree of 10 steps, not executable: mixing bowl (contains "
-      "condensed milk, cream cheese, pudding mix, in mixer) is needed by the only step in the tree that makes it "
-      "(a loop)\n"
+      "whipped cream (ids, success-rate): tree of 10 steps, not executable: mixing bowl (contains condensed milk, "
+      "cream cheese, pudding mix, in mixer) is needed by the only step in the tree that makes it (a loop)\n"
+      "whipped cream (fewest-inputs): tree of 15 steps, not executable: mixing bowl (contains condensed milk, "
+      "cream cheese, pudding mix, in mixer) is needed by the only step in the tree that makes it (a loop)\n"
       "macaroni (success-rate): tree of 7 steps, not executable: pot (hot, contains water, in stove) needs double "
       "boiler (contains chocolate chip, in pot) needs pot (hot, contains water, in double boiler) needs pot (hot, "
       "contains water, in stove) (a loop)\n");
