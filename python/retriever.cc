@@ -44,6 +44,10 @@ struct PyTaskTree {
   }
 };
 
+/// foon.NoTree: the answer for a goal that no tree makes (the search's outcome is not
+/// found), so that no one takes it for a tree: what the tool writes for it, and why.
+struct PyNoTree : PyTaskTree {};
+
 /// foon.Retriever.
 struct PyRetriever {
   std::shared_ptr<const RetrieverState> state;
@@ -228,14 +232,16 @@ PyTaskTree answer(const std::shared_ptr<const RetrieverState>& state, const retr
   return tree;
 }
 
-/// The tree handed to Python: a goal that has no object node raises, a note warns.
-PyTaskTree handed_over(PyTaskTree tree) {
+/// The answer handed to Python: a TaskTree, or a NoTree when no tree was found; a goal that
+/// has no object node raises, a note warns.
+py::object handed_over(PyTaskTree tree) {
   if (!tree.goal->object) throw py::value_error(tree.goal->problem);
   if (!tree.goal->note.empty()) warn(tree.goal->note);
-  return tree;
+  if (tree.answer.result.outcome == search::SearchResult::Outcome::found) return py::cast(std::move(tree));
+  return py::cast(PyNoTree{std::move(tree)});
 }
 
-PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const py::handle& method,
+py::object retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const py::handle& method,
                          const py::handle& substitute, const py::handle& assist, const py::handle& time_limit,
                          const py::handle& cost, const py::handle& any) {
   const retrieve::GoalRequest request = goal_request(goal, flag_argument(any, "any"));
@@ -250,9 +256,9 @@ PyTaskTree retrieve_goal(const PyRetriever& retriever, const py::handle& goal, c
 
 /// Many goals by one method: the GIL released once for them all, so that threads each
 /// answering a batch share little but the FOON.
-std::vector<PyTaskTree> retrieve_goals(const PyRetriever& retriever, const py::handle& goals, const py::handle& method,
-                                       const py::handle& substitute, const py::handle& assist,
-                                       const py::handle& time_limit, const py::handle& cost, const py::handle& any) {
+py::list retrieve_goals(const PyRetriever& retriever, const py::handle& goals, const py::handle& method,
+                        const py::handle& substitute, const py::handle& assist, const py::handle& time_limit,
+                        const py::handle& cost, const py::handle& any) {
   if (py::isinstance<py::str>(goals)) throw py::type_error("goals: a list of labels or foon.Object, not one label");
   if (!py::isinstance<py::iterable>(goals)) {
     throw py::type_error("goals: a list of labels or foon.Object, not " + type_name(goals));
@@ -266,8 +272,60 @@ std::vector<PyTaskTree> retrieve_goals(const PyRetriever& retriever, const py::h
     const py::gil_scoped_release released;
     for (std::size_t i = 0; i < requests.size(); ++i) trees[i] = answer(retriever.state, requests[i], how);
   }
-  for (auto& tree : trees) tree = handed_over(std::move(tree));
-  return trees;
+  py::list answers;
+  for (auto& tree : trees) answers.append(handed_over(std::move(tree)));
+  return answers;
+}
+
+/// What a TaskTree and a NoTree both have: the goal and method, the verdict, and the
+/// documents foon-retrieve writes.
+template <class Result>
+void bind_answer(py::class_<Result>& result) {
+  result.def_property_readonly("method", [](const Result& t) { return search::method_info(t.answer.method).name; })
+      .def_property_readonly("goal", [](const Result& t) { return t.goal->name; })
+      .def_property_readonly(
+          "goal_object",
+          [](const Result& t) { return PyObjectNode{t.problem().foon().object(t.answer.goal_object())}; },
+          "The object node the tree makes (of several that match the goal, the one taken).")
+      .def_property_readonly(
+          "verdict", [](const Result& t) { return t.answer.verdict(t.problem()); },
+          "One line for people, as foon-retrieve's note: 'executable, 7 steps, the fewest (proved)'.")
+      .def_property_readonly(
+          "seconds", [](const Result& t) { return t.answer.seconds; },
+          "What the search and its checks took, in the library (the JSON's statistics.seconds).")
+      .def(
+          "to_json", [](const Result& t) { return retrieve::json_text(t.problem(), t.answer); },
+          py::call_guard<py::gil_scoped_release>(), "The document foon-retrieve --format json writes.")
+      .def(
+          "to_text",
+          [](const Result& t, const std::string& order) {
+            if (order != "reference" && order != "execution") {
+              throw py::value_error("order: 'reference' or 'execution', not '" + order + "'");
+            }
+            const py::gil_scoped_release released;
+            return retrieve::course_text(
+                t.problem(), t.answer, order == "execution" ? retrieve::Order::execution : retrieve::Order::reference);
+          },
+          py::arg("order") = "reference",
+          "The course's task-tree text, as foon-retrieve writes it (--order: the method's reference order, or an "
+          "order it can be done in; for no tree, the verdict as a comment).")
+      .def(
+          "to_plan", [](const Result& t) { return retrieve::plan_text(t.problem(), t.answer); },
+          py::call_guard<py::gil_scoped_release>(), "The steps for people, as foon-retrieve --format plan writes them.")
+      .def(
+          "_repr_html_",
+          [](const Result& t) -> std::optional<std::string> {
+            if (t.answer.assist_mode) return std::nullopt;  // as --assist: no page (a notebook shows repr)
+            const py::gil_scoped_release released;          // Graphviz draws the tree
+            return retrieve::tree_page(t.problem(), t.answer, "");
+          },
+          "The tree page (foon-retrieve --format html), for notebooks; None with assist, as the tool writes none.");
+}
+
+std::vector<PyObjectNode> objects_of(const search::Problem& problem, const std::vector<std::size_t>& objects) {
+  std::vector<PyObjectNode> nodes;
+  for (const auto object : objects) nodes.push_back(PyObjectNode{problem.foon().object(object)});
+  return nodes;
 }
 
 }  // namespace
@@ -279,9 +337,11 @@ void bind_retriever(py::module_& module) {
       .def("__repr__",
            [](const retrieve::Substitution& s) { return "<foon.Substitution " + s.used + " for " + s.needed + ">"; });
 
-  py::class_<PyTaskTree>(module, "TaskTree",
-                         "A task tree: the units that make a goal from the kitchen, as foon-retrieve gives it.")
-      .def("__len__", [](const PyTaskTree& t) { return t.answer.result.units.size(); })
+  py::class_<PyTaskTree> task_tree(module, "TaskTree",
+                                   "A task tree: the units that make a goal from the kitchen, as foon-retrieve gives "
+                                   "it. A goal without one is answered by a NoTree.");
+  bind_answer(task_tree);
+  task_tree.def("__len__", [](const PyTaskTree& t) { return t.answer.result.units.size(); })
       .def_property_readonly(
           "steps",
           [](const PyTaskTree& t) {
@@ -291,57 +351,40 @@ void bind_retriever(py::module_& module) {
           },
           "Its units, in an order they can be done in (when it is executable).")
       .def_property_readonly(
-          "found", [](const PyTaskTree& t) { return t.answer.result.outcome == search::SearchResult::Outcome::found; })
+          "found", [](const PyTaskTree&) { return true; }, "True: a NoTree is what answers a goal without a tree.")
       .def_property_readonly("executable", [](const PyTaskTree& t) { return t.answer.executable(); })
       .def_property_readonly(
           "proved", [](const PyTaskTree& t) { return t.answer.result.proved; },
           "optimal: no tree is cheaper (False when the time limit stopped the search).")
-      .def_property_readonly("method", [](const PyTaskTree& t) { return search::method_info(t.answer.method).name; })
-      .def_property_readonly("goal", [](const PyTaskTree& t) { return t.goal->name; })
-      .def_property_readonly(
-          "goal_object",
-          [](const PyTaskTree& t) { return PyObjectNode{t.problem().foon().object(t.answer.goal_object())}; },
-          "The object node the tree makes (of several that match the goal, the one taken).")
-      .def_property_readonly(
-          "verdict", [](const PyTaskTree& t) { return t.answer.verdict(t.problem()); },
-          "One line for people, as foon-retrieve's note: 'executable, 7 steps, the fewest (proved)'.")
-      .def_property_readonly(
-          "seconds", [](const PyTaskTree& t) { return t.answer.seconds; },
-          "What the search and its checks took, in the library (the JSON's statistics.seconds).")
       .def_property_readonly("substitutions", [](const PyTaskTree& t) { return t.answer.substitutions(); })
-      .def(
-          "to_json", [](const PyTaskTree& t) { return retrieve::json_text(t.problem(), t.answer); },
-          py::call_guard<py::gil_scoped_release>(), "The document foon-retrieve --format json writes.")
       .def(
           "to_clips", [](const PyTaskTree& t) { return retrieve::clips_text(t.problem(), t.answer); },
           py::call_guard<py::gil_scoped_release>(),
           "The CSV foon-retrieve --format clips writes: a row for each step and each video it was seen in.")
-      .def(
-          "to_text",
-          [](const PyTaskTree& t, const std::string& order) {
-            if (order != "reference" && order != "execution") {
-              throw py::value_error("order: 'reference' or 'execution', not '" + order + "'");
-            }
-            const py::gil_scoped_release released;
-            return retrieve::course_text(
-                t.problem(), t.answer, order == "execution" ? retrieve::Order::execution : retrieve::Order::reference);
-          },
-          py::arg("order") = "reference",
-          "The course's task-tree text, as foon-retrieve writes it (--order: the method's reference order, or an "
-          "order it can be done in).")
-      .def(
-          "to_plan", [](const PyTaskTree& t) { return retrieve::plan_text(t.problem(), t.answer); },
-          py::call_guard<py::gil_scoped_release>(), "The steps for people, as foon-retrieve --format plan writes them.")
-      .def(
-          "_repr_html_",
-          [](const PyTaskTree& t) -> std::optional<std::string> {
-            if (t.answer.assist_mode) return std::nullopt;  // as --assist: no page (a notebook shows repr)
-            const py::gil_scoped_release released;          // Graphviz draws the tree
-            return retrieve::tree_page(t.problem(), t.answer, "");
-          },
-          "The tree page (foon-retrieve --format html), for notebooks; None with assist, as the tool writes none.")
       .def("__repr__", [](const PyTaskTree& t) {
         return "<foon.TaskTree " + t.goal->name + " by " + search::method_info(t.answer.method).name + ": " +
+               t.answer.verdict(t.problem()) + ">";
+      });
+
+  py::class_<PyNoTree> no_tree(module, "NoTree",
+                               "What answers a goal that no tree makes: why, in the tool's words and as objects. "
+                               "It is false, has no steps, and writes what foon-retrieve writes for it.");
+  bind_answer(no_tree);
+  no_tree.def("__bool__", [](const PyNoTree&) { return false; })
+      .def_property_readonly("found", [](const PyNoTree&) { return false; })
+      .def_property_readonly("executable", [](const PyNoTree&) { return false; })
+      .def_property_readonly(
+          "proved", [](const PyNoTree& t) { return t.answer.result.outcome == search::SearchResult::Outcome::no_tree; },
+          "True when there is no tree; False when a limit (--time-limit, --max-depth) stopped the search first.")
+      .def_property_readonly(
+          "lacking", [](const PyNoTree& t) { return objects_of(t.problem(), t.answer.lacking(t.problem())); },
+          "What the kitchen lacks, and no unit makes, on the way to the goal (the JSON's lacking).")
+      .def_property_readonly(
+          "loop", [](const PyNoTree& t) { return objects_of(t.problem(), t.answer.loop(t.problem())); },
+          "When the kitchen lacks nothing on the way: a loop every way leans on, each object needing the next (the "
+          "JSON's loop).")
+      .def("__repr__", [](const PyNoTree& t) {
+        return "<foon.NoTree " + t.goal->name + " by " + search::method_info(t.answer.method).name + ": " +
                t.answer.verdict(t.problem()) + ">";
       });
 
@@ -359,7 +402,8 @@ void bind_retriever(py::module_& module) {
            "A task tree for the goal (a label, or a foon.Object with at least these states) by the method (any "
            "name or alias foon-retrieve --method takes). Of several matching objects, the one marked as the goal, "
            "else one the kitchen can make, is taken (a warning says which); any=True takes the one with the best "
-           "tree (as --any), and goal_object says which. Raises ValueError when no object node matches the goal.")
+           "tree (as --any), and goal_object says which. A goal no tree makes gets a foon.NoTree, which says why. "
+           "Raises ValueError when no object node matches the goal.")
       .def("retrieve_many", &retrieve_goals, py::arg("goals"), py::arg("method") = "optimal",
            py::arg("substitute") = false, py::arg("assist") = py::none(),
            py::arg("time_limit") = retrieve::default_time_limit, py::arg("cost") = py::none(), py::arg("any") = false,

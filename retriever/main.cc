@@ -206,12 +206,8 @@ int run(const Arguments& arguments) {
       std::cerr << tool << ": note: " << goal_label << " by " << name << " with up to " << m << " assist"
                 << (m == 1 ? "" : "s") << ": " << one.verdict(tree_problem) << "\n";
     }
-    // No tree, nothing to write (the verdict above says why) but a page, which says what
-    // is missing; an empty tree is written.
-    if (answer.result.outcome != foon::search::SearchResult::Outcome::found &&
-        arguments.format != foon::retrieve::TreeFormat::html) {
-      continue;
-    }
+    // Every goal asked gets its file, a goal without a tree too: it says why, in the
+    // format's own way (render), so that a program reading DIR can tell it from one not asked.
     std::string upper = name;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const std::string stem = arguments.output_folder + "/output_" + upper + "_" + file_name_part(goal_label);

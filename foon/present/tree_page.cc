@@ -106,15 +106,18 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
     for (const auto output : problem.outputs(unit)) made.insert(output);
   }
   out << "</ol>\n<h2>From the kitchen</h2>\n" << object_list(problem, provided);
-  if (answer.out_of_reach(problem)) {
-    // What stands between the kitchen and the goal (the verdict's list, whole), the same
-    // for every method.
-    out << "<h2>Missing</h2>\n" << object_list(problem, what_the_kitchen_lacks(problem, answer.goal_object()));
+  // What stands between the kitchen and the goal: what it lacks (the verdict's list,
+  // whole, the same for every method), or the loop every way leans on; else what the
+  // tree lacks, or its loop. (No tree of a goal the kitchen can make: a search cut short,
+  // as the verdict says.)
+  const auto lacking = answer.lacking(problem);
+  const auto loop = answer.loop(problem);
+  if (!lacking.empty()) {
+    out << "<h2>Missing</h2>\n" << object_list(problem, lacking);
   } else if (answer.result.outcome == search::SearchResult::Outcome::found && !answer.check.complete) {
     out << "<h2>Missing</h2>\n" << object_list(problem, answer.check.missing);
-  } else if (answer.result.outcome == search::SearchResult::Outcome::found && !answer.check.executable) {
-    out << "<h2>Waiting on each other (a loop)</h2>\n" << object_list(problem, answer.check.loop);
-  }  // (No tree of a goal the kitchen can make: a search cut short, as the verdict says.)
+  }
+  if (!loop.empty()) out << "<h2>Waiting on each other (a loop)</h2>\n" << object_list(problem, loop);
   out << "</main>\n</body>\n</html>\n";
   return out.str();
 }

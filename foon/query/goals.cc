@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "foon/formats/kitchen.h"
@@ -305,6 +307,30 @@ std::vector<std::size_t> what_the_kitchen_lacks(const search::Problem& problem, 
   }
   std::sort(lacking.begin(), lacking.end());
   return lacking;
+}
+
+std::vector<std::size_t> loop_on_the_way(const search::Problem& problem, std::size_t goal) {
+  std::vector<std::size_t> path;
+  std::unordered_map<std::size_t, std::size_t> place;  // object -> its index in path
+  std::optional<std::size_t> object = goal;
+  while (object && !makeable(problem, *object)) {
+    const auto [at, added] = place.emplace(*object, path.size());
+    if (!added) return {path.begin() + static_cast<std::ptrdiff_t>(at->second), path.end()};
+    path.push_back(*object);
+    const std::size_t needing = *object;
+    object.reset();
+    // A unit the kitchen cannot reach has an input it cannot make.
+    for (const auto unit : problem.producers(needing)) {
+      for (const auto input : problem.explored_inputs(unit)) {
+        if (!makeable(problem, input)) {
+          object = input;
+          break;
+        }
+      }
+      if (object) break;
+    }
+  }
+  return {};
 }
 
 }  // namespace foon::retrieve

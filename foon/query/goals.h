@@ -62,4 +62,11 @@ bool makeable(const search::Problem& problem, std::size_t object);
 /// loops lead there).
 std::vector<std::size_t> what_the_kitchen_lacks(const search::Problem& problem, std::size_t goal);
 
+/// A loop that a goal the kitchen cannot make leans on: from the goal, each object's first
+/// producer's first input that the kitchen cannot make, until one comes again: the objects
+/// of that cycle, each needing the next, and the last the first. Empty when the walk ends
+/// at something no unit makes instead (what_the_kitchen_lacks names it), or when the
+/// kitchen can make the goal.
+std::vector<std::size_t> loop_on_the_way(const search::Problem& problem, std::size_t goal);
+
 }  // namespace foon::retrieve

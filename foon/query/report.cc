@@ -145,11 +145,25 @@ std::string Answer::verdict(const search::Problem& problem) const {
 
 std::string lacking_text(const search::Problem& problem, std::size_t goal) {
   auto names = described(problem, what_the_kitchen_lacks(problem, goal));
-  if (names.empty()) return "every way to the goal leans on a loop";
+  if (names.empty()) {
+    const auto loop = described(problem, loop_on_the_way(problem, goal));
+    if (loop.empty()) return "every way to the goal leans on a loop";  // (makeable: never said)
+    return "every way to the goal leans on a loop, as " + join(loop, " needs ") + " needs " + loop.front();
+  }
   const std::size_t count = names.size();
   if (names.size() > 5) names.resize(5);
   return "the kitchen lacks, and no unit makes, " + join(names, "; ") + (count > 5 ? "; ..." : "") + " (" +
          std::to_string(count) + " in all)";
+}
+
+std::vector<std::size_t> Answer::lacking(const search::Problem& problem) const {
+  return out_of_reach(problem) ? what_the_kitchen_lacks(problem, goal_object()) : std::vector<std::size_t>{};
+}
+
+std::vector<std::size_t> Answer::loop(const search::Problem& problem) const {
+  if (!check.loop.empty()) return check.loop;
+  if (!out_of_reach(problem) || !what_the_kitchen_lacks(problem, goal_object()).empty()) return {};
+  return loop_on_the_way(problem, goal_object());
 }
 
 bool Answer::out_of_reach(const search::Problem& problem) const {
@@ -197,7 +211,24 @@ std::string Answer::plain_verdict(const search::Problem& problem) const {
   return verdict;
 }
 
+namespace {
+
+/// "tea (brewed, in cup) by bfs: no tree: ...": what the plan, and a file without a tree,
+/// begin with.
+std::string headline(const search::Problem& problem, const Answer& answer) {
+  std::string line = describe(problem.foon().object(answer.goal_object())) + " by " +
+                     search::method_info(answer.method).name + ": " + answer.verdict(problem);
+  std::replace_if(
+      line.begin(), line.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');  // one comment line
+  return line;
+}
+
+}  // namespace
+
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order) {
+  // No tree: the verdict, as a comment (which the FOON readers skip). A tree keeps the
+  // course's layout, byte for byte (its reference output has no verdict).
+  if (answer.result.outcome != Outcome::found) return "# " + headline(problem, answer) + "\n";
   const bool by_execution = order == Order::execution && answer.check.executable;
   std::string lines;
   for (const auto& substitution : answer.substitutions()) {
@@ -248,8 +279,7 @@ std::string clips_text(const search::Problem& problem, const Answer& answer, boo
 
 std::string plan_text(const search::Problem& problem, const Answer& answer) {
   std::ostringstream out;
-  out << "# " << describe(problem.foon().object(answer.goal_object())) << " by "
-      << search::method_info(answer.method).name << ": " << answer.verdict(problem) << "\n";
+  out << "# " << headline(problem, answer) << "\n";
   for (const auto& substitution : answer.substitutions())
     out << "# substitute: " << substitution_text(substitution) << "\n";
   const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
@@ -338,8 +368,9 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
                                              answer.result.units.begin()));
   }
   tree["execution_order"] = order;
-  tree["loop"] = described(problem, answer.check.loop);
+  tree["loop"] = described(problem, answer.loop(problem));
   tree["missing"] = described(problem, answer.check.missing);
+  tree["lacking"] = described(problem, answer.lacking(problem));
   tree["statistics"] = {
       {"expanded", answer.result.expanded}, {"depth", answer.result.depth}, {"seconds", answer.seconds}};
   return tree.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
@@ -349,6 +380,8 @@ std::string dot_text(const search::Problem& problem, const Answer& answer) {
   Foon tree(ObjectModel::assignment);
   for (const auto unit : answer.result.units) tree.add_unit(problem.foon().unit(unit));
   tree.build_index();
+  // No tree: an empty graph, and why, as a comment (one line: a label cannot break it).
+  if (answer.result.outcome != Outcome::found) return "// " + headline(problem, answer) + "\n" + write_dot(tree);
   return write_dot(tree);
 }
 

@@ -57,6 +57,14 @@ struct Answer {
   /// whatever the method), and the answer is not a complete tree that waits on itself
   /// (whose loop is the news). Every method then names the same missing objects.
   bool out_of_reach(const search::Problem& problem) const;
+  /// Why there is no executable tree, as objects (the verdict says it in words): what the
+  /// kitchen lacks on every way to the goal, when it cannot make it (what_the_kitchen_lacks);
+  /// else nothing.
+  std::vector<std::size_t> lacking(const search::Problem& problem) const;
+  /// The objects that wait on each other: the tree's loop (check.loop), or, when the kitchen
+  /// cannot make the goal and lacks nothing on the way, the loop every way leans on
+  /// (loop_on_the_way); else nothing.
+  std::vector<std::size_t> loop(const search::Problem& problem) const;
   /// One line for people: "executable, 7 steps", "not executable: ... wait on each other".
   std::string verdict(const search::Problem& problem) const;
   /// The verdict without what --substitute tried.
@@ -67,7 +75,8 @@ enum class Order { reference, execution };
 
 /// What stands between the kitchen and a goal it cannot make, in the same words whichever
 /// method searched (not the inputs one method's partial tree happened to need): "the
-/// kitchen lacks, and no unit makes, X; Y (2 in all)", the first five named.
+/// kitchen lacks, and no unit makes, X; Y (2 in all)", the first five named; or, when it
+/// lacks nothing, "every way to the goal leans on a loop, as X needs Y needs X".
 std::string lacking_text(const search::Problem& problem, std::size_t goal);
 
 /// The course's layout, units in the reference order or in execution order.

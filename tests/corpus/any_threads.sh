@@ -72,6 +72,6 @@ for j in 1 2 8; do
   echo "exit $?" >"$out/status"
 done
 trees=$(ls "$work/retrieve/j1/trees" | wc -l)
-[ "$trees" = 28 ] || { echo "retrieve wrote $trees trees, not the 28 of 5 goals by 6 methods (optimal and knuth find none for whipped cream)"; failed=1; }
+[ "$trees" = 30 ] || { echo "retrieve wrote $trees files, not the 30 of 5 goals by 6 methods (optimal's and knuth's for whipped cream say there is no tree)"; failed=1; }
 same "retrieval on the course's data, every method" "$work/retrieve"
 exit $failed

@@ -338,11 +338,41 @@ def test_a_goal_the_foon_lacks_raises_value_error_with_the_tools_words():
         r.retrieve("zzz")
 
 
-def test_a_goal_the_kitchen_cannot_make_is_a_tree_not_found():
-    r = foon.Retriever(foon.read(TEA / "foon.txt"), [foon.Object("stove", ["on"])])
-    tree = r.retrieve("tea", method="optimal")
-    assert not tree.found and not tree.executable and len(tree) == 0 and tree.steps == []
-    assert tree.verdict.startswith("no tree: the kitchen lacks, and no unit makes, water (cold, in kettle)")
+def test_a_goal_the_kitchen_cannot_make_is_answered_by_no_tree_which_says_why(tmp_path):
+    kitchen = [foon.Object("stove", ["on"])]
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), kitchen)
+    answer = r.retrieve("tea", method="optimal")
+    assert isinstance(answer, foon.NoTree) and not isinstance(answer, foon.TaskTree)
+    assert not answer and not answer.found and not answer.executable and answer.proved
+    assert not hasattr(answer, "steps")
+    assert answer.verdict == ("no tree: the kitchen lacks, and no unit makes, water (cold, in kettle); "
+                              "cup (contains tea bag) (2 in all)")
+    assert [repr(o) for o in answer.lacking] == [repr(foon.Object("water", ["cold"], container="kettle")),
+                                                 repr(foon.Object("cup", ingredients=["tea bag"]))]
+    assert answer.loop == []
+    # What the tool writes for it, in every form.
+    kitchen_file = tmp_path / "kitchen.json"
+    kitchen_file.write_text('[{"label": "stove", "states": ["on"], "ingredients": [], "container": null}]')
+    for form, write in (("json", answer.to_json), ("text", answer.to_text), ("plan", answer.to_plan)):
+        subprocess.run([tool("foon-retrieve"), "--foon", str(TEA / "foon.txt"), "--kitchen", str(kitchen_file),
+                        "--goal", "tea", "--method", "optimal", "-q", "-f", form, "-o", str(tmp_path / form)],
+                       check=False, capture_output=True)
+        (written,) = (tmp_path / form).iterdir()
+        if form == "json":
+            assert without_seconds(write()) == without_seconds(written.read_text())
+        else:
+            assert write() == written.read_text()
+    assert r.retrieve_many(["tea"], method="ids")[0].verdict == answer.verdict  # every method says the same
+
+
+def test_a_goal_only_a_loop_leads_to_is_answered_by_no_tree_with_the_loop(tmp_path):
+    path = tmp_path / "bread.txt"
+    path.write_text("//\nO\tdough\t1\nS\trisen\nM\tbake\t<Assumed>\nO\tbread\t0\nS\tbaked\n//\n"
+                    "O\tbread\t1\nS\tbaked\nM\tknead\t<Assumed>\nO\tdough\t0\nS\trisen\n//\n")
+    answer = foon.Retriever(foon.read(path), []).retrieve("bread")
+    assert isinstance(answer, foon.NoTree) and answer.lacking == []
+    assert [o.label for o in answer.loop] == ["bread", "dough"]
+    assert answer.verdict.endswith("leans on a loop, as bread (baked) needs dough (risen) needs bread (baked)")
 
 
 def test_a_hostile_label_is_escaped_in_the_tree_page(tmp_path):
@@ -371,13 +401,11 @@ def test_every_method_on_the_course_gives_foon_retrieves_sizes_and_json(tmp_path
         for method in foon.methods():
             tree = r.retrieve(goal, method=method)
             written = tmp_path / f"output_{method.upper()}_{goal.label}.json"
-            if not tree.found:
-                assert not written.exists()
-                continue
+            # Every goal asked has its file, a goal without a tree too (a NoTree's JSON).
             assert without_seconds(tree.to_json()) == without_seconds(written.read_text()), (goal, method)
-            assert len(tree) == len(json.loads(written.read_text())["units"])
+            assert len(tree.steps if tree else []) == len(json.loads(written.read_text())["units"])
             compared += 1
-    assert compared >= 25
+    assert compared == 30
 
 
 @pytest.mark.filterwarnings("ignore::foon.FoonWarning")
