@@ -28,6 +28,7 @@ struct RetrieverState {
   std::set<std::string> utensils;
   std::map<std::string, double> motion_rates;
   std::unique_ptr<const search::Problem> problem;
+  bool rates_given = false;  ///< by motions, or by the FOON's own units: what assist weighs steps by
 };
 
 /// foon.TaskTree: an answer, with the goal it answers and the retriever it came from (the
@@ -125,6 +126,7 @@ PyRetriever make_retriever(const py::handle& foon_given, const py::handle& kitch
   }
   state->problem =
       std::make_unique<const search::Problem>(*state->foon, state->kitchen, state->utensils, state->motion_rates);
+  state->rates_given = !state->motion_rates.empty() || retrieve::has_own_success_rates(*state->foon);
   return PyRetriever{std::move(state)};
 }
 
@@ -241,11 +243,21 @@ py::object handed_over(PyTaskTree tree) {
   return py::cast(PyNoTree{std::move(tree)});
 }
 
+/// As foon-retrieve refuses --assist with no success rate anywhere.
+void refuse_assist_without_rates(const RetrieverState& state, const SearchRequest& how) {
+  if (!how.assist || state.rates_given) return;
+  throw py::value_error(
+      "assist weighs each step by its success rate, and none is given: the Retriever's motions give each "
+      "motion's (motion.txt, or a dict), or the FOON's own (an M line's rate, an annotation's success_rate); "
+      "without any, every robot step would count as sure to fail");
+}
+
 py::object retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const py::handle& method,
                          const py::handle& substitute, const py::handle& assist, const py::handle& time_limit,
                          const py::handle& cost, const py::handle& any) {
   const retrieve::GoalRequest request = goal_request(goal, flag_argument(any, "any"));
   const SearchRequest how = search_request({method, substitute, assist, time_limit, cost});
+  refuse_assist_without_rates(*retriever.state, how);
   PyTaskTree tree;
   {
     const py::gil_scoped_release released;
@@ -267,6 +279,7 @@ py::list retrieve_goals(const PyRetriever& retriever, const py::handle& goals, c
   std::vector<retrieve::GoalRequest> requests;
   for (const auto& goal : goals) requests.push_back(goal_request(goal, any_of_them));
   const SearchRequest how = search_request({method, substitute, assist, time_limit, cost});
+  refuse_assist_without_rates(*retriever.state, how);
   std::vector<PyTaskTree> trees(requests.size());
   {
     const py::gil_scoped_release released;

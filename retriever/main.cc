@@ -64,14 +64,6 @@ void refuse_clashing_names(const std::vector<std::pair<std::string, std::string>
   }
 }
 
-/// Whether any unit of the FOON carries its own success rate (a weighted FOON's).
-bool has_own_success_rates(const foon::Foon& foon) {
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    if (foon.motion(unit).success_rate != foon::no_label) return true;
-  }
-  return false;
-}
-
 std::string render(const foon::search::Problem& problem, const foon::retrieve::Answer& answer,
                    const Arguments& arguments) {
   using foon::retrieve::TreeFormat;
@@ -124,7 +116,7 @@ int run(const Arguments& arguments) {
   for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
   if (foon::count_errors(diagnostics) > 0) return foon::exit_code::bad_input;
 
-  if (arguments.assist && rates.empty() && !has_own_success_rates(read.foon)) {
+  if (arguments.assist && rates.empty() && !foon::retrieve::has_own_success_rates(read.foon)) {
     std::cerr << tool
               << ": error: --assist weighs each step by its success rate, and none is given: --motions FILE gives "
                  "each motion's (motion<TAB>rate lines), or the FOON's own (an M line's rate, an annotation's "
@@ -139,7 +131,10 @@ int run(const Arguments& arguments) {
     std::cerr << tool << ": note: " << foon::WordNet::instance().missing_note() << "\n";
   }
   for (const auto& goal : goals) {
-    if (!goal.note.empty()) std::cerr << tool << ": note: " << goal.request.place << ": " << goal.note << "\n";
+    // Which node a goal matched, or which label it was found by: a note, as -q silences.
+    if (!goal.note.empty() && !arguments.quiet) {
+      std::cerr << tool << ": note: " << goal.request.place << ": " << goal.note << "\n";
+    }
     if (!goal.object) std::cerr << tool << ": error: " << goal.request.place << ": " << goal.problem << "\n";
   }
 

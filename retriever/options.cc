@@ -234,7 +234,9 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
                     arguments.spreadsheet_safe);
   command_line.flag("--summary", "print the table of units per goal and method", arguments.summary);
   command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.paper);
-  command_line.flag("-q,--quiet", "no note for the trees that are executable (problems are still told)",
+  command_line.flag("-q,--quiet",
+                    "no notes: none for the trees that are executable, nor for the object node a goal matched or "
+                    "the label it was found by (warnings and errors are still told)",
                     arguments.quiet);
   command_line.jobs(
       "search up to N goals and methods at once, on N threads (default: the cores this process may run on; with "
@@ -244,6 +246,13 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
 }
 
 }  // namespace
+
+bool has_own_success_rates(const Foon& foon) {
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    if (foon.motion(unit).success_rate != no_label) return true;
+  }
+  return false;
+}
 
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;

@@ -46,12 +46,14 @@ Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, con
     answer.check = answer.assisted.front().check;
   }
   if (request.substitute && !answer.executable()) {
-    if (auto tree = search_with_substitutes(problem, goal, request.inputs, request.method, request.options, &budget)) {
+    TriedSubstitutes tried;
+    if (auto tree =
+            search_with_substitutes(problem, goal, request.inputs, request.method, request.options, &budget, &tried)) {
       answer.substituted = tree->world;
       answer.result = tree->result;
       answer.check = tree->check;
     } else {
-      answer.substitutes_note = substitutes_tried(problem, goal, request.inputs);
+      answer.substitutes_note = substitutes_tried(problem, goal, request.inputs, tried);
     }
   }
   answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

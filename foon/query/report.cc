@@ -57,15 +57,6 @@ const std::vector<Substitution>& Answer::substitutions() const {
 
 namespace {
 
-/// "'vegetable oil' for 'olive oil' (hypernym)".
-std::string substitution_text(const Substitution& substitution) {
-  return "'" + substitution.used + "' for '" + substitution.needed + "' (" + relation_name(substitution.relation) + ")";
-}
-
-}  // namespace
-
-namespace {
-
 bool handed(const Answer& answer, std::size_t unit) {
   const auto& steps = answer.result.handed;
   return std::find(steps.begin(), steps.end(), unit) != steps.end();
@@ -435,7 +426,7 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
       const bool found = answer != answers.end() && answer->result.outcome == Outcome::found;
       if (found) {
         size = answer->result.units.size();
-        cell = std::to_string(size) + (answer->executable() ? "" : "!");
+        cell = std::to_string(size) + (answer->executable() ? "" : "!") + (answer->substituted ? "*" : "");
       }
       out << std::setw(15) << cell;
       if (paper && table_one.begin()->second.count(method)) {
@@ -447,11 +438,15 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
     }
     out << "\n";
   }
-  out << "(units in each task tree; ! not executable in any order, - no tree";
+  const bool any_substituted =
+      std::any_of(answers.begin(), answers.end(), [](const Answer& answer) { return answer.substituted != nullptr; });
+  out << "(units in each task tree; ! not executable in any order, "
+      << (any_substituted ? "* made with substitutes (said below), " : "") << "- no tree";
   if (paper) out << "; paper: Table I of the paper, = where it matches";
   out << ")\n";
-  // Why a goal has no executable tree: a line for each verdict, with the methods that gave
-  // it, in the order asked (methods whose verdicts differ are never said as one).
+  // Why a goal has no executable tree, or which substitutes its tree needed: a line for
+  // each verdict, with the methods that gave it, in the order asked (methods whose
+  // verdicts differ are never said as one).
   for (const auto& goal : goals) {
     if (!goal.object) {
       out << goal.name << ": " << goal.problem.substr(0, goal.problem.find('\n')) << "\n";
@@ -459,7 +454,7 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
     }
     std::vector<std::pair<std::string, std::vector<std::string>>> verdicts;  // verdict, its methods
     for (const auto& answer : answers) {
-      if (answer.goal != &goal || answer.executable()) continue;
+      if (answer.goal != &goal || (answer.executable() && !answer.substituted)) continue;
       const std::string verdict = answer.verdict(answer.problem_in(problem));
       auto same = std::find_if(verdicts.begin(), verdicts.end(), [&](const auto& v) { return v.first == verdict; });
       if (same == verdicts.end()) same = verdicts.insert(verdicts.end(), {verdict, {}});

@@ -73,6 +73,10 @@ std::string relation_name(Relation relation) {
   return "";
 }
 
+std::string substitution_text(const Substitution& substitution) {
+  return "'" + substitution.used + "' for '" + substitution.needed + "' (" + relation_name(substitution.relation) + ")";
+}
+
 std::vector<Substitution> substitutes_for(const std::string& needed, const std::set<std::string>& kitchen_labels) {
   std::vector<Substitution> found;
   const auto needed_sense = kitchen_sense(needed);
@@ -139,17 +143,22 @@ AssignmentObject renamed(const AssignmentObject& object, const std::map<std::str
   return result;
 }
 
-std::string substitutes_tried(const search::Problem& problem, const ResolvedGoal& goal, const SearchInputs& inputs) {
+std::string substitutes_tried(const search::Problem& problem, const ResolvedGoal& goal, const SearchInputs& inputs,
+                              const TriedSubstitutes& tried) {
   if (!goal.object) return "";
   std::set<std::string> kitchen_labels;
   for (const auto& item : inputs.kitchen) kitchen_labels.insert(item.label);
   const auto needed = needed_labels(problem, *goal.object, kitchen_labels);
   std::vector<std::vector<Substitution>> per_label;
-  std::vector<std::string> quoted;
+  std::vector<std::string> quoted, none_for;
   for (const auto& label : needed) {
     quoted.push_back("'" + label + "'");
     auto substitutes = substitutes_for(label, kitchen_labels);
-    if (!substitutes.empty()) per_label.push_back(std::move(substitutes));
+    if (substitutes.empty()) {
+      none_for.push_back("'" + label + "'");
+    } else {
+      per_label.push_back(std::move(substitutes));
+    }
   }
   if (needed.empty()) return "--substitute had nothing to stand in for: the kitchen lacks no label on the way";
   if (per_label.empty()) {
@@ -157,14 +166,34 @@ std::string substitutes_tried(const search::Problem& problem, const ResolvedGoal
            " (WordNet: synonyms, hypernyms, siblings)";
   }
   const std::size_t sets = choices(per_label).size();
-  return "--substitute tried " + std::to_string(sets) + (sets == 1 ? " set" : " sets") + " of substitutes for " +
-         join(quoted, ", ") + ", and none gives an executable tree";
+  const std::string of_sets = std::to_string(sets) + (sets == 1 ? " set" : " sets") + " of substitutes";
+  const std::string none_text =
+      none_for.empty() ? "" : " (nothing the kitchen holds stands for " + join(none_for, " or ") + ")";
+  if (tried.empty()) return "--substitute had no time left (--time-limit) to try its " + of_sets + none_text;
+  std::string text = "--substitute tried ";
+  if (tried.size() < sets) {  // the time limit came first
+    text += std::to_string(tried.size()) + " of its " + of_sets + " before the time limit (--time-limit)";
+  } else {
+    text += of_sets;
+  }
+  text += none_text;
+  text += tried.size() == 1 ? ", and it gives no executable tree: " : ", and none gives an executable tree: ";
+  constexpr std::size_t named = 5;
+  std::vector<std::string> listed;
+  for (std::size_t i = 0; i < tried.size() && i < named; ++i) {
+    std::vector<std::string> one;
+    for (const auto& substitution : tried[i]) one.push_back(substitution_text(substitution));
+    listed.push_back(join(one, " with "));
+  }
+  text += join(listed, "; ");
+  if (tried.size() > named) text += "; and " + std::to_string(tried.size() - named) + " more";
+  return text;
 }
 
 std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& problem, const ResolvedGoal& goal,
                                                        const SearchInputs& inputs, search::Method method,
-                                                       const search::Options& options,
-                                                       const search::TimeBudget* budget) {
+                                                       const search::Options& options, const search::TimeBudget* budget,
+                                                       TriedSubstitutes* tried) {
   if (!goal.object) return std::nullopt;
   std::set<std::string> kitchen_labels;
   for (const auto& item : inputs.kitchen) kitchen_labels.insert(item.label);
@@ -184,6 +213,7 @@ std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& pr
       if (!limit) break;
       timed.time_limit = *limit;
     }
+    if (tried) tried->push_back(substitutions);
     std::map<std::string, std::string> names;
     for (const auto& s : substitutions) names[s.needed] = s.used;
     auto world = std::make_shared<SubstitutedWorld>();

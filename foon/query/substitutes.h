@@ -38,6 +38,9 @@ struct Substitution {
   Relation relation = Relation::synonym;
 };
 
+/// For people: "'vegetable oil' for 'olive oil' (hypernym)".
+std::string substitution_text(const Substitution& substitution);
+
 /// The kitchen labels that may stand for needed, best first (synonyms, hypernyms, siblings;
 /// then by label).
 std::vector<Substitution> substitutes_for(const std::string& needed, const std::set<std::string>& kitchen_labels);
@@ -73,18 +76,25 @@ struct SubstitutedTree {
   search::TreeCheck check;
 };
 
+/// The sets of substitutions search_with_substitutes tried, in the order tried.
+using TriedSubstitutes = std::vector<std::vector<Substitution>>;
+
 /// The best executable tree for the goal with substitutions (see above), or nullopt. With
 /// a budget, each search gets the time left in it (not options.time_limit), and none
-/// starts once it is spent.
+/// starts once it is spent. `tried`, when given, receives every set it searched with.
 std::optional<SubstitutedTree> search_with_substitutes(const search::Problem& problem, const ResolvedGoal& goal,
                                                        const SearchInputs& inputs, search::Method method,
                                                        const search::Options& options,
-                                                       const search::TimeBudget* budget = nullptr);
+                                                       const search::TimeBudget* budget = nullptr,
+                                                       TriedSubstitutes* tried = nullptr);
 
-/// What --substitute tried when it found no tree, for people: "nothing the kitchen holds
-/// stands for 'olive oil' or 'frying pan' (WordNet: synonym, hypernym, sibling)", or "3
-/// sets of substitutes for 'olive oil', 'frying pan' were tried, and none gives an
-/// executable tree".
-std::string substitutes_tried(const search::Problem& problem, const ResolvedGoal& goal, const SearchInputs& inputs);
+/// What --substitute tried when it found no tree, for people, naming the substitutes:
+/// "--substitute found nothing the kitchen holds to stand for 'olive oil' or 'frying pan'
+/// (WordNet: synonyms, hypernyms, siblings)", or "--substitute tried 2 sets of substitutes
+/// (nothing the kitchen holds stands for 'frying pan'), and none gives an executable tree:
+/// 'sesame oil' for 'olive oil' (sibling); 'vegetable oil' for 'olive oil' (hypernym)",
+/// the first five named; "2 of its 3 sets ... before the time limit" when it stopped early.
+std::string substitutes_tried(const search::Problem& problem, const ResolvedGoal& goal, const SearchInputs& inputs,
+                              const TriedSubstitutes& tried);
 
 }  // namespace foon::retrieve

@@ -172,6 +172,19 @@ def test_bad_arguments_raise_type_and_value_errors_in_the_options_words():
     assert foon.Object("tea") != None  # noqa: E711 (== with another type is False, not an error)
 
 
+def test_assist_without_any_success_rate_is_refused_as_the_tool_refuses_it(tmp_path):
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json")  # no motions; the FOON has no rates
+    for call in (lambda: r.retrieve("tea", assist=1), lambda: r.retrieve_many(["tea"], assist=0)):
+        with pytest.raises(ValueError, match="^assist weighs each step by its success rate, and none is given: "):
+            call()
+    run = subprocess.run([tool("foon-retrieve"), "--foon", str(TEA / "foon.txt"), "--kitchen",
+                          str(TEA / "kitchen.json"), "--goal", "tea", "--assist", "1"], capture_output=True, text=True)
+    assert run.returncode == 2
+    assert run.stderr.startswith("foon-retrieve: error: --assist weighs each step by its success rate, and none is given")
+    rated = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json", motions={"boil": 0.5, "pour": 0.9})
+    assert rated.retrieve("tea", assist=1).executable
+
+
 def test_a_search_has_the_tools_time_limit_unless_told_otherwise():
     # foon-retrieve's default (--time-limit 10); 0 or None is no limit, as --time-limit 0.
     for call in (foon.Retriever.retrieve, foon.Retriever.retrieve_many):

@@ -110,6 +110,7 @@ TEST(Answer, NoSubstituteIsSearchedOnceTheGoalsTimeIsSpent) {
   const Answer answer = answer_goal(problem, goal, spent);
   EXPECT_FALSE(answer.substituted);
   EXPECT_FALSE(answer.executable());
+  EXPECT_EQ(answer.substitutes_note, "--substitute had no time left (--time-limit) to try its 1 set of substitutes");
 }
 
 // A tree the time limit stopped the proof of says what the search proved of every tree.
