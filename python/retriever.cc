@@ -362,7 +362,16 @@ void bind_retriever(py::module_& module) {
             for (const std::size_t unit : t.steps()) units.push_back(unit_of(t.problem().foon(), unit));
             return units;
           },
-          "Its units, in an order they can be done in (when it is executable).")
+          "Its units, in an order they can be done in (when it is executable), but those left out.")
+      .def_property_readonly(
+          "left_out",
+          [](const PyTaskTree& t) {
+            std::vector<PyUnit> units;
+            for (const std::size_t unit : t.answer.check.left_out) units.push_back(unit_of(t.problem().foon(), unit));
+            return units;
+          },
+          "The units of the tree the goal does not need and that cannot run: it is executable without them, and "
+          "steps leaves them out (the JSON's left_out).")
       .def_property_readonly(
           "found", [](const PyTaskTree&) { return true; }, "True: a NoTree is what answers a goal without a tree.")
       .def_property_readonly("executable", [](const PyTaskTree& t) { return t.answer.executable(); })

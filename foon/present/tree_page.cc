@@ -105,7 +105,13 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
     }
     for (const auto output : problem.outputs(unit)) made.insert(output);
   }
-  out << "</ol>\n<h2>From the kitchen</h2>\n" << object_list(problem, provided);
+  out << "</ol>\n";
+  if (!answer.check.left_out.empty()) {  // in the tree, not in the steps to do
+    out << "<h2>Left out: steps the goal does not need, which cannot run</h2>\n<ul class=\"left-out\">\n";
+    for (const auto unit : answer.check.left_out) out << "<li>" << step_text(foon.unit(unit)) << "</li>\n";
+    out << "</ul>\n";
+  }
+  out << "<h2>From the kitchen</h2>\n" << object_list(problem, provided);
   // What stands between the kitchen and the goal: what it lacks (the verdict's list,
   // whole, the same for every method), or the loop every way leans on; else what the
   // tree lacks, or its loop. (No tree of a goal the kitchen can make: a search cut short,

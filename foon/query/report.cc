@@ -96,6 +96,28 @@ std::string seconds_text(double seconds) {
   return out.str();
 }
 
+/// A step as a verdict names it: "wash → cooking pan (empty)".
+std::string step_name(const search::Problem& problem, std::size_t unit) {
+  const FunctionalUnit step = problem.foon().unit(unit);
+  std::vector<std::string> made;
+  for (const auto& output : step.outputs) {
+    if (!output.states.empty()) made.push_back(describe(output));
+  }
+  return step.motion.label + " \u2192 " + (made.empty() ? std::string("done") : join(made, ", "));
+}
+
+/// After "executable, 15 steps": the steps the tree holds that the goal does not need and
+/// that cannot run, which the execution leaves out (TreeCheck::left_out).
+std::string left_out_text(const search::Problem& problem, const std::vector<std::size_t>& left_out) {
+  constexpr std::size_t named = 5;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < left_out.size() && i < named; ++i) names.push_back(step_name(problem, left_out[i]));
+  const std::size_t count = left_out.size();
+  return ", once the " + (count == 1 ? std::string("step") : std::to_string(count) + " steps") +
+         " it does not need and that cannot run " + (count == 1 ? "is" : "are") + " left out (" + join(names, "; ") +
+         (count > named ? "; ..." : "") + ")";
+}
+
 /// optimal with Cost::steps: the fewest steps any tree can have, as far as the search
 /// proved (costs are whole steps: a bound of 14.2 proves 15; a goal not in the kitchen
 /// needs one step at least).
@@ -139,6 +161,8 @@ std::string lacking_text(const search::Problem& problem, std::size_t goal) {
   if (names.empty()) {
     const auto loop = described(problem, loop_on_the_way(problem, goal));
     if (loop.empty()) return "every way to the goal leans on a loop";  // (makeable: never said)
+    if (loop.size() == 1)
+      return "every way to the goal leans on a loop, as " + loop.front() + " is needed to make itself";
     return "every way to the goal leans on a loop, as " + join(loop, " needs ") + " needs " + loop.front();
   }
   const std::size_t count = names.size();
@@ -188,7 +212,9 @@ std::string Answer::plain_verdict(const search::Problem& problem) const {
     return start + join(loop, " needs ") + " needs " + loop.front() + " (a loop)";
   }
   if (steps == 0) return "the goal is in the kitchen already";
-  std::string verdict = "executable, " + std::to_string(steps) + (steps == 1 ? " step" : " steps");
+  const std::size_t done = steps - check.left_out.size();
+  std::string verdict = "executable, " + std::to_string(done) + (done == 1 ? " step" : " steps");
+  if (!check.left_out.empty()) verdict += left_out_text(problem, check.left_out);
   if (method == Method::optimal) verdict += optimality_text(*this);
   std::vector<std::string> made;
   for (const auto& substitution : substitutions()) made.push_back(substitution_text(substitution));
@@ -359,6 +385,12 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
                                              answer.result.units.begin()));
   }
   tree["execution_order"] = order;
+  std::vector<std::size_t> left_out;  // indices into units too
+  for (const auto unit : answer.check.left_out) {
+    left_out.push_back(static_cast<std::size_t>(
+        std::find(answer.result.units.begin(), answer.result.units.end(), unit) - answer.result.units.begin()));
+  }
+  tree["left_out"] = left_out;
   tree["loop"] = described(problem, answer.loop(problem));
   tree["missing"] = described(problem, answer.check.missing);
   tree["lacking"] = described(problem, answer.lacking(problem));
@@ -426,7 +458,8 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
       const bool found = answer != answers.end() && answer->result.outcome == Outcome::found;
       if (found) {
         size = answer->result.units.size();
-        cell = std::to_string(size) + (answer->executable() ? "" : "!") + (answer->substituted ? "*" : "");
+        cell = std::to_string(size) + (answer->executable() ? "" : "!") + (answer->check.left_out.empty() ? "" : "~") +
+               (answer->substituted ? "*" : "");
       }
       out << std::setw(15) << cell;
       if (paper && table_one.begin()->second.count(method)) {
@@ -440,7 +473,12 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
   }
   const bool any_substituted =
       std::any_of(answers.begin(), answers.end(), [](const Answer& answer) { return answer.substituted != nullptr; });
+  const bool any_left_out =
+      std::any_of(answers.begin(), answers.end(), [](const Answer& answer) { return !answer.check.left_out.empty(); });
   out << "(units in each task tree; ! not executable in any order, "
+      << (any_left_out ? "~ executable once the steps it does not need and that cannot run are left out (said "
+                         "below), "
+                       : "")
       << (any_substituted ? "* made with substitutes (said below), " : "") << "- no tree";
   if (paper) out << "; paper: Table I of the paper, = where it matches";
   out << ")\n";
@@ -454,7 +492,8 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
     }
     std::vector<std::pair<std::string, std::vector<std::string>>> verdicts;  // verdict, its methods
     for (const auto& answer : answers) {
-      if (answer.goal != &goal || (answer.executable() && !answer.substituted)) continue;
+      if (answer.goal != &goal || (answer.executable() && !answer.substituted && answer.check.left_out.empty()))
+        continue;
       const std::string verdict = answer.verdict(answer.problem_in(problem));
       auto same = std::find_if(verdicts.begin(), verdicts.end(), [&](const auto& v) { return v.first == verdict; });
       if (same == verdicts.end()) same = verdicts.insert(verdicts.end(), {verdict, {}});

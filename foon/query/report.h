@@ -95,8 +95,9 @@ Answer with_assisted_tree(const Answer& answer, const AssistedTree& tree);
 std::string assist_table(const search::Problem& problem, const std::vector<Answer>& answers);
 
 /// Units per goal (rows) and method (columns); "!" marks a tree that is not executable,
+/// "~" one executable once the steps it does not need and that cannot run are left out,
 /// "*" one made with substitutes, "-" no tree; then a line for each verdict of a tree that
-/// is not executable, or was made with substitutes. With paper, the paper's Table I beside
+/// is not executable, leaves steps out, or was made with substitutes. With paper, the paper's Table I beside
 /// it, "=" on matching cells.
 std::string summary_table(const search::Problem& problem, const std::vector<Answer>& answers,
                           const std::vector<search::Method>& methods, const std::vector<ResolvedGoal>& goals,

@@ -81,7 +81,8 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
   check.missing.assign(missing.begin(), missing.end());
   std::sort(check.missing.begin(), check.missing.end());
   check.complete = missing.empty();
-  if (!check.complete) return check;
+  // An incomplete tree may still make the goal with the steps that can run: scheduled on.
+  if (!check.complete && !made.count(goal) && !problem.in_kitchen(goal)) return check;
 
   // Schedule: repeatedly, of the remaining units whose inputs are in the kitchen or made by
   // a step already scheduled, the one seen first (seen_keys: its video, its start there,
@@ -107,25 +108,37 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
     remaining.erase(ready);
   }
   check.executable = remaining.empty();
-  if (!check.executable) {
-    std::vector<std::size_t> blocked;
-    blocked.reserve(remaining.size());
-    for (const auto at : remaining) blocked.push_back(units[at]);
-    check.loop = find_loop(problem, blocked, available);
-    check.execution_order.clear();
+  if (check.executable) return check;
+  std::sort(remaining.begin(), remaining.end());
+  std::vector<std::size_t> blocked;
+  blocked.reserve(remaining.size());
+  for (const auto at : remaining) blocked.push_back(units[at]);
+  if (problem.in_kitchen(goal) || available.count(goal)) {
+    // The steps that ran make the goal: those that cannot are not needed (every input of a
+    // step that ran is in the kitchen or made by another that ran).
+    check.complete = check.executable = true;
+    check.missing.clear();
+    check.left_out = std::move(blocked);
+    return check;
   }
+  if (check.complete) check.loop = find_loop(problem, blocked, available);
+  check.execution_order.clear();
   return check;
 }
 
 std::vector<std::size_t> prune_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units) {
-  const TreeCheck before = check_tree(problem, goal, units);
   std::vector<std::size_t> tree = units;
+  const TreeCheck first = check_tree(problem, goal, units);
+  for (const auto unit : first.left_out) tree.erase(std::find(tree.begin(), tree.end(), unit));
+  const TreeCheck before = first.left_out.empty() ? first : check_tree(problem, goal, tree);
   for (std::size_t i = 0; i < tree.size();) {
     std::vector<std::size_t> without = tree;
     without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
     const TreeCheck after = check_tree(problem, goal, without);
     if (after.complete == before.complete && after.executable == before.executable &&
         (before.complete || after.missing == before.missing)) {
+      // The steps that needed what it made, and that the goal does not need, go with it.
+      for (const auto unit : after.left_out) without.erase(std::find(without.begin(), without.end(), unit));
       tree = std::move(without);
       i = 0;  // a step kept so far may have become droppable
     } else {

@@ -76,10 +76,11 @@ TEST(RetrieveAssignment, EachMethodFindsTreesOfTheDocumentedSizes) {
       {Method::optimal, {0, 25, 5, 3, 1}},       {Method::knuth, {0, 30, 5, 3, 1}},
   };
   // Pruned, the paper's methods lose the steps nothing needs (greek salad by success rate
-  // makes lemon juice twice, by two units).
+  // makes lemon juice twice, by two units; with one of them go the steps that only it
+  // needed).
   const std::map<Method, std::vector<std::size_t>> pruned = {
       {Method::bfs, {10, 28, 7, 3, 1}},          {Method::ids, {10, 28, 5, 3, 1}},
-      {Method::success_rate, {10, 28, 7, 3, 1}}, {Method::fewest_inputs, {10, 28, 8, 3, 1}},
+      {Method::success_rate, {10, 26, 7, 3, 1}}, {Method::fewest_inputs, {10, 28, 8, 3, 1}},
       {Method::optimal, {0, 25, 5, 3, 1}},       {Method::knuth, {0, 25, 5, 3, 1}},
   };
   for (const auto& [method, expected] : sizes) EXPECT_EQ(sizes_by(method, {}), expected) << method_info(method).name;

@@ -378,6 +378,16 @@ def test_a_goal_the_kitchen_cannot_make_is_answered_by_no_tree_which_says_why(tm
     assert r.retrieve_many(["tea"], method="ids")[0].verdict == answer.verdict  # every method says the same
 
 
+def test_steps_the_goal_does_not_need_that_cannot_run_are_left_out_of_an_executable_tree():
+    case = ROOT / "tests" / "golden" / "retrieve" / "unneeded-steps-left-out"
+    tree = foon.Retriever(foon.read(case / "foon.txt"), case / "kitchen.json").retrieve("salad", method="bfs")
+    assert isinstance(tree, foon.TaskTree) and tree.executable and len(tree) == 5
+    assert [u.motion for u in tree.steps] == ["wash and dress", "toss"]
+    assert [u.motion for u in tree.left_out] == ["turn on", "fill", "rinse"]
+    assert tree.verdict.startswith("executable, 2 steps, once the 3 steps it does not need and that cannot run are")
+    assert json.loads(tree.to_json())["left_out"] == [0, 1, 3]
+
+
 def test_a_goal_only_a_loop_leads_to_is_answered_by_no_tree_with_the_loop(tmp_path):
     path = tmp_path / "bread.txt"
     path.write_text("//\nO\tdough\t1\nS\trisen\nM\tbake\t<Assumed>\nO\tbread\t0\nS\tbaked\n//\n"

@@ -261,6 +261,45 @@ TEST(CheckTree, OrdersStepsSoThatEachFollowsTheStepsThatMakeItsInputs) {
   EXPECT_EQ(check.execution_order, (std::vector<std::size_t>{0, 2}));
 }
 
+// bfs takes rinsing for the washed lettuce, which leans on a loop (the colander filled
+// needs the sink running, which needs the colander filled); washing and dressing makes the
+// washed lettuce too. The steps that can run make the salad: the three others are not
+// needed, and are left out, not a reason to call the tree not executable.
+TEST(CheckTree, LeavesOutTheStepsTheGoalDoesNotNeedThatCannotRun) {
+  Fixture f(
+      "O\tlettuce\t0\nS\twashed\nO\tbowl\t0\nS\twith dressing\nM\ttoss\t<Assumed>\nO\tsalad\t0\nS\ttossed\n//\n"
+      "O\tcolander\t0\nS\tfilled\nM\trinse\t<Assumed>\nO\tlettuce\t0\nS\twashed\n//\n"
+      "O\tlettuce\t0\nS\twhole\nM\twash and dress\t<Assumed>\nO\tbowl\t0\nS\twith "
+      "dressing\nO\tlettuce\t0\nS\twashed\n//\n"
+      "O\tsink\t0\nS\trunning\nM\tfill\t<Assumed>\nO\tcolander\t0\nS\tfilled\n//\n"
+      "O\tcolander\t0\nS\tfilled\nM\tturn on\t<Assumed>\nO\tsink\t0\nS\trunning\n//\n");
+  f.kitchen = {{"lettuce", {"whole"}, {}, {}}};
+  const Problem problem = f.problem();
+  const std::size_t goal = f.object({"salad", {"tossed"}, {}, {}});
+  const auto bfs = find_task_tree(problem, goal, Method::bfs);
+  ASSERT_EQ(motions(problem, bfs.units),
+            (std::vector<std::string>{"turn on", "fill", "wash and dress", "rinse", "toss"}));
+  const TreeCheck check = check_tree(problem, goal, bfs.units);
+  EXPECT_TRUE(check.complete);
+  EXPECT_TRUE(check.executable);
+  EXPECT_EQ(motions(problem, check.execution_order), (std::vector<std::string>{"wash and dress", "toss"}));
+  EXPECT_EQ(motions(problem, check.left_out), (std::vector<std::string>{"turn on", "fill", "rinse"}));
+  EXPECT_TRUE(check.loop.empty());
+  // --prune drops them.
+  EXPECT_EQ(motions(problem, find_task_tree(problem, goal, Method::bfs, {.prune = true}).units),
+            (std::vector<std::string>{"wash and dress", "toss"}));
+  // When the goal needs what only the steps in the loop make, the tree is not executable.
+  f.kitchen.push_back({"bowl", {"with dressing"}, {}, {}});
+  const Problem bowl_given = f.problem();
+  std::vector<std::size_t> needed = bfs.units;
+  needed.erase(needed.begin() + 2);  // no washing and dressing
+  const TreeCheck without = check_tree(bowl_given, goal, needed);
+  EXPECT_TRUE(without.complete);
+  EXPECT_FALSE(without.executable);
+  EXPECT_TRUE(without.left_out.empty());
+  EXPECT_EQ(without.loop.size(), 2u);
+}
+
 TEST(Methods, AreFoundByNameAndByThePapersAlias) {
   EXPECT_EQ(parse_method("h1"), Method::success_rate);
   EXPECT_EQ(parse_method("fewest-inputs"), Method::fewest_inputs);
