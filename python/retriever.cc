@@ -337,6 +337,7 @@ void bind_answer(py::class_<Result>& result) {
 
 std::vector<PyObjectNode> objects_of(const search::Problem& problem, const std::vector<std::size_t>& objects) {
   std::vector<PyObjectNode> nodes;
+  nodes.reserve(objects.size());
   for (const auto object : objects) nodes.push_back(PyObjectNode{problem.foon().object(object)});
   return nodes;
 }
@@ -367,6 +368,7 @@ void bind_retriever(py::module_& module) {
           "left_out",
           [](const PyTaskTree& t) {
             std::vector<PyUnit> units;
+            units.reserve(t.answer.check.left_out.size());
             for (const std::size_t unit : t.answer.check.left_out) units.push_back(unit_of(t.problem().foon(), unit));
             return units;
           },

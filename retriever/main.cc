@@ -192,9 +192,11 @@ int run(const Arguments& arguments) {
                 << "\n";
       continue;
     }
-    if (!answer.executable() || !arguments.quiet) {
-      std::cerr << tool << ": " << (answer.executable() ? "note" : "warning") << ": " << goal_label << " by " << name
-                << ": " << answer.verdict(tree_problem) << "\n";
+    // A tree the time limit kept from being proved is one -q still tells of.
+    const bool told = answer.executable() && !answer.cut_short();
+    if (!told || !arguments.quiet) {
+      std::cerr << tool << ": " << (told ? "note" : "warning") << ": " << goal_label << " by " << name << ": "
+                << answer.verdict(tree_problem) << "\n";
     }
     for (std::size_t m = 1; m < answer.assisted.size() && !arguments.quiet; ++m) {
       const auto one = foon::retrieve::with_assisted_tree(answer, answer.assisted[m]);

@@ -151,6 +151,11 @@ bool Answer::executable() const {
   return result.outcome == Outcome::found && check.executable;
 }
 
+bool Answer::cut_short() const {
+  return result.outcome == Outcome::time_limit ||
+         (method == Method::optimal && result.outcome == Outcome::found && !result.proved);
+}
+
 std::string Answer::verdict(const search::Problem& problem) const {
   const std::string plain = plain_verdict(problem);
   return substitutes_note.empty() ? plain : plain + "; " + substitutes_note;

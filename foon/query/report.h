@@ -53,6 +53,8 @@ struct Answer {
 
   /// A tree whose steps can be done in order from the kitchen.
   bool executable() const;
+  /// The time limit stopped the search: no tree within it, or optimal's tree not proved.
+  bool cut_short() const;
   /// No executable tree, and none can be: the kitchen cannot make the goal (reachability,
   /// whatever the method), and the answer is not a complete tree that waits on itself
   /// (whose loop is the news). Every method then names the same missing objects.

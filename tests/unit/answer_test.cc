@@ -119,7 +119,9 @@ TEST(Answer, ATreeNotProvedSaysTheBoundTheSearchProved) {
   Answer answer = answer_goal(salad.problem, salad.goal, salad.request(std::nullopt));
   ASSERT_TRUE(answer.result.proved);
   EXPECT_EQ(answer.plain_verdict(salad.problem), "executable, 2 steps, the likeliest to succeed (proved)");
+  EXPECT_FALSE(answer.cut_short());
   answer.result.proved = false;
+  EXPECT_TRUE(answer.cut_short());  // a warning, which -q does not silence
   answer.time_limit = 10;
   answer.result.lower_bound = -std::log(0.9);
   EXPECT_EQ(answer.plain_verdict(salad.problem),

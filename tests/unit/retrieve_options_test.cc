@@ -13,6 +13,7 @@ namespace {
 Arguments parsed(std::vector<std::string> words) {
   words.insert(words.begin(), {"foon-retrieve", "--foon", "f.txt", "--kitchen", "k.json", "--goal", "tea"});
   std::vector<char*> argv;
+  argv.reserve(words.size());
   for (auto& word : words) argv.push_back(word.data());
   return *parse_arguments(static_cast<int>(argv.size()), argv.data());
 }
