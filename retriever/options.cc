@@ -241,7 +241,7 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
   command_line.jobs(
       "search up to N goals and methods at once, on N threads (default: the cores this process may run on; with "
       "--substitute, 1, since each substitution tried copies the FOON); the output is the same for any N, unless "
-      "--time-limit cuts a search short (and but for the seconds that --format json reports)",
+      "the time limit (--time-limit) cuts a search short (and but for the seconds that --format json reports)",
       [&](std::size_t threads) { arguments.threads = threads; });
 }
 
