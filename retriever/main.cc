@@ -64,14 +64,6 @@ void refuse_clashing_names(const std::vector<std::pair<std::string, std::string>
   }
 }
 
-/// Whether any unit of the FOON carries its own success rate (a weighted FOON's).
-bool has_own_success_rates(const foon::Foon& foon) {
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    if (foon.motion(unit).success_rate != foon::no_label) return true;
-  }
-  return false;
-}
-
 std::string render(const foon::search::Problem& problem, const foon::retrieve::Answer& answer,
                    const Arguments& arguments) {
   using foon::retrieve::TreeFormat;
@@ -124,7 +116,7 @@ int run(const Arguments& arguments) {
   for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
   if (foon::count_errors(diagnostics) > 0) return foon::exit_code::bad_input;
 
-  if (arguments.assist && rates.empty() && !has_own_success_rates(read.foon)) {
+  if (arguments.assist && rates.empty() && !foon::retrieve::has_own_success_rates(read.foon)) {
     std::cerr << tool
               << ": error: --assist weighs each step by its success rate, and none is given: --motions FILE gives "
                  "each motion's (motion<TAB>rate lines), or the FOON's own (an M line's rate, an annotation's "
@@ -139,7 +131,10 @@ int run(const Arguments& arguments) {
     std::cerr << tool << ": note: " << foon::WordNet::instance().missing_note() << "\n";
   }
   for (const auto& goal : goals) {
-    if (!goal.note.empty()) std::cerr << tool << ": note: " << goal.request.place << ": " << goal.note << "\n";
+    // Which node a goal matched, or which label it was found by: a note, as -q silences.
+    if (!goal.note.empty() && !arguments.quiet) {
+      std::cerr << tool << ": note: " << goal.request.place << ": " << goal.note << "\n";
+    }
     if (!goal.object) std::cerr << tool << ": error: " << goal.request.place << ": " << goal.problem << "\n";
   }
 
@@ -197,21 +192,19 @@ int run(const Arguments& arguments) {
                 << "\n";
       continue;
     }
-    if (!answer.executable() || !arguments.quiet) {
-      std::cerr << tool << ": " << (answer.executable() ? "note" : "warning") << ": " << goal_label << " by " << name
-                << ": " << answer.verdict(tree_problem) << "\n";
+    // A tree the time limit kept from being proved is one -q still tells of.
+    const bool told = answer.executable() && !answer.cut_short();
+    if (!told || !arguments.quiet) {
+      std::cerr << tool << ": " << (told ? "note" : "warning") << ": " << goal_label << " by " << name << ": "
+                << answer.verdict(tree_problem) << "\n";
     }
     for (std::size_t m = 1; m < answer.assisted.size() && !arguments.quiet; ++m) {
       const auto one = foon::retrieve::with_assisted_tree(answer, answer.assisted[m]);
       std::cerr << tool << ": note: " << goal_label << " by " << name << " with up to " << m << " assist"
                 << (m == 1 ? "" : "s") << ": " << one.verdict(tree_problem) << "\n";
     }
-    // No tree, nothing to write (the verdict above says why) but a page, which says what
-    // is missing; an empty tree is written.
-    if (answer.result.outcome != foon::search::SearchResult::Outcome::found &&
-        arguments.format != foon::retrieve::TreeFormat::html) {
-      continue;
-    }
+    // Every goal asked gets its file, a goal without a tree too: it says why, in the
+    // format's own way (render), so that a program reading DIR can tell it from one not asked.
     std::string upper = name;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const std::string stem = arguments.output_folder + "/output_" + upper + "_" + file_name_part(goal_label);

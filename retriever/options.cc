@@ -145,7 +145,8 @@ void add_search_options(foon::cli::CommandLine& command_line, Arguments& argumen
   command_line.option(
       "--time-limit", "S",
       "seconds each goal may take, per method, for every search it needs (with --assist and --substitute too; "
-      "default and 0: no limit); optimal then gives the cheapest tree it found, and says it is not proved",
+      "default 10; 0: no limit); optimal then gives the cheapest tree it found, not proved, with the fewest steps "
+      "any tree can have as far as it proved (\"17 steps, at least 15\"); ids says the depth it searched in full",
       [&](const std::string& text) {
         arguments.options.time_limit = foon::cli::seconds("--time-limit", text, most_seconds);
       },
@@ -233,16 +234,25 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
                     arguments.spreadsheet_safe);
   command_line.flag("--summary", "print the table of units per goal and method", arguments.summary);
   command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.paper);
-  command_line.flag("-q,--quiet", "no note for the trees that are executable (problems are still told)",
+  command_line.flag("-q,--quiet",
+                    "no notes: none for the trees that are executable, nor for the object node a goal matched or "
+                    "the label it was found by (warnings and errors are still told)",
                     arguments.quiet);
   command_line.jobs(
       "search up to N goals and methods at once, on N threads (default: the cores this process may run on; with "
       "--substitute, 1, since each substitution tried copies the FOON); the output is the same for any N, unless "
-      "--time-limit cuts a search short (and but for the seconds that --format json reports)",
+      "the time limit (--time-limit) cuts a search short (and but for the seconds that --format json reports)",
       [&](std::size_t threads) { arguments.threads = threads; });
 }
 
 }  // namespace
+
+bool has_own_success_rates(const Foon& foon) {
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    if (foon.motion(unit).success_rate != no_label) return true;
+  }
+  return false;
+}
 
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;

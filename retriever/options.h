@@ -31,7 +31,7 @@ struct Arguments {
   std::string foon_file, kitchen_file, goals_file, motions_file, utensils_file, output_folder;
   std::vector<GoalRequest> goals;
   std::vector<search::Method> methods;
-  search::Options options;
+  search::Options options{.time_limit = default_time_limit};
   TreeFormat format = TreeFormat::text;
   Order order = Order::reference;
   std::string render;
@@ -49,6 +49,11 @@ struct Arguments {
   /// the default, which depends on --substitute).
   std::optional<std::size_t> threads;
 };
+
+/// Whether any unit of the FOON carries its own success rate (a weighted FOON's): without
+/// one, and without --motions, --assist is refused (every robot step would weigh as sure
+/// to fail), by the tool and by Python's retrieve(assist=...) alike.
+bool has_own_success_rates(const Foon& foon);
 
 /// The command line, checked (nothing is opened); nullopt when it was answered already
 /// (--help, --version, --method list). Throws UsageError.

@@ -24,6 +24,7 @@ add_executable(foon_unit_tests
   unit/substitutes_test.cc
   unit/suggestions_test.cc
   unit/minimal_tree_test.cc
+  unit/retrieve_options_test.cc
   unit/robustness_test.cc
   unit/search_test.cc
   unit/segment_drafts_test.cc

@@ -10,6 +10,7 @@ Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, con
   answer.goal = &goal;
   answer.method = request.method;
   answer.cost = request.options.cost;
+  answer.time_limit = request.options.time_limit;
   const auto start = std::chrono::steady_clock::now();
   search::TimeBudget budget(request.options.time_limit, request.clock);
   // A search with the time that is left; none once it is spent.
@@ -45,12 +46,14 @@ Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, con
     answer.check = answer.assisted.front().check;
   }
   if (request.substitute && !answer.executable()) {
-    if (auto tree = search_with_substitutes(problem, goal, request.inputs, request.method, request.options, &budget)) {
+    TriedSubstitutes tried;
+    if (auto tree =
+            search_with_substitutes(problem, goal, request.inputs, request.method, request.options, &budget, &tried)) {
       answer.substituted = tree->world;
       answer.result = tree->result;
       answer.check = tree->check;
     } else {
-      answer.substitutes_note = substitutes_tried(problem, goal, request.inputs);
+      answer.substitutes_note = substitutes_tried(problem, goal, request.inputs, tried);
     }
   }
   answer.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

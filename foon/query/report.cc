@@ -1,6 +1,7 @@
 #include "foon/query/report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -56,15 +57,6 @@ const std::vector<Substitution>& Answer::substitutions() const {
 
 namespace {
 
-/// "'vegetable oil' for 'olive oil' (hypernym)".
-std::string substitution_text(const Substitution& substitution) {
-  return "'" + substitution.used + "' for '" + substitution.needed + "' (" + relation_name(substitution.relation) + ")";
-}
-
-}  // namespace
-
-namespace {
-
 bool handed(const Answer& answer, std::size_t unit) {
   const auto& steps = answer.result.handed;
   return std::find(steps.begin(), steps.end(), unit) != steps.end();
@@ -95,8 +87,73 @@ Answer with_assisted_tree(const Answer& answer, const AssistedTree& tree) {
   return one;
 }
 
+namespace {
+
+/// "10 s", "0.5 s".
+std::string seconds_text(double seconds) {
+  std::ostringstream out;
+  out << std::setprecision(6) << seconds << " s";
+  return out.str();
+}
+
+/// A step as a verdict names it: "wash → cooking pan (empty)".
+std::string step_name(const search::Problem& problem, std::size_t unit) {
+  const FunctionalUnit step = problem.foon().unit(unit);
+  std::vector<std::string> made;
+  for (const auto& output : step.outputs) {
+    if (!output.states.empty()) made.push_back(describe(output));
+  }
+  return step.motion.label + " \u2192 " + (made.empty() ? std::string("done") : join(made, ", "));
+}
+
+/// After "executable, 15 steps": the steps the tree holds that the goal does not need and
+/// that cannot run, which the execution leaves out (TreeCheck::left_out).
+std::string left_out_text(const search::Problem& problem, const std::vector<std::size_t>& left_out) {
+  constexpr std::size_t named = 5;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < left_out.size() && i < named; ++i) names.push_back(step_name(problem, left_out[i]));
+  const std::size_t count = left_out.size();
+  return ", once the " + (count == 1 ? std::string("step") : std::to_string(count) + " steps") +
+         " it does not need and that cannot run " + (count == 1 ? "is" : "are") + " left out (" + join(names, "; ") +
+         (count > named ? "; ..." : "") + ")";
+}
+
+/// optimal with Cost::steps: the fewest steps any tree can have, as far as the search
+/// proved (costs are whole steps: a bound of 14.2 proves 15; a goal not in the kitchen
+/// needs one step at least).
+std::size_t at_least_steps(const Answer& answer) {
+  if (answer.result.units.empty()) return 0;
+  return static_cast<std::size_t>(std::max(1.0, std::ceil(answer.result.lower_bound - 1e-9)));
+}
+
+/// What optimal's tree is, after "executable, 17 steps": ", the fewest (proved)"; or, when
+/// the time limit stopped the proof, what the search proved of every tree: ", at least 15:
+/// the fewest found within the time limit of 10 s (--time-limit), not proved".
+std::string optimality_text(const Answer& answer) {
+  const bool steps = answer.cost == search::Cost::steps;
+  const char* best = steps ? "the fewest" : "the likeliest to succeed";
+  if (answer.result.proved) return std::string(", ") + best + " (proved)";
+  std::string bound;
+  if (steps) {
+    bound = ", at least " + std::to_string(at_least_steps(answer));
+  }
+  std::string text = bound + (steps ? ": " : ", ") + best + " found within the time limit of " +
+                     seconds_text(answer.time_limit) + " (--time-limit), not proved";
+  if (!steps && answer.result.lower_bound > 0) {
+    text += "; none succeeds more often than " + rate_text(std::exp(-answer.result.lower_bound));
+  }
+  return text;
+}
+
+}  // namespace
+
 bool Answer::executable() const {
   return result.outcome == Outcome::found && check.executable;
+}
+
+bool Answer::cut_short() const {
+  return result.outcome == Outcome::time_limit ||
+         (method == Method::optimal && result.outcome == Outcome::found && !result.proved);
 }
 
 std::string Answer::verdict(const search::Problem& problem) const {
@@ -106,11 +163,27 @@ std::string Answer::verdict(const search::Problem& problem) const {
 
 std::string lacking_text(const search::Problem& problem, std::size_t goal) {
   auto names = described(problem, what_the_kitchen_lacks(problem, goal));
-  if (names.empty()) return "every way to the goal leans on a loop";
+  if (names.empty()) {
+    const auto loop = described(problem, loop_on_the_way(problem, goal));
+    if (loop.empty()) return "every way to the goal leans on a loop";  // (makeable: never said)
+    if (loop.size() == 1)
+      return "every way to the goal leans on a loop, as " + loop.front() + " is needed to make itself";
+    return "every way to the goal leans on a loop, as " + join(loop, " needs ") + " needs " + loop.front();
+  }
   const std::size_t count = names.size();
   if (names.size() > 5) names.resize(5);
   return "the kitchen lacks, and no unit makes, " + join(names, "; ") + (count > 5 ? "; ..." : "") + " (" +
          std::to_string(count) + " in all)";
+}
+
+std::vector<std::size_t> Answer::lacking(const search::Problem& problem) const {
+  return out_of_reach(problem) ? what_the_kitchen_lacks(problem, goal_object()) : std::vector<std::size_t>{};
+}
+
+std::vector<std::size_t> Answer::loop(const search::Problem& problem) const {
+  if (!check.loop.empty()) return check.loop;
+  if (!out_of_reach(problem) || !what_the_kitchen_lacks(problem, goal_object()).empty()) return {};
+  return loop_on_the_way(problem, goal_object());
 }
 
 bool Answer::out_of_reach(const search::Problem& problem) const {
@@ -125,8 +198,15 @@ std::string Answer::plain_verdict(const search::Problem& problem) const {
     return (result.outcome == Outcome::found ? partial + "not complete: " : std::string("no tree: ")) +
            lacking_text(problem, goal_object());
   }
-  if (result.outcome == Outcome::depth_limit) return "no tree within the depth limit (--max-depth)";
-  if (result.outcome == Outcome::time_limit) return "no tree within the time limit (--time-limit)";
+  if (result.outcome == Outcome::depth_limit)
+    return "no tree within the depth limit of " + std::to_string(result.depth) +
+           " (--max-depth); a deeper one may find one";
+  if (result.outcome == Outcome::time_limit) {
+    return "no tree within the time limit of " + seconds_text(time_limit) + " (--time-limit)" +
+           (method == Method::ids && result.depth > 0
+                ? "; none within the depth limit of " + std::to_string(result.depth)
+                : std::string());
+  }
   if (result.outcome == Outcome::no_tree) return "no tree: " + lacking_text(problem, goal_object());
   if (!check.complete) return partial + "not complete: nothing makes " + join(described(problem, check.missing), "; ");
   if (!check.executable) {
@@ -137,12 +217,10 @@ std::string Answer::plain_verdict(const search::Problem& problem) const {
     return start + join(loop, " needs ") + " needs " + loop.front() + " (a loop)";
   }
   if (steps == 0) return "the goal is in the kitchen already";
-  std::string verdict = "executable, " + std::to_string(steps) + (steps == 1 ? " step" : " steps");
-  if (method == Method::optimal) {
-    const char* best = cost == search::Cost::steps ? "the fewest" : "the likeliest to succeed";
-    verdict += result.proved ? std::string(", ") + best + " (proved)"
-                             : std::string(", ") + best + " found before the time limit (not proved)";
-  }
+  const std::size_t done = steps - check.left_out.size();
+  std::string verdict = "executable, " + std::to_string(done) + (done == 1 ? " step" : " steps");
+  if (!check.left_out.empty()) verdict += left_out_text(problem, check.left_out);
+  if (method == Method::optimal) verdict += optimality_text(*this);
   std::vector<std::string> made;
   for (const auto& substitution : substitutions()) made.push_back(substitution_text(substitution));
   if (!made.empty()) verdict += ", with " + join(made, " and ");
@@ -155,7 +233,24 @@ std::string Answer::plain_verdict(const search::Problem& problem) const {
   return verdict;
 }
 
+namespace {
+
+/// "tea (brewed, in cup) by bfs: no tree: ...": what the plan, and a file without a tree,
+/// begin with.
+std::string headline(const search::Problem& problem, const Answer& answer) {
+  std::string line = describe(problem.foon().object(answer.goal_object())) + " by " +
+                     search::method_info(answer.method).name + ": " + answer.verdict(problem);
+  std::replace_if(
+      line.begin(), line.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');  // one comment line
+  return line;
+}
+
+}  // namespace
+
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order) {
+  // No tree: the verdict, as a comment (which the FOON readers skip). A tree keeps the
+  // course's layout, byte for byte (its reference output has no verdict).
+  if (answer.result.outcome != Outcome::found) return "# " + headline(problem, answer) + "\n";
   const bool by_execution = order == Order::execution && answer.check.executable;
   std::string lines;
   for (const auto& substitution : answer.substitutions()) {
@@ -206,8 +301,7 @@ std::string clips_text(const search::Problem& problem, const Answer& answer, boo
 
 std::string plan_text(const search::Problem& problem, const Answer& answer) {
   std::ostringstream out;
-  out << "# " << describe(problem.foon().object(answer.goal_object())) << " by "
-      << search::method_info(answer.method).name << ": " << answer.verdict(problem) << "\n";
+  out << "# " << headline(problem, answer) << "\n";
   for (const auto& substitution : answer.substitutions())
     out << "# substitute: " << substitution_text(substitution) << "\n";
   const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
@@ -262,7 +356,16 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
   tree["complete"] = answer.check.complete;
   tree["executable"] = answer.executable();
   tree["verdict"] = answer.verdict(problem);
-  if (answer.method == Method::optimal) tree["proved"] = answer.result.proved;
+  if (answer.method == Method::optimal) {
+    tree["proved"] = answer.result.proved;
+    if (answer.result.outcome == Outcome::found) {  // what the search proved of every tree
+      if (answer.cost == search::Cost::steps) {
+        tree["at_least_steps"] = at_least_steps(answer);
+      } else {
+        tree["at_most_success"] = std::exp(-answer.result.lower_bound);
+      }
+    }
+  }
   if (answer.substitutes_allowed) {
     tree["substitutions"] = nlohmann::ordered_json::array();
     for (const auto& s : answer.substitutions()) {
@@ -287,8 +390,15 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
                                              answer.result.units.begin()));
   }
   tree["execution_order"] = order;
-  tree["loop"] = described(problem, answer.check.loop);
+  std::vector<std::size_t> left_out;  // indices into units too
+  for (const auto unit : answer.check.left_out) {
+    left_out.push_back(static_cast<std::size_t>(
+        std::find(answer.result.units.begin(), answer.result.units.end(), unit) - answer.result.units.begin()));
+  }
+  tree["left_out"] = left_out;
+  tree["loop"] = described(problem, answer.loop(problem));
   tree["missing"] = described(problem, answer.check.missing);
+  tree["lacking"] = described(problem, answer.lacking(problem));
   tree["statistics"] = {
       {"expanded", answer.result.expanded}, {"depth", answer.result.depth}, {"seconds", answer.seconds}};
   return tree.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
@@ -298,6 +408,8 @@ std::string dot_text(const search::Problem& problem, const Answer& answer) {
   Foon tree(ObjectModel::assignment);
   for (const auto unit : answer.result.units) tree.add_unit(problem.foon().unit(unit));
   tree.build_index();
+  // No tree: an empty graph, and why, as a comment (one line: a label cannot break it).
+  if (answer.result.outcome != Outcome::found) return "// " + headline(problem, answer) + "\n" + write_dot(tree);
   return write_dot(tree);
 }
 
@@ -351,7 +463,8 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
       const bool found = answer != answers.end() && answer->result.outcome == Outcome::found;
       if (found) {
         size = answer->result.units.size();
-        cell = std::to_string(size) + (answer->executable() ? "" : "!");
+        cell = std::to_string(size) + (answer->executable() ? "" : "!") + (answer->check.left_out.empty() ? "" : "~") +
+               (answer->substituted ? "*" : "");
       }
       out << std::setw(15) << cell;
       if (paper && table_one.begin()->second.count(method)) {
@@ -363,11 +476,20 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
     }
     out << "\n";
   }
-  out << "(units in each task tree; ! not executable in any order, - no tree";
+  const bool any_substituted =
+      std::any_of(answers.begin(), answers.end(), [](const Answer& answer) { return answer.substituted != nullptr; });
+  const bool any_left_out =
+      std::any_of(answers.begin(), answers.end(), [](const Answer& answer) { return !answer.check.left_out.empty(); });
+  out << "(units in each task tree; ! not executable in any order, "
+      << (any_left_out ? "~ executable once the steps it does not need and that cannot run are left out (said "
+                         "below), "
+                       : "")
+      << (any_substituted ? "* made with substitutes (said below), " : "") << "- no tree";
   if (paper) out << "; paper: Table I of the paper, = where it matches";
   out << ")\n";
-  // Why a goal has no executable tree: a line for each verdict, with the methods that gave
-  // it, in the order asked (methods whose verdicts differ are never said as one).
+  // Why a goal has no executable tree, or which substitutes its tree needed: a line for
+  // each verdict, with the methods that gave it, in the order asked (methods whose
+  // verdicts differ are never said as one).
   for (const auto& goal : goals) {
     if (!goal.object) {
       out << goal.name << ": " << goal.problem.substr(0, goal.problem.find('\n')) << "\n";
@@ -375,7 +497,8 @@ std::string summary_table(const search::Problem& problem, const std::vector<Answ
     }
     std::vector<std::pair<std::string, std::vector<std::string>>> verdicts;  // verdict, its methods
     for (const auto& answer : answers) {
-      if (answer.goal != &goal || answer.executable()) continue;
+      if (answer.goal != &goal || (answer.executable() && !answer.substituted && answer.check.left_out.empty()))
+        continue;
       const std::string verdict = answer.verdict(answer.problem_in(problem));
       auto same = std::find_if(verdicts.begin(), verdicts.end(), [&](const auto& v) { return v.first == verdict; });
       if (same == verdicts.end()) same = verdicts.insert(verdicts.end(), {verdict, {}});

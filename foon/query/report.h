@@ -28,6 +28,7 @@ struct Answer {
   search::Cost cost = search::Cost::steps;
   search::TreeCheck check;
   double seconds = 0;
+  double time_limit = 0;             ///< the seconds the goal was given (--time-limit; 0: no limit)
   bool substitutes_allowed = false;  ///< --substitute: the outputs say which were made, if any
   /// --substitute found no tree: what it tried (the verdict ends with it).
   std::string substitutes_note;
@@ -52,10 +53,20 @@ struct Answer {
 
   /// A tree whose steps can be done in order from the kitchen.
   bool executable() const;
+  /// The time limit stopped the search: no tree within it, or optimal's tree not proved.
+  bool cut_short() const;
   /// No executable tree, and none can be: the kitchen cannot make the goal (reachability,
   /// whatever the method), and the answer is not a complete tree that waits on itself
   /// (whose loop is the news). Every method then names the same missing objects.
   bool out_of_reach(const search::Problem& problem) const;
+  /// Why there is no executable tree, as objects (the verdict says it in words): what the
+  /// kitchen lacks on every way to the goal, when it cannot make it (what_the_kitchen_lacks);
+  /// else nothing.
+  std::vector<std::size_t> lacking(const search::Problem& problem) const;
+  /// The objects that wait on each other: the tree's loop (check.loop), or, when the kitchen
+  /// cannot make the goal and lacks nothing on the way, the loop every way leans on
+  /// (loop_on_the_way); else nothing.
+  std::vector<std::size_t> loop(const search::Problem& problem) const;
   /// One line for people: "executable, 7 steps", "not executable: ... wait on each other".
   std::string verdict(const search::Problem& problem) const;
   /// The verdict without what --substitute tried.
@@ -66,7 +77,8 @@ enum class Order { reference, execution };
 
 /// What stands between the kitchen and a goal it cannot make, in the same words whichever
 /// method searched (not the inputs one method's partial tree happened to need): "the
-/// kitchen lacks, and no unit makes, X; Y (2 in all)", the first five named.
+/// kitchen lacks, and no unit makes, X; Y (2 in all)", the first five named; or, when it
+/// lacks nothing, "every way to the goal leans on a loop, as X needs Y needs X".
 std::string lacking_text(const search::Problem& problem, std::size_t goal);
 
 /// The course's layout, units in the reference order or in execution order.
@@ -85,7 +97,10 @@ Answer with_assisted_tree(const Answer& answer, const AssistedTree& tree);
 std::string assist_table(const search::Problem& problem, const std::vector<Answer>& answers);
 
 /// Units per goal (rows) and method (columns); "!" marks a tree that is not executable,
-/// "-" no tree. With paper, the paper's Table I beside it, "=" on matching cells.
+/// "~" one executable once the steps it does not need and that cannot run are left out,
+/// "*" one made with substitutes, "-" no tree; then a line for each verdict of a tree that
+/// is not executable, leaves steps out, or was made with substitutes. With paper, the paper's Table I beside
+/// it, "=" on matching cells.
 std::string summary_table(const search::Problem& problem, const std::vector<Answer>& answers,
                           const std::vector<search::Method>& methods, const std::vector<ResolvedGoal>& goals,
                           bool paper);

@@ -10,5 +10,9 @@ namespace foon::retrieve {
 inline constexpr std::size_t most_depth = 1000000;
 inline constexpr std::size_t most_assists = 1000000;
 inline constexpr double most_seconds = 1e6;
+/// The seconds a goal may take by each method unless the request says otherwise: on the
+/// lab's 111 videos, optimal proves all but three goals in well under one, and for those
+/// three its tree stops getting shorter long before ten (docs/retrieval.md).
+inline constexpr double default_time_limit = 10;
 
 }  // namespace foon::retrieve

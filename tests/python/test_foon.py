@@ -7,6 +7,7 @@ the data are skipped without it unless FOON_REQUIRE_DATASET is set (.ci/run sets
 
 import json
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -171,6 +172,28 @@ def test_bad_arguments_raise_type_and_value_errors_in_the_options_words():
     assert foon.Object("tea") != None  # noqa: E711 (== with another type is False, not an error)
 
 
+def test_assist_without_any_success_rate_is_refused_as_the_tool_refuses_it(tmp_path):
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json")  # no motions; the FOON has no rates
+    for call in (lambda: r.retrieve("tea", assist=1), lambda: r.retrieve_many(["tea"], assist=0)):
+        with pytest.raises(ValueError, match="^assist weighs each step by its success rate, and none is given: "):
+            call()
+    run = subprocess.run([tool("foon-retrieve"), "--foon", str(TEA / "foon.txt"), "--kitchen",
+                          str(TEA / "kitchen.json"), "--goal", "tea", "--assist", "1"], capture_output=True, text=True)
+    assert run.returncode == 2
+    assert run.stderr.startswith("foon-retrieve: error: --assist weighs each step by its success rate, and none is given")
+    rated = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json", motions={"boil": 0.5, "pour": 0.9})
+    assert rated.retrieve("tea", assist=1).executable
+
+
+def test_a_search_has_the_tools_time_limit_unless_told_otherwise():
+    # foon-retrieve's default (--time-limit 10); 0 or None is no limit, as --time-limit 0.
+    for call in (foon.Retriever.retrieve, foon.Retriever.retrieve_many):
+        assert re.search(r"time_limit: \w+ = 10\.0,", call.__doc__), call.__doc__
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), TEA / "kitchen.json")
+    for limit in (0, None, 2.5):
+        assert r.retrieve("tea", time_limit=limit).verdict == "executable, 2 steps, the fewest (proved)"
+
+
 def test_arguments_of_the_wrong_type_are_named_in_the_error():
     f = foon.read(TEA / "foon.txt")
     kitchen = TEA / "kitchen.json"
@@ -328,11 +351,51 @@ def test_a_goal_the_foon_lacks_raises_value_error_with_the_tools_words():
         r.retrieve("zzz")
 
 
-def test_a_goal_the_kitchen_cannot_make_is_a_tree_not_found():
-    r = foon.Retriever(foon.read(TEA / "foon.txt"), [foon.Object("stove", ["on"])])
-    tree = r.retrieve("tea", method="optimal")
-    assert not tree.found and not tree.executable and len(tree) == 0 and tree.steps == []
-    assert tree.verdict.startswith("no tree: the kitchen lacks, and no unit makes, water (cold, in kettle)")
+def test_a_goal_the_kitchen_cannot_make_is_answered_by_no_tree_which_says_why(tmp_path):
+    kitchen = [foon.Object("stove", ["on"])]
+    r = foon.Retriever(foon.read(TEA / "foon.txt"), kitchen)
+    answer = r.retrieve("tea", method="optimal")
+    assert isinstance(answer, foon.NoTree) and not isinstance(answer, foon.TaskTree)
+    assert not answer and not answer.found and not answer.executable and answer.proved
+    assert not hasattr(answer, "steps")
+    assert answer.verdict == ("no tree: the kitchen lacks, and no unit makes, water (cold, in kettle); "
+                              "cup (contains tea bag) (2 in all)")
+    assert [repr(o) for o in answer.lacking] == [repr(foon.Object("water", ["cold"], container="kettle")),
+                                                 repr(foon.Object("cup", ingredients=["tea bag"]))]
+    assert answer.loop == []
+    # What the tool writes for it, in every form.
+    kitchen_file = tmp_path / "kitchen.json"
+    kitchen_file.write_text('[{"label": "stove", "states": ["on"], "ingredients": [], "container": null}]')
+    for form, write in (("json", answer.to_json), ("text", answer.to_text), ("plan", answer.to_plan)):
+        subprocess.run([tool("foon-retrieve"), "--foon", str(TEA / "foon.txt"), "--kitchen", str(kitchen_file),
+                        "--goal", "tea", "--method", "optimal", "-q", "-f", form, "-o", str(tmp_path / form)],
+                       check=False, capture_output=True)
+        (written,) = (tmp_path / form).iterdir()
+        if form == "json":
+            assert without_seconds(write()) == without_seconds(written.read_text())
+        else:
+            assert write() == written.read_text()
+    assert r.retrieve_many(["tea"], method="ids")[0].verdict == answer.verdict  # every method says the same
+
+
+def test_steps_the_goal_does_not_need_that_cannot_run_are_left_out_of_an_executable_tree():
+    case = ROOT / "tests" / "golden" / "retrieve" / "unneeded-steps-left-out"
+    tree = foon.Retriever(foon.read(case / "foon.txt"), case / "kitchen.json").retrieve("salad", method="bfs")
+    assert isinstance(tree, foon.TaskTree) and tree.executable and len(tree) == 5
+    assert [u.motion for u in tree.steps] == ["wash and dress", "toss"]
+    assert [u.motion for u in tree.left_out] == ["turn on", "fill", "rinse"]
+    assert tree.verdict.startswith("executable, 2 steps, once the 3 steps it does not need and that cannot run are")
+    assert json.loads(tree.to_json())["left_out"] == [0, 1, 3]
+
+
+def test_a_goal_only_a_loop_leads_to_is_answered_by_no_tree_with_the_loop(tmp_path):
+    path = tmp_path / "bread.txt"
+    path.write_text("//\nO\tdough\t1\nS\trisen\nM\tbake\t<Assumed>\nO\tbread\t0\nS\tbaked\n//\n"
+                    "O\tbread\t1\nS\tbaked\nM\tknead\t<Assumed>\nO\tdough\t0\nS\trisen\n//\n")
+    answer = foon.Retriever(foon.read(path), []).retrieve("bread")
+    assert isinstance(answer, foon.NoTree) and answer.lacking == []
+    assert [o.label for o in answer.loop] == ["bread", "dough"]
+    assert answer.verdict.endswith("leans on a loop, as bread (baked) needs dough (risen) needs bread (baked)")
 
 
 def test_a_hostile_label_is_escaped_in_the_tree_page(tmp_path):
@@ -361,13 +424,11 @@ def test_every_method_on_the_course_gives_foon_retrieves_sizes_and_json(tmp_path
         for method in foon.methods():
             tree = r.retrieve(goal, method=method)
             written = tmp_path / f"output_{method.upper()}_{goal.label}.json"
-            if not tree.found:
-                assert not written.exists()
-                continue
+            # Every goal asked has its file, a goal without a tree too (a NoTree's JSON).
             assert without_seconds(tree.to_json()) == without_seconds(written.read_text()), (goal, method)
-            assert len(tree) == len(json.loads(written.read_text())["units"])
+            assert len(tree.steps if tree else []) == len(json.loads(written.read_text())["units"])
             compared += 1
-    assert compared >= 25
+    assert compared == 30
 
 
 @pytest.mark.filterwarnings("ignore::foon.FoonWarning")

@@ -115,6 +115,76 @@ TEST(FindTaskTree, TheDepthLimitIsReportedAsSuch) {
             SearchResult::Outcome::depth_limit);
 }
 
+// The shape of two goals of the lab's 111 videos (bread toast on a cooking pan, and
+// watermelon lemonade): the pan can be heated five ways, and at depth limit 3 every way is
+// tried, and expanded, before the first one's burner is cut off; at 4 the first way works,
+// the other four are not tried, and the bread, deeper down, is cut off in their stead. The
+// two passes expand 7 objects each, and yet 5 finds the tree.
+std::string toast_text() {
+  std::string text;
+  const auto unit = [&](const std::string& motion, const std::vector<std::string>& inputs, const std::string& output) {
+    for (const auto& input : inputs) {
+      const auto colon = input.find(':');
+      text += "O\t" + input.substr(0, colon) + "\t0\nS\t" + input.substr(colon + 1) + "\n";
+    }
+    const auto colon = output.find(':');
+    text += "M\t" + motion + "\t<Assumed>\nO\t" + output.substr(0, colon) + "\t0\nS\t" + output.substr(colon + 1) +
+            "\n//\n";
+  };
+  unit("toast", {"pan:hot", "bread:buttered"}, "toast:golden");
+  unit("heat", {"burner:lit"}, "pan:hot");
+  for (const std::string way : {"oven", "grill", "fire", "coals"}) {
+    unit("heat", {way + ":hot"}, "pan:hot");
+    unit("light", {way + ":on"}, way + ":hot");  // nothing makes it on, nor has it
+  }
+  unit("light", {"burner:on"}, "burner:lit");
+  unit("turn on", {"burner:off"}, "burner:on");
+  unit("spread", {"bread:sliced"}, "bread:buttered");
+  unit("slice", {"bread:unwrapped"}, "bread:sliced");
+  unit("unwrap", {"bread:wrapped"}, "bread:unwrapped");
+  unit("take", {"bread:in bag"}, "bread:wrapped");
+  return text;
+}
+
+Fixture toast_fixture() {
+  Fixture f(toast_text());
+  f.kitchen = {{"burner", {"off"}, {}, {}}, {"bread", {"in bag"}, {}, {}}};
+  return f;
+}
+
+const AssignmentObject toast_goal{"toast", {"golden"}, {}, {}};
+
+TEST(FindTaskTree, IterativeDeepeningGoesOnWhileAPassWasCutOffHoweverManyObjectsItExpanded) {
+  const Fixture f = toast_fixture();
+  const Problem problem = f.problem();
+  const auto result = find_task_tree(problem, f.object(toast_goal), Method::ids);
+  ASSERT_EQ(result.outcome, SearchResult::Outcome::found);
+  EXPECT_EQ(result.depth, 5u);
+  EXPECT_EQ(motions(problem, result.units),
+            (std::vector<std::string>{"turn on", "light", "heat", "take", "unwrap", "slice", "spread", "toast"}));
+  EXPECT_TRUE(check_tree(problem, f.object(toast_goal), result.units).executable);
+  Options grounded;
+  grounded.grounded = true;
+  EXPECT_EQ(find_task_tree(problem, f.object(toast_goal), Method::ids, grounded).units.size(), 8u);
+}
+
+TEST(FindTaskTree, IterativeDeepeningStoppedByItsLimitSaysSoNotThatThereIsNoTree) {
+  const Fixture f = toast_fixture();
+  Options shallow;
+  shallow.max_depth = 4;
+  const auto result = find_task_tree(f.problem(), f.object(toast_goal), Method::ids, shallow);
+  EXPECT_EQ(result.outcome, SearchResult::Outcome::depth_limit);
+  EXPECT_EQ(result.depth, 4u);
+}
+
+TEST(FindTaskTree, IterativeDeepeningSaysNoTreeOnceAPassMetNoLimit) {
+  Fixture f = toast_fixture();
+  f.kitchen.pop_back();  // no bread: every way ends at something no unit makes
+  const auto result = find_task_tree(f.problem(), f.object(toast_goal), Method::ids);
+  EXPECT_EQ(result.outcome, SearchResult::Outcome::no_tree);
+  EXPECT_EQ(result.depth, 5u);  // the first limit the whole bread chain fits in
+}
+
 // A chain of 2,000 steps from the kitchen to the goal: iterative deepening needs about
 // 2,000 passes, far more than a nanosecond.
 TEST(FindTaskTree, TheTimeLimitIsReportedAsSuch) {
@@ -189,6 +259,45 @@ TEST(CheckTree, OrdersStepsSoThatEachFollowsTheStepsThatMakeItsInputs) {
   const auto check = check_tree(problem, goal, {2, 0});  // pour listed before boil
   EXPECT_TRUE(check.executable);
   EXPECT_EQ(check.execution_order, (std::vector<std::size_t>{0, 2}));
+}
+
+// bfs takes rinsing for the washed lettuce, which leans on a loop (the colander filled
+// needs the sink running, which needs the colander filled); washing and dressing makes the
+// washed lettuce too. The steps that can run make the salad: the three others are not
+// needed, and are left out, not a reason to call the tree not executable.
+TEST(CheckTree, LeavesOutTheStepsTheGoalDoesNotNeedThatCannotRun) {
+  Fixture f(
+      "O\tlettuce\t0\nS\twashed\nO\tbowl\t0\nS\twith dressing\nM\ttoss\t<Assumed>\nO\tsalad\t0\nS\ttossed\n//\n"
+      "O\tcolander\t0\nS\tfilled\nM\trinse\t<Assumed>\nO\tlettuce\t0\nS\twashed\n//\n"
+      "O\tlettuce\t0\nS\twhole\nM\twash and dress\t<Assumed>\nO\tbowl\t0\nS\twith "
+      "dressing\nO\tlettuce\t0\nS\twashed\n//\n"
+      "O\tsink\t0\nS\trunning\nM\tfill\t<Assumed>\nO\tcolander\t0\nS\tfilled\n//\n"
+      "O\tcolander\t0\nS\tfilled\nM\tturn on\t<Assumed>\nO\tsink\t0\nS\trunning\n//\n");
+  f.kitchen = {{"lettuce", {"whole"}, {}, {}}};
+  const Problem problem = f.problem();
+  const std::size_t goal = f.object({"salad", {"tossed"}, {}, {}});
+  const auto bfs = find_task_tree(problem, goal, Method::bfs);
+  ASSERT_EQ(motions(problem, bfs.units),
+            (std::vector<std::string>{"turn on", "fill", "wash and dress", "rinse", "toss"}));
+  const TreeCheck check = check_tree(problem, goal, bfs.units);
+  EXPECT_TRUE(check.complete);
+  EXPECT_TRUE(check.executable);
+  EXPECT_EQ(motions(problem, check.execution_order), (std::vector<std::string>{"wash and dress", "toss"}));
+  EXPECT_EQ(motions(problem, check.left_out), (std::vector<std::string>{"turn on", "fill", "rinse"}));
+  EXPECT_TRUE(check.loop.empty());
+  // --prune drops them.
+  EXPECT_EQ(motions(problem, find_task_tree(problem, goal, Method::bfs, {.prune = true}).units),
+            (std::vector<std::string>{"wash and dress", "toss"}));
+  // When the goal needs what only the steps in the loop make, the tree is not executable.
+  f.kitchen.push_back({"bowl", {"with dressing"}, {}, {}});
+  const Problem bowl_given = f.problem();
+  std::vector<std::size_t> needed = bfs.units;
+  needed.erase(needed.begin() + 2);  // no washing and dressing
+  const TreeCheck without = check_tree(bowl_given, goal, needed);
+  EXPECT_TRUE(without.complete);
+  EXPECT_FALSE(without.executable);
+  EXPECT_TRUE(without.left_out.empty());
+  EXPECT_EQ(without.loop.size(), 2u);
 }
 
 TEST(Methods, AreFoundByNameAndByThePapersAlias) {
