@@ -24,6 +24,12 @@ MAKEFLAGS  += --no-builtin-rules
 # annotation linked to another file, older than its subgraph, is annotated again.
 MAKEFLAGS  += --check-symlink-times
 
+# The settings below are taken from make's command line (make BUILD=dir PORT=8000), never
+# from the environment: a BUILD or a PORT that a shell or a container happens to export
+# would otherwise choose where make writes, what `make clean` removes, or where it serves.
+settings := BUILD BUILD_TYPE JOBS BATCH_SIZE LABELS SUBGRAPH_DIR FOON PREFIX FUZZ_SECONDS KEEP_CORPUS PORT
+$(foreach setting,$(settings),$(if $(filter environment%,$(origin $(setting))),$(eval undefine $(setting))))
+
 BUILD      ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)

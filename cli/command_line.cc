@@ -231,6 +231,16 @@ void CommandLine::answer(const std::string& text) {
 
 bool CommandLine::parse(int argc, const char* const* argv) {
   CLI::App& app = table_->app;
+  // CLI11 takes "--output=" with nothing after the '=' as "--output" alone, whose value is
+  // then the next word: `--output=$OUT` with OUT unset would write over the next operand.
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view word = argv[i];
+    if (word == "--") break;
+    if (word.size() > 3 && word.substr(0, 2) == "--" && word.back() == '=' && word.find('=') == word.size() - 1) {
+      throw UsageError{"option " + std::string(word.substr(0, word.size() - 1)) + " is given an empty value ('" +
+                       std::string(word) + "'); give it one, or leave the option out"};
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const Answered& answered) {

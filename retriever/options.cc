@@ -247,13 +247,6 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
 
 }  // namespace
 
-bool has_own_success_rates(const Foon& foon) {
-  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
-    if (foon.motion(unit).success_rate != no_label) return true;
-  }
-  return false;
-}
-
 std::optional<Arguments> parse_arguments(int argc, char** argv) {
   Arguments arguments;
   foon::cli::CommandLine command_line(

@@ -50,11 +50,6 @@ struct Arguments {
   std::optional<std::size_t> threads;
 };
 
-/// Whether any unit of the FOON carries its own success rate (a weighted FOON's): without
-/// one, and without --motions, --assist is refused (every robot step would weigh as sure
-/// to fail), by the tool and by Python's retrieve(assist=...) alike.
-bool has_own_success_rates(const Foon& foon);
-
 /// The command line, checked (nothing is opened); nullopt when it was answered already
 /// (--help, --version, --method list). Throws UsageError.
 std::optional<Arguments> parse_arguments(int argc, char** argv);

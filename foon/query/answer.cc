@@ -5,6 +5,13 @@
 
 namespace foon::retrieve {
 
+bool has_own_success_rates(const Foon& foon) {
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    if (foon.motion(unit).success_rate != no_label) return true;
+  }
+  return false;
+}
+
 Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, const AnswerRequest& request) {
   Answer answer;
   answer.goal = &goal;

@@ -26,6 +26,11 @@ struct AnswerRequest {
 /// number of steps of the tree found, every step is handed over already (the chance is 1)
 /// and more cannot change it, so the trees stop there: N costs no more than the tree does.
 
+/// Whether any unit of the FOON carries its own success rate (a weighted FOON's): without
+/// one, and without motion rates, an assist request is refused (every robot step would
+/// weigh as sure to fail), by foon-retrieve and by Python's retrieve(assist=...) alike.
+bool has_own_success_rates(const Foon& foon);
+
 Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, const AnswerRequest& request);
 /// --any: the best of the answers for each of the goal's candidates (an executable tree
 /// before one that is not, a tree before none, then the fewest steps; the first of equals).

@@ -97,4 +97,12 @@ else
   cat "$work/make.txt"
   failed=1
 fi
+# Make's settings come from its command line only: a BUILD or PORT that the environment
+# exports chooses nothing (`make clean` would have removed the folder BUILD named).
+said=$(BUILD="$work/victim" PORT=3000 make -s -n -C "$root" clean serve 2>&1)
+case $said in
+  *"$work/victim"* | *"--port"*) echo "make took BUILD or PORT from the environment: $said"; failed=1 ;;
+  *"rm -rf -- 'build'"*) echo "BUILD and PORT in the environment: not taken" ;;
+  *) echo "make -n clean serve said: $said"; failed=1 ;;
+esac
 exit $failed
