@@ -17,6 +17,7 @@ add_executable(foon_unit_tests
   unit/review_page_test.cc
   unit/identity_test.cc
   unit/json_test.cc
+  unit/known_labels_test.cc
   unit/label_round_trip_test.cc
   unit/label_rule_test.cc
   unit/label_judgement_test.cc

@@ -31,14 +31,23 @@ void add_object(KnownLabels& known, const ObjectNode& object, const std::string&
 
 /// Edits from a to b, a swap of two neighbours counting as one ("contians"), or limit + 1
 /// once more than limit.
+/// Only the cells within limit of the diagonal are worked out (the others are more than
+/// limit edits away), so that a long label costs its length times the limit, not squared.
 std::size_t typing_distance(std::string_view a, std::string_view b, std::size_t limit) {
   if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > limit) return limit + 1;
-  std::vector<std::size_t> before(b.size() + 1), previous(b.size() + 1), row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+  const std::size_t too_far = limit + 1;
+  std::vector<std::size_t> before(b.size() + 1, too_far), previous(b.size() + 1, too_far), row(b.size() + 1, too_far);
+  for (std::size_t j = 0; j <= b.size() && j <= limit; ++j) previous[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    row[0] = i;
+    const std::size_t first = i > limit ? i - limit : 1;
+    const std::size_t last = std::min(b.size(), i + limit);
+    // The row's buffer held an earlier row, whose band lay further left: the two cells
+    // left of this band, which the recurrence reads, are cleared (those right of it were
+    // never written).
+    for (std::size_t j = first >= 2 ? first - 2 : 0; j < first; ++j) row[j] = too_far;
+    row[0] = i <= limit ? i : too_far;
     std::size_t smallest = row[0];
-    for (std::size_t j = 1; j <= b.size(); ++j) {
+    for (std::size_t j = first; j <= last; ++j) {
       const std::size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
       row[j] = std::min({previous[j] + 1, row[j - 1] + 1, substitution});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) row[j] = std::min(row[j], before[j - 2] + 1);
@@ -72,7 +81,12 @@ void add_folder(KnownLabels& known, const std::string& folder, std::vector<Diagn
   for (const auto& path : files) {
     std::string open_error;
     const auto bytes = FileBytes::open(path.string(), open_error, FileBytes::most_small);
-    const auto result = bytes ? read_annotation(bytes->view(), path.string()) : AnnotationResult{};
+    if (!bytes) {
+      diagnostics.push_back({path.string(), 0, 0, Severity::warning,
+                             "cannot be read (" + open_error + "): its labels are not counted in the corpus"});
+      continue;
+    }
+    const auto result = read_annotation(bytes->view(), path.string());
     // One with errors is left out: checked itself, it says them. So is a draft: its labels
     // are what the segments maps made of a narration, not yet an annotator's.
     if (!result.annotation || result.annotation->draft) continue;
@@ -110,7 +124,9 @@ void KnownLabels::add(VocabularyKind kind, const std::string& label, const std::
   if (key.empty()) return;
   Uses& entry = labels_[static_cast<int>(kind)][key];
   if (entry.label.empty()) entry.label = label;
-  const std::string key_of_file = file_key(file);
+  auto [known_key, added] = file_keys_.try_emplace(file);  // a path resolved once, not at each use
+  if (added) known_key->second = file_key(file);
+  const std::string& key_of_file = known_key->second;
   entry.total += uses;
   entry.by_file[key_of_file] += uses;
   uses_by_file_[key_of_file] += uses;
@@ -148,7 +164,7 @@ std::vector<std::pair<std::string, std::size_t>> KnownLabels::nearest(Vocabulary
   const std::string key = normalised_label(label);
   // A slip of the keys, not another word: one edit (a swap of two letters is one), two in
   // a label of a dozen letters or more ('flipped' is not 'whipped').
-  const std::size_t most_edits = 1 + key.size() / 12;
+  const std::size_t most_edits = key.size() >= 12 ? 2 : 1;
   std::vector<std::tuple<std::size_t, std::size_t, std::string>> found;  // edits, uses, label
   for (const auto& [other, uses] : labels_[static_cast<int>(kind)]) {
     if (other == key) continue;
@@ -218,7 +234,20 @@ const KnownLabels& LabelSources::of(const std::string& file, std::vector<Diagnos
   const std::string folder = corpus_folder_of(file);
   if (folder.empty()) return none_;
   auto [corpus, added] = by_folder_.try_emplace(folder);
-  if (added) corpus->second = corpus_labels(folder, diagnostics);
+  if (added) {
+    // The folder is what the file is checked against, not the input: what is wrong with it
+    // (a labels file that does not read, a folder that cannot be listed) is a warning, and
+    // the file is checked against what could be read.
+    std::vector<Diagnostic> problems;
+    corpus->second = corpus_labels(folder, problems);
+    for (auto& problem : problems) {
+      if (problem.severity == Severity::error) {
+        problem.severity = Severity::warning;
+        problem.message += " (the corpus's labels are read without it)";
+      }
+      diagnostics.push_back(std::move(problem));
+    }
+  }
   return corpus->second;
 }
 

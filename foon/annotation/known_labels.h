@@ -59,8 +59,9 @@ class KnownLabels {
     std::size_t total = 0;
     std::map<std::string, std::size_t> by_file;
   };
-  std::unordered_map<std::string, Uses> labels_[3];  ///< by normalised label, per kind
-  std::map<std::string, std::size_t> uses_by_file_;  ///< every use, by file key
+  std::unordered_map<std::string, Uses> labels_[3];         ///< by normalised label, per kind
+  std::map<std::string, std::size_t> uses_by_file_;         ///< every use, by file key
+  std::unordered_map<std::string, std::string> file_keys_;  ///< file_key() of each file added
   std::string where_;
   bool counted_ = true;
 };

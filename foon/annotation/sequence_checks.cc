@@ -14,14 +14,14 @@ namespace {
 std::string states_text(const ObjectNode& object) {
   std::vector<std::string> parts;
   for (const auto& state : object.states) {
-    if (state.ingredients)
-      parts.push_back(state.label + " " + join(*state.ingredients, ", "));
+    if (state.ingredients)  // "contains [flour, sugar]": the list kept apart from the next state
+      parts.push_back(state.label + " [" + join(*state.ingredients, ", ") + "]");
     else if (state.related_object)
       parts.push_back(state.label + " " + *state.related_object);
     else
       parts.push_back(state.label);
   }
-  return "(" + join(parts, ", ") + ")";
+  return parts.empty() ? "(with no state)" : "(" + join(parts, ", ") + ")";
 }
 
 bool same_objects(const std::vector<AnnotatedObject>& a, const std::vector<AnnotatedObject>& b, ObjectKeys& keys) {
@@ -31,12 +31,13 @@ bool same_objects(const std::vector<AnnotatedObject>& a, const std::vector<Annot
   return left == right;
 }
 
-/// Whether unit a (at a_index in the file) comes before unit b: written before it, or both
-/// timed and a starting first. A unit written before but timed after is the time check's
-/// to report ("this unit starts ... before"), not this one's.
+/// Whether unit a (at a_index in the file) comes before unit b in the video: by their
+/// start times where both are timed (the same start: as written), else as written.
 bool comes_before(const AnnotatedUnit& a, std::size_t a_index, const AnnotatedUnit& b, std::size_t b_index) {
-  if (a_index < b_index) return true;
-  return !a.start.assumed() && !b.start.assumed() && a.start.seconds < b.start.seconds;
+  if (!a.start.assumed() && !b.start.assumed() && a.start.seconds != b.start.seconds) {
+    return a.start.seconds < b.start.seconds;
+  }
+  return a_index < b_index;
 }
 
 /// "2:05, later" or "later": how a warning names the time of a unit shown after.
