@@ -447,7 +447,13 @@ int run(const Arguments& arguments) {
   if (foon::count_errors(setup) > 0) return foon::exit_code::bad_input;
   setup.clear();
   const foon::Vocabulary known = vocabulary;
-  foon::annotate::LabelSources labels(arguments.vocabulary, arguments.index_folder.empty() ? nullptr : &known, setup);
+  // -q says errors only, and an unknown label is a warning: then no folder is read (make's
+  // second run over each annotation, for its text subgraph, costs a file, not the corpus).
+  foon::annotate::LabelSources labels =
+      arguments.quiet && !arguments.serve && arguments.vocabulary.empty()
+          ? foon::annotate::LabelSources::none()
+          : foon::annotate::LabelSources(arguments.vocabulary, arguments.index_folder.empty() ? nullptr : &known,
+                                         setup);
   print(setup);
   if (labels.failed()) return foon::exit_code::usage;
   if (arguments.serve) return serve(arguments, std::move(labels));

@@ -97,6 +97,13 @@ class LabelSources {
   LabelSources(const std::string& vocabulary, const Vocabulary* index, std::vector<Diagnostic>& diagnostics);
   /// Each file's folder.
   LabelSources() = default;
+  /// No labels to check against: for a run that says only errors (-q), which a label the
+  /// corpus does not know never is, so that it does not read the whole folder for nothing.
+  static LabelSources none() {
+    LabelSources sources;
+    sources.given_ = KnownLabels{};
+    return sources;
+  }
 
   /// --vocabulary named nothing to check against: a usage error.
   bool failed() const { return failed_; }
