@@ -10,20 +10,23 @@ import os
 import sys
 
 _root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+_real_root = os.path.realpath(_root)
+_build_python = os.path.join(os.environ.get("FOON_BUILD", os.path.join(_root, "build")), "python")
 
 
 def _elsewhere():
-    here = {"", ".", _root}
-    paths = [p for p in sys.path if p not in here and os.path.abspath(p or ".") != _root]
-    paths.append(os.path.join(os.environ.get("FOON_BUILD", os.path.join(_root, "build")), "python"))
+    # Every folder of sys.path but this repository's root, however it is named (a symbolic
+    # link to it would find this file again), then make's build folder.
+    paths = [p for p in sys.path if os.path.realpath(p or ".") != _real_root]
+    paths.append(_build_python)
     return importlib.machinery.PathFinder.find_spec(__name__, paths)
 
 
 _spec = _elsewhere()
-if _spec is None or _spec.origin is None or os.path.dirname(_spec.origin) == os.path.dirname(__file__):
+if _spec is None or _spec.origin is None or not _spec.origin.endswith(tuple(importlib.machinery.EXTENSION_SUFFIXES)):
     raise ImportError(
         "foon: the Python module is not built: run `make` in " + _root + " (it builds build/python/foon*.so),"
-        " then PYTHONPATH=" + os.path.join(_root, "build", "python") + " python3; or install the package python3-foon"
+        " then PYTHONPATH=" + _build_python + " python3; or install the package python3-foon"
     )
 _module = importlib.util.module_from_spec(_spec)
 sys.modules[__name__] = _module
