@@ -25,7 +25,7 @@ if not Path(foon.__file__).resolve().is_relative_to(module_dir.resolve()):
 
 def without_seconds(document):
     tree = json.loads(document)
-    tree["statistics"].pop("seconds")
+    tree.get("statistics", {}).pop("seconds", None)
     return tree
 
 
@@ -44,13 +44,14 @@ with tempfile.TemporaryDirectory() as out:
         for method in foon.methods():
             tree = r.retrieve(goal, method=method)
             written = Path(out) / f"output_{method.upper()}_{goal.label}.json"
-            if tree.found != written.exists():
-                sys.exit(f"python_agrees: {goal.label} by {method}: found {tree.found}, foon-retrieve disagrees")
-            if not tree.found:
-                continue
+            # Every goal asked has its file, one without a tree too (its verdict, what is lacking).
+            if not written.exists():
+                sys.exit(f"python_agrees: {goal.label} by {method}: foon-retrieve wrote no {written.name}")
             expected = written.read_text()
             if without_seconds(tree.to_json()) != without_seconds(expected):
                 sys.exit(f"python_agrees: {goal.label} by {method}: the JSON differs from foon-retrieve's")
+            if not tree.found:
+                continue
             if len(tree) != len(json.loads(expected)["units"]):
                 sys.exit(f"python_agrees: {goal.label} by {method}: {len(tree)} steps, foon-retrieve's differ")
             trees += 1
