@@ -72,6 +72,7 @@ drop_chars = $(if $(2),$(call drop_chars,$(subst $(firstword $(2)),,$(1)),$(word
 unsafe_path = $(call drop_chars,$(subst $(space),?,$(subst $(tab),?,$(subst $(newline),?,$(1)))),$(name_chars) /)$(if $(filter -%,$(firstword $(1))),-)
 path_refused = a path the pipeline cannot use safely; use letters, digits, '.', '_', '-' and '/' only, not starting with '-'
 name_refused = a file name the pipeline cannot use safely; rename it with letters, digits, '.', '_' and '-' only
+kind_refused = not a regular file (a FIFO, a device, a socket or a folder), which the pipeline does not read; remove it
 $(foreach variable,BUILD CORPUS LABELS SUBGRAPH_DIR ANNOTATE MERGE RETRIEVE FOON PREFIX,\
   $(if $(call unsafe_path,$($(variable))),$(error $(variable)=$($(variable)): $(path_refused))))
 $(if $(call drop_chars,$(BATCH_SIZE),0 1 2 3 4 5 6 7 8 9)$(filter 0%,$(BATCH_SIZE)),\
@@ -82,17 +83,22 @@ quote = $(foreach word,$(1),'$(word)')
 
 # $(call list_names,FOLDER,SUFFIX): the names of FOLDER's files *SUFFIX, in byte order; make
 # stops at the first name that holds another character than letters, digits, '.', '_'
-# and '-'. One shell reads the folder (a shell a file would cost seconds for thousands):
-# it prints such a name after a tab, which no name it prints can hold (control
-# characters are shown as '?'), or else every name.
+# and '-', or that is no regular file (a FIFO would block whatever reads it, make itself
+# while it reads these rules: foon-annotate --list-drafts reads the corpus). One shell
+# reads the folder (a shell a file would cost seconds for thousands): it prints such a
+# name after a tab (two for a file that is not regular), which no name it prints can hold
+# (control characters are shown as '?'), or else every name. (A broken symbolic link is
+# listed: what reads it says so.)
 list_names = $(call names_or_refusal,$(shell cd '$(1)' 2>/dev/null || exit 0; \
   for name in *'$(2)'; do \
     [ -e "$$name" ] || [ -L "$$name" ] || continue; \
     case $$name in (*[!A-Za-z0-9._-]*) \
       printf '\t%s/' '$(1)'; printf '%s' "$$name" | LC_ALL=C tr '\000-\037\177' '[?*]'; exit 0;; esac; \
+    [ -f "$$name" ] || [ ! -e "$$name" ] || { printf '\t\t%s/%s' '$(1)' "$$name"; exit 0; }; \
   done; \
   for name in *'$(2)'; do [ -e "$$name" ] || [ -L "$$name" ] && printf '%s\n' "$$name"; done))
-names_or_refusal = $(if $(findstring $(tab),$(1)),$(error $(subst $(tab),,$(1)): $(name_refused)),$(sort $(1)))
+names_or_refusal = $(if $(findstring $(tab)$(tab),$(1)),$(error $(subst $(tab),,$(1)): $(kind_refused)),\
+  $(if $(findstring $(tab),$(1)),$(error $(subst $(tab),,$(1)): $(name_refused)),$(sort $(1))))
 
 # Goals that use no annotation do not read the corpus: `make clean` works whatever it holds.
 no_corpus_goals := clean deps build build-all install deb test test-quick test-sanitize test-tsan fuzz fuzz-long bench bench-report

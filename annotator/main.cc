@@ -387,7 +387,9 @@ int drafts_from_segments(const Arguments& arguments) {
 }
 
 /// --list-drafts: the annotations among FILE... (a folder's *.yaml, in name order) that
-/// are drafts. Only files whose text holds "draft" are read whole.
+/// are drafts. Only files whose text holds "draft" are read whole. Only regular files are
+/// read: make runs this while it reads its rules, and a FIFO named *.yaml would block it
+/// (and every make after) forever; one in a folder is passed over with a warning.
 int list_drafts(const Arguments& arguments) {
   std::vector<std::string> files;
   for (const auto& given : arguments.files) {
@@ -401,12 +403,26 @@ int list_drafts(const Arguments& arguments) {
       if (entry.path().extension() == ".yaml") found.push_back(entry.path().string());
     }
     std::sort(found.begin(), found.end());
-    files.insert(files.end(), found.begin(), found.end());
+    for (const auto& file : found) {
+      std::error_code type_error;
+      const auto status = std::filesystem::status(file, type_error);
+      // A broken symbolic link is read below, and its error said.
+      if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) {
+        files.push_back(file);
+      } else if (!arguments.quiet) {
+        std::cerr << tool << ": warning: " << file << ": "
+                  << (std::filesystem::is_fifo(status)        ? "is a FIFO"
+                      : std::filesystem::is_directory(status) ? "is a folder"
+                      : std::filesystem::is_socket(status)    ? "is a socket"
+                                                              : "is a device")
+                  << ", not a regular file; passed over\n";
+      }
+    }
   }
   bool any_unreadable = false;
   for (const auto& file : files) {
     std::string error;
-    const auto text = foon::FileBytes::open(file, error, foon::FileBytes::most_small);
+    const auto text = foon::FileBytes::open_regular(file, error, foon::FileBytes::most_small);
     if (!text) {
       std::cerr << tool << ": error: " << file << ": " << error << "\n";
       any_unreadable = true;

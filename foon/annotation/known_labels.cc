@@ -71,7 +71,8 @@ void add_folder(KnownLabels& known, const std::string& folder, std::vector<Diagn
   std::sort(files.begin(), files.end());
   for (const auto& path : files) {
     std::string open_error;
-    const auto bytes = FileBytes::open(path.string(), open_error, FileBytes::most_small);
+    // (Regular files only, as listed: a FIFO put in one's place since would block.)
+    const auto bytes = FileBytes::open_regular(path.string(), open_error, FileBytes::most_small);
     const auto result = bytes ? read_annotation(bytes->view(), path.string()) : AnnotationResult{};
     // One with errors is left out: checked itself, it says them. So is a draft: its labels
     // are what the segments maps made of a narration, not yet an annotator's.

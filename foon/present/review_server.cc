@@ -1,12 +1,16 @@
 #include "foon/present/review_server.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <fstream>
 #include <memory>
 #include <ostream>
 #include <set>
@@ -47,6 +51,30 @@ class Hosts {
   bool any_;
   std::set<std::string> allowed_;
 };
+
+/// The file opened for reading when it is a regular one, else -1: a FIFO put in a video's
+/// place would block the server's one thread in open(), and every page with it.
+int open_regular_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return -1;
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+/// part.size() bytes of the file from offset into part; false when it has fewer.
+bool read_exactly(int fd, std::string& part, std::uint64_t offset) {
+  for (std::size_t done = 0; done < part.size();) {
+    const ssize_t got = ::pread(fd, part.data() + done, part.size() - done, static_cast<off_t>(offset + done));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    done += static_cast<std::size_t>(got);
+  }
+  return true;
+}
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
@@ -130,11 +158,15 @@ class Session : public std::enable_shared_from_this<Session> {
     if (request_.method() == http::verb::head) {
       return send_head(static_cast<http::status>(site.status), site.content_type, site.length, range);
     }
+    const int fd = open_regular_file(site.file);
+    if (fd < 0) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
     if (site.status == 200) {
       // The whole file, streamed from it.
+      beast::file file;
+      file.native_handle(fd);
       http::file_body::value_type body;
       beast::error_code error;
-      body.open(site.file.c_str(), beast::file_mode::scan, error);
+      body.reset(std::move(file), error);
       if (error) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
       auto response =
           std::make_shared<http::response<http::file_body>>(std::piecewise_construct, std::make_tuple(std::move(body)),
@@ -146,10 +178,9 @@ class Session : public std::enable_shared_from_this<Session> {
       return send(std::move(response));
     }
     std::string part(site.length, '\0');
-    std::ifstream in(site.file, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(site.offset));
-    in.read(part.data(), static_cast<std::streamsize>(part.size()));
-    if (!in) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
+    const bool read = read_exactly(fd, part, site.offset);
+    ::close(fd);
+    if (!read) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
     auto response =
         std::make_shared<http::response<http::string_body>>(http::status::partial_content, request_.version());
     response->set(http::field::content_type, site.content_type);

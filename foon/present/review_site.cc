@@ -142,7 +142,9 @@ void ReviewSite::refresh(Served& served) {
   served.size = size;
   served.inode = inode;
   std::string error;
-  const auto bytes = FileBytes::open(served.path, error, FileBytes::most_small);
+  // A regular file only: a FIFO put in the file's place would block the server's one
+  // thread, and every page with it; it is a problem of this page alone.
+  const auto bytes = FileBytes::open_regular(served.path, error, FileBytes::most_small);
   ReviewedFile now{served.path, bytes ? std::string(bytes->view()) : std::string(), std::nullopt, {}};
   if (bytes) {
     std::vector<Diagnostic> corpus_problems;  // said once, when the folder is first read

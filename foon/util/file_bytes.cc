@@ -126,6 +126,16 @@ std::string too_large(std::size_t limit) {
                                        : "holds more than " + size_text(limit) + ", the most this input may hold";
 }
 
+/// Why open_regular refuses a file of this type.
+std::string not_regular(mode_t mode) {
+  if (S_ISDIR(mode)) return "is a folder, not a file";
+  if (S_ISFIFO(mode)) return "is a FIFO, not a regular file";
+  if (S_ISCHR(mode)) return "is a character device, not a regular file";
+  if (S_ISBLK(mode)) return "is a block device, not a regular file";
+  if (S_ISSOCK(mode)) return "is a socket, not a regular file";
+  return "is not a regular file";
+}
+
 enum class Read { whole, failed, too_large };
 
 /// Reads fd to its end, or up to limit bytes and one more (then too_large). The bytes are
@@ -193,9 +203,30 @@ bool FileBytes::truncated() const {
 }
 
 std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::string& error, std::size_t limit) {
+  return open_file(path, error, limit, false);
+}
+
+std::shared_ptr<const FileBytes> FileBytes::open_regular(const std::string& path, std::string& error,
+                                                         std::size_t limit) {
+  return open_file(path, error, limit, true);
+}
+
+std::shared_ptr<const FileBytes> FileBytes::open_file(const std::string& path, std::string& error, std::size_t limit,
+                                                      bool regular_only) {
   std::shared_ptr<FileBytes> bytes(new FileBytes());
   const std::size_t stream_limit = std::min(limit, most_read);
-  if (path == "-") {
+  if (regular_only) {
+    // Looked at first: a device is never opened (opening one can act, a tape's rewinding).
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0) {
+      error = "cannot open the file";
+      return nullptr;
+    }
+    if (!S_ISREG(info.st_mode)) {
+      error = not_regular(info.st_mode);
+      return nullptr;
+    }
+  } else if (path == "-") {
     const Read read = read_to_end(0, bytes->copy_, stream_limit);
     if (read != Read::whole) {
       error = read == Read::too_large ? "standard input " + too_large(stream_limit)
@@ -204,7 +235,9 @@ std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::s
     }
     return bytes;
   }
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // Regular files only: opened without waiting, so that a FIFO put in the file's place
+  // since it was looked at does not block (for a regular file the flag changes nothing).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (regular_only ? O_NONBLOCK : 0));
   if (fd < 0) {
     error = "cannot open the file";
     return nullptr;
@@ -214,6 +247,11 @@ std::shared_ptr<const FileBytes> FileBytes::open(const std::string& path, std::s
     ::close(fd);
     // A folder of FOONs is a merge's likely mistake; of anything else, just a mistake.
     error = limit == no_limit ? "is a folder; name the files in it (" + path + "/*.txt)" : "is a folder, not a file";
+    return nullptr;
+  }
+  if (regular_only && !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    error = not_regular(info.st_mode);
     return nullptr;
   }
   const auto size = static_cast<std::size_t>(info.st_size);

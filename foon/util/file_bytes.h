@@ -54,6 +54,14 @@ class FileBytes {
   /// mapped); what is read from a stream never holds more than most_read.
   static std::shared_ptr<const FileBytes> open(const std::string& path, std::string& error,
                                                std::size_t limit = no_limit);
+  /// As open, for a regular file (or a symbolic link to one) only: anything else (a FIFO,
+  /// a device, a socket, a folder) is refused, never read ("is a FIFO, not a regular
+  /// file"). For what reads files a folder holds, or reads a file again and again (the
+  /// review server), where a FIFO put in a file's place would block it forever: the file is
+  /// looked at before it is opened, and opened without waiting for a writer, so that one
+  /// put there in between is refused too.
+  static std::shared_ptr<const FileBytes> open_regular(const std::string& path, std::string& error,
+                                                       std::size_t limit = no_limit);
   /// Bytes already in memory (a test's, a fuzzer's).
   static std::shared_ptr<const FileBytes> from_string(std::string bytes);
   ~FileBytes();
@@ -69,6 +77,8 @@ class FileBytes {
 
  private:
   FileBytes() = default;
+  static std::shared_ptr<const FileBytes> open_file(const std::string& path, std::string& error, std::size_t limit,
+                                                    bool regular_only);
   void* map_ = nullptr;
   std::size_t size_ = 0;
   int slot_ = -1;  // its entry in the table of mappings the SIGBUS handler reads

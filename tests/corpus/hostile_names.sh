@@ -3,8 +3,8 @@
 # runs nothing, and neither does a subgraph so named in SUBGRAPH_DIR; such a name, or one
 # with a space, a quote or a newline, is refused before anything runs, with the message
 # docs/annotating.md states, the name shown as it is (a control character as '?'). A
-# LABELS value with a space is refused the same way. Names of letters, digits, '.', '_'
-# and '-' still go through. Each case is make reading its rules and stopping, so the test
+# LABELS value with a space is refused the same way, and so is a FIFO named *.yaml. Names
+# of letters, digits, '.', '_' and '-' still go through. Each case is make reading its rules and stopping, so the test
 # takes a second.
 #   hostile_names.sh FOON_ANNOTATE FOON_MERGE FOON_RETRIEVE
 set -u
@@ -68,6 +68,17 @@ for name in "${names[@]}"; do
     "$work/corpus/$shown: a file name the pipeline cannot use safely; rename it with letters, digits, '.', '_' and '-' only" $status
   rm -f "$work/corpus/$name"
 done
+
+# A FIFO named like an annotation would block whatever opens it: make itself, as it reads
+# its rules (foon-annotate --list-drafts reads the corpus then). It is refused as a name is,
+# never opened.
+mkfifo "$work/corpus/piped.yaml"
+timeout 60 make -C "$root" BUILD="$work/build" CORPUS="$work/corpus" LABELS="$work/corpus/labels.yaml" \
+  ANNOTATE="$annotate" MERGE="$merge" RETRIEVE="$retrieve" pipeline >"$work/make.txt" 2>&1
+status=$?
+refused "a FIFO piped.yaml" \
+  "$work/corpus/piped.yaml: not a regular file (a FIFO, a device, a socket or a folder), which the pipeline does not read; remove it" $status
+rm -f "$work/corpus/piped.yaml"
 
 # A folder of subgraphs to merge (make universal SUBGRAPH_DIR=...) is read the same way.
 for name in '`id>PWNED`.txt' '$(shell touch PWNED).txt'; do

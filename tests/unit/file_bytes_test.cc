@@ -1,6 +1,7 @@
 #include "foon/util/file_bytes.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -46,6 +47,33 @@ TEST(FileBytes, ALargeFileTruncatedWhileItIsReadEndsTheProgramWithADiagnostic) {
   };
   EXPECT_EXIT(read_a_byte(), ::testing::ExitedWithCode(3),
               ": error: " + path + ": the file changed while it was read \\(it was truncated");
+  std::filesystem::remove(path);
+}
+
+TEST(FileBytes, OpenRegularRefusesAFifoADeviceAndAFolderWithoutWaitingForAWriter) {
+  const std::string fifo = scratch_file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string error;
+  // No writer ever comes: open would wait forever, open_regular refuses it at once.
+  EXPECT_EQ(FileBytes::open_regular(fifo, error), nullptr);
+  EXPECT_EQ(error, "is a FIFO, not a regular file");
+  EXPECT_EQ(FileBytes::open_regular("/dev/null", error), nullptr);
+  EXPECT_EQ(error, "is a character device, not a regular file");
+  EXPECT_EQ(FileBytes::open_regular(std::filesystem::temp_directory_path().string(), error), nullptr);
+  EXPECT_EQ(error, "is a folder, not a file");
+  EXPECT_EQ(FileBytes::open_regular(fifo + "-missing", error), nullptr);
+  EXPECT_EQ(error, "cannot open the file");
+  std::filesystem::remove(fifo);
+  // A regular file, and a symbolic link to one, are read as open reads them.
+  const std::string path = scratch_file("regular"), link = scratch_file("link");
+  std::ofstream(path, std::ios::binary) << "video: {id: a}\n";
+  std::filesystem::create_symlink(path, link);
+  for (const auto& name : {path, link}) {
+    const auto bytes = FileBytes::open_regular(name, error);
+    ASSERT_TRUE(bytes) << error;
+    EXPECT_EQ(bytes->view(), "video: {id: a}\n");
+  }
+  std::filesystem::remove(link);
   std::filesystem::remove(path);
 }
 

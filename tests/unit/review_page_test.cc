@@ -4,10 +4,16 @@
 // Range (tests/review/*_in_chromium.py try them in a browser).
 #include "foon/present/review_page.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <memory>
 
 #include "foon/present/html.h"
 #include "foon/present/review_site.h"
@@ -229,6 +235,47 @@ TEST_F(ReviewSiteTest, ReadsASaveAnewAndKeepsTheLastGoodVersionOfABrokenOne) {
   std::filesystem::remove(path);
   EXPECT_EQ(site.respond("/eggs.version", "").body, "3\n");
   EXPECT_NE(site.respond("/eggs.html", "").body.find("class=\"old\""), std::string::npos);
+}
+
+/// What f returns, run on a thread of its own; should it block opening the FIFO (the
+/// failure this guards against), a writer opens the FIFO after 5 s, so that the test fails
+/// instead of hanging.
+template <class F>
+auto unless_blocked_by(const std::filesystem::path& fifo, F f) {
+  auto result = std::async(std::launch::async, std::move(f));
+  if (result.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
+    ADD_FAILURE() << "blocked opening the FIFO " << fifo;
+    const int writer = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    if (writer >= 0) ::close(writer);
+  }
+  return result.get();
+}
+
+TEST_F(ReviewSiteTest, AFifoPutInAnAnnotationsPlaceIsAProblemOfItsPageAloneAndIsNeverOpened) {
+  // A FIFO among the folder's files from the start: not served, and the corpus's labels
+  // (the rest of the folder, which each page is checked against) are read without it.
+  const auto piped = folder_ / "corpus" / "piped.yaml";
+  ASSERT_EQ(::mkfifo(piped.c_str(), 0600), 0);
+  write("corpus/toast.yaml",
+        "video: {id: toast}\nunits: [{motion: toast, inputs: [{object: bread}], outputs: [{object: bread, states: "
+        "[toasted]}]}]\n");
+  const auto eggs = folder_ / "corpus" / "eggs.yaml";
+  const auto files = served_annotations({(folder_ / "corpus").string()});
+  EXPECT_EQ(files, (std::vector<std::string>{eggs.string(), (folder_ / "corpus" / "toast.yaml").string()}));
+  const auto site = unless_blocked_by(
+      piped, [&] { return std::make_unique<ReviewSite>(files, LabelSources{}, no_drawing, nullptr); });
+  EXPECT_EQ(site->respond("/eggs.version", "").body, "1\n");
+  // The annotation replaced by a FIFO: its page says so beside its last drawing, and the
+  // other pages answer.
+  std::filesystem::remove(eggs);
+  ASSERT_EQ(::mkfifo(eggs.c_str(), 0600), 0);
+  EXPECT_EQ(unless_blocked_by(eggs, [&] { return site->respond("/eggs.version", "").body; }), "2\n");
+  const auto page = site->respond("/eggs.html", "");
+  EXPECT_EQ(page.status, 200);
+  EXPECT_NE(page.body.find("line 0</a>: is a FIFO, not a regular file</li>"), std::string::npos);
+  EXPECT_NE(page.body.find("<figure id=\"drawing\" class=\"old\""), std::string::npos);
+  EXPECT_EQ(site->respond("/toast.html", "").status, 200);
+  EXPECT_NE(site->respond("/", "").body.find("1 error"), std::string::npos);
 }
 
 TEST_F(ReviewSiteTest, ServesNoOperandThatDoesNotExistNorAFolderWithoutAnnotations) {
