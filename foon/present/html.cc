@@ -54,13 +54,39 @@ std::string json_for_script(const std::string& json) {
   return out;
 }
 
+namespace {
+
+/// The URL as a browser reads it (the URL standard): spaces and control characters at its
+/// ends cut, tabs and line breaks anywhere dropped, and '\\' read as '/', as an http or
+/// file URL reads it.
+std::string as_a_browser_reads(std::string_view url) {
+  while (!url.empty() && static_cast<unsigned char>(url.front()) <= ' ') url.remove_prefix(1);
+  while (!url.empty() && static_cast<unsigned char>(url.back()) <= ' ') url.remove_suffix(1);
+  std::string read;
+  for (const char c : url) {
+    if (c == '\t' || c == '\n' || c == '\r') continue;
+    read += c == '\\' ? '/' : c;
+  }
+  return read;
+}
+
+bool is_http(const std::string& read) {
+  const std::string lower = to_lower(read);
+  return lower.starts_with("http://") || lower.starts_with("https://");
+}
+
+}  // namespace
+
 std::optional<std::string> safe_link(std::string_view url) {
-  const std::string lower = to_lower(url);
-  if (lower.rfind("http://", 0) == 0 || lower.rfind("https://", 0) == 0) return std::string(url);
+  const std::string read = as_a_browser_reads(url);
+  if (is_http(read)) return std::string(url);
+  // "//host/clip.mp4" (or "\\host\clip.mp4") is no path: it names another host, with the
+  // page's own scheme (a page served over http fetches http://host/clip.mp4). Not a link.
+  if (read.starts_with("//")) return std::nullopt;
   // A relative path: no scheme before the first '/', '?' or '#'.
-  const auto colon = url.find(':');
-  const auto end = url.find_first_of("/?#");
-  if (!url.empty() && (colon == std::string_view::npos || (end != std::string_view::npos && end < colon))) {
+  const auto colon = read.find(':');
+  const auto end = read.find_first_of("/?#");
+  if (!read.empty() && (colon == std::string::npos || (end != std::string::npos && end < colon))) {
     return std::string(url);
   }
   return std::nullopt;
@@ -115,10 +141,7 @@ std::optional<std::string> youtube_id(std::string_view source) {
 }
 
 bool is_local_path(std::string_view source) {
-  const auto link = safe_link(source);
-  if (!link) return false;
-  const std::string lower = to_lower(source);
-  return lower.rfind("http://", 0) != 0 && lower.rfind("https://", 0) != 0 && !source.starts_with("//");
+  return safe_link(source) && !is_http(as_a_browser_reads(source));
 }
 
 std::string url_path_encoded(std::string_view path) {

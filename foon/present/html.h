@@ -17,8 +17,11 @@ std::string html_escape(std::string_view text);
 /// \u2029, which a JavaScript string literal cannot hold as they are.
 std::string json_for_script(const std::string& json);
 
-/// The URL when it is safe as a link's href (http, https, or a relative path with no
-/// scheme), else nullopt: "javascript:", "data:" and the like are never links.
+/// The URL when it is safe as a link's href (http, https, or a path with no scheme), else
+/// nullopt: "javascript:", "data:" and the like are never links, and neither is a URL
+/// without its scheme ("//host/clip.mp4", "\\host\clip.mp4"), which a browser takes for
+/// another host, not a path. Read as a browser reads it: blanks and control characters at
+/// its ends, tabs and line breaks within it, do not hide a scheme or a host.
 std::optional<std::string> safe_link(std::string_view url);
 
 /// A link to the video at a time: a YouTube page gets t=SECONDS; a video file, the media
@@ -33,7 +36,7 @@ bool is_video_file(std::string_view source);
 /// source, and for an id of other characters than letters, digits, '-' and '_'.
 std::optional<std::string> youtube_id(std::string_view source);
 
-/// Whether the source names a file by a path (relative or absolute), not a URL with a scheme.
+/// Whether the source names a file by a path (relative or absolute): a safe link, not http(s).
 bool is_local_path(std::string_view source);
 
 /// A path as a URL's path: every byte but letters, digits, "-._~/" percent-encoded

@@ -55,8 +55,19 @@ def seconds(text):
     return total
 
 
+def as_a_browser_reads(source):
+    """The URL as a browser reads it: blanks and control characters at its ends cut, tabs
+    and line breaks dropped, '\\' read as '/'."""
+    return re.sub(r"[\t\n\r]", "", source.strip("".join(map(chr, range(33))))).replace("\\", "/")
+
+
 def is_link(source):
-    return bool(re.match(r"^(https?://|[^:]*$|[^:]*[/?#])", source)) and not source.lower().startswith("javascript:")
+    read = as_a_browser_reads(source)
+    if re.match(r"https?://", read, re.I):
+        return True
+    # "//host/clip.mp4" names another host (with the page's scheme), not a path: no link.
+    return bool(re.match(r"^([^:]*$|[^:]*[/?#])", read)) and not read.startswith("//") \
+        and not read.lower().startswith("javascript:")
 
 
 def is_video_file(source):
@@ -170,6 +181,8 @@ def main(annotate, files):
                 failures.append(f"{name}: a label made an element ({len(scripts)} scripts)")
             if any(t == "a" and a.get("href", "").lower().startswith("javascript:") for t, a in dom.elements):
                 failures.append(f"{name}: a javascript: link")
+            if any(as_a_browser_reads(a.get(k, "")).startswith("//") for t, a in dom.elements for k in ("src", "href")):
+                failures.append(f"{name}: a link or a src to another host without a scheme")
             if is_video_file(source) and is_link(source):
                 if "player" not in by_id or by_id["player"][0] != "video":
                     failures.append(f"{name}: a video file's page has no player")

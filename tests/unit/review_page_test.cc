@@ -97,6 +97,42 @@ TEST(YoutubeId, IsTheVideosIdOfAYoutubePageAndNothingElse) {
   }
 }
 
+TEST(SafeLink, TakesASourceWithoutItsSchemeForAnotherHostNotAPathAndMakesNoLinkOfIt) {
+  // What a browser reads as "//evil.example/x.mp4": another host, with the page's scheme.
+  for (const char* elsewhere : {"//evil.example/x.mp4", "\\\\evil.example\\x.mp4", "/\\evil.example/x.mp4",
+                                "\\/evil.example/x.mp4", " //evil.example/x.mp4", "\x01//evil.example/x.mp4",
+                                "/\t/evil.example/x.mp4", "\n//evil.example/x.mp4", "//evil.example"}) {
+    EXPECT_EQ(safe_link(elsewhere), std::nullopt) << elsewhere;
+    EXPECT_FALSE(is_local_path(elsewhere)) << elsewhere;
+    EXPECT_EQ(video_link_at(elsewhere, 1, 2), std::nullopt) << elsewhere;
+  }
+  for (const char* hidden : {" javascript:alert(1)", "java\tscript:alert(1)", "\tdata:text/html,x"}) {
+    EXPECT_EQ(safe_link(hidden), std::nullopt) << hidden;
+  }
+  for (const char* path : {"clip.mp4", "videos/clip.mp4", "/videos/clip.mp4", "./x//y.mp4", "a\\b.mp4"}) {
+    EXPECT_EQ(safe_link(path), path);
+    EXPECT_TRUE(is_local_path(path)) << path;
+  }
+  for (const char* url : {"https://example.org/x.mp4", "HTTP://example.org/x.mp4"}) {
+    EXPECT_EQ(safe_link(url), url);
+    EXPECT_FALSE(is_local_path(url)) << url;
+  }
+}
+
+TEST(ReviewPage, NeitherPlaysNorLinksAVideoNamedWithoutItsScheme) {
+  const auto file = reviewed(
+      "video: {id: v, source: '//evil.example/x.mp4'}\nunits: [{motion: cut, start: '0:01', inputs: [{object: a}], "
+      "outputs: [{object: a, states: [cut]}]}]\n");
+  ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
+  for (const auto& options : {ReviewPageOptions{}, ReviewPageOptions{.local_video_url = "/video/v.mp4"}}) {
+    const std::string page = review_page(file, no_drawing, options);
+    EXPECT_EQ(page.find("<video id"), std::string::npos);
+    EXPECT_EQ(page.find("=\"//evil"), std::string::npos);  // in no src or href
+    EXPECT_EQ(page.find("/video/v.mp4"), std::string::npos);
+    EXPECT_NE(page.find(", video //evil.example/x.mp4: 1 unit"), std::string::npos);  // shown as written
+  }
+}
+
 TEST(MediaBase, IsTheWayFromThePagesFolderToTheAnnotationsEncoded) {
   EXPECT_EQ(media_base_between("build/review", "videos_annotations"), "../../videos_annotations/");
   EXPECT_EQ(media_base_between("a/b/", "a/b"), "");
