@@ -213,7 +213,10 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
       },
       foon::cli::Completes::nothing);
   command_line.option(
-      "--bind", "ADDRESS", "--serve: the address to listen on (default 127.0.0.1, this machine only)",
+      "--bind", "ADDRESS",
+      "--serve: the address to listen on (default 127.0.0.1, this machine only). On any other, which others reach, "
+      "only the videos inside the served annotations' folders are served (symbolic links resolved): one named by "
+      "an absolute path, by '../' or through a link out is 403",
       [&](const std::string& address) {
         if (const auto problem = foon::annotate::bind_address_problem(address)) throw foon::UsageError{*problem};
         arguments.bind = address;

@@ -229,9 +229,12 @@ std::optional<std::string> bind_address_problem(const std::string& address) {
 }
 
 int serve_reviews(const ServeOptions& options, const DrawSvg& draw, std::ostream& out, std::ostream& log) {
-  ReviewSite site(options.files, options.labels, draw, &log);
-  asio::io_context context(1);
   const asio::ip::address address = asio::ip::make_address(options.address);
+  // Others reach a server on any other address: it serves them no file of the machine but
+  // the videos beside the annotations.
+  ReviewSite site(options.files, options.labels, draw, &log,
+                  address.is_loopback() ? VideoReach::any_named : VideoReach::inside_folders);
+  asio::io_context context(1);
   tcp::acceptor acceptor(context);
   beast::error_code error;
   const tcp::endpoint wanted(address, options.port);

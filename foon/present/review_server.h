@@ -24,7 +24,9 @@ struct ServeOptions {
 /// The problem with an address to bind to, or nullopt when it is an IPv4 or IPv6 address.
 std::optional<std::string> bind_address_problem(const std::string& address);
 
-/// Serves until SIGINT or SIGTERM, then closes the socket and returns 0. The first line on
+/// Serves until SIGINT or SIGTERM, then closes the socket and returns 0. On an address
+/// other than loopback, only the videos inside the annotations' folders are served
+/// (VideoReach::inside_folders). The first line on
 /// out is "serving http://ADDRESS:PORT/" (flushed); each file's diagnostics go to log
 /// whenever it is read anew. Throws WriteError when the address and port cannot be had.
 int serve_reviews(const ServeOptions& options, const DrawSvg& draw, std::ostream& out, std::ostream& log);

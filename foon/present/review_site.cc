@@ -108,10 +108,16 @@ std::optional<ByteRange> byte_range(std::string_view header, std::uint64_t size)
   return ByteRange{*first, last};
 }
 
-ReviewSite::ReviewSite(const std::vector<std::string>& files, LabelSources labels, DrawSvg draw, std::ostream* log)
-    : labels_(std::move(labels)), draw_(std::move(draw)), log_(log) {
+ReviewSite::ReviewSite(const std::vector<std::string>& files, LabelSources labels, DrawSvg draw, std::ostream* log,
+                       VideoReach videos)
+    : videos_(videos), labels_(std::move(labels)), draw_(std::move(draw)), log_(log) {
   std::set<std::string> names;
   for (const auto& file : files) {
+    if (videos_ == VideoReach::inside_folders) {
+      std::error_code error;
+      const fs::path folder = fs::canonical(fs::absolute(file, error).parent_path(), error);
+      if (!error) folders_.push_back(folder.string());
+    }
     Served served;
     served.path = file;
     // Each page is named by its file (which stays when the video id is edited), made
@@ -204,13 +210,28 @@ SiteResponse ReviewSite::page(Served& served) {
 }
 
 SiteResponse ReviewSite::video(Served& served, std::string_view range) {
-  const auto file = video_file(served);
+  auto file = video_file(served);
   std::error_code error;
   if (!file || !fs::is_regular_file(*file, error)) return not_found();
+  const std::string type = video_type(to_lower(fs::path(*file).extension().string()));
+  if (videos_ == VideoReach::inside_folders) {
+    // The file itself, every link on the way resolved, is what is served (and opened).
+    const fs::path real = fs::canonical(*file, error);
+    if (error) return not_found();
+    const bool inside = std::any_of(folders_.begin(), folders_.end(), [&](const std::string& folder) {
+      const fs::path way = real.lexically_relative(folder);
+      return !way.empty() && *way.begin() != "..";
+    });
+    if (!inside) {
+      return text_response(403, "text/plain; charset=utf-8",
+                           "403: a server others can reach serves only the videos inside its annotations' folders\n");
+    }
+    file = real.string();
+  }
   const std::uint64_t size = fs::file_size(*file, error);
   if (error) return not_found();
   SiteResponse response;
-  response.content_type = video_type(to_lower(fs::path(*file).extension().string()));
+  response.content_type = type;
   response.no_store = false;
   response.file = *file;
   response.file_size = size;

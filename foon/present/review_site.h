@@ -2,9 +2,9 @@
 /// What foon-annotate --serve serves, apart from the network: the review pages of a set of
 /// annotation files, kept as the files are saved, their index, each page's version (which a
 /// live page asks for to know when to update) and the local video files the annotations
-/// name. Requests are answered from a table of exact paths made from the file names; any
-/// other path is 404, so no path a request makes up ("../", "%2e%2e", an absolute one)
-/// reaches a file. review_server.h puts it on a socket.
+/// name (any, or only those inside the annotations' folders: VideoReach). Requests are answered from a table of exact
+/// paths made from the file names; any other path is 404, so no path a request makes up ("../", "%2e%2e", an absolute
+/// one) reaches a file. review_server.h puts it on a socket.
 
 #include <sys/types.h>
 
@@ -45,10 +45,22 @@ struct SiteResponse {
   bool no_store = true;  ///< pages change as the files are saved: never cached
 };
 
+/// Which of the video files the annotations name a site serves.
+enum class VideoReach {
+  /// Any: a server on a loopback address, for this machine's own user, who may keep the
+  /// videos anywhere (an absolute path, "../clips/a.mp4").
+  any_named,
+  /// Only those inside a served annotation's folder (or below it), symbolic links resolved:
+  /// a server others reach (--bind to another address) serves no other file of the machine
+  /// that an annotation names, nor one a link leads out to.
+  inside_folders,
+};
+
 class ReviewSite {
  public:
   /// log: where each file's diagnostics are written whenever it is read anew (stderr).
-  ReviewSite(const std::vector<std::string>& files, LabelSources labels, DrawSvg draw, std::ostream* log);
+  ReviewSite(const std::vector<std::string>& files, LabelSources labels, DrawSvg draw, std::ostream* log,
+             VideoReach videos = VideoReach::any_named);
 
   /// The answer to GET (or HEAD) of target (a request's path and query, as sent), with the
   /// request's Range header ("" for none). Every file is read again when it has changed.
@@ -79,6 +91,8 @@ class ReviewSite {
   SiteResponse index();
 
   std::vector<Served> served_;
+  VideoReach videos_;
+  std::vector<std::string> folders_;  ///< inside_folders: the annotations' folders, links resolved
   LabelSources labels_;
   DrawSvg draw_;
   std::ostream* log_;

@@ -273,6 +273,44 @@ TEST_F(ReviewSiteTest, ReadsASaveAnewAndKeepsTheLastGoodVersionOfABrokenOne) {
   EXPECT_NE(site.respond("/eggs.html", "").body.find("class=\"old\""), std::string::npos);
 }
 
+TEST_F(ReviewSiteTest, ServedToOthersServesOnlyTheVideosInsideTheAnnotationsFoldersLinksResolved) {
+  write("outside.mp4", "not for the network");
+  std::filesystem::create_directories(folder_ / "corpus" / "clips");
+  write("corpus/clips/inside.mp4", "0123");
+  std::filesystem::create_symlink(folder_ / "outside.mp4", folder_ / "corpus" / "out-link.mp4");
+  std::filesystem::create_symlink("clips/inside.mp4", folder_ / "corpus" / "in-link.mp4");
+  const std::vector<std::pair<std::string, std::string>> sources = {{"beside", "clip.webm"},
+                                                                    {"below", "clips/inside.mp4"},
+                                                                    {"linked-inside", "in-link.mp4"},
+                                                                    {"up", "../outside.mp4"},
+                                                                    {"absolute", (folder_ / "outside.mp4").string()},
+                                                                    {"down-and-up", "clips/../../outside.mp4"},
+                                                                    {"linked-out", "out-link.mp4"}};
+  std::vector<std::string> files;
+  for (const auto& [name, source] : sources) {
+    write("corpus/" + name + ".yaml", "video: {id: " + name + ", source: '" + source +
+                                          "'}\nunits: [{motion: cut, inputs: [{object: a}], outputs: [{object: a, "
+                                          "states: [cut]}]}]\n");
+    files.push_back((folder_ / "corpus" / (name + ".yaml")).string());
+  }
+  ReviewSite on_loopback(files, {}, no_drawing, nullptr);
+  ReviewSite to_others(files, {}, no_drawing, nullptr, VideoReach::inside_folders);
+  for (const auto& [name, source] : sources) {
+    const std::string extension = std::filesystem::path(source).extension().string();
+    const auto near = on_loopback.respond("/video/" + name + extension, "");
+    EXPECT_EQ(near.status, 200) << name;
+    const auto far = to_others.respond("/video/" + name + extension, "");
+    const bool inside = name == "beside" || name == "below" || name == "linked-inside";
+    EXPECT_EQ(far.status, inside ? 200 : 403) << name;
+    if (inside) {
+      EXPECT_EQ(far.file, std::filesystem::canonical(near.file).string()) << name;
+    } else {
+      EXPECT_TRUE(far.file.empty()) << name;
+      EXPECT_EQ(far.body, "403: a server others can reach serves only the videos inside its annotations' folders\n");
+    }
+  }
+}
+
 /// What f returns, run on a thread of its own; should it block opening the FIFO (the
 /// failure this guards against), a writer opens the FIFO after 5 s, so that the test fails
 /// instead of hanging.
