@@ -191,12 +191,14 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                         throw foon::UsageError{"--with-rates goes with --new, which must come first"};
                       arguments.new_video->with_rates = true;
                     });
-  command_line.flag("--serve",
-                    "serve the files' review pages (a folder: each *.yaml in it but labels.yaml) on "
-                    "http://127.0.0.1:PORT/ (the first line printed), an index at /, and the local video files they "
-                    "name; an open page follows its file as it is saved, without a reload (a save that does not read "
-                    "shows its problems beside the last drawing, marked old); until Ctrl-C or SIGTERM (exit 0)",
-                    arguments.serve);
+  command_line.flag(
+      "--serve",
+      "serve the files' review pages (a folder: each *.yaml in it but labels.yaml) on "
+      "http://127.0.0.1:PORT/ (the first line printed), an index at /, and the local video files they "
+      "name; an open page follows its file as it is saved, without a reload (a save that does not read "
+      "shows its problems beside the last drawing, marked old; so does a drawing dot does not make within 10 s); "
+      "until Ctrl-C or SIGTERM (exit 0)",
+      arguments.serve);
   command_line.option(
       "--port", "N", "--serve: the port (default: a free one)",
       [&](const std::string& text) {
@@ -451,7 +453,7 @@ int serve(const Arguments& arguments, foon::annotate::LabelSources labels) {
   options.address = arguments.bind;
   options.port = arguments.port.value_or(0);
   options.labels = std::move(labels);
-  return foon::annotate::serve_reviews(options, foon::draw_svg, std::cout, std::cerr);
+  return foon::annotate::serve_reviews(options, std::cout, std::cerr);
 }
 
 int run(const Arguments& arguments) {

@@ -125,6 +125,10 @@ add_test(NAME review.pages_in_a_browser
 add_test(NAME review.tree_pages_in_a_browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/tree_pages.py $<TARGET_FILE:foon-retrieve>
           ${CMAKE_CURRENT_SOURCE_DIR}/review/hostile-tree ${CMAKE_CURRENT_SOURCE_DIR}/golden/retrieve/tea-json)
+# foon-annotate --serve over plain HTTP: what its one thread must never wait for (a dot under
+# way when it is stopped, a FIFO in an annotation's place).
+add_test(NAME review.serve_over_http
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/review/serve_over_http.py $<TARGET_FILE:foon-annotate>)
 # The review page beside its video (a click seeks, the current unit marked with its YAML
 # lines), and foon-annotate --serve's live pages, in Chromium driven by puppeteer-core
 # (pinned in tests/review/package-lock.json, installed by npm into the build folder once;

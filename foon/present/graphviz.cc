@@ -5,9 +5,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -21,9 +23,41 @@ namespace foon {
 
 namespace {
 
+/// "10 s", "250 ms".
+std::string duration_text(std::chrono::milliseconds time) {
+  return time.count() % 1000 == 0 ? std::to_string(time.count() / 1000) + " s" : std::to_string(time.count()) + " ms";
+}
+
+/// Waits for the child within the limits, polling: "" when it ended (its status in
+/// status), else why it was killed (and it is waited for).
+std::string wait_within(pid_t child, int& status, const DrawLimits& limits) {
+  const auto deadline = std::chrono::steady_clock::now() + limits.time;
+  while (true) {
+    const pid_t ended = waitpid(child, &status, WNOHANG);
+    if (ended == child) return "";
+    if (ended < 0 && errno != EINTR)
+      return std::string("Graphviz's dot could not be waited for: ") + std::strerror(errno);
+    std::string killed;
+    if (limits.stop && limits.stop->load()) {
+      killed = "Graphviz's dot was stopped: the program is ending";
+    } else if (limits.time.count() > 0 && std::chrono::steady_clock::now() >= deadline) {
+      killed = "Graphviz's dot did not draw it within " + duration_text(limits.time) + ", and was stopped";
+    }
+    if (!killed.empty()) {
+      kill(child, SIGKILL);
+      while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+      }
+      return killed;
+    }
+    // A signal ends the pause early (and one that stops the program sets `stop`).
+    const timespec pause{0, 5'000'000};
+    nanosleep(&pause, nullptr);
+  }
+}
+
 /// Runs dot with these arguments, and waits for it: "" when it ran and succeeded, else
 /// what went wrong, in words that tell a missing dot from one that crashed or failed.
-std::string run_dot(std::vector<std::string> arguments) {
+std::string run_dot(std::vector<std::string> arguments, const DrawLimits& limits) {
   arguments.insert(arguments.begin(), "dot");
   std::vector<char*> argv;
   for (auto& argument : arguments) argv.push_back(argument.data());
@@ -34,8 +68,12 @@ std::string run_dot(std::vector<std::string> arguments) {
            "; Debian's package graphviz)";
   }
   int status = 0;
-  while (waitpid(child, &status, 0) != child) {
-    if (errno != EINTR) return std::string("Graphviz's dot could not be waited for: ") + std::strerror(errno);
+  if (limits.time.count() > 0 || limits.stop) {
+    if (std::string stopped = wait_within(child, status, limits); !stopped.empty()) return stopped;
+  } else {
+    while (waitpid(child, &status, 0) != child) {
+      if (errno != EINTR) return std::string("Graphviz's dot could not be waited for: ") + std::strerror(errno);
+    }
   }
   if (WIFSIGNALED(status)) {
     const int signal_number = WTERMSIG(status);
@@ -52,7 +90,7 @@ std::string run_dot(std::vector<std::string> arguments) {
 
 }  // namespace
 
-std::string draw(const std::string& dot, const std::string& format) {
+std::string draw(const std::string& dot, const std::string& format, const DrawLimits& limits) {
   // The DOT and the picture go through files of a private folder: dot reads all its input
   // before it writes, and no pipe can fill up.
   std::string folder_template = (std::filesystem::temp_directory_path() / "foon-dot-XXXXXX").string();
@@ -60,7 +98,7 @@ std::string draw(const std::string& dot, const std::string& format) {
   const std::filesystem::path folder = folder_template;
   const std::string input = (folder / "in.dot").string(), output = (folder / "out").string();
   std::ofstream(input, std::ios::binary) << dot;
-  std::string failure = run_dot({"-T" + format, input, "-o", output});
+  std::string failure = run_dot({"-T" + format, input, "-o", output}, limits);
   std::string picture;
   if (failure.empty()) {
     std::string error;

@@ -303,10 +303,15 @@ std::string review_index(const std::vector<ReviewEntry>& entries) {
 }
 
 std::string review_page(const ReviewedFile& reviewed, const DrawSvg& draw, const ReviewPageOptions& options) {
-  // What is drawn: the file, or when it has errors its last version that had none (old).
-  const ReviewedFile* drawn = reviewed.annotation ? &reviewed : nullptr;
+  // What is drawn: the file, or when it has errors (or dot did not draw it) its last
+  // version that was (old); a file that reads but was not drawn, and has no such version,
+  // is shown without a drawing.
+  const bool undrawn = !options.drawing_problem.empty();
+  const ReviewedFile* drawn = reviewed.annotation && !undrawn ? &reviewed : nullptr;
   if (!drawn && options.last_good && options.last_good->annotation) drawn = options.last_good;
+  if (!drawn && reviewed.annotation) drawn = &reviewed;
   const bool old = drawn != nullptr && drawn != &reviewed;
+  const bool figure = drawn != nullptr && (old || !undrawn);
   const Annotation* annotation = drawn ? &*drawn->annotation : nullptr;
   const std::string& file = reviewed.file;
   const std::string title = annotation ? (annotation->title.empty() ? annotation->video_id : annotation->title) : file;
@@ -355,18 +360,28 @@ std::string review_page(const ReviewedFile& reviewed, const DrawSvg& draw, const
     }
     out << ": " << counted(annotation->units.size(), "unit") << ", " << counted(reviewed.diagnostics.size(), "problem")
         << ".</p>\n";
-    if (old) {
+    if (old && !undrawn) {
       out << "<p id=\"stale\" class=\"stale\" role=\"status\">The file does not read now ("
           << counted(count_errors(reviewed.diagnostics), "error")
           << ", at their lines beside): the drawing and the steps are of its last version that did, "
              "and are old.</p>\n";
+    } else if (undrawn) {
+      out << "<p id=\"stale\" class=\"stale\" role=\"status\">";
+      if (!reviewed.annotation) {
+        out << "The file does not read now (" << counted(count_errors(reviewed.diagnostics), "error")
+            << ", at their lines beside), and its last version that did was not drawn: ";
+      } else {
+        out << "The file as it is now was not drawn: ";
+      }
+      out << html_escape(options.drawing_problem)
+          << (old ? ". The drawing and the steps are of an earlier version, and are old.</p>\n" : ".</p>\n");
     }
-    out << "<figure id=\"drawing\"" << (old ? " class=\"old\"" : "") << " aria-label=\"the video's subgraph"
-        << (old ? ", as the file was before its last save" : "") << "\">\n"
-        << draw(review_dot(*annotation)) << "</figure>\n"
-        << legend << "<h2>Steps</h2>\n"
-        << steps_html(data) << "<h2>Problems</h2>\n"
-        << problems_html(data["problems"]);
+    if (figure) {
+      out << "<figure id=\"drawing\"" << (old ? " class=\"old\"" : "") << " aria-label=\"the video's subgraph"
+          << (old ? ", as the file was before its last save" : "") << "\">\n"
+          << draw(review_dot(*annotation)) << "</figure>\n";
+    }
+    out << legend << "<h2>Steps</h2>\n" << steps_html(data) << "<h2>Problems</h2>\n" << problems_html(data["problems"]);
   }
   out << "</div>\n</main>\n<aside>\n"
       << player_html(video) << "<section id=\"yaml-box\" aria-label=\"the annotation\">"

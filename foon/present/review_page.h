@@ -43,6 +43,10 @@ struct ReviewPageOptions {
   /// When the file has errors, its last version that had none: drawn (marked old) beside
   /// the problems of the file as it is now.
   const ReviewedFile* last_good = nullptr;
+  /// When set, dot did not draw the file as it is (it failed, or took longer than the
+  /// server allows): why, said where the drawing goes. last_good is then the last version
+  /// that was drawn, drawn instead (marked old), or none.
+  std::string drawing_problem;
   /// When set, the page asks this URL for the file's version every 300 ms and, when it is
   /// no longer `version`, fetches itself again and replaces its drawing, steps, problems
   /// and YAML in place, the player and the scroll left as they are (--serve).

@@ -4,8 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <boost/asio/ip/tcp.hpp>
-#include <boost/asio/signal_set.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <cerrno>
@@ -15,6 +16,7 @@
 #include <ostream>
 #include <set>
 
+#include "foon/present/graphviz.h"
 #include "foon/present/review_site.h"
 #include "foon/util/diagnostics.h"
 
@@ -199,6 +201,48 @@ class Session : public std::enable_shared_from_this<Session> {
   const Hosts& hosts_;
 };
 
+/// Set by SIGINT and SIGTERM while serving: a drawing under way reads it, and dot (which a
+/// large annotation keeps busy for minutes) is killed at once instead of waited for.
+std::atomic<bool> stopping{false};
+int stop_pipe[2] = {-1, -1};
+
+extern "C" void on_stop_signal(int) {
+  stopping.store(true);
+  const char byte = 0;
+  const ssize_t wrote = ::write(stop_pipe[1], &byte, 1);  // the loop wakes up, and ends
+  static_cast<void>(wrote);
+}
+
+/// SIGINT's and SIGTERM's handlers while serving, put back as they were after. (Not
+/// Asio's signal_set: its handler is run by the loop, which a drawing under way holds up.)
+class StopSignals {
+ public:
+  StopSignals() {
+    if (::pipe2(stop_pipe, O_CLOEXEC | O_NONBLOCK) != 0) throw WriteError("cannot make a pipe to stop the server by");
+    stopping.store(false);
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    action.sa_flags = SA_RESTART;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &before_int_);
+    ::sigaction(SIGTERM, &action, &before_term_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &before_int_, nullptr);
+    ::sigaction(SIGTERM, &before_term_, nullptr);
+    ::close(stop_pipe[0]);
+    ::close(stop_pipe[1]);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  /// A descriptor of its own for the loop to read, which a byte wakes up.
+  int wake_up() const { return ::dup(stop_pipe[0]); }
+
+ private:
+  struct sigaction before_int_ {
+  }, before_term_{};
+};
+
 class Listener {
  public:
   Listener(asio::io_context& context, tcp::acceptor& acceptor, ReviewSite& site, const Hosts& hosts)
@@ -228,8 +272,14 @@ std::optional<std::string> bind_address_problem(const std::string& address) {
   return std::nullopt;
 }
 
-int serve_reviews(const ServeOptions& options, const DrawSvg& draw, std::ostream& out, std::ostream& log) {
+int serve_reviews(const ServeOptions& options, std::ostream& out, std::ostream& log) {
+  const StopSignals signals;
   const asio::ip::address address = asio::ip::make_address(options.address);
+  // Each drawing within the server's time limit, and given up at once when it is stopped:
+  // dot runs on the one thread that answers every page.
+  const DrawSvg draw = [&](const std::string& dot) {
+    return foon::draw(dot, "svg", {.time = options.draw_time, .stop = &stopping});
+  };
   // Others reach a server on any other address: it serves them no file of the machine but
   // the videos beside the annotations.
   ReviewSite site(options.files, options.labels, draw, &log,
@@ -249,8 +299,9 @@ int serve_reviews(const ServeOptions& options, const DrawSvg& draw, std::ostream
   const std::uint16_t port = acceptor.local_endpoint().port();
   const Hosts hosts(address, port);
   // Ctrl-C and SIGTERM end the loop; the acceptor and every connection close with it.
-  asio::signal_set signals(context, SIGINT, SIGTERM);
-  signals.async_wait([&](beast::error_code, int) {
+  asio::posix::stream_descriptor stop(context, signals.wake_up());
+  char byte = 0;
+  stop.async_read_some(asio::buffer(&byte, 1), [&](beast::error_code, std::size_t) {
     beast::error_code ignored;
     acceptor.close(ignored);
     context.stop();

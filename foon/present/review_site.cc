@@ -204,7 +204,25 @@ SiteResponse ReviewSite::page(Served& served) {
     if (!served.now.annotation && served.last_good) options.last_good = &*served.last_good;
     options.live_version_url = "/" + served.url_name + ".version";
     options.version = std::to_string(served.version);
-    served.page = review_page(served.now, draw_, options);
+    // Drawn here, so that a drawing dot does not make (a failure, the server's time limit)
+    // is a problem of this page, beside the last drawing it made.
+    if (const ReviewedFile* to_draw = served.now.annotation ? &served.now : options.last_good) {
+      std::string dot = review_dot(*to_draw->annotation);
+      if (!served.drawing || served.drawing->dot != dot) {
+        try {
+          std::string svg = draw_(dot);
+          served.drawing = Served::Drawing{*to_draw, std::move(dot), std::move(svg)};
+        } catch (const std::exception& error) {
+          options.drawing_problem = error.what();
+          options.last_good = served.drawing ? &served.drawing->file : nullptr;
+        }
+      }
+    }
+    // The page draws nothing new: what it draws was drawn above.
+    const auto drawn = [&](const std::string& dot) {
+      return served.drawing && served.drawing->dot == dot ? served.drawing->svg : draw_(dot);
+    };
+    served.page = review_page(served.now, drawn, options);
   }
   return text_response(200, "text/html; charset=utf-8", served.page);
 }

@@ -81,6 +81,13 @@ class ReviewSite {
     std::int64_t modified_ns = -1;
     std::uint64_t version = 0;
     std::string page;  ///< made when asked, until the file changes
+    /// The last drawing dot made, and of what: drawn again as it is while its DOT is the
+    /// same, and beside a version dot did not draw (it failed, or took too long).
+    struct Drawing {
+      ReviewedFile file;
+      std::string dot, svg;
+    };
+    std::optional<Drawing> drawing;
   };
   void refresh(Served& served);
   const Annotation* drawn(const Served& served) const;

@@ -9,12 +9,18 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <memory>
+#include <thread>
 
+#include "foon/present/graphviz.h"
 #include "foon/present/html.h"
 #include "foon/present/review_site.h"
 #include "foon/present/review_yaml.h"
@@ -203,6 +209,65 @@ TEST(ReviewPage, DrawsTheLastGoodVersionMarkedOldBesideTheProblemsOfABrokenSave)
   EXPECT_NE(alone.find("<li id=\"yaml-23\" class=\"has-problem\">"), std::string::npos);
 }
 
+/// A dot that never draws (it sleeps a minute), first on PATH while the test lasts; it
+/// writes its process id to pid_file.
+class SlowDot : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() / ("foon-slow-dot-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder_);
+    pid_file_ = folder_ / "pid";
+    std::ofstream(folder_ / "dot") << "#!/bin/sh\necho $$ >'" << pid_file_.string() << "'\nexec sleep 60\n";
+    std::filesystem::permissions(folder_ / "dot", std::filesystem::perms::owner_all);
+    path_ = std::getenv("PATH") ? std::getenv("PATH") : "";
+    ::setenv("PATH", (folder_.string() + ":" + path_).c_str(), 1);
+  }
+  void TearDown() override {
+    ::setenv("PATH", path_.c_str(), 1);
+    std::filesystem::remove_all(folder_);
+  }
+  /// Whether the dot that ran is gone (killed and waited for, not left running).
+  bool dot_gone() const {
+    std::ifstream in(pid_file_);
+    pid_t pid = 0;
+    if (!(in >> pid) || pid <= 0) return true;  // killed before it said its id
+    return ::kill(pid, 0) != 0 && errno == ESRCH;
+  }
+  std::filesystem::path folder_, pid_file_;
+  std::string path_;
+};
+
+/// The message draw throws, and how long it took.
+std::pair<std::string, std::chrono::steady_clock::duration> draw_failure(const DrawLimits& limits) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    draw("digraph { a }", "svg", limits);
+  } catch (const WriteError& error) {
+    return {error.what(), std::chrono::steady_clock::now() - start};
+  }
+  return {"drawn", std::chrono::steady_clock::now() - start};
+}
+
+TEST_F(SlowDot, ReviewDrawingsTimeLimitKillsDotOnceItIsPast) {
+  const auto [message, took] = draw_failure({.time = std::chrono::milliseconds(300)});
+  EXPECT_EQ(message, "Graphviz's dot did not draw it within 300 ms, and was stopped");
+  EXPECT_LT(took, std::chrono::seconds(5));
+  EXPECT_TRUE(dot_gone());
+}
+
+TEST_F(SlowDot, ReviewDrawingIsGivenUpAtOnceWhenTheProgramStops) {
+  std::atomic<bool> stop{false};
+  std::thread signal([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop.store(true);
+  });
+  const auto [message, took] = draw_failure({.time = std::chrono::seconds(30), .stop = &stop});
+  signal.join();
+  EXPECT_EQ(message, "Graphviz's dot was stopped: the program is ending");
+  EXPECT_LT(took, std::chrono::seconds(5));
+  EXPECT_TRUE(dot_gone());
+}
+
 TEST(ByteRange, ReadsOneRangeOfBytes) {
   EXPECT_EQ(byte_range("bytes=0-", 100), (ByteRange{0, 99}));
   EXPECT_EQ(byte_range("bytes=10-19", 100), (ByteRange{10, 19}));
@@ -309,6 +374,46 @@ TEST_F(ReviewSiteTest, ServedToOthersServesOnlyTheVideosInsideTheAnnotationsFold
       EXPECT_EQ(far.body, "403: a server others can reach serves only the videos inside its annotations' folders\n");
     }
   }
+}
+
+TEST_F(ReviewSiteTest, ADrawingNotMadeIsAProblemOfItsPageBesideTheLastDrawingMade) {
+  // dot draws each version but those with a unit 'toast' (as a time limit would stop it).
+  int drawings = 0;
+  const DrawSvg draw = [&](const std::string& dot) -> std::string {
+    ++drawings;
+    if (dot.find("toast") != std::string::npos)
+      throw WriteError("Graphviz's dot did not draw it within 10 s, and was stopped");
+    return "<svg>drawing " + std::to_string(drawings) + "</svg>\n";
+  };
+  const std::string path = (folder_ / "corpus" / "eggs.yaml").string();
+  ReviewSite site({path}, {}, draw, nullptr);
+  EXPECT_NE(site.respond("/eggs.html", "").body.find("<svg>drawing 1</svg>"), std::string::npos);
+  const std::string toast =
+      "  - {motion: toast, inputs: [{object: omelette}], outputs: [{object: omelette, states: [toasted]}]}\n";
+  write("corpus/eggs.yaml", std::string(three_units) + toast);
+  const auto page = site.respond("/eggs.html", "");
+  EXPECT_EQ(page.status, 200);
+  EXPECT_NE(page.body.find("<p id=\"stale\" class=\"stale\" role=\"status\">The file as it is now was not drawn: "
+                           "Graphviz&#39;s dot did not draw it within 10 s, and was stopped. The drawing and the "
+                           "steps are of an earlier version, and are old.</p>"),
+            std::string::npos);
+  EXPECT_NE(page.body.find("<figure id=\"drawing\" class=\"old\""), std::string::npos);
+  EXPECT_NE(page.body.find("<svg>drawing 1</svg>"), std::string::npos);
+  EXPECT_EQ(drawings, 2);
+  site.respond("/eggs.html", "");
+  EXPECT_EQ(drawings, 2);  // not tried again until the file changes
+  // Never drawn: its steps and problems, no drawing.
+  ReviewSite fresh({path}, {}, draw, nullptr);
+  const auto alone = fresh.respond("/eggs.html", "");
+  EXPECT_EQ(alone.status, 200);
+  EXPECT_NE(alone.body.find("The file as it is now was not drawn: Graphviz&#39;s dot did not draw it within 10 s, "
+                            "and was stopped.</p>"),
+            std::string::npos);
+  EXPECT_EQ(alone.body.find("<figure"), std::string::npos);
+  EXPECT_NE(alone.body.find("<b>toast</b>"), std::string::npos);
+  // Mended, drawn anew.
+  write("corpus/eggs.yaml", three_units);
+  EXPECT_EQ(site.respond("/eggs.html", "").body.find("class=\"old\""), std::string::npos);
 }
 
 /// What f returns, run on a thread of its own; should it block opening the FIFO (the
