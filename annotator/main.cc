@@ -73,7 +73,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
        foon-annotate --import FILE [-o OUT.yaml]
        foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
        foon-annotate --segments FILE... -d DIR [--verbs FILE] [--nouns FILE] [--source URL]
-       foon-annotate --serve FILE.yaml...|DIR [--port N] [--bind ADDRESS]
+       foon-annotate --serve FILE.yaml...|DIR [--port N] [--bind ADDRESS] [--vocabulary PATH]
 )",
        R"(Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
 validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
@@ -193,7 +193,8 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                     });
   command_line.flag(
       "--serve",
-      "serve the files' review pages (a folder: each *.yaml in it but labels.yaml) on "
+      "serve the files' review pages (a folder: each *.yaml and *.yml in it but labels.yaml, as it holds them "
+      "at the start) on "
       "http://127.0.0.1:PORT/ (the first line printed), an index at /, and the local video files they "
       "name; an open page follows its file as it is saved, without a reload (a save that does not read "
       "shows its problems beside the last drawing, marked old; so does a drawing dot does not make within 10 s); "
@@ -255,7 +256,8 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
   if (arguments.serve) {
     if (arguments.new_video || !arguments.import_file.empty() || !arguments.output.empty() ||
         !arguments.folder.empty() || arguments.check_only || !arguments.render.empty()) {
-      throw foon::UsageError{"--serve serves pages and writes nothing: it takes annotations, --port, --bind, --index"};
+      throw foon::UsageError{
+          "--serve serves pages and writes nothing: it takes annotations, --port, --bind, --vocabulary, --index"};
     }
     if (arguments.files.empty()) throw foon::UsageError{"--serve needs annotation files or a folder of them"};
     return arguments;

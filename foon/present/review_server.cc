@@ -78,6 +78,30 @@ bool read_exactly(int fd, std::string& part, std::uint64_t offset) {
   return true;
 }
 
+/// The answer to a request that could not be read, when there is one to give.
+struct Refusal {
+  http::status status;
+  std::string text;
+};
+
+std::optional<Refusal> refusal_of(const beast::error_code& error) {
+  if (error == http::error::header_limit || error == http::error::buffer_overflow) {
+    return Refusal{http::status::request_header_fields_too_large,
+                   "431: the request's line and headers are larger than this server reads (8 KiB)\n"};
+  }
+  if (error == http::error::body_limit) {
+    return Refusal{http::status::payload_too_large,
+                   "413: the request's body is larger than this server reads (GET and HEAD need none)\n"};
+  }
+  // Any other of the parser's: a request that is no HTTP/1 request. (end_of_stream and
+  // partial_message are the client's going away.)
+  if (error.category() == beast::error_code(http::error::bad_target).category() &&
+      error != http::error::end_of_stream && error != http::error::partial_message) {
+    return Refusal{http::status::bad_request, "400: not an HTTP request this server can read\n"};
+  }
+  return std::nullopt;
+}
+
 class Session : public std::enable_shared_from_this<Session> {
  public:
   Session(tcp::socket socket, ReviewSite& site, const Hosts& hosts)
@@ -87,8 +111,9 @@ class Session : public std::enable_shared_from_this<Session> {
     request_ = {};
     stream_.expires_after(request_time);
     http::async_read(stream_, buffer_, request_, [self = shared_from_this()](beast::error_code error, std::size_t) {
-      if (error) return self->close();
-      self->answer();
+      if (!error) return self->answer();
+      if (const auto refusal = refusal_of(error)) return self->refuse(*refusal);
+      self->close();  // closed, timed out, or cut short: no one to answer
     });
   }
 
@@ -96,6 +121,18 @@ class Session : public std::enable_shared_from_this<Session> {
   void close() {
     beast::error_code ignored;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+  }
+
+  /// A request that could not be read: answered, then the connection closed (what
+  /// follows in it cannot be told from the rest of this one).
+  void refuse(const Refusal& refusal) {
+    auto response = std::make_shared<http::response<http::string_body>>(refusal.status, 11);
+    response->set(http::field::content_type, "text/plain; charset=utf-8");
+    response->set("X-Content-Type-Options", "nosniff");
+    response->keep_alive(false);
+    response->body() = refusal.text;
+    response->prepare_payload();
+    send(std::move(response));
   }
 
   template <class Body>
@@ -107,23 +144,34 @@ class Session : public std::enable_shared_from_this<Session> {
     });
   }
 
+  /// What every answer says of itself: a text is never sniffed for another type (and a
+  /// page, which changes as its file is saved, never cached); a file is read in parts.
+  template <class Body>
+  void describe(http::response<Body>& response, const std::string& type, bool file, bool no_store) {
+    response.set(http::field::content_type, type);
+    if (file) {
+      response.set(http::field::accept_ranges, "bytes");
+    } else {
+      response.set("X-Content-Type-Options", "nosniff");
+    }
+    if (no_store) response.set(http::field::cache_control, "no-store");
+    response.keep_alive(request_.keep_alive());
+  }
+
   /// A HEAD request gets the headers a GET would, and no body.
-  void send_head(http::status status, const std::string& type, std::uint64_t length, const std::string& range) {
+  void send_head(http::status status, const std::string& type, std::uint64_t length, const std::string& range,
+                 bool file, bool no_store) {
     auto response = std::make_shared<http::response<http::empty_body>>(status, request_.version());
-    response->set(http::field::content_type, type);
+    describe(*response, type, file, no_store);
     if (!range.empty()) response->set(http::field::content_range, range);
-    response->keep_alive(request_.keep_alive());
     response->content_length(length);
     send(std::move(response));
   }
 
   void send_text(http::status status, const std::string& type, std::string body, bool no_store) {
-    if (request_.method() == http::verb::head) return send_head(status, type, body.size(), "");
+    if (request_.method() == http::verb::head) return send_head(status, type, body.size(), "", false, no_store);
     auto response = std::make_shared<http::response<http::string_body>>(status, request_.version());
-    response->set(http::field::content_type, type);
-    response->set("X-Content-Type-Options", "nosniff");
-    if (no_store) response->set(http::field::cache_control, "no-store");
-    response->keep_alive(request_.keep_alive());
+    describe(*response, type, false, no_store);
     response->body() = std::move(body);
     response->prepare_payload();
     send(std::move(response));
@@ -158,7 +206,8 @@ class Session : public std::enable_shared_from_this<Session> {
                                                        std::to_string(site.file_size)
                                                  : "";
     if (request_.method() == http::verb::head) {
-      return send_head(static_cast<http::status>(site.status), site.content_type, site.length, range);
+      return send_head(static_cast<http::status>(site.status), site.content_type, site.length, range, true,
+                       site.no_store);
     }
     const int fd = open_regular_file(site.file);
     if (fd < 0) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
@@ -173,9 +222,7 @@ class Session : public std::enable_shared_from_this<Session> {
       auto response =
           std::make_shared<http::response<http::file_body>>(std::piecewise_construct, std::make_tuple(std::move(body)),
                                                             std::make_tuple(http::status::ok, request_.version()));
-      response->set(http::field::content_type, site.content_type);
-      response->set(http::field::accept_ranges, "bytes");
-      response->keep_alive(request_.keep_alive());
+      describe(*response, site.content_type, true, site.no_store);
       response->prepare_payload();
       return send(std::move(response));
     }
@@ -185,10 +232,8 @@ class Session : public std::enable_shared_from_this<Session> {
     if (!read) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
     auto response =
         std::make_shared<http::response<http::string_body>>(http::status::partial_content, request_.version());
-    response->set(http::field::content_type, site.content_type);
-    response->set(http::field::accept_ranges, "bytes");
+    describe(*response, site.content_type, true, site.no_store);
     response->set(http::field::content_range, range);
-    response->keep_alive(request_.keep_alive());
     response->body() = std::move(part);
     response->prepare_payload();
     send(std::move(response));

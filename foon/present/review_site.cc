@@ -19,8 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// *.yaml and *.yml, as written (".YAML" is no annotation of a corpus, which make and the
+/// corpus's labels read as *.yaml), but the labels file.
 bool is_annotation_name(const fs::path& path) {
-  const std::string extension = to_lower(path.extension().string());
+  const std::string extension = path.extension().string();
   return (extension == ".yaml" || extension == ".yml") && path.filename() != "labels.yaml";
 }
 
@@ -64,7 +66,7 @@ std::vector<std::string> served_annotations(const std::vector<std::string>& oper
         if (entry.is_regular_file(error) && is_annotation_name(entry.path())) found.push_back(entry.path().string());
       }
       if (found.empty())
-        throw InputError({operand, 0, 0, Severity::error, "a folder with no annotation (*.yaml) to serve"});
+        throw InputError({operand, 0, 0, Severity::error, "a folder with no annotation (*.yaml, *.yml) to serve"});
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::exists(operand, error)) {

@@ -2,7 +2,9 @@
 the server's one thread must never wait for. A page whose dot is still drawing when SIGTERM
 or SIGINT comes: the server ends at once with exit 0, and that dot is killed, not left
 running (a dot that never draws is put first on PATH). An annotation replaced by a FIFO:
-its page says so, and the other pages answer.
+its page says so, and the other pages answer. HEAD of a video says what GET would
+(Accept-Ranges, the length, the range); a request that is no HTTP is 400, one whose line
+or headers are over 8 KiB 431, one with a body over 1 MB 413, each then closed.
 
 Usage: serve_over_http.py FOON-ANNOTATE
 """
@@ -12,13 +14,14 @@ import re
 import select
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
 import threading
 import time
 
-ANNOTATION = """video: {{id: {name}}}
+ANNOTATION = """video: {{id: {name}, source: clip.webm}}
 units:
   - motion: crack
     inputs: [{{object: egg, states: [whole]}}]
@@ -135,6 +138,59 @@ def fifo_checks(annotate, corpus):
     return failures
 
 
+def raw(port, data):
+    """The status line of the answer to bytes sent as they are, and whether the server then
+    closed the connection."""
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as connection:
+        connection.sendall(data)
+        answer = b""
+        while True:
+            part = connection.recv(65536)
+            if not part:
+                return answer.split(b"\r\n", 1)[0].decode(), True
+            answer += part
+            if b"\r\n\r\n" in answer and len(answer) > 2000:
+                return answer.split(b"\r\n", 1)[0].decode(), False
+
+
+def http_checks(annotate, corpus):
+    failures = []
+    server, port = start(annotate, corpus)
+    host = f"Host: 127.0.0.1:{port}\r\n".encode()
+    try:
+        # HEAD tells a player what GET would: the size, and that parts may be asked for.
+        status, headers, body = request(port, "/video/a.webm", method="HEAD")
+        if (status, headers.get("Accept-Ranges"), headers.get("Content-Length"), body) != (200, "bytes", "10", b""):
+            failures.append(f"HEAD of the video: {status} {headers}")
+        status, headers, _ = request(port, "/video/a.webm", method="HEAD", headers={"Range": "bytes=2-4"})
+        if (status, headers.get("Accept-Ranges"), headers.get("Content-Range")) != (206, "bytes", "bytes 2-4/10"):
+            failures.append(f"HEAD of a range: {status} {headers}")
+        status, headers, _ = request(port, "/a.html", method="HEAD")
+        if (status, headers.get("Cache-Control"), headers.get("X-Content-Type-Options")) != (200, "no-store",
+                                                                                              "nosniff"):
+            failures.append(f"HEAD of a page: {status} {headers}")
+        # Requests that cannot be read are answered, then the connection closed.
+        for what, data, want in (
+                ("no HTTP", b"GARBAGE\r\n\r\n", "HTTP/1.1 400 Bad Request"),
+                ("a bad header", b"GET / HTTP/1.1\r\n" + host + b"No colon here\r\n\r\n", "HTTP/1.1 400 Bad Request"),
+                ("headers of 9 KiB", b"GET / HTTP/1.1\r\n" + host + b"X-Long: " + b"a" * 9216 + b"\r\n\r\n",
+                 "HTTP/1.1 431 Request Header Fields Too Large"),
+                ("a target of 9 KiB", b"GET /" + b"a" * 9216 + b" HTTP/1.1\r\n" + host + b"\r\n",
+                 "HTTP/1.1 431 Request Header Fields Too Large"),
+                ("a body of 2 MB", b"GET / HTTP/1.1\r\n" + host + b"Content-Length: 2000000\r\n\r\n",
+                 "HTTP/1.1 413 Payload Too Large")):
+            line, closed = raw(port, data)
+            if (line, closed) != (want, True):
+                failures.append(f"{what}: {line!r}{'' if closed else ', the connection left open'}, not {want!r}")
+        status, _, _ = request(port, "/a.html")
+        if status != 200:
+            failures.append(f"after them, /a.html: {status}")
+    finally:
+        server.kill()
+        server.wait()
+    return failures
+
+
 def main(annotate):
     work = tempfile.mkdtemp()
     failures = []
@@ -144,6 +200,9 @@ def main(annotate):
         for name in ("a", "b"):
             with open(os.path.join(corpus, f"{name}.yaml"), "w", encoding="utf-8") as f:
                 f.write(ANNOTATION.format(name=name))
+        with open(os.path.join(corpus, "clip.webm"), "wb") as f:
+            f.write(b"0123456789")
+        failures += http_checks(annotate, corpus)
         for how in (signal.SIGTERM, signal.SIGINT):
             problem = stops_while_drawing(annotate, corpus, work, how)
             if problem:

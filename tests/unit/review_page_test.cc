@@ -457,6 +457,13 @@ TEST_F(ReviewSiteTest, AFifoPutInAnAnnotationsPlaceIsAProblemOfItsPageAloneAndIs
   EXPECT_NE(site->respond("/", "").body.find("1 error"), std::string::npos);
 }
 
+TEST_F(ReviewSiteTest, ServesAFoldersYamlAndYmlFilesAsItsHelpSaysButTheLabelsFile) {
+  for (const char* name : {"corpus/b.yml", "corpus/c.YAML", "corpus/d.Yml", "corpus/e.yaml.txt"}) write(name, "x");
+  const auto folder = folder_ / "corpus";
+  EXPECT_EQ(served_annotations({folder.string()}),
+            (std::vector<std::string>{(folder / "b.yml").string(), (folder / "eggs.yaml").string()}));
+}
+
 TEST_F(ReviewSiteTest, ServesNoOperandThatDoesNotExistNorAFolderWithoutAnnotations) {
   EXPECT_THROW(served_annotations({(folder_ / "nonexistent.yaml").string()}), InputError);
   std::filesystem::create_directories(folder_ / "empty");
