@@ -60,6 +60,7 @@ std::string wait_within(pid_t child, int& status, const DrawLimits& limits) {
 std::string run_dot(std::vector<std::string> arguments, const DrawLimits& limits) {
   arguments.insert(arguments.begin(), "dot");
   std::vector<char*> argv;
+  argv.reserve(arguments.size() + 1);
   for (auto& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);
   pid_t child = 0;
