@@ -73,7 +73,7 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
        foon-annotate --import FILE [-o OUT.yaml]
        foon-annotate --new ID --source URL [--title T] [--schema PATH] [-o OUT.yaml]
        foon-annotate --segments FILE... -d DIR [--verbs FILE] [--nouns FILE] [--source URL]
-       foon-annotate --serve FILE.yaml...|DIR [--port N] [--bind ADDRESS]
+       foon-annotate --serve FILE.yaml...|DIR [--port N] [--bind ADDRESS] [--vocabulary PATH]
 )",
        R"(Turns the YAML annotation of each cooking video into that video's FOON subgraph, after
 validating it: every problem of every file is reported, as "FILE:LINE:COL: sentence".
@@ -191,12 +191,15 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
                         throw foon::UsageError{"--with-rates goes with --new, which must come first"};
                       arguments.new_video->with_rates = true;
                     });
-  command_line.flag("--serve",
-                    "serve the files' review pages (a folder: each *.yaml in it but labels.yaml) on "
-                    "http://127.0.0.1:PORT/ (the first line printed), an index at /, and the local video files they "
-                    "name; an open page follows its file as it is saved, without a reload (a save that does not read "
-                    "shows its problems beside the last drawing, marked old); until Ctrl-C or SIGTERM (exit 0)",
-                    arguments.serve);
+  command_line.flag(
+      "--serve",
+      "serve the files' review pages (a folder: each *.yaml and *.yml in it but labels.yaml, as it holds them "
+      "at the start) on "
+      "http://127.0.0.1:PORT/ (the first line printed), an index at /, and the local video files they "
+      "name; an open page follows its file as it is saved, without a reload (a save that does not read "
+      "shows its problems beside the last drawing, marked old; so does a drawing dot does not make within 10 s); "
+      "until Ctrl-C or SIGTERM (exit 0)",
+      arguments.serve);
   command_line.option(
       "--port", "N", "--serve: the port (default: a free one)",
       [&](const std::string& text) {
@@ -213,7 +216,10 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
       },
       foon::cli::Completes::nothing);
   command_line.option(
-      "--bind", "ADDRESS", "--serve: the address to listen on (default 127.0.0.1, this machine only)",
+      "--bind", "ADDRESS",
+      "--serve: the address to listen on (default 127.0.0.1, this machine only). On any other, which others reach, "
+      "only the videos inside the served annotations' folders are served (symbolic links resolved): one named by "
+      "an absolute path, by '../' or through a link out is 403",
       [&](const std::string& address) {
         if (const auto problem = foon::annotate::bind_address_problem(address)) throw foon::UsageError{*problem};
         arguments.bind = address;
@@ -250,7 +256,8 @@ validating it: every problem of every file is reported, as "FILE:LINE:COL: sente
   if (arguments.serve) {
     if (arguments.new_video || !arguments.import_file.empty() || !arguments.output.empty() ||
         !arguments.folder.empty() || arguments.check_only || !arguments.render.empty()) {
-      throw foon::UsageError{"--serve serves pages and writes nothing: it takes annotations, --port, --bind, --index"};
+      throw foon::UsageError{
+          "--serve serves pages and writes nothing: it takes annotations, --port, --bind, --vocabulary, --index"};
     }
     if (arguments.files.empty()) throw foon::UsageError{"--serve needs annotation files or a folder of them"};
     return arguments;
@@ -387,7 +394,9 @@ int drafts_from_segments(const Arguments& arguments) {
 }
 
 /// --list-drafts: the annotations among FILE... (a folder's *.yaml, in name order) that
-/// are drafts. Only files whose text holds "draft" are read whole.
+/// are drafts. Only files whose text holds "draft" are read whole. Only regular files are
+/// read: make runs this while it reads its rules, and a FIFO named *.yaml would block it
+/// (and every make after) forever; one in a folder is passed over with a warning.
 int list_drafts(const Arguments& arguments) {
   std::vector<std::string> files;
   for (const auto& given : arguments.files) {
@@ -401,12 +410,26 @@ int list_drafts(const Arguments& arguments) {
       if (entry.path().extension() == ".yaml") found.push_back(entry.path().string());
     }
     std::sort(found.begin(), found.end());
-    files.insert(files.end(), found.begin(), found.end());
+    for (const auto& file : found) {
+      std::error_code type_error;
+      const auto status = std::filesystem::status(file, type_error);
+      // A broken symbolic link is read below, and its error said.
+      if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) {
+        files.push_back(file);
+      } else if (!arguments.quiet) {
+        std::cerr << tool << ": warning: " << file << ": "
+                  << (std::filesystem::is_fifo(status)        ? "is a FIFO"
+                      : std::filesystem::is_directory(status) ? "is a folder"
+                      : std::filesystem::is_socket(status)    ? "is a socket"
+                                                              : "is a device")
+                  << ", not a regular file; passed over\n";
+      }
+    }
   }
   bool any_unreadable = false;
   for (const auto& file : files) {
     std::string error;
-    const auto text = foon::FileBytes::open(file, error, foon::FileBytes::most_small);
+    const auto text = foon::FileBytes::open_regular(file, error, foon::FileBytes::most_small);
     if (!text) {
       std::cerr << tool << ": error: " << file << ": " << error << "\n";
       any_unreadable = true;
@@ -432,7 +455,7 @@ int serve(const Arguments& arguments, foon::annotate::LabelSources labels) {
   options.address = arguments.bind;
   options.port = arguments.port.value_or(0);
   options.labels = std::move(labels);
-  return foon::annotate::serve_reviews(options, foon::draw_svg, std::cout, std::cerr);
+  return foon::annotate::serve_reviews(options, std::cout, std::cerr);
 }
 
 int run(const Arguments& arguments) {

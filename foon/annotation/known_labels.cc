@@ -80,7 +80,8 @@ void add_folder(KnownLabels& known, const std::string& folder, std::vector<Diagn
   std::sort(files.begin(), files.end());
   for (const auto& path : files) {
     std::string open_error;
-    const auto bytes = FileBytes::open(path.string(), open_error, FileBytes::most_small);
+    // (Regular files only, as listed: a FIFO put in one's place since would block.)
+    const auto bytes = FileBytes::open_regular(path.string(), open_error, FileBytes::most_small);
     if (!bytes) {
       diagnostics.push_back({path.string(), 0, 0, Severity::warning,
                              "cannot be read (" + open_error + "): its labels are not counted in the corpus"});

@@ -1,16 +1,22 @@
 #include "foon/present/review_server.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <boost/asio/ip/tcp.hpp>
-#include <boost/asio/signal_set.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <fstream>
 #include <memory>
 #include <ostream>
 #include <set>
 
+#include "foon/present/graphviz.h"
 #include "foon/present/review_site.h"
 #include "foon/util/diagnostics.h"
 
@@ -48,6 +54,54 @@ class Hosts {
   std::set<std::string> allowed_;
 };
 
+/// The file opened for reading when it is a regular one, else -1: a FIFO put in a video's
+/// place would block the server's one thread in open(), and every page with it.
+int open_regular_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return -1;
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+/// part.size() bytes of the file from offset into part; false when it has fewer.
+bool read_exactly(int fd, std::string& part, std::uint64_t offset) {
+  for (std::size_t done = 0; done < part.size();) {
+    const ssize_t got = ::pread(fd, part.data() + done, part.size() - done, static_cast<off_t>(offset + done));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    done += static_cast<std::size_t>(got);
+  }
+  return true;
+}
+
+/// The answer to a request that could not be read, when there is one to give.
+struct Refusal {
+  http::status status;
+  std::string text;
+};
+
+std::optional<Refusal> refusal_of(const beast::error_code& error) {
+  if (error == http::error::header_limit || error == http::error::buffer_overflow) {
+    return Refusal{http::status::request_header_fields_too_large,
+                   "431: the request's line and headers are larger than this server reads (8 KiB)\n"};
+  }
+  if (error == http::error::body_limit) {
+    return Refusal{http::status::payload_too_large,
+                   "413: the request's body is larger than this server reads (GET and HEAD need none)\n"};
+  }
+  // Any other of the parser's: a request that is no HTTP/1 request. (end_of_stream and
+  // partial_message are the client's going away.)
+  if (error.category() == beast::error_code(http::error::bad_target).category() &&
+      error != http::error::end_of_stream && error != http::error::partial_message) {
+    return Refusal{http::status::bad_request, "400: not an HTTP request this server can read\n"};
+  }
+  return std::nullopt;
+}
+
 class Session : public std::enable_shared_from_this<Session> {
  public:
   Session(tcp::socket socket, ReviewSite& site, const Hosts& hosts)
@@ -57,8 +111,9 @@ class Session : public std::enable_shared_from_this<Session> {
     request_ = {};
     stream_.expires_after(request_time);
     http::async_read(stream_, buffer_, request_, [self = shared_from_this()](beast::error_code error, std::size_t) {
-      if (error) return self->close();
-      self->answer();
+      if (!error) return self->answer();
+      if (const auto refusal = refusal_of(error)) return self->refuse(*refusal);
+      self->close();  // closed, timed out, or cut short: no one to answer
     });
   }
 
@@ -66,6 +121,18 @@ class Session : public std::enable_shared_from_this<Session> {
   void close() {
     beast::error_code ignored;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+  }
+
+  /// A request that could not be read: answered, then the connection closed (what
+  /// follows in it cannot be told from the rest of this one).
+  void refuse(const Refusal& refusal) {
+    auto response = std::make_shared<http::response<http::string_body>>(refusal.status, 11);
+    response->set(http::field::content_type, "text/plain; charset=utf-8");
+    response->set("X-Content-Type-Options", "nosniff");
+    response->keep_alive(false);
+    response->body() = refusal.text;
+    response->prepare_payload();
+    send(std::move(response));
   }
 
   template <class Body>
@@ -77,23 +144,34 @@ class Session : public std::enable_shared_from_this<Session> {
     });
   }
 
+  /// What every answer says of itself: a text is never sniffed for another type (and a
+  /// page, which changes as its file is saved, never cached); a file is read in parts.
+  template <class Body>
+  void describe(http::response<Body>& response, const std::string& type, bool file, bool no_store) {
+    response.set(http::field::content_type, type);
+    if (file) {
+      response.set(http::field::accept_ranges, "bytes");
+    } else {
+      response.set("X-Content-Type-Options", "nosniff");
+    }
+    if (no_store) response.set(http::field::cache_control, "no-store");
+    response.keep_alive(request_.keep_alive());
+  }
+
   /// A HEAD request gets the headers a GET would, and no body.
-  void send_head(http::status status, const std::string& type, std::uint64_t length, const std::string& range) {
+  void send_head(http::status status, const std::string& type, std::uint64_t length, const std::string& range,
+                 bool file, bool no_store) {
     auto response = std::make_shared<http::response<http::empty_body>>(status, request_.version());
-    response->set(http::field::content_type, type);
+    describe(*response, type, file, no_store);
     if (!range.empty()) response->set(http::field::content_range, range);
-    response->keep_alive(request_.keep_alive());
     response->content_length(length);
     send(std::move(response));
   }
 
   void send_text(http::status status, const std::string& type, std::string body, bool no_store) {
-    if (request_.method() == http::verb::head) return send_head(status, type, body.size(), "");
+    if (request_.method() == http::verb::head) return send_head(status, type, body.size(), "", false, no_store);
     auto response = std::make_shared<http::response<http::string_body>>(status, request_.version());
-    response->set(http::field::content_type, type);
-    response->set("X-Content-Type-Options", "nosniff");
-    if (no_store) response->set(http::field::cache_control, "no-store");
-    response->keep_alive(request_.keep_alive());
+    describe(*response, type, false, no_store);
     response->body() = std::move(body);
     response->prepare_payload();
     send(std::move(response));
@@ -128,34 +206,34 @@ class Session : public std::enable_shared_from_this<Session> {
                                                        std::to_string(site.file_size)
                                                  : "";
     if (request_.method() == http::verb::head) {
-      return send_head(static_cast<http::status>(site.status), site.content_type, site.length, range);
+      return send_head(static_cast<http::status>(site.status), site.content_type, site.length, range, true,
+                       site.no_store);
     }
+    const int fd = open_regular_file(site.file);
+    if (fd < 0) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
     if (site.status == 200) {
       // The whole file, streamed from it.
+      beast::file file;
+      file.native_handle(fd);
       http::file_body::value_type body;
       beast::error_code error;
-      body.open(site.file.c_str(), beast::file_mode::scan, error);
+      body.reset(std::move(file), error);
       if (error) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
       auto response =
           std::make_shared<http::response<http::file_body>>(std::piecewise_construct, std::make_tuple(std::move(body)),
                                                             std::make_tuple(http::status::ok, request_.version()));
-      response->set(http::field::content_type, site.content_type);
-      response->set(http::field::accept_ranges, "bytes");
-      response->keep_alive(request_.keep_alive());
+      describe(*response, site.content_type, true, site.no_store);
       response->prepare_payload();
       return send(std::move(response));
     }
     std::string part(site.length, '\0');
-    std::ifstream in(site.file, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(site.offset));
-    in.read(part.data(), static_cast<std::streamsize>(part.size()));
-    if (!in) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
+    const bool read = read_exactly(fd, part, site.offset);
+    ::close(fd);
+    if (!read) return send_text(http::status::not_found, "text/plain; charset=utf-8", "404: not readable\n", true);
     auto response =
         std::make_shared<http::response<http::string_body>>(http::status::partial_content, request_.version());
-    response->set(http::field::content_type, site.content_type);
-    response->set(http::field::accept_ranges, "bytes");
+    describe(*response, site.content_type, true, site.no_store);
     response->set(http::field::content_range, range);
-    response->keep_alive(request_.keep_alive());
     response->body() = std::move(part);
     response->prepare_payload();
     send(std::move(response));
@@ -166,6 +244,48 @@ class Session : public std::enable_shared_from_this<Session> {
   http::request<http::string_body> request_;
   ReviewSite& site_;
   const Hosts& hosts_;
+};
+
+/// Set by SIGINT and SIGTERM while serving: a drawing under way reads it, and dot (which a
+/// large annotation keeps busy for minutes) is killed at once instead of waited for.
+std::atomic<bool> stopping{false};
+int stop_pipe[2] = {-1, -1};
+
+extern "C" void on_stop_signal(int) {
+  stopping.store(true);
+  const char byte = 0;
+  const ssize_t wrote = ::write(stop_pipe[1], &byte, 1);  // the loop wakes up, and ends
+  static_cast<void>(wrote);
+}
+
+/// SIGINT's and SIGTERM's handlers while serving, put back as they were after. (Not
+/// Asio's signal_set: its handler is run by the loop, which a drawing under way holds up.)
+class StopSignals {
+ public:
+  StopSignals() {
+    if (::pipe2(stop_pipe, O_CLOEXEC | O_NONBLOCK) != 0) throw WriteError("cannot make a pipe to stop the server by");
+    stopping.store(false);
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    action.sa_flags = SA_RESTART;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &before_int_);
+    ::sigaction(SIGTERM, &action, &before_term_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &before_int_, nullptr);
+    ::sigaction(SIGTERM, &before_term_, nullptr);
+    ::close(stop_pipe[0]);
+    ::close(stop_pipe[1]);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  /// A descriptor of its own for the loop to read, which a byte wakes up.
+  int wake_up() const { return ::dup(stop_pipe[0]); }
+
+ private:
+  struct sigaction before_int_ {
+  }, before_term_{};
 };
 
 class Listener {
@@ -197,10 +317,19 @@ std::optional<std::string> bind_address_problem(const std::string& address) {
   return std::nullopt;
 }
 
-int serve_reviews(const ServeOptions& options, const DrawSvg& draw, std::ostream& out, std::ostream& log) {
-  ReviewSite site(options.files, options.labels, draw, &log);
-  asio::io_context context(1);
+int serve_reviews(const ServeOptions& options, std::ostream& out, std::ostream& log) {
+  const StopSignals signals;
   const asio::ip::address address = asio::ip::make_address(options.address);
+  // Each drawing within the server's time limit, and given up at once when it is stopped:
+  // dot runs on the one thread that answers every page.
+  const DrawSvg draw = [&](const std::string& dot) {
+    return foon::draw(dot, "svg", {.time = options.draw_time, .stop = &stopping});
+  };
+  // Others reach a server on any other address: it serves them no file of the machine but
+  // the videos beside the annotations.
+  ReviewSite site(options.files, options.labels, draw, &log,
+                  address.is_loopback() ? VideoReach::any_named : VideoReach::inside_folders);
+  asio::io_context context(1);
   tcp::acceptor acceptor(context);
   beast::error_code error;
   const tcp::endpoint wanted(address, options.port);
@@ -215,8 +344,9 @@ int serve_reviews(const ServeOptions& options, const DrawSvg& draw, std::ostream
   const std::uint16_t port = acceptor.local_endpoint().port();
   const Hosts hosts(address, port);
   // Ctrl-C and SIGTERM end the loop; the acceptor and every connection close with it.
-  asio::signal_set signals(context, SIGINT, SIGTERM);
-  signals.async_wait([&](beast::error_code, int) {
+  asio::posix::stream_descriptor stop(context, signals.wake_up());
+  char byte = 0;
+  stop.async_read_some(asio::buffer(&byte, 1), [&](beast::error_code, std::size_t) {
     beast::error_code ignored;
     acceptor.close(ignored);
     context.stop();

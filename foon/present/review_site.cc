@@ -19,8 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// *.yaml and *.yml, as written (".YAML" is no annotation of a corpus, which make and the
+/// corpus's labels read as *.yaml), but the labels file.
 bool is_annotation_name(const fs::path& path) {
-  const std::string extension = to_lower(path.extension().string());
+  const std::string extension = path.extension().string();
   return (extension == ".yaml" || extension == ".yml") && path.filename() != "labels.yaml";
 }
 
@@ -64,7 +66,7 @@ std::vector<std::string> served_annotations(const std::vector<std::string>& oper
         if (entry.is_regular_file(error) && is_annotation_name(entry.path())) found.push_back(entry.path().string());
       }
       if (found.empty())
-        throw InputError({operand, 0, 0, Severity::error, "a folder with no annotation (*.yaml) to serve"});
+        throw InputError({operand, 0, 0, Severity::error, "a folder with no annotation (*.yaml, *.yml) to serve"});
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::exists(operand, error)) {
@@ -108,10 +110,16 @@ std::optional<ByteRange> byte_range(std::string_view header, std::uint64_t size)
   return ByteRange{*first, last};
 }
 
-ReviewSite::ReviewSite(const std::vector<std::string>& files, LabelSources labels, DrawSvg draw, std::ostream* log)
-    : labels_(std::move(labels)), draw_(std::move(draw)), log_(log) {
+ReviewSite::ReviewSite(const std::vector<std::string>& files, LabelSources labels, DrawSvg draw, std::ostream* log,
+                       VideoReach videos)
+    : videos_(videos), labels_(std::move(labels)), draw_(std::move(draw)), log_(log) {
   std::set<std::string> names;
   for (const auto& file : files) {
+    if (videos_ == VideoReach::inside_folders) {
+      std::error_code error;
+      const fs::path folder = fs::canonical(fs::absolute(file, error).parent_path(), error);
+      if (!error) folders_.push_back(folder.string());
+    }
     Served served;
     served.path = file;
     // Each page is named by its file (which stays when the video id is edited), made
@@ -142,7 +150,9 @@ void ReviewSite::refresh(Served& served) {
   served.size = size;
   served.inode = inode;
   std::string error;
-  const auto bytes = FileBytes::open(served.path, error, FileBytes::most_small);
+  // A regular file only: a FIFO put in the file's place would block the server's one
+  // thread, and every page with it; it is a problem of this page alone.
+  const auto bytes = FileBytes::open_regular(served.path, error, FileBytes::most_small);
   ReviewedFile now{served.path, bytes ? std::string(bytes->view()) : std::string(), std::nullopt, {}};
   if (bytes) {
     std::vector<Diagnostic> corpus_problems;  // said once, when the folder is first read
@@ -196,19 +206,52 @@ SiteResponse ReviewSite::page(Served& served) {
     if (!served.now.annotation && served.last_good) options.last_good = &*served.last_good;
     options.live_version_url = "/" + served.url_name + ".version";
     options.version = std::to_string(served.version);
-    served.page = review_page(served.now, draw_, options);
+    // Drawn here, so that a drawing dot does not make (a failure, the server's time limit)
+    // is a problem of this page, beside the last drawing it made.
+    if (const ReviewedFile* to_draw = served.now.annotation ? &served.now : options.last_good) {
+      std::string dot = review_dot(*to_draw->annotation);
+      if (!served.drawing || served.drawing->dot != dot) {
+        try {
+          std::string svg = draw_(dot);
+          served.drawing = Served::Drawing{*to_draw, std::move(dot), std::move(svg)};
+        } catch (const std::exception& error) {
+          options.drawing_problem = error.what();
+          options.last_good = served.drawing ? &served.drawing->file : nullptr;
+        }
+      }
+    }
+    // The page draws nothing new: what it draws was drawn above.
+    const auto drawn = [&](const std::string& dot) {
+      return served.drawing && served.drawing->dot == dot ? served.drawing->svg : draw_(dot);
+    };
+    served.page = review_page(served.now, drawn, options);
   }
   return text_response(200, "text/html; charset=utf-8", served.page);
 }
 
 SiteResponse ReviewSite::video(Served& served, std::string_view range) {
-  const auto file = video_file(served);
+  auto file = video_file(served);
   std::error_code error;
   if (!file || !fs::is_regular_file(*file, error)) return not_found();
+  const std::string type = video_type(to_lower(fs::path(*file).extension().string()));
+  if (videos_ == VideoReach::inside_folders) {
+    // The file itself, every link on the way resolved, is what is served (and opened).
+    const fs::path real = fs::canonical(*file, error);
+    if (error) return not_found();
+    const bool inside = std::any_of(folders_.begin(), folders_.end(), [&](const std::string& folder) {
+      const fs::path way = real.lexically_relative(folder);
+      return !way.empty() && *way.begin() != "..";
+    });
+    if (!inside) {
+      return text_response(403, "text/plain; charset=utf-8",
+                           "403: a server others can reach serves only the videos inside its annotations' folders\n");
+    }
+    file = real.string();
+  }
   const std::uint64_t size = fs::file_size(*file, error);
   if (error) return not_found();
   SiteResponse response;
-  response.content_type = video_type(to_lower(fs::path(*file).extension().string()));
+  response.content_type = type;
   response.no_store = false;
   response.file = *file;
   response.file_size = size;

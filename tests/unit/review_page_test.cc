@@ -4,11 +4,23 @@
 // Range (tests/review/*_in_chromium.py try them in a browser).
 #include "foon/present/review_page.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <memory>
+#include <thread>
 
+#include "foon/present/graphviz.h"
 #include "foon/present/html.h"
 #include "foon/present/review_site.h"
 #include "foon/present/review_yaml.h"
@@ -91,6 +103,42 @@ TEST(YoutubeId, IsTheVideosIdOfAYoutubePageAndNothingElse) {
   }
 }
 
+TEST(SafeLink, TakesASourceWithoutItsSchemeForAnotherHostNotAPathAndMakesNoLinkOfIt) {
+  // What a browser reads as "//evil.example/x.mp4": another host, with the page's scheme.
+  for (const char* elsewhere : {"//evil.example/x.mp4", "\\\\evil.example\\x.mp4", "/\\evil.example/x.mp4",
+                                "\\/evil.example/x.mp4", " //evil.example/x.mp4", "\x01//evil.example/x.mp4",
+                                "/\t/evil.example/x.mp4", "\n//evil.example/x.mp4", "//evil.example"}) {
+    EXPECT_EQ(safe_link(elsewhere), std::nullopt) << elsewhere;
+    EXPECT_FALSE(is_local_path(elsewhere)) << elsewhere;
+    EXPECT_EQ(video_link_at(elsewhere, 1, 2), std::nullopt) << elsewhere;
+  }
+  for (const char* hidden : {" javascript:alert(1)", "java\tscript:alert(1)", "\tdata:text/html,x"}) {
+    EXPECT_EQ(safe_link(hidden), std::nullopt) << hidden;
+  }
+  for (const char* path : {"clip.mp4", "videos/clip.mp4", "/videos/clip.mp4", "./x//y.mp4", "a\\b.mp4"}) {
+    EXPECT_EQ(safe_link(path), path);
+    EXPECT_TRUE(is_local_path(path)) << path;
+  }
+  for (const char* url : {"https://example.org/x.mp4", "HTTP://example.org/x.mp4"}) {
+    EXPECT_EQ(safe_link(url), url);
+    EXPECT_FALSE(is_local_path(url)) << url;
+  }
+}
+
+TEST(ReviewPage, NeitherPlaysNorLinksAVideoNamedWithoutItsScheme) {
+  const auto file = reviewed(
+      "video: {id: v, source: '//evil.example/x.mp4'}\nunits: [{motion: cut, start: '0:01', inputs: [{object: a}], "
+      "outputs: [{object: a, states: [cut]}]}]\n");
+  ASSERT_TRUE(file.annotation) << testing::messages(file.diagnostics)[0];
+  for (const auto& options : {ReviewPageOptions{}, ReviewPageOptions{.local_video_url = "/video/v.mp4"}}) {
+    const std::string page = review_page(file, no_drawing, options);
+    EXPECT_EQ(page.find("<video id"), std::string::npos);
+    EXPECT_EQ(page.find("=\"//evil"), std::string::npos);  // in no src or href
+    EXPECT_EQ(page.find("/video/v.mp4"), std::string::npos);
+    EXPECT_NE(page.find(", video //evil.example/x.mp4: 1 unit"), std::string::npos);  // shown as written
+  }
+}
+
 TEST(MediaBase, IsTheWayFromThePagesFolderToTheAnnotationsEncoded) {
   EXPECT_EQ(media_base_between("build/review", "videos_annotations"), "../../videos_annotations/");
   EXPECT_EQ(media_base_between("a/b/", "a/b"), "");
@@ -161,6 +209,65 @@ TEST(ReviewPage, DrawsTheLastGoodVersionMarkedOldBesideTheProblemsOfABrokenSave)
   EXPECT_NE(alone.find("<li id=\"yaml-23\" class=\"has-problem\">"), std::string::npos);
 }
 
+/// A dot that never draws (it sleeps a minute), first on PATH while the test lasts; it
+/// writes its process id to pid_file.
+class SlowDot : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() / ("foon-slow-dot-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder_);
+    pid_file_ = folder_ / "pid";
+    std::ofstream(folder_ / "dot") << "#!/bin/sh\necho $$ >'" << pid_file_.string() << "'\nexec sleep 60\n";
+    std::filesystem::permissions(folder_ / "dot", std::filesystem::perms::owner_all);
+    path_ = std::getenv("PATH") ? std::getenv("PATH") : "";
+    ::setenv("PATH", (folder_.string() + ":" + path_).c_str(), 1);
+  }
+  void TearDown() override {
+    ::setenv("PATH", path_.c_str(), 1);
+    std::filesystem::remove_all(folder_);
+  }
+  /// Whether the dot that ran is gone (killed and waited for, not left running).
+  bool dot_gone() const {
+    std::ifstream in(pid_file_);
+    pid_t pid = 0;
+    if (!(in >> pid) || pid <= 0) return true;  // killed before it said its id
+    return ::kill(pid, 0) != 0 && errno == ESRCH;
+  }
+  std::filesystem::path folder_, pid_file_;
+  std::string path_;
+};
+
+/// The message draw throws, and how long it took.
+std::pair<std::string, std::chrono::steady_clock::duration> draw_failure(const DrawLimits& limits) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    draw("digraph { a }", "svg", limits);
+  } catch (const WriteError& error) {
+    return {error.what(), std::chrono::steady_clock::now() - start};
+  }
+  return {"drawn", std::chrono::steady_clock::now() - start};
+}
+
+TEST_F(SlowDot, ReviewDrawingsTimeLimitKillsDotOnceItIsPast) {
+  const auto [message, took] = draw_failure({.time = std::chrono::milliseconds(300)});
+  EXPECT_EQ(message, "Graphviz's dot did not draw it within 300 ms, and was stopped");
+  EXPECT_LT(took, std::chrono::seconds(5));
+  EXPECT_TRUE(dot_gone());
+}
+
+TEST_F(SlowDot, ReviewDrawingIsGivenUpAtOnceWhenTheProgramStops) {
+  std::atomic<bool> stop{false};
+  std::thread signal([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop.store(true);
+  });
+  const auto [message, took] = draw_failure({.time = std::chrono::seconds(30), .stop = &stop});
+  signal.join();
+  EXPECT_EQ(message, "Graphviz's dot was stopped: the program is ending");
+  EXPECT_LT(took, std::chrono::seconds(5));
+  EXPECT_TRUE(dot_gone());
+}
+
 TEST(ByteRange, ReadsOneRangeOfBytes) {
   EXPECT_EQ(byte_range("bytes=0-", 100), (ByteRange{0, 99}));
   EXPECT_EQ(byte_range("bytes=10-19", 100), (ByteRange{10, 19}));
@@ -229,6 +336,132 @@ TEST_F(ReviewSiteTest, ReadsASaveAnewAndKeepsTheLastGoodVersionOfABrokenOne) {
   std::filesystem::remove(path);
   EXPECT_EQ(site.respond("/eggs.version", "").body, "3\n");
   EXPECT_NE(site.respond("/eggs.html", "").body.find("class=\"old\""), std::string::npos);
+}
+
+TEST_F(ReviewSiteTest, ServedToOthersServesOnlyTheVideosInsideTheAnnotationsFoldersLinksResolved) {
+  write("outside.mp4", "not for the network");
+  std::filesystem::create_directories(folder_ / "corpus" / "clips");
+  write("corpus/clips/inside.mp4", "0123");
+  std::filesystem::create_symlink(folder_ / "outside.mp4", folder_ / "corpus" / "out-link.mp4");
+  std::filesystem::create_symlink("clips/inside.mp4", folder_ / "corpus" / "in-link.mp4");
+  const std::vector<std::pair<std::string, std::string>> sources = {{"beside", "clip.webm"},
+                                                                    {"below", "clips/inside.mp4"},
+                                                                    {"linked-inside", "in-link.mp4"},
+                                                                    {"up", "../outside.mp4"},
+                                                                    {"absolute", (folder_ / "outside.mp4").string()},
+                                                                    {"down-and-up", "clips/../../outside.mp4"},
+                                                                    {"linked-out", "out-link.mp4"}};
+  std::vector<std::string> files;
+  for (const auto& [name, source] : sources) {
+    write("corpus/" + name + ".yaml", "video: {id: " + name + ", source: '" + source +
+                                          "'}\nunits: [{motion: cut, inputs: [{object: a}], outputs: [{object: a, "
+                                          "states: [cut]}]}]\n");
+    files.push_back((folder_ / "corpus" / (name + ".yaml")).string());
+  }
+  ReviewSite on_loopback(files, {}, no_drawing, nullptr);
+  ReviewSite to_others(files, {}, no_drawing, nullptr, VideoReach::inside_folders);
+  for (const auto& [name, source] : sources) {
+    const std::string extension = std::filesystem::path(source).extension().string();
+    const auto near = on_loopback.respond("/video/" + name + extension, "");
+    EXPECT_EQ(near.status, 200) << name;
+    const auto far = to_others.respond("/video/" + name + extension, "");
+    const bool inside = name == "beside" || name == "below" || name == "linked-inside";
+    EXPECT_EQ(far.status, inside ? 200 : 403) << name;
+    if (inside) {
+      EXPECT_EQ(far.file, std::filesystem::canonical(near.file).string()) << name;
+    } else {
+      EXPECT_TRUE(far.file.empty()) << name;
+      EXPECT_EQ(far.body, "403: a server others can reach serves only the videos inside its annotations' folders\n");
+    }
+  }
+}
+
+TEST_F(ReviewSiteTest, ADrawingNotMadeIsAProblemOfItsPageBesideTheLastDrawingMade) {
+  // dot draws each version but those with a unit 'toast' (as a time limit would stop it).
+  int drawings = 0;
+  const DrawSvg draw = [&](const std::string& dot) -> std::string {
+    ++drawings;
+    if (dot.find("toast") != std::string::npos)
+      throw WriteError("Graphviz's dot did not draw it within 10 s, and was stopped");
+    return "<svg>drawing " + std::to_string(drawings) + "</svg>\n";
+  };
+  const std::string path = (folder_ / "corpus" / "eggs.yaml").string();
+  ReviewSite site({path}, {}, draw, nullptr);
+  EXPECT_NE(site.respond("/eggs.html", "").body.find("<svg>drawing 1</svg>"), std::string::npos);
+  const std::string toast =
+      "  - {motion: toast, inputs: [{object: omelette}], outputs: [{object: omelette, states: [toasted]}]}\n";
+  write("corpus/eggs.yaml", std::string(three_units) + toast);
+  const auto page = site.respond("/eggs.html", "");
+  EXPECT_EQ(page.status, 200);
+  EXPECT_NE(page.body.find("<p id=\"stale\" class=\"stale\" role=\"status\">The file as it is now was not drawn: "
+                           "Graphviz&#39;s dot did not draw it within 10 s, and was stopped. The drawing and the "
+                           "steps are of an earlier version, and are old.</p>"),
+            std::string::npos);
+  EXPECT_NE(page.body.find("<figure id=\"drawing\" class=\"old\""), std::string::npos);
+  EXPECT_NE(page.body.find("<svg>drawing 1</svg>"), std::string::npos);
+  EXPECT_EQ(drawings, 2);
+  site.respond("/eggs.html", "");
+  EXPECT_EQ(drawings, 2);  // not tried again until the file changes
+  // Never drawn: its steps and problems, no drawing.
+  ReviewSite fresh({path}, {}, draw, nullptr);
+  const auto alone = fresh.respond("/eggs.html", "");
+  EXPECT_EQ(alone.status, 200);
+  EXPECT_NE(alone.body.find("The file as it is now was not drawn: Graphviz&#39;s dot did not draw it within 10 s, "
+                            "and was stopped.</p>"),
+            std::string::npos);
+  EXPECT_EQ(alone.body.find("<figure"), std::string::npos);
+  EXPECT_NE(alone.body.find("<b>toast</b>"), std::string::npos);
+  // Mended, drawn anew.
+  write("corpus/eggs.yaml", three_units);
+  EXPECT_EQ(site.respond("/eggs.html", "").body.find("class=\"old\""), std::string::npos);
+}
+
+/// What f returns, run on a thread of its own; should it block opening the FIFO (the
+/// failure this guards against), a writer opens the FIFO after 5 s, so that the test fails
+/// instead of hanging.
+template <class F>
+auto unless_blocked_by(const std::filesystem::path& fifo, F f) {
+  auto result = std::async(std::launch::async, std::move(f));
+  if (result.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
+    ADD_FAILURE() << "blocked opening the FIFO " << fifo;
+    const int writer = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    if (writer >= 0) ::close(writer);
+  }
+  return result.get();
+}
+
+TEST_F(ReviewSiteTest, AFifoPutInAnAnnotationsPlaceIsAProblemOfItsPageAloneAndIsNeverOpened) {
+  // A FIFO among the folder's files from the start: not served, and the corpus's labels
+  // (the rest of the folder, which each page is checked against) are read without it.
+  const auto piped = folder_ / "corpus" / "piped.yaml";
+  ASSERT_EQ(::mkfifo(piped.c_str(), 0600), 0);
+  write("corpus/toast.yaml",
+        "video: {id: toast}\nunits: [{motion: toast, inputs: [{object: bread}], outputs: [{object: bread, states: "
+        "[toasted]}]}]\n");
+  const auto eggs = folder_ / "corpus" / "eggs.yaml";
+  const auto files = served_annotations({(folder_ / "corpus").string()});
+  EXPECT_EQ(files, (std::vector<std::string>{eggs.string(), (folder_ / "corpus" / "toast.yaml").string()}));
+  const auto site = unless_blocked_by(
+      piped, [&] { return std::make_unique<ReviewSite>(files, LabelSources{}, no_drawing, nullptr); });
+  EXPECT_EQ(site->respond("/eggs.version", "").body, "1\n");
+  // The annotation replaced by a FIFO: its page says so beside its last drawing, and the
+  // other pages answer.
+  std::filesystem::remove(eggs);
+  ASSERT_EQ(::mkfifo(eggs.c_str(), 0600), 0);
+  EXPECT_EQ(unless_blocked_by(eggs, [&] { return site->respond("/eggs.version", "").body; }), "2\n");
+  const auto page = site->respond("/eggs.html", "");
+  EXPECT_EQ(page.status, 200);
+  EXPECT_NE(page.body.find("line 0</a>: is a FIFO, not a regular file</li>"), std::string::npos);
+  EXPECT_NE(page.body.find("<figure id=\"drawing\" class=\"old\""), std::string::npos);
+  EXPECT_EQ(site->respond("/toast.html", "").status, 200);
+  EXPECT_NE(site->respond("/", "").body.find("1 error"), std::string::npos);
+}
+
+TEST_F(ReviewSiteTest, ServesAFoldersYamlAndYmlFilesAsItsHelpSaysButTheLabelsFile) {
+  for (const char* name : {"corpus/b.yml", "corpus/c.YAML", "corpus/d.Yml", "corpus/e.yaml.txt"}) write(name, "x");
+  const auto folder = folder_ / "corpus";
+  EXPECT_EQ(served_annotations({folder.string()}),
+            (std::vector<std::string>{(folder / "b.yml").string(), (folder / "eggs.yaml").string()}));
 }
 
 TEST_F(ReviewSiteTest, ServesNoOperandThatDoesNotExistNorAFolderWithoutAnnotations) {
