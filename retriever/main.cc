@@ -64,6 +64,15 @@ void refuse_clashing_names(const std::vector<std::pair<std::string, std::string>
   }
 }
 
+/// What an output holds, as a clash of two names says it: "'ice' by bfs".
+std::string held_by(const std::string& goal_label, const std::string& method) {
+  std::string held = "'";
+  held += goal_label;
+  held += "' by ";
+  held += method;
+  return held;
+}
+
 std::string render(const foon::search::Problem& problem, const foon::retrieve::Answer& answer,
                    const Arguments& arguments) {
   using foon::retrieve::TreeFormat;
@@ -221,7 +230,7 @@ int run(const Arguments& arguments) {
       } else {
         files.emplace_back(stem + "_domain.pddl", pddl.domain);
         files.emplace_back(stem + "_problem.pddl", pddl.problem);
-        holds.insert(holds.end(), 2, "'" + goal_label + "' by " + name);
+        holds.insert(holds.end(), 2, held_by(goal_label, name));
       }
       continue;
     }
@@ -232,7 +241,7 @@ int run(const Arguments& arguments) {
       std::cout << text;
     } else {
       files.emplace_back(stem + extension, text);
-      holds.push_back("'" + goal_label + "' by " + name);
+      holds.push_back(held_by(goal_label, name));
     }
     // --assist: a file (or, on standard output, a tree) for each number of steps handed
     // over beyond none (JSON holds all).
@@ -248,8 +257,11 @@ int run(const Arguments& arguments) {
         file += std::to_string(m);
         file += extension;
         files.emplace_back(std::move(file), render(tree_problem, one, arguments));
-        holds.push_back("'" + goal_label + "' by " + name + " with up to " + std::to_string(m) +
-                        (m == 1 ? " assist" : " assists"));
+        std::string held = held_by(goal_label, name);
+        held += " with up to ";
+        held += std::to_string(m);
+        held += m == 1 ? " assist" : " assists";
+        holds.push_back(std::move(held));
       }
     }
   }

@@ -64,6 +64,7 @@ void on_bus_error(int signal_number, siginfo_t* info, void*) {
       const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
       const auto from = reinterpret_cast<std::uintptr_t>(at) & ~(page - 1);
       const auto end = reinterpret_cast<std::uintptr_t>(begin) + mapping.size;
+      // NOLINTNEXTLINE(performance-no-int-to-ptr): the page's address, for mmap
       if (::mmap(reinterpret_cast<void*>(from), end - from, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1,
                  0) != MAP_FAILED) {
         mapping.truncated.store(1);
