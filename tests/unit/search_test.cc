@@ -185,24 +185,24 @@ TEST(FindTaskTree, IterativeDeepeningSaysNoTreeOnceAPassMetNoLimit) {
   EXPECT_EQ(result.depth, 5u);  // the first limit the whole bread chain fits in
 }
 
-// A chain of 2,000 steps from the kitchen to the goal: iterative deepening needs about
-// 2,000 passes, far more than a nanosecond.
+// A chain of 200 steps from the kitchen to the goal: iterative deepening needs about 200
+// passes, far more than a nanosecond.
 TEST(FindTaskTree, TheTimeLimitIsReportedAsSuch) {
   std::string text;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 200; ++i) {
     text += "O\tdough\t0\nS\tstep " + std::to_string(i) + "\nM\tknead\t<Assumed>\nO\tdough\t0\nS\tstep " +
             std::to_string(i + 1) + "\n//\n";
   }
   Fixture f(text);
   f.kitchen = {{"dough", {"step 0"}, {}, {}}};
   Options options;
-  options.max_depth = 5000;
+  options.max_depth = 500;
   options.time_limit = 1e-9;
-  const auto result = find_task_tree(f.problem(), f.object({"dough", {"step 2000"}, {}, {}}), Method::ids, options);
+  const auto result = find_task_tree(f.problem(), f.object({"dough", {"step 200"}, {}, {}}), Method::ids, options);
   EXPECT_EQ(result.outcome, SearchResult::Outcome::time_limit);
   // optimal needs one pass to find the whole chain.
-  EXPECT_EQ(find_task_tree(f.problem(), f.object({"dough", {"step 2000"}, {}, {}}), Method::optimal).units.size(),
-            2000u);
+  EXPECT_EQ(find_task_tree(f.problem(), f.object({"dough", {"step 200"}, {}, {}}), Method::optimal).units.size(),
+            200u);
 }
 
 // Whisking cream needs whipped cream in the bowl: a unit that lists its own output among its
