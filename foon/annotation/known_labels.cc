@@ -148,15 +148,34 @@ void KnownLabels::add_annotation(const Annotation& annotation, const std::string
     return result;
   };
   for (const auto& unit : annotation.units) add_unit(nodes(unit.inputs), unit.motion, nodes(unit.outputs), file);
+  const std::string key = file_key(file);
+  if (!annotation.video_id.empty() && video_of_file_.emplace(key, annotation.video_id).second) {
+    files_of_video_[annotation.video_id].push_back(key);
+  }
+}
+
+std::vector<std::string> KnownLabels::same_video(const std::string& file_key) const {
+  const auto video = video_of_file_.find(file_key);
+  if (video == video_of_file_.end()) return {file_key};
+  return files_of_video_.at(video->second);
 }
 
 std::size_t KnownLabels::uses_besides(VocabularyKind kind, const std::string& label,
                                       const std::string& file_key) const {
+  return uses_besides(kind, label, same_video(file_key));
+}
+
+std::size_t KnownLabels::uses_besides(VocabularyKind kind, const std::string& label,
+                                      const std::vector<std::string>& files) const {
   const auto& table = labels_[static_cast<int>(kind)];
   const auto found = table.find(normalised_label(label));
   if (found == table.end()) return 0;
-  const auto own = found->second.by_file.find(file_key);
-  return found->second.total - (own == found->second.by_file.end() ? 0 : own->second);
+  std::size_t uses = found->second.total;
+  for (const auto& file : files) {
+    const auto own = found->second.by_file.find(file);
+    if (own != found->second.by_file.end()) uses -= own->second;
+  }
+  return uses;
 }
 
 std::vector<std::pair<std::string, std::size_t>> KnownLabels::nearest(VocabularyKind kind, const std::string& label,
@@ -166,12 +185,13 @@ std::vector<std::pair<std::string, std::size_t>> KnownLabels::nearest(Vocabulary
   // A slip of the keys, not another word: one edit (a swap of two letters is one), two in
   // a label of a dozen letters or more ('flipped' is not 'whipped').
   const std::size_t most_edits = key.size() >= 12 ? 2 : 1;
+  const std::vector<std::string> not_counted = same_video(file_key);
   std::vector<std::tuple<std::size_t, std::size_t, std::string>> found;  // edits, uses, label
   for (const auto& [other, uses] : labels_[static_cast<int>(kind)]) {
     if (other == key) continue;
     const std::size_t edits = typing_distance(key, other, most_edits);
     if (edits > most_edits) continue;
-    const std::size_t elsewhere = uses_besides(kind, other, file_key);
+    const std::size_t elsewhere = uses_besides(kind, other, not_counted);
     if (elsewhere > 0) found.emplace_back(edits, elsewhere, uses.label);
   }
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
@@ -185,7 +205,10 @@ std::vector<std::pair<std::string, std::size_t>> KnownLabels::nearest(Vocabulary
 }
 
 bool KnownLabels::used_besides(const std::string& file_key) const {
-  return uses_by_file_.size() > uses_by_file_.count(file_key);
+  const std::vector<std::string> not_counted = same_video(file_key);
+  return std::any_of(uses_by_file_.begin(), uses_by_file_.end(), [&](const auto& file_uses) {
+    return std::find(not_counted.begin(), not_counted.end(), file_uses.first) == not_counted.end();
+  });
 }
 
 bool KnownLabels::empty() const {

@@ -62,6 +62,13 @@ class KnownLabels {
   std::unordered_map<std::string, Uses> labels_[3];         ///< by normalised label, per kind
   std::map<std::string, std::size_t> uses_by_file_;         ///< every use, by file key
   std::unordered_map<std::string, std::string> file_keys_;  ///< file_key() of each file added
+  /// The files of each video id, and each annotation's video id, by file key: a copy of an
+  /// annotation (another file of its video) does not vouch for its labels either.
+  std::map<std::string, std::vector<std::string>> files_of_video_;
+  std::map<std::string, std::string> video_of_file_;
+  /// The file keys whose uses do not count for `file_key`: its own, and its video's other files.
+  std::vector<std::string> same_video(const std::string& file_key) const;
+  std::size_t uses_besides(VocabularyKind kind, const std::string& label, const std::vector<std::string>& files) const;
   std::string where_;
   bool counted_ = true;
 };

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "foon/annotation/annotation.h"
+
 namespace foon::annotate {
 namespace {
 
@@ -35,6 +37,28 @@ TEST(KnownLabels, ALongLabelIsNotNearAnotherWordAndItsOwnUsesDoNotCount) {
             Nearest{});
   EXPECT_EQ(known.nearest(VocabularyKind::object, label + "s", "mine.yaml", 3), (Nearest{{label, 1}}));
   EXPECT_EQ(known.nearest(VocabularyKind::object, label + "s", KnownLabels::file_key("other.yaml"), 3), Nearest{});
+}
+
+std::string annotation_of(const std::string& id, const std::string& bowl) {
+  return "video:\n  id: " + id +
+         "\n  source: clip.webm\nunits:\n  - motion: pour\n    inputs:\n      - object: milk\n"
+         "      - object: " +
+         bowl + "\n    outputs:\n      - object: " + bowl + "\n        states: [{contains: [milk]}]\n";
+}
+
+TEST(KnownLabels, AnotherFileOfTheSameVideoDoesNotVouchForItsLabels) {
+  KnownLabels known;
+  for (const auto& [file, id, bowl] : {std::tuple{"pancakes.yaml", "pancakes", "mixing bowel"},
+                                       std::tuple{"pancakes.orig.yaml", "pancakes", "mixing bowel"},
+                                       std::tuple{"salad.yaml", "salad", "mixing bowl"}}) {
+    const auto read = read_annotation(annotation_of(id, bowl), file);
+    ASSERT_TRUE(read.annotation) << file;
+    known.add_annotation(*read.annotation, file);
+  }
+  const std::string mine = KnownLabels::file_key("pancakes.yaml");
+  EXPECT_EQ(known.uses_besides(VocabularyKind::object, "mixing bowel", mine), 0u);  // only the copy uses it
+  EXPECT_EQ(known.nearest(VocabularyKind::object, "mixing bowel", mine, 3), (Nearest{{"mixing bowl", 2}}));
+  EXPECT_EQ(known.uses_besides(VocabularyKind::object, "mixing bowel", KnownLabels::file_key("salad.yaml")), 4u);
 }
 
 }  // namespace
