@@ -201,8 +201,7 @@ TEST(FindTaskTree, TheTimeLimitIsReportedAsSuch) {
   const auto result = find_task_tree(f.problem(), f.object({"dough", {"step 200"}, {}, {}}), Method::ids, options);
   EXPECT_EQ(result.outcome, SearchResult::Outcome::time_limit);
   // optimal needs one pass to find the whole chain.
-  EXPECT_EQ(find_task_tree(f.problem(), f.object({"dough", {"step 200"}, {}, {}}), Method::optimal).units.size(),
-            200u);
+  EXPECT_EQ(find_task_tree(f.problem(), f.object({"dough", {"step 200"}, {}, {}}), Method::optimal).units.size(), 200u);
 }
 
 // Whisking cream needs whipped cream in the bowl: a unit that lists its own output among its
