@@ -229,9 +229,8 @@ std::string corpus_folder_of(const std::string& file) {
 
 KnownLabels labels_to_check(const std::string& file, const std::string& vocabulary,
                             std::vector<Diagnostic>& diagnostics) {
-  if (!vocabulary.empty()) return vocabulary_labels(vocabulary, diagnostics);
-  const std::string folder = corpus_folder_of(file);
-  return folder.empty() ? KnownLabels{} : corpus_labels(folder, diagnostics);
+  LabelSources sources(vocabulary, nullptr, diagnostics);  // the tool's choice, for one file
+  return sources.of(file, diagnostics);
 }
 
 KnownLabels index_labels(const Vocabulary& vocabulary) {
