@@ -56,6 +56,9 @@ int run_tool(const std::string& tool, const std::function<int()>& body) {
   } catch (const UsageError& e) {
     std::cerr << tool << ": error: " << e.message << "\nTry '" << tool << " --help'.\n";
     return exit_code::usage;
+  } catch (const RequestError& e) {
+    std::cerr << tool << ": error: " << e.what() << "\nTry '" << tool << " --help'.\n";
+    return exit_code::usage;
   } catch (const WriteError& e) {
     std::cerr << tool << ": error: " << e.what() << "\n";
     return exit_code::write_failed;

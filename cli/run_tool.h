@@ -17,7 +17,7 @@ struct UsageError {
 };
 
 /// Runs a tool's body and turns what it throws into one diagnostic and an exit code:
-/// UsageError 2, WriteError 4, InputError 3 (and running out of memory, or past one of a
+/// UsageError and RequestError 2, WriteError 4, InputError 3 (and running out of memory, or past one of a
 /// FOON's size limits), anything else 70 as an internal error: a bug, not bad input.
 /// Standard output is flushed at the end: a closed or broken one is exit 4 too, and a
 /// standard descriptor closed by the caller stays unusable (no file the tool opens takes

@@ -130,7 +130,10 @@ target_link_libraries(foon_merge PUBLIC foon_meaning foon_formats PRIVATE $<BUIL
 add_library(foon_query STATIC
   query/answer.cc
   query/goals.cc
+  query/output_names.cc
   query/report.cc
+  query/retrieval_inputs.cc
+  query/search_request.cc
   query/substitutes.cc
 )
 target_link_libraries(foon_query PUBLIC foon_search foon_meaning PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
@@ -147,6 +150,7 @@ add_library(foon_present STATIC
   present/review_server.cc
   present/review_site.cc
   present/review_yaml.cc
+  present/tree_outputs.cc
   present/tree_page.cc
 )
 target_link_libraries(foon_present PUBLIC foon_annotation foon_query PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

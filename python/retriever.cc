@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -12,7 +13,7 @@
 #include "foon/query/answer.h"
 #include "foon/query/goals.h"
 #include "foon/query/report.h"
-#include "foon/query/request_limits.h"
+#include "foon/query/search_request.h"
 #include "foon/search/search.h"
 #include "python/bindings.h"
 #include "python/objects.h"
@@ -159,34 +160,27 @@ retrieve::GoalRequest goal_request(const py::handle& goal, bool any) {
   return request;
 }
 
-/// How to search: retrieve()'s keyword arguments, checked as foon-retrieve checks its
-/// options (retriever/options.cc), in this call's words.
-struct SearchRequest {
-  search::Method method = search::Method::optimal;
-  search::Options options;
-  std::optional<std::size_t> assist;
-  bool substitute = false;
-};
-
 /// retrieve()'s keyword arguments as Python gave them, each checked in its own words.
 struct SearchArguments {
   const py::handle &method, &substitute, &assist, &time_limit, &cost;
 };
 
-/// An int argument that counts (not a bool, which Python counts as one), from 0.
+/// An int argument that counts (not a bool, which Python counts as one); one past what a
+/// count holds is given as the most a count holds, which the request's check refuses.
 std::optional<std::size_t> count_argument(const py::handle& value, const std::string& what) {
   if (value.is_none()) return std::nullopt;
   if (py::isinstance<py::bool_>(value) || !py::isinstance<py::int_>(value)) {
     throw py::type_error(what + " is a number of steps (int) or None, not " + type_name(value));
   }
   const auto number = value.cast<py::int_>();
-  if (number < py::int_(0) || number > py::int_(retrieve::most_assists)) {
-    throw py::value_error(what + ": from 0 to " + std::to_string(retrieve::most_assists));
-  }
+  constexpr auto most = std::numeric_limits<std::size_t>::max();
+  if (number < py::int_(0) || number > py::int_(most)) return most;
   return number.cast<std::size_t>();
 }
 
-SearchRequest search_request(const SearchArguments& given) {
+/// The keyword arguments as a library request, checked by the library (retrieve::checked)
+/// as foon-retrieve's options are, in Python's words; its RequestError is a ValueError.
+retrieve::SearchRequest search_request(const SearchArguments& given) {
   const std::string method_name = text_argument(given.method, "method");
   const bool substitute = flag_argument(given.substitute, "substitute");
   const std::optional<std::size_t> assist = count_argument(given.assist, "assist");
@@ -194,42 +188,30 @@ SearchRequest search_request(const SearchArguments& given) {
       given.time_limit.is_none() ? std::nullopt : std::optional(number_argument(given.time_limit, "time_limit"));
   const std::optional<std::string> cost =
       given.cost.is_none() ? std::nullopt : std::optional(text_argument(given.cost, "cost"));
-  SearchRequest request;
-  request.method = method_named(method_name);
+  retrieve::SearchRequest request;
+  request.methods = {method_named(method_name)};
   request.substitute = substitute;
   if (cost && *cost != "steps" && *cost != "success") {
     throw py::value_error("cost: 'steps' or 'success', not '" + *cost + "'");
   }
+  request.cost_given = cost.has_value();
   request.options.cost = cost == "success" ? search::Cost::success : search::Cost::steps;
   // None, as 0, is no limit (the argument's default is the tool's).
-  if (time_limit) {
-    if (!(*time_limit >= 0 && *time_limit <= retrieve::most_seconds)) {
-      throw py::value_error("time_limit: a number of seconds from 0 to " +
-                            std::to_string(static_cast<long>(retrieve::most_seconds)));
-    }
-    request.options.time_limit = *time_limit;
-  }
-  if (assist) {  // as --assist: optimal only, and the chance of success is the cost
-    if (request.method != search::Method::optimal) throw py::value_error("assist goes with method='optimal' only");
-    if (cost && *cost != "success") {
-      throw py::value_error("assist goes with cost='success' (the chance that the robot's steps succeed)");
-    }
-    request.assist = assist;
-    request.options.cost = search::Cost::success;
-  }
-  return request;
+  request.options.time_limit = time_limit.value_or(0);
+  request.assist = assist;
+  return retrieve::checked(std::move(request), retrieve::keyword_spelling);
 }
 
 /// The goal resolved and answered: what runs without the GIL.
 PyTaskTree answer(const std::shared_ptr<const RetrieverState>& state, const retrieve::GoalRequest& goal,
-                  const SearchRequest& how) {
+                  const retrieve::SearchRequest& how) {
   PyTaskTree tree;
   tree.state = state;
   auto resolved = retrieve::resolve_goals(*state->foon, {goal}, state->problem.get());
   tree.goal = std::make_unique<retrieve::ResolvedGoal>(std::move(resolved.front()));
   if (tree.goal->object) {
     const retrieve::SearchInputs inputs{state->kitchen, state->utensils, state->motion_rates};
-    const retrieve::AnswerRequest request{how.method, how.options, how.assist, how.substitute, inputs};
+    const retrieve::AnswerRequest request{how.methods.front(), how.options, how.assist, how.substitute, inputs};
     tree.answer = tree.goal->request.any ? retrieve::answer_any(*state->problem, *tree.goal, request)
                                          : retrieve::answer_goal(*state->problem, *tree.goal, request);
   }
@@ -246,19 +228,17 @@ py::object handed_over(PyTaskTree tree) {
 }
 
 /// As foon-retrieve refuses --assist with no success rate anywhere.
-void refuse_assist_without_rates(const RetrieverState& state, const SearchRequest& how) {
-  if (!how.assist || state.rates_given) return;
-  throw py::value_error(
-      "assist weighs each step by its success rate, and none is given: the Retriever's motions give each "
-      "motion's (motion.txt, or a dict), or the FOON's own (an M line's rate, an annotation's success_rate); "
-      "without any, every robot step would count as sure to fail");
+void refuse_assist_without_rates(const RetrieverState& state, const retrieve::SearchRequest& how) {
+  if (const auto problem = retrieve::success_rates_problem(how, state.rates_given, retrieve::keyword_spelling)) {
+    throw py::value_error(*problem);
+  }
 }
 
 py::object retrieve_goal(const PyRetriever& retriever, const py::handle& goal, const py::handle& method,
                          const py::handle& substitute, const py::handle& assist, const py::handle& time_limit,
                          const py::handle& cost, const py::handle& any) {
   const retrieve::GoalRequest request = goal_request(goal, flag_argument(any, "any"));
-  const SearchRequest how = search_request({method, substitute, assist, time_limit, cost});
+  const retrieve::SearchRequest how = search_request({method, substitute, assist, time_limit, cost});
   refuse_assist_without_rates(*retriever.state, how);
   PyTaskTree tree;
   {
@@ -280,7 +260,7 @@ py::list retrieve_goals(const PyRetriever& retriever, const py::handle& goals, c
   const bool any_of_them = flag_argument(any, "any");
   std::vector<retrieve::GoalRequest> requests;
   for (const auto& goal : goals) requests.push_back(goal_request(goal, any_of_them));
-  const SearchRequest how = search_request({method, substitute, assist, time_limit, cost});
+  const retrieve::SearchRequest how = search_request({method, substitute, assist, time_limit, cost});
   refuse_assist_without_rates(*retriever.state, how);
   std::vector<PyTaskTree> trees(requests.size());
   {

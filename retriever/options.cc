@@ -12,23 +12,6 @@
 
 namespace foon::retrieve {
 
-const std::vector<TreeFormatInfo>& tree_formats() {
-  static const std::vector<TreeFormatInfo> table = {
-      {TreeFormat::text, "text", ".txt"},         {TreeFormat::json, "json", ".json"},
-      {TreeFormat::plan, "plan", ".plan.txt"},    {TreeFormat::dot, "dot", ".dot"},
-      {TreeFormat::html, "html", ".html"},        {TreeFormat::pddl, "pddl", ".pddl"},
-      {TreeFormat::clips, "clips", ".clips.csv"},
-  };
-  return table;
-}
-
-const TreeFormatInfo& tree_format_info(TreeFormat format) {
-  for (const auto& info : tree_formats()) {
-    if (info.format == format) return info;
-  }
-  return tree_formats().front();
-}
-
 namespace {
 
 std::vector<std::string> tree_format_names() {
@@ -64,12 +47,12 @@ void refuse_unfit(const char* option, const std::string& value) {
 
 void add_input_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
   command_line.heading("Inputs");
-  command_line.option("--foon", "FILE", "the FOON, in any dialect foon-merge reads", arguments.foon_file);
+  command_line.option("--foon", "FILE", "the FOON, in any dialect foon-merge reads", arguments.files.foon);
   command_line.option("--kitchen", "FILE",
                       "JSON list of objects {\"label\", \"states\", \"ingredients\", \"container\"}",
-                      arguments.kitchen_file);
+                      arguments.files.kitchen);
   command_line.option("--goals", "FILE", "the goals, in the same shape; an entry may add \"any\": true (as --any)",
-                      arguments.goals_file);
+                      arguments.files.goals);
   command_line.option(
       "--goal", "LABEL",
       "a goal by label; qualify it with --state S, --ingredient I (each repeatable) and --container C; may be given "
@@ -123,9 +106,9 @@ void add_input_options(foon::cli::CommandLine& command_line, Arguments& argument
   command_line.option("--motions", "FILE",
                       "success rates, \"motion<TAB>rate\" lines (success-rate, --cost success); without it every "
                       "motion's rate is 0",
-                      arguments.motions_file);
+                      arguments.files.motions);
   command_line.option("--utensils", "FILE", "utensil labels, one a line (the utensil rule); without it, none",
-                      arguments.utensils_file);
+                      arguments.files.utensils);
 }
 
 void add_search_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
@@ -134,12 +117,12 @@ void add_search_options(foon::cli::CommandLine& command_line, Arguments& argumen
                       "one of the methods below (repeatable; default: all of them); --method list prints them",
                       method_choice(), [&](const std::string& name) {
                         if (name == "list") foon::cli::CommandLine::answer(method_list());
-                        arguments.methods.push_back(*foon::search::parse_method(name));
+                        arguments.search.methods.push_back(*foon::search::parse_method(name));
                       });
   command_line.option(
       "--max-depth", "N", "ids: the largest depth limit (default 100)",
       [&](const std::string& text) {
-        arguments.options.max_depth = foon::cli::whole_number("--max-depth", text, 1, most_depth);
+        arguments.search.options.max_depth = foon::cli::whole_number("--max-depth", text, 1, most_depth);
       },
       foon::cli::Completes::nothing);
   command_line.option(
@@ -148,24 +131,24 @@ void add_search_options(foon::cli::CommandLine& command_line, Arguments& argumen
       "default 10; 0: no limit); optimal then gives the cheapest tree it found, not proved, with the fewest steps "
       "any tree can have as far as it proved (\"17 steps, at least 15\"); ids says the depth it searched in full",
       [&](const std::string& text) {
-        arguments.options.time_limit = foon::cli::seconds("--time-limit", text, most_seconds);
+        arguments.search.options.time_limit = foon::cli::seconds("--time-limit", text, most_seconds);
       },
       foon::cli::Completes::nothing);
   command_line.flag("--grounded",
                     "ids: an object already on the path is a dead end, not done, so only executable trees are found",
-                    arguments.options.grounded);
+                    arguments.search.options.grounded);
   command_line.option("--cost", "C",
                       "optimal and knuth: steps (default; each step counts 1) or success (the tree most likely to "
                       "succeed, by the motions' success rates)",
                       {"cost", {"steps", "success"}, ""}, [&](const std::string& cost) {
-                        arguments.cost_given = true;
-                        arguments.options.cost =
+                        arguments.search.cost_given = true;
+                        arguments.search.options.cost =
                             cost == "steps" ? foon::search::Cost::steps : foon::search::Cost::success;
                       });
   command_line.flag("--prune",
                     "drop every step the goal does not need from each tree (one whose outputs are unused, or all made "
                     "by another step); optimal's trees never hold one",
-                    arguments.options.prune);
+                    arguments.search.options.prune);
   command_line.option(
       "--assist", "N",
       "with optimal and --cost success (which it implies): for each M from 0 to N, the tree and the M steps to hand "
@@ -173,14 +156,16 @@ void add_search_options(foon::cli::CommandLine& command_line, Arguments& argumen
       "outputs mark each step robot or human, output_OPTIMAL_<goal>_assist<M> files hold M >= 1, and --summary "
       "prints the table M -> probability -> steps handed over; past the tree's number of steps (all handed over) "
       "N adds nothing",
-      [&](const std::string& text) { arguments.assist = foon::cli::whole_number("--assist", text, 0, most_assists); },
+      [&](const std::string& text) {
+        arguments.search.assist = foon::cli::whole_number("--assist", text, 0, most_assists);
+      },
       foon::cli::Completes::nothing);
   command_line.flag("--substitute",
                     "when no executable tree makes a goal, swap what the kitchen lacks for what it has: a WordNet "
                     "synonym, the hypernym, or a sibling (\"vegetable oil\" or \"sesame oil\" for \"olive oil\"), "
                     "renamed through the whole tree and the goal; the fewest substitutions win (at most two), and "
                     "every output says which were made",
-                    arguments.substitute);
+                    arguments.search.substitute);
 }
 
 void add_output_options(foon::cli::CommandLine& command_line, Arguments& arguments) {
@@ -189,7 +174,7 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
                       "write output_<METHOD>_<goal>.<ext> files there (else, and with '-': standard output), all "
                       "replaced together once every one is written; a file there that is a FIFO or a device is "
                       "written into, a symbolic link's file replaced",
-                      arguments.output_folder, foon::cli::Completes::folder);
+                      arguments.output.folder, foon::cli::Completes::folder);
   command_line.option(
       "-f,--format", "F",
       "text (the course's task-tree files; default), json, plan, dot, html (a page: the tree drawn, the steps in "
@@ -198,22 +183,22 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
       "in, in execution order, with the start and end seconds)",
       {"format", tree_format_names(), ""}, [&](const std::string& name) {
         for (const auto& info : tree_formats()) {
-          if (name == info.name) arguments.format = info.format;
+          if (name == info.name) arguments.output.format = info.format;
         }
       });
   command_line.option("--pddl-form", "F",
                       "pddl: foon (default; one is_available fact per object, the form that replicates retrieval) "
                       "or ocp (object-centred predicates)",
                       {"PDDL form", {"foon", "ocp"}, ""}, [&](const std::string& form) {
-                        arguments.pddl_form =
+                        arguments.output.pddl_form =
                             form == "foon" ? foon::search::PddlForm::foon : foon::search::PddlForm::ocp;
                       });
   command_line.option("--pddl-scope", "S", "pddl: tree (default; the task tree's units) or foon (every unit)",
                       {"PDDL scope", {"tree", "foon"}, ""},
-                      [&](const std::string& scope) { arguments.pddl_whole_foon = scope == "foon"; });
+                      [&](const std::string& scope) { arguments.output.pddl_whole_foon = scope == "foon"; });
   command_line.option("--order", "O", "text: reference (default; as the course prints them) or execution",
                       {"order", {"reference", "execution"}, ""}, [&](const std::string& order) {
-                        arguments.order =
+                        arguments.output.order =
                             order == "reference" ? foon::retrieve::Order::reference : foon::retrieve::Order::execution;
                       });
   command_line.option(
@@ -221,23 +206,23 @@ void add_output_options(foon::cli::CommandLine& command_line, Arguments& argumen
       "html: where the videos' review pages are (make review's), relative to the page: each step's sources link to "
       "their step there",
       [&](const std::string& folder) {
-        arguments.review_pages = folder;
-        if (!folder.empty() && folder.back() != '/') arguments.review_pages += '/';
+        arguments.output.review_pages = folder;
+        if (!folder.empty() && folder.back() != '/') arguments.output.review_pages += '/';
       },
       foon::cli::Completes::folder);
   command_line.option("--render", "png|svg", "with --format dot and -o: also run Graphviz's dot on each file",
                       {"picture format", {"png", "svg"}, ""},
-                      [&](const std::string& name) { arguments.render = name; });
+                      [&](const std::string& name) { arguments.output.render = name; });
   command_line.flag("--spreadsheet-safe",
                     "clips: write a cell that starts with =, +, -, @, a tab or a carriage return (which a spreadsheet "
                     "would run as a formula) with a ' first; without it, every cell holds the bytes of its labels",
-                    arguments.spreadsheet_safe);
-  command_line.flag("--summary", "print the table of units per goal and method", arguments.summary);
-  command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.paper);
+                    arguments.output.spreadsheet_safe);
+  command_line.flag("--summary", "print the table of units per goal and method", arguments.output.summary);
+  command_line.flag("--paper", "with --summary: the paper's Table I beside it", arguments.output.paper);
   command_line.flag("-q,--quiet",
                     "no notes: none for the trees that are executable, nor for the object node a goal matched or "
                     "the label it was found by (warnings and errors are still told)",
-                    arguments.quiet);
+                    arguments.output.quiet);
   command_line.jobs(
       "search up to N goals and methods at once, on N threads (default: the cores this process may run on; with "
       "--substitute, 1, since each substitution tried copies the FOON); the output is the same for any N, unless "
@@ -270,40 +255,20 @@ make its inputs).
   add_output_options(command_line, arguments);
   command_line.help_appendix([] { return "Methods:\n" + method_list(); });
   if (!command_line.parse(argc, argv)) return std::nullopt;
-  if (arguments.output_folder == "-") arguments.output_folder.clear();  // standard output, as without -o
-  if (arguments.foon_file.empty()) throw foon::UsageError{"--foon FILE is required"};
-  if (arguments.kitchen_file.empty()) throw foon::UsageError{"--kitchen FILE is required"};
-  if (arguments.goals_file.empty() == arguments.goals.empty())
+  if (arguments.output.folder == "-") arguments.output.folder.clear();  // standard output, as without -o
+  if (arguments.files.foon.empty()) throw foon::UsageError{"--foon FILE is required"};
+  if (arguments.files.kitchen.empty()) throw foon::UsageError{"--kitchen FILE is required"};
+  if (arguments.files.goals.empty() == arguments.goals.empty())
     throw foon::UsageError{"give either --goals FILE or --goal LABEL"};
-  const std::vector<std::string> inputs = {arguments.foon_file, arguments.kitchen_file, arguments.goals_file,
-                                           arguments.motions_file, arguments.utensils_file};
+  const std::vector<std::string> inputs = {arguments.files.foon, arguments.files.kitchen, arguments.files.goals,
+                                           arguments.files.motions, arguments.files.utensils};
   if (std::count(inputs.begin(), inputs.end(), "-") > 1) {
     throw foon::UsageError{"standard input ('-') can be read only once"};
   }
-  if (!arguments.render.empty() && (arguments.format != TreeFormat::dot || arguments.output_folder.empty())) {
-    throw foon::UsageError{"--render needs --format dot and -o DIR"};
-  }
-  if (arguments.paper && !arguments.summary) throw foon::UsageError{"--paper goes with --summary"};
   // Each substitution tried makes a FOON of its own: on N threads, N of them at once.
-  if (!arguments.threads) arguments.threads = arguments.substitute ? 1 : foon::available_cores();
-  if (arguments.assist) {
-    const bool only_optimal = std::all_of(arguments.methods.begin(), arguments.methods.end(),
-                                          [](foon::search::Method m) { return m == foon::search::Method::optimal; });
-    if (!only_optimal) throw foon::UsageError{"--assist goes with --method optimal only"};
-    if (arguments.cost_given && arguments.options.cost != foon::search::Cost::success) {
-      throw foon::UsageError{"--assist goes with --cost success (the chance that the robot's steps succeed)"};
-    }
-    if (arguments.format == TreeFormat::pddl || arguments.format == TreeFormat::dot ||
-        arguments.format == TreeFormat::html || arguments.format == TreeFormat::clips) {
-      throw foon::UsageError{std::string("--assist writes text, plan or json, not ") +
-                             tree_format_info(arguments.format).name};
-    }
-    arguments.methods = {foon::search::Method::optimal};
-    arguments.options.cost = foon::search::Cost::success;
-  }
-  if (arguments.methods.empty()) {
-    for (const auto& info : foon::search::methods()) arguments.methods.push_back(info.method);
-  }
+  if (!arguments.threads) arguments.threads = arguments.search.substitute ? 1 : foon::available_cores();
+  check(arguments.output, arguments.search);
+  arguments.search = checked(std::move(arguments.search), option_spelling);
   return arguments;
 }
 

@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <optional>
+#include <utility>
+
+#include "foon/util/parallel.h"
 
 namespace foon::retrieve {
 
@@ -91,6 +94,25 @@ Answer answer_any(const search::Problem& problem, const ResolvedGoal& goal, cons
     if (!best || better(answer, *best)) best = std::move(answer);
   }
   return best ? std::move(*best) : answer_goal(problem, goal, request);
+}
+
+std::vector<Answer> answer_all(const search::Problem& problem, const std::vector<ResolvedGoal>& goals,
+                               const SearchRequest& request, const SearchInputs& inputs, std::size_t threads) {
+  std::vector<std::pair<const ResolvedGoal*, search::Method>> asked;
+  for (const auto& goal : goals) {
+    if (!goal.object) continue;
+    for (const auto method : request.methods) asked.emplace_back(&goal, method);
+  }
+  std::vector<std::optional<Answer>> found(asked.size());
+  parallel_for(asked.size(), threads, [&](std::size_t i) {
+    const auto& [goal, method] = asked[i];
+    const AnswerRequest one{method, request.options, request.assist, request.substitute, inputs};
+    found[i] = goal->request.any ? answer_any(problem, *goal, one) : answer_goal(problem, *goal, one);
+  });
+  std::vector<Answer> answers;
+  answers.reserve(found.size());
+  for (auto& answer : found) answers.push_back(std::move(*answer));
+  return answers;
 }
 
 }  // namespace foon::retrieve

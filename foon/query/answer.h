@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "foon/query/report.h"
+#include "foon/query/search_request.h"
 #include "foon/query/substitutes.h"
 #include "foon/search/deadline.h"
 
@@ -35,5 +36,12 @@ Answer answer_goal(const search::Problem& problem, const ResolvedGoal& goal, con
 /// --any: the best of the answers for each of the goal's candidates (an executable tree
 /// before one that is not, a tree before none, then the fewest steps; the first of equals).
 Answer answer_any(const search::Problem& problem, const ResolvedGoal& goal, const AnswerRequest& request);
+
+/// Every goal that has an object node, by every method of the request (methods as
+/// checked() gives them), goal by goal and the methods in the order asked. Each answer is
+/// searched on its own (the problem is shared, never changed), on up to `threads` threads:
+/// the answers are the same for any number, but for what a time limit cuts short.
+std::vector<Answer> answer_all(const search::Problem& problem, const std::vector<ResolvedGoal>& goals,
+                               const SearchRequest& request, const SearchInputs& inputs, std::size_t threads);
 
 }  // namespace foon::retrieve

@@ -10,6 +10,7 @@
 
 #include "foon/formats/kitchen.h"
 #include "foon/meaning/label_meaning.h"
+#include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
 #include "foon/util/unicode.h"
 
@@ -331,6 +332,20 @@ std::vector<std::size_t> loop_on_the_way(const search::Problem& problem, std::si
     }
   }
   return {};
+}
+
+std::vector<Diagnostic> goal_diagnostics(const std::vector<ResolvedGoal>& goals, bool substitute, bool quiet) {
+  std::vector<Diagnostic> said;
+  const bool goal_not_found =
+      std::any_of(goals.begin(), goals.end(), [](const ResolvedGoal& goal) { return !goal.object; });
+  if ((substitute || goal_not_found) && !WordNet::instance().available()) {
+    said.push_back({"", 0, 0, Severity::note, WordNet::instance().missing_note()});
+  }
+  for (const auto& goal : goals) {
+    if (!goal.note.empty() && !quiet) said.push_back({goal.request.place, 0, 0, Severity::note, goal.note});
+    if (!goal.object) said.push_back({goal.request.place, 0, 0, Severity::error, goal.problem});
+  }
+  return said;
 }
 
 }  // namespace foon::retrieve

@@ -49,6 +49,12 @@ ResolvedGoal resolve_goal(const Foon& foon, const GoalRequest& request, const se
 std::vector<ResolvedGoal> resolve_goals(const Foon& foon, const std::vector<GoalRequest>& requests,
                                         const search::Problem* problem = nullptr);
 
+/// What is said of the goals before they are searched: when WordNet is missing and
+/// substitutes or a goal not found would use it, a note that says so; then, goal by goal,
+/// the node it matched or the label it was found by (a note, none when quiet) and, for a
+/// goal no node matches, why (an error). Each at the goal's place.
+std::vector<Diagnostic> goal_diagnostics(const std::vector<ResolvedGoal>& goals, bool substitute, bool quiet);
+
 /// How an object is described to people: "sweet potato (sliced, in cutting board)".
 using foon::describe;
 std::string describe(const AssignmentObject& object);

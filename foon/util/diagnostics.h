@@ -74,6 +74,14 @@ class InputError : public std::runtime_error {
   Diagnostic diagnostic_;
 };
 
+/// Thrown by library code for a request it refuses: a number past its limit, options that
+/// do not go together. The caller's mistake, not an input's: a tool reports it as a usage
+/// error (exit 2), Python as a ValueError (pybind11's for std::invalid_argument).
+class RequestError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// Thrown when an output cannot be written (disk full, no permission).
 class WriteError : public std::runtime_error {
  public:

@@ -19,9 +19,9 @@ Arguments parsed(std::vector<std::string> words) {
 }
 
 TEST(RetrieveOptions, EveryGoalHasTenSecondsByEachMethodUnlessTheTimeLimitSaysOtherwise) {
-  EXPECT_EQ(parsed({}).options.time_limit, 10);
-  EXPECT_EQ(parsed({"--time-limit", "0"}).options.time_limit, 0);  // no limit
-  EXPECT_EQ(parsed({"--time-limit", "2.5"}).options.time_limit, 2.5);
+  EXPECT_EQ(parsed({}).search.options.time_limit, 10);
+  EXPECT_EQ(parsed({"--time-limit", "0"}).search.options.time_limit, 0);  // no limit
+  EXPECT_EQ(parsed({"--time-limit", "2.5"}).search.options.time_limit, 2.5);
 }
 
 }  // namespace

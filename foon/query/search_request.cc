@@ -1,0 +1,85 @@
+#include "foon/query/search_request.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "foon/util/diagnostics.h"
+
+namespace foon::retrieve {
+
+std::string option_spelling(RequestPart part) {
+  switch (part) {
+    case RequestPart::assist:
+      return "--assist";
+    case RequestPart::method_optimal:
+      return "--method optimal";
+    case RequestPart::cost_success:
+      return "--cost success";
+    case RequestPart::time_limit:
+      return "--time-limit";
+    case RequestPart::max_depth:
+      return "--max-depth";
+    case RequestPart::rates_given_by:
+      return "--motions FILE gives each motion's (motion<TAB>rate lines)";
+  }
+  return "";
+}
+
+std::string keyword_spelling(RequestPart part) {
+  switch (part) {
+    case RequestPart::assist:
+      return "assist";
+    case RequestPart::method_optimal:
+      return "method='optimal'";
+    case RequestPart::cost_success:
+      return "cost='success'";
+    case RequestPart::time_limit:
+      return "time_limit";
+    case RequestPart::max_depth:
+      return "max_depth";
+    case RequestPart::rates_given_by:
+      return "the Retriever's motions give each motion's (motion.txt, or a dict)";
+  }
+  return "";
+}
+
+SearchRequest checked(SearchRequest request, RequestSpelling spell) {
+  const auto limit = [](double value) { return std::to_string(static_cast<long long>(value)); };
+  if (!(request.options.time_limit >= 0 && request.options.time_limit <= most_seconds)) {
+    throw RequestError(spell(RequestPart::time_limit) + ": a number of seconds from 0 to " + limit(most_seconds));
+  }
+  if (request.options.max_depth < 1 || request.options.max_depth > most_depth) {
+    throw RequestError(spell(RequestPart::max_depth) + ": from 1 to " + std::to_string(most_depth));
+  }
+  if (request.assist) {
+    if (*request.assist > most_assists) {
+      throw RequestError(spell(RequestPart::assist) + ": from 0 to " + std::to_string(most_assists));
+    }
+    const bool only_optimal = std::all_of(request.methods.begin(), request.methods.end(),
+                                          [](search::Method m) { return m == search::Method::optimal; });
+    if (!only_optimal) {
+      throw RequestError(spell(RequestPart::assist) + " goes with " + spell(RequestPart::method_optimal) + " only");
+    }
+    if (request.cost_given && request.options.cost != search::Cost::success) {
+      throw RequestError(spell(RequestPart::assist) + " goes with " + spell(RequestPart::cost_success) +
+                         " (the chance that the robot's steps succeed)");
+    }
+    request.methods = {search::Method::optimal};
+    request.options.cost = search::Cost::success;
+  }
+  if (request.methods.empty()) {
+    for (const auto& info : search::methods()) request.methods.push_back(info.method);
+  }
+  return request;
+}
+
+std::optional<std::string> success_rates_problem(const SearchRequest& request, bool rates_given,
+                                                 RequestSpelling spell) {
+  if (!request.assist || rates_given) return std::nullopt;
+  return spell(RequestPart::assist) +
+         " weighs each step by its success rate, and none is given: " + spell(RequestPart::rates_given_by) +
+         ", or the FOON's own (an M line's rate, an annotation's success_rate); without any, every robot step "
+         "would count as sure to fail";
+}
+
+}  // namespace foon::retrieve
