@@ -17,6 +17,7 @@ add_library(foon_util STATIC
   util/cores.cc
   util/diagnostics.cc
   util/file_bytes.cc
+  util/installed_files.cc
   util/progress.cc
   util/text_util.cc
   util/unicode.cc
@@ -90,6 +91,7 @@ target_link_libraries(foon_search PUBLIC foon_formats)
 # imported into YAML, an annotation's subgraph; drafts made from segments (segments/).
 add_library(foon_annotation STATIC
   annotation/annotation_reader.cc
+  annotation/draft_list.cc
   annotation/draft_marks.cc
   annotation/importer.cc
   annotation/known_labels.cc
@@ -143,6 +145,7 @@ target_link_libraries(foon_query PUBLIC foon_search foon_meaning PRIVATE $<BUILD
 # live review pages (foon-annotate --serve: Boost.Beast, header-only like the rest of
 # Boost used here, so the static tools link it).
 add_library(foon_present STATIC
+  present/annotation_outputs.cc
   present/graphviz.cc
   present/html.cc
   present/review_page.cc

@@ -2,6 +2,7 @@
 
 #include "foon/annotation/segments/draft_run.h"
 
+#include "foon/util/atomic_file.h"
 #include "foon/util/file_bytes.h"
 
 namespace foon::annotate {
@@ -52,6 +53,17 @@ DraftRunResult draft_from_segments(const DraftRequest& request) {
   for (std::size_t i = 0; i < reads.size(); ++i) files.push_back({request.files[i], &reads[i]});
   result.made = make_drafts(files, maps, request.options);
   return result;
+}
+
+void write_drafts(const DraftsMade& made, const std::string& folder) {
+  std::vector<std::pair<std::string, std::string>> drafts;
+  for (const auto& draft : made.drafts) drafts.emplace_back(folder + "/" + draft.video + ".yaml", draft.text);
+  if (drafts.empty()) return;
+  make_folders(folder);
+  if (const auto taken = write_new_files(drafts)) {
+    throw WriteError(*taken +
+                     ": the file exists; --segments never replaces an annotation, and wrote none of this run's drafts");
+  }
 }
 
 }  // namespace foon::annotate

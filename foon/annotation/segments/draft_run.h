@@ -1,7 +1,7 @@
 #pragma once
 /// One run of foon-annotate --segments (and of Python's foon.segments): the maps read,
-/// every segments file read, the drafts made. Nothing is written here: the caller writes
-/// the drafts, all together or none (foon::write_new_files), when no file had an error.
+/// every segments file read, the drafts made; then, when no file had an error, the
+/// drafts written all together or none (write_drafts).
 
 #include <string>
 #include <utility>
@@ -26,6 +26,10 @@ struct DraftRunResult {
 };
 
 DraftRunResult draft_from_segments(const DraftRequest& request);
+
+/// Writes each draft as FOLDER/VIDEO.yaml (the folder made if need be), all of them or
+/// none, and never over a file: one that exists is a WriteError that names it.
+void write_drafts(const DraftsMade& made, const std::string& folder);
 
 /// The maps shipped with the project: FOLDER/verbs.yaml and FOLDER/nouns.yaml.
 std::string shipped_map(const std::string& folder, const char* name);
