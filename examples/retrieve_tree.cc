@@ -7,6 +7,7 @@
 
 #include <foon/formats/formats.h>
 #include <foon/formats/kitchen.h>
+#include <foon/query/report.h>
 #include <foon/search/search.h>
 #include <foon/search/task_tree.h>
 #include <foon/util/diagnostics.h>
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
       continue;
     }
     std::cout << "# " << tree.units.size() << " steps, in the order a robot can do them\n"
-              << foon::search::write_task_tree(problem, check.execution_order);
+              << foon::retrieve::write_task_tree(problem, check.execution_order);
   }
   return status;
 }

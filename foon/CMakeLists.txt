@@ -30,6 +30,7 @@ target_link_libraries(foon_util PUBLIC Threads::Threads
 add_library(foon_core STATIC
   core/demonstration.cc
   core/foon.cc
+  core/foon_arrays.cc
   core/identity.cc
   core/index.cc
   core/label_table.cc
@@ -57,6 +58,7 @@ add_library(foon_formats STATIC
   formats/text_reader.cc
   formats/text_writer.cc
   formats/vocabulary.cc
+  formats/write_ids.cc
   formats/yaml_tree.cc
   formats/yaml_writer.cc
   formats/pack/pack_checks.cc
@@ -74,7 +76,7 @@ add_library(foon_meaning STATIC
   meaning/wordnet.cc
 )
 target_include_directories(foon_meaning PRIVATE ${WORDNET_INCLUDE_DIR})
-target_link_libraries(foon_meaning PUBLIC foon_formats
+target_link_libraries(foon_meaning PUBLIC foon_core
   PRIVATE $<BUILD_INTERFACE:${WORDNET_LIBRARY}> $<INSTALL_INTERFACE:wordnet>)
 
 add_library(foon_search STATIC
@@ -85,7 +87,7 @@ add_library(foon_search STATIC
   search/search.cc
   search/task_tree.cc
 )
-target_link_libraries(foon_search PUBLIC foon_formats)
+target_link_libraries(foon_search PUBLIC foon_core)
 
 # The annotation format: YAML annotations of videos read and checked, skeletons, FOON files
 # imported into YAML, an annotation's subgraph; drafts made from segments (segments/).
@@ -138,7 +140,7 @@ add_library(foon_query STATIC
   query/search_request.cc
   query/substitutes.cc
 )
-target_link_libraries(foon_query PUBLIC foon_search foon_meaning PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+target_link_libraries(foon_query PUBLIC foon_search foon_meaning foon_formats PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # What the tools show people: a video's review page and a task tree's page, escaping and
 # safe links for them, Graphviz run as a program (no shell) to draw them, and the server of

@@ -64,7 +64,8 @@ void write(const PyFoon& foon, const py::handle& path_given, const std::optional
     in_index_model->set_model(index_model);
     written = &*in_index_model;
   }
-  Vocabulary vocabulary = foon.vocabulary ? *foon.vocabulary : Vocabulary{};  // the writers add to it
+  Vocabulary vocabulary = foon.vocabulary ? *foon.vocabulary : Vocabulary{};
+  if (format == Format::lab || format == Format::json) assign_ids(*written, format, vocabulary);
   WriteOptions options;
   options.vocabulary = &vocabulary;
   OutputSet outputs;

@@ -7,6 +7,7 @@ add_executable(foon_unit_tests
   unit/assist_test.cc
   unit/atomic_file_test.cc
   unit/command_line_test.cc
+  unit/enum_names_test.cc
   unit/file_bytes_test.cc
   unit/forged_pack_test.cc
   unit/graph_test.cc
@@ -27,6 +28,7 @@ add_executable(foon_unit_tests
   unit/minimal_tree_test.cc
   unit/retrieve_options_test.cc
   unit/robustness_test.cc
+  unit/search_request_test.cc
   unit/search_test.cc
   unit/segment_drafts_test.cc
   unit/segments_robustness_test.cc

@@ -279,8 +279,7 @@ void Foon::shrink() {
   source_begin_.shrink();
   sources_.shrink();
   demonstrations_.shrink();
-  labels_.bytes_.shrink();
-  labels_.ends_.shrink();
+  labels_.shrink();
 }
 
 void Foon::reserve_for_text(std::size_t bytes) {

@@ -29,15 +29,15 @@
 #include <vector>
 
 #include "foon/core/column.h"
+#include "foon/core/foon_arrays.h"
 #include "foon/core/identity.h"
 #include "foon/core/label_table.h"
 #include "foon/core/model.h"
 #include "foon/core/network.h"
 #include "foon/core/records.h"
+#include "foon/core/vocabulary_kind.h"
 
 namespace foon {
-
-class Pack;
 
 /// The ids of a range, copied (for comparing in tests, or keeping).
 inline std::vector<std::size_t> to_vector(Ids ids) {
@@ -57,7 +57,7 @@ struct MergeTally {
 /// labels that are probably one (foon/merge/likely_duplicates.h): so that a merge of merged
 /// batches judges the labels of the whole run, as one flat merge would.
 struct LabelCount {
-  std::uint32_t kind = 0;             ///< 0 object, 1 state, 2 motion
+  VocabularyKind kind = VocabularyKind::object;
   LabelId label = no_label;           ///< a label of the FOON
   std::uint64_t uses = 0;             ///< every use, in every unit read (duplicates too)
   std::uint64_t line = 0;             ///< where the first use was: its line...
@@ -220,26 +220,21 @@ class Foon {
   /// Whether a '//' line opens the units (most files have one; some start with an object).
   bool leading_separator = true;
 
+  // ---- Its arrays, as a pack file holds them (foon_arrays.h) ----
+
+  /// Views of the store's arrays and, when indexed, the index's: valid while the FOON
+  /// lives and is not changed.
+  FoonArrays arrays() const;
+  /// Takes arrays a reader has checked as the store (and as the index, when
+  /// arrays.indexed); mapping: what they view (a pack file), kept as long as the FOON.
+  void adopt(FoonArrays arrays, std::shared_ptr<const void> mapping);
+
   /// Bytes of memory the arrays and the index hold (their sizes, not the room kept for
   /// growth), with or without the lines a reader keeps for its diagnostics.
   std::size_t memory_bytes(bool with_lines = true) const;
 
  private:
-  friend class Pack;
-
-  /// The index's arrays (index.cc builds them; a pack file holds them as they are).
-  struct Index {
-    Column<LabelId> lowered;              // label -> its lowered label
-    Column<std::uint32_t> node_objects;   // node -> object, or none
-    Column<std::uint32_t> object_nodes;   // object -> its first node
-    Column<std::uint64_t> object_slots;   // hash table of objects by key
-    Column<std::uint64_t> object_hashes;  // the hash of each object's key
-    // The ranges: a unit's inputs at 2u, its outputs at 2u+1; producers and consumers by
-    // object (network.h reads them as Boost.Graph's adjacency).
-    Column<std::uint32_t> unit_object_begin, unit_objects;
-    Column<std::uint32_t> producer_begin, producers;
-    Column<std::uint32_t> consumer_begin, consumers;
-  };
+  using Index = FoonIndex;
 
   const Index& index() const {
     if (!indexed_) throw_not_indexed();

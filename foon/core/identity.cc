@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "foon/util/enum_names.h"
 #include "foon/util/text_util.h"
 
 namespace foon {
@@ -14,26 +15,19 @@ std::string lower_rtrim(std::string_view text) {
 
 }  // namespace
 
+constexpr EnumNames<ObjectModel, 4> object_models{{{{ObjectModel::level1, "level1"},
+                                                    {ObjectModel::level2, "level2"},
+                                                    {ObjectModel::level3, "level3"},
+                                                    {ObjectModel::assignment, "assignment"}}}};
+
 std::optional<ObjectModel> parse_object_model(std::string_view name) {
-  if (name == "level1" || name == "1") return ObjectModel::level1;
-  if (name == "level2" || name == "2") return ObjectModel::level2;
-  if (name == "level3" || name == "3") return ObjectModel::level3;
-  if (name == "assignment") return ObjectModel::assignment;
-  return std::nullopt;
+  // A level also by its number alone ("3").
+  if (name.size() == 1 && name[0] >= '1' && name[0] <= '3') return object_models.value("level" + std::string(name));
+  return object_models.value(name);
 }
 
 std::string object_model_name(ObjectModel model) {
-  switch (model) {
-    case ObjectModel::level1:
-      return "level1";
-    case ObjectModel::level2:
-      return "level2";
-    case ObjectModel::level3:
-      return "level3";
-    case ObjectModel::assignment:
-      return "assignment";
-  }
-  return "level3";
+  return object_models.name(model);
 }
 
 AssignmentExtras assignment_extras(const ObjectNode& object) {

@@ -255,8 +255,8 @@ Network Foon::network() const {
 std::size_t Foon::memory_bytes(bool with_lines) const {
   std::size_t bytes = 0;
   const auto add = [&](const auto&... columns) { ((bytes += columns.used_bytes()), ...); };
-  add(labels_.bytes_, labels_.ends_, labels_.slots_, nodes_, states_, ingredients_, motions_, units_, unit_nodes_,
-      comments_, source_begin_, sources_, demonstrations_, node_slots_, motion_slots_);
+  add(labels_.arrays().bytes, labels_.arrays().ends, labels_.arrays().slots, nodes_, states_, ingredients_, motions_,
+      units_, unit_nodes_, comments_, source_begin_, sources_, demonstrations_, node_slots_, motion_slots_);
   add(index_.lowered, index_.node_objects, index_.object_nodes, index_.object_slots, index_.object_hashes,
       index_.unit_object_begin, index_.unit_objects, index_.producer_begin, index_.producers, index_.consumer_begin,
       index_.consumers);

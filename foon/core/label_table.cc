@@ -14,12 +14,12 @@ std::uint64_t stable_hash(const void* data, std::size_t size) {
 }
 
 std::optional<LabelId> LabelTable::find(std::string_view text) const {
-  if (slots_.empty()) return std::nullopt;
-  const std::size_t mask = slots_.size() - 1;
+  if (arrays_.slots.empty()) return std::nullopt;
+  const std::size_t mask = arrays_.slots.size() - 1;
   std::size_t slot = stable_hash(text) & mask;
   // A table always has an empty slot (a pack's is checked for one); the bound is a second guard.
-  for (std::size_t tried = 0; tried < slots_.size(); ++tried, slot = (slot + 1) & mask) {
-    const std::uint32_t entry = slots_[slot];
+  for (std::size_t tried = 0; tried < arrays_.slots.size(); ++tried, slot = (slot + 1) & mask) {
+    const std::uint32_t entry = arrays_.slots[slot];
     if (entry == 0) return std::nullopt;
     if ((*this)[entry - 1] == text) return entry - 1;
   }
@@ -27,11 +27,11 @@ std::optional<LabelId> LabelTable::find(std::string_view text) const {
 }
 
 LabelId LabelTable::intern(std::string_view text) {
-  if (!bytes_.empty() && text.data() >= bytes_.begin() && text.data() < bytes_.end()) {
+  if (!arrays_.bytes.empty() && text.data() >= arrays_.bytes.begin() && text.data() < arrays_.bytes.end()) {
     return intern(std::string(text));  // a label of this table: copied, as the bytes may move
   }
-  if ((size() + 1) * 2 > slots_.size()) grow();
-  Array<std::uint32_t>& slots = slots_.mutate();
+  if ((size() + 1) * 2 > arrays_.slots.size()) grow();
+  Array<std::uint32_t>& slots = arrays_.slots.mutate();
   const std::size_t mask = slots.size() - 1;
   std::size_t slot = stable_hash(text) & mask;
   for (;; slot = (slot + 1) & mask) {
@@ -39,19 +39,19 @@ LabelId LabelTable::intern(std::string_view text) {
     if (entry == 0) break;
     if ((*this)[entry - 1] == text) return entry - 1;
   }
-  Array<char>& bytes = bytes_.mutate();
+  Array<char>& bytes = arrays_.bytes.mutate();
   if (bytes.size() + text.size() > 0xFFFFFFFFu || size() >= 0xFFFFFFFEu) {
     throw std::length_error("a FOON's labels may hold at most 4 GiB");
   }
   bytes.insert(bytes.end(), text.begin(), text.end());
-  ends_.push_back(static_cast<std::uint32_t>(bytes.size()));
+  arrays_.ends.push_back(static_cast<std::uint32_t>(bytes.size()));
   const auto id = static_cast<LabelId>(size() - 1);
   slots[slot] = id + 1;
   return id;
 }
 
 void LabelTable::grow() {
-  std::size_t capacity = slots_.empty() ? 64 : slots_.size() * 2;
+  std::size_t capacity = arrays_.slots.empty() ? 64 : arrays_.slots.size() * 2;
   Array<std::uint32_t> slots(capacity, 0);
   const std::size_t mask = capacity - 1;
   for (LabelId id = 0; id < size(); ++id) {
@@ -59,7 +59,7 @@ void LabelTable::grow() {
     while (slots[slot] != 0) slot = (slot + 1) & mask;
     slots[slot] = id + 1;
   }
-  slots_.mutate() = std::move(slots);
+  arrays_.slots.mutate() = std::move(slots);
 }
 
 }  // namespace foon

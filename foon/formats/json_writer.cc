@@ -16,8 +16,8 @@ using nlohmann::ordered_json;
 /// Ids for the nodes that have none: FGA and FOON_view need one on every node.
 struct IdSource {
   Vocabulary own;
-  Vocabulary* vocabulary;
-  long of(VocabularyKind kind, const std::string& label) { return vocabulary->assign(kind, label); }
+  const Vocabulary* vocabulary;
+  long of(VocabularyKind kind, const std::string& label) const { return written_id(*vocabulary, kind, label); }
 };
 
 // The object and motion of FGA's JSON (FOON_graph_analyser's _saveFOON_json, which the
@@ -26,7 +26,7 @@ struct IdSource {
 // beyond it goes in keys those tools do not read, so that the file reads back as it was:
 // each state's own ingredients, "id_assigned" and "in_motion_assigned" where the input had
 // no id or motion flag, the time fields as written, the marker.
-ordered_json object_json(const ObjectNode& node, IdSource& ids) {
+ordered_json object_json(const ObjectNode& node, const IdSource& ids) {
   ordered_json object;
   object["object_id"] = node.id ? *node.id : ids.of(VocabularyKind::object, node.label);
   object["object_label"] = node.label;
@@ -53,7 +53,7 @@ ordered_json object_json(const ObjectNode& node, IdSource& ids) {
   return object;
 }
 
-ordered_json motion_json(const MotionNode& node, IdSource& ids) {
+ordered_json motion_json(const MotionNode& node, const IdSource& ids) {
   ordered_json motion;
   // FGA writes a composite unit's '*' as part of the label.
   const std::string label = node.label + (node.composite ? "*" : "");
@@ -71,7 +71,7 @@ ordered_json motion_json(const MotionNode& node, IdSource& ids) {
   return motion;
 }
 
-ordered_json side_json(const std::vector<ObjectNode>& nodes, IdSource& ids) {
+ordered_json side_json(const std::vector<ObjectNode>& nodes, const IdSource& ids) {
   ordered_json side = ordered_json::array();
   for (const auto& node : nodes) side.push_back(object_json(node, ids));
   return side;
@@ -101,7 +101,7 @@ void append_nested(std::string& out, const ordered_json& value, int indent, int 
   }
 }
 
-ordered_json unit_json(const FunctionalUnit& unit, IdSource& ids) {
+ordered_json unit_json(const FunctionalUnit& unit, const IdSource& ids) {
   ordered_json entry;
   entry["input_nodes"] = side_json(unit.inputs, ids);
   entry["motion_node"] = motion_json(unit.motion, ids);
@@ -136,6 +136,7 @@ constexpr std::size_t chunk = 1 << 20;  // bytes sent to the sink at a time
 void write_json(const Foon& foon, const WriteOptions& options, const Sink& sink) {
   check_labels(foon);
   IdSource ids;
+  if (!options.vocabulary) assign_ids(foon, Format::json, ids.own);
   ids.vocabulary = options.vocabulary ? options.vocabulary : &ids.own;
   constexpr int indent = 2;
   std::string out = "{\n";

@@ -35,7 +35,9 @@ class TextWriter {
         sink_(sink),
         format_(format),
         end_of_line_(options.crlf ? "\r\n" : "\n"),
-        vocabulary_(options.vocabulary ? options.vocabulary : &own_vocabulary_) {}
+        vocabulary_(options.vocabulary ? options.vocabulary : &own_vocabulary_) {
+    if (!options.vocabulary && format == Format::lab) assign_ids(foon, Format::lab, own_vocabulary_);
+  }
 
   void write(std::size_t threads) {
     for (const auto& comment : foon_.header_comments) line(comment);
@@ -108,7 +110,7 @@ class TextWriter {
   void kind_and_id(char kind, VocabularyKind vocabulary, std::int64_t written, LabelId label) {
     out_ += kind;
     if (format_ != Format::lab) return;
-    out_ += std::to_string(written != no_id ? written : vocabulary_->assign(vocabulary, std::string(text(label))));
+    out_ += std::to_string(written != no_id ? written : written_id(*vocabulary_, vocabulary, std::string(text(label))));
   }
 
   void object(const NodeRecord& node) {
@@ -222,7 +224,7 @@ class TextWriter {
   Format format_;
   std::string end_of_line_;
   Vocabulary own_vocabulary_;
-  Vocabulary* vocabulary_;
+  const Vocabulary* vocabulary_;
   std::string out_;
 };
 

@@ -23,18 +23,6 @@ std::string vocabulary_file_name(VocabularyKind kind) {
   return "FOON-" + vocabulary_kind_name(kind) + "_index.txt";
 }
 
-std::string vocabulary_kind_name(VocabularyKind kind) {
-  switch (kind) {
-    case VocabularyKind::object:
-      return "object";
-    case VocabularyKind::state:
-      return "state";
-    case VocabularyKind::motion:
-      return "motion";
-  }
-  return "object";
-}
-
 std::optional<long> Vocabulary::id_of(VocabularyKind kind, const std::string& label) const {
   const auto& by_label = table(kind).by_label;
   const auto it = by_label.find(label);

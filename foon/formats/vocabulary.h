@@ -9,15 +9,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "foon/core/vocabulary_kind.h"
 #include "foon/util/diagnostics.h"
 
 namespace foon {
 
-enum class VocabularyKind { object, state, motion };
-
 /// "FOON-object_index.txt", "FOON-state_index.txt", "FOON-motion_index.txt".
 std::string vocabulary_file_name(VocabularyKind kind);
-std::string vocabulary_kind_name(VocabularyKind kind);  ///< "object", "state", "motion"
 
 class Vocabulary {
  public:

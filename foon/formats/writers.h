@@ -15,13 +15,22 @@ struct WriteOptions {
   bool crlf = false;  ///< text formats: end lines with CR LF, as the lab's FOON-111 files do
   /// clips: a cell a spreadsheet would run as a formula gets a ' first (write_clips).
   bool spreadsheet_safe = false;
-  /// lab format and JSON: where nodes without an id get theirs (labels not in it are added with new
-  /// ids). Nodes that have an id keep it. When null, a fresh vocabulary is used.
-  Vocabulary* vocabulary = nullptr;
+  /// lab format and JSON: the ids of nodes without one, which assign_ids gave every label
+  /// the FOON's nodes lack an id for. Nodes that have an id keep it. When null, the ids
+  /// are those assign_ids gives in a fresh vocabulary.
+  const Vocabulary* vocabulary = nullptr;
   /// Text formats but lab (whose ids are given in order): the units are written in blocks
   /// on up to this many threads, and the blocks put out in order: the same bytes for any.
   std::size_t threads = 1;
 };
+
+/// Gives every label that names a node without an id an id in the vocabulary (a label it
+/// lacks gets the next free one), in the order the FOON's units meet them, as the format
+/// writes the label (JSON a composite motion's with its '*'): the step before writing the
+/// lab's text or JSON with a vocabulary, whose new ids the caller keeps (for the index).
+void assign_ids(const Foon& foon, Format format, Vocabulary& vocabulary);
+/// The label's id in a vocabulary assign_ids filled; std::logic_error when it has none.
+long written_id(const Vocabulary& vocabulary, VocabularyKind kind, const std::string& label);
 
 /// Where a writer sends its output, a piece at a time (an AtomicFile, say): a FOON of a
 /// million units is never held as one string.

@@ -26,7 +26,7 @@
 #include <string_view>
 #include <vector>
 
-#include "foon/formats/vocabulary.h"
+#include "foon/core/vocabulary_kind.h"
 #include "foon/meaning/wordnet.h"
 
 namespace foon {

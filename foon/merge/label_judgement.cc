@@ -8,6 +8,7 @@
 
 #include "foon/meaning/label_meaning.h"
 #include "foon/meaning/wordnet.h"
+#include "foon/util/enum_names.h"
 #include "foon/util/text_util.h"
 #include "foon/util/unicode.h"
 
@@ -171,19 +172,12 @@ std::string senses_text(const Sense& sense) {
 }  // namespace
 
 std::string same_because_name(SameBecause reason) {
-  switch (reason) {
-    case SameBecause::spacing:
-      return "spacing";
-    case SameBecause::inflection:
-      return "inflection";
-    case SameBecause::misspelling:
-      return "misspelling";
-    case SameBecause::synonym:
-      return "synonym";
-    case SameBecause::normal_form:
-      return "normal form";
-  }
-  return "";
+  static constexpr EnumNames<SameBecause, 5> reasons{{{{SameBecause::spacing, "spacing"},
+                                                       {SameBecause::inflection, "inflection"},
+                                                       {SameBecause::misspelling, "misspelling"},
+                                                       {SameBecause::synonym, "synonym"},
+                                                       {SameBecause::normal_form, "normal form"}}}};
+  return reasons.name(reason);
 }
 
 std::size_t allowed_edits(std::size_t length) {

@@ -106,8 +106,8 @@ LabelCensusCounts LabelCensus::counts() const {
     for (LabelId id = 0; id < by_id_[k].size(); ++id) {
       const IdUse& use = by_id_[k][id];
       if (use.count == 0) continue;
-      counted.counts.push_back(
-          {k, id, use.count, use.line, use.file, static_cast<std::uint32_t>(use.node_files.size())});
+      counted.counts.push_back({static_cast<LabelKind>(k), id, use.count, use.line, use.file,
+                                static_cast<std::uint32_t>(use.node_files.size())});
       counted.node_files.insert(counted.node_files.end(), use.node_files.begin(), use.node_files.end());
     }
   }

@@ -65,8 +65,8 @@ class LabelCensus {
   void add(const LabelCensusCounts& counted, LabelOf merged_label_of, FileOf merged_file_of) {
     const LabelId* node_file = counted.node_files.data();
     for (const LabelCount& count : counted.counts) {
-      const auto kind = static_cast<LabelKind>(count.kind);
-      auto& uses = by_id_[count.kind];
+      const LabelKind kind = count.kind;
+      auto& uses = by_id_[static_cast<int>(kind)];
       const LabelId merged = merged_label_of(kind, count.label);
       if (uses.size() <= merged) uses.resize(merged + 1);
       IdUse& use = uses[merged];

@@ -91,7 +91,9 @@ class Merger {
       result.likely_duplicates = census_.likely_duplicates(by_meaning);
       for (const auto& pair : result.likely_duplicates) result.diagnostics.push_back(LabelCensus::warning(pair));
     }
-    for (int k = 0; k < 3; ++k) result.ids_seen[k] = ids_.seen(static_cast<LabelKind>(k));
+    for (const auto kind : {LabelKind::object, LabelKind::state, LabelKind::motion}) {
+      result.ids_seen[kind] = ids_.seen(kind);
+    }
     if (counting_) result_.label_census = census_.counts();
     result_.header_comments = header_.release();
     result_.trailing_comments = trailing_.release();
@@ -374,10 +376,8 @@ MergeResult merge_files(const std::vector<std::string>& files, const MergeOption
 
 Vocabulary vocabulary_of(const MergeResult& merged, const Vocabulary& index) {
   Vocabulary vocabulary = index;
-  for (int k = 0; k < 3; ++k) {
-    for (const auto& [id, label] : merged.ids_seen[k]) {
-      vocabulary.add(static_cast<LabelKind>(k), {id, label, ""});  // refused when taken: the index wins
-    }
+  for (const auto& [kind, seen] : merged.ids_seen) {
+    for (const auto& [id, label] : seen) vocabulary.add(kind, {id, label, ""});  // refused when taken: the index wins
   }
   const Foon& foon = merged.foon;
   std::vector<char> assigned[3];

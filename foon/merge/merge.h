@@ -3,6 +3,7 @@
 /// duplicates removed by unit identity, labels normalised and reconciled, everything
 /// reported. Hash-based, so linear in the size of the inputs.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,7 @@ struct MergeResult {
   std::vector<Diagnostic> diagnostics;  ///< in the order found: input problems, changes, checks
   MergeStats stats;
   /// The ids the inputs carried, checked: a written index keeps them.
-  std::vector<std::pair<long, std::string>> ids_seen[3];
+  std::map<LabelKind, std::vector<std::pair<long, std::string>>> ids_seen;
   /// The labels judged probably one, as warned: what --suggest-labels writes.
   std::vector<LabelCensus::Pair> likely_duplicates;
 };

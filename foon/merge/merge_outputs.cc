@@ -17,21 +17,28 @@ void add_merge_outputs(MergeResult& merged, const Vocabulary& index, const Merge
   // vocabulary is kept with the writers that use it.
   const bool needs_ids = writes(Format::lab) || writes(Format::json) || !asked.index_folder.empty();
   auto vocabulary = std::make_shared<Vocabulary>(needs_ids ? vocabulary_of(merged, index) : Vocabulary{});
+  // JSON names a composite motion with its '*', as FGA's does: an id of its own, in the
+  // JSON writers' copy (the index files hold the lab's labels).
+  auto json_vocabulary = vocabulary;
+  if (writes(Format::json)) {
+    json_vocabulary = std::make_shared<Vocabulary>(*vocabulary);
+    assign_ids(merged.foon, Format::json, *json_vocabulary);
+  }
   WriteOptions write_options;
-  write_options.vocabulary = vocabulary.get();
   write_options.threads = asked.threads;
   write_options.spreadsheet_safe = asked.spreadsheet_safe;
-  // Packs last, as their index may be in another model than the other outputs' units.
-  for (const bool packs : {false, true}) {
-    for (std::size_t i = 0; i < asked.files.size(); ++i) {
-      const Format format = asked.formats[i];
-      if ((format == Format::pack) != packs) continue;
-      outputs.add(asked.files[i], [&merged, vocabulary, write_options, format, packs,
-                                   model = asked.pack_index](const OutputSet::Sink& sink) {
-        if (packs) merged.foon.set_model(model);
-        write_foon(merged.foon, format, write_options, sink);
-      });
-    }
+  // A pack holds its index, in the model asked for: the FOON is indexed in it first. The
+  // other formats write the units as they are, in any model.
+  if (writes(Format::pack)) merged.foon.set_model(asked.pack_index);
+  const Foon& written = merged.foon;
+  for (std::size_t i = 0; i < asked.files.size(); ++i) {
+    const Format format = asked.formats[i];
+    auto ids = format == Format::json ? json_vocabulary : vocabulary;
+    WriteOptions options = write_options;
+    options.vocabulary = ids.get();
+    outputs.add(asked.files[i], [&written, ids, options, format](const OutputSet::Sink& sink) {
+      write_foon(written, format, options, sink);
+    });
   }
   if (!asked.index_folder.empty()) {
     make_folders(asked.index_folder);

@@ -28,8 +28,8 @@ struct MergeOutputs {
 };
 
 /// Adds every output asked for to `outputs` (commit() writes them). `index` is the index
-/// the merge checked ids against: its ids are kept. The merged FOON's model is that of
-/// the packs' index once the outputs are written.
+/// the merge checked ids against: its ids are kept. When a pack is asked for, the merged
+/// FOON is indexed in the packs' model first (set_model), before any output is written.
 void add_merge_outputs(MergeResult& merged, const Vocabulary& index, const MergeOutputs& asked, OutputSet& outputs);
 
 /// The counts of a merge, as `foon-merge --stats` prints them: a line each, or one JSON object.

@@ -100,9 +100,11 @@ void add_subgraph(const AnnotateRequest& request, const ReadFile& read, Vocabula
   }
   if (request.check_only) return;
   if (!request.folder.empty() && !ids.claim(annotation.video_id, &annotation, read.shown, run, say)) return;
+  const Foon subgraph = to_subgraph(annotation);
+  assign_ids(subgraph, request.format, vocabulary);  // new labels' ids, which the run then tells of
   WriteOptions options;
   options.vocabulary = &vocabulary;
-  const std::string written = write_foon(to_subgraph(annotation), request.format, options);
+  const std::string written = write_foon(subgraph, request.format, options);
   const std::string path = request.folder.empty()
                                ? request.output
                                : request.folder + "/" + annotation.video_id + format_info(request.format).extension;

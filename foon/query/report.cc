@@ -10,6 +10,7 @@
 #include "foon/core/demonstration.h"
 #include "foon/formats/detail/demonstration_json.h"
 #include "foon/formats/writers.h"
+#include "foon/util/enum_names.h"
 #include "foon/util/text_util.h"
 
 namespace foon::retrieve {
@@ -34,21 +35,22 @@ nlohmann::ordered_json object_json(const AssignmentObject& object) {
       {"container", object.container ? nlohmann::ordered_json(*object.container) : nlohmann::ordered_json(nullptr)}};
 }
 
+constexpr EnumNames<Outcome, 4> outcomes{{{{Outcome::found, "found"},
+                                           {Outcome::no_tree, "no tree"},
+                                           {Outcome::depth_limit, "depth limit reached"},
+                                           {Outcome::time_limit, "time limit reached"}}}};
+
 const char* outcome_name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::found:
-      return "found";
-    case Outcome::no_tree:
-      return "no tree";
-    case Outcome::depth_limit:
-      return "depth limit reached";
-    case Outcome::time_limit:
-      return "time limit reached";
-  }
-  return "no tree";
+  return outcomes.name(outcome);
 }
 
 }  // namespace
+
+std::string write_task_tree(const search::Problem& problem, const std::vector<std::size_t>& units) {
+  Foon tree(ObjectModel::assignment);
+  for (const auto unit : units) tree.add_unit(problem.foon().unit(unit));
+  return write_foon(tree, Format::assignment);
+}
 
 const std::vector<Substitution>& Answer::substitutions() const {
   static const std::vector<Substitution> none;
@@ -257,7 +259,7 @@ std::string course_text(const search::Problem& problem, const Answer& answer, Or
     lines += "# substitute: " + substitution_text(substitution) + "\n";
   }
   const auto& units = by_execution ? answer.check.execution_order : answer.result.units;
-  if (!answer.assist_mode) return lines + search::write_task_tree(problem, units);
+  if (!answer.assist_mode) return lines + write_task_tree(problem, units);
   // Each step preceded by who does it, as a comment the FOON readers keep.
   Foon tree(ObjectModel::assignment);
   for (const auto unit : units) {

@@ -81,6 +81,9 @@ enum class Order { reference, execution };
 /// lacks nothing, "every way to the goal leans on a loop, as X needs Y needs X".
 std::string lacking_text(const search::Problem& problem, std::size_t goal);
 
+/// The units in the course's task-tree layout ("//", then each unit and "//").
+std::string write_task_tree(const search::Problem& problem, const std::vector<std::size_t>& units);
+
 /// The course's layout, units in the reference order or in execution order.
 std::string course_text(const search::Problem& problem, const Answer& answer, Order order);
 std::string plan_text(const search::Problem& problem, const Answer& answer);

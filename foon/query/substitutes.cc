@@ -5,6 +5,7 @@
 
 #include "foon/meaning/label_meaning.h"
 #include "foon/search/task_tree.h"
+#include "foon/util/enum_names.h"
 #include "foon/util/text_util.h"
 
 namespace foon::retrieve {
@@ -62,15 +63,9 @@ std::vector<std::vector<Substitution>> choices(const std::vector<std::vector<Sub
 }  // namespace
 
 std::string relation_name(Relation relation) {
-  switch (relation) {
-    case Relation::synonym:
-      return "synonym";
-    case Relation::hypernym:
-      return "hypernym";
-    case Relation::sibling:
-      return "sibling";
-  }
-  return "";
+  static constexpr EnumNames<Relation, 3> relations{
+      {{{Relation::synonym, "synonym"}, {Relation::hypernym, "hypernym"}, {Relation::sibling, "sibling"}}}};
+  return relations.name(relation);
 }
 
 std::string substitution_text(const Substitution& substitution) {

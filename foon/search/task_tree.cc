@@ -5,7 +5,6 @@
 #include <unordered_set>
 
 #include "foon/core/demonstration.h"
-#include "foon/formats/writers.h"
 
 namespace foon::search {
 
@@ -146,12 +145,6 @@ std::vector<std::size_t> prune_tree(const Problem& problem, std::size_t goal, co
     }
   }
   return tree;
-}
-
-std::string write_task_tree(const Problem& problem, const std::vector<std::size_t>& units) {
-  Foon tree(ObjectModel::assignment);
-  for (const auto unit : units) tree.add_unit(problem.foon().unit(unit));
-  return write_foon(tree, Format::assignment);
 }
 
 }  // namespace foon::search

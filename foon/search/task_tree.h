@@ -42,7 +42,4 @@ TreeCheck check_tree(const Problem& problem, std::size_t goal, const std::vector
 /// the order of those that stay is kept.
 std::vector<std::size_t> prune_tree(const Problem& problem, std::size_t goal, const std::vector<std::size_t>& units);
 
-/// The units in the course's task-tree layout ("//", then each unit and "//").
-std::string write_task_tree(const Problem& problem, const std::vector<std::size_t>& units);
-
 }  // namespace foon::search

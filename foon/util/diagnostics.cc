@@ -2,18 +2,17 @@
 
 #include <algorithm>
 
+#include "foon/util/enum_names.h"
+
 namespace foon {
 
+namespace {
+constexpr EnumNames<Severity, 3> severities{
+    {{{Severity::note, "note"}, {Severity::warning, "warning"}, {Severity::error, "error"}}}};
+}  // namespace
+
 const char* severity_name(Severity severity) {
-  switch (severity) {
-    case Severity::note:
-      return "note";
-    case Severity::warning:
-      return "warning";
-    case Severity::error:
-      return "error";
-  }
-  return "error";
+  return severities.name(severity);
 }
 
 std::string located_message(const Diagnostic& d) {

@@ -54,7 +54,7 @@ TEST(RetrieveAssignment, BreadthFirstIsByteIdenticalToTheCoursesReferenceOutput)
     const auto result = find_task_tree(problem, data.goal(i), Method::bfs);
     const std::string expected =
         read_bytes(data_dir() + "/foon-assignment/expected-bfs/output_BFS_" + data.goals[i].label + ".txt");
-    EXPECT_TRUE(write_task_tree(problem, result.units) == expected) << data.goals[i].label;
+    EXPECT_TRUE(retrieve::write_task_tree(problem, result.units) == expected) << data.goals[i].label;
   }
 }
 

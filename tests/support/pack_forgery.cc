@@ -5,6 +5,7 @@
 
 #include "foon/formats/formats.h"
 #include "foon/formats/pack/pack.h"
+#include "foon/query/report.h"
 #include "foon/search/search.h"
 #include "foon/search/task_tree.h"
 #include "foon/util/diagnostics.h"
@@ -33,8 +34,8 @@ std::string valid_pack() {
   const auto label = [&](std::string_view text) { return *read.foon.labels().find(text); };
   const LabelId water = label("water"), hot = label("hot"), file = label("kettle");
   LabelCensusCounts census;
-  census.counts.push_back({0, water, 2, 3, file, 1});
-  census.counts.push_back({1, hot, 2, 9, file, 0});
+  census.counts.push_back({VocabularyKind::object, water, 2, 3, file, 1});
+  census.counts.push_back({VocabularyKind::state, hot, 2, 9, file, 0});
   census.node_files.push_back(file);
   census.states_of.push_back(std::uint64_t{hot} << 32 | water);
   read.foon.label_census = census;
@@ -90,7 +91,7 @@ void use_every_way(const Foon& foon) {
         const search::SearchResult result = search::find_task_tree(problem, goal, method.method, options);
         const search::TreeCheck check = search::check_tree(problem, goal, result.units);
         try {
-          (void)search::write_task_tree(problem, check.executable ? check.execution_order : result.units);
+          (void)retrieve::write_task_tree(problem, check.executable ? check.execution_order : result.units);
         } catch (const WriteError&) {  // a label the text form refuses: the tool says so (exit 4)
         }
       }

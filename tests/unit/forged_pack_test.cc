@@ -136,7 +136,9 @@ template <class Change>
 std::string with_census(Change change) {
   ReadResult read = read_pack(FileBytes::from_string(valid_pack()), "tea.foonpack", ObjectModel::assignment);
   const auto last = static_cast<LabelId>(read.foon.labels().size() - 1);
-  LabelCensusCounts census{{{0, 0, 3, 7, last, 1}, {1, last, 1, 9, 0, 0}}, {last}, {std::uint64_t{last} << 32}};
+  LabelCensusCounts census{{{VocabularyKind::object, 0, 3, 7, last, 1}, {VocabularyKind::state, last, 1, 9, 0, 0}},
+                           {last},
+                           {std::uint64_t{last} << 32}};
   change(census, last);
   read.foon.label_census = census;
   std::string bytes;
@@ -154,8 +156,9 @@ TEST(ForgedPack, ALabelCensusIsReadBackOrRefused) {
   EXPECT_EQ(valid->counts[0].uses, 3u);
   EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId last) { c.counts[1].label = last + 1; })),
             "pack file: a label census count is out of bounds");
-  EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId) { c.counts[0].kind = 3; })),
-            "pack file: a label census count is out of bounds");
+  EXPECT_EQ(
+      error_of(with_census([](LabelCensusCounts& c, LabelId) { c.counts[0].kind = static_cast<VocabularyKind>(3); })),
+      "pack file: a label census count is out of bounds");
   EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId) { c.counts[1].uses = 0; })),
             "pack file: a label census count is out of bounds");
   EXPECT_EQ(error_of(with_census([](LabelCensusCounts& c, LabelId) { std::swap(c.counts[0], c.counts[1]); })),

@@ -43,6 +43,7 @@ TEST(WriteText, TheLabDialectTakesIdsFromTheVocabularyAndUsesCrlfWhenAsked) {
   Vocabulary vocabulary;
   vocabulary.add(VocabularyKind::object, {278, "onion", ""});
   const Foon foon = read_text(idless, "v.txt").foon;
+  assign_ids(foon, Format::lab, vocabulary);
   WriteOptions options;
   options.crlf = true;
   options.vocabulary = &vocabulary;

@@ -21,25 +21,26 @@ namespace foon {
 using namespace pack_layout;
 
 bool Pack::Reader::check_foon() {
-  const Foon& f = foon_;
-  const std::uint64_t label_count = f.labels_.ends_.size();
+  const FoonArrays& a = arrays_;
+  const std::uint64_t label_count = a.labels.ends.size();
   const auto label_ok = [&](LabelId id) { return id < label_count; };
   const auto optional_label_ok = [&](LabelId id) { return id == no_label || id < label_count; };
   // Labels: ends in order within the bytes, each one text a FOON line can hold.
   std::uint32_t begin = 0;
-  for (const std::uint32_t end : f.labels_.ends_) {
-    if (end < begin || end > f.labels_.bytes_.size()) return error("a label ends out of bounds");
+  for (const std::uint32_t end : a.labels.ends) {
+    if (end < begin || end > a.labels.bytes.size()) return error("a label ends out of bounds");
     begin = end;
   }
-  if (begin != f.labels_.bytes_.size()) return error("the label bytes hold more than the labels");
+  if (begin != a.labels.bytes.size()) return error("the label bytes hold more than the labels");
   for (LabelId id = 0; id < label_count; ++id) {
-    const std::string_view text = f.labels_[id];
+    const std::uint32_t start = id == 0 ? 0 : a.labels.ends[id - 1];
+    const std::string_view text(a.labels.bytes.data() + start, a.labels.ends[id] - start);
     if (text.find('\n') != std::string_view::npos || text.find('\r') != std::string_view::npos) {
       return error("label " + std::to_string(id) + " holds a line break");
     }
     if (const auto fault = find_text_fault(text)) return error("label " + std::to_string(id) + ": " + fault->what);
   }
-  const std::uint64_t slots = f.labels_.slots_.size();
+  const std::uint64_t slots = a.labels.slots.size();
   if ((slots <= label_count && !(slots == 0 && label_count == 0)) || (slots & (slots - 1)) != 0) {
     return error("the label table's hash table is malformed");
   }
@@ -47,7 +48,7 @@ bool Pack::Reader::check_foon() {
   // text the FOON lacks always ends at an empty slot.
   std::vector<char> slotted(label_count, 0);
   std::uint64_t filled = 0;
-  for (const std::uint32_t entry : f.labels_.slots_) {
+  for (const std::uint32_t entry : a.labels.slots) {
     if (entry == 0) continue;
     if (entry > label_count) return error("the label table's hash table points out of bounds");
     if (slotted[entry - 1]) return error("the label table's hash table holds a label twice");
@@ -55,51 +56,51 @@ bool Pack::Reader::check_foon() {
     ++filled;
   }
   if (filled != label_count) return error("the label table's hash table leaves out a label");
-  for (const NodeRecord& node : f.nodes_) {
+  for (const NodeRecord& node : a.nodes) {
     if (!label_ok(node.label) || !optional_label_ok(node.marker) ||
-        !within(node.states_begin, node.state_count, f.states_.size()) || node.motion_flag < -1 ||
+        !within(node.states_begin, node.state_count, a.states.size()) || node.motion_flag < -1 ||
         node.motion_flag > 1 || node.reserved != 0) {
       return error("an object node is out of bounds");
     }
   }
-  for (const StateRecord& state : f.states_) {
+  for (const StateRecord& state : a.states) {
     if (!label_ok(state.label) || !optional_label_ok(state.related) ||
         (state.ingredient_count != none &&
-         !within(state.ingredients_begin, state.ingredient_count, f.ingredients_.size()))) {
+         !within(state.ingredients_begin, state.ingredient_count, a.ingredients.size()))) {
       return error("a state is out of bounds");
     }
   }
-  for (const LabelId ingredient : f.ingredients_) {
+  for (const LabelId ingredient : a.ingredients) {
     if (!label_ok(ingredient)) return error("an ingredient is out of bounds");
   }
-  for (const MotionRecord& motion : f.motions_) {
+  for (const MotionRecord& motion : a.motions) {
     bool ok = label_ok(motion.label) && motion.time_count <= 2 && motion.composite <= 1 && motion.reserved == 0 &&
               optional_label_ok(motion.actor) && optional_label_ok(motion.success_rate);
     for (std::size_t i = 0; i < 2 && ok; ++i) ok = i < motion.time_count ? label_ok(motion.times[i]) : true;
     if (!ok) return error("a motion node is out of bounds");
   }
-  for (const UnitRecord& unit : f.units_) {
-    if (unit.motion >= f.motions_.size() ||
-        !within(unit.nodes_begin, std::uint64_t{unit.input_count} + unit.output_count, f.unit_nodes_.size()) ||
-        !within(unit.comments_begin, unit.comment_count, f.comments_.size())) {
+  for (const UnitRecord& unit : a.units) {
+    if (unit.motion >= a.motions.size() ||
+        !within(unit.nodes_begin, std::uint64_t{unit.input_count} + unit.output_count, a.unit_nodes.size()) ||
+        !within(unit.comments_begin, unit.comment_count, a.comments.size())) {
       return error("a functional unit is out of bounds");
     }
   }
-  for (const std::uint32_t node : f.unit_nodes_) {
-    if (node >= f.nodes_.size()) return error("a unit refers to an object node out of bounds");
+  for (const std::uint32_t node : a.unit_nodes) {
+    if (node >= a.nodes.size()) return error("a unit refers to an object node out of bounds");
   }
-  for (const LabelId comment : f.comments_) {
+  for (const LabelId comment : a.comments) {
     if (!label_ok(comment)) return error("a comment is out of bounds");
   }
-  if (!check_offsets(f.source_begin_, f.units_.size(), f.sources_.size(), "the sources")) return false;
-  for (const SourceRecord& source : f.sources_) {
+  if (!check_offsets(a.source_begin, a.units.size(), a.sources.size(), "the sources")) return false;
+  for (const SourceRecord& source : a.sources) {
     if (!label_ok(source.file) || !label_ok(source.video)) return error("a source is out of bounds");
   }
-  if (!f.demonstrations_.empty() && f.demonstrations_.size() != f.sources_.size()) {
-    return error("it holds " + std::to_string(f.demonstrations_.size()) + " demonstrations for " +
-                 std::to_string(f.sources_.size()) + " sources");
+  if (!a.demonstrations.empty() && a.demonstrations.size() != a.sources.size()) {
+    return error("it holds " + std::to_string(a.demonstrations.size()) + " demonstrations for " +
+                 std::to_string(a.sources.size()) + " sources");
   }
-  for (const DemonstrationRecord& seen : f.demonstrations_) {
+  for (const DemonstrationRecord& seen : a.demonstrations) {
     bool ok = optional_label_ok(seen.video) && seen.time_count <= 2 && seen.reserved[0] == 0 && seen.reserved[1] == 0 &&
               seen.reserved[2] == 0;
     for (std::size_t i = 0; i < 2 && ok; ++i)
@@ -108,7 +109,12 @@ bool Pack::Reader::check_foon() {
   }
   // Every index is in bounds: what the labels say is checked by the rule every reader and
   // writer keeps (a blank object label, say, which no text could have given).
-  if (const auto fault = label_fault(f)) return error("it holds " + *fault);
+  // (A FOON of the views mapped so far: copying views copies no array.)
+  Foon mapped(foon_.model());
+  mapped.adopt(arrays_, nullptr);
+  mapped.header_comments = foon_.header_comments;
+  mapped.trailing_comments = foon_.trailing_comments;
+  if (const auto fault = label_fault(mapped)) return error("it holds " + *fault);
   return true;
 }
 
@@ -124,77 +130,76 @@ bool Pack::Reader::check_offsets(const Column<std::uint32_t>& begin, std::uint64
 }
 
 bool Pack::Reader::check_index() {
-  Foon& f = foon_;
-  const std::uint64_t node_count = f.nodes_.size(), objects = f.index_.object_nodes.size();
-  const std::uint64_t unit_count = f.units_.size();
-  if (f.index_.node_objects.size() != node_count) return error("the index does not match the object nodes");
-  for (const std::uint32_t object : f.index_.node_objects) {
+  FoonArrays& a = arrays_;
+  const std::uint64_t node_count = a.nodes.size(), objects = a.index.object_nodes.size();
+  const std::uint64_t unit_count = a.units.size();
+  if (a.index.node_objects.size() != node_count) return error("the index does not match the object nodes");
+  for (const std::uint32_t object : a.index.node_objects) {
     if (object != none && object >= objects) return error("the index refers to an object out of bounds");
   }
   for (std::size_t unit = 0; unit < unit_count; ++unit) {
-    const UnitRecord& record = f.units_[unit];
+    const UnitRecord& record = a.units[unit];
     for (std::uint32_t i = 0; i < record.input_count + record.output_count; ++i) {
-      if (f.index_.node_objects[f.unit_nodes_[record.nodes_begin + i]] == none) {
+      if (a.index.node_objects[a.unit_nodes[record.nodes_begin + i]] == none) {
         return error("the index leaves out an object node a unit uses");
       }
     }
   }
   for (std::size_t object = 0; object < objects; ++object) {
-    const std::uint32_t node = f.index_.object_nodes[object];
+    const std::uint32_t node = a.index.object_nodes[object];
     if (node >= node_count) return error("an object refers to a node out of bounds");
-    if (f.index_.node_objects[node] != object) return error("an object's first node is another object's");
+    if (a.index.node_objects[node] != object) return error("an object's first node is another object's");
   }
-  const std::uint64_t slots = f.index_.object_slots.size();
+  const std::uint64_t slots = a.index.object_slots.size();
   if ((slots <= objects && !(slots == 0 && objects == 0)) || (slots & (slots - 1)) != 0 ||
-      f.index_.object_hashes.size() != objects) {
+      a.index.object_hashes.size() != objects) {
     return error("the object table is malformed");
   }
   // Each object once, each entry whole (its index, and its key's hash in the high half):
   // with more slots than objects, a lookup always ends.
   std::vector<char> slotted(objects, 0);
   std::uint64_t filled = 0;
-  for (const std::uint64_t entry : f.index_.object_slots) {
+  for (const std::uint64_t entry : a.index.object_slots) {
     if (entry == 0) continue;
     const std::uint32_t low = static_cast<std::uint32_t>(entry);
     if (low == 0 || low > objects) return error("the object table points out of bounds");
     if (slotted[low - 1]) return error("the object table holds an object twice");
-    if ((entry ^ f.index_.object_hashes[low - 1]) >> 32 != 0) return error("the object table's hashes do not match");
+    if ((entry ^ a.index.object_hashes[low - 1]) >> 32 != 0) return error("the object table's hashes do not match");
     slotted[low - 1] = 1;
     ++filled;
   }
   if (filled != objects) return error("the object table leaves out an object");
-  if (!check_offsets(f.index_.unit_object_begin, 2 * unit_count, f.index_.unit_objects.size(), "a unit's objects"))
+  if (!check_offsets(a.index.unit_object_begin, 2 * unit_count, a.index.unit_objects.size(), "a unit's objects"))
     return false;
-  for (const std::uint32_t object : f.index_.unit_objects) {
+  for (const std::uint32_t object : a.index.unit_objects) {
     if (object >= objects) return error("a unit's object is out of bounds");
   }
-  if (!check_offsets(f.index_.producer_begin, objects, f.index_.producers.size(), "the producers") ||
-      !check_offsets(f.index_.consumer_begin, objects, f.index_.consumers.size(), "the consumers")) {
+  if (!check_offsets(a.index.producer_begin, objects, a.index.producers.size(), "the producers") ||
+      !check_offsets(a.index.consumer_begin, objects, a.index.consumers.size(), "the consumers")) {
     return false;
   }
-  for (const auto* list : {&f.index_.producers, &f.index_.consumers}) {
+  for (const auto* list : {&a.index.producers, &a.index.consumers}) {
     for (const std::uint32_t unit : *list) {
       if (unit >= unit_count) return error("a producer or consumer is out of bounds");
     }
   }
   if (!check_ranges()) return false;
-  f.identified_units_ = unit_count;
-  f.indexed_ = true;
+  a.indexed = true;
   return true;
 }
 
 bool Pack::Reader::check_ranges() {
-  const Foon& f = foon_;
-  const auto& index = f.index_;
+  const FoonArrays& a = arrays_;
+  const auto& index = a.index;
   std::vector<std::uint32_t> distinct;
-  for (std::size_t unit = 0; unit < f.units_.size(); ++unit) {
-    const UnitRecord& record = f.units_[unit];
+  for (std::size_t unit = 0; unit < a.units.size(); ++unit) {
+    const UnitRecord& record = a.units[unit];
     for (std::uint32_t side = 0; side < 2; ++side) {
       distinct.clear();
       const std::uint32_t first = record.nodes_begin + (side == 0 ? 0 : record.input_count);
       const std::uint32_t count = side == 0 ? record.input_count : record.output_count;
       for (std::uint32_t i = first; i < first + count; ++i) {
-        const std::uint32_t object = index.node_objects[f.unit_nodes_[i]];
+        const std::uint32_t object = index.node_objects[a.unit_nodes[i]];
         if (std::find(distinct.begin(), distinct.end(), object) == distinct.end()) distinct.push_back(object);
       }
       const std::uint32_t begin = index.unit_object_begin[2 * unit + side];
@@ -214,7 +219,7 @@ bool Pack::Reader::check_ranges() {
   const auto check_inverse = [&](const Column<std::uint32_t>& begin, const Column<std::uint32_t>& units,
                                  std::uint32_t side) {
     std::uint64_t pairs = 0;
-    for (std::size_t unit = 0; unit < f.units_.size(); ++unit) {
+    for (std::size_t unit = 0; unit < a.units.size(); ++unit) {
       pairs += index.unit_object_begin[2 * unit + side + 1] - index.unit_object_begin[2 * unit + side];
     }
     if (units.size() != pairs) return false;  // with each pair real and listed once, all are there

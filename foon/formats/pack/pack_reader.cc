@@ -81,11 +81,11 @@ bool Pack::Reader::read_table() {
 }
 
 bool Pack::Reader::map_lowered() {
-  Foon& f = foon_;
-  if (!map(lowered, f.index_.lowered)) return false;
-  if (f.index_.lowered.size() != f.labels_.size()) return error("the lowered labels do not match the labels");
-  for (const LabelId label : f.index_.lowered) {
-    if (label >= f.labels_.size()) return error("a lowered label is out of bounds");
+  FoonArrays& a = arrays_;
+  if (!map(lowered, a.index.lowered)) return false;
+  if (a.index.lowered.size() != a.labels.ends.size()) return error("the lowered labels do not match the labels");
+  for (const LabelId label : a.index.lowered) {
+    if (label >= a.labels.ends.size()) return error("a lowered label is out of bounds");
   }
   return true;
 }
@@ -106,19 +106,19 @@ bool Pack::Reader::strings(Section bytes_id, Section ends_id, std::vector<std::s
 }
 
 bool Pack::Reader::map_foon() {
-  Foon& f = foon_;
-  f.leading_separator = (header_.flags & 1u) != 0;
-  return map(label_bytes, f.labels_.bytes_) && map(label_ends, f.labels_.ends_) && map(label_slots, f.labels_.slots_) &&
-         map(nodes, f.nodes_) && map(states, f.states_) && map(ingredients, f.ingredients_) &&
-         map(motions, f.motions_) && map(units, f.units_) && map(unit_nodes, f.unit_nodes_) &&
-         map(comments, f.comments_) && map(source_begin, f.source_begin_) && map(sources, f.sources_) &&
-         strings(header_bytes, header_ends, f.header_comments) &&
-         strings(trailing_bytes, trailing_ends, f.trailing_comments) && map_tally() && map_demonstrations();
+  FoonArrays& a = arrays_;
+  foon_.leading_separator = (header_.flags & 1u) != 0;
+  return map(label_bytes, a.labels.bytes) && map(label_ends, a.labels.ends) && map(label_slots, a.labels.slots) &&
+         map(nodes, a.nodes) && map(states, a.states) && map(ingredients, a.ingredients) && map(motions, a.motions) &&
+         map(units, a.units) && map(unit_nodes, a.unit_nodes) && map(comments, a.comments) &&
+         map(source_begin, a.source_begin) && map(sources, a.sources) &&
+         strings(header_bytes, header_ends, foon_.header_comments) &&
+         strings(trailing_bytes, trailing_ends, foon_.trailing_comments) && map_tally() && map_demonstrations();
 }
 
 bool Pack::Reader::map_demonstrations() {
   if (sections_.count(demonstrations) == 0) return true;  // an older pack: Foon::demonstration() says what it knows
-  return map(demonstrations, foon_.demonstrations_);
+  return map(demonstrations, arrays_.demonstrations);
 }
 
 bool Pack::Reader::map_tally() {
@@ -143,14 +143,14 @@ bool Pack::Reader::map_census() {
   if (!map(census_counts, counts) || !map(census_node_files, node_files) || !map(census_states_of, states_of)) {
     return false;
   }
-  const std::uint64_t labels = foon_.labels_.size();
+  const std::uint64_t labels = arrays_.labels.ends.size();
   std::uint64_t files = 0;
   for (std::size_t i = 0; i < counts.size(); ++i) {
     const LabelCount& count = counts[i];
     // At most 2^48 uses (more than any FOON could have been read with), so that sums of
     // them over many packs never wrap.
-    if (count.kind > 2 || count.label >= labels || count.file >= labels || count.uses == 0 ||
-        count.uses > (std::uint64_t{1} << 48)) {
+    if (static_cast<std::uint32_t>(count.kind) > 2 || count.label >= labels || count.file >= labels ||
+        count.uses == 0 || count.uses > (std::uint64_t{1} << 48)) {
       return error("a label census count is out of bounds");
     }
     // In order of kind, then label, each once: a label is counted in one place.
@@ -175,12 +175,12 @@ bool Pack::Reader::map_census() {
 }
 
 bool Pack::Reader::map_index() {
-  Foon& f = foon_;
-  return map(node_objects, f.index_.node_objects) && map(object_nodes, f.index_.object_nodes) &&
-         map(object_slots, f.index_.object_slots) && map(object_hashes, f.index_.object_hashes) &&
-         map(unit_object_begin, f.index_.unit_object_begin) && map(unit_objects, f.index_.unit_objects) &&
-         map(producer_begin, f.index_.producer_begin) && map(producers, f.index_.producers) &&
-         map(consumer_begin, f.index_.consumer_begin) && map(consumers, f.index_.consumers);
+  FoonArrays& a = arrays_;
+  return map(node_objects, a.index.node_objects) && map(object_nodes, a.index.object_nodes) &&
+         map(object_slots, a.index.object_slots) && map(object_hashes, a.index.object_hashes) &&
+         map(unit_object_begin, a.index.unit_object_begin) && map(unit_objects, a.index.unit_objects) &&
+         map(producer_begin, a.index.producer_begin) && map(producers, a.index.producers) &&
+         map(consumer_begin, a.index.consumer_begin) && map(consumers, a.index.consumers);
 }
 
 ReadResult Pack::read(std::shared_ptr<const FileBytes> bytes, const std::string& file, ObjectModel model,
@@ -188,7 +188,7 @@ ReadResult Pack::read(std::shared_ptr<const FileBytes> bytes, const std::string&
   ReadResult result{Foon(model), Format::pack, {}};
   Reader reader(*bytes, file, result);
   if (reader.load(model)) {
-    result.foon.mapping_ = std::move(bytes);
+    result.foon.adopt(reader.take_arrays(), std::move(bytes));
     if (indexing == Indexing::build) result.foon.build_index();  // when the pack has none in this model
   }
   return result;

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <stdexcept>
 
 #include "foon/formats/label_check.h"
 #include "foon/formats/pack/detail/pack_layout.h"
@@ -91,7 +92,10 @@ void pack_strings(const std::vector<std::string>& strings, std::string& bytes, s
 
 void Pack::write(const Foon& foon, const Sink& sink) {
   // The index goes with the FOON, so that a reader does not have to make it.
-  const Foon::Index& index = foon.index();
+  const FoonArrays arrays = foon.arrays();
+  if (!arrays.indexed)
+    throw std::logic_error("the FOON has no index for its units: call Foon::build_index() after building it");
+  const FoonIndex& index = arrays.index;
   std::string header_text, trailing_text;
   std::vector<std::uint32_t> header_text_ends, trailing_text_ends;
   pack_strings(foon.header_comments, header_text, header_text_ends);
@@ -100,23 +104,23 @@ void Pack::write(const Foon& foon, const Sink& sink) {
   const std::uint32_t no_sources[1] = {0};
 
   PackWriter pack;
-  pack.add(label_bytes, foon.labels_.bytes_);
-  pack.add(label_ends, foon.labels_.ends_);
-  pack.add(label_slots, foon.labels_.slots_);
-  pack.add(nodes, foon.nodes_);
-  pack.add(states, foon.states_);
-  pack.add(ingredients, foon.ingredients_);
-  pack.add(motions, foon.motions_);
-  pack.add(units, foon.units_);
-  pack.add(unit_nodes, foon.unit_nodes_);
-  pack.add(comments, foon.comments_);
-  if (foon.source_begin_.empty()) {
+  pack.add(label_bytes, arrays.labels.bytes);
+  pack.add(label_ends, arrays.labels.ends);
+  pack.add(label_slots, arrays.labels.slots);
+  pack.add(nodes, arrays.nodes);
+  pack.add(states, arrays.states);
+  pack.add(ingredients, arrays.ingredients);
+  pack.add(motions, arrays.motions);
+  pack.add(units, arrays.units);
+  pack.add(unit_nodes, arrays.unit_nodes);
+  pack.add(comments, arrays.comments);
+  if (arrays.source_begin.empty()) {
     pack.add(source_begin, no_sources, 1);
   } else {
-    pack.add(source_begin, foon.source_begin_);
+    pack.add(source_begin, arrays.source_begin);
   }
-  pack.add(sources, foon.sources_);
-  pack.add(demonstrations, foon.demonstrations_);
+  pack.add(sources, arrays.sources);
+  pack.add(demonstrations, arrays.demonstrations);
   pack.add(header_bytes, header_text.data(), header_text.size());
   pack.add(header_ends, header_text_ends.data(), header_text_ends.size());
   pack.add(trailing_bytes, trailing_text.data(), trailing_text.size());
@@ -141,7 +145,7 @@ void Pack::write(const Foon& foon, const Sink& sink) {
   pack.add(producers, index.producers);
   pack.add(consumer_begin, index.consumer_begin);
   pack.add(consumers, index.consumers);
-  pack.write(foon.model_, foon.leading_separator, sink);
+  pack.write(foon.model(), foon.leading_separator, sink);
 }
 
 void write_pack(const Foon& foon, const Sink& sink) {

@@ -13,7 +13,7 @@
 
 namespace foon {
 
-/// Checks a pack and, when it is sound, makes the FOON's columns views into it.
+/// Checks a pack and, when it is sound, maps the FOON's arrays as views into it.
 class Pack::Reader {
   using Header = pack_layout::Header;
   using Section = pack_layout::Section;
@@ -24,6 +24,8 @@ class Pack::Reader {
       : file_bytes_(file_bytes), bytes_(file_bytes.view()), file_(file), result_(result), foon_(result.foon) {}
 
   bool load(ObjectModel model);
+  /// What load() mapped and checked, for Foon::adopt.
+  FoonArrays take_arrays() { return std::move(arrays_); }
 
  private:
   bool error(std::string message) {
@@ -33,6 +35,7 @@ class Pack::Reader {
   /// Nothing of a bad pack is kept.
   bool fail_clean() {
     result_.foon = Foon(result_.foon.model());
+    arrays_ = {};
     return false;
   }
 
@@ -62,7 +65,7 @@ class Pack::Reader {
   bool map_census();
   bool map_demonstrations();
 
-  std::uint64_t unit_count() const { return foon_.units_.size(); }
+  std::uint64_t unit_count() const { return arrays_.units.size(); }
 
   static bool within(std::uint64_t begin, std::uint64_t count, std::uint64_t size) {
     return begin <= size && count <= size - begin;
@@ -86,7 +89,8 @@ class Pack::Reader {
   std::string_view bytes_;
   const std::string& file_;
   ReadResult& result_;
-  Foon& foon_;
+  Foon& foon_;         ///< its comments, tally and census
+  FoonArrays arrays_;  ///< the store and index mapped, for foon_ once checked
   Header header_{};
   std::map<std::uint32_t, SectionEntry> sections_;
 };
