@@ -49,6 +49,7 @@ add_library(foon_formats STATIC
   formats/json_reader.cc
   formats/json_writer.cc
   formats/kitchen.cc
+  formats/kitchen_match.cc
   formats/label_check.cc
   formats/label_rule.cc
   formats/label_rules.cc

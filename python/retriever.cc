@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "foon/formats/formats.h"
 #include "foon/formats/kitchen.h"
 #include "foon/present/tree_page.h"
 #include "foon/query/answer.h"
@@ -25,7 +26,7 @@ namespace {
 /// What a Retriever holds, shared with the trees it gave: made once, then only read, so
 /// that any number of threads may search it at once (search::Problem).
 struct RetrieverState {
-  SharedFoon foon;  ///< in the assignment's object model, which kitchens and goals are in
+  SharedFoon foon;  ///< in its own object model (own_object_model), in which kitchens and goals are found
   std::vector<AssignmentObject> kitchen;
   std::set<std::string> utensils;
   std::map<std::string, double> motion_rates;
@@ -67,7 +68,7 @@ std::vector<AssignmentObject> kitchen_of(const py::handle& kitchen, std::vector<
   std::vector<AssignmentObject> objects;
   for (const auto& item : kitchen) {
     if (!py::isinstance<PyObjectNode>(item)) throw py::type_error("kitchen: a path or a list of foon.Object");
-    objects.push_back(kitchen_spelled(to_assignment_object(item.cast<const PyObjectNode&>().node)));
+    objects.push_back(kitchen_spelled(to_kitchen_object(item.cast<const PyObjectNode&>().node)));
   }
   return objects;
 }
@@ -119,11 +120,11 @@ PyRetriever make_retriever(const py::handle& foon_given, const py::handle& kitch
   state->utensils = utensils_of(utensils, diagnostics);
   report(diagnostics);
   const py::gil_scoped_release released;
-  if (foon.foon->model() == ObjectModel::assignment) {
+  if (const ObjectModel model = own_object_model(*foon.foon); foon.foon->model() == model) {
     state->foon = foon.foon;
-  } else {  // a copy whose objects are the assignment's (set_model makes its index again)
+  } else {  // a copy whose objects are in the FOON's own model (set_model makes its index again)
     auto copy = std::make_shared<Foon>(*foon.foon);
-    copy->set_model(ObjectModel::assignment);
+    copy->set_model(model);
     state->foon = std::move(copy);
   }
   state->problem =
@@ -153,7 +154,7 @@ retrieve::GoalRequest goal_request(const py::handle& goal, bool any) {
     request.object.label = kitchen_spelling(text_argument(goal, "goal"));
     request.label_only = true;
   } else if (py::isinstance<PyObjectNode>(goal)) {
-    request.object = kitchen_spelled(to_assignment_object(goal.cast<const PyObjectNode&>().node));
+    request.object = kitchen_spelled(to_kitchen_object(goal.cast<const PyObjectNode&>().node));
   } else {
     throw py::type_error("goal: a label (str) or a foon.Object");
   }

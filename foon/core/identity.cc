@@ -60,10 +60,27 @@ AssignmentObject to_assignment_object(const ObjectNode& object) {
   return result;
 }
 
+AssignmentObject to_kitchen_object(const ObjectNode& object) {
+  AssignmentObject result = to_assignment_object(object);
+  const AssignmentExtras extras = assignment_extras(object);
+  for (const auto& state : object.states) {
+    const bool taken = (state.ingredients && &*state.ingredients == extras.ingredients) ||
+                       (state.related_object && &*state.related_object == extras.container);
+    if (state.is_plain() || taken) continue;
+    State relation = state;
+    relation.id.reset();
+    relation.line = 0;
+    relation.label = lower_rtrim(state.label);
+    result.relations.push_back(std::move(relation));
+  }
+  return result;
+}
+
 ObjectNode from_assignment_object(const AssignmentObject& object) {
   ObjectNode node;
   node.label = object.label;
   for (const auto& state : object.states) node.states.push_back(State{.label = state});
+  node.states.insert(node.states.end(), object.relations.begin(), object.relations.end());
   if (!object.ingredients.empty()) {
     node.states.push_back(State{.label = "contains", .ingredients = object.ingredients});
   }

@@ -31,14 +31,21 @@ enum class ObjectModel {
 std::optional<ObjectModel> parse_object_model(std::string_view name);
 std::string object_model_name(ObjectModel model);
 
-/// An object as the course assignment sees it. Labels and states lower-cased and
-/// right-trimmed; ingredients split on ',' and not trimmed; the container is the related
-/// object of the last state that has one. Orders are kept as written (keys sort them).
+/// An object as the course assignment sees it, and as kitchens and goals say it. Labels
+/// and states lower-cased and right-trimmed; ingredients split on ',' and not trimmed; the
+/// container is the related object of the last state that has one. Orders are kept as
+/// written (keys sort them).
+///
+/// `relations` are the states with a related object or a list of ingredients that the
+/// course's four fields have no place for (covered [aluminium foil], seasoned {salt}): the
+/// lab's level 3 compares them, the course's model drops them as it drops such states of
+/// a node. Empty in what the course's model makes (to_assignment_object).
 struct AssignmentObject {
   std::string label;
   std::vector<std::string> states;
   std::vector<std::string> ingredients;
   std::optional<std::string> container;
+  std::vector<State> relations = {};
 
   friend bool operator==(const AssignmentObject&, const AssignmentObject&) = default;
 };
@@ -53,7 +60,11 @@ struct AssignmentExtras {
 AssignmentExtras assignment_extras(const ObjectNode& object);
 
 AssignmentObject to_assignment_object(const ObjectNode& object);
-/// The assignment's objects back as nodes: plain states, then "contains {..}", then "in [c]".
+/// The object as a kitchen says it, nothing dropped: to_assignment_object's four fields,
+/// and every other state with a related object or a list as a relation, in order.
+AssignmentObject to_kitchen_object(const ObjectNode& object);
+/// The assignment's objects back as nodes: plain states, then the relations, then
+/// "contains {..}", then "in [c]".
 ObjectNode from_assignment_object(const AssignmentObject& object);
 
 /// Buffers an object key reuses, so that making a key allocates only while they grow.

@@ -1,5 +1,7 @@
 #include "foon/formats/formats.h"
 
+#include <algorithm>
+
 #include "foon/formats/pack/pack.h"
 #include "foon/util/file_bytes.h"
 #include "foon/util/text_util.h"
@@ -71,6 +73,36 @@ ReadResult read_file(const std::string& path, ObjectModel model, const ProgressR
     read = ReadResult{Foon(model), Format::idless, {}};
     read.diagnostics.push_back({shown, 0, 0, Severity::error, std::string(FileBytes::changed_while_read)});
   }
+  return read;
+}
+
+ObjectModel own_object_model(const Foon& foon) {
+  const auto lab_node = [&](const NodeRecord& node) {
+    if (node.id != no_id || node.motion_flag >= 0 || node.marker != no_label) return true;
+    const auto states = foon.states(node);
+    return std::any_of(states.begin(), states.end(), [](const StateRecord& state) { return state.id != no_id; });
+  };
+  for (std::uint32_t node = 0; node < foon.node_count(); ++node) {
+    if (lab_node(foon.node(node))) return ObjectModel::level3;
+  }
+  for (std::size_t unit = 0; unit < foon.unit_count(); ++unit) {
+    const MotionRecord& motion = foon.motion(unit);
+    if (motion.id != no_id || motion.time_count > 0 || motion.composite || motion.actor != no_label ||
+        motion.success_rate != no_label) {
+      return ObjectModel::level3;
+    }
+  }
+  return ObjectModel::assignment;
+}
+
+ReadResult read_file_in_own_model(const std::string& path, const ProgressReport& progress) {
+  ReadResult read = read_file(path, ObjectModel::assignment, progress, Indexing::skip);
+  const ObjectModel model = own_object_model(read.foon);
+  if (read.format == Format::pack && model != read.foon.model()) {
+    return read_file(path, model, progress);  // its index, if it was made in that model
+  }
+  read.foon.set_model(model);
+  if (!read.foon.indexed()) read.foon.build_index();
   return read;
 }
 

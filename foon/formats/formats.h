@@ -68,4 +68,16 @@ ReadResult read_json(std::string_view content, const std::string& file_name, Obj
 ReadResult read_file(const std::string& path, ObjectModel model = ObjectModel::level3,
                      const ProgressReport& progress = {}, Indexing indexing = Indexing::build);
 
+/// The object model a FOON's own dialect compares objects in, which retrieval searches it
+/// in: the course's (ObjectModel::assignment) for a FOON that holds nothing the course's
+/// text lacks (no id, motion flag, marker, time, '*', actor or success rate: the course's
+/// FOON.txt, the lab's JSON list of units), the lab's level 3 for any other (the lab's text,
+/// with ids or without, and what is merged from it). Decided by what the FOON holds, so
+/// that a pack or a JSON file is searched as the text it was made from would be.
+ObjectModel own_object_model(const Foon& foon);
+
+/// read_file, the FOON's objects in its own model (own_object_model), indexed once: a pack
+/// whose index is in that model is used as it lies.
+ReadResult read_file_in_own_model(const std::string& path, const ProgressReport& progress = {});
+
 }  // namespace foon

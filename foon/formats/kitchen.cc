@@ -76,6 +76,76 @@ bool is_yaml(const std::string& path) {
 
 namespace {
 
+/// An entry's "states": words, and relations as an annotation writes them, one-key maps of
+/// a state and its related object ({"covered": "aluminium foil"}) or its ingredients
+/// ({"seasoned": ["salt"]}). Words and relation keys are spelled as kitchens spell them;
+/// related objects and ingredients are kept as written, as "container" and "ingredients".
+template <class Fail, class Fits>
+void read_states(const nlohmann::json& item, const std::string& pointer, AssignmentObject& object, bool& ok, Fail& fail,
+                 Fits& fits) {
+  if (!item.contains("states")) return;
+  const auto refuse = [&](const std::string& where, const std::string& message) {
+    fail(where, message);
+    ok = false;
+  };
+  const auto& states = item["states"];
+  const std::string at = pointer + "/states";
+  if (!states.is_array()) {
+    refuse(at, "\"states\" must be a list of states: words, or one-key maps of a relation and its object");
+    return;
+  }
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const auto& state = states[k];
+    const std::string here = at + "/" + std::to_string(k);
+    if (state.is_string()) {
+      if (fits(state.get<std::string>(), here)) object.states.push_back(kitchen_spelling(state.get<std::string>()));
+      continue;
+    }
+    if (!state.is_object()) {
+      refuse(here,
+             "a state is a word, or a one-key map of a relation and its object ({\"covered\": \"aluminium foil\"})");
+      continue;
+    }
+    if (state.size() != 1) {
+      refuse(here, "a relation is a map of one key, not " + std::to_string(state.size()) +
+                       ": write each relation as a state of its own");
+      continue;
+    }
+    const auto& [key, value] = *state.items().begin();
+    std::string value_at = here + "/";
+    value_at += key;
+    if (trim(key).empty()) {
+      refuse(here, "a relation must be a word or words, not blank");
+      continue;
+    }
+    if (!fits(key, here)) continue;
+    State relation{.label = kitchen_spelling(key)};
+    const std::string of = "the object of '" + relation.label + "'";
+    if (value.is_string()) {
+      if (trim(value.get<std::string>()).empty()) {
+        refuse(value_at, of + " must be a word or words, not blank");
+        continue;
+      }
+      if (!fits(value.get<std::string>(), value_at)) continue;
+      relation.related_object = value.get<std::string>();
+    } else if (value.is_array() &&
+               std::all_of(value.begin(), value.end(), [](const auto& v) { return v.is_string(); })) {
+      std::vector<std::string> ingredients;
+      bool all_fit = true;
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        all_fit = fits(value[i].get<std::string>(), value_at + "/" + std::to_string(i)) && all_fit;
+        ingredients.push_back(value[i].get<std::string>());
+      }
+      if (!all_fit) continue;
+      relation.ingredients = std::move(ingredients);
+    } else {
+      refuse(value_at, of + " must be a string (the related object) or a list of strings (its ingredients)");
+      continue;
+    }
+    object.relations.push_back(std::move(relation));
+  }
+}
+
 /// A kitchen's or a goals file's list (goals: an entry may say "any": true).
 std::vector<ListedGoal> read_list(std::string_view text, const std::string& path, bool yaml, bool goals,
                                   std::vector<Diagnostic>& diagnostics) {
@@ -164,7 +234,7 @@ std::vector<ListedGoal> read_list(std::string_view text, const std::string& path
           into.push_back(lower ? kitchen_spelling(value) : value);
       }
     };
-    strings("states", object.states, true);
+    read_states(item, pointer, object, ok, fail, fits);
     strings("ingredients", object.ingredients, false);
     if (item.contains("container") && !item["container"].is_null()) {
       if (!item["container"].is_string()) {

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "foon/formats/kitchen.h"
+#include "foon/formats/kitchen_match.h"
 #include "foon/meaning/label_meaning.h"
 #include "foon/meaning/wordnet.h"
 #include "foon/util/text_util.h"
@@ -48,17 +49,6 @@ std::string describe(const AssignmentObject& object) {
 }
 
 namespace {
-
-/// Whether the object has every state and ingredient of the wanted one, and its container
-/// when one is wanted.
-bool has_at_least(const AssignmentObject& object, const AssignmentObject& wanted) {
-  const auto holds = [](const std::vector<std::string>& all, const std::vector<std::string>& some) {
-    return std::all_of(some.begin(), some.end(),
-                       [&](const std::string& one) { return std::find(all.begin(), all.end(), one) != all.end(); });
-  };
-  return holds(object.states, wanted.states) && holds(object.ingredients, wanted.ingredients) &&
-         (!wanted.container || object.container == wanted.container);
-}
 
 /// The objects some node of which is marked as the goal ('!' in FOON text, an
 /// annotation's `goal: true`).
@@ -175,7 +165,10 @@ std::optional<LabelId> label_in_another_form(const Foon& foon, const std::string
 /// the FOON's own, so that a second try could only go round in a circle).
 ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meaning, const search::Problem* problem) {
   ResolvedGoal resolved{request, std::nullopt, "", request.object.label, ""};
-  if (!request.label_only) {
+  // The course's model has one object equal to the goal, found by its key; level 3 may
+  // have several (a container said without its relation), among the objects of its label.
+  const bool by_key = foon.model() == ObjectModel::assignment;
+  if (!request.label_only && by_key) {
     resolved.object = foon.find_object(request.object);
     if (resolved.object) return resolved;
   }
@@ -223,14 +216,19 @@ ResolvedGoal resolve(const Foon& foon, const GoalRequest& request, bool by_meani
                                             : "the nearest labels are " + join(names, ", "));
     return resolved;
   }
-  // A partial match: the nodes of that label with at least the states, ingredients and
-  // container asked for.
   std::vector<std::size_t> matching;
-  for (const auto object : same_label) {
-    if (has_at_least(kitchen_spelled(to_assignment_object(foon.object(object))), request.object)) {
-      matching.push_back(object);
+  if (!request.label_only && !by_key) {
+    std::copy_if(same_label.begin(), same_label.end(), std::back_inserter(matching),
+                 [&](std::size_t object) { return is_object(foon, object, request.object); });
+    if (!matching.empty()) {
+      choose(foon, matching, problem, resolved);
+      return resolved;
     }
   }
+  // A partial match: the nodes of that label with at least the states, ingredients,
+  // relations and container asked for.
+  std::copy_if(same_label.begin(), same_label.end(), std::back_inserter(matching),
+               [&](std::size_t object) { return has_at_least(foon, object, request.object); });
   if (matching.empty()) {
     resolved.problem = "no object node is " + describe(request.object) + "; the FOON has " +
                        std::to_string(same_label.size()) + " with that label:\n" +

@@ -7,7 +7,7 @@ namespace foon::retrieve {
 RetrievalInputs read_retrieval_inputs(const RetrievalFiles& files, std::vector<GoalRequest> asked,
                                       std::vector<Diagnostic>& diagnostics, const ProgressReport& progress) {
   RetrievalInputs inputs;
-  inputs.read = read_file(files.foon, ObjectModel::assignment, progress);
+  inputs.read = read_file_in_own_model(files.foon, progress);
   diagnostics.insert(diagnostics.end(), inputs.read.diagnostics.begin(), inputs.read.diagnostics.end());
   inputs.kitchen = read_object_list(files.kitchen, diagnostics);
   inputs.goals = std::move(asked);

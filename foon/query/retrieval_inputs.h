@@ -1,7 +1,7 @@
 #pragma once
-/// What a retrieval reads, as foon-retrieve reads it: the FOON (in the model retrieval
-/// compares objects in), the kitchen, the goals of a goals file beside those asked for by
-/// label, the motions' success rates and the utensils. Every problem is a diagnostic.
+/// What a retrieval reads, as foon-retrieve reads it: the FOON (in its own object model,
+/// own_object_model in formats.h, which retrieval compares objects in), the kitchen, the goals of a goals file beside
+/// those asked for by label, the motions' success rates and the utensils. Every problem is a diagnostic.
 
 #include <map>
 #include <set>

@@ -140,6 +140,12 @@ AssignmentObject renamed(const AssignmentObject& object, const std::map<std::str
   result.label = renamed_label(object.label, names);
   for (auto& ingredient : result.ingredients) ingredient = renamed_label(ingredient, names);
   if (result.container) result.container = renamed_label(*result.container, names);
+  for (auto& relation : result.relations) {
+    if (relation.related_object) relation.related_object = renamed_label(*relation.related_object, names);
+    if (relation.ingredients) {
+      for (auto& ingredient : *relation.ingredients) ingredient = renamed_label(ingredient, names);
+    }
+  }
   return result;
 }
 

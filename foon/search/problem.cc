@@ -6,6 +6,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "foon/formats/kitchen_match.h"
 #include "foon/util/text_util.h"
 
 namespace foon::search {
@@ -108,10 +109,7 @@ Problem::Problem(const Foon& foon, const std::vector<AssignmentObject>& kitchen,
                  const std::map<std::string, double>& motion_rates)
     : foon_(foon), network_(foon.network()), graph_(network_, UtensilRule{this}) {
   const std::size_t objects = foon.object_count();
-  in_kitchen_.assign(objects, 0);
-  for (const auto& item : kitchen) {
-    if (const auto object = foon.find_object(item)) in_kitchen_[*object] = 1;
-  }
+  in_kitchen_ = kitchen_objects(foon, kitchen);
   bare_.resize(objects);
   for (std::size_t i = 0; i < objects; ++i) bare_[i] = is_bare(foon, i) ? 1 : 0;
 

@@ -1,8 +1,9 @@
 #pragma once
 /// What task-tree retrieval searches in, and the conventions every search shares.
 ///
-/// Retrieval works in the assignment's object model, because kitchens and goals are
-/// written in it: the FOON given must be read with ObjectModel::assignment. A search walks
+/// Retrieval compares objects in the FOON's own object model (own_object_model in
+/// formats.h): the course's for the course's FOON, the lab's level 3 for the lab's, in which
+/// a kitchen's objects are found as kitchen_match.h says. A search walks
 /// the FOON's network through Boost.Graph (network.h: the index's own arrays, a pack
 /// file's mapped as they are), filtered by the utensil rule; nothing of the FOON is copied.
 
