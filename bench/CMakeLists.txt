@@ -1,11 +1,14 @@
-# The synthetic FOON generator (the scale report and the nothing-lost tests use it), and a
-# reader that only reads, for the report.
+# The synthetic FOON generator (the scale report and the nothing-lost tests use it), a
+# reader that only reads, for the report, and the lab's run in both object models.
 add_executable(foon-synthetic generate_synthetic.cc synthetic_foon.cc)
 target_link_libraries(foon-synthetic PRIVATE foon nlohmann_json::nlohmann_json)
 target_link_options(foon-synthetic PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 add_executable(foon-read read_corpus.cc)
 target_link_libraries(foon-read PRIVATE foon)
 target_link_options(foon-read PRIVATE ${FOON_TOOL_LINK_OPTIONS})
+# What the course's object model skips on the lab's videos (docs/retrieval.md).
+add_executable(foon-lab-model-run lab_model_run.cc)
+target_link_libraries(foon-lab-model-run PRIVATE foon)
 
 if(FOON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -17,6 +17,8 @@ add_executable(foon_unit_tests
   unit/review_page_test.cc
   unit/identity_test.cc
   unit/json_test.cc
+  unit/kitchen_match_test.cc
+  unit/kitchen_relations_test.cc
   unit/known_labels_test.cc
   unit/label_round_trip_test.cc
   unit/label_rule_test.cc

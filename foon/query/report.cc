@@ -26,12 +26,22 @@ std::vector<std::string> described(const search::Problem& problem, const std::ve
   return names;
 }
 
-nlohmann::ordered_json object_json(const AssignmentObject& object) {
-  return {
+/// An object as a kitchen or goals file says it (kitchen.h): the course's four fields, and
+/// in level 3 its relations besides, when it has some (the course's FOON has no place for them).
+nlohmann::ordered_json object_json(const Foon& foon, const ObjectNode& node) {
+  const AssignmentObject object =
+      foon.model() == ObjectModel::assignment ? to_assignment_object(node) : to_kitchen_object(node);
+  nlohmann::ordered_json json = {
       {"label", object.label},
       {"states", object.states},
       {"ingredients", object.ingredients},
       {"container", object.container ? nlohmann::ordered_json(*object.container) : nlohmann::ordered_json(nullptr)}};
+  for (const State& relation : object.relations) {
+    json["relations"].push_back(
+        {{relation.label, relation.ingredients ? nlohmann::ordered_json(*relation.ingredients)
+                                               : nlohmann::ordered_json(*relation.related_object)}});
+  }
+  return json;
 }
 
 const char* outcome_name(Outcome outcome) {
@@ -332,10 +342,10 @@ nlohmann::ordered_json units_json(const search::Problem& problem, const Answer& 
     const FunctionalUnit unit = problem.foon().unit(unit_index);
     nlohmann::ordered_json entry;
     entry["input_nodes"] = nlohmann::ordered_json::array();
-    for (const auto& input : unit.inputs) entry["input_nodes"].push_back(object_json(to_assignment_object(input)));
+    for (const auto& input : unit.inputs) entry["input_nodes"].push_back(object_json(problem.foon(), input));
     entry["motion_node"] = unit.motion.label;
     entry["output_nodes"] = nlohmann::ordered_json::array();
-    for (const auto& output : unit.outputs) entry["output_nodes"].push_back(object_json(to_assignment_object(output)));
+    for (const auto& output : unit.outputs) entry["output_nodes"].push_back(object_json(problem.foon(), output));
     if (answer.assist_mode) {
       entry["actor"] = problem.by_human(unit_index) || handed(answer, unit_index) ? "human" : "robot";
       entry["success_rate"] = problem.success_rate(unit_index);
@@ -350,7 +360,7 @@ nlohmann::ordered_json units_json(const search::Problem& problem, const Answer& 
 
 std::string json_text(const search::Problem& problem, const Answer& answer) {
   nlohmann::ordered_json tree;
-  tree["goal"] = object_json(to_assignment_object(problem.foon().object(answer.goal_object())));
+  tree["goal"] = object_json(problem.foon(), problem.foon().object(answer.goal_object()));
   tree["method"] = search::method_info(answer.method).name;
   tree["outcome"] = outcome_name(answer.result.outcome);
   tree["complete"] = answer.check.complete;
