@@ -70,7 +70,7 @@ std::string tree_page(const search::Problem& problem, const Answer& answer, cons
       << "</h1>\n<p id=\"verdict\">" << html_escape(answer.verdict(problem)) << "</p>\n";
   const auto& steps = answer.check.executable ? answer.check.execution_order : answer.result.units;
   if (!steps.empty()) {
-    Foon tree(ObjectModel::assignment);
+    Foon tree(foon.model());  // its objects those the search told apart
     for (const auto unit : steps) tree.add_unit(foon.unit(unit));
     tree.build_index();
     // (The tree's own index of the goal: found by the model's key, whatever the order its

@@ -415,7 +415,7 @@ std::string json_text(const search::Problem& problem, const Answer& answer) {
 }
 
 std::string dot_text(const search::Problem& problem, const Answer& answer) {
-  Foon tree(ObjectModel::assignment);
+  Foon tree(problem.foon().model());  // its objects those the search told apart
   for (const auto unit : answer.result.units) tree.add_unit(problem.foon().unit(unit));
   tree.build_index();
   // No tree: an empty graph, and why, as a comment (one line: a label cannot break it).

@@ -82,10 +82,10 @@ TEST(KitchenRelations, AMalformedRelationIsSaidWhereItStands) {
        "test: error: k:1:31: \"states\" must be a list of states: words, or one-key maps of a relation and its "
        "object"},
       {R"([{"label": "bread", "states": [{"covered": "foil\tsheet"}]}])", false,
-       "test: error: k:1:44: the string holds a tab, which no FOON label can hold"},
-      // YAML: the long form of an annotation is not a kitchen's; a map's key stands at its column.
+       "test: error: k:1:44: the string holds a tab (FOON text cannot hold it)"},
+      // YAML: an annotation's long form is not a kitchen's (said at the value); a map at its first key.
       {"- label: bread\n  states: [baked, {covered: {object: foil}}]\n", true,
-       "test: error: k:2:36: the object of 'covered' must be a string (the related object) or a list of strings "
+       "test: error: k:2:29: the object of 'covered' must be a string (the related object) or a list of strings "
        "(its ingredients)"},
       {"- label: bread\n  states:\n    - covered: foil\n      on: tray\n", true,
        "test: error: k:3:7: a relation is a map of one key, not 2: write each relation as a state of its own"},
@@ -109,9 +109,9 @@ TEST(KitchenRelations, EveryMalformedRelationOfAnEntryIsSaidAndTheOthersAreRead)
   EXPECT_EQ(objects[0].relations, std::vector<State>{related("on", "oven rack")});
   EXPECT_EQ(testing::messages(diagnostics),
             (std::vector<std::string>{
-                "test: error: k.json:1:45: the object of 'covered' must be a string (the related object) or a list "
+                "test: error: k.json:1:44: the object of 'covered' must be a string (the related object) or a list "
                 "of strings (its ingredients)",
-                "test: error: k.json:2:17: the object of 'in' must be a string (the related object) or a list of "
+                "test: error: k.json:2:21: the object of 'in' must be a string (the related object) or a list of "
                 "strings (its ingredients)",
             }));
 }
