@@ -278,6 +278,34 @@ def test_a_goal_by_label_or_by_object_gives_the_tools_tree(tmp_path):
     assert without_seconds(by_label.to_json()) == without_seconds((tmp_path / "output_OPTIMAL_tea.json").read_text())
 
 
+def test_the_labs_text_is_searched_in_its_own_model_as_the_tool_searches_it(tmp_path):
+    # The garlic bread is covered with foil before it is baked: the lab's level 3 keeps the
+    # covered bread apart from the bread on its tray, which the course's model would not.
+    case = ROOT / "tests" / "golden" / "retrieve" / "lab-model-covers-the-bread"
+    for model in ["level3", "assignment"]:
+        f = foon.read(case / "foon.txt", model=model)
+        tree = foon.Retriever(f, case / "kitchen.json").retrieve(foon.Object("bread", ["baked"]))
+        assert [u.motion for u in tree.steps] == ["cover", "bake"]
+    f = foon.read(case / "foon.txt")
+    covered, oven = list(f.units())[1].inputs  # an Object of a FOON keeps its every relation
+    assert covered.states == ["contains {garlic butter}", "covered [aluminium foil]", "on [baking tray]"]
+    tree = foon.Retriever(f, [covered, oven]).retrieve(foon.Object("bread", ["baked"]))
+    assert [u.motion for u in tree.steps] == ["bake"]
+    kitchen = tmp_path / "covered.json"  # and so does one of a kitchen that says them
+    kitchen.write_text('[{"label": "bread", "states": [{"covered": "aluminium foil"}], "ingredients": '
+                       '["garlic butter"], "container": "baking tray"}, {"label": "oven", "states": ["on"]}]')
+    assert foon.read_objects(kitchen)[0].states == ["covered [aluminium foil]", "contains {garlic butter}",
+                                                    "in [baking tray]"]
+    tree = foon.Retriever(f, kitchen).retrieve(foon.Object("bread", ["baked"]))
+    assert [u.motion for u in tree.steps] == ["bake"]
+    subprocess.run([tool("foon-retrieve"), "--foon", str(case / "foon.txt"), "--kitchen", str(case / "kitchen.json"),
+                    "--goal", "bread", "--state", "baked", "--method", "optimal", "-f", "json", "-q", "-o",
+                    str(tmp_path / "trees")], check=True)
+    made = foon.Retriever(f, case / "kitchen.json").retrieve(foon.Object("bread", ["baked"]))
+    written = (tmp_path / "trees" / "output_OPTIMAL_bread.json").read_text()
+    assert '"relations"' in written and without_seconds(made.to_json()) == without_seconds(written)
+
+
 def test_every_step_leads_back_to_its_videos_as_the_tools_clips_do(tmp_path):
     videos = []
     for name, start, end in [("first", "0:12", "0:41"), ("second", "1:02:05", "1:02:20")]:
