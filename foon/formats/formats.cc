@@ -96,9 +96,11 @@ ObjectModel own_object_model(const Foon& foon) {
 }
 
 ReadResult read_file_in_own_model(const std::string& path, const ProgressReport& progress) {
-  ReadResult read = read_file(path, ObjectModel::assignment, progress, Indexing::skip);
+  // Read as the lab's first: a large pack is the lab's more often than the course's, and
+  // its index is used as it lies when it is in level 3.
+  ReadResult read = read_file(path, ObjectModel::level3, progress, Indexing::skip);
   const ObjectModel model = own_object_model(read.foon);
-  if (read.format == Format::pack && model != read.foon.model()) {
+  if (model != read.foon.model() && read.format == Format::pack) {
     return read_file(path, model, progress);  // its index, if it was made in that model
   }
   read.foon.set_model(model);
