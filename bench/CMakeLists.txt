@@ -8,7 +8,7 @@ target_link_libraries(foon-read PRIVATE foon)
 target_link_options(foon-read PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 # What the course's object model skips on the lab's videos (docs/retrieval.md).
 add_executable(foon-lab-model-run lab_model_run.cc)
-target_link_libraries(foon-lab-model-run PRIVATE foon)
+target_link_libraries(foon-lab-model-run PRIVATE foon nlohmann_json::nlohmann_json)
 
 if(FOON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -1,17 +1,21 @@
 // foon-lab-model-run: how many task trees found in the course's object model skip a step
 // that the lab's level 3 needs, on a merged FOON of the lab's videos, by every method.
 //
-//   foon-lab-model-run MERGED VIDEO...
+//   foon-lab-model-run [-o DIR] MERGED VIDEO...
 //
 // MERGED is foon-merge's FOON of the VIDEO files. The kitchen is every object that no unit
 // makes; the goals are each video's last unit's output that no unit of MERGED takes in
 // (the one with the most ingredients, if several). Each goal is searched twice: in the
 // course's model, and each executable tree checked again in level 3 (an input the level-3
 // kitchen lacks and no step of the tree makes, or a goal not made, is a skipped step);
-// then in level 3, where retrieval now searches the lab's files.
+// then in level 3, where retrieval now searches the lab's files. -o DIR writes the level-3
+// kitchen and goals there as kitchen.json and goals.json, relations and all, for
+// foon-retrieve.
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -60,6 +64,25 @@ std::vector<foon::AssignmentObject> kitchen_of(const foon::Foon& foon) {
   return kitchen;
 }
 
+/// A kitchen's or a goal's object as a kitchen file writes it (formats.md).
+nlohmann::ordered_json object_json(const foon::AssignmentObject& object) {
+  nlohmann::ordered_json states = object.states;
+  for (const auto& relation : object.relations) {
+    states.push_back({{relation.label, relation.ingredients ? nlohmann::ordered_json(*relation.ingredients)
+                                                            : nlohmann::ordered_json(*relation.related_object)}});
+  }
+  return {{"label", object.label},
+          {"states", states},
+          {"ingredients", object.ingredients},
+          {"container", object.container ? nlohmann::ordered_json(*object.container) : nlohmann::ordered_json()}};
+}
+
+void write_list(const std::string& path, const std::vector<foon::AssignmentObject>& objects) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& object : objects) list.push_back(object_json(object));
+  std::ofstream(path) << list.dump(1) << "\n";
+}
+
 struct Tally {
   std::size_t goals = 0, course_trees = 0, skipping = 0, lab_trees = 0, course_steps = 0, lab_steps = 0;
 };
@@ -67,8 +90,14 @@ struct Tally {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string folder;
+  if (argc > 2 && std::string(argv[1]) == "-o") {
+    folder = argv[2];
+    argv += 2;
+    argc -= 2;
+  }
   if (argc < 3) {
-    std::fprintf(stderr, "usage: foon-lab-model-run MERGED VIDEO...\n");
+    std::fprintf(stderr, "usage: foon-lab-model-run [-o DIR] MERGED VIDEO...\n");
     return 2;
   }
   const foon::ReadResult course = foon::read_file(argv[1], foon::ObjectModel::assignment);
@@ -80,6 +109,12 @@ int main(int argc, char** argv) {
   const std::vector<foon::ObjectNode> goals = goals_of(lab.foon, std::vector<std::string>(argv + 2, argv + argc));
   const std::vector<foon::AssignmentObject> course_kitchen = kitchen_of(course.foon);
   const std::vector<foon::AssignmentObject> lab_kitchen = kitchen_of(lab.foon);
+  if (!folder.empty()) {
+    write_list(folder + "/kitchen.json", lab_kitchen);
+    std::vector<foon::AssignmentObject> goal_objects;
+    for (const auto& goal : goals) goal_objects.push_back(foon::kitchen_spelled(foon::to_kitchen_object(goal)));
+    write_list(folder + "/goals.json", goal_objects);
+  }
   const foon::search::Problem course_problem(course.foon, course_kitchen, {}, {});
   const foon::search::Problem lab_problem(lab.foon, lab_kitchen, {}, {});
   std::printf(
