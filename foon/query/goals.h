@@ -37,8 +37,9 @@ struct ResolvedGoal {
   std::vector<std::size_t> candidates = {};
 };
 
-/// The goal's object node: the one equal to the goal, else every node of its label that
-/// has at least the states, ingredients and container asked for (a partial match). Of
+/// The goal's object node: the one equal to the goal (at level 3, each one: kitchen_match.h),
+/// else every node of its label that has at least the states, relations, ingredients and
+/// container asked for (a partial match). Of
 /// several, the one marked as the goal ('!', `goal: true`) wins, else one the kitchen can
 /// make and does not hold already (when problem is given), else the first in the FOON; a note says which was taken
 /// and lists the others as a short table. A label not in the FOON is looked up by meaning
