@@ -6,8 +6,13 @@
 #include "foon/formats/kitchen_match.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "foon/formats/formats.h"
+#include "foon/formats/pack/pack.h"
 #include "foon/formats/writers.h"
 #include "test_support.h"
 
@@ -61,6 +66,31 @@ TEST(OwnObjectModel, TheLabsTextIsLevelThreeAndTheCoursesTheCourses) {
   EXPECT_EQ(own_object_model(read_in(ObjectModel::assignment, idless)), ObjectModel::level3);
   const char* course = "//\nO\tbread\nS\tsliced\nM\tbake\nO\tbread\nS\tbaked\n//\n";
   EXPECT_EQ(own_object_model(read_in(ObjectModel::level3, course)), ObjectModel::assignment);
+}
+
+TEST(OwnObjectModel, AFileIsReadInItsFoonsModelWhateverModelAPacksIndexIsIn) {
+  const auto folder = std::filesystem::temp_directory_path() / ("foon-own-model-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const char* course = "//\nO\tbread\nS\tsliced\nM\tbake\nO\tbread\nS\tbaked\n//\n";
+  for (const auto& [text, model] : {std::pair<std::string, ObjectModel>{lab_text, ObjectModel::level3},
+                                    std::pair<std::string, ObjectModel>{course, ObjectModel::assignment}}) {
+    std::ofstream(folder / "foon.txt") << text;
+    std::vector<std::string> paths = {(folder / "foon.txt").string()};
+    for (const auto index : {ObjectModel::level3, ObjectModel::assignment}) {
+      Foon indexed = read_in(index, text);
+      std::string bytes;
+      write_pack(indexed, [&](std::string_view piece) { bytes += piece; });
+      paths.push_back((folder / (object_model_name(index) + ".foonpack")).string());
+      std::ofstream(paths.back(), std::ios::binary) << bytes;
+    }
+    for (const auto& path : paths) {
+      const ReadResult read = read_file_in_own_model(path);
+      EXPECT_TRUE(read.diagnostics.empty()) << path;
+      EXPECT_EQ(read.foon.model(), model) << path;
+      EXPECT_EQ(read.foon.object_count(), read_in(model, text).object_count()) << path;
+    }
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(KitchenMatch, TheCoursesModelTakesTheCoveredBreadForTheBreadOnItsTray) {
