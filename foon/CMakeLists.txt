@@ -50,6 +50,7 @@ add_library(foon_formats STATIC
   formats/json_reader.cc
   formats/json_writer.cc
   formats/kitchen.cc
+  formats/kitchen_match.cc
   formats/label_check.cc
   formats/label_rule.cc
   formats/label_rules.cc
@@ -87,7 +88,7 @@ add_library(foon_search STATIC
   search/search.cc
   search/task_tree.cc
 )
-target_link_libraries(foon_search PUBLIC foon_core)
+target_link_libraries(foon_search PUBLIC foon_formats)
 
 # The annotation format: YAML annotations of videos read and checked, skeletons, FOON files
 # imported into YAML, an annotation's subgraph; drafts made from segments (segments/).
