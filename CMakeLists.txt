@@ -46,10 +46,28 @@ find_library(WORDNET_LIBRARY wordnet REQUIRED)
 # static tools need neither libicudata (30 MB) nor any file at run time.
 find_path(ICU_INCLUDE_DIR unicode/normalizer2.h REQUIRED)
 find_library(ICU_UC_LIBRARY icuuc REQUIRED)
+# COIN-OR CBC (Debian's coinor-libcbc-dev): the integer programmes that prove optimal's
+# trees where the hitting sets alone take too long (foon/search/support_programme.h).
+# CoinUtils' archive needs LAPACK, BLAS, the Fortran run-time library they are written
+# against (libgfortran, libquadmath), bzip2 and zlib; the shared libraries name their own.
+find_path(CBC_INCLUDE_DIR coin/CbcModel.hpp REQUIRED)
+set(COIN_LIBRARIES "")
+foreach(library Cbc Cgl OsiClp Clp Osi CoinUtils)
+  find_library(COIN_${library}_LIBRARY ${library} REQUIRED)
+  list(APPEND COIN_LIBRARIES COIN_${library})
+endforeach()
+set(COIN_ARCHIVE_DEPENDENCIES "")
+if(COIN_CoinUtils_LIBRARY MATCHES "\\.a$")
+  foreach(library lapack blas gfortran quadmath bz2 z)
+    find_library(COIN_ARCHIVE_${library} ${library} REQUIRED
+      HINTS ${CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES})
+    list(APPEND COIN_ARCHIVE_DEPENDENCIES "$<$<NOT:$<BOOL:$<TARGET_PROPERTY:FOON_SHARED_DEPENDENCIES>>>:${COIN_ARCHIVE_${library}}>")
+  endforeach()
+endif()
 # The static tools link these four as archives (FOON_STATIC). A shared object, the Python
 # module, cannot hold Debian's libwordnet.a (not position-independent code): a target with
 # the property FOON_SHARED_DEPENDENCIES set links each one's shared library instead.
-foreach(dependency LIBYAML XXHASH WORDNET ICU_UC)
+foreach(dependency LIBYAML XXHASH WORDNET ICU_UC ${COIN_LIBRARIES})
   set(archive ${${dependency}_LIBRARY})
   string(REGEX REPLACE "\\.a$" ".so" shared ${archive})
   set(${dependency}_LIBRARY "$<IF:$<BOOL:$<TARGET_PROPERTY:FOON_SHARED_DEPENDENCIES>>,${shared},${archive}>")

@@ -99,14 +99,14 @@ set(CPACK_DEBIAN_TOOLS_PACKAGE_RECOMMENDS "graphviz, wordnet-base")
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libfoon-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_DESCRIPTION "the FOON library (static), its headers, CMake and pkg-config files")
-set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libboost-graph-dev (>= 1.74), libyaml-dev, libxxhash-dev, libicu-dev, wordnet-dev")
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libboost-graph-dev (>= 1.74), libyaml-dev, libxxhash-dev, libicu-dev, wordnet-dev, coinor-libcbc-dev")
 set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-foon)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
 set(CPACK_DEBIAN_PYTHON_DESCRIPTION "the FOON library as a Python module: import foon")
 # The module is built for one Python (its ABI tag is in the file's name) and links the
 # shared libraries of what the tools hold statically.
 set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
-  "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${FOON_PYTHON_NEXT_MINOR}), libyaml-0-2, libxxhash0, libicu72, wordnet, libstdc++6")
+  "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${FOON_PYTHON_NEXT_MINOR}), libyaml-0-2, libxxhash0, libicu72, wordnet, coinor-libcbc3, libstdc++6")
 set(CPACK_DEBIAN_PYTHON_PACKAGE_RECOMMENDS "graphviz, wordnet-base")
 set(CPACK_COMPONENT_PYTHON_DESCRIPTION "the FOON library as a Python module: import foon")
 set(CPACK_COMPONENT_TOOLS_DESCRIPTION "the FOON tools: foon-annotate, foon-merge, foon-retrieve")

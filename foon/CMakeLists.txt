@@ -82,9 +82,23 @@ add_library(foon_search STATIC
   search/pddl.cc
   search/problem.cc
   search/search.cc
+  search/support_programme.cc
   search/task_tree.cc
 )
-target_link_libraries(foon_search PUBLIC foon_formats)
+# CBC, for the integer programmes of optimal (support_programme.h): the build's libraries
+# while building, the system's by name once installed.
+target_include_directories(foon_search PRIVATE ${CBC_INCLUDE_DIR})
+set(coin_link "")
+foreach(library ${COIN_LIBRARIES})
+  list(APPEND coin_link "$<BUILD_INTERFACE:${${library}_LIBRARY}>")
+endforeach()
+foreach(dependency ${COIN_ARCHIVE_DEPENDENCIES})
+  list(APPEND coin_link "$<BUILD_INTERFACE:${dependency}>")
+endforeach()
+foreach(library Cbc Cgl OsiClp Clp Osi CoinUtils)
+  list(APPEND coin_link "$<INSTALL_INTERFACE:${library}>")
+endforeach()
+target_link_libraries(foon_search PUBLIC foon_formats PRIVATE ${coin_link})
 
 # The annotation format: YAML annotations of videos read and checked, skeletons, FOON files
 # imported into YAML, an annotation's subgraph; drafts made from segments (segments/).

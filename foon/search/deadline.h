@@ -22,6 +22,13 @@ class Deadline {
     passed_ = std::chrono::steady_clock::now() > end_;
     return passed_;
   }
+  /// The seconds left, for a solver that keeps its own clock: nullopt when there is no
+  /// limit, 0 once it has passed.
+  std::optional<double> seconds_left() const {
+    if (unlimited_) return std::nullopt;
+    const double left = std::chrono::duration<double>(end_ - std::chrono::steady_clock::now()).count();
+    return left > 0 ? left : 0.0;
+  }
 
  private:
   bool unlimited_;

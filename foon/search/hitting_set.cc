@@ -66,9 +66,9 @@ std::optional<std::vector<char>> HittingSetSearch::solve(double bound) {
                    [&](int a, int b) { return landmarks_[a].size() < landmarks_[b].size(); });
   best_.reset();
   best_cost_ = bound;
-  timed_out_ = false;
+  timed_out_ = gave_up_ = false;
   search(0);
-  return timed_out_ ? std::nullopt : best_;
+  return timed_out_ || gave_up_ ? std::nullopt : best_;
 }
 
 double HittingSetSearch::lower_bound(double cost) {
@@ -99,10 +99,16 @@ double HittingSetSearch::lower_bound(double cost) {
 
 void HittingSetSearch::search(double cost) {
   if (best_ && best_cost_ <= floor_ + epsilon) return;  // as cheap as can be
-  if (timed_out_ || deadline_.passed()) {
+  if (timed_out_ || gave_up_) return;
+  if (deadline_.passed()) {
     timed_out_ = true;
     return;
   }
+  if (nodes_left_ == 0) {
+    gave_up_ = true;
+    return;
+  }
+  --nodes_left_;
   // Branch on the landmark not yet hit with the fewest actions still allowed.
   int branch = -1;
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
@@ -135,7 +141,7 @@ void HittingSetSearch::search(double cost) {
       choose(action, +1);
       search(cost + cost_[action]);
       choose(action, -1);
-      if (timed_out_) break;
+      if (timed_out_ || gave_up_) break;
     }
     forbidden_[action] = 1;
     tried.push_back(action);

@@ -14,23 +14,27 @@ namespace foon::search {
 /// The sum of the costs but the `handed` largest (a person takes those steps over).
 double sum_but_costliest(std::vector<double> costs, std::size_t handed);
 
-/// The sum of the costs but the `handed` largest (a person takes those steps over).
-double sum_but_costliest(std::vector<double> costs, std::size_t handed);
-
 class HittingSetSearch {
  public:
   HittingSetSearch(std::size_t actions, const std::vector<double>& cost, Deadline& deadline, std::size_t assists = 0);
 
   void add_landmark(std::vector<int> landmark);
   std::size_t landmark_count() const { return landmarks_.size(); }
+  const std::vector<std::vector<int>>& landmarks() const { return landmarks_; }
+
+  /// The search nodes that every solve from now on may take together: once they are spent,
+  /// a solve stops and gave_up() says so (0: no such limit).
+  void set_node_budget(std::size_t nodes) { nodes_left_ = nodes == 0 ? std::size_t(-1) : nodes; }
 
   /// A cost known to be no more than the cheapest set's (the last answer, before a
   /// landmark was added): a set that costs it ends the next search.
   void set_floor(double floor) { floor_ = floor; }
   /// The cheapest set (as a flag per action) that hits every landmark and costs less than
-  /// bound; nullopt when none does, or when the deadline passed (see timed_out()).
+  /// bound; nullopt when none does, or when the deadline passed or the node budget was
+  /// spent first (see timed_out() and gave_up()).
   std::optional<std::vector<char>> solve(double bound);
   bool timed_out() const { return timed_out_; }
+  bool gave_up() const { return gave_up_; }
 
  private:
   /// The cost of chosen_costs_ and the extra costs: all but the assists_ largest.
@@ -57,6 +61,8 @@ class HittingSetSearch {
   double best_cost_ = 0;
   double floor_ = 0;
   bool timed_out_ = false;
+  bool gave_up_ = false;
+  std::size_t nodes_left_ = std::size_t(-1);
 };
 
 }  // namespace foon::search

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <queue>
 
 #include "foon/search/hitting_set.h"
+#include "foon/search/support_programme.h"
 
 namespace foon::search {
 
@@ -256,7 +259,7 @@ std::vector<int> new_landmark(const Relevant& part, const std::vector<char>& cho
 }  // namespace
 
 MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::vector<double>& unit_cost,
-                         Deadline& deadline, std::size_t assists) {
+                         Deadline& deadline, std::size_t assists, const ProofEffort& effort) {
   MinimalTree result;
   if (problem.in_kitchen(goal)) {
     result.found = result.proved = true;
@@ -272,11 +275,35 @@ MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::ve
   }
   double best_cost = cost_of(part, best, assists);
   HittingSetSearch hitting(actions, part.cost, deadline, assists);
+  std::unique_ptr<SupportProgramme> programme;  // once the branch and bound hands over
+  const auto hand_over = [&] {
+    programme = std::make_unique<SupportProgramme>(part.facts, part.pre, part.add, part.cost, assists);
+    for (const auto& landmark : hitting.landmarks()) programme->add_landmark(landmark);
+  };
+  if (effort.branch_and_bound_nodes == 0) {
+    hand_over();
+  } else {
+    hitting.set_node_budget(effort.branch_and_bound_nodes);
+  }
   double lower_bound = 0;
   while (true) {
-    hitting.set_floor(lower_bound);
-    const auto chosen = hitting.solve(best_cost);
-    if (hitting.timed_out()) break;
+    std::optional<std::vector<char>> chosen;
+    if (!programme) {
+      hitting.set_floor(lower_bound);
+      chosen = hitting.solve(best_cost);
+      if (hitting.timed_out()) break;
+      if (hitting.gave_up()) {
+        hand_over();
+        continue;
+      }
+    } else {
+      auto answer = programme->solve(best_cost, deadline);
+      if (answer.outcome == SupportProgramme::Answer::Outcome::timed_out) {
+        lower_bound = std::max(lower_bound, answer.lower_bound);
+        break;
+      }
+      if (answer.outcome == SupportProgramme::Answer::Outcome::found) chosen = std::move(answer.chosen);
+    }
     if (!chosen) {  // nothing hitting every landmark is cheaper than the best tree
       result.proved = true;
       break;
@@ -298,11 +325,13 @@ MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::ve
     }
     auto landmark = new_landmark(part, *chosen);
     if (landmark.empty()) break;  // cannot happen (the goal is reachable); never loop on it
+    if (programme) programme->add_landmark(landmark);
     hitting.add_landmark(std::move(landmark));
+    if (!programme && hitting.landmark_count() > effort.landmarks) hand_over();
   }
   result.found = true;
   result.cost = best_cost;
-  result.lower_bound = result.proved ? best_cost : lower_bound;
+  result.lower_bound = result.proved ? best_cost : std::min(lower_bound, best_cost);
   result.landmarks = hitting.landmark_count();
   for (const int action : best) result.units.push_back(part.unit_of[action]);
   for (const int action : handed_over(part, best, assists)) result.handed.push_back(part.unit_of[action]);

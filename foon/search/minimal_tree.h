@@ -14,6 +14,11 @@
 ///     they reach gives a new landmark, and the search goes on.
 /// Knuth's sum-cost tree, pruned, is the first upper bound, improved by completing each
 /// hitting set into a tree: when the lower bound meets it, that tree is the cheapest.
+///
+/// The hitting sets are found by a branch and bound of their own (hitting_set.h), in
+/// milliseconds for most goals. Where the landmarks grow many, or a hitting set takes long
+/// to find, the search goes on with an integer programme that also knows what each unit
+/// needs (support_programme.h), solved by COIN-OR CBC: its sets need far fewer landmarks.
 
 #include <cstddef>
 #include <vector>
@@ -43,7 +48,14 @@ struct MinimalTree {
 /// With assists, a tree costs the sum of its units' costs but the `assists` costliest, which
 /// a person takes over: the tree found is the cheapest so counted, over every tree (the
 /// best tree for two assists need not be the best for none), with the units handed over.
+///
+/// effort says when the branch and bound hands over to the integer programme; the
+/// answer's cost is the same either way (a test runs both).
+struct ProofEffort {
+  std::size_t branch_and_bound_nodes = 100'000;  ///< over all its hitting sets; 0: none at all
+  std::size_t landmarks = 200;                   ///< once there are more, the programme
+};
 MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::vector<double>& unit_cost,
-                         Deadline& deadline, std::size_t assists = 0);
+                         Deadline& deadline, std::size_t assists = 0, const ProofEffort& effort = {});
 
 }  // namespace foon::search

@@ -233,7 +233,7 @@ SearchResult optimal_tree(const Problem& problem, std::size_t goal, const Option
   std::vector<double> unit_cost(problem.foon().unit_count());
   for (std::size_t unit = 0; unit < unit_cost.size(); ++unit) unit_cost[unit] = step_cost(problem, unit, options.cost);
   Deadline deadline(options.time_limit);
-  const MinimalTree tree = minimal_tree(problem, goal, unit_cost, deadline, options.assists);
+  const MinimalTree tree = minimal_tree(problem, goal, unit_cost, deadline, options.assists, options.proof_effort);
   SearchResult result;
   result.outcome = tree.found    ? SearchResult::Outcome::found
                    : tree.proved ? SearchResult::Outcome::no_tree

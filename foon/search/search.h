@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "foon/search/minimal_tree.h"
 #include "foon/search/problem.h"
 
 namespace foon::search {
@@ -43,6 +44,9 @@ struct Options {
   /// the steps left to the robot (minimal_tree.h); with Cost::success, the tree and the
   /// steps handed over that give the robot's part the highest chance of success.
   std::size_t assists = 0;
+  /// optimal: when its own branch and bound hands over to the integer programme
+  /// (minimal_tree.h); the trees' costs are the same either way.
+  ProofEffort proof_effort;
 };
 
 /// What a search found.

@@ -39,14 +39,17 @@ double best_by_enumeration(const Problem& problem, std::size_t goal, std::size_t
   return best;
 }
 
-Options assisted(std::size_t assists) {
+Options assisted(std::size_t assists, const ProofEffort& effort = {}) {
   Options options;
   options.cost = Cost::success;
   options.assists = assists;
+  options.proof_effort = effort;
   return options;
 }
 
-TEST(Assist, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
+// By optimal's own branch and bound of hitting sets (effort's default, on FOONs this
+// small), or by its integer programme from the start (no node for the branch and bound).
+void matches_an_exhaustive_enumeration(const ProofEffort& effort) {
   std::size_t trees = 0, other_tree_wins = 0;
   for (unsigned seed = 1; seed <= 30; ++seed) {
     const Generated g = generate(seed, 11 + seed % 3);
@@ -59,7 +62,7 @@ TEST(Assist, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
         SCOPED_TRACE("seed " + std::to_string(seed) + ", goal " + std::to_string(goal) + ", assists " +
                      std::to_string(assists));
         const double expected = best_by_enumeration(problem, goal, assists);
-        const SearchResult result = find_task_tree(problem, goal, Method::optimal, assisted(assists));
+        const SearchResult result = find_task_tree(problem, goal, Method::optimal, assisted(assists, effort));
         if (expected == 0) {
           EXPECT_NE(result.outcome, SearchResult::Outcome::found);
           break;
@@ -90,6 +93,14 @@ TEST(Assist, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
   }
   EXPECT_GT(trees, 300u);
   EXPECT_GT(other_tree_wins, 2u);  // the best tree for one or two assists is sometimes another
+}
+
+TEST(Assist, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
+  matches_an_exhaustive_enumeration({});
+}
+
+TEST(Assist, TheIntegerProgrammeMatchesAnExhaustiveEnumerationToo) {
+  matches_an_exhaustive_enumeration({.branch_and_bound_nodes = 0});
 }
 
 // Two ways to the salad: two fair steps (0.8, 0.8), or one bad and one near-sure step

@@ -40,7 +40,11 @@ double cheapest_by_enumeration(const Problem& problem, std::size_t goal, Cost co
   return best;
 }
 
-TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
+/// The two exact searches of optimal: its own branch and bound of hitting sets, as the
+/// small FOONs below always take it, and the integer programme from the first landmark on.
+const ProofEffort branch_and_bound, integer_programme{.branch_and_bound_nodes = 0};
+
+void matches_an_exhaustive_enumeration(const ProofEffort& effort) {
   std::size_t trees = 0, shorter_than_knuth = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
     const Generated g = generate(seed, 11 + seed % 3);
@@ -50,7 +54,8 @@ TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
       for (const Cost cost : {Cost::steps, Cost::success}) {
         SCOPED_TRACE("seed " + std::to_string(seed) + ", goal " + std::to_string(goal));
         const double expected = cheapest_by_enumeration(problem, goal, cost);
-        const SearchResult result = find_task_tree(problem, goal, Method::optimal, {.cost = cost});
+        const SearchResult result =
+            find_task_tree(problem, goal, Method::optimal, {.cost = cost, .proof_effort = effort});
         if (std::isinf(expected)) {
           EXPECT_EQ(result.outcome, SearchResult::Outcome::no_tree);
           continue;
@@ -74,6 +79,14 @@ TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
   }
   EXPECT_GT(trees, 200u);             // the generated FOONs have many goals with trees
   EXPECT_GT(shorter_than_knuth, 2u);  // and some where counting shared steps once matters
+}
+
+TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
+  matches_an_exhaustive_enumeration(branch_and_bound);
+}
+
+TEST(MinimalTree, TheIntegerProgrammeMatchesAnExhaustiveEnumerationToo) {
+  matches_an_exhaustive_enumeration(integer_programme);
 }
 
 TEST(MinimalTree, TheTimeLimitGivesTheBestTreeFoundUnproved) {
