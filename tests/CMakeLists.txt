@@ -52,6 +52,9 @@ add_executable(foon_dataset_tests
   dataset/dataset_support.cc
   dataset/label_suggestions_dataset_test.cc
   dataset/lab_formats_dataset_test.cc
+  dataset/lab_run_dataset_test.cc
+  # The lab run, which the benchmarks time too.
+  ${PROJECT_SOURCE_DIR}/bench/lab_run.cc
   dataset/merge_dataset_test.cc
   dataset/pddl_dataset_test.cc
   dataset/read_dataset_test.cc
@@ -60,6 +63,7 @@ add_executable(foon_dataset_tests
   dataset/substitutes_dataset_test.cc
 )
 target_link_libraries(foon_dataset_tests PRIVATE foon foon_test_support foon_merge foon_retrieve GTest::gtest_main)
+target_include_directories(foon_dataset_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_compile_definitions(foon_dataset_tests PRIVATE
   FOON_DATA_DIR="${FOON_DATA_DIR}"
   FOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
