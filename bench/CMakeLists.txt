@@ -9,7 +9,7 @@ target_link_options(foon-read PRIVATE ${FOON_TOOL_LINK_OPTIONS})
 
 if(FOON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(foon_bench foon_bench.cc synthetic_foon.cc)
+  add_executable(foon_bench foon_bench.cc synthetic_foon.cc lab_run.cc lab_run_bench.cc)
   target_link_libraries(foon_bench PRIVATE foon foon_merge foon_retrieve benchmark::benchmark)
   target_compile_definitions(foon_bench PRIVATE FOON_DATA_DIR="${FOON_DATA_DIR}")
   # foon-annotate --segments on EPIC-KITCHENS: a program of its own, which counts the heap.

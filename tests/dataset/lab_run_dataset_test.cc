@@ -21,11 +21,12 @@ namespace {
 using foon::testing::data_dir;
 
 /// What a method finds for the lab run's goals: the goals with a tree, those whose tree is
-/// executable, the median and the total of the trees' steps, and (optimal) the trees
-/// proved the fewest steps there can be.
+/// executable, and executable once the steps it does not need and that cannot run are left
+/// out (--summary's ~), the median and the total of the trees' steps, and (optimal) the
+/// trees proved the fewest steps there can be.
 struct MethodRow {
   std::string method;
-  std::size_t trees = 0, executable = 0;
+  std::size_t trees = 0, executable = 0, once_pruned = 0;
   double median_steps = 0;
   std::size_t total_steps = 0, proved = 0;
   friend bool operator==(const MethodRow&, const MethodRow&) = default;
@@ -37,20 +38,20 @@ struct MethodRow {
 constexpr std::size_t expected_videos = 111, expected_kitchen = 797, expected_goals = 108;
 // clang-format off
 const std::vector<MethodRow> expected_rows = {
-    // method          trees  executable  median  total  proved
-    {"ids",            108,   16,         34,     5445,  0},
-    {"success-rate",   108,   19,         201,    19025, 0},
-    {"fewest-inputs",  108,   12,         73,     8544,  0},
-    {"bfs",            108,   19,         201,    19025, 0},
-    {"optimal",        44,    44,         19,     982,   44},
-    {"knuth",          44,    44,         21,     1206,  0},
+    // method          trees  executable  once pruned  median  total  proved
+    {"ids",            108,   16,         0,           34,     5445,  0},
+    {"success-rate",   108,   16,         3,           201,    19025, 0},
+    {"fewest-inputs",  108,   6,          6,           73,     8544,  0},
+    {"bfs",            108,   16,         3,           201,    19025, 0},
+    {"optimal",        44,    44,         0,           19,     982,   44},
+    {"knuth",          44,    44,         0,           21,     1206,  0},
 };
 // clang-format on
 
 std::string printed(const MethodRow& row) {
   char line[160];
-  std::snprintf(line, sizeof line, "{\"%s\", %zu, %zu, %g, %zu, %zu},", row.method.c_str(), row.trees, row.executable,
-                row.median_steps, row.total_steps, row.proved);
+  std::snprintf(line, sizeof line, "{\"%s\", %zu, %zu, %zu, %g, %zu, %zu},", row.method.c_str(), row.trees,
+                row.executable, row.once_pruned, row.median_steps, row.total_steps, row.proved);
   return line;
 }
 
@@ -116,9 +117,11 @@ TEST_F(LabRunTest, EachMethodFindsTheRecordedTreesAndOptimalProvesThemAll) {
       ++row.trees;
       steps.push_back(result.units.size());
       row.proved += result.proved;
-      const bool executable = check_tree(*problem_, goal, result.units).executable;
+      const TreeCheck check = check_tree(*problem_, goal, result.units);
+      const bool executable = check.executable && check.left_out.empty();
       row.executable += executable;
-      if (executable) executable_trees.emplace_back(i, result.units.size());
+      row.once_pruned += check.executable && !check.left_out.empty();
+      if (check.executable) executable_trees.emplace_back(i, result.units.size());
       if (info.method == Method::optimal) {
         EXPECT_TRUE(executable) << run_->foon.object(goal).label;
         fewest[i] = result.units.size();
