@@ -11,8 +11,9 @@ inline constexpr std::size_t most_depth = 1000000;
 inline constexpr std::size_t most_assists = 1000000;
 inline constexpr double most_seconds = 1e6;
 /// The seconds a goal may take by each method unless the request says otherwise: on the
-/// lab's 111 videos, optimal proves all but three goals in well under one, and for those
-/// three its tree stops getting shorter long before ten (docs/retrieval.md).
+/// lab's 111 videos, optimal proves every tree in a quarter of a second or less; the limit
+/// bounds a search on a far larger FOON, which would keep a run waiting without a word
+/// (docs/retrieval.md).
 inline constexpr double default_time_limit = 10;
 
 }  // namespace foon::retrieve
