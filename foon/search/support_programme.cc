@@ -129,7 +129,8 @@ SupportProgramme::Answer SupportProgramme::solve(double below, const Deadline& d
   }
   answer.outcome = Answer::Outcome::found;
   answer.chosen.resize(model_->actions);
-  for (int action = 0; action < model_->actions; ++action) answer.chosen[action] = solution[action] > 0.5;
+  for (int action = 0; action < model_->actions; ++action)
+    answer.chosen[action] = static_cast<char>(solution[action] > 0.5);
   return answer;
 }
 
