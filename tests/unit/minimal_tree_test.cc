@@ -89,6 +89,29 @@ TEST(MinimalTree, TheIntegerProgrammeMatchesAnExhaustiveEnumerationToo) {
   matches_an_exhaustive_enumeration(integer_programme);
 }
 
+/// A unit of one input and one output, each an object in the state "s".
+std::string unit(const std::string& input, const std::string& output) {
+  return "O\t" + input + "\t0\nS\ts\nM\tstep\t<Assumed>\nO\t" + output + "\t0\nS\ts\n//\n";
+}
+
+// The goal needs a; the kitchen's k makes a in three steps, or b makes a and a makes b:
+// two steps, in a loop. The integer programme's first set is the loop (it has each step's
+// input made), which a landmark then rules out: the tree is the three steps and the last.
+TEST(MinimalTree, TheIntegerProgrammeRulesOutALoopByALandmarkAndProvesTheTree) {
+  const std::string text =
+      unit("k", "c1") + unit("c1", "c2") + unit("c2", "a") + unit("b", "a") + unit("a", "b") + unit("a", "goal");
+  const Foon foon = read_text(text, "loop.txt", ObjectModel::assignment).foon;
+  const Problem problem(foon, {{"k", {"s"}, {}, std::nullopt}}, {}, {});
+  const std::size_t goal = *foon.find_object(AssignmentObject{"goal", {"s"}, {}, std::nullopt});
+  Deadline no_limit(0);
+  const MinimalTree tree =
+      minimal_tree(problem, goal, std::vector<double>(foon.unit_count(), 1.0), no_limit, 0, integer_programme);
+  EXPECT_TRUE(tree.found);
+  EXPECT_TRUE(tree.proved);
+  EXPECT_EQ(tree.units, (std::vector<std::size_t>{0, 1, 2, 5}));
+  EXPECT_EQ(tree.landmarks, 1u);
+}
+
 TEST(MinimalTree, TheTimeLimitGivesTheBestTreeFoundUnproved) {
   const Generated g = generate(7, 14);
   const Problem problem(g.foon, g.kitchen, {}, g.rates);
