@@ -33,12 +33,22 @@ struct MinimalTree {
   bool proved = false;             ///< no tree costs less (false: the deadline passed first)
   std::vector<std::size_t> units;  ///< in an execution order: inputs are made before they are used
   double cost = 0;                 ///< the sum of the units' costs, but the handed ones
-  /// No tree costs less: the cost of the cheapest set that hits every landmark found (the
-  /// tree's own cost when proved; 0 when the deadline passed before the first).
+  /// No tree costs less: the cost of the cheapest set that hits every landmark found, or
+  /// what the integer programme's solver had proved (the tree's own cost when proved; 0
+  /// when the deadline passed before the first).
   double lower_bound = 0;
   std::vector<std::size_t> handed;  ///< with assists: the costliest units, a person's to do
   std::size_t landmarks = 0;        ///< how many were needed: the size of the proof
   std::size_t relevant_objects = 0;
+};
+
+/// When the branch and bound hands over to the integer programme; the answer's cost is the
+/// same either way (a test runs both). A call of the solver costs milliseconds, so the
+/// goals the branch and bound proves at once keep it: on the course's and the lab's FOONs,
+/// all but a few, which the programme proves faster (two of them in a second, not minutes).
+struct ProofEffort {
+  std::size_t branch_and_bound_nodes = 100'000;  ///< over all its hitting sets; 0: none at all
+  std::size_t landmarks = 200;                   ///< once there are more, the programme
 };
 
 /// unit_cost gives each FOON unit's cost (1 for the fewest steps; -log of its success
@@ -48,13 +58,6 @@ struct MinimalTree {
 /// With assists, a tree costs the sum of its units' costs but the `assists` costliest, which
 /// a person takes over: the tree found is the cheapest so counted, over every tree (the
 /// best tree for two assists need not be the best for none), with the units handed over.
-///
-/// effort says when the branch and bound hands over to the integer programme; the
-/// answer's cost is the same either way (a test runs both).
-struct ProofEffort {
-  std::size_t branch_and_bound_nodes = 100'000;  ///< over all its hitting sets; 0: none at all
-  std::size_t landmarks = 200;                   ///< once there are more, the programme
-};
 MinimalTree minimal_tree(const Problem& problem, std::size_t goal, const std::vector<double>& unit_cost,
                          Deadline& deadline, std::size_t assists = 0, const ProofEffort& effort = {});
 
