@@ -40,7 +40,11 @@ double cheapest_by_enumeration(const Problem& problem, std::size_t goal, Cost co
   return best;
 }
 
-TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
+/// The two exact searches of optimal: its own branch and bound of hitting sets, as the
+/// small FOONs below always take it, and the integer programme from the first landmark on.
+const ProofEffort branch_and_bound, integer_programme{.branch_and_bound_nodes = 0};
+
+void matches_an_exhaustive_enumeration(const ProofEffort& effort) {
   std::size_t trees = 0, shorter_than_knuth = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
     const Generated g = generate(seed, 11 + seed % 3);
@@ -50,7 +54,8 @@ TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
       for (const Cost cost : {Cost::steps, Cost::success}) {
         SCOPED_TRACE("seed " + std::to_string(seed) + ", goal " + std::to_string(goal));
         const double expected = cheapest_by_enumeration(problem, goal, cost);
-        const SearchResult result = find_task_tree(problem, goal, Method::optimal, {.cost = cost});
+        const SearchResult result =
+            find_task_tree(problem, goal, Method::optimal, {.cost = cost, .proof_effort = effort});
         if (std::isinf(expected)) {
           EXPECT_EQ(result.outcome, SearchResult::Outcome::no_tree);
           continue;
@@ -74,6 +79,37 @@ TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
   }
   EXPECT_GT(trees, 200u);             // the generated FOONs have many goals with trees
   EXPECT_GT(shorter_than_knuth, 2u);  // and some where counting shared steps once matters
+}
+
+TEST(MinimalTree, MatchesAnExhaustiveEnumerationOnGeneratedFoons) {
+  matches_an_exhaustive_enumeration(branch_and_bound);
+}
+
+TEST(MinimalTree, TheIntegerProgrammeMatchesAnExhaustiveEnumerationToo) {
+  matches_an_exhaustive_enumeration(integer_programme);
+}
+
+/// A unit of one input and one output, each an object in the state "s".
+std::string unit(const std::string& input, const std::string& output) {
+  return "O\t" + input + "\t0\nS\ts\nM\tstep\t<Assumed>\nO\t" + output + "\t0\nS\ts\n//\n";
+}
+
+// The goal needs a; the kitchen's k makes a in three steps, or b makes a and a makes b:
+// two steps, in a loop. The integer programme's first set is the loop (it has each step's
+// input made), which a landmark then rules out: the tree is the three steps and the last.
+TEST(MinimalTree, TheIntegerProgrammeRulesOutALoopByALandmarkAndProvesTheTree) {
+  const std::string text =
+      unit("k", "c1") + unit("c1", "c2") + unit("c2", "a") + unit("b", "a") + unit("a", "b") + unit("a", "goal");
+  const Foon foon = read_text(text, "loop.txt", ObjectModel::assignment).foon;
+  const Problem problem(foon, {{"k", {"s"}, {}, std::nullopt}}, {}, {});
+  const std::size_t goal = *foon.find_object(AssignmentObject{"goal", {"s"}, {}, std::nullopt});
+  Deadline no_limit(0);
+  const MinimalTree tree =
+      minimal_tree(problem, goal, std::vector<double>(foon.unit_count(), 1.0), no_limit, 0, integer_programme);
+  EXPECT_TRUE(tree.found);
+  EXPECT_TRUE(tree.proved);
+  EXPECT_EQ(tree.units, (std::vector<std::size_t>{0, 1, 2, 5}));
+  EXPECT_EQ(tree.landmarks, 1u);
 }
 
 TEST(MinimalTree, TheTimeLimitGivesTheBestTreeFoundUnproved) {
