@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "foon/formats/formats.h"
+#include "foon/formats/kitchen.h"
 #include "foon/merge/merge.h"
 
 namespace foon::bench {
@@ -14,7 +16,8 @@ Foon merged_as_the_tool_merges(const std::vector<std::string>& files) {
   options.find_likely_duplicates = false;
   options.count_labels = false;
   Foon merged = merge::merge_files(files, options).foon;
-  merged.set_model(ObjectModel::assignment);
+  // As foon-retrieve reads it: in the FOON's own model (the lab's files: level 3).
+  merged.set_model(own_object_model(merged));
   merged.build_index();
   return merged;
 }
@@ -46,7 +49,11 @@ LabRun lab_run(const std::string& videos_folder) {
   run.videos = files.size();
   run.foon = merged_as_the_tool_merges(files);
   for (std::size_t object = 0; object < run.foon.object_count(); ++object) {
-    if (run.foon.producers(object).empty()) run.kitchen.push_back(to_assignment_object(run.foon.object(object)));
+    if (!run.foon.producers(object).empty()) continue;
+    // As a kitchen file would say it, relations and all (formats.md).
+    const ObjectNode node = run.foon.object(object);
+    run.kitchen.push_back(kitchen_spelled(run.foon.model() == ObjectModel::assignment ? to_assignment_object(node)
+                                                                                      : to_kitchen_object(node)));
   }
   for (const auto& file : files) {
     // Merged alone, a video's labels are normalised as in the merge of all of them.

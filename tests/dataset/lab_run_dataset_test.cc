@@ -35,16 +35,16 @@ struct MethodRow {
 // The recorded answers. The object model decides what the kitchen holds and which goals
 // are one: when it changes, run the test and take the rows it prints in place of these
 // (and the table of docs/retrieval.md).
-constexpr std::size_t expected_videos = 111, expected_kitchen = 797, expected_goals = 108;
+constexpr std::size_t expected_videos = 111, expected_kitchen = 799, expected_goals = 109;
 // clang-format off
 const std::vector<MethodRow> expected_rows = {
     // method          trees  executable  once pruned  median  total  proved
-    {"ids",            108,   16,         0,           34,     5445,  0},
-    {"success-rate",   108,   16,         3,           201,    19025, 0},
-    {"fewest-inputs",  108,   6,          6,           73,     8544,  0},
-    {"bfs",            108,   16,         3,           201,    19025, 0},
-    {"optimal",        44,    44,         0,           19,     982,   44},
-    {"knuth",          44,    44,         0,           21,     1206,  0},
+    {"ids",            109,   20,         0,           39,     5830,  0},
+    {"success-rate",   109,   16,         2,           206,    19608, 0},
+    {"fewest-inputs",  109,   6,          6,           78,     9038,  0},
+    {"bfs",            109,   16,         2,           206,    19608, 0},
+    {"optimal",        44,    44,         0,           19,     1022,  44},
+    {"knuth",          44,    44,         0,           21,     1265,  0},
 };
 // clang-format on
 
