@@ -49,7 +49,8 @@ appearance.
                       "a row for each unit and each video it was seen in, with the start and end seconds)",
                       format_choice(), [&](const std::string& name) { arguments.format = parse_format(name); });
   command_line.option("--pack-index", "MODEL",
-                      "the object model of a pack's index (default: assignment, the model foon-retrieve searches in)",
+                      "the object model of a pack's index (default: the FOON's own, the one foon-retrieve searches it "
+                      "in: assignment for the course's text, else level3)",
                       model_choice, [&](const std::string& name) { arguments.pack_index = *parse_object_model(name); });
   command_line.option("-m,--model", "MODEL",
                       "what makes two units the same: level1 (labels), level2 (+ states), level3 (+ ingredients; the "

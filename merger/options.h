@@ -17,7 +17,7 @@ struct Arguments {
   std::vector<std::string> outputs;
   std::vector<Format> formats;  // one an output
   std::optional<Format> format;
-  ObjectModel pack_index = ObjectModel::assignment;
+  std::optional<ObjectModel> pack_index;  ///< none: the merged FOON's own (own_object_model)
   ObjectModel model = ObjectModel::level3;
   std::string labels_file;
   std::string suggest_labels_file;

@@ -41,7 +41,7 @@ PyFoon read(const py::handle& path_given, const std::string& model_name) {
 }
 
 void write(const PyFoon& foon, const py::handle& path_given, const std::optional<std::string>& format_name,
-           const std::string& pack_index) {
+           const std::optional<std::string>& pack_index) {
   const std::string path = path_of(path_given);
   Format format = format_for_path(path);
   if (format_name) {
@@ -53,7 +53,8 @@ void write(const PyFoon& foon, const py::handle& path_given, const std::optional
     }
     format = *named;
   }
-  const ObjectModel index_model = model_named(pack_index);
+  // None: the FOON's own model, as foon-merge's default (the one retrieval searches it in).
+  const ObjectModel index_model = pack_index ? model_named(*pack_index) : own_object_model(*foon.foon);
   const py::gil_scoped_release released;
   // A pack holds its index, in the model asked for (foon-merge's --pack-index): the
   // FOON's own, or a copy's made again in that model.
@@ -304,10 +305,11 @@ void bind_objects(py::module_& module) {
              if (i < 0 || i >= count) throw py::index_error("unit index out of range");
              return unit_of(*f.foon, static_cast<std::size_t>(i));
            })
-      .def("write", &write, py::arg("path"), py::arg("format") = py::none(), py::arg("pack_index") = "assignment",
+      .def("write", &write, py::arg("path"), py::arg("format") = py::none(), py::arg("pack_index") = py::none(),
            "Writes the FOON, in the format named (lab, idless, assignment, json, json-lab, dot, pack, clips) or, "
            "without one, the one its extension asks for. Replaces the file whole, or not at all. A pack holds "
-           "its index in the pack_index model, as foon-merge --pack-index (retrieval reads the assignment's).")
+           "its index in the pack_index model, as foon-merge --pack-index (None: the FOON's own, the one retrieval "
+           "searches it in).")
       .def_property_readonly(
           "model", [](const PyFoon& f) { return object_model_name(f.foon->model()); },
           "The object model under which its objects are one.")

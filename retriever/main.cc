@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string_view>
 
 #include "cli/run_tool.h"
 #include "foon/present/tree_outputs.h"
@@ -22,8 +23,12 @@ namespace {
 using foon::retrieve::Arguments;
 using foon::retrieve::tool;
 
+void say(const foon::Diagnostic& d) {
+  std::cerr << foon::format_diagnostic(tool, d) << "\n";
+}
+
 void print(const std::vector<foon::Diagnostic>& diagnostics) {
-  for (const auto& d : diagnostics) std::cerr << foon::format_diagnostic(tool, d) << "\n";
+  for (const auto& d : diagnostics) say(d);
 }
 
 /// The inputs, or nothing when one is unreadable or malformed (each problem said).
@@ -54,10 +59,10 @@ int run(const Arguments& arguments) {
   const foon::retrieve::SearchInputs searched{inputs.kitchen, inputs.utensils, inputs.motion_rates};
   const auto answers = foon::retrieve::answer_all(problem, goals, arguments.search, searched, *arguments.threads);
   if (!arguments.output.folder.empty()) foon::make_folders(arguments.output.folder);
-  const auto outputs = foon::retrieve::tree_outputs(problem, answers, goals, arguments.search, arguments.output);
-  print(outputs.messages);
+  const auto outputs = foon::retrieve::tree_outputs(problem, answers, goals, arguments.search, arguments.output, say,
+                                                    [](std::string_view text) { std::cout << text; });
   outputs.files.write();
-  std::cout << outputs.printed;
+  std::cout << foon::retrieve::summary_text(problem, answers, goals, arguments.search, arguments.output);
   return outputs.all_executable ? foon::exit_code::success : foon::exit_code::no_result;
 }
 

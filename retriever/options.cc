@@ -267,8 +267,8 @@ make its inputs).
   }
   // Each substitution tried makes a FOON of its own: on N threads, N of them at once.
   if (!arguments.threads) arguments.threads = arguments.search.substitute ? 1 : foon::available_cores();
-  check(arguments.output, arguments.search);
   arguments.search = checked(std::move(arguments.search), option_spelling);
+  check(arguments.output, arguments.search);
   return arguments;
 }
 

@@ -239,6 +239,9 @@ set_tests_properties(bad_input.generate_packs PROPERTIES FIXTURES_SETUP bad_inpu
 add_test(NAME corpus.demonstrations
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/demonstrations.sh
           $<TARGET_FILE:foon-annotate> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)
+add_test(NAME corpus.pack_on_standard_input
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pack_on_standard_input.sh
+          $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve> ${PROJECT_SOURCE_DIR}/examples)
 add_test(NAME corpus.pack_round_trip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pack_round_trip.sh
           $<TARGET_FILE:foon-synthetic> $<TARGET_FILE:foon-merge> $<TARGET_FILE:foon-retrieve>)

@@ -226,7 +226,9 @@ class Foon {
   /// lives and is not changed.
   FoonArrays arrays() const;
   /// Takes arrays a reader has checked as the store (and as the index, when
-  /// arrays.indexed); mapping: what they view (a pack file), kept as long as the FOON.
+  /// arrays.indexed), in place of the FOON's own; mapping: what they view (a pack file),
+  /// kept as long as the FOON. Arrays no pack reader checked (pack_checks.cc: every id,
+  /// range and table entry) may make every later call wrong: only a reader calls this.
   void adopt(FoonArrays arrays, std::shared_ptr<const void> mapping);
 
   /// Bytes of memory the arrays and the index hold (their sizes, not the room kept for

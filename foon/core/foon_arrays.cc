@@ -57,6 +57,14 @@ void Foon::adopt(FoonArrays arrays, std::shared_ptr<const void> mapping) {
   indexed_ = arrays.indexed;
   identified_units_ = indexed_ ? units_.size() : 0;
   mapping_ = std::move(mapping);
+  // What building kept is of the arrays replaced: none of it holds for these.
+  node_slots_.clear();
+  motion_slots_.clear();
+  node_hashes_.clear();
+  recent_nodes_.clear();
+  extra_sources_.clear();
+  for (auto* lines : {&motion_lines_, &node_lines_, &state_line_begin_, &state_lines_}) lines->clear();
+  keep_lines_ = false;
 }
 
 }  // namespace foon

@@ -18,7 +18,8 @@ std::string lower_rtrim(std::string_view text) {
 constexpr EnumNames<ObjectModel, 4> object_models{{{{ObjectModel::level1, "level1"},
                                                     {ObjectModel::level2, "level2"},
                                                     {ObjectModel::level3, "level3"},
-                                                    {ObjectModel::assignment, "assignment"}}}};
+                                                    {ObjectModel::assignment, "assignment"}}},
+                                                  "level3"};
 
 std::optional<ObjectModel> parse_object_model(std::string_view name) {
   // A level also by its number alone ("3").

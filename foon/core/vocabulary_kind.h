@@ -13,7 +13,8 @@ namespace foon {
 enum class VocabularyKind : std::uint32_t { object = 0, state = 1, motion = 2 };
 
 inline constexpr EnumNames<VocabularyKind, 3> vocabulary_kinds{
-    {{{VocabularyKind::object, "object"}, {VocabularyKind::state, "state"}, {VocabularyKind::motion, "motion"}}}};
+    {{{VocabularyKind::object, "object"}, {VocabularyKind::state, "state"}, {VocabularyKind::motion, "motion"}}},
+    "object"};
 
 /// "object", "state", "motion".
 inline std::string vocabulary_kind_name(VocabularyKind kind) {

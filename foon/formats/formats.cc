@@ -1,6 +1,7 @@
 #include "foon/formats/formats.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "foon/formats/pack/pack.h"
 #include "foon/util/file_bytes.h"
@@ -100,8 +101,12 @@ ReadResult read_file_in_own_model(const std::string& path, const ProgressReport&
   // its index is used as it lies when it is in level 3.
   ReadResult read = read_file(path, ObjectModel::level3, progress, Indexing::skip);
   const ObjectModel model = own_object_model(read.foon);
-  if (model != read.foon.model() && read.format == Format::pack) {
-    return read_file(path, model, progress);  // its index, if it was made in that model
+  // A pack's index in that model, if it has one, is read again from its file; standard
+  // input or a FIFO can be read once only, and is indexed here instead.
+  std::error_code error;
+  if (model != read.foon.model() && read.format == Format::pack && path != "-" &&
+      std::filesystem::is_regular_file(path, error)) {
+    return read_file(path, model, progress);
   }
   read.foon.set_model(model);
   if (!read.foon.indexed()) read.foon.build_index();

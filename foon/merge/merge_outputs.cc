@@ -29,7 +29,7 @@ void add_merge_outputs(MergeResult& merged, const Vocabulary& index, const Merge
   write_options.spreadsheet_safe = asked.spreadsheet_safe;
   // A pack holds its index, in the model asked for: the FOON is indexed in it first. The
   // other formats write the units as they are, in any model.
-  if (writes(Format::pack)) merged.foon.set_model(asked.pack_index);
+  if (writes(Format::pack)) merged.foon.set_model(asked.pack_index.value_or(own_object_model(merged.foon)));
   const Foon& written = merged.foon;
   for (std::size_t i = 0; i < asked.files.size(); ++i) {
     const Format format = asked.formats[i];

@@ -5,6 +5,7 @@
 /// suggested reconciliation file, all added to one OutputSet, so that every output is
 /// replaced together or none is.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,14 +17,16 @@
 namespace foon::merge {
 
 struct MergeOutputs {
-  std::vector<std::string> files;                    ///< the merged FOON's outputs ("-" standard output)
-  std::vector<Format> formats;                       ///< one a file
-  ObjectModel pack_index = ObjectModel::assignment;  ///< the model of a pack's index
-  std::string index_folder;                          ///< the vocabulary index files, when not empty
-  std::string vocabulary_schema_file;                ///< the editors' schema of the labels, when not empty
-  std::string suggestions_file;                      ///< the draft reconciliation file, when not empty
-  bool judged_by_meaning = false;  ///< whether WordNet judged the likely duplicates (said in the suggestions)
-  bool spreadsheet_safe = false;   ///< clips: cells a spreadsheet would run as formulas made text
+  std::vector<std::string> files;  ///< the merged FOON's outputs ("-" standard output)
+  std::vector<Format> formats;     ///< one a file
+  /// The model of a pack's index; none: the merged FOON's own (own_object_model), the one
+  /// foon-retrieve searches it in, so that its index is used as it lies.
+  std::optional<ObjectModel> pack_index;
+  std::string index_folder;            ///< the vocabulary index files, when not empty
+  std::string vocabulary_schema_file;  ///< the editors' schema of the labels, when not empty
+  std::string suggestions_file;        ///< the draft reconciliation file, when not empty
+  bool judged_by_meaning = false;      ///< whether WordNet judged the likely duplicates (said in the suggestions)
+  bool spreadsheet_safe = false;       ///< clips: cells a spreadsheet would run as formulas made text
   std::size_t threads = 1;
 };
 

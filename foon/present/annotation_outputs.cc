@@ -101,7 +101,8 @@ void add_subgraph(const AnnotateRequest& request, const ReadFile& read, Vocabula
   if (request.check_only) return;
   if (!request.folder.empty() && !ids.claim(annotation.video_id, &annotation, read.shown, run, say)) return;
   const Foon subgraph = to_subgraph(annotation);
-  assign_ids(subgraph, request.format, vocabulary);  // new labels' ids, which the run then tells of
+  // New labels' ids, which the run then tells of: only the lab's text and JSON write ids.
+  if (request.format == Format::lab || request.format == Format::json) assign_ids(subgraph, request.format, vocabulary);
   WriteOptions options;
   options.vocabulary = &vocabulary;
   const std::string written = write_foon(subgraph, request.format, options);

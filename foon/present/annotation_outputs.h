@@ -35,8 +35,6 @@ struct AnnotateRun {
   bool clashed = false;      ///< two files of one video id in a folder: write nothing
 };
 
-using DiagnosticSink = std::function<void(const Diagnostic&)>;
-
 /// Reads and converts every file of the request, saying each diagnostic (errors only when
 /// quiet) as its file is read. labels: what each file's labels are checked against.
 /// vocabulary: the ids of the labels, new ones added for the lab's format.

@@ -60,6 +60,13 @@ std::string assists(std::size_t m) {
   return " with up to " + std::to_string(m) + (m == 1 ? " assist" : " assists");
 }
 
+/// What the answers make, as it is made: the sinks of what is said and printed, and the files.
+struct Emitted {
+  const DiagnosticSink& say;
+  const TextSink& print;
+  TreeOutputs& outputs;
+};
+
 /// On standard output, with several methods, a goal that none can make is a short summary,
 /// not a partial tree by each (each method's own verdict is on standard error).
 std::string unmade_summary(const search::Problem& problem, const Answer& answer, std::size_t methods) {
@@ -74,8 +81,7 @@ std::string unmade_summary(const search::Problem& problem, const Answer& answer,
 }
 
 /// --format pddl: a domain and a problem for the tree (or, with pddl_whole_foon, every unit).
-void add_pddl(const search::Problem& problem, const Answer& answer, const TreeOutputRequest& request,
-              TreeOutputs& outputs) {
+void add_pddl(const search::Problem& problem, const Answer& answer, const TreeOutputRequest& request, Emitted& out) {
   std::vector<std::size_t> units = answer.check.executable ? answer.check.execution_order : answer.result.units;
   if (request.pddl_whole_foon) {
     units.resize(problem.foon().unit_count());
@@ -84,39 +90,52 @@ void add_pddl(const search::Problem& problem, const Answer& answer, const TreeOu
   const std::string& goal = answer.goal->name;
   const auto pddl = search::write_pddl(problem, answer.goal_object(), units, request.pddl_form, goal);
   if (request.folder.empty()) {
-    outputs.printed += "; " + search::method_info(answer.method).name + ": " + goal + ": domain\n" + pddl.domain +
-                       "; problem\n" + pddl.problem;
+    out.print("; " + search::method_info(answer.method).name + ": " + goal + ": domain\n");
+    out.print(pddl.domain);
+    out.print("; problem\n");
+    out.print(pddl.problem);
     return;
   }
   const std::string stem = output_stem(request.folder, answer.method, goal);
-  outputs.files.add(stem + "_domain.pddl", pddl.domain, held_by(goal, answer.method));
-  outputs.files.add(stem + "_problem.pddl", pddl.problem, held_by(goal, answer.method));
+  out.outputs.files.add(stem + "_domain.pddl", pddl.domain, held_by(goal, answer.method));
+  out.outputs.files.add(stem + "_problem.pddl", pddl.problem, held_by(goal, answer.method));
 }
 
 /// The answer's tree and, with --assist, one for each number of steps handed over beyond
 /// none (JSON holds all in one).
-void add_trees(const search::Problem& problem, const Answer& answer, const TreeOutputRequest& request,
-               TreeOutputs& outputs) {
+void add_trees(const search::Problem& problem, const Answer& answer, const TreeOutputRequest& request, Emitted& out) {
   const std::string& name = search::method_info(answer.method).name;
   const std::string& goal = answer.goal->name;
   const std::string stem = output_stem(request.folder, answer.method, goal);
   const std::string extension = tree_format_info(request.format).extension;
   const std::string text = render(problem, answer, request);
   if (request.folder.empty()) {
-    if (request.format == TreeFormat::text) outputs.printed += "# " + name + ": " + goal + "\n";
-    outputs.printed += text;
+    if (request.format == TreeFormat::text) out.print("# " + name + ": " + goal + "\n");
+    out.print(text);
   } else {
-    outputs.files.add(stem + extension, text, held_by(goal, answer.method));
+    out.outputs.files.add(stem + extension, text, held_by(goal, answer.method));
   }
   if (request.format == TreeFormat::json) return;
   for (std::size_t m = 1; m < answer.assisted.size(); ++m) {
     const std::string tree = render(problem, with_assisted_tree(answer, answer.assisted[m]), request);
     if (request.folder.empty()) {
-      outputs.printed += "# " + name + ": " + goal + assists(m) + "\n" + tree;
+      out.print("# " + name + ": " + goal + assists(m) + "\n");
+      out.print(tree);
     } else {
-      outputs.files.add(stem + "_assist" + std::to_string(m) + extension, tree,
-                        held_by(goal, answer.method) + assists(m));
+      out.outputs.files.add(stem + "_assist" + std::to_string(m) + extension, tree,
+                            held_by(goal, answer.method) + assists(m));
     }
+  }
+}
+
+/// --render: each picture one more output of the run, replaced with the others or not at all.
+void add_pictures(const std::string& format, NamedOutputs& files) {
+  const std::size_t drawings = files.files.size();
+  for (std::size_t i = 0; i < drawings; ++i) {
+    std::string picture = picture_path(files.files[i].first, format);
+    std::string drawn = draw(files.files[i].second, format);
+    std::string held = files.holds[i] + " drawn";
+    files.add(std::move(picture), std::move(drawn), std::move(held));
   }
 }
 
@@ -124,8 +143,9 @@ void add_trees(const search::Problem& problem, const Answer& answer, const TreeO
 
 TreeOutputs tree_outputs(const search::Problem& problem, const std::vector<Answer>& answers,
                          const std::vector<ResolvedGoal>& goals, const SearchRequest& search,
-                         const TreeOutputRequest& request) {
+                         const TreeOutputRequest& request, const DiagnosticSink& say, const TextSink& print) {
   TreeOutputs outputs;
+  Emitted out{say, print, outputs};
   outputs.all_executable = answers.size() == goals.size() * search.methods.size();
   std::set<const ResolvedGoal*> made_by_some;
   for (const auto& answer : answers) {
@@ -136,49 +156,41 @@ TreeOutputs tree_outputs(const search::Problem& problem, const std::vector<Answe
   std::set<const ResolvedGoal*> summarised;
   for (const auto& answer : answers) {
     const search::Problem& tree_problem = answer.problem_in(problem);
-    const std::string said = answer.goal->name + " by " + search::method_info(answer.method).name + ": ";
+    const std::string said = answer.goal->name + " by " + search::method_info(answer.method).name;
     outputs.all_executable = outputs.all_executable && answer.executable();
     if (summarise_unmade && !made_by_some.count(answer.goal)) {
-      if (summarised.insert(answer.goal).second)
-        outputs.printed += unmade_summary(problem, answer, search.methods.size());
-      outputs.messages.push_back({"", 0, 0, Severity::warning, said + answer.verdict(tree_problem)});
+      if (summarised.insert(answer.goal).second) print(unmade_summary(problem, answer, search.methods.size()));
+      say({"", 0, 0, Severity::warning, said + ": " + answer.verdict(tree_problem)});
       continue;
     }
     // A tree the time limit kept from being proved is one -q still tells of.
     const bool told = answer.executable() && !answer.cut_short();
     if (!told || !request.quiet) {
-      outputs.messages.push_back(
-          {"", 0, 0, told ? Severity::note : Severity::warning, said + answer.verdict(tree_problem)});
+      say({"", 0, 0, told ? Severity::note : Severity::warning, said + ": " + answer.verdict(tree_problem)});
     }
     for (std::size_t m = 1; m < answer.assisted.size() && !request.quiet; ++m) {
       const auto one = with_assisted_tree(answer, answer.assisted[m]);
-      outputs.messages.push_back({"", 0, 0, Severity::note,
-                                  answer.goal->name + " by " + search::method_info(answer.method).name + assists(m) +
-                                      ": " + one.verdict(tree_problem)});
+      say({"", 0, 0, Severity::note, said + assists(m) + ": " + one.verdict(tree_problem)});
     }
     // Every goal asked gets its file, a goal without a tree too: it says why, in the
     // format's own way (render), so that a program reading DIR can tell it from one not asked.
     if (request.format == TreeFormat::pddl) {
-      add_pddl(tree_problem, answer, request, outputs);
+      add_pddl(tree_problem, answer, request, out);
     } else {
-      add_trees(tree_problem, answer, request, outputs);
+      add_trees(tree_problem, answer, request, out);
     }
   }
-  // --render: each picture one more output of the run, replaced with the others or not at all.
-  if (!request.render.empty()) {
-    const std::size_t drawings = outputs.files.files.size();
-    for (std::size_t i = 0; i < drawings; ++i) {
-      std::string picture = picture_path(outputs.files.files[i].first, request.render);
-      std::string drawn = draw(outputs.files.files[i].second, request.render);
-      std::string held = outputs.files.holds[i] + " drawn";
-      outputs.files.add(std::move(picture), std::move(drawn), std::move(held));
-    }
-  }
-  if (request.summary) {
-    outputs.printed += summary_table(problem, answers, search.methods, goals, request.paper);
-    if (search.assist) outputs.printed += assist_table(problem, answers);
-  }
+  if (!request.render.empty()) add_pictures(request.render, outputs.files);
   return outputs;
+}
+
+std::string summary_text(const search::Problem& problem, const std::vector<Answer>& answers,
+                         const std::vector<ResolvedGoal>& goals, const SearchRequest& search,
+                         const TreeOutputRequest& request) {
+  if (!request.summary) return "";
+  std::string text = summary_table(problem, answers, search.methods, goals, request.paper);
+  if (search.assist) text += assist_table(problem, answers);
+  return text;
 }
 
 }  // namespace foon::retrieve

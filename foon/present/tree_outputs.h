@@ -4,7 +4,9 @@
 /// trees of --assist, the pictures of --render, the verdicts for standard error, and the
 /// summary tables.
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "foon/query/answer.h"
@@ -46,14 +48,24 @@ struct TreeOutputRequest {
 void check(const TreeOutputRequest& request, const SearchRequest& search);
 
 struct TreeOutputs {
-  std::vector<Diagnostic> messages;  ///< for standard error, in order: each answer's verdict
-  std::string printed;               ///< for standard output, once the files are written
-  NamedOutputs files;                ///< with a folder: every file (write() refuses two of one name)
-  bool all_executable = false;       ///< an executable tree for every goal, by every method
+  NamedOutputs files;           ///< with a folder: every file (write() refuses two of one name)
+  bool all_executable = false;  ///< an executable tree for every goal, by every method
 };
 
-/// The outputs of the answers (answer_all's) to the goals, by the request's methods.
+/// Where what is printed goes, as it is made (a tree of a whole FOON is never held for
+/// every goal at once).
+using TextSink = std::function<void(std::string_view)>;
+
+/// The outputs of the answers (answer_all's) to the goals, by the request's methods: the
+/// verdicts said and, without a folder, the trees printed, answer by answer; the files
+/// with a folder.
 TreeOutputs tree_outputs(const search::Problem& problem, const std::vector<Answer>& answers,
+                         const std::vector<ResolvedGoal>& goals, const SearchRequest& search,
+                         const TreeOutputRequest& request, const DiagnosticSink& say, const TextSink& print);
+
+/// --summary's tables (with --assist, the assist table too), or nothing without it: printed
+/// once the files are written.
+std::string summary_text(const search::Problem& problem, const std::vector<Answer>& answers,
                          const std::vector<ResolvedGoal>& goals, const SearchRequest& search,
                          const TreeOutputRequest& request);
 

@@ -48,7 +48,8 @@ nlohmann::ordered_json object_json(const Foon& foon, const ObjectNode& node) {
 constexpr EnumNames<Outcome, 4> outcomes{{{{Outcome::found, "found"},
                                            {Outcome::no_tree, "no tree"},
                                            {Outcome::depth_limit, "depth limit reached"},
-                                           {Outcome::time_limit, "time limit reached"}}}};
+                                           {Outcome::time_limit, "time limit reached"}}},
+                                         "no tree"};
 
 const char* outcome_name(Outcome outcome) {
   return outcomes.name(outcome);

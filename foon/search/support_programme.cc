@@ -5,9 +5,11 @@
 #include <coin/CglGomory.hpp>
 #include <coin/CglKnapsackCover.hpp>
 #include <coin/CglProbing.hpp>
+#include <coin/CoinError.hpp>
 #include <coin/CoinPackedVector.hpp>
 #include <coin/OsiClpSolverInterface.hpp>
 #include <numeric>
+#include <stdexcept>
 
 namespace foon::search {
 
@@ -27,7 +29,7 @@ struct SupportProgramme::Model {
 
 SupportProgramme::SupportProgramme(std::size_t facts, const std::vector<std::vector<int>>& pre,
                                    const std::vector<std::vector<int>>& add, const std::vector<double>& cost,
-                                   std::size_t assists)
+                                   std::size_t assists) try
     : model_(std::make_unique<Model>()) {
   OsiClpSolverInterface& solver = model_->solver;
   solver.messageHandler()->setLogLevel(0);
@@ -78,6 +80,8 @@ SupportProgramme::SupportProgramme(std::size_t facts, const std::vector<std::vec
   }
   solver.loadProblem(rows, lower.data(), upper.data(), objective.data(), row_lower.data(), row_upper.data());
   for (int action = 0; action < actions; ++action) solver.setInteger(action);
+} catch (const CoinError& error) {  // CBC's own, not a std::exception
+  throw std::runtime_error("CBC: " + error.message());
 }
 
 SupportProgramme::~SupportProgramme() = default;
@@ -88,7 +92,7 @@ void SupportProgramme::add_landmark(const std::vector<int>& landmark) {
                         model_->solver.getInfinity());
 }
 
-SupportProgramme::Answer SupportProgramme::solve(double below, const Deadline& deadline) {
+SupportProgramme::Answer SupportProgramme::solve(double below, const Deadline& deadline) try {
   Answer answer;
   CbcModel model(model_->solver);
   model.setLogLevel(0);
@@ -132,6 +136,8 @@ SupportProgramme::Answer SupportProgramme::solve(double below, const Deadline& d
   for (int action = 0; action < model_->actions; ++action)
     answer.chosen[action] = static_cast<char>(solution[action] > 0.5);
   return answer;
+} catch (const CoinError& error) {  // CBC's own, not a std::exception
+  throw std::runtime_error("CBC: " + error.message());
 }
 
 }  // namespace foon::search

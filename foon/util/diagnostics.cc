@@ -8,7 +8,7 @@ namespace foon {
 
 namespace {
 constexpr EnumNames<Severity, 3> severities{
-    {{{Severity::note, "note"}, {Severity::warning, "warning"}, {Severity::error, "error"}}}};
+    {{{Severity::note, "note"}, {Severity::warning, "warning"}, {Severity::error, "error"}}}, "error"};
 }  // namespace
 
 const char* severity_name(Severity severity) {

@@ -2,6 +2,7 @@
 /// Diagnostics: the one shape every tool reports problems in, and the exit-code convention.
 
 #include <cstddef>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct Diagnostic {
 
   friend bool operator==(const Diagnostic&, const Diagnostic&) = default;
 };
+
+/// Where a library call says its diagnostics as it finds them (a tool prints each at once).
+using DiagnosticSink = std::function<void(const Diagnostic&)>;
 
 /// "tool: error: file:line:col: message" (the location shrinks to what is known).
 std::string format_diagnostic(const std::string& tool, const Diagnostic& diagnostic);

@@ -2,8 +2,8 @@
 /// An enum's names written once, as a table: the name of a value, and the value of a name,
 /// from the same rows (instead of a switch each way that could come to disagree).
 ///
-///   constexpr EnumNames<Severity, 3> severity_names{{
-///       {Severity::note, "note"}, {Severity::warning, "warning"}, {Severity::error, "error"}}};
+///   constexpr EnumNames<Severity, 3> severity_names{
+///       {{{Severity::note, "note"}, {Severity::warning, "warning"}, {Severity::error, "error"}}}, "error"};
 ///   severity_names.name(Severity::note) == "note"; severity_names.value("error") == Severity::error
 
 #include <array>
@@ -22,13 +22,14 @@ struct EnumName {
 template <class Enum, std::size_t N>
 struct EnumNames {
   std::array<EnumName<Enum>, N> rows;
+  /// The name of a value no row has (one cast from a number no value has).
+  const char* unknown = "";
 
-  /// The value's name; the first row's for a value no row has (none, when every value is listed).
   constexpr const char* name(Enum value) const {
     for (const auto& row : rows) {
       if (row.value == value) return row.name;
     }
-    return rows[0].name;
+    return unknown;
   }
   /// The value of a name, if a row has it.
   constexpr std::optional<Enum> value(std::string_view name) const {
