@@ -49,7 +49,8 @@ void add_input_options(foon::cli::CommandLine& command_line, Arguments& argument
   command_line.heading("Inputs");
   command_line.option("--foon", "FILE", "the FOON, in any dialect foon-merge reads", arguments.files.foon);
   command_line.option("--kitchen", "FILE",
-                      "JSON list of objects {\"label\", \"states\", \"ingredients\", \"container\"}",
+                      "JSON list of objects {\"label\", \"states\", \"ingredients\", \"container\"}; a state may be "
+                      "a relation, {\"covered\": \"aluminium foil\"} (docs/formats.md)",
                       arguments.files.kitchen);
   command_line.option("--goals", "FILE", "the goals, in the same shape; an entry may add \"any\": true (as --any)",
                       arguments.files.goals);

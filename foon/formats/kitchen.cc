@@ -98,7 +98,8 @@ void read_states(const nlohmann::json& item, const std::string& pointer, Assignm
     const auto& state = states[k];
     const std::string here = at + "/" + std::to_string(k);
     if (state.is_string()) {
-      if (fits(state.get<std::string>(), here)) object.states.push_back(kitchen_spelling(state.get<std::string>()));
+      const auto& word = state.get_ref<const std::string&>();
+      if (fits(word, here)) object.states.push_back(kitchen_spelling(word));
       continue;
     }
     if (!state.is_object()) {
@@ -195,6 +196,7 @@ std::vector<ListedGoal> read_list(std::string_view text, const std::string& path
     fail("", "expected a list of objects, each {\"label\", \"states\", \"ingredients\", \"container\"}");
     return objects;
   }
+  objects.reserve(list.size());
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string pointer = "/" + std::to_string(i);
     const auto& item = list[i];

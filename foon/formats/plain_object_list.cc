@@ -1,5 +1,6 @@
 #include "foon/formats/detail/plain_object_list.h"
 
+#include <algorithm>
 #include <tuple>
 #include <utility>
 
@@ -127,6 +128,10 @@ bool entry(Plain& in, bool goals, ListedGoal& out) {
 std::optional<std::vector<ListedGoal>> read_plain_object_list(std::string_view text, bool goals) {
   Plain in(text);
   std::vector<ListedGoal> entries;
+  // An entry for each '{', room made once: no entry is shorter than {"label":"x"}, so a
+  // text of braces in its strings does not make more room than the text could fill.
+  const auto braces = static_cast<std::size_t>(std::count(text.begin(), text.end(), '{'));
+  entries.reserve(std::min(braces, text.size() / 13));
   if (!in.take('[')) return std::nullopt;
   if (!in.take(']')) {
     do {
