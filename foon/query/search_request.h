@@ -23,9 +23,17 @@ std::string option_spelling(RequestPart part);
 /// Python's retrieve() keywords: "assist", "method='optimal'", "the Retriever's motions give ...".
 std::string keyword_spelling(RequestPart part);
 
+/// The search's options as a request has them unless it says otherwise: each goal given
+/// default_time_limit seconds by each method.
+inline search::Options default_search_options() {
+  search::Options options;
+  options.time_limit = default_time_limit;
+  return options;
+}
+
 struct SearchRequest {
   std::vector<search::Method> methods;  ///< none: every method
-  search::Options options{.time_limit = default_time_limit};
+  search::Options options = default_search_options();
   std::optional<std::size_t> assist;  ///< --assist N
   bool substitute = false;            ///< --substitute
   bool cost_given = false;            ///< options.cost was asked for (else --assist chooses it)
