@@ -119,11 +119,20 @@ void add_trees(const search::Problem& problem, const Answer& answer, const TreeO
   for (std::size_t m = 1; m < answer.assisted.size(); ++m) {
     const std::string tree = render(problem, with_assisted_tree(answer, answer.assisted[m]), request);
     if (request.folder.empty()) {
-      out.print("# " + name + ": " + goal + assists(m) + "\n");
+      std::string heading = "# " + name;
+      heading += ": ";
+      heading += goal;
+      heading += assists(m);
+      heading += "\n";
+      out.print(heading);
       out.print(tree);
     } else {
-      out.outputs.files.add(stem + "_assist" + std::to_string(m) + extension, tree,
-                            held_by(goal, answer.method) + assists(m));
+      std::string file = stem + "_assist";
+      file += std::to_string(m);
+      file += extension;
+      std::string held = held_by(goal, answer.method);
+      held += assists(m);
+      out.outputs.files.add(std::move(file), tree, std::move(held));
     }
   }
 }
