@@ -112,7 +112,11 @@ void read_states(const nlohmann::json& item, const std::string& pointer, Assignm
                        ": write each relation as a state of its own");
       continue;
     }
-    const auto& [key, value] = *state.items().begin();
+    // The one member, by the object's own iterator: its key and value live in `state` (a
+    // proxy of items() would be gone at the end of this line).
+    const auto member = state.begin();
+    const std::string& key = member.key();
+    const auto& value = member.value();
     std::string value_at = here + "/";
     value_at += key;
     if (trim(key).empty()) {
