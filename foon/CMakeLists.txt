@@ -153,6 +153,7 @@ add_library(foon_query STATIC
   query/report.cc
   query/retrieval_inputs.cc
   query/search_request.cc
+  query/summary_tables.cc
   query/substitutes.cc
 )
 target_link_libraries(foon_query PUBLIC foon_search foon_meaning foon_formats PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
