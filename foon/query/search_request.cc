@@ -4,43 +4,38 @@
 #include <cmath>
 
 #include "foon/util/diagnostics.h"
+#include "foon/util/enum_names.h"
 
 namespace foon::retrieve {
 
+namespace {
+
+constexpr EnumNames<RequestPart, 6> options{{{
+    {RequestPart::assist, "--assist"},
+    {RequestPart::method_optimal, "--method optimal"},
+    {RequestPart::cost_success, "--cost success"},
+    {RequestPart::time_limit, "--time-limit"},
+    {RequestPart::max_depth, "--max-depth"},
+    {RequestPart::rates_given_by, "--motions FILE gives each motion's (motion<TAB>rate lines)"},
+}}};
+
+constexpr EnumNames<RequestPart, 6> keywords{{{
+    {RequestPart::assist, "assist"},
+    {RequestPart::method_optimal, "method='optimal'"},
+    {RequestPart::cost_success, "cost='success'"},
+    {RequestPart::time_limit, "time_limit"},
+    {RequestPart::max_depth, "max_depth"},
+    {RequestPart::rates_given_by, "the Retriever's motions give each motion's (motion.txt, or a dict)"},
+}}};
+
+}  // namespace
+
 std::string option_spelling(RequestPart part) {
-  switch (part) {
-    case RequestPart::assist:
-      return "--assist";
-    case RequestPart::method_optimal:
-      return "--method optimal";
-    case RequestPart::cost_success:
-      return "--cost success";
-    case RequestPart::time_limit:
-      return "--time-limit";
-    case RequestPart::max_depth:
-      return "--max-depth";
-    case RequestPart::rates_given_by:
-      return "--motions FILE gives each motion's (motion<TAB>rate lines)";
-  }
-  return "";
+  return options.name(part);
 }
 
 std::string keyword_spelling(RequestPart part) {
-  switch (part) {
-    case RequestPart::assist:
-      return "assist";
-    case RequestPart::method_optimal:
-      return "method='optimal'";
-    case RequestPart::cost_success:
-      return "cost='success'";
-    case RequestPart::time_limit:
-      return "time_limit";
-    case RequestPart::max_depth:
-      return "max_depth";
-    case RequestPart::rates_given_by:
-      return "the Retriever's motions give each motion's (motion.txt, or a dict)";
-  }
-  return "";
+  return keywords.name(part);
 }
 
 SearchRequest checked(SearchRequest request, RequestSpelling spell) {
