@@ -166,6 +166,7 @@ add_library(foon_present STATIC
   present/annotation_outputs.cc
   present/graphviz.cc
   present/html.cc
+  present/review_folder.cc
   present/review_page.cc
   present/review_page_assets.cc
   present/review_server.cc

@@ -82,9 +82,7 @@ bool JsonReader::read_demonstrations(const json& list, const std::string& pointe
     return false;
   }
   const bool sources_given = !unit.sources.empty();
-  const auto count = [](std::size_t n, const char* what) {
-    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-  };
+  const auto count = [](std::size_t n, const char* what) { return counted(n, what); };
   if (sources_given && list.size() != unit.sources.size()) {
     error(pointer, "the unit has " + count(unit.sources.size(), "source") + " and " +
                        count(list.size(), "demonstration") + ": there is one demonstration a source");
